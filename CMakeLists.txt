@@ -1,0 +1,76 @@
+cmake_minimum_required(VERSION 3.25)
+project(cutpour VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(CUTPOUR_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(CUTPOUR_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(urdfdom REQUIRED)
+find_package(orocos_kdl REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+# Bullet in double precision (the Debian package ships both builds).
+find_package(Bullet REQUIRED CONFIG CONFIGS BulletConfig-float64.cmake)
+
+set(CUTPOUR_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
+if(CUTPOUR_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# The library: every module's sources (src/<module>/*.cpp).
+file(GLOB_RECURSE CUTPOUR_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
+add_library(cutpour_lib STATIC ${CUTPOUR_SOURCES})
+add_library(cutpour::cutpour ALIAS cutpour_lib)
+target_include_directories(cutpour_lib PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+target_include_directories(cutpour_lib SYSTEM PUBLIC ${urdfdom_INCLUDE_DIRS} /usr/include/bullet)
+target_compile_definitions(cutpour_lib PUBLIC BT_USE_DOUBLE_PRECISION
+  CUTPOUR_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+target_compile_options(cutpour_lib PRIVATE ${CUTPOUR_WARNINGS})
+target_link_libraries(cutpour_lib PUBLIC Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json
+  yaml-cpp ${urdfdom_LIBRARIES}
+  LinearMath-float64 BulletCollision-float64 BulletDynamics-float64)
+set_target_properties(cutpour_lib PROPERTIES OUTPUT_NAME cutpour POSITION_INDEPENDENT_CODE ON)
+
+# Benchmarks that compare against other libraries (KDL) live apart from the core.
+file(GLOB CUTPOUR_BENCH_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/*.cpp)
+add_library(cutpour_bench STATIC ${CUTPOUR_BENCH_SOURCES})
+target_include_directories(cutpour_bench PUBLIC ${PROJECT_SOURCE_DIR}/bench)
+target_include_directories(cutpour_bench SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+target_compile_options(cutpour_bench PRIVATE ${CUTPOUR_WARNINGS})
+target_link_libraries(cutpour_bench PUBLIC cutpour_lib PRIVATE ${orocos_kdl_LIBRARIES})
+
+add_executable(cutpour ${PROJECT_SOURCE_DIR}/apps/cutpour/main.cpp)
+target_compile_options(cutpour PRIVATE ${CUTPOUR_WARNINGS})
+target_link_libraries(cutpour PRIVATE cutpour_lib cutpour_bench CLI11::CLI11)
+
+install(TARGETS cutpour cutpour_lib EXPORT cutpourTargets)
+install(DIRECTORY include/ DESTINATION include)
+install(DIRECTORY data/ DESTINATION share/cutpour/data)
+install(EXPORT cutpourTargets NAMESPACE cutpour:: DESTINATION lib/cmake/cutpour)
+
+if(CUTPOUR_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  file(GLOB_RECURSE CUTPOUR_TEST_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/*_test.cpp)
+  add_executable(cutpour_tests ${CUTPOUR_TEST_SOURCES})
+  target_include_directories(cutpour_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_compile_options(cutpour_tests PRIVATE ${CUTPOUR_WARNINGS})
+  target_compile_definitions(cutpour_tests PRIVATE
+    CUTPOUR_BINARY="$<TARGET_FILE:cutpour>" CUTPOUR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_libraries(cutpour_tests PRIVATE cutpour_lib cutpour_bench GTest::gtest GTest::gtest_main)
+  add_dependencies(cutpour_tests cutpour)
+  include(GoogleTest)
+  gtest_discover_tests(cutpour_tests DISCOVERY_TIMEOUT 60)
+endif()
