@@ -51,7 +51,8 @@ target_include_directories(cutpour_bench SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIR
 target_compile_options(cutpour_bench PRIVATE ${CUTPOUR_WARNINGS})
 target_link_libraries(cutpour_bench PUBLIC cutpour_lib PRIVATE ${orocos_kdl_LIBRARIES})
 
-add_executable(cutpour ${PROJECT_SOURCE_DIR}/apps/cutpour/main.cpp)
+file(GLOB CUTPOUR_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/cutpour/*.cpp)
+add_executable(cutpour ${CUTPOUR_APP_SOURCES})
 target_compile_options(cutpour PRIVATE ${CUTPOUR_WARNINGS})
 target_link_libraries(cutpour PRIVATE cutpour_lib cutpour_bench CLI11::CLI11)
 

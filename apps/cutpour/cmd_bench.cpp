@@ -1,0 +1,53 @@
+// `cutpour bench ik`: benchmarks print JSON numbers; speed targets are checked from them.
+#include <iostream>
+
+#include <fmt/format.h>
+
+#include "command.hpp"
+#include "cutpour/robot/robot_model.hpp"
+#include "ik_bench.hpp"
+
+namespace cutpour::cli {
+namespace {
+
+int print_ik_bench(const Globals& g, const bench::IkBenchOptions& options, bool json) {
+  const RobotModel model = RobotModel::from_urdf_file(g.robot_path);
+  const nlohmann::json r = bench::run_ik_bench(model, options);
+  if (json) {
+    std::cout << r.dump(2) << "\n";
+    return 0;
+  }
+  std::cout << fmt::format("IK benchmark, {} samples, chain {}, tolerance {}\n", options.samples,
+                           r["chain"].get<std::string>(), options.tolerance);
+  for (const char* who : {"ours", "kdl"}) {
+    if (!r.contains(who)) continue;
+    const auto& s = r[who];
+    std::cout << fmt::format("  {:5} success {:.4f}  mean {:9.2f} us  median {:9.2f} us\n", who,
+                             s["success_rate"].get<double>(), s["mean_us"].get<double>(),
+                             s["median_us"].get<double>());
+  }
+  return 0;
+}
+
+const bool registered = register_command([](CLI::App& app, CLI::App*& sub) -> Runner {
+  sub = app.add_subcommand("bench", "benchmarks that print numbers (JSON with --json)");
+  sub->require_subcommand(1);
+  CLI::App* ik = sub->add_subcommand("ik", "analytic IK against KDL on the same poses (TRAC-IK method)");
+  auto options = std::make_shared<bench::IkBenchOptions>();
+  auto json = std::make_shared<bool>(false);
+  auto no_kdl = std::make_shared<bool>(false);
+  ik->add_option("--samples", options->samples, "number of random poses")->capture_default_str();
+  ik->add_option("--seed", options->seed, "random seed")->capture_default_str();
+  ik->add_flag("--no-kdl", *no_kdl, "skip the KDL baseline");
+  ik->add_flag("--json", *json, "print JSON");
+  return [=](const Globals& g) {
+    if (ik->parsed()) {
+      options->run_kdl = !*no_kdl;
+      return print_ik_bench(g, *options, *json);
+    }
+    return 2;
+  };
+});
+
+}  // namespace
+}  // namespace cutpour::cli
