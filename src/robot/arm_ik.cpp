@@ -168,7 +168,12 @@ int ArmIk::candidates_at(double pan, const Vec3& w, const Mat3& r, const ArmJoin
     const double zp = std::cos(q[2]) * uz;
     q[1] = wrap_angle(std::atan2(zp, ux) - std::atan2(vz, vx));
     double violation = excess(q[1], lower_[1], upper_[1]) + excess(q[2], lower_[2], upper_[2]) +
-                       excess(q[3], lower_[3], upper_[3]);
+                       excess(q[3], lower_[3], upper_[3]) + excess(q[0], lower_[0], upper_[0]);
+    if (violation > 0) {  // no need for the wrist: this candidate is out already
+      c.violation = violation;
+      ++n;
+      continue;
+    }
     // Spherical wrist: M = Rx(q5) Ry(q6) Rx(q7).
     const Mat3 m = (rot_z(q[0]) * rot_y(q[1]) * rot_x(q[2]) * rot_y(q[3])).transpose() * r;
     const double flex = std::acos(std::clamp(m(0, 0), -1.0, 1.0));
@@ -187,7 +192,7 @@ int ArmIk::candidates_at(double pan, const Vec3& w, const Mat3& r, const ArmJoin
       q[i] = continuous_[i] ? nearest_turn(q[i], seed[i]) : fit_angle(q[i], lower_[i], upper_[i], seed[i]);
       if (!continuous_[i]) violation += excess(q[i], lower_[i], upper_[i]);
     }
-    violation += excess(q[5], lower_[5], upper_[5]) + excess(q[0], lower_[0], upper_[0]);
+    violation += excess(q[5], lower_[5], upper_[5]);
     c.violation = violation;
     ++n;
   }

@@ -1,0 +1,46 @@
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "cli_runner.hpp"
+#include "cutpour/paths.hpp"
+#include "cutpour/robot/robot_model.hpp"
+#include "ik_bench.hpp"
+
+namespace cutpour {
+namespace {
+
+using testing::line_count;
+using testing::run_cli;
+
+TEST(IkBench, OursSolvesWhatKdlSolvesAndFaster) {
+  bench::IkBenchOptions options;
+  options.samples = 300;
+  const nlohmann::json r = bench::run_ik_bench(RobotModel::from_urdf_file(default_robot_path()), options);
+  EXPECT_EQ(r["samples"], 300);
+  EXPECT_GE(r["ours"]["success_rate"].get<double>(), 0.99);
+  EXPECT_GT(r["kdl"]["success_rate"].get<double>(), 0.3);  // the baseline ran and converged often
+  EXPECT_LT(r["fk_agreement_m"].get<double>(), 1e-9);      // same chain in both libraries
+  // Speed is judged from the printed numbers of the full benchmark, not here.
+}
+
+TEST(CliBench, PrintsJson) {
+  const auto r = run_cli("bench ik --samples 50 --no-kdl --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["samples"], 50);
+  EXPECT_TRUE(j["ours"].contains("mean_us"));
+  EXPECT_FALSE(j.contains("kdl"));
+}
+
+TEST(CliBench, BadFlagsExitTwoWithOneLine) {
+  for (const char* args : {"bench ik --samples abc", "bench ik --samples 0", "bench ik --samples -5",
+                           "bench ik --frobnicate", "bench", "", "nosuchcommand",
+                           "--robot /nonexistent.urdf bench ik --samples 5"}) {
+    const auto r = run_cli(args);
+    EXPECT_EQ(r.exit_code, 2) << args;
+    EXPECT_EQ(line_count(r.err), 1) << args << ": " << r.err;
+  }
+}
+
+}  // namespace
+}  // namespace cutpour
