@@ -1,0 +1,118 @@
+#pragma once
+/// Action trajectories: object-frame knowledge turned into gripper (tool frame) poses in map.
+///
+/// Knowledge offsets are expressed in an object's *work frame* (docs/trajectories.md): origin at
+/// the object's centre, z up, and x, y chosen from the object's actual pose relative to the
+/// robot. For elongated objects y runs along the long axis, signed toward the robot's left, and
+/// x = y x z points away from the robot; for round objects x points from the robot to the
+/// object. So "left end", "front side" etc. mean what they mean from the robot, whatever the
+/// object's yaw: the thesis' offsets worked for one orientation only.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cutpour/geometry/pose.hpp"
+#include "cutpour/robot/arm_ik.hpp"
+
+namespace cutpour {
+
+/// One labelled list of tool-frame poses in map for one arm, e.g. "slice-down".
+struct TrajectorySegment {
+  std::string label;
+  Arm arm = Arm::Right;
+  std::vector<Pose> poses;
+};
+
+/// True when the object's footprint is markedly longer along its x than its y (1.3 times).
+bool is_elongated(const Vec3& size);
+
+/// map_T_work of an object at map_T_object with intrinsic `size`, seen from a robot base at
+/// map_T_base.
+Pose work_frame(const Pose& map_T_object, const Vec3& size, const Pose& map_T_base);
+
+/// The object's extents along the work frame's axes (x, y, z).
+Vec3 work_size(const Pose& map_T_object, const Vec3& size, const Pose& map_T_work);
+
+/// The sign (+1 or -1) of the work frame's y side an arm works on: +1 (the robot's left) for
+/// the left arm.
+inline double side_sign(Arm arm) { return arm == Arm::Left ? 1.0 : -1.0; }
+
+/// Where the cuts go along a food's long axis.
+struct CutRequest {
+  double length = 0;       ///< food extent along the work frame's y (m)
+  double thickness = 0.02; ///< wanted slice thickness d (m)
+  std::optional<int> count;///< wanted number of slices (cuts), at most what fits
+  double hold_offset = 0;  ///< |y| of the holding gripper's centre (m)
+  double clearance = 0.05; ///< minimum distance of a cut plane from the holding gripper's centre (m)
+};
+
+struct CutPlan {
+  int thesis_n = 0;             ///< N = round(length / d) of the thesis (slices the length holds)
+  double thickness = 0;         ///< L = length / N
+  std::vector<double> planes_y; ///< work-frame y of each cut, in cutting order (free end first)
+  int dropped_near_holder = 0;  ///< cut planes left out because they were too close to the holder
+};
+
+/// The thesis' rule (N, L) with a geometric clearance instead of "three left out": cuts start
+/// one slice in from the free end and stop where the knife would come within `clearance` of
+/// the holding gripper. `holding_arm` holds the end on its side. Returns no planes when none
+/// fits; a `count` larger than what fits is cut down to what fits (the caller reports it).
+CutPlan plan_cuts(const CutRequest& request, Arm holding_arm);
+
+/// Gripper poses for cutting: for each plane the knife's cutting edge goes to `above` over the
+/// food's top ("slice-up") and down to `stop` over its bottom ("slice-down").
+struct SliceGeometry {
+  Pose map_T_work;            ///< the food's work frame
+  Vec3 work_size;             ///< food extents along the work axes
+  Pose gripper_T_edge;        ///< the knife's cutting-edge frame in the cutting gripper's frame
+  bool tip_away = true;       ///< blade tip pointing away from the robot (else toward it)
+  double above = 0.03;        ///< edge height over the top at slice-up (m)
+  double stop = 0.003;        ///< edge height over the bottom at slice-down (m)
+};
+/// Two segments: "slice-up" and "slice-down", one pose per cut plane each.
+std::vector<TrajectorySegment> slicing_trajectory(const SliceGeometry& g, const CutPlan& plan, Arm arm);
+
+/// The edge frame a slice targets: x along the blade (toward its tip), z from the edge up to the
+/// spine, at work-frame point (0, y, z).
+Pose edge_target(const SliceGeometry& g, double y, double z);
+
+/// Pouring: where the lip of the held source goes and how it turns.
+enum class PourSide { Left, Right, Front, Back };
+std::string_view pour_side_name(PourSide side);
+/// @throws InputError for an unknown name.
+PourSide parse_pour_side(std::string_view name);
+/// Unit vector in the work frame from the target's centre toward the side ("left" = +y, "front" =
+/// -x: the side facing the robot).
+Vec3 side_direction(PourSide side);
+
+struct PourGeometry {
+  Pose map_T_target_work;  ///< the target container's work frame
+  Vec3 lip_offset;         ///< where the source's lip goes, in the target's work frame (knowledge)
+  Pose gripper_T_source;   ///< the held source in the gripper's frame (from the grasp)
+  Mat3 work_R_gripper = Mat3::Identity();  ///< gripper orientation in the target's work frame
+                                           ///< at approach (the grasp's, relative to the robot)
+  Vec3 source_size;        ///< the source's intrinsic size (its lip is on the rim of its top)
+  double tilt_angle = 0;   ///< radians
+  int tilt_steps = 10;     ///< waypoints of the tilt segment
+  double retract = 0.08;   ///< how far above the approach pose to come from and go back to (m)
+};
+
+/// Segments "approach" (pre-approach above, approach), "tilt" (tilt_steps poses turning about
+/// the lip to tilt_angle), "tilt-back" (the reverse, ending at the approach pose) and "retract".
+/// The source, held upright at approach, turns its top toward the target's centre.
+std::vector<TrajectorySegment> pouring_trajectory(const PourGeometry& g, PourSide side, Arm arm);
+
+/// The lip of a held upright source in map when the gripper is at map_T_gripper: the point of
+/// the source's top rim furthest along `toward` (a horizontal unit vector in map).
+Vec3 source_lip(const Pose& map_T_gripper, const Pose& gripper_T_source, const Vec3& source_size,
+                const Vec3& toward);
+
+/// Picking up: "pre-grasp" (offset back along the approach), "grasp", "lift" (straight up).
+std::vector<TrajectorySegment> grasp_trajectory(const Pose& map_T_grasp, double pregrasp_distance,
+                                                double lift_height, Arm arm);
+
+/// A tool-frame orientation for a grasp: the gripper's x (approach direction) and z, in the
+/// frame they are given in. @throws InputError if they are not orthogonal unit-ish vectors.
+Mat3 gripper_orientation(const Vec3& approach_x, const Vec3& up_z);
+
+}  // namespace cutpour

@@ -1,0 +1,170 @@
+#include "cutpour/trajectories/trajectories.hpp"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "cutpour/errors.hpp"
+
+namespace cutpour {
+namespace {
+
+Vec3 horizontal(const Vec3& v) { return Vec3(v.x(), v.y(), 0); }
+
+Pose frame_from_xz(const Vec3& origin, const Vec3& x, const Vec3& z) {
+  Pose p = Pose::Identity();
+  p.linear().col(0) = x.normalized();
+  p.linear().col(2) = z.normalized();
+  p.linear().col(1) = p.linear().col(2).cross(p.linear().col(0));
+  p.translation() = origin;
+  return p;
+}
+
+/// The pose turned by `angle` about the axis through `point` along `axis` (map).
+Pose turned_about(const Pose& pose, const Vec3& point, const Vec3& axis, double angle) {
+  const Pose turn = Eigen::Translation3d(point) * Eigen::AngleAxisd(angle, axis.normalized()) *
+                    Eigen::Translation3d(-point);
+  return turn * pose;
+}
+
+}  // namespace
+
+bool is_elongated(const Vec3& size) { return size.x() > 1.3 * size.y(); }
+
+Pose work_frame(const Pose& map_T_object, const Vec3& size, const Pose& map_T_base) {
+  const Vec3 centre = map_T_object.translation();
+  const Vec3 up = Vec3::UnitZ();
+  const Vec3 base_left = horizontal(map_T_base.linear().col(1));
+  if (is_elongated(size)) {
+    Vec3 y = horizontal(map_T_object.linear().col(0));
+    if (y.norm() < 1e-9) y = base_left;  // long axis vertical: fall back to the robot's left
+    if (y.dot(base_left) < 0) y = -y;
+    y.normalize();
+    return frame_from_xz(centre, y.cross(up), up);
+  }
+  Vec3 x = horizontal(centre - map_T_base.translation());
+  if (x.norm() < 1e-9) x = horizontal(map_T_base.linear().col(0));
+  return frame_from_xz(centre, x, up);
+}
+
+Vec3 work_size(const Pose& map_T_object, const Vec3& size, const Pose& map_T_work) {
+  const Mat3 r = map_T_work.linear().transpose() * map_T_object.linear();
+  return r.cwiseAbs() * size;
+}
+
+CutPlan plan_cuts(const CutRequest& request, Arm holding_arm) {
+  CutPlan plan;
+  if (!(request.length > 0) || !(request.thickness > 0)) return plan;
+  plan.thesis_n = std::max(1, static_cast<int>(std::lround(request.length / request.thickness)));
+  plan.thickness = request.length / plan.thesis_n;
+  const double s = side_sign(holding_arm);  // the holder is at +s * hold_offset
+  const double half = request.length / 2;
+  // Plane k sits k slices in from the free end (-s * half): the first slice is on the food.
+  for (int k = 1; k < plan.thesis_n; ++k) {
+    const double y = -s * (half - k * plan.thickness);
+    if (std::abs(y - s * request.hold_offset) < request.clearance || s * y > request.hold_offset) {
+      ++plan.dropped_near_holder;
+      continue;
+    }
+    if (request.count && static_cast<int>(plan.planes_y.size()) >= *request.count) break;
+    plan.planes_y.push_back(y);
+  }
+  return plan;
+}
+
+Pose edge_target(const SliceGeometry& g, double y, double z) {
+  const Vec3 x(g.tip_away ? 1.0 : -1.0, 0, 0);
+  return g.map_T_work * frame_from_xz(Vec3(0, y, z), x, Vec3::UnitZ());
+}
+
+std::vector<TrajectorySegment> slicing_trajectory(const SliceGeometry& g, const CutPlan& plan, Arm arm) {
+  TrajectorySegment up{"slice-up", arm, {}}, down{"slice-down", arm, {}};
+  const Pose edge_T_gripper = g.gripper_T_edge.inverse();
+  const double top = g.work_size.z() / 2, bottom = -g.work_size.z() / 2;
+  for (double y : plan.planes_y) {
+    up.poses.push_back(edge_target(g, y, top + g.above) * edge_T_gripper);
+    down.poses.push_back(edge_target(g, y, bottom + g.stop) * edge_T_gripper);
+  }
+  return {up, down};
+}
+
+std::string_view pour_side_name(PourSide side) {
+  switch (side) {
+    case PourSide::Left: return "left";
+    case PourSide::Right: return "right";
+    case PourSide::Front: return "front";
+    case PourSide::Back: return "back";
+  }
+  return "left";
+}
+
+PourSide parse_pour_side(std::string_view name) {
+  for (PourSide s : {PourSide::Left, PourSide::Right, PourSide::Front, PourSide::Back})
+    if (pour_side_name(s) == name) return s;
+  throw InputError(fmt::format("unknown side '{}' (left, right, front or back)", name));
+}
+
+Vec3 side_direction(PourSide side) {
+  switch (side) {
+    case PourSide::Left: return Vec3(0, 1, 0);
+    case PourSide::Right: return Vec3(0, -1, 0);
+    case PourSide::Front: return Vec3(-1, 0, 0);
+    case PourSide::Back: return Vec3(1, 0, 0);
+  }
+  return Vec3(0, 1, 0);
+}
+
+Vec3 source_lip(const Pose& map_T_gripper, const Pose& gripper_T_source, const Vec3& source_size,
+                const Vec3& toward) {
+  const Pose map_T_source = map_T_gripper * gripper_T_source;
+  const double rim = std::min(source_size.x(), source_size.y()) / 2;
+  return map_T_source.translation() + map_T_source.linear().col(2) * (source_size.z() / 2) +
+         horizontal(toward).normalized() * rim;
+}
+
+std::vector<TrajectorySegment> pouring_trajectory(const PourGeometry& g, PourSide side, Arm arm) {
+  const Mat3& work_R = g.map_T_target_work.linear();
+  const Vec3 lip_target = g.map_T_target_work * g.lip_offset;
+  const Vec3 toward = -(work_R * side_direction(side));  // from the source toward the target
+  // Approach: the upright source's lip at the lip target.
+  Pose approach = Pose::Identity();
+  approach.linear() = work_R * g.work_R_gripper;
+  approach.translation() = Vec3::Zero();
+  const Vec3 lip_at_origin = source_lip(approach, g.gripper_T_source, g.source_size, toward);
+  approach.translation() = lip_target - lip_at_origin;
+  Pose above = approach;
+  above.translation().z() += g.retract;
+
+  // Tilt about the horizontal axis through the lip that turns the source's top toward `toward`.
+  const Vec3 axis = Vec3::UnitZ().cross(toward).normalized();
+  TrajectorySegment tilt{"tilt", arm, {}}, back{"tilt-back", arm, {}};
+  const int steps = std::max(1, g.tilt_steps);
+  for (int i = 1; i <= steps; ++i) tilt.poses.push_back(turned_about(approach, lip_target, axis, g.tilt_angle * i / steps));
+  for (int i = steps - 1; i >= 0; --i) back.poses.push_back(turned_about(approach, lip_target, axis, g.tilt_angle * i / steps));
+  return {TrajectorySegment{"approach", arm, {above, approach}}, tilt, back, TrajectorySegment{"retract", arm, {above}}};
+}
+
+std::vector<TrajectorySegment> grasp_trajectory(const Pose& map_T_grasp, double pregrasp_distance,
+                                                double lift_height, Arm arm) {
+  Pose pre = map_T_grasp;
+  pre.translation() -= map_T_grasp.linear().col(0) * pregrasp_distance;  // back along the approach
+  Pose lift = map_T_grasp;
+  lift.translation().z() += lift_height;
+  return {TrajectorySegment{"pre-grasp", arm, {pre}}, TrajectorySegment{"grasp", arm, {map_T_grasp}},
+          TrajectorySegment{"lift", arm, {lift}}};
+}
+
+Mat3 gripper_orientation(const Vec3& approach_x, const Vec3& up_z) {
+  if (!approach_x.allFinite() || !up_z.allFinite() || approach_x.norm() < 1e-9 || up_z.norm() < 1e-9 ||
+      std::abs(approach_x.normalized().dot(up_z.normalized())) > 1e-6) {
+    throw InputError(fmt::format("gripper orientation: x ({}, {}, {}) and z ({}, {}, {}) must be orthogonal",
+                                 approach_x.x(), approach_x.y(), approach_x.z(), up_z.x(), up_z.y(), up_z.z()));
+  }
+  Mat3 r;
+  r.col(0) = approach_x.normalized();
+  r.col(2) = up_z.normalized();
+  r.col(1) = r.col(2).cross(r.col(0));
+  return r;
+}
+
+}  // namespace cutpour
