@@ -193,3 +193,48 @@ TEST(BodyIk, BothArmsReachTheirSideOfATable) {
 
 }  // namespace
 }  // namespace cutpour
+
+#include "cutpour/robot/arm_motion.hpp"
+
+namespace cutpour {
+namespace {
+
+TEST(ArmMotion, StraightLineWithContinuousJoints) {
+  const BodyIk ik(pr2(), "l_gripper_tool_frame", "r_gripper_tool_frame");
+  JointPositions start = pr2().neutral_positions();
+  start[ik.torso_index()] = 0.2;
+  const Pose down = make_pose(Vec3(0.6, -0.1, 1.0), Vec3(0, M_PI / 2, 0));
+  const Pose lower = make_pose(Vec3(0.6, -0.1, 0.9), Vec3(0, M_PI / 2, 0));
+  ArmMotionOptions options;
+  options.first_leg_straight = false;  // from the straight-arm zero posture
+  const ArmMotion m = plan_arm_motion(ik, Arm::Right, start, {down, lower}, options);
+  ASSERT_EQ(m.waypoint_steps.size(), 2u);
+  const JointPositions& end = m.path[m.waypoint_steps[1]];
+  EXPECT_LE(translation_distance(pr2().link_pose(end, "r_gripper_tool_frame"), lower), 1e-5);
+  // Between the two waypoints the tool stays on the vertical line.
+  for (size_t i = m.waypoint_steps[0]; i <= m.waypoint_steps[1]; ++i) {
+    const Vec3 p = pr2().link_pose(m.path[i], "r_gripper_tool_frame").translation();
+    EXPECT_NEAR(p.x(), 0.6, 1e-5);
+    EXPECT_NEAR(p.y(), -0.1, 1e-5);
+  }
+  for (size_t i = 1; i < m.path.size(); ++i)
+    EXPECT_LE((m.path[i] - m.path[i - 1]).cwiseAbs().maxCoeff(), 0.5);
+  EXPECT_NEAR(end[ik.torso_index()], 0.2, 0);  // torso not allowed to move
+}
+
+TEST(ArmMotion, UnreachableWaypointIsANamedFailure) {
+  const BodyIk ik(pr2(), "l_gripper_tool_frame", "r_gripper_tool_frame");
+  try {
+    ArmMotionOptions options;
+    options.first_leg_straight = false;
+    plan_arm_motion(ik, Arm::Left, pr2().neutral_positions(),
+                    {make_pose(Vec3(0.6, 0.2, 1.0)), make_pose(Vec3(2.5, 0, 1))}, options);
+    FAIL();
+  } catch (const Failure& f) {
+    EXPECT_EQ(f.name(), "manipulation-pose-unreachable");
+    EXPECT_NE(std::string(f.what()).find("waypoint 1"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace cutpour
