@@ -187,12 +187,14 @@ void check_groups(const ActionSpec& spec, const Designator& d, const Where& wher
   }
   for (const auto& group : spec.at_most_one) {
     std::vector<std::string_view> given;
-    for (std::string_view k : group) {
-      if (d.has(k)) given.push_back(k);
+    const Property* last = nullptr;
+    for (const Property& p : d) {
+      if (std::find(group.begin(), group.end(), p.key) == group.end()) continue;
+      given.push_back(p.key);
+      last = &p;
     }
     if (given.size() > 1) {
-      const Property* second = d.find_property(given[1]);
-      fail(where.child(second->key, second->pos),
+      fail(where.child(last->key, last->pos),
            fmt::format("{} takes at most one of {}, got {}", spec.type, join(group, ", "),
                        join(given, " and ")));
     }

@@ -8,7 +8,9 @@
 namespace cutpour {
 namespace {
 
-Designator bread() { return DesignatorBuilder(Kind::Object).type("bread").build(); }
+Designator bread() {
+  return DesignatorBuilder(Kind::Object).type("bread").build();
+}
 
 TEST(Designator, BuilderEqualsParsed) {
   const Designator built = DesignatorBuilder(Kind::Action)

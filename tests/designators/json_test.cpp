@@ -33,9 +33,8 @@ TEST(Json, ListsStringsAndArticles) {
       "(a location (on (an object (type counter))) (label \"Left\\nside\") (pose (1 -2.5 0.9)) "
       "(empty ()))");
   const std::string json = to_json_text(d);
-  EXPECT_EQ(json,
-            R"({"a":"location","on":{"an":"object","type":"counter"},)"
-            R"("label":{"string":"Left\nside"},"pose":[1,-2.5,0.9],"empty":[]})");
+  EXPECT_EQ(json, R"({"a":"location","on":{"an":"object","type":"counter"},)"
+                  R"("label":{"string":"Left\nside"},"pose":[1,-2.5,0.9],"empty":[]})");
   EXPECT_EQ(parse_json(json), d);
   EXPECT_EQ(parse_json(R"({"an": "location", "on": {"a": "object", "type": "counter"}})"),
             parse_sexpr("(a location (on (an object (type counter))))"));
@@ -61,13 +60,15 @@ TEST(Json, ErrorsNameThePath) {
     const char* message;
   };
   const Case cases[] = {
-      {"", "designator:1:1: syntax error while parsing value - unexpected end of input; expected "
-           "'[', '{', or a literal"},
+      {"",
+       "designator:1:1: syntax error while parsing value - unexpected end of input; expected "
+       "'[', '{', or a literal"},
       {"{\"an\": \"action\",\n \"type\": tru}",
        "designator:2:13: syntax error while parsing value - invalid literal; last read: "
        "'\"type\": tru}'"},
       {"[1]", "designator: $: expected a designator object such as {\"an\": \"object\", ...}"},
-      {R"({"type": "cup"})", "designator: $: a designator needs an \"an\" or \"a\" key naming its kind"},
+      {R"({"type": "cup"})",
+       "designator: $: a designator needs an \"an\" or \"a\" key naming its kind"},
       {R"({"an": "object", "a": "object", "type": "cup"})",
        "designator: $: give either \"an\" or \"a\", not both"},
       {R"({"an": "thing", "type": "cup"})",

@@ -42,8 +42,9 @@ TEST(Sexpr, CommentsWhitespaceArticlesAndNumbers) {
       "  ( a   action\t(type cutting) ; the action\r\n"
       "   (object (a object (type bread)))\n"
       "   (slice-thickness +2e-2) (slice-count 3))  ; done\n");
-  EXPECT_EQ(to_sexpr(d), "(an action (type cutting) (object (an object (type bread)))"
-                         " (slice-thickness 0.02) (slice-count 3))");
+  EXPECT_EQ(to_sexpr(d),
+            "(an action (type cutting) (object (an object (type bread)))"
+            " (slice-thickness 0.02) (slice-count 3))");
   EXPECT_EQ(to_sexpr(parse_sexpr("(an location (on -.5))")), "(a location (on -0.5))");
 }
 
@@ -128,13 +129,16 @@ TEST(Sexpr, ErrorsNameLineColumnAndText) {
        "designator:1:26: the article 'an' can only start a designator: (an object ...)"},
       {"(an object (type cup) (x (1 2 )))",  // fine: shows that a list may end after a space
        "no error"},
-      {"(an object (type cup) (x (1 2)", "designator:1:31: unexpected end of input: missing ')' "
-                                         "to close the property opened at 1:23"},
-      {"(an object (type cup) (x (1 2", "designator:1:30: unexpected end of input: missing ')' "
-                                        "to close the list opened at 1:26"},
+      {"(an object (type cup) (x (1 2)",
+       "designator:1:31: unexpected end of input: missing ')' "
+       "to close the property opened at 1:23"},
+      {"(an object (type cup) (x (1 2",
+       "designator:1:30: unexpected end of input: missing ')' "
+       "to close the list opened at 1:26"},
       {"(an object (type cup) (x ))", "designator:1:26: property 'x' has no value"},
-      {"(an", "designator:1:4: unexpected end of input: missing ')' to close the designator "
-              "opened at 1:1"},
+      {"(an",
+       "designator:1:4: unexpected end of input: missing ')' to close the designator "
+       "opened at 1:1"},
   };
   for (const ErrorCase& c : cases) EXPECT_EQ(error_of(c.text), c.message) << c.text;
 }
