@@ -124,9 +124,11 @@ Designator designator(const Json& j, const std::string& path, int depth) {
   const auto kind = kind_json.is_string() ? kind_from_name(kind_json.get_ref<const std::string&>())
                                           : std::nullopt;
   if (!kind) {
-    fail(path + "." + art, fmt::format("expected a kind (object, action, location or motion), "
-                                       "got {}",
-                                       quote_for_message(kind_json.dump())));
+    fail(path + "." + art,
+         fmt::format("expected a kind (object, action, location or motion), "
+                     "got {}",
+                     quote_for_message(kind_json.dump(-1, ' ', false,
+                                                      nlohmann::json::error_handler_t::replace))));
   }
   std::vector<Property> props;
   for (const auto& [key, v] : j.items()) {
