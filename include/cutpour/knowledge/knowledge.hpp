@@ -1,0 +1,79 @@
+#pragma once
+/// What is known about object types: a type hierarchy (bread -> food -> thing) and, per type,
+/// its size, collision shape, mass and colour. Loaded from YAML (docs/formats.md,
+/// data/knowledge/objects.yaml). A Knowledge value never changes after loading; extended()
+/// returns a new value with the types of another file added.
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "cutpour/geometry/pose.hpp"
+
+namespace cutpour {
+
+class YamlInput;
+
+/// How an object's collision body is built from its size (object frame at the box centre,
+/// x = long side, z = up).
+enum class ShapeKind {
+  Box,       ///< a solid box of the size
+  Cylinder,  ///< a solid cylinder along z, radius max(size x, size y) / 2
+  Container  ///< open at the top: a bottom and four walls of `wall_thickness` inside the size
+};
+
+/// "box", "cylinder" or "container".
+std::string_view shape_name(ShapeKind kind);
+
+struct ObjectType {
+  std::string name;
+  std::string parent;        ///< "" for a root type
+  std::optional<Vec3> size;  ///< metres, x y z; types without a size are abstract
+  ShapeKind shape = ShapeKind::Box;
+  double wall_thickness = 0.005;          ///< metres, containers only
+  double mass = 0.2;                      ///< kg
+  std::optional<Eigen::Vector4d> colour;  ///< rgba in [0, 1]
+  /// The reserved `manipulation:` entry, passed through unvalidated (a Null node when absent).
+  /// Its nodes keep their marks, so the module that reads it can report "file:line".
+  YAML::Node manipulation;
+  std::string defined_at;  ///< "file:line" of the type's entry
+};
+
+class Knowledge {
+ public:
+  /// An empty knowledge base (no types).
+  Knowledge() = default;
+
+  /// @throws InputError "source:line: message" naming the offending value.
+  static Knowledge from_yaml_string(const std::string& text,
+                                    const std::string& source = "<knowledge>");
+  /// @throws InputError naming the file if it cannot be read or is invalid.
+  static Knowledge from_yaml_file(const std::string& path);
+  /// This knowledge plus the types of another file; the new file may refer to types defined
+  /// here as parents. @throws InputError for a type defined twice, an unknown parent or a cycle.
+  Knowledge extended(const std::string& text, const std::string& source) const;
+  Knowledge extended_from_file(const std::string& path) const;
+
+  bool has(const std::string& type) const { return types_.count(type) > 0; }
+  /// @throws InputError naming the type if unknown.
+  const ObjectType& type(const std::string& name) const;
+  /// Every type name, sorted.
+  std::vector<std::string> type_names() const;
+  /// The type and its ancestors, most specific first: bread, food, thing.
+  /// @throws InputError if unknown.
+  std::vector<std::string> lineage(const std::string& type) const;
+  /// True when `type` is `ancestor` or below it. @throws InputError if either is unknown.
+  bool is_a(const std::string& type, const std::string& ancestor) const;
+
+ private:
+  Knowledge extended_with(const YamlInput& in) const;
+
+  std::map<std::string, ObjectType> types_;
+};
+
+/// data/knowledge/objects.yaml in the data directory.
+std::string default_knowledge_path();
+
+}  // namespace cutpour

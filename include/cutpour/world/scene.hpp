@@ -1,0 +1,38 @@
+#pragma once
+/// Scene files: where the robot and the objects start (docs/formats.md, data/scenes/).
+/// Parsing checks syntax, keys and number ranges; World::from_scene() checks types, names,
+/// support and overlaps, and names the scene line in its errors too.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cutpour/geometry/pose.hpp"
+
+namespace cutpour {
+
+/// A planar robot base pose in map: metres and radians.
+struct BasePose {
+  double x = 0.0, y = 0.0, yaw = 0.0;
+};
+
+struct SceneObject {
+  std::string name, type;
+  double x = 0.0, y = 0.0;
+  std::optional<double> z;  ///< centre height; absent: placed on the surface below (x, y)
+  double yaw = 0.0;
+  std::optional<Vec3> size;  ///< overrides the type's size
+  std::string where;         ///< "file:line" of the entry, for later error messages
+};
+
+struct Scene {
+  std::string source;
+  std::optional<BasePose> base;
+  std::optional<double> torso;  ///< torso_lift_joint position (m)
+  std::vector<SceneObject> objects;
+
+  /// @throws InputError "source:line: message" naming the offending value.
+  static Scene from_yaml_string(const std::string& text, const std::string& source = "<scene>");
+  static Scene from_yaml_file(const std::string& path);
+};
+
+}  // namespace cutpour

@@ -1,0 +1,197 @@
+#pragma once
+/// The simulated kitchen world (docs/world.md): the kitchen as static bodies, the objects as
+/// dynamic rigid bodies, the robot as kinematic bodies (one per link collision shape), all in
+/// one Bullet world (double precision). Frames: everything in `map` unless stated.
+///
+/// A World is an independent value: no global state, so separate worlds can run in separate
+/// threads. One World is not thread-safe. It is movable, not copyable.
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cutpour/geometry/transform_tree.hpp"
+#include "cutpour/knowledge/knowledge.hpp"
+#include "cutpour/robot/arm_ik.hpp"
+#include "cutpour/robot/robot_model.hpp"
+#include "cutpour/world/kitchen.hpp"
+#include "cutpour/world/scene.hpp"
+
+namespace cutpour {
+
+/// An object to add: pose of its frame (box centre, x = long side, z = up) in map.
+struct ObjectSpec {
+  std::string name, type;
+  Pose pose = Pose::Identity();
+  std::optional<Vec3> size;  ///< overrides the type's size
+};
+
+struct ObjectState {
+  std::string name, type;
+  Pose pose = Pose::Identity();  ///< map_T_object
+  Vec3 size = Vec3::Zero();      ///< metres, in the object frame
+  ShapeKind shape = ShapeKind::Box;
+  std::string supported_by;  ///< kitchen body or object it rests on, "" if none
+  std::string attached_to;   ///< robot link holding it, "" if none
+};
+
+struct RobotState {
+  BasePose base;
+  JointPositions joints;  ///< one entry per actuated joint of the RobotModel
+};
+
+/// Collision modes of arm motions (FACTS.md section 6, docs/world.md).
+enum class CollisionMode {
+  AvoidAll,       ///< the robot and what it holds touch nothing
+  AllowHand,      ///< the given arm's hand links may touch anything
+  AllowAttached,  ///< objects attached to the given arm's hand may touch anything
+  AllowAll        ///< nothing is checked
+};
+std::string_view collision_mode_name(CollisionMode mode);
+/// @throws InputError naming the text for an unknown mode ("avoid-all", "allow-hand", ...).
+CollisionMode parse_collision_mode(std::string_view text);
+
+struct CollisionPair {
+  std::string a;          ///< robot link, or an object held by the robot
+  std::string b;          ///< object, kitchen body or (self-collision) robot link
+  double distance = 0.0;  ///< signed, metres; negative is penetration
+};
+
+struct CollisionReport {
+  std::vector<CollisionPair> pairs;  ///< sorted by distance, deepest first
+  bool colliding() const { return !pairs.empty(); }
+  /// "a vs b" of the deepest pair, or "".
+  std::string first() const;
+};
+
+struct CollisionOptions {
+  /// Bodies closer than this count as colliding (metres).
+  double margin = 0.002;
+};
+
+struct Attachment {
+  std::string object, link;
+  Pose link_T_object = Pose::Identity();
+};
+
+struct PerceptionQuery {
+  std::optional<std::string> type;  ///< matches the type and everything below it
+  std::optional<std::string> name;
+};
+
+struct PerceptionOptions {
+  double fov_x_deg = 58.0, fov_y_deg = 45.0;
+  double min_visible = 0.9;  ///< fraction of sample points that must be visible
+  int samples_per_axis = 5;  ///< sample grid per object axis (5 -> 125 rays)
+  double max_range = 5.0;    ///< metres
+  std::string camera_frame = "head_camera_optical_frame";
+};
+
+struct Detection {
+  std::string name, type;
+  Pose pose = Pose::Identity();  ///< map_T_object
+  Vec3 size = Vec3::Zero();
+  double visible_fraction = 0.0;
+};
+
+struct HeadAngles {
+  double pan = 0.0, tilt = 0.0;
+  bool within_limits = true;  ///< false: clamped, the camera does not point at the target
+};
+
+class World {
+ public:
+  /// A world with the kitchen and the robot at default_robot_state() and no objects.
+  World(RobotModel robot, Knowledge knowledge, Kitchen kitchen);
+  /// A world with the scene's robot pose and objects (not settled yet).
+  /// @throws InputError "scene:line: message" for an unknown type, an object with no surface
+  /// below, in the air or overlapping another body at spawn.
+  static World from_scene(RobotModel robot, Knowledge knowledge, Kitchen kitchen,
+                          const Scene& scene);
+  ~World();
+  World(World&&) noexcept;
+  World& operator=(World&&) noexcept;
+
+  const RobotModel& robot_model() const;
+  const Knowledge& knowledge() const;
+  const Kitchen& kitchen() const;
+  const std::vector<Surface>& surfaces() const;
+  /// The highest work surface whose top is at or below `point` and whose extents cover it.
+  std::optional<Surface> surface_below(const Vec3& point) const;
+
+  // Objects --------------------------------------------------------------------------------
+  /// Adds a dynamic object. @throws InputError for a duplicate name, an unknown or abstract
+  /// type (no size), a non-finite pose, or a body it overlaps by more than 1 mm.
+  void add_object(const ObjectSpec& spec);
+  /// @throws InputError if unknown.
+  void remove_object(const std::string& name);
+  bool has_object(const std::string& name) const;
+  /// Every object, in the order they were added.
+  std::vector<ObjectState> objects() const;
+  /// @throws InputError naming the object if unknown.
+  ObjectState object(const std::string& name) const;
+  Pose object_pose(const std::string& name) const;
+  /// Teleports an object (velocities zeroed). @throws InputError if unknown or attached.
+  void set_object_pose(const std::string& name, const Pose& pose);
+
+  // Robot ----------------------------------------------------------------------------------
+  /// The documented start pose: sink demo pose (0.73, 0.60, yaw 0), torso 0.3, arms parked.
+  RobotState default_robot_state() const;
+  const RobotState& robot_state() const;
+  /// Moves the robot's bodies and every attached object. @throws InputError for a wrong
+  /// joint count or non-finite values. Joint positions are clamped into their limits.
+  void set_robot_state(const RobotState& state);
+  void set_base(const BasePose& base);
+  void set_joints(const JointPositions& q);
+  /// @throws InputError naming the joint if unknown.
+  void set_joint(const std::string& joint, double position);
+  /// map_T_link. @throws InputError naming the link if unknown.
+  Pose link_pose(const std::string& link) const;
+  /// Head pan/tilt that point the camera's optical axis at `target` (map).
+  HeadAngles look_at(const Vec3& target) const;
+  /// Sets the head joints to look_at(target) and returns them.
+  HeadAngles point_head_at(const Vec3& target);
+
+  /// Frames: map (root), base_footprint, every robot link (under its parent link), every
+  /// object (under map).
+  TransformTree transform_tree() const;
+
+  // Physics --------------------------------------------------------------------------------
+  /// Fixed internal step (seconds). Deterministic: the same calls give the same poses.
+  static constexpr double kTimeStep = 1.0 / 240.0;
+  /// Advances by `dt` seconds in whole internal steps; the remainder carries to the next call.
+  void step(double dt);
+  /// Steps until every free object is at rest (0.1 s below 5 mm/s and 0.05 rad/s) or
+  /// `max_time` has passed. Returns the simulated time it took.
+  double settle(double max_time = 3.0);
+  double sim_time() const;
+
+  // Collisions -----------------------------------------------------------------------------
+  /// Contacts of the robot (and what it holds) with objects, the kitchen and the other arm,
+  /// filtered by `mode` for `arm`. Links adjacent in the kinematic tree never count.
+  CollisionReport check_collisions(CollisionMode mode, Arm arm,
+                                   const CollisionOptions& options = {}) const;
+
+  // Attachments ----------------------------------------------------------------------------
+  /// The object keeps its current pose relative to `link`, becomes kinematic and follows it.
+  /// @throws InputError for an unknown object or link, or an object already attached.
+  void attach(const std::string& object, const std::string& link);
+  /// Hands the object back to physics (at rest). @throws InputError if not attached.
+  void detach(const std::string& object);
+  std::vector<Attachment> attachments() const;
+
+  // Perception -----------------------------------------------------------------------------
+  /// The objects matching `query` that are in the camera's field of view and at least
+  /// `min_visible` visible, ordered by name. @throws Failure(PerceptionObjectNotFound) if
+  /// none; InputError for a type unknown to the knowledge.
+  std::vector<Detection> detect(const PerceptionQuery& query,
+                                const PerceptionOptions& options = {}) const;
+  /// Fraction of the object's sample points visible from the camera (0 .. 1).
+  double visible_fraction(const std::string& object, const PerceptionOptions& options = {}) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace cutpour

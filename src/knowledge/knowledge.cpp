@@ -1,0 +1,167 @@
+#include "cutpour/knowledge/knowledge.hpp"
+
+#include <algorithm>
+#include <set>
+
+#include <fmt/format.h>
+
+#include "cutpour/errors.hpp"
+#include "cutpour/paths.hpp"
+#include "cutpour/yaml_input.hpp"
+
+namespace cutpour {
+namespace {
+
+constexpr double kMaxSize = 5.0;
+
+ShapeKind read_shape(const YamlInput& in, const YAML::Node& node) {
+  const std::string s = in.string(node, "shape");
+  if (s == "box") return ShapeKind::Box;
+  if (s == "cylinder") return ShapeKind::Cylinder;
+  if (s == "container") return ShapeKind::Container;
+  in.fail(node, fmt::format("unknown shape '{}' (box, cylinder or container)", s));
+}
+
+/// Reads one type entry; fields it omits are inherited from `parent` when given.
+ObjectType read_type(const YamlInput& in, const std::string& name, const YAML::Node& node,
+                     const ObjectType* parent) {
+  ObjectType t;
+  if (parent) {
+    t = *parent;
+    t.manipulation = YAML::Node();
+  }
+  t.name = name;
+  t.parent = parent ? parent->name : "";
+  if (node["size"]) {
+    t.size = in.vec3(node["size"], "size", -1e300, 1e300);
+    for (int i = 0; i < 3; ++i)
+      if ((*t.size)[i] <= 0.0 || (*t.size)[i] > kMaxSize)
+        in.fail(node["size"][i], fmt::format("size {} of type '{}' must be in (0, {}] m",
+                                             node["size"][i].Scalar(), name, kMaxSize));
+  }
+  if (node["shape"]) t.shape = read_shape(in, node["shape"]);
+  if (node["wall-thickness"])
+    t.wall_thickness = in.number(node["wall-thickness"], "wall-thickness", 1e-4, 0.1);
+  if (node["mass"]) t.mass = in.number(node["mass"], "mass", 1e-4, 100.0);
+  if (node["colour"]) t.colour = in.numbers(node["colour"], "colour", 4, 0.0, 1.0);
+  if (node["manipulation"]) t.manipulation = node["manipulation"];
+  if (t.shape == ShapeKind::Container && t.size) {
+    const Vec3& s = *t.size;
+    if (2 * t.wall_thickness >= std::min(s.x(), s.y()) || t.wall_thickness >= s.z())
+      in.fail(node, fmt::format("wall-thickness {} of container '{}' does not fit its size",
+                                t.wall_thickness, name));
+  }
+  return t;
+}
+
+}  // namespace
+
+std::string_view shape_name(ShapeKind kind) {
+  switch (kind) {
+    case ShapeKind::Box:
+      return "box";
+    case ShapeKind::Cylinder:
+      return "cylinder";
+    case ShapeKind::Container:
+      return "container";
+  }
+  return "box";
+}
+
+Knowledge Knowledge::from_yaml_string(const std::string& text, const std::string& source) {
+  return Knowledge().extended(text, source);
+}
+
+Knowledge Knowledge::from_yaml_file(const std::string& path) {
+  return Knowledge().extended_from_file(path);
+}
+
+Knowledge Knowledge::extended_from_file(const std::string& path) const {
+  return extended_with(YamlInput::from_file(path));
+}
+
+Knowledge Knowledge::extended(const std::string& text, const std::string& source) const {
+  return extended_with(YamlInput(text, source));
+}
+
+Knowledge Knowledge::extended_with(const YamlInput& in) const {
+  in.require_map(in.root(), "knowledge file", {"types"});
+  const YAML::Node types = in.root()["types"];
+  in.require_map(types, "types");
+  struct Entry {
+    YAML::Node key, body;
+  };
+  Knowledge k = *this;
+  std::map<std::string, Entry> pending;
+  for (const auto& kv : types) {
+    const std::string name = kv.first.Scalar();
+    if (k.has(name))
+      in.fail(kv.first, fmt::format("type '{}' is already defined at {}", name,
+                                    k.types_.at(name).defined_at));
+    const YAML::Node body = kv.second.IsNull() ? YAML::Node(YAML::NodeType::Map) : kv.second;
+    in.require_map(body, fmt::format("type '{}'", name),
+                   {"is-a", "size", "shape", "wall-thickness", "mass", "colour", "manipulation"});
+    pending.emplace(name, Entry{kv.first, body});
+  }
+  // Parents may come later in the same file: resolve in dependency order.
+  while (!pending.empty()) {
+    bool progress = false;
+    for (auto it = pending.begin(); it != pending.end();) {
+      const Entry& e = it->second;
+      const ObjectType* parent = nullptr;
+      if (const YAML::Node is_a = e.body["is-a"]) {
+        const std::string p = in.string(is_a, "is-a");
+        if (!k.has(p)) {
+          if (!pending.count(p))
+            in.fail(is_a, fmt::format("unknown parent type '{}' of '{}'", p, it->first));
+          ++it;
+          continue;
+        }
+        parent = &k.types_.at(p);
+      }
+      ObjectType t = read_type(in, it->first, e.body, parent);
+      t.defined_at = in.where(e.key);
+      k.types_.emplace(it->first, std::move(t));
+      it = pending.erase(it);
+      progress = true;
+    }
+    if (!progress) {
+      const auto& [name, e] = *pending.begin();
+      in.fail(e.body["is-a"], fmt::format("type '{}' is part of an is-a cycle", name));
+    }
+  }
+  return k;
+}
+
+const ObjectType& Knowledge::type(const std::string& name) const {
+  const auto it = types_.find(name);
+  if (it == types_.end()) throw InputError(fmt::format("unknown object type '{}'", name));
+  return it->second;
+}
+
+std::vector<std::string> Knowledge::type_names() const {
+  std::vector<std::string> names;
+  for (const auto& [name, t] : types_) names.push_back(name);
+  return names;
+}
+
+std::vector<std::string> Knowledge::lineage(const std::string& name) const {
+  std::vector<std::string> out;
+  for (const ObjectType* t = &type(name);; t = &type(t->parent)) {
+    out.push_back(t->name);
+    if (t->parent.empty()) break;
+  }
+  return out;
+}
+
+bool Knowledge::is_a(const std::string& t, const std::string& ancestor) const {
+  type(ancestor);
+  const std::vector<std::string> l = lineage(t);
+  return std::find(l.begin(), l.end(), ancestor) != l.end();
+}
+
+std::string default_knowledge_path() {
+  return data_dir() + "/knowledge/objects.yaml";
+}
+
+}  // namespace cutpour

@@ -1,0 +1,61 @@
+#include "cutpour/world/kitchen.hpp"
+
+#include <set>
+
+#include <fmt/format.h>
+
+#include "cutpour/paths.hpp"
+#include "cutpour/yaml_input.hpp"
+
+namespace cutpour {
+namespace {
+
+constexpr double kMaxCoordinate = 100.0;
+
+Kitchen read_kitchen(const YamlInput& in) {
+  in.require_map(in.root(), "kitchen file", {"name", "bodies"});
+  Kitchen k;
+  k.name = in.string(in.root()["name"], "name");
+  const YAML::Node bodies = in.root()["bodies"];
+  in.require_sequence(bodies, "bodies");
+  std::set<std::string> names;
+  for (const YAML::Node& b : bodies) {
+    in.require_map(b, "kitchen body", {"name", "min", "max", "surface"});
+    KitchenBody body;
+    body.name = in.string(b["name"], "name");
+    if (!names.insert(body.name).second)
+      in.fail(b["name"], fmt::format("duplicate body name '{}'", body.name));
+    body.box.min = in.vec3(b["min"], "min", -kMaxCoordinate, kMaxCoordinate);
+    body.box.max = in.vec3(b["max"], "max", -kMaxCoordinate, kMaxCoordinate);
+    if (!(body.box.size().array() > 1e-3).all())
+      in.fail(b["max"], fmt::format("body '{}' has max not above min by at least 1 mm", body.name));
+    if (b["surface"]) body.surface = in.boolean(b["surface"], "surface");
+    k.bodies.push_back(body);
+  }
+  return k;
+}
+
+}  // namespace
+
+Kitchen Kitchen::from_yaml_string(const std::string& text, const std::string& source) {
+  return read_kitchen(YamlInput(text, source));
+}
+
+Kitchen Kitchen::from_yaml_file(const std::string& path) {
+  return read_kitchen(YamlInput::from_file(path));
+}
+
+std::vector<Surface> Kitchen::surfaces() const {
+  std::vector<Surface> out;
+  for (const KitchenBody& b : bodies)
+    if (b.surface)
+      out.push_back(
+          {b.name, b.box.max.z(), b.box.min.x(), b.box.max.x(), b.box.min.y(), b.box.max.y()});
+  return out;
+}
+
+std::string default_kitchen_path() {
+  return data_dir() + "/kitchens/iai_kitchen.yaml";
+}
+
+}  // namespace cutpour

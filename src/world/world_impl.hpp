@@ -1,0 +1,85 @@
+#pragma once
+// World internals shared by world.cpp, world_collision.cpp and world_perception.cpp.
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <btBulletDynamicsCommon.h>
+
+#include "cutpour/world/world.hpp"
+
+namespace cutpour {
+
+/// Collision margin of every shape (m): Bullet's default 0.04 is larger than a knife.
+inline constexpr double kShapeMargin = 0.001;
+
+btTransform to_bt(const Pose& p);
+Pose from_bt(const btTransform& t);
+inline btVector3 to_bt(const Vec3& v) {
+  return {v.x(), v.y(), v.z()};
+}
+inline Vec3 from_bt(const btVector3& v) {
+  return {v.x(), v.y(), v.z()};
+}
+
+enum class BodyKind { Kitchen, Object, RobotLink };
+
+/// One Bullet body with its shapes; the user pointer of the body points at this.
+struct Body {
+  BodyKind kind = BodyKind::Kitchen;
+  std::string name;  ///< kitchen body, object or link name
+  int link = -1;     ///< RobotLink: index into RobotModel::links()
+  Pose link_T_shape = Pose::Identity();
+  std::vector<std::unique_ptr<btCollisionShape>> shapes;  ///< the root shape first
+  std::unique_ptr<btRigidBody> body;
+};
+
+struct ObjectEntry {
+  std::string name, type;
+  Vec3 size = Vec3::Zero();
+  ShapeKind shape = ShapeKind::Box;
+  double mass = 0.2;
+  std::unique_ptr<Body> body;
+  std::optional<Attachment> attachment;
+};
+
+struct World::Impl {
+  Impl(RobotModel m, Knowledge k, Kitchen kit);
+  ~Impl();
+
+  RobotModel model;
+  Knowledge knowledge;
+  Kitchen kitchen;
+  std::vector<Surface> surfaces;
+
+  btDefaultCollisionConfiguration config;
+  btCollisionDispatcher dispatcher{&config};
+  btDbvtBroadphase broadphase;
+  btSequentialImpulseConstraintSolver solver;
+  btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
+
+  std::vector<std::unique_ptr<Body>> kitchen_bodies;
+  std::vector<std::unique_ptr<Body>> link_bodies;
+  std::vector<ObjectEntry> objects;
+  std::vector<bool> hand_link[2];  ///< per Arm: link index -> is in that arm's hand
+  std::vector<int> arm_of_link;    ///< link index -> 0 left, 1 right, -1 neither
+
+  RobotState state;
+  std::vector<Pose> map_T_link;
+  double time = 0.0, carry = 0.0;
+
+  ObjectEntry& entry(const std::string& name);
+  const ObjectEntry& entry(const std::string& name) const;
+  /// Moves robot bodies and attached objects to `state` (teleport: no velocity imparted).
+  void update_robot();
+  void wake_all();
+  ObjectState state_of(const ObjectEntry& e) const;
+  /// Signed distance of the closest contact between two bodies, if within `margin`.
+  std::optional<double> contact_distance(btCollisionObject* a, btCollisionObject* b, double margin);
+};
+
+/// Places `body` at `pose` and zeroes its velocities; the next step sees no motion.
+void teleport(btRigidBody& body, const Pose& pose);
+
+}  // namespace cutpour
