@@ -1,0 +1,115 @@
+#include "cutpour/knowledge/knowledge.hpp"
+
+#include <gtest/gtest.h>
+
+#include "cutpour/errors.hpp"
+
+namespace cutpour {
+namespace {
+
+const Knowledge& objects() {
+  static const Knowledge k = Knowledge::from_yaml_file(default_knowledge_path());
+  return k;
+}
+
+std::string error_of(const std::string& text) {
+  try {
+    Knowledge::from_yaml_string(text, "k.yaml");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(Knowledge, ThesisObjectsHaveTheirSizesAndShapes) {
+  const ObjectType& bread = objects().type("bread");
+  ASSERT_TRUE(bread.size);
+  EXPECT_DOUBLE_EQ(bread.size->x(), 0.262);
+  EXPECT_DOUBLE_EQ(bread.size->y(), 0.097);
+  EXPECT_DOUBLE_EQ(bread.size->z(), 0.065);
+  EXPECT_EQ(bread.shape, ShapeKind::Box);
+  EXPECT_DOUBLE_EQ(bread.mass, 0.2);
+  EXPECT_DOUBLE_EQ(objects().type("big-knife").size->y(), 0.372);
+  EXPECT_EQ(objects().type("cup").shape, ShapeKind::Container);  // inherited from container
+  EXPECT_EQ(objects().type("bottle").shape, ShapeKind::Container);
+  EXPECT_DOUBLE_EQ(objects().type("cup").wall_thickness, 0.005);
+  EXPECT_FALSE(objects().type("food").size);  // abstract
+  EXPECT_TRUE(objects().type("cup").colour);
+}
+
+TEST(Knowledge, HierarchyMatchesAncestors) {
+  EXPECT_TRUE(objects().is_a("bread", "food"));
+  EXPECT_TRUE(objects().is_a("bread", "thing"));
+  EXPECT_TRUE(objects().is_a("bread", "bread"));
+  EXPECT_TRUE(objects().is_a("cup", "container"));
+  EXPECT_TRUE(objects().is_a("bottle", "container"));
+  EXPECT_TRUE(objects().is_a("knife", "cutlery"));
+  EXPECT_TRUE(objects().is_a("big-knife", "cutlery"));
+  EXPECT_FALSE(objects().is_a("big-knife", "knife"));
+  EXPECT_FALSE(objects().is_a("bread", "container"));
+  EXPECT_FALSE(objects().is_a("food", "bread"));
+  EXPECT_EQ(objects().lineage("weisswurst"),
+            (std::vector<std::string>{"weisswurst", "food", "thing"}));
+  EXPECT_THROW(objects().is_a("bread", "spaceship"), InputError);
+}
+
+TEST(Knowledge, ExtendedAddsTypesAndKeepsTheOriginal) {
+  const Knowledge more = objects().extended(
+      "types:\n  cucumber: {is-a: food, size: [0.2, 0.04, 0.04], mass: 0.3}\n", "more.yaml");
+  EXPECT_TRUE(more.is_a("cucumber", "food"));
+  EXPECT_DOUBLE_EQ(more.type("cucumber").mass, 0.3);
+  EXPECT_FALSE(objects().has("cucumber"));
+  try {
+    objects().extended("types:\n  bread: {is-a: food}\n", "more.yaml");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("more.yaml:2:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("'bread' is already defined"), std::string::npos);
+  }
+}
+
+TEST(Knowledge, ParentsMayComeLaterAndManipulationPassesThrough) {
+  const Knowledge k = Knowledge::from_yaml_string(
+      "types:\n"
+      "  pot: {is-a: container, size: [0.3, 0.2, 0.15], manipulation: {handles: 2}}\n"
+      "  container: {shape: container}\n",
+      "k.yaml");
+  EXPECT_EQ(k.type("pot").shape, ShapeKind::Container);
+  EXPECT_EQ(k.type("pot").manipulation["handles"].as<int>(), 2);
+  EXPECT_TRUE(k.type("container").manipulation.IsNull() ||
+              !k.type("container").manipulation.IsDefined());
+}
+
+TEST(Knowledge, BadFilesNameFileLineAndValue) {
+  auto has = [](const std::string& msg, const std::string& part) {
+    return msg.find(part) != std::string::npos;
+  };
+  std::string m = error_of("types:\n  a: {is-a: nothing}\n");
+  EXPECT_TRUE(has(m, "k.yaml:2:") && has(m, "'nothing'")) << m;
+  m = error_of("types:\n  a: {is-a: b}\n  b: {is-a: a}\n");
+  EXPECT_TRUE(has(m, "cycle")) << m;
+  m = error_of("types:\n  a: {size: [0.1, 0.0, 0.1]}\n");
+  EXPECT_TRUE(has(m, "k.yaml:2:") && has(m, "size 0.0")) << m;
+  m = error_of("types:\n  a:\n    size: [0.1, 6, 0.1]\n");
+  EXPECT_TRUE(has(m, "k.yaml:3:") && has(m, "size 6")) << m;
+  m = error_of("types:\n  a: {size: [.nan, 0.1, 0.1]}\n");
+  EXPECT_TRUE(has(m, "k.yaml:2:") && has(m, ".nan")) << m;
+  m = error_of("types:\n  a: {colour: red}\n");
+  EXPECT_TRUE(has(m, "k.yaml:2:") && has(m, "colour")) << m;
+  m = error_of("types:\n  a: {weight: 3}\n");
+  EXPECT_TRUE(has(m, "k.yaml:2:") && has(m, "unknown key 'weight'")) << m;
+  m = error_of("types:\n  a: {shape: sphere}\n");
+  EXPECT_TRUE(has(m, "'sphere'")) << m;
+  m = error_of("types:\n  a: {size: [0.1, 0.1, 0.1]\n");
+  EXPECT_TRUE(has(m, "k.yaml:") && has(m, "malformed YAML")) << m;
+  m = error_of("types:\n  a: {mass: -1}\n");
+  EXPECT_TRUE(has(m, "mass = -1")) << m;
+  m = error_of("things: {}\n");
+  EXPECT_TRUE(has(m, "k.yaml:1:") && has(m, "'things'")) << m;
+  m = error_of("types:\n  a: {shape: container, size: [0.01, 0.1, 0.1], wall-thickness: 0.01}\n");
+  EXPECT_TRUE(has(m, "wall-thickness")) << m;
+  EXPECT_THROW(Knowledge::from_yaml_file("/nonexistent/k.yaml"), InputError);
+}
+
+}  // namespace
+}  // namespace cutpour
