@@ -1,0 +1,145 @@
+#include "cutpour/world/world.hpp"
+
+#include <gtest/gtest.h>
+
+#include "cutpour/errors.hpp"
+#include "world_fixture.hpp"
+
+namespace cutpour {
+namespace {
+
+using test::bottom_of;
+using test::load_scene;
+
+const char* kSetups[] = {"cut-bread-island", "cut-bread-sink",    "cut-weisswurst-island",
+                         "cut-weisswurst-sink", "pour-island", "pour-sink"};
+
+TEST(World, KitchenSurfacesFromTheDataFile) {
+  const World w(test::pr2(), test::objects(), test::kitchen());
+  ASSERT_EQ(w.surfaces().size(), 2u);
+  const auto island = w.surface_below({-1.0, 1.0, 2.0});
+  ASSERT_TRUE(island);
+  EXPECT_EQ(island->name, "kitchen-island");
+  EXPECT_DOUBLE_EQ(island->top, 0.851);
+  const auto sink = w.surface_below({1.5, 0.0, 0.9});
+  ASSERT_TRUE(sink);
+  EXPECT_EQ(sink->name, "sink-counter");
+  EXPECT_DOUBLE_EQ(sink->top, 0.85);
+  EXPECT_FALSE(w.surface_below({1.5, 0.0, 0.5}));  // below the top
+  EXPECT_FALSE(w.surface_below({0.0, 0.0, 2.0}));  // the floor is no work surface
+}
+
+TEST(World, BreadSettlesOnTheIslandTop) {
+  World w = load_scene("cut-bread-island");
+  const double t = w.settle();
+  EXPECT_LT(t, 1.5);
+  const ObjectState bread = w.object("bread-1");
+  EXPECT_NEAR(bottom_of(bread), 0.851, 0.003);
+  EXPECT_NEAR(bread.pose.translation().x(), -0.85, 0.005);
+  EXPECT_NEAR(bread.pose.translation().y(), 0.90, 0.005);
+  EXPECT_EQ(bread.supported_by, "kitchen-island");
+  EXPECT_NEAR(w.sim_time(), t, 1e-12);
+}
+
+TEST(World, BreadSettlesOnTheSinkCounter) {
+  World w = load_scene("cut-bread-sink");
+  w.settle();
+  const ObjectState bread = w.object("bread-1");
+  EXPECT_NEAR(bottom_of(bread), 0.85, 0.003);
+  EXPECT_EQ(bread.supported_by, "sink-counter");
+  const ObjectState knife = w.object("big-knife-1");
+  EXPECT_NEAR(bottom_of(knife), 0.85, 0.003);
+  EXPECT_NEAR(yaw_of(knife.pose), 0.0, 0.01);
+}
+
+TEST(World, AllSixSetupsLoadSettleAndRestOnTheirSurface) {
+  for (const char* name : kSetups) {
+    SCOPED_TRACE(name);
+    World w = load_scene(name);
+    const double t = w.settle();
+    EXPECT_LT(t, 2.0);
+    const std::string surface = std::string(name).find("island") != std::string::npos
+                                    ? "kitchen-island"
+                                    : "sink-counter";
+    const double top = surface == "kitchen-island" ? 0.851 : 0.85;
+    for (const ObjectState& s : w.objects()) {
+      SCOPED_TRACE(s.name);
+      EXPECT_EQ(s.supported_by, surface);
+      EXPECT_NEAR(bottom_of(s), top, 0.003);
+      EXPECT_GT(s.pose.linear()(2, 2), 0.999);  // still upright
+    }
+    // The parked robot at the demo pose touches nothing.
+    EXPECT_FALSE(w.check_collisions(CollisionMode::AvoidAll, Arm::Right).colliding())
+        << w.check_collisions(CollisionMode::AvoidAll, Arm::Right).first();
+  }
+}
+
+TEST(World, SettlingIsDeterministicBitForBit) {
+  World a = load_scene("pour-sink");
+  World b = load_scene("pour-sink");
+  a.settle();
+  b.settle();
+  a.step(0.5);
+  b.step(0.5);
+  ASSERT_EQ(a.sim_time(), b.sim_time());
+  const auto oa = a.objects(), ob = b.objects();
+  ASSERT_EQ(oa.size(), ob.size());
+  for (size_t i = 0; i < oa.size(); ++i)
+    EXPECT_TRUE(oa[i].pose.matrix() == ob[i].pose.matrix()) << oa[i].name;
+}
+
+TEST(World, StepUsesWholeFixedStepsAndCarriesTheRest) {
+  World w(test::pr2(), test::objects(), test::kitchen());
+  w.step(0.5 * World::kTimeStep);
+  EXPECT_EQ(w.sim_time(), 0.0);
+  w.step(0.5 * World::kTimeStep);
+  EXPECT_NEAR(w.sim_time(), World::kTimeStep, 1e-15);
+  w.step(1.0);
+  EXPECT_NEAR(w.sim_time(), 1.0 + World::kTimeStep, 1e-9);
+  EXPECT_THROW(w.step(std::nan("")), InputError);
+  EXPECT_THROW(w.step(-1.0), InputError);
+}
+
+TEST(World, RobotStateAndFrames) {
+  World w = load_scene("cut-bread-sink");
+  const RobotState& s = w.robot_state();
+  EXPECT_DOUBLE_EQ(s.base.x, 0.73);
+  EXPECT_DOUBLE_EQ(s.joints[w.robot_model().position_index("torso_lift_joint")], 0.3);
+  const Pose base = w.link_pose("base_footprint");
+  EXPECT_NEAR(base.translation().x(), 0.73, 1e-12);
+  EXPECT_NEAR(w.link_pose("base_link").translation().z(), 0.051, 1e-12);
+
+  w.set_base({-0.30, 0.90, M_PI});
+  EXPECT_NEAR(w.link_pose("base_footprint").translation().x(), -0.30, 1e-12);
+  EXPECT_NEAR(yaw_of(w.link_pose("base_footprint")), M_PI, 1e-9);
+  w.set_joint("torso_lift_joint", 0.1);
+  EXPECT_DOUBLE_EQ(w.robot_state().joints[w.robot_model().position_index("torso_lift_joint")], 0.1);
+  w.set_joint("torso_lift_joint", 5.0);  // clamped into the limits
+  EXPECT_DOUBLE_EQ(w.robot_state().joints[w.robot_model().position_index("torso_lift_joint")], 0.33);
+
+  const TransformTree tree = w.transform_tree();
+  EXPECT_TRUE(tree.lookup("map", "bread-1").isApprox(w.object_pose("bread-1"), 1e-12));
+  EXPECT_TRUE(tree.lookup("map", "r_gripper_tool_frame")
+                  .isApprox(w.link_pose("r_gripper_tool_frame"), 1e-9));
+  EXPECT_TRUE(tree.has("base_footprint"));
+  EXPECT_TRUE(tree.has("head_camera_optical_frame"));
+  EXPECT_THROW(w.object_pose("nope"), InputError);
+  EXPECT_THROW(w.link_pose("nope"), InputError);
+  EXPECT_THROW(w.set_joints(JointPositions::Zero(3)), InputError);
+  EXPECT_THROW(w.set_base({std::nan(""), 0, 0}), InputError);
+}
+
+TEST(World, AddAndRemoveObjects) {
+  World w(test::pr2(), test::objects(), test::kitchen());
+  w.add_object({"cup-9", "cup", make_pose({1.6, 0.0, 0.85 + 0.044}), std::nullopt});
+  EXPECT_TRUE(w.has_object("cup-9"));
+  EXPECT_THROW(w.add_object({"cup-9", "cup", make_pose({1.6, 0.5, 0.9}), std::nullopt}), InputError);
+  EXPECT_THROW(w.add_object({"x", "food", make_pose({1.6, 0.5, 0.9}), std::nullopt}), InputError);  // abstract
+  EXPECT_THROW(w.add_object({"y", "cup", make_pose({1.6, 0.02, 0.9}), std::nullopt}), InputError);  // overlap
+  w.remove_object("cup-9");
+  EXPECT_FALSE(w.has_object("cup-9"));
+  EXPECT_THROW(w.remove_object("cup-9"), InputError);
+}
+
+}  // namespace
+}  // namespace cutpour
