@@ -327,7 +327,7 @@ World World::from_scene(RobotModel robot, Knowledge knowledge, Kitchen kitchen,
       if (!w.knowledge().type(o.type).size && !o.size)
         throw InputError(
             fmt::format("type '{}' of '{}' has no size (an abstract type)", o.type, o.name));
-      const auto surface = w.surface_below({o.x, o.y, o.z.value_or(1e9)});
+      const auto surface = w.surface_below({o.x, o.y, 1e9});
       if (o.z) {
         if (!surface && *o.z - size.z() / 2 > kSupportTolerance)
           throw InputError(fmt::format("'{}' at ({}, {}, {}) is in the air above no surface",

@@ -33,8 +33,8 @@ TEST(Perception, DetectsTheBreadAndTheKnifeByTypeAndName) {
   World w = test::load_scene("cut-bread-sink");
   w.settle();
   // Between the two: both in view.
-  w.point_head_at((w.object_pose("bread-1").translation() +
-                   w.object_pose("big-knife-1").translation()) / 2);
+  w.point_head_at(
+      (w.object_pose("bread-1").translation() + w.object_pose("big-knife-1").translation()) / 2);
   const std::vector<Detection> bread = w.detect({"bread", std::nullopt});
   ASSERT_EQ(bread.size(), 1u);
   EXPECT_EQ(bread[0].name, "bread-1");
@@ -111,9 +111,9 @@ TEST(Perception, TheRobotsOwnArmOccludes) {
   w.point_head_at(bread);
   // Put the right forearm across the line of sight: arm straight out, at the torso top.
   JointPositions q = w.robot_state().joints;
-  for (const char* j : {"r_shoulder_pan_joint", "r_shoulder_lift_joint", "r_upper_arm_roll_joint",
-                        "r_elbow_flex_joint", "r_forearm_roll_joint", "r_wrist_flex_joint",
-                        "r_wrist_roll_joint"})
+  for (const char* j :
+       {"r_shoulder_pan_joint", "r_shoulder_lift_joint", "r_upper_arm_roll_joint",
+        "r_elbow_flex_joint", "r_forearm_roll_joint", "r_wrist_flex_joint", "r_wrist_roll_joint"})
     q[w.robot_model().position_index(j)] = 0.0;
   q[w.robot_model().position_index("r_shoulder_pan_joint")] = 0.6;
   q[w.robot_model().position_index("r_shoulder_lift_joint")] = -0.5;

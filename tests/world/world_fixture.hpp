@@ -26,9 +26,12 @@ inline World load_scene(const std::string& name, const Knowledge& k = objects())
   return World::from_scene(pr2(), k, kitchen(), Scene::from_yaml_file(scene_path(name)));
 }
 inline World scene_from_text(const std::string& text) {
-  return World::from_scene(pr2(), objects(), kitchen(), Scene::from_yaml_string(text, "scene.yaml"));
+  return World::from_scene(pr2(), objects(), kitchen(),
+                           Scene::from_yaml_string(text, "scene.yaml"));
 }
 /// The z of the object's bottom face (its frame is at the box centre, z up).
-inline double bottom_of(const ObjectState& s) { return s.pose.translation().z() - s.size.z() / 2; }
+inline double bottom_of(const ObjectState& s) {
+  return s.pose.translation().z() - s.size.z() / 2;
+}
 
 }  // namespace cutpour::test

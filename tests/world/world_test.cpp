@@ -11,8 +11,8 @@ namespace {
 using test::bottom_of;
 using test::load_scene;
 
-const char* kSetups[] = {"cut-bread-island", "cut-bread-sink",    "cut-weisswurst-island",
-                         "cut-weisswurst-sink", "pour-island", "pour-sink"};
+const char* kSetups[] = {"cut-bread-island",    "cut-bread-sink", "cut-weisswurst-island",
+                         "cut-weisswurst-sink", "pour-island",    "pour-sink"};
 
 TEST(World, KitchenSurfacesFromTheDataFile) {
   const World w(test::pr2(), test::objects(), test::kitchen());
@@ -58,9 +58,8 @@ TEST(World, AllSixSetupsLoadSettleAndRestOnTheirSurface) {
     World w = load_scene(name);
     const double t = w.settle();
     EXPECT_LT(t, 2.0);
-    const std::string surface = std::string(name).find("island") != std::string::npos
-                                    ? "kitchen-island"
-                                    : "sink-counter";
+    const std::string surface =
+        std::string(name).find("island") != std::string::npos ? "kitchen-island" : "sink-counter";
     const double top = surface == "kitchen-island" ? 0.851 : 0.85;
     for (const ObjectState& s : w.objects()) {
       SCOPED_TRACE(s.name);
@@ -115,7 +114,8 @@ TEST(World, RobotStateAndFrames) {
   w.set_joint("torso_lift_joint", 0.1);
   EXPECT_DOUBLE_EQ(w.robot_state().joints[w.robot_model().position_index("torso_lift_joint")], 0.1);
   w.set_joint("torso_lift_joint", 5.0);  // clamped into the limits
-  EXPECT_DOUBLE_EQ(w.robot_state().joints[w.robot_model().position_index("torso_lift_joint")], 0.33);
+  EXPECT_DOUBLE_EQ(w.robot_state().joints[w.robot_model().position_index("torso_lift_joint")],
+                   0.33);
 
   const TransformTree tree = w.transform_tree();
   EXPECT_TRUE(tree.lookup("map", "bread-1").isApprox(w.object_pose("bread-1"), 1e-12));
@@ -133,9 +133,12 @@ TEST(World, AddAndRemoveObjects) {
   World w(test::pr2(), test::objects(), test::kitchen());
   w.add_object({"cup-9", "cup", make_pose({1.6, 0.0, 0.85 + 0.044}), std::nullopt});
   EXPECT_TRUE(w.has_object("cup-9"));
-  EXPECT_THROW(w.add_object({"cup-9", "cup", make_pose({1.6, 0.5, 0.9}), std::nullopt}), InputError);
-  EXPECT_THROW(w.add_object({"x", "food", make_pose({1.6, 0.5, 0.9}), std::nullopt}), InputError);  // abstract
-  EXPECT_THROW(w.add_object({"y", "cup", make_pose({1.6, 0.02, 0.9}), std::nullopt}), InputError);  // overlap
+  EXPECT_THROW(w.add_object({"cup-9", "cup", make_pose({1.6, 0.5, 0.9}), std::nullopt}),
+               InputError);
+  EXPECT_THROW(w.add_object({"x", "food", make_pose({1.6, 0.5, 0.9}), std::nullopt}),
+               InputError);  // abstract
+  EXPECT_THROW(w.add_object({"y", "cup", make_pose({1.6, 0.02, 0.9}), std::nullopt}),
+               InputError);  // overlap
   w.remove_object("cup-9");
   EXPECT_FALSE(w.has_object("cup-9"));
   EXPECT_THROW(w.remove_object("cup-9"), InputError);
