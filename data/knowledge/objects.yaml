@@ -1,22 +1,98 @@
 # Object knowledge of cutpour (docs/formats.md, "Knowledge files").
-# Metres and kilograms. Sizes are the axis-aligned boxes of the thesis demo's meshes
-# (FACTS.md section 3); the object frame is at the box centre, x = long side, z = up.
+# Metres, kilograms, degrees for angles, newtons for efforts. Sizes are the axis-aligned boxes
+# of the thesis demo's meshes (FACTS.md section 3); the object frame is at the box centre,
+# x = long side, z = up. Knives lie flat: x along the knife (handle at -x, tip at +x),
+# y across the blade (cutting edge on the -y side), z through the blade's thickness.
 # Fields a type omits are inherited from its is-a parent; mass defaults to 0.2 kg.
-# `manipulation:` is reserved per type for grasps, hold poses, slice and tilt offsets,
-# gripper opening, effort and tool pairings (filled in by the manipulation knowledge issue).
+#
+# `manipulation:` (docs/formats.md) holds grasps, how food is held and cut, a knife's edge and
+# how containers pour. Grasp and lip positions are in the object's work frame (z up, y along
+# an elongated object's long axis toward the robot's left, x away from the robot) unless
+# `grasp-frame: object`. A grasp is a tool-frame pose: `approach` is the gripper's x (palm to
+# fingertips), `up` its z; the fingers close along y.
 types:
-  thing: {shape: box, mass: 0.2}
+  thing:
+    shape: box
+    mass: 0.2
+    manipulation: {opening: 0.10, effort: 50, pregrasp: 0.15, lift: 0.15}
 
   food: {is-a: thing}
-  bread: {is-a: food, size: [0.262, 0.097, 0.065], colour: [0.80, 0.60, 0.35, 1.0]}
-  weisswurst: {is-a: food, size: [0.110, 0.044, 0.032], colour: [0.95, 0.92, 0.85, 1.0]}
+  bread:
+    is-a: food
+    size: [0.262, 0.097, 0.065]
+    colour: [0.80, 0.60, 0.35, 1.0]
+    manipulation:
+      # The loaf (0.097 m across) is wider than the gripper opens: the free hand presses
+      # on its end from above, 0.1 m from the centre (FACTS.md left-hold / right-hold).
+      hold: {offset: 0.10, mode: press}
+      cut: {tools: [big-knife], thickness: 0.02, above: 0.03, stop: 0.003, clearance: 0.05}
+  weisswurst:
+    is-a: food
+    size: [0.110, 0.044, 0.032]
+    colour: [0.95, 0.92, 0.85, 1.0]
+    manipulation:
+      hold: {offset: 0.04, mode: grasp, depth: 0.012}
+      cut: {tools: [knife, big-knife], thickness: 0.02, above: 0.03, stop: 0.002, clearance: 0.035}
 
-  cutlery: {is-a: thing, colour: [0.75, 0.75, 0.78, 1.0]}
-  big-knife: {is-a: cutlery, size: [0.012, 0.372, 0.035]}
-  knife: {is-a: cutlery, size: [0.200, 0.021, 0.009]}
+  cutlery:
+    is-a: thing
+    colour: [0.75, 0.75, 0.78, 1.0]
+    manipulation: {grasp-frame: object, opening: 0.04, pregrasp: 0.20, lift: 0.15}
+  big-knife:
+    is-a: cutlery
+    size: [0.372, 0.035, 0.012]
+    manipulation:
+      # From above on the middle of the handle (the last 0.12 m), the finger pads just clear
+      # of the counter.
+      grasps:
+        top: {position: [-0.126, 0, 0.008], approach: [0, 0, -1], up: [1, 0, 0]}
+      edge: {position: [0.06, -0.0175, 0], along: [1, 0, 0], spine: [0, 1, 0]}
+  knife:
+    is-a: cutlery
+    size: [0.200, 0.021, 0.009]
+    manipulation:
+      grasps:
+        top: {position: [-0.06, 0, 0.007], approach: [0, 0, -1], up: [1, 0, 0]}
+      edge: {position: [0.04, -0.0105, 0], along: [1, 0, 0], spine: [0, 1, 0]}
 
   # Containers are open at the top (bottom + four walls) so that liquid can go in.
-  container: {is-a: thing, shape: container, wall-thickness: 0.005}
-  cup: {is-a: container, size: [0.080, 0.081, 0.088], colour: [0.2, 0.4, 0.8, 1.0]}
+  container:
+    is-a: thing
+    shape: container
+    wall-thickness: 0.005
+    manipulation:
+      # Around the middle from the robot's side (front) or from an arm's own side (left,
+      # right); a tilt about the hand's approach axis is then a wrist roll.
+      grasps:
+        front: {position: [-0.01, 0, 0.0], approach: [1, 0, 0], up: [0, 0, 1]}
+        left: {position: [0, 0.01, 0.0], approach: [0, -1, 0], up: [0, 0, 1]}
+        right: {position: [0, -0.01, 0.0], approach: [0, 1, 0], up: [0, 0, 1]}
+      pregrasp: 0.12
+      lift: 0.15
+      pour: {from: true, into: true, tilt-angle: 100, duration: 2.0}
+  cup:
+    is-a: container
+    size: [0.080, 0.081, 0.088]
+    colour: [0.2, 0.4, 0.8, 1.0]
+    manipulation:
+      # Where the source's lip goes, per side: half the cup's radius in from its rim on that
+      # side, 2.1 cm over it (the original's 0.065 m height; its 0.085 m lateral offsets put
+      # the gripper, not the lip, there, and its "front" entry was declared as left).
+      pour:
+        lip:
+          left: [0, 0.02, 0.065]
+          right: [0, -0.02, 0.065]
+          front: [-0.02, 0, 0.065]
+          back: [0.02, 0, 0.065]
   # The bottle is modelled without its neck: an open container of the bottle's bounding box.
-  bottle: {is-a: container, size: [0.072, 0.073, 0.180], colour: [0.2, 0.6, 0.3, 1.0]}
+  bottle:
+    is-a: container
+    size: [0.072, 0.073, 0.180]
+    colour: [0.2, 0.6, 0.3, 1.0]
+    manipulation:
+      pour:
+        lip:
+          left: [0, 0.015, 0.11]
+          right: [0, -0.015, 0.11]
+          front: [-0.015, 0, 0.11]
+          back: [0.015, 0, 0.11]

@@ -4,4 +4,4 @@ robot:
   torso: 0.3
 objects:
   - {name: bread-1, type: bread, position: [-0.85, 0.90, 0.95], yaw: 1.5707963}
-  - {name: big-knife-1, type: big-knife, position: [-0.95, 1.20], yaw: 0.0}
+  - {name: big-knife-1, type: big-knife, position: [-0.95, 1.20], yaw: 1.5707963}

@@ -7,4 +7,4 @@ robot:
   torso: 0.3
 objects:
   - {name: bread-1, type: bread, position: [1.40, 0.60, 0.95], yaw: -1.5707963}
-  - {name: big-knife-1, type: big-knife, position: [1.50, 0.90], yaw: 0.0}
+  - {name: big-knife-1, type: big-knife, position: [1.50, 0.90], yaw: 1.5707963}

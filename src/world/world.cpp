@@ -564,6 +564,13 @@ void World::attach(const std::string& object, const std::string& link) {
   e.attachment = Attachment{object, link, m.map_T_link[li].inverse() * pose};
 }
 
+void World::set_contacts_enabled(const std::string& a, const std::string& b, bool enabled) {
+  btRigidBody* ba = impl_->entry(a).body->body.get();
+  btRigidBody* bb = impl_->entry(b).body->body.get();
+  ba->setIgnoreCollisionCheck(bb, !enabled);
+  bb->setIgnoreCollisionCheck(ba, !enabled);
+}
+
 void World::detach(const std::string& object) {
   Impl& m = *impl_;
   ObjectEntry& e = m.entry(object);

@@ -29,7 +29,7 @@ TEST(Knowledge, ThesisObjectsHaveTheirSizesAndShapes) {
   EXPECT_DOUBLE_EQ(bread.size->z(), 0.065);
   EXPECT_EQ(bread.shape, ShapeKind::Box);
   EXPECT_DOUBLE_EQ(bread.mass, 0.2);
-  EXPECT_DOUBLE_EQ(objects().type("big-knife").size->y(), 0.372);
+  EXPECT_DOUBLE_EQ(objects().type("big-knife").size->x(), 0.372);  // lying flat, x along it
   EXPECT_EQ(objects().type("cup").shape, ShapeKind::Container);  // inherited from container
   EXPECT_EQ(objects().type("bottle").shape, ShapeKind::Container);
   EXPECT_DOUBLE_EQ(objects().type("cup").wall_thickness, 0.005);
@@ -68,16 +68,51 @@ TEST(Knowledge, ExtendedAddsTypesAndKeepsTheOriginal) {
   }
 }
 
-TEST(Knowledge, ParentsMayComeLaterAndManipulationPassesThrough) {
+TEST(Knowledge, ParentsMayComeLaterAndManipulationIsInherited) {
   const Knowledge k = Knowledge::from_yaml_string(
       "types:\n"
-      "  pot: {is-a: container, size: [0.3, 0.2, 0.15], manipulation: {handles: 2}}\n"
-      "  container: {shape: container}\n",
+      "  pot: {is-a: container, size: [0.3, 0.2, 0.15], manipulation: {effort: 30}}\n"
+      "  container:\n"
+      "    shape: container\n"
+      "    manipulation:\n"
+      "      opening: 0.08\n"
+      "      grasps: {front: {position: [-0.01, 0, 0], approach: [1, 0, 0], up: [0, 0, 1]}}\n",
       "k.yaml");
   EXPECT_EQ(k.type("pot").shape, ShapeKind::Container);
-  EXPECT_EQ(k.type("pot").manipulation["handles"].as<int>(), 2);
-  EXPECT_TRUE(k.type("container").manipulation.IsNull() ||
-              !k.type("container").manipulation.IsDefined());
+  EXPECT_DOUBLE_EQ(k.type("pot").manipulation.effort, 30);
+  EXPECT_DOUBLE_EQ(k.type("pot").manipulation.opening, 0.08);  // from container
+  ASSERT_NE(k.type("pot").manipulation.grasp("front"), nullptr);
+  EXPECT_TRUE(k.type("pot").manipulation.grasp("front")->pose().translation().isApprox(Vec3(-0.01, 0, 0)));
+  EXPECT_DOUBLE_EQ(k.type("container").manipulation.effort, 50);  // the default
+}
+
+TEST(Knowledge, TheShippedManipulationKnowledge) {
+  const Knowledge k = objects();
+  EXPECT_EQ(k.type("bread").manipulation.cut->tools, std::vector<std::string>{"big-knife"});
+  EXPECT_TRUE(k.type("bread").manipulation.hold->press);
+  EXPECT_FALSE(k.type("weisswurst").manipulation.hold->press);
+  EXPECT_TRUE(k.type("knife").manipulation.grasp_in_object_frame);  // from cutlery
+  EXPECT_TRUE(k.type("big-knife").manipulation.edge.has_value());
+  ASSERT_TRUE(k.type("cup").manipulation.pour.has_value());
+  EXPECT_EQ(k.type("cup").manipulation.pour->lip.size(), 4u);
+  EXPECT_DOUBLE_EQ(k.type("bottle").manipulation.pour->tilt_angle_deg, 100);
+  EXPECT_TRUE(k.type("bottle").manipulation.pour->from);
+}
+
+TEST(Knowledge, BadManipulationEntriesNameFileLineAndValue) {
+  auto has = [](const std::string& msg, const std::string& part) { return msg.find(part) != std::string::npos; };
+  std::string m = error_of("types:\n  a:\n    manipulation: {frobnicate: 1}\n");
+  EXPECT_TRUE(has(m, "k.yaml:3:") && has(m, "frobnicate")) << m;
+  m = error_of("types:\n  a:\n    manipulation:\n      hold: {offset: 0.1, mode: squeeze}\n");
+  EXPECT_TRUE(has(m, "k.yaml:4:") && has(m, "squeeze")) << m;
+  m = error_of("types:\n  a:\n    manipulation:\n      grasps: {g: {position: [0, 0, 0], approach: [1, 0, 0], up: [1, 0, 0]}}\n");
+  EXPECT_TRUE(has(m, "orthogonal")) << m;
+  m = error_of("types:\n  a:\n    manipulation:\n      cut: {tools: [], thickness: 0.02}\n");
+  EXPECT_TRUE(has(m, "at least one tool")) << m;
+  m = error_of("types:\n  a:\n    manipulation:\n      pour: {into: true, lip: {up: [0, 0.02, 0.06]}}\n");
+  EXPECT_TRUE(has(m, "k.yaml:4:") && has(m, "up")) << m;
+  m = error_of("types:\n  a:\n    manipulation: {opening: .nan}\n");
+  EXPECT_TRUE(has(m, "k.yaml:3:")) << m;
 }
 
 TEST(Knowledge, BadFilesNameFileLineAndValue) {

@@ -50,10 +50,10 @@ TEST(Scene, TheIssueExampleParses) {
   EXPECT_DOUBLE_EQ(s.objects[2].size->z(), 0.10);
   EXPECT_DOUBLE_EQ(*s.torso, 0.3);
   EXPECT_DOUBLE_EQ(s.base->x, 0.73);
-  // As a world it is refused: z is the centre, so the 35 mm tall knife at 0.86 reaches 7.5 mm
-  // into the counter (and cup-2 would stand inside bread-1).
+  // As a world it is refused: the knife at (1.50, 0.65), turned along map y, lies across the
+  // bread (and cup-2 would stand inside bread-1).
   const std::string m = scene_error(kIssueExample);
-  EXPECT_NE(m.find("scene.yaml:7: 'big-knife-1' overlaps 'sink-counter' by 0.0075 m"),
+  EXPECT_NE(m.find("scene.yaml:7: 'big-knife-1' overlaps 'bread-1' by 0.0160 m"),
             std::string::npos)
       << m;
 }

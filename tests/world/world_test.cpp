@@ -49,7 +49,7 @@ TEST(World, BreadSettlesOnTheSinkCounter) {
   EXPECT_EQ(bread.supported_by, "sink-counter");
   const ObjectState knife = w.object("big-knife-1");
   EXPECT_NEAR(bottom_of(knife), 0.85, 0.003);
-  EXPECT_NEAR(yaw_of(knife.pose), 0.0, 0.01);
+  EXPECT_NEAR(yaw_of(knife.pose), M_PI / 2, 0.01);  // along map y, across the robot
 }
 
 TEST(World, AllSixSetupsLoadSettleAndRestOnTheirSurface) {

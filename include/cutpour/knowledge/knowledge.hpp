@@ -11,6 +11,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "cutpour/geometry/pose.hpp"
+#include "cutpour/knowledge/manipulation.hpp"
 
 namespace cutpour {
 
@@ -35,9 +36,8 @@ struct ObjectType {
   double wall_thickness = 0.005;          ///< metres, containers only
   double mass = 0.2;                      ///< kg
   std::optional<Eigen::Vector4d> colour;  ///< rgba in [0, 1]
-  /// The reserved `manipulation:` entry, passed through unvalidated (a Null node when absent).
-  /// Its nodes keep their marks, so the module that reads it can report "file:line".
-  YAML::Node manipulation;
+  /// Grasps, holding, cutting and pouring knowledge (inherited field by field from the parent).
+  Manipulation manipulation;
   std::string defined_at;  ///< "file:line" of the type's entry
 };
 

@@ -179,6 +179,10 @@ class World {
   /// Hands the object back to physics (at rest). @throws InputError if not attached.
   void detach(const std::string& object);
   std::vector<Attachment> attachments() const;
+  /// Lets two objects pass through each other (enabled = false) or touch again, in the physics
+  /// and in check_collisions(): a knife while its cut is not simulated. @throws InputError
+  /// naming an unknown object.
+  void set_contacts_enabled(const std::string& a, const std::string& b, bool enabled);
 
   // Perception -----------------------------------------------------------------------------
   /// The objects matching `query` that are in the camera's field of view and at least

@@ -1,0 +1,44 @@
+#pragma once
+/// Plans: a designator is resolved, a base pose and torso height are chosen from which every
+/// pose of an alternative is reachable, and the alternative is carried out through the robot
+/// interface; on a failure the next alternative is tried (bounded). Success is judged from the
+/// world afterwards, never from the plan having run (docs/plans.md).
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "cutpour/designators/designator.hpp"
+#include "cutpour/plans/simulated_robot.hpp"
+#include "cutpour/reasoning/reasoning.hpp"
+#include "cutpour/report/episode_log.hpp"
+
+namespace cutpour {
+
+struct PerformOptions {
+  int max_alternatives = 6;   ///< alternatives tried before giving up
+  int detect_attempts = 5;    ///< as the thesis' demo
+  bool choose_base = true;    ///< navigate to a base pose from which the poses are reachable
+  std::uint64_t seed = 0;     ///< for seeded variations (none are drawn yet)
+};
+
+/// What happened, judged from the world.
+struct Outcome {
+  bool success = false;
+  std::string failure;         ///< failure name, "" on success
+  std::string detail;          ///< the failure's message
+  std::optional<ResolvedAction> action;  ///< the alternative carried out (or tried last)
+  int alternatives_tried = 0;
+  int retries = 0;             ///< recoveries: further alternatives, repeated detections
+  nlohmann::json checks = nlohmann::json::object();  ///< the world-derived success checks
+  double sim_time = 0;         ///< simulated seconds from start to end
+  /// {"action", "object", "tool", "arm", "side", "success", "failure", "slices_planned", ...}
+  nlohmann::json to_json() const;
+};
+
+/// Resolves and executes `action` with the simulated robot. Never throws Failure: failures
+/// end in the outcome (and the log). @throws InputError for an invalid designator.
+Outcome perform(const Designator& action, SimulatedRobot& robot, EpisodeLog& log, const PerformOptions& options = {});
+
+}  // namespace cutpour
