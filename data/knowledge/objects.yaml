@@ -61,12 +61,13 @@ types:
     shape: container
     wall-thickness: 0.005
     manipulation:
-      # Around the middle from the robot's side (front) or from an arm's own side (left,
-      # right); a tilt about the hand's approach axis is then a wrist roll.
+      # From the robot's side (front) or from an arm's own side (left, right), pitched 20
+      # degrees down so that the forearm rises clear of the counter, 2 cm over the middle; a
+      # tilt about the hand's approach axis is then mostly a wrist roll.
       grasps:
-        front: {position: [-0.01, 0, 0.0], approach: [1, 0, 0], up: [0, 0, 1]}
-        left: {position: [0, 0.01, 0.0], approach: [0, -1, 0], up: [0, 0, 1]}
-        right: {position: [0, -0.01, 0.0], approach: [0, 1, 0], up: [0, 0, 1]}
+        front: {position: [-0.01, 0, 0.02], approach: [0.9396926, 0, -0.3420201], up: [0.3420201, 0, 0.9396926]}
+        left: {position: [0, 0.01, 0.02], approach: [0, -0.9396926, -0.3420201], up: [0, -0.3420201, 0.9396926]}
+        right: {position: [0, -0.01, 0.02], approach: [0, 0.9396926, -0.3420201], up: [0, 0.3420201, 0.9396926]}
       pregrasp: 0.12
       lift: 0.15
       pour: {from: true, into: true, tilt-angle: 100, duration: 2.0}

@@ -1,6 +1,7 @@
 #include "cutpour/plans/plans.hpp"
 
 #include <cmath>
+#include <map>
 #include <set>
 
 #include <fmt/format.h>
@@ -14,6 +15,14 @@ namespace {
 
 constexpr double kDeg = 3.14159265358979323846 / 180;
 constexpr double kFoodMoveTolerance = 0.005;  // m: the food may not move more while cut
+constexpr double kPlaceDrop = 0.005;          // m: objects are let go this far above their place
+
+/// What one perform() call carries between its steps and alternatives.
+struct Context {
+  const PerformOptions& options;
+  int retries = 0;
+  std::map<std::string, Pose> picked_from;  ///< where each object the robot took up lay
+};
 
 ArmMoveRequest free_move(const std::string& label, CollisionMode mode = CollisionMode::AvoidAll) {
   return {label, mode, false};
@@ -40,19 +49,49 @@ std::string alternative_key(const ResolvedAction& a) {
                      a.grasp, a.grasp_turned, a.tip_away, a.side ? pour_side_name(*a.side) : "-");
 }
 
-/// Every pose of the alternative has an IK solution at this torso height, each seeded with the
-/// arm's previous one (a cheap projection before acting).
-bool reachable(const ResolvedAction& a, const BodyIk& ik, JointPositions q, double torso) {
-  q[ik.torso_index()] = torso;
+/// The collisions a segment's poses may have when projected: none before a grasp or hold,
+/// the hand's at grasps and places, anything while slicing and tilting (as executed).
+CollisionMode projection_mode(const std::string& label) {
+  if (label.find("pre-") != std::string::npos) return CollisionMode::AvoidAll;
+  if (label.find("slice") != std::string::npos || label.find("tilt") != std::string::npos) return CollisionMode::AllowAll;
+  return CollisionMode::AllowHand;
+}
+
+/// Projection: every pose of the alternative has an IK solution at this torso height (each
+/// seeded with the arm's previous one) at which the moving arm collides with nothing its
+/// mode forbids. The robot is put back as it was.
+bool reachable(const ResolvedAction& a, SimulatedRobot& robot, double torso) {
+  World& w = robot.world();
+  const RobotState start = w.robot_state();
+  w.set_base({a.map_T_base.translation().x(), a.map_T_base.translation().y(), yaw_of(a.map_T_base)});
+  JointPositions q = start.joints;
+  q[robot.ik().torso_index()] = torso;
   const Pose base_inv = a.map_T_base.inverse();
+  const JointPositions park = w.default_robot_state().joints;
+  bool ok = true;
+  bool holding = false;  // the other hand holds the food (between "hold" and "release")
   for (const TrajectorySegment& s : a.segments) {
+    holding = (holding || s.label == "hold") && s.label != "release";
+    // As executed: an arm starts a free move ("pre-...") from its park posture, and so does the
+    // other arm unless it holds the food.
+    if (s.label.find("pre-") != std::string::npos) {
+      for (Arm arm : {Arm::Left, Arm::Right})
+        if (arm == s.arm || !holding) robot.ik().arm(arm).insert(robot.ik().arm(arm).extract(park), &q);
+    }
+    BodyIkOptions options;
+    options.accept = robot.collision_free(s.arm, projection_mode(s.label));
     for (const Pose& p : s.poses) {
-      const std::optional<JointPositions> solved = ik.solve(s.arm, base_inv * p, q);
-      if (!solved) return false;
+      const std::optional<JointPositions> solved = robot.ik().solve(s.arm, base_inv * p, q, options);
+      if (!solved) {
+        ok = false;
+        break;
+      }
       q = *solved;
     }
+    if (!ok) break;
   }
-  return true;
+  w.set_robot_state(start);
+  return ok;
 }
 
 struct Placement {
@@ -100,7 +139,7 @@ Placement choose_placement(const Designator& d, SimulatedRobot& robot, EpisodeLo
     for (size_t i = 0; i < alternatives.size() && static_cast<int>(i) < options.max_alternatives; ++i) {
       for (double t : torsos) {
         ++probed;
-        if (!reachable(alternatives[i], robot.ik(), start.joints, t)) continue;
+        if (!reachable(alternatives[i], robot, t)) continue;
         std::rotate(alternatives.begin(), alternatives.begin() + i, alternatives.begin() + i + 1);
         log.record("event", robot.time(), {{"event", "placement"}, {"base", to_array(base)}, {"torso", t},
                                            {"alternative", static_cast<int>(i)}, {"probed", probed}});
@@ -113,22 +152,36 @@ Placement choose_placement(const Designator& d, SimulatedRobot& robot, EpisodeLo
                 fmt::format("no base pose within 0.2 m and no torso height reaches every pose of {} ({} tried)", to_sexpr(d), probed));
 }
 
-std::vector<Detection> detect_with_retries(SimulatedRobot& robot, EpisodeLog& log, const PerceptionQuery& q,
-                                           const Vec3& look, int attempts, int* retries) {
+/// Detects `q` looking at `look`; each retry first changes the torso height (another view
+/// over what may hide the object), and the height is restored afterwards.
+std::vector<Detection> detect_with_retries(SimulatedRobot& robot, EpisodeLog& log, Context& ctx, const PerceptionQuery& q,
+                                           const Vec3& look) {
+  const int torso = robot.ik().torso_index();
+  const Joint& joint = robot.world().robot_model().actuated_joint(torso);
+  const double height = robot.world().robot_state().joints[torso];
+  const double views[] = {height, height + 0.1, height - 0.1, joint.upper, joint.lower};
   for (int i = 1;; ++i) {
+    const double h = std::clamp(views[std::min(i - 1, 4)], joint.lower, joint.upper);
+    if (std::abs(h - robot.world().robot_state().joints[torso]) > 1e-9) robot.move_torso(h);
     robot.look_at(look);
     try {
-      return robot.detect(q);
+      std::vector<Detection> found = robot.detect(q);
+      if (std::abs(height - robot.world().robot_state().joints[torso]) > 1e-9) robot.move_torso(height);
+      return found;
     } catch (const Failure& f) {
       log.record("failure", robot.time(), {{"failure", f.name()}, {"detail", f.what()}, {"attempt", i}});
-      if (i >= attempts) throw;
-      ++*retries;
-      log.record("recovery", robot.time(), {{"recovery", "detect again"}, {"attempt", i + 1}});
+      if (i >= ctx.options.detect_attempts) {
+        if (std::abs(height - robot.world().robot_state().joints[torso]) > 1e-9) robot.move_torso(height);
+        throw;
+      }
+      ++ctx.retries;
+      log.record("recovery", robot.time(), {{"recovery", "detect again from another torso height"}, {"attempt", i + 1}});
     }
   }
 }
 
-void pick_up(SimulatedRobot& robot, const ResolvedAction& a, const std::string& object, const std::string& prefix, Arm arm) {
+void pick_up(SimulatedRobot& robot, Context& ctx, const ResolvedAction& a, const std::string& object, const std::string& prefix, Arm arm) {
+  ctx.picked_from[object] = robot.world().object_pose(object);
   robot.open_gripper(arm, a.gripper_opening);
   robot.move_arm(arm, poses(a, prefix + "pre-grasp"), free_move(prefix + "pre-grasp"));
   robot.move_arm(arm, poses(a, prefix + "grasp"), straight(prefix + "grasp", CollisionMode::AllowHand));
@@ -138,35 +191,69 @@ void pick_up(SimulatedRobot& robot, const ResolvedAction& a, const std::string& 
   robot.move_arm(arm, poses(a, prefix + "lift"), straight(prefix + "lift", CollisionMode::AllowAttached));
 }
 
-void put_down(SimulatedRobot& robot, const ResolvedAction& a, const std::string& prefix, Arm arm, double opening) {
-  robot.move_arm(arm, poses(a, prefix + "pre-place"), free_move(prefix + "pre-place", CollisionMode::AllowAttached));
-  robot.move_arm(arm, poses(a, prefix + "place"), straight(prefix + "place", CollisionMode::AllowAttached));
-  robot.open_gripper(arm, opening);
-  robot.move_arm(arm, poses(a, prefix + "retreat"), straight(prefix + "retreat", CollisionMode::AllowHand));
+/// Puts a held object back where the robot took it up, holding it as it is held now.
+/// Returns false when the robot never took it up (it was handed over): it stays in the hand.
+bool put_back(SimulatedRobot& robot, Context& ctx, const std::string& object, Arm arm, const Manipulation& m) {
+  const auto from = ctx.picked_from.find(object);
+  if (from == ctx.picked_from.end()) return false;
+  World& w = robot.world();
+  const Pose gripper_T_object = w.link_pose(tool_frame(arm)).inverse() * w.object_pose(object);
+  Pose place = from->second * gripper_T_object.inverse();
+  place.translation().z() += kPlaceDrop;  // let it drop the last millimetres onto the surface
+  Pose above = place, retreat = place;
+  above.translation().z() += m.lift;
+  retreat.translation() -= place.linear().col(0) * m.pregrasp;
+  robot.move_arm(arm, {above}, free_move("pre-place " + object, CollisionMode::AllowAttached));
+  robot.move_arm(arm, {place}, straight("place " + object, CollisionMode::AllowAttached));
+  robot.open_gripper(arm, std::min(m.opening, 0.09));
+  robot.move_arm(arm, {retreat}, straight("retreat from " + object, CollisionMode::AllowHand));
+  return true;
 }
 
-void hold_food(SimulatedRobot& robot, const ResolvedAction& a, Arm holder) {
+void hold_food(SimulatedRobot& robot, Context& ctx, const ResolvedAction& a, Arm holder) {
   robot.open_gripper(holder, a.hold == "press" ? 0.0 : a.hold_opening);
   robot.move_arm(holder, poses(a, "pre-hold"), free_move("pre-hold"));
   robot.move_arm(holder, poses(a, "hold"), straight("hold", CollisionMode::AllowHand));
   if (a.hold == "grasp") {
+    ctx.picked_from[a.object] = robot.world().object_pose(a.object);
     const std::string got = robot.close_gripper(holder, a.effort);
     if (got != a.object)
       throw Failure(FailureKind::ManipulationLowLevelFailure, fmt::format("the {} hand held {} instead of {}", arm_name(holder), got, a.object));
   }
 }
 
+const Manipulation& manipulation_of(const World& w, const std::string& object) {
+  return w.knowledge().type(w.object(object).type).manipulation;
+}
+
+/// Recovery before the next alternative: whatever the hands took up in this episode goes back
+/// where it lay, then both arms park. A failure on the way is logged and the object stays held.
+void put_everything_back(SimulatedRobot& robot, EpisodeLog& log, Context& ctx) {
+  World& w = robot.world();
+  robot.park_arms();
+  for (const Attachment& held : w.attachments()) {
+    const Arm arm = held.link.rfind("l_", 0) == 0 ? Arm::Left : Arm::Right;
+    try {
+      if (put_back(robot, ctx, held.object, arm, manipulation_of(w, held.object)))
+        log.record("recovery", robot.time(), {{"recovery", "put back"}, {"object", held.object}});
+    } catch (const Failure& f) {
+      log.record("failure", robot.time(), {{"failure", f.name()}, {"detail", f.what()}, {"during", "recovery"}});
+    }
+    robot.park_arms();
+  }
+}
+
 /// Carries out a cutting alternative; returns the world-derived checks.
-nlohmann::json cut(SimulatedRobot& robot, EpisodeLog& log, const ResolvedAction& a, const PerformOptions& o, int* retries) {
+nlohmann::json cut(SimulatedRobot& robot, EpisodeLog& log, Context& ctx, const ResolvedAction& a) {
   World& w = robot.world();
   const Arm arm = *a.arm, holder = *a.holding_arm;
   if (!a.tool_held) {
-    detect_with_retries(robot, log, {std::nullopt, a.tool}, w.object_pose(a.tool).translation(), o.detect_attempts, retries);
-    pick_up(robot, a, a.tool, "tool-", arm);
-    robot.park_arms();
+    detect_with_retries(robot, log, ctx, {std::nullopt, a.tool}, w.object_pose(a.tool).translation());
+    pick_up(robot, ctx, a, a.tool, "tool-", arm);
+    robot.park_arms(arm);
   }
-  detect_with_retries(robot, log, {std::nullopt, a.object}, w.object_pose(a.object).translation(), o.detect_attempts, retries);
-  hold_food(robot, a, holder);
+  detect_with_retries(robot, log, ctx, {std::nullopt, a.object}, w.object_pose(a.object).translation());
+  hold_food(robot, ctx, a, holder);
   // The cut itself is not simulated yet: the blade passes through the food without pushing it.
   w.set_contacts_enabled(a.tool, a.object, false);
   const Pose food_start = w.object_pose(a.object);
@@ -187,19 +274,22 @@ nlohmann::json cut(SimulatedRobot& robot, EpisodeLog& log, const ResolvedAction&
                                        {"at_pose", at_pose}, {"food_moved_m", std::round(food_moved * 1e6) / 1e6}});
     robot.move_arm(arm, {up[k]}, straight("retracting " + n, CollisionMode::AllowAll));
   }
-  w.set_contacts_enabled(a.tool, a.object, true);
-  if (!a.tool_held) put_down(robot, a, "tool-", arm, a.gripper_opening);
+  // Let go of the food first, so that the knife can go back across the table.
   robot.open_gripper(holder, std::max(a.hold_opening, 0.05));
   robot.move_arm(holder, poses(a, "release"), straight("release", CollisionMode::AllowHand));
+  robot.park_arms(holder);
+  w.set_contacts_enabled(a.tool, a.object, true);
+  robot.park_arms(arm);  // back the way the knife came, as the thesis' demo did
+  const bool put = put_back(robot, ctx, a.tool, arm, manipulation_of(w, a.tool));
   robot.park_arms();
   robot.wait(0.5);
   const ObjectState knife = w.object(a.tool);
+  const bool knife_down = knife.attached_to.empty() && !knife.supported_by.empty();
   return {{"slices_planned", up.size()},
           {"slices_reached", reached},
           {"food_moved_m", std::round(food_moved * 1e6) / 1e6},
-          {"knife_put_down", knife.attached_to.empty() && !knife.supported_by.empty()},
-          {"ok", reached == static_cast<int>(up.size()) && food_moved <= kFoodMoveTolerance &&
-                     (a.tool_held || (knife.attached_to.empty() && !knife.supported_by.empty()))}};
+          {"knife_put_down", knife_down},
+          {"ok", reached == static_cast<int>(up.size()) && food_moved <= kFoodMoveTolerance && (!put || knife_down)}};
 }
 
 /// The source's tilt from upright (rad) and whether its lip is over the target's opening.
@@ -207,23 +297,24 @@ std::pair<double, bool> pour_state(const World& w, const ResolvedAction& a, Arm 
   const ObjectState source = w.object(a.tool), target = w.object(a.object);
   const double tilt = std::acos(std::clamp(source.pose.linear().col(2).z(), -1.0, 1.0));
   const Vec3 toward = target.pose.translation() - source.pose.translation();
-  const Vec3 lip = source_lip(w.link_pose(tool_frame(arm)), w.link_pose(tool_frame(arm)).inverse() * source.pose, source.size,
-                              Vec3(toward.x(), toward.y(), 0));
-  // The lowest rim point when tilted is the lip; it must be inside the target's opening.
+  const Pose gripper = w.link_pose(tool_frame(arm));
+  const Vec3 lip = source_lip(gripper, gripper.inverse() * source.pose, source.size, Vec3(toward.x(), toward.y(), 0));
+  // Upright the lip is on the rim toward the target; tilted about it, it stays there. It must be
+  // over the target's opening.
   const Vec3 local = target.pose.inverse() * lip;
   const double inner = std::min(target.size.x(), target.size.y()) / 2;
   const bool over = std::hypot(local.x(), local.y()) < inner && local.z() > target.size.z() / 2 - 0.005;
   return {tilt, over};
 }
 
-nlohmann::json pour(SimulatedRobot& robot, EpisodeLog& log, const ResolvedAction& a, const PerformOptions& o, int* retries) {
+nlohmann::json pour(SimulatedRobot& robot, EpisodeLog& log, Context& ctx, const ResolvedAction& a) {
   World& w = robot.world();
   const Arm arm = *a.arm;
   if (!a.tool_held) {
-    detect_with_retries(robot, log, {std::nullopt, a.tool}, w.object_pose(a.tool).translation(), o.detect_attempts, retries);
-    pick_up(robot, a, a.tool, "source-", arm);
+    detect_with_retries(robot, log, ctx, {std::nullopt, a.tool}, w.object_pose(a.tool).translation());
+    pick_up(robot, ctx, a, a.tool, "source-", arm);
   }
-  detect_with_retries(robot, log, {std::nullopt, a.object}, w.object_pose(a.object).translation(), o.detect_attempts, retries);
+  detect_with_retries(robot, log, ctx, {std::nullopt, a.object}, w.object_pose(a.object).translation());
   const std::vector<Pose>& approach = poses(a, "approach");
   robot.move_arm(arm, {approach.front()}, free_move("approaching", CollisionMode::AllowAttached));
   robot.move_arm(arm, {approach.back()}, straight("approaching", CollisionMode::AllowAttached));
@@ -233,7 +324,7 @@ nlohmann::json pour(SimulatedRobot& robot, EpisodeLog& log, const ResolvedAction
   robot.wait(a.duration);
   robot.move_arm(arm, poses(a, "tilt-back"), straight("tilting-back", CollisionMode::AllowAll));
   robot.move_arm(arm, poses(a, "retract"), straight("retracting", CollisionMode::AllowAttached));
-  if (!a.tool_held) put_down(robot, a, "source-", arm, a.gripper_opening);
+  const bool put = put_back(robot, ctx, a.tool, arm, manipulation_of(w, a.tool));
   robot.park_arms();
   robot.wait(0.5);
   const ObjectState source = w.object(a.tool);
@@ -242,29 +333,33 @@ nlohmann::json pour(SimulatedRobot& robot, EpisodeLog& log, const ResolvedAction
   return {{"tilt_reached_deg", std::round(tilt / kDeg * 1e3) / 1e3},
           {"lip_over_target", over},
           {"source_upright_after", upright},
-          {"ok", reached_angle && over && (a.tool_held || (upright && source.attached_to.empty()))}};
+          {"source_put_down", put && source.attached_to.empty()},
+          {"ok", reached_angle && over && (!put || (upright && source.attached_to.empty()))}};
 }
 
-nlohmann::json carry_out(SimulatedRobot& robot, EpisodeLog& log, const ResolvedAction& a, const PerformOptions& o, int* retries) {
+nlohmann::json carry_out(SimulatedRobot& robot, EpisodeLog& log, Context& ctx, const ResolvedAction& a) {
   World& w = robot.world();
-  if (a.type == "cutting") return cut(robot, log, a, o, retries);
-  if (a.type == "pouring") return pour(robot, log, a, o, retries);
+  if (a.type == "cutting") return cut(robot, log, ctx, a);
+  if (a.type == "pouring") return pour(robot, log, ctx, a);
   if (a.type == "picking-up") {
-    pick_up(robot, a, a.object, "", *a.arm);
+    pick_up(robot, ctx, a, a.object, "", *a.arm);
     return {{"ok", attached_to(w, a.object, *a.arm)}};
   }
   if (a.type == "placing") {
-    put_down(robot, a, "", *a.arm, a.gripper_opening);
+    robot.move_arm(*a.arm, poses(a, "pre-place"), free_move("pre-place", CollisionMode::AllowAttached));
+    robot.move_arm(*a.arm, poses(a, "place"), straight("place", CollisionMode::AllowAttached));
+    robot.open_gripper(*a.arm, a.gripper_opening);
+    robot.move_arm(*a.arm, poses(a, "retreat"), straight("retreat", CollisionMode::AllowHand));
     robot.wait(0.5);
     const ObjectState obj = w.object(a.object);
     return {{"ok", obj.attached_to.empty() && !obj.supported_by.empty()}, {"supported_by", obj.supported_by}};
   }
   if (a.type == "holding") {
-    hold_food(robot, a, *a.arm);
+    hold_food(robot, ctx, a, *a.arm);
     return {{"ok", a.hold == "press" || attached_to(w, a.object, *a.arm)}};
   }
   if (a.type == "detecting") {
-    const auto found = detect_with_retries(robot, log, {a.object_type, std::nullopt}, *a.look_point, o.detect_attempts, retries);
+    const auto found = detect_with_retries(robot, log, ctx, {a.object_type, std::nullopt}, *a.look_point);
     nlohmann::json names = nlohmann::json::array();
     for (const Detection& d : found) names.push_back(d.name);
     return {{"ok", true}, {"detected", names}};
@@ -278,7 +373,7 @@ nlohmann::json carry_out(SimulatedRobot& robot, EpisodeLog& log, const ResolvedA
     return {{"ok", translation_distance(robot.base(), *a.target_pose) < 1e-6}};
   }
   if (a.type == "parking") {
-    robot.park_arms();
+    robot.park_arms(a.arm);
     return {{"ok", true}};
   }
   for (const TrajectorySegment& s : a.segments)  // atomic: move-arms-in-sequence
@@ -294,6 +389,7 @@ bool needs_placement(const std::string& type) {
 
 Outcome perform(const Designator& action, SimulatedRobot& robot, EpisodeLog& log, const PerformOptions& options) {
   Outcome out;
+  Context ctx{options};
   const double start = robot.time();
   log.record("action", start, {{"event", "start"}, {"designator", to_sexpr(action)}});
   std::set<std::string> tried;
@@ -314,8 +410,8 @@ Outcome perform(const Designator& action, SimulatedRobot& robot, EpisodeLog& log
     for (int attempt = 0; attempt < options.max_alternatives; ++attempt) {
       const ResolvedAction* next = nullptr;
       for (const ResolvedAction& a : alternatives)
-        if (!tried.count(alternative_key(a)) && (!needs_placement(a.type) || reachable(a, robot.ik(), robot.world().robot_state().joints,
-                                                                                      robot.world().robot_state().joints[robot.ik().torso_index()]))) {
+        if (!tried.count(alternative_key(a)) &&
+            (!needs_placement(a.type) || reachable(a, robot, robot.world().robot_state().joints[robot.ik().torso_index()]))) {
           next = &a;
           break;
         }
@@ -325,7 +421,7 @@ Outcome perform(const Designator& action, SimulatedRobot& robot, EpisodeLog& log
       ++out.alternatives_tried;
       log.record("action", robot.time(), {{"event", "alternative"}, {"index", attempt}, {"resolved", next->to_json(false)}});
       try {
-        out.checks = carry_out(robot, log, *next, options, &out.retries);
+        out.checks = carry_out(robot, log, ctx, *next);
         out.success = out.checks.value("ok", false);
         if (!out.success) {
           out.failure = std::string(failure_name(FailureKind::ManipulationGoalNotReached));
@@ -337,9 +433,9 @@ Outcome perform(const Designator& action, SimulatedRobot& robot, EpisodeLog& log
         out.detail = f.what();
         log.record("failure", robot.time(), {{"failure", f.name()}, {"detail", f.what()}});
         if (attempt + 1 >= options.max_alternatives) break;
-        ++out.retries;
+        ++ctx.retries;
         log.record("recovery", robot.time(), {{"recovery", "next designator solution"}});
-        robot.park_arms();
+        put_everything_back(robot, log, ctx);
         alternatives = resolve(d, robot.world());  // the world changed: resolve again
       }
     }
@@ -353,6 +449,7 @@ Outcome perform(const Designator& action, SimulatedRobot& robot, EpisodeLog& log
     log.record("failure", robot.time(), {{"failure", f.name()}, {"detail", f.what()}});
   }
   if (out.success) out.failure.clear(), out.detail.clear();
+  out.retries = ctx.retries;
   out.sim_time = robot.time() - start;
   log.record("action", robot.time(), {{"event", "end"}, {"success", out.success}, {"failure", out.failure},
                                       {"checks", out.checks}});

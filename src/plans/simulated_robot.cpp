@@ -1,5 +1,6 @@
 #include "cutpour/plans/simulated_robot.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -19,13 +20,6 @@ constexpr double kReachTolerance = 1e-3;  // metres / radians between commanded 
 
 }  // namespace
 
-ArmJoints park_posture(Arm arm) {
-  ArmJoints q;
-  q << -1.2, 1.1, -1.6, -1.9, 0.0, -0.6, 0.0;  // right arm
-  if (arm == Arm::Left) q[0] = -q[0], q[2] = -q[2], q[4] = -q[4], q[6] = -q[6];
-  return q;
-}
-
 SimulatedRobot::SimulatedRobot(World& world, EpisodeLog& log)
     : world_(world), log_(log), ik_(world.robot_model(), "l_gripper_tool_frame", "r_gripper_tool_frame") {}
 
@@ -44,31 +38,114 @@ double SimulatedRobot::duration(const JointPositions& from, const JointPositions
   return t;
 }
 
+std::optional<CollisionPair> SimulatedRobot::collision(Arm arm, CollisionMode mode) const {
+  if (mode == CollisionMode::AllowAll) return std::nullopt;
+  // Only what this arm's motion touches: its own links and what its hand holds. Contacts of the
+  // other, resting arm (a hand holding the food) are not this motion's.
+  const std::string prefix = std::string(arm_prefix(arm)) + "_";
+  std::vector<std::string> held;
+  for (const Attachment& a : world_.attachments())
+    if (a.link.rfind(prefix, 0) == 0) held.push_back(a.object);
+  auto mine = [&](const std::string& name) {
+    return name.rfind(prefix, 0) == 0 || std::find(held.begin(), held.end(), name) != held.end();
+  };
+  for (const CollisionPair& p : world_.check_collisions(mode, arm).pairs)
+    if (mine(p.a) || mine(p.b)) return p;
+  return std::nullopt;
+}
+
+std::function<bool(const JointPositions&)> SimulatedRobot::collision_free(Arm arm, CollisionMode mode) {
+  if (mode == CollisionMode::AllowAll) return {};
+  return [this, arm, mode](const JointPositions& q) {
+    const JointPositions before = world_.robot_state().joints;
+    world_.set_joints(q);
+    const bool free = !collision(arm, mode);
+    world_.set_joints(before);
+    return free;
+  };
+}
+
+std::optional<CollisionPair> SimulatedRobot::first_collision(const std::vector<JointPositions>& path, Arm arm,
+                                                             CollisionMode mode) {
+  const JointPositions before = world_.robot_state().joints;
+  std::optional<CollisionPair> hit;
+  for (const JointPositions& q : path) {
+    world_.set_joints(q);
+    if ((hit = collision(arm, mode))) break;
+  }
+  world_.set_joints(before);
+  return hit;
+}
+
 void SimulatedRobot::follow(const std::vector<JointPositions>& path, Arm arm, CollisionMode mode, const std::string& label) {
   for (const JointPositions& q : path) {
     const JointPositions before = world_.robot_state().joints;
     world_.set_joints(q);
-    if (mode != CollisionMode::AllowAll) {
-      const CollisionReport report = world_.check_collisions(mode, arm);
-      if (report.colliding()) {
-        world_.set_joints(before);  // stop before the collision
-        throw Failure(FailureKind::ManipulationLowLevelFailure,
-                      fmt::format("{} ({} arm): collision {} ({} mode)", label, arm_name(arm), report.first(), collision_mode_name(mode)));
-      }
+    if (const std::optional<CollisionPair> hit = collision(arm, mode)) {
+      world_.set_joints(before);  // stop before the collision
+      throw Failure(FailureKind::ManipulationLowLevelFailure,
+                    fmt::format("{} ({} arm): collision {} vs {} ({} mode)", label, arm_name(arm), hit->a, hit->b, collision_mode_name(mode)));
     }
     world_.step(duration(before, q));
   }
+}
+
+std::vector<JointPositions> SimulatedRobot::plan_route(Arm arm, const std::vector<Pose>& root_T_tips,
+                                                      const ArmMoveRequest& request, size_t* legs) {
+  const JointPositions start = world_.robot_state().joints;
+  ArmMotionOptions straight_legs;
+  straight_legs.ik.accept = collision_free(arm, request.collision);
+  if (request.straight) {
+    *legs = root_T_tips.size();
+    return plan_arm_motion(ik_, arm, start, root_T_tips, straight_legs).path;
+  }
+  // Free-space move: straight in joint space, or, if that collides, up from here, across high
+  // and straight down onto the first pose.
+  ArmMotionOptions joint_first = straight_legs;
+  joint_first.first_leg_straight = false;
+  const Pose here = ik_.root_T_torso(start) * ik_.arm(arm).forward(ik_.arm(arm).extract(start));
+  std::optional<Failure> failure;
+  std::optional<CollisionPair> hit;
+  for (double lift : {0.0, 0.15, 0.3}) {
+    try {
+      std::vector<JointPositions> path;
+      JointPositions q = start;
+      auto add = [&](const std::vector<Pose>& poses, const ArmMotionOptions& o) {
+        for (const JointPositions& p : plan_arm_motion(ik_, arm, q, poses, o).path) path.push_back(p);
+        q = path.back();
+      };
+      if (lift == 0.0) {
+        add(root_T_tips, joint_first);
+      } else {
+        Pose up = here, above = root_T_tips.front();
+        up.translation().z() = std::max(here.translation().z(), above.translation().z()) + lift;
+        above.translation().z() = up.translation().z();
+        add({up}, straight_legs);
+        add({above}, joint_first);
+        add(root_T_tips, straight_legs);
+      }
+      if (!(hit = first_collision(path, arm, request.collision))) {
+        *legs = root_T_tips.size();
+        return path;
+      }
+    } catch (const Failure& f) {
+      if (!failure) failure = f;
+    }
+  }
+  if (hit)
+    throw Failure(FailureKind::ManipulationLowLevelFailure, fmt::format("{} ({} arm): every route collides, e.g. {} vs {} ({} mode)", request.label,
+                                                                        arm_name(arm), hit->a, hit->b, collision_mode_name(request.collision)));
+  throw *failure;
 }
 
 void SimulatedRobot::move_arm(Arm arm, const std::vector<Pose>& map_T_tools, const ArmMoveRequest& request) {
   const Pose base_inv = base().inverse();
   std::vector<Pose> targets;
   for (const Pose& p : map_T_tools) targets.push_back(base_inv * p);
-  ArmMotionOptions options;
-  options.first_leg_straight = request.straight;
   const double start = time();
-  const ArmMotion motion = plan_arm_motion(ik_, arm, world_.robot_state().joints, targets, options);
-  follow(motion.path, arm, request.collision, request.label);
+  size_t legs = 0;
+  const std::vector<JointPositions> path = plan_route(arm, targets, request, &legs);
+  follow(path, arm, request.collision, request.label);
   const Pose reached = world_.link_pose(tool_frame(arm));
   if (translation_distance(reached, map_T_tools.back()) > kReachTolerance ||
       rotation_distance(reached, map_T_tools.back()) > kReachTolerance) {
@@ -76,14 +153,16 @@ void SimulatedRobot::move_arm(Arm arm, const std::vector<Pose>& map_T_tools, con
                                                                        arm_name(arm), to_string(reached), to_string(map_T_tools.back())));
   }
   log_.record("motion", time(), {{"motion", "move-arm"}, {"label", request.label}, {"arm", arm_name(arm)},
-                                 {"waypoints", map_T_tools.size()}, {"steps", motion.path.size()},
+                                 {"waypoints", map_T_tools.size()}, {"steps", path.size()},
                                  {"collision_mode", collision_mode_name(request.collision)},
                                  {"duration", std::round((time() - start) * 1e6) / 1e6}});
 }
 
-void SimulatedRobot::park_arms() {
+void SimulatedRobot::park_arms(std::optional<Arm> only) {
   JointPositions goal = world_.robot_state().joints;
-  for (Arm arm : {Arm::Left, Arm::Right}) ik_.arm(arm).insert(park_posture(arm), &goal);
+  const JointPositions park = world_.default_robot_state().joints;
+  for (Arm arm : {Arm::Left, Arm::Right})
+    if (!only || *only == arm) ik_.arm(arm).insert(ik_.arm(arm).extract(park), &goal);
   const JointPositions start = world_.robot_state().joints;
   const double span = (goal - start).cwiseAbs().maxCoeff();
   const int steps = std::max(1, static_cast<int>(std::ceil(span / 0.1)));
@@ -91,7 +170,7 @@ void SimulatedRobot::park_arms() {
   for (int s = 1; s <= steps; ++s) path.push_back(start + (goal - start) * (double(s) / steps));
   // What the hands hold may brush the robot while it is tucked away.
   follow(path, Arm::Right, CollisionMode::AllowAll, "park-arms");
-  log_.record("motion", time(), {{"motion", "park-arms"}, {"steps", steps}});
+  log_.record("motion", time(), {{"motion", "park-arms"}, {"arm", only ? arm_name(*only) : "both"}, {"steps", steps}});
 }
 
 void SimulatedRobot::open_gripper(Arm arm, double opening) {
@@ -112,14 +191,20 @@ std::string SimulatedRobot::close_gripper(Arm arm, double effort) {
   const Pose tool = world_.link_pose(tool_frame(arm));
   const Vec3 across = tool.linear().col(1);  // the fingers close along the tool frame's y
   const double opening = world_.robot_state().joints[world_.robot_model().position_index(gripper_joint(arm))];
+  std::string nearest = "nothing near";
+  double nearest_distance = INFINITY;
   for (const ObjectState& o : world_.objects()) {
     if (!o.attached_to.empty()) continue;
     // Between the fingers: the tool frame's point lies in the object's box, and the object's
     // width across the fingers fits the current opening.
     const Vec3 local = o.pose.inverse() * tool.translation();
-    if ((local.cwiseAbs() - o.size / 2).maxCoeff() > 0.005) continue;
+    const double outside = (local.cwiseAbs() - o.size / 2).maxCoeff();
     const double width = (o.pose.linear().transpose() * across).cwiseAbs().dot(o.size);
-    if (width > opening + 1e-6) continue;
+    if (outside < nearest_distance) {
+      nearest_distance = outside;
+      nearest = fmt::format("{} is {:.3f} m away, {:.3f} m across", o.name, std::max(outside, 0.0), width);
+    }
+    if (outside > 0.005 || width > opening + 1e-6) continue;
     world_.set_joint(gripper_joint(arm), width);
     world_.step((opening - width) / kGripperSpeed);
     world_.attach(o.name, tool_frame(arm));
@@ -129,7 +214,8 @@ std::string SimulatedRobot::close_gripper(Arm arm, double effort) {
   }
   world_.set_joint(gripper_joint(arm), 0.0);
   world_.step(opening / kGripperSpeed);
-  throw Failure(FailureKind::GripperClosedCompletely, fmt::format("the {} gripper closed on nothing", arm_name(arm)));
+  throw Failure(FailureKind::GripperClosedCompletely,
+                fmt::format("the {} gripper (open {:.3f} m) closed on nothing: {}", arm_name(arm), opening, nearest));
 }
 
 void SimulatedRobot::move_torso(double height) {

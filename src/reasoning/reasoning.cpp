@@ -182,7 +182,10 @@ void resolve_cutting(const Designator& d, const World& w, const Pose& base, Why&
         for (const auto& [grasp, turned] : grasps) {
           // knife_T_tool: from the grasp knowledge, or from how the knife is held now.
           const Pose knife_T_tool = held ? held->inverse() : grasp_pose(*grasp, turned);
-          for (bool tip_away : {true, false}) {
+          // The hand's palm trails the fingertips: the right hand holds the knife tip-away
+          // (fingers pointing left, arm coming from the right), the left hand tip-toward.
+          const bool natural_tip_away = arm == Arm::Right;
+          for (bool tip_away : {natural_tip_away, !natural_tip_away}) {
             ResolvedAction a;
             a.type = "cutting";
             a.object = food.name, a.object_type = food.type;
@@ -213,7 +216,7 @@ void resolve_cutting(const Designator& d, const World& w, const Pose& base, Why&
             const double top = fsize.z() / 2;
             Pose hold_work = Pose::Identity();
             hold_work.linear() = gripper_orientation(Vec3(0, 0, -1), Vec3(0, s, 0));
-            hold_work.translation() = Vec3(0, s * hold.offset, hold.press ? top + kPadReach - 0.002 : top - hold.depth);
+            hold_work.translation() = Vec3(0, s * hold.offset, hold.press ? top + kPadReach + 0.001 : top - hold.depth);
             const Pose map_T_hold = fw * hold_work;
             a.segments.push_back({"pre-hold", holder, {with_z_offset(map_T_hold, kApproachHeight)}});
             a.segments.push_back({"hold", holder, {map_T_hold}});
@@ -226,14 +229,15 @@ void resolve_cutting(const Designator& d, const World& w, const Pose& base, Why&
             g.above = cut.above;
             g.stop = cut.stop;
             for (const TrajectorySegment& seg : slicing_trajectory(g, plan, arm)) a.segments.push_back(seg);
-            // Putting the knife back where it lay, and letting go of the food.
+            // Letting go of the food, then putting the knife back where it lay (the order the
+            // plan follows: the free arms can then cross).
+            a.segments.push_back({"release", holder, {with_z_offset(map_T_hold, kApproachHeight)}});
             if (!held) {
               const Pose map_T_place = grasp_frame(tool, tm, base) * knife_T_tool;
               a.segments.push_back({"tool-pre-place", arm, {with_z_offset(map_T_place, tm.lift)}});
               a.segments.push_back({"tool-place", arm, {map_T_place}});
               a.segments.push_back({"tool-retreat", arm, {with_z_offset(map_T_place, tm.pregrasp)}});
             }
-            a.segments.push_back({"release", holder, {with_z_offset(map_T_hold, kApproachHeight)}});
 
             a.explanations["object"] = fmt::format("{}: the nearest of {} matching {}", food.name,
                                                    count_phrase(foods.size(), "object"), describe(d.designator("object")));
@@ -255,7 +259,8 @@ void resolve_cutting(const Designator& d, const World& w, const Pose& base, Why&
                 "({} left out; the thesis left out 3)",
                 count_phrase(plan.planes_y.size(), "cut"), count ? "the designator's count of " : "", fmt_m(cut.clearance),
                 plan.dropped_near_holder);
-            a.explanations["tip"] = tip_away ? "knife tip away from the robot" : "knife tip toward the robot";
+            a.explanations["tip"] = fmt::format("knife tip {} the robot{}", tip_away ? "away from" : "toward",
+                                                tip_away == natural_tip_away ? ": the hand's arm then comes from its own side" : "");
             a.explanations["frame"] = "sides from the food's pose relative to the robot (work frame), so any yaw works";
             out.push_back(std::move(a));
           }
@@ -472,7 +477,7 @@ void resolve_holding(const Designator& d, const World& w, const Pose& base, Why&
       const double s = side_sign(arm);
       Pose hold_work = Pose::Identity();
       hold_work.linear() = gripper_orientation(Vec3(0, 0, -1), Vec3(0, s, 0));
-      hold_work.translation() = Vec3(0, s * m.hold->offset, m.hold->press ? size.z() / 2 + kPadReach - 0.002 : size.z() / 2 - m.hold->depth);
+      hold_work.translation() = Vec3(0, s * m.hold->offset, m.hold->press ? size.z() / 2 + kPadReach + 0.001 : size.z() / 2 - m.hold->depth);
       ResolvedAction a;
       a.type = "holding";
       a.object = o.name, a.object_type = o.type;

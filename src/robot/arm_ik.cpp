@@ -252,7 +252,7 @@ std::optional<ArmJoints> ArmIk::solve(const Pose& torso_T_tip, const ArmJoints& 
         continue;
       }
       const double d = (c[i].q - seed).squaredNorm();
-      if (d < best_d && verified(c[i].q)) best = c[i].q, best_d = d;
+      if (d < best_d && verified(c[i].q) && (!options.accept || options.accept(c[i].q))) best = c[i].q, best_d = d;
     }
     if (best && ++after_first > kWindow) break;
   }
@@ -265,7 +265,8 @@ std::optional<ArmJoints> ArmIk::solve(const Pose& torso_T_tip, const ArmJoints& 
       const int n = candidates_at(pan, w, r, seed, c);
       for (int i = 0; i < n; ++i) {
         const double d = (c[i].q - seed).squaredNorm();
-        if (c[i].violation == 0 && d < best_d && verified(c[i].q)) best = c[i].q, best_d = d;
+        if (c[i].violation == 0 && d < best_d && verified(c[i].q) && (!options.accept || options.accept(c[i].q)))
+          best = c[i].q, best_d = d;
       }
     }
   }

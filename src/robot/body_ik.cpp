@@ -40,6 +40,13 @@ std::optional<JointPositions> BodyIk::solve(Arm which, const Pose& root_T_tip, c
       q[torso_index_] = height;
       IkOptions arm_options = options.arm;
       arm_options.timeout_s = std::chrono::duration<double>(deadline - Clock::now()).count();
+      if (options.accept) {
+        arm_options.accept = [&](const ArmJoints& a) {
+          JointPositions whole = q;
+          ik.insert(a, &whole);
+          return options.accept(whole);
+        };
+      }
       if (arm_options.timeout_s <= 0) return std::nullopt;
       if (auto a = ik.solve(root_T_torso(q).inverse() * root_T_tip, arm_seed, arm_options)) {
         ik.insert(*a, &q);

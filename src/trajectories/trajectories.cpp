@@ -42,9 +42,20 @@ Pose work_frame(const Pose& map_T_object, const Vec3& size, const Pose& map_T_ba
     y.normalize();
     return frame_from_xz(centre, y.cross(up), up);
   }
-  Vec3 x = horizontal(centre - map_T_base.translation());
-  if (x.norm() < 1e-9) x = horizontal(map_T_base.linear().col(0));
-  return frame_from_xz(centre, x, up);
+  Vec3 away = horizontal(centre - map_T_base.translation());
+  if (away.norm() < 1e-9) away = horizontal(map_T_base.linear().col(0));
+  // Snapped to the object's own side axis nearest the robot's view: the hand meets a face.
+  Vec3 best = away;
+  double best_dot = -INFINITY;
+  for (int axis = 0; axis < 2; ++axis) {
+    const Vec3 a = horizontal(map_T_object.linear().col(axis));
+    if (a.norm() < 1e-9) continue;
+    for (double sign : {1.0, -1.0}) {
+      const double d = sign * a.normalized().dot(away.normalized());
+      if (d > best_dot) best_dot = d, best = sign * a;
+    }
+  }
+  return frame_from_xz(centre, best, up);
 }
 
 Vec3 work_size(const Pose& map_T_object, const Vec3& size, const Pose& map_T_work) {

@@ -33,11 +33,15 @@ TEST(WorkFrame, YawThirtyIsTurnedThirty) {
   EXPECT_NEAR(yaw_of(w), M_PI / 6, 1e-12);
 }
 
-TEST(WorkFrame, RoundObjectsFaceAwayFromTheRobot) {
+TEST(WorkFrame, CompactObjectsFaceTheRobotWithTheirNearestSide) {
   const Pose cup = make_pose(Vec3(-0.85, 0.6, 0.9), Vec3(0, 0, 1.0));
   const Pose w = work_frame(cup, Vec3(0.08, 0.081, 0.088), kIslandBase);
   const Vec3 away = (Vec3(-0.85, 0.6, 0) - Vec3(-0.30, 0.90, 0)).normalized();
-  EXPECT_TRUE(w.linear().col(0).isApprox(away, 1e-12));
+  // One of the cup's own side axes, the one nearest the view direction (within 45 degrees).
+  const Vec3 x = w.linear().col(0);
+  EXPECT_NEAR(std::max(std::abs(x.dot(cup.linear().col(0))), std::abs(x.dot(cup.linear().col(1)))), 1.0, 1e-12);
+  EXPECT_GT(x.dot(away), std::cos(M_PI / 4) - 1e-12);
+  EXPECT_TRUE(w.linear().col(2).isApprox(Vec3::UnitZ()));
 }
 
 TEST(PlanCuts, BreadFollowsTheThesisCountWithAClearanceRule) {

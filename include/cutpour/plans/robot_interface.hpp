@@ -25,8 +25,8 @@ class RobotInterface {
   /// manipulation-pose-unreachable, manipulation-goal-not-reached, manipulation-low-level-failure
   /// (a collision the mode does not allow; the arm stops before it).
   virtual void move_arm(Arm arm, const std::vector<Pose>& map_T_tools, const ArmMoveRequest& request) = 0;
-  /// Moves both arms to their parking posture (joint space).
-  virtual void park_arms() = 0;
+  /// Moves one arm, or both, to the parking posture (joint space).
+  virtual void park_arms(std::optional<Arm> only = std::nullopt) = 0;
   /// Opens the gripper to `opening` (m); what it held is let go.
   virtual void open_gripper(Arm arm, double opening) = 0;
   /// Closes the gripper with `effort` until it holds something; returns the object's name.

@@ -11,16 +11,12 @@
 
 namespace cutpour {
 
-/// The parking posture of one arm (7 joints, shoulder pan first): upper arm down at the side,
-/// forearm up, gripper pointing forward (docs/plans.md).
-ArmJoints park_posture(Arm arm);
-
 class SimulatedRobot : public RobotInterface {
  public:
   SimulatedRobot(World& world, EpisodeLog& log);
 
   void move_arm(Arm arm, const std::vector<Pose>& map_T_tools, const ArmMoveRequest& request) override;
-  void park_arms() override;
+  void park_arms(std::optional<Arm> only = std::nullopt) override;
   void open_gripper(Arm arm, double opening) override;
   std::string close_gripper(Arm arm, double effort) override;
   void move_torso(double height) override;
@@ -33,11 +29,22 @@ class SimulatedRobot : public RobotInterface {
   const BodyIk& ik() const { return ik_; }
   Pose base() const;
   World& world() { return world_; }
+  /// The deepest collision of the moving arm (its links and what its hand holds) that `mode`
+  /// does not allow, if any, in the world's current state.
+  std::optional<CollisionPair> collision(Arm arm, CollisionMode mode) const;
+  /// An IK acceptance test: the whole-robot positions leave the arm free of collisions that
+  /// `mode` forbids (tried in the world, which is put back). Empty for allow-all.
+  std::function<bool(const JointPositions&)> collision_free(Arm arm, CollisionMode mode);
 
  private:
   /// Sets each position in turn, checking collisions (mode, arm) and stepping the physics by
   /// the time the step takes. @throws Failure manipulation-low-level-failure on a collision.
   void follow(const std::vector<JointPositions>& path, Arm arm, CollisionMode mode, const std::string& label);
+  /// The first collision along a path, trying it without moving anything for good.
+  std::optional<CollisionPair> first_collision(const std::vector<JointPositions>& path, Arm arm, CollisionMode mode);
+  /// Joint positions for a move (free moves try routes until one is collision-free).
+  std::vector<JointPositions> plan_route(Arm arm, const std::vector<Pose>& root_T_tips, const ArmMoveRequest& request,
+                                         size_t* legs);
   /// Seconds a change of joint positions takes at the velocity limits.
   double duration(const JointPositions& from, const JointPositions& to) const;
 

@@ -9,6 +9,7 @@
 /// a near miss is refined on a finer grid. Every returned solution is verified by forward
 /// kinematics. docs/ik.md has the derivation and the measured numbers.
 #include <array>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -33,6 +34,9 @@ using ArmJoints = Eigen::Matrix<double, 7, 1>;
 
 struct IkOptions {
   double timeout_s = 0.005;  ///< wall-clock budget of one solve
+  /// Optional extra test a solution must pass (e.g. collision-free); the search goes on past
+  /// solutions it rejects.
+  std::function<bool(const ArmJoints&)> accept;
   double pan_step = 0.01;    ///< search step of the free joint (rad)
   double tolerance = 1e-5;   ///< FK verification of position (m) and rotation (rad)
 };

@@ -1,6 +1,7 @@
 #pragma once
 /// Whole-robot IK for one arm: the target is given in the robot's root frame (base_footprint),
 /// and the torso lift may be used as an extra degree of freedom.
+#include <functional>
 #include <optional>
 
 #include "cutpour/robot/arm_ik.hpp"
@@ -12,6 +13,8 @@ struct BodyIkOptions {
   IkOptions arm;            ///< per arm solve (its timeout is the budget of the whole call)
   bool use_torso = false;   ///< false: keep the seed's torso height
   double torso_step = 0.02; ///< torso samples outward from the seed's height (m)
+  /// Optional extra test on the whole-robot positions of a solution (e.g. collision-free).
+  std::function<bool(const JointPositions&)> accept;
 };
 
 class BodyIk {

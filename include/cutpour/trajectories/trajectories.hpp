@@ -4,8 +4,9 @@
 /// Knowledge offsets are expressed in an object's *work frame* (docs/trajectories.md): origin at
 /// the object's centre, z up, and x, y chosen from the object's actual pose relative to the
 /// robot. For elongated objects y runs along the long axis, signed toward the robot's left, and
-/// x = y x z points away from the robot; for round objects x points from the robot to the
-/// object. So "left end", "front side" etc. mean what they mean from the robot, whatever the
+/// x = y x z points away from the robot; for other objects x is the object's own horizontal
+/// axis (+-x or +-y) nearest the direction from the robot to the object, so that a hand meets a
+/// face. So "left end", "front side" etc. mean what they mean from the robot, whatever the
 /// object's yaw: the thesis' offsets worked for one orientation only.
 #include <optional>
 #include <string>

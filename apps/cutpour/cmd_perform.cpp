@@ -1,0 +1,56 @@
+// `cutpour perform --scene FILE DESIGNATOR [--out DIR] [--json] [--seed N]`: resolve and execute.
+#include <filesystem>
+#include <iostream>
+
+#include <fmt/format.h>
+
+#include "command.hpp"
+#include "cutpour/designators/parse.hpp"
+#include "cutpour/errors.hpp"
+#include "cutpour/plans/plans.hpp"
+#include "world_options.hpp"
+
+namespace cutpour::cli {
+namespace {
+
+const bool registered = register_command([](CLI::App& app, CLI::App*& sub) -> Runner {
+  sub = app.add_subcommand("perform", "resolve a designator and carry it out in the simulated kitchen");
+  auto files = add_world_options(sub);
+  auto text = std::make_shared<std::string>();
+  auto out_dir = std::make_shared<std::string>();
+  auto json = std::make_shared<bool>(false);
+  auto options = std::make_shared<PerformOptions>();
+  sub->add_option("designator", *text, "action designator, S-expression or JSON")->required();
+  sub->add_option("--out", *out_dir, "directory for episode.jsonl");
+  sub->add_option("--seed", options->seed, "random seed")->capture_default_str();
+  sub->add_flag("--json", *json, "print JSON");
+  return [=](const Globals& g) {
+    const Designator d = parse_designator(*text);
+    files->robot = g.robot_path;
+    World world = load_world(*files);
+    EpisodeLog::Sink sink;
+    if (!out_dir->empty()) {
+      std::error_code ec;
+      std::filesystem::create_directories(*out_dir, ec);
+      if (ec) throw InputError(fmt::format("--out {}: cannot create the directory: {}", *out_dir, ec.message()));
+      sink = file_sink(*out_dir + "/episode.jsonl");
+    }
+    EpisodeLog log(sink);
+    SimulatedRobot robot(world, log);
+    const Outcome outcome = perform(d, robot, log, *options);
+    if (*json) {
+      std::cout << outcome.to_json().dump(2) << "\n";
+    } else {
+      std::cout << fmt::format("{}: {}{}\n", outcome.action ? outcome.action->type : std::string(d.type()),
+                               outcome.success ? "succeeded" : "failed: " + outcome.failure,
+                               outcome.success ? "" : " (" + outcome.detail + ")");
+      std::cout << fmt::format("  checks {}\n  {} alternative(s) tried, {} retries, {:.1f} s simulated\n", outcome.checks.dump(),
+                               outcome.alternatives_tried, outcome.retries, outcome.sim_time);
+    }
+    if (!outcome.success && !*json) std::cerr << "cutpour: failed: " << outcome.failure << "\n";
+    return outcome.success ? 0 : 1;
+  };
+});
+
+}  // namespace
+}  // namespace cutpour::cli
