@@ -43,17 +43,21 @@ types:
     size: [0.372, 0.035, 0.012]
     manipulation:
       # From above on the middle of the handle (the last 0.12 m), the finger pads just clear
-      # of the counter.
+      # of the counter, 18 mm toward the spine: the lower pad then ends 8 mm short of the
+      # edge (8 mm along the leaning blade), so that the edge can go down to the board without
+      # the fingers.
       grasps:
-        top: {position: [-0.126, 0, 0.008], approach: [0, 0, -1], up: [1, 0, 0]}
-      edge: {position: [0.06, -0.0175, 0], along: [1, 0, 0], spine: [0, 1, 0]}
+        top: {position: [-0.126, 0.018, 0.008], approach: [0, 0, -1], up: [1, 0, 0]}
+      # The blade leans 35 degrees while cutting: upright, the hand on the handle (1.75 cm over
+      # the edge) would put the palm and forearm into the counter at the bottom of each cut.
+      edge: {position: [0.06, -0.0175, 0], along: [1, 0, 0], spine: [0, 1, 0], lean: 35}
   knife:
     is-a: cutlery
     size: [0.200, 0.021, 0.009]
     manipulation:
       grasps:
-        top: {position: [-0.06, 0, 0.007], approach: [0, 0, -1], up: [1, 0, 0]}
-      edge: {position: [0.04, -0.0105, 0], along: [1, 0, 0], spine: [0, 1, 0]}
+        top: {position: [-0.06, 0.018, 0.007], approach: [0, 0, -1], up: [1, 0, 0]}
+      edge: {position: [0.04, -0.0105, 0], along: [1, 0, 0], spine: [0, 1, 0], lean: 35}
 
   # Containers are open at the top (bottom + four walls) so that liquid can go in.
   container:

@@ -99,11 +99,12 @@ Manipulation read_manipulation(const YamlInput& in, const YAML::Node& node, cons
     m.cut = cut;
   }
   if (const YAML::Node e = node["edge"]) {
-    in.require_map(e, "edge", {"position", "along", "spine"});
+    in.require_map(e, "edge", {"position", "along", "spine", "lean"});
     EdgeSpec edge = m.edge.value_or(EdgeSpec{});
     if (e["position"]) edge.position = in.vec3(e["position"], "edge position", -kMaxOffset, kMaxOffset);
     if (e["along"]) edge.along = in.vec3(e["along"], "edge along", -1.0, 1.0);
     if (e["spine"]) edge.spine = in.vec3(e["spine"], "edge spine", -1.0, 1.0);
+    if (e["lean"]) edge.lean_deg = in.number(e["lean"], "edge lean", 0.0, 60.0);
     require_axes(in, e, edge.along, edge.spine);
     m.edge = edge;
   }

@@ -53,13 +53,42 @@ std::string alternative_key(const ResolvedAction& a) {
 /// the hand's at grasps and places, anything while slicing and tilting (as executed).
 CollisionMode projection_mode(const std::string& label) {
   if (label.find("pre-") != std::string::npos) return CollisionMode::AvoidAll;
-  if (label.find("slice") != std::string::npos || label.find("tilt") != std::string::npos) return CollisionMode::AllowAll;
+  if (label.find("slice") != std::string::npos) return CollisionMode::AllowAttached;
+  if (label.find("tilt") != std::string::npos) return CollisionMode::AllowAll;
   return CollisionMode::AllowHand;
 }
 
-/// Projection: every pose of the alternative has an IK solution at this torso height (each
-/// seeded with the arm's previous one) at which the moving arm collides with nothing its
-/// mode forbids. The robot is put back as it was.
+/// One arm motion as the plan makes it: the first pose reached by a free move or straight from
+/// where the arm is, the rest in straight lines.
+struct Move {
+  Arm arm;
+  std::string label;
+  std::vector<Pose> poses;
+  bool free_first = false;
+};
+
+/// The motions the plan makes for an alternative, in order: slices interleaved (up, down, up),
+/// free moves into every "pre-" pose and into a pour's approach.
+std::vector<Move> planned_moves(const ResolvedAction& a) {
+  std::vector<Move> moves;
+  const TrajectorySegment* down = a.segment("slice-down");
+  for (const TrajectorySegment& s : a.segments) {
+    if (s.label == "slice-down") continue;
+    if (s.label == "slice-up" && down) {
+      for (size_t k = 0; k < s.poses.size(); ++k) {
+        moves.push_back({s.arm, "slice-up", {s.poses[k]}, k == 0});
+        moves.push_back({s.arm, "slice-down", {down->poses[k], s.poses[k]}, false});
+      }
+      continue;
+    }
+    moves.push_back({s.arm, s.label, s.poses, s.label.find("pre-") != std::string::npos || s.label == "approach"});
+  }
+  return moves;
+}
+
+/// Projection: the alternative's motions can be made at this torso height: IK for every pose,
+/// straight legs without joint jumps, and the moving arm free of collisions its mode forbids
+/// at every step. The robot is put back as it was.
 bool reachable(const ResolvedAction& a, SimulatedRobot& robot, double torso) {
   World& w = robot.world();
   const RobotState start = w.robot_state();
@@ -70,25 +99,34 @@ bool reachable(const ResolvedAction& a, SimulatedRobot& robot, double torso) {
   const JointPositions park = w.default_robot_state().joints;
   bool ok = true;
   bool holding = false;  // the other hand holds the food (between "hold" and "release")
-  for (const TrajectorySegment& s : a.segments) {
-    holding = (holding || s.label == "hold") && s.label != "release";
-    // As executed: an arm starts a free move ("pre-...") from its park posture, and so does the
-    // other arm unless it holds the food.
-    if (s.label.find("pre-") != std::string::npos) {
+  for (const Move& m : planned_moves(a)) {
+    holding = (holding || m.label == "hold") && m.label != "release";
+    // As executed: an arm starts a free move into a "pre-" pose from its park posture, and so
+    // does the other arm unless it holds the food.
+    if (m.label.find("pre-") != std::string::npos) {
       for (Arm arm : {Arm::Left, Arm::Right})
-        if (arm == s.arm || !holding) robot.ik().arm(arm).insert(robot.ik().arm(arm).extract(park), &q);
+        if (arm == m.arm || !holding) robot.ik().arm(arm).insert(robot.ik().arm(arm).extract(park), &q);
     }
-    BodyIkOptions options;
-    options.accept = robot.collision_free(s.arm, projection_mode(s.label));
-    for (const Pose& p : s.poses) {
-      const std::optional<JointPositions> solved = robot.ik().solve(s.arm, base_inv * p, q, options);
+    ArmMotionOptions options;
+    options.ik.accept = robot.collision_free(m.arm, projection_mode(m.label));
+    std::vector<Pose> straight_poses;
+    for (const Pose& p : m.poses) straight_poses.push_back(base_inv * p);
+    if (m.free_first) {
+      const std::optional<JointPositions> solved = robot.ik().solve(m.arm, straight_poses.front(), q, options.ik);
       if (!solved) {
         ok = false;
         break;
       }
       q = *solved;
+      straight_poses.erase(straight_poses.begin());
     }
-    if (!ok) break;
+    if (straight_poses.empty()) continue;
+    try {
+      q = plan_arm_motion(robot.ik(), m.arm, q, straight_poses, options).path.back();
+    } catch (const Failure&) {
+      ok = false;
+      break;
+    }
   }
   w.set_robot_state(start);
   return ok;
@@ -198,11 +236,11 @@ bool put_back(SimulatedRobot& robot, Context& ctx, const std::string& object, Ar
   if (from == ctx.picked_from.end()) return false;
   World& w = robot.world();
   const Pose gripper_T_object = w.link_pose(tool_frame(arm)).inverse() * w.object_pose(object);
-  Pose place = from->second * gripper_T_object.inverse();
+  const Pose back_in_place = from->second * gripper_T_object.inverse();
+  Pose place = back_in_place, above = back_in_place, retreat = back_in_place;
   place.translation().z() += kPlaceDrop;  // let it drop the last millimetres onto the surface
-  Pose above = place, retreat = place;
   above.translation().z() += m.lift;
-  retreat.translation() -= place.linear().col(0) * m.pregrasp;
+  retreat.translation() -= back_in_place.linear().col(0) * m.pregrasp;  // as resolved
   robot.move_arm(arm, {above}, free_move("pre-place " + object, CollisionMode::AllowAttached));
   robot.move_arm(arm, {place}, straight("place " + object, CollisionMode::AllowAttached));
   robot.open_gripper(arm, std::min(m.opening, 0.09));
@@ -263,16 +301,17 @@ nlohmann::json cut(SimulatedRobot& robot, EpisodeLog& log, Context& ctx, const R
   double food_moved = 0;
   for (size_t k = 0; k < up.size(); ++k) {
     const std::string n = fmt::format("slice {}/{}", k + 1, up.size());
+    // Stricter than the thesis' allow-all: only the knife may touch (the food and the board).
     robot.move_arm(arm, {up[k]}, k == 0 ? free_move("approaching " + n, CollisionMode::AllowAttached)
-                                          : straight("approaching " + n, CollisionMode::AllowAll));
-    robot.move_arm(arm, {down[k]}, straight("slicing " + n, CollisionMode::AllowAll));
+                                          : straight("approaching " + n, CollisionMode::AllowAttached));
+    robot.move_arm(arm, {down[k]}, straight("slicing " + n, CollisionMode::AllowAttached));
     const bool knife_in_hand = attached_to(w, a.tool, arm);
     const bool at_pose = translation_distance(w.link_pose(tool_frame(arm)), down[k]) < 1e-3;
     if (knife_in_hand && at_pose) ++reached;
     food_moved = std::max(food_moved, translation_distance(w.object_pose(a.object), food_start));
     log.record("event", robot.time(), {{"event", "slice"}, {"slice", k + 1}, {"knife_in_hand", knife_in_hand},
                                        {"at_pose", at_pose}, {"food_moved_m", std::round(food_moved * 1e6) / 1e6}});
-    robot.move_arm(arm, {up[k]}, straight("retracting " + n, CollisionMode::AllowAll));
+    robot.move_arm(arm, {up[k]}, straight("retracting " + n, CollisionMode::AllowAttached));
   }
   // Let go of the food first, so that the knife can go back across the table.
   robot.open_gripper(holder, std::max(a.hold_opening, 0.05));

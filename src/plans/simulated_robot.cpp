@@ -97,7 +97,20 @@ std::vector<JointPositions> SimulatedRobot::plan_route(Arm arm, const std::vecto
   straight_legs.ik.accept = collision_free(arm, request.collision);
   if (request.straight) {
     *legs = root_T_tips.size();
-    return plan_arm_motion(ik_, arm, start, root_T_tips, straight_legs).path;
+    try {
+      return plan_arm_motion(ik_, arm, start, root_T_tips, straight_legs).path;
+    } catch (const Failure& f) {
+      // Say what blocks it when the pose is reachable but only through a collision.
+      ArmMotionOptions plain;
+      std::optional<CollisionPair> hit;
+      try {
+        hit = first_collision(plan_arm_motion(ik_, arm, start, root_T_tips, plain).path, arm, request.collision);
+      } catch (const Failure&) {
+      }
+      if (!hit) throw;
+      throw Failure(f.kind(), fmt::format("{} ({} arm): {}; the way there collides: {} vs {} ({} mode)", request.label, arm_name(arm),
+                                          f.what(), hit->a, hit->b, collision_mode_name(request.collision)));
+    }
   }
   // Free-space move: straight in joint space, or, if that collides, up from here, across high
   // and straight down onto the first pose.
@@ -197,8 +210,12 @@ std::string SimulatedRobot::close_gripper(Arm arm, double effort) {
     if (!o.attached_to.empty()) continue;
     // Between the fingers: the tool frame's point lies in the object's box, and the object's
     // width across the fingers fits the current opening.
-    const Vec3 local = o.pose.inverse() * tool.translation();
-    const double outside = (local.cwiseAbs() - o.size / 2).maxCoeff();
+    // How far the object's box is from the line between the finger pads (0: it crosses it).
+    double outside = INFINITY;
+    for (int i = -4; i <= 4; ++i) {
+      const Vec3 local = o.pose.inverse() * (tool.translation() + across * (opening / 2 * i / 4));
+      outside = std::min(outside, (local.cwiseAbs() - o.size / 2).maxCoeff());
+    }
     const double width = (o.pose.linear().transpose() * across).cwiseAbs().dot(o.size);
     if (outside < nearest_distance) {
       nearest_distance = outside;

@@ -17,6 +17,7 @@ constexpr double kPi = std::numbers::pi;
 constexpr double kGripperMaxOpening = 0.09;  // PR2 (data/robots/pr2.urdf, r_gripper_joint)
 constexpr double kPadReach = 0.01;           // finger pads reach this far past the tool frame
 constexpr double kApproachHeight = 0.10;     // pre-hold / pre-place height over the target (m)
+constexpr double kRimClearance = 0.01;       // an upright source's bottom over the target's rim (m)
 
 Pose base_pose(const World& w) {
   const BasePose& b = w.robot_state().base;
@@ -226,6 +227,7 @@ void resolve_cutting(const Designator& d, const World& w, const Pose& base, Why&
             g.work_size = fsize;
             g.gripper_T_edge = knife_T_tool.inverse() * tm.edge->pose();
             g.tip_away = tip_away;
+            g.lean = tm.edge->lean_deg * kPi / 180;
             g.above = cut.above;
             g.stop = cut.stop;
             for (const TrajectorySegment& seg : slicing_trajectory(g, plan, arm)) a.segments.push_back(seg);
@@ -347,7 +349,10 @@ void resolve_pouring(const Designator& d, const World& w, const Pose& base, Why&
           }
           PourGeometry g;
           g.map_T_target_work = tw;
+          // The knowledge's lip height, raised so that the upright source clears the target's rim.
           g.lip_offset = target_m.pour->lip.at(side_name);
+          const Vec3 target_extent = work_size(target.pose, target.size, tw);
+          g.lip_offset.z() = std::max(g.lip_offset.z(), target_extent.z() / 2 + source.size.z() + kRimClearance);
           g.gripper_T_source = held ? *held : map_T_grasp.inverse() * source.pose;
           g.work_R_gripper = held ? tw.linear().transpose() * map_T_grasp.linear() : sw.linear().transpose() * map_T_grasp.linear();
           g.source_size = source.size;

@@ -85,7 +85,7 @@ CutPlan plan_cuts(const CutRequest& request, Arm holding_arm) {
 
 Pose edge_target(const SliceGeometry& g, double y, double z) {
   const Vec3 x(g.tip_away ? 1.0 : -1.0, 0, 0);
-  return g.map_T_work * frame_from_xz(Vec3(0, y, z), x, Vec3::UnitZ());
+  return g.map_T_work * frame_from_xz(Vec3(0, y, z), x, Vec3::UnitZ()) * Eigen::AngleAxisd(-g.lean, Vec3::UnitX());
 }
 
 std::vector<TrajectorySegment> slicing_trajectory(const SliceGeometry& g, const CutPlan& plan, Arm arm) {

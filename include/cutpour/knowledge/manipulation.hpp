@@ -55,6 +55,9 @@ struct EdgeSpec {
   Vec3 position = Vec3::Zero();
   Vec3 along = Vec3::UnitX();
   Vec3 spine = Vec3::UnitY();
+  /// How far the blade leans from vertical while cutting (deg), so that the hand holding the
+  /// handle stays above the surface under the food.
+  double lean_deg = 0.0;
   Pose pose() const;
 };
 

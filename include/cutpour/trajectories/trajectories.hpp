@@ -67,6 +67,7 @@ struct SliceGeometry {
   Vec3 work_size;             ///< food extents along the work axes
   Pose gripper_T_edge;        ///< the knife's cutting-edge frame in the cutting gripper's frame
   bool tip_away = true;       ///< blade tip pointing away from the robot (else toward it)
+  double lean = 0.0;          ///< blade lean from vertical (rad), the spine toward the hand's side
   double above = 0.03;        ///< edge height over the top at slice-up (m)
   double stop = 0.003;        ///< edge height over the bottom at slice-down (m)
 };
@@ -74,7 +75,7 @@ struct SliceGeometry {
 std::vector<TrajectorySegment> slicing_trajectory(const SliceGeometry& g, const CutPlan& plan, Arm arm);
 
 /// The edge frame a slice targets: x along the blade (toward its tip), z from the edge up to the
-/// spine, at work-frame point (0, y, z).
+/// spine (leaning by g.lean about x, the hand's side up), at work-frame point (0, y, z).
 Pose edge_target(const SliceGeometry& g, double y, double z);
 
 /// Pouring: where the lip of the held source goes and how it turns.
