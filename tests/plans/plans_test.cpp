@@ -1,0 +1,134 @@
+#include "cutpour/plans/plans.hpp"
+
+#include <gtest/gtest.h>
+
+#include "cutpour/designators/sexpr.hpp"
+#include "cutpour/errors.hpp"
+#include "world/world_fixture.hpp"
+
+namespace cutpour {
+namespace {
+
+using test::load_scene;
+
+struct Episode {
+  Outcome outcome;
+  std::vector<std::string> lines;
+};
+
+Episode run(World& w, const std::string& designator) {
+  Episode e;
+  EpisodeLog log([&](const std::string& line) { e.lines.push_back(line); });
+  SimulatedRobot robot(w, log);
+  e.outcome = perform(parse_sexpr(designator), robot, log);
+  return e;
+}
+
+int count_events(const Episode& e, const std::string& event) {
+  int n = 0;
+  for (const std::string& l : e.lines) n += nlohmann::json::parse(l).value("event", "") == event;
+  return n;
+}
+
+TEST(Plans, CuttingBreadAtTheSink) {
+  World w = load_scene("cut-bread-sink");
+  w.settle();
+  const Pose knife_before = w.object_pose("big-knife-1");
+  const Pose bread_before = w.object_pose("bread-1");
+  const Episode e = run(w, "(an action (type cutting) (object (an object (type bread))))");
+  ASSERT_TRUE(e.outcome.success) << e.outcome.detail;
+  const ResolvedAction& a = *e.outcome.action;
+  EXPECT_EQ(e.outcome.checks["slices_reached"], a.slice_count);
+  EXPECT_EQ(count_events(e, "slice"), a.slice_count);
+  // The food never moved; the knife is back where it lay (dropped from 5 mm), both hands free.
+  EXPECT_LT(translation_distance(w.object_pose("bread-1"), bread_before), 1e-3);
+  EXPECT_LT(translation_distance(w.object_pose("big-knife-1"), knife_before), 0.01);
+  EXPECT_EQ(w.object("big-knife-1").supported_by, "sink-counter");
+  EXPECT_TRUE(w.attachments().empty());
+  EXPECT_GT(e.outcome.sim_time, 5.0);
+}
+
+TEST(Plans, CuttingWithTheLeftHandHoldsWithTheRight) {
+  World w = load_scene("cut-weisswurst-island");
+  w.settle();
+  const Episode e = run(w, "(an action (type cutting) (object (an object (type weisswurst))) (arm left))");
+  ASSERT_TRUE(e.outcome.success) << e.outcome.detail;
+  EXPECT_EQ(e.outcome.action->holding_arm, Arm::Right);
+  EXPECT_EQ(e.outcome.action->hold, "grasp");
+  EXPECT_EQ(e.outcome.checks["slices_reached"], e.outcome.checks["slices_planned"]);
+}
+
+TEST(Plans, PouringFromTheBottleReachesTheAngleOverTheCup) {
+  World w = load_scene("pour-island");
+  w.settle();
+  const Episode e = run(w, "(an action (type pouring) (object (an object (type cup) (name cup-2))) "
+                           "(source (an object (type bottle))) (side front))");
+  ASSERT_TRUE(e.outcome.success) << e.outcome.detail;
+  EXPECT_GE(e.outcome.checks["tilt_reached_deg"].get<double>(), 98.0);
+  EXPECT_TRUE(e.outcome.checks["lip_over_target"].get<bool>());
+  EXPECT_EQ(count_events(e, "tilted"), 1);
+  // The bottle is back, upright, on the island.
+  EXPECT_GT(w.object_pose("bottle-1").linear().col(2).z(), 0.99);
+  EXPECT_EQ(w.object("bottle-1").supported_by, "kitchen-island");
+}
+
+TEST(Plans, SameSceneSameLog) {
+  std::vector<std::string> first;
+  for (int i = 0; i < 2; ++i) {
+    World w = load_scene("pour-sink");
+    w.settle();
+    const Episode e = run(w, "(an action (type pouring) (object (an object (type cup) (name cup-2))) (side left))");
+    EXPECT_TRUE(e.outcome.success);
+    if (i == 0) first = e.lines;
+    else EXPECT_EQ(e.lines, first);
+  }
+}
+
+TEST(Plans, AMissingKnifeFailsByNameAndTheLogKeepsIt) {
+  World w = load_scene("cut-bread-sink");
+  w.remove_object("big-knife-1");
+  w.settle();
+  const Episode e = run(w, "(an action (type cutting) (object (an object (type bread))))");
+  EXPECT_FALSE(e.outcome.success);
+  EXPECT_EQ(e.outcome.failure, "no-suitable-tool");
+  EXPECT_EQ(nlohmann::json::parse(e.lines.front())["event"], "start");
+  EXPECT_EQ(nlohmann::json::parse(e.lines.back())["failure"], "no-suitable-tool");
+}
+
+TEST(Plans, FoodOutOfReachFromEveryBasePoseFails) {
+  World w = test::scene_from_text(
+      "robot: {base: {x: 0.73, y: 0.6, yaw: 0.0}}\n"
+      "objects:\n"
+      "  - {name: bread-1, type: bread, position: [1.80, -0.20], yaw: 1.5707963}\n"
+      "  - {name: big-knife-1, type: big-knife, position: [1.75, 1.25], yaw: 1.5707963}\n");
+  w.settle();
+  const Episode e = run(w, "(an action (type cutting) (object (an object (type bread))))");
+  EXPECT_FALSE(e.outcome.success);
+  EXPECT_EQ(e.outcome.failure, "object-unreachable");
+}
+
+TEST(Plans, BothHandsBusyIsNoFreeHand) {
+  World w = load_scene("pour-sink");
+  w.settle();
+  w.attach("cup-1", "l_gripper_tool_frame");
+  w.attach("bottle-1", "r_gripper_tool_frame");
+  const Episode e = run(w, "(an action (type picking-up) (object (an object (type cup) (name cup-2))))");
+  EXPECT_EQ(e.outcome.failure, "no-free-hand");
+}
+
+TEST(Plans, ClosingOnNothingIsGripperClosedCompletely) {
+  World w = load_scene("pour-sink");
+  w.settle();
+  EpisodeLog log;
+  SimulatedRobot robot(w, log);
+  robot.open_gripper(Arm::Right, 0.09);
+  try {
+    robot.close_gripper(Arm::Right, 50);
+    FAIL();
+  } catch (const Failure& f) {
+    EXPECT_EQ(f.kind(), FailureKind::GripperClosedCompletely);
+  }
+}
+
+}  // namespace
+}  // namespace cutpour
