@@ -28,6 +28,15 @@ Pose make_pose(const Vec3& xyz, const Quat& q) {
 
 Pose planar_pose(double x, double y, double yaw) { return make_pose(Vec3(x, y, 0), Vec3(0, 0, yaw)); }
 
+Pose frame_from_xz(const Vec3& origin, const Vec3& x, const Vec3& z) {
+  Pose p = Pose::Identity();
+  p.linear().col(0) = x.normalized();
+  p.linear().col(2) = z.normalized();
+  p.linear().col(1) = p.linear().col(2).cross(p.linear().col(0));
+  p.translation() = origin;
+  return p;
+}
+
 Vec3 rpy_of(const Mat3& r) {
   // R = Rz(yaw) Ry(pitch) Rx(roll)
   const double pitch = std::asin(std::clamp(-r(2, 0), -1.0, 1.0));

@@ -12,15 +12,6 @@ namespace {
 
 constexpr double kMaxOffset = 2.0;  // metres: nothing a gripper reaches is further from an object
 
-Pose pose_from_axes(const Vec3& origin, const Vec3& x, const Vec3& z) {
-  Pose p = Pose::Identity();
-  p.linear().col(0) = x.normalized();
-  p.linear().col(2) = z.normalized();
-  p.linear().col(1) = p.linear().col(2).cross(p.linear().col(0));
-  p.translation() = origin;
-  return p;
-}
-
 /// Two unit-length, orthogonal axis vectors or an error at `node`.
 void require_axes(const YamlInput& in, const YAML::Node& node, const Vec3& x, const Vec3& z) {
   if (x.norm() < 1e-9 || z.norm() < 1e-9 || std::abs(x.normalized().dot(z.normalized())) > 1e-6)
@@ -43,8 +34,8 @@ GraspSpec read_grasp(const YamlInput& in, const std::string& name, const YAML::N
 
 }  // namespace
 
-Pose GraspSpec::pose() const { return pose_from_axes(position, approach, up); }
-Pose EdgeSpec::pose() const { return pose_from_axes(position, along, spine); }
+Pose GraspSpec::pose() const { return frame_from_xz(position, approach, up); }
+Pose EdgeSpec::pose() const { return frame_from_xz(position, along, spine); }
 
 const GraspSpec* Manipulation::grasp(const std::string& name) const {
   for (const GraspSpec& g : grasps)

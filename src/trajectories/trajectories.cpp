@@ -11,15 +11,6 @@ namespace {
 
 Vec3 horizontal(const Vec3& v) { return Vec3(v.x(), v.y(), 0); }
 
-Pose frame_from_xz(const Vec3& origin, const Vec3& x, const Vec3& z) {
-  Pose p = Pose::Identity();
-  p.linear().col(0) = x.normalized();
-  p.linear().col(2) = z.normalized();
-  p.linear().col(1) = p.linear().col(2).cross(p.linear().col(0));
-  p.translation() = origin;
-  return p;
-}
-
 /// The pose turned by `angle` about the axis through `point` along `axis` (map).
 Pose turned_about(const Pose& pose, const Vec3& point, const Vec3& axis, double angle) {
   const Pose turn = Eigen::Translation3d(point) * Eigen::AngleAxisd(angle, axis.normalized()) *
@@ -171,11 +162,7 @@ Mat3 gripper_orientation(const Vec3& approach_x, const Vec3& up_z) {
     throw InputError(fmt::format("gripper orientation: x ({}, {}, {}) and z ({}, {}, {}) must be orthogonal",
                                  approach_x.x(), approach_x.y(), approach_x.z(), up_z.x(), up_z.y(), up_z.z()));
   }
-  Mat3 r;
-  r.col(0) = approach_x.normalized();
-  r.col(2) = up_z.normalized();
-  r.col(1) = r.col(2).cross(r.col(0));
-  return r;
+  return frame_from_xz(Vec3::Zero(), approach_x, up_z).linear();
 }
 
 }  // namespace cutpour

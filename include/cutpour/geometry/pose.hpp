@@ -20,6 +20,10 @@ Pose make_pose(const Vec3& xyz, const Quat& q);
 /// Pose from x, y and yaw about z: a planar pose such as a robot base.
 Pose planar_pose(double x, double y, double yaw);
 
+/// The frame at `origin` whose x axis is along `x` and z along `z` (normalised; y = z x x).
+/// The caller makes sure x and z are orthogonal and non-zero.
+Pose frame_from_xz(const Vec3& origin, const Vec3& x, const Vec3& z);
+
 /// Roll-pitch-yaw of a rotation (URDF convention), roll and yaw in (-pi, pi].
 Vec3 rpy_of(const Mat3& r);
 /// Yaw of a pose's x axis projected onto the xy plane.
