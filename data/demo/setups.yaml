@@ -1,0 +1,99 @@
+# The thesis' chapter 6 evaluation: 24 setups (docs/results.md). Scenes are relative to the
+# data directory. Cutting names the knife's arm; pouring leaves the arm to the reasoning.
+setups:
+  - name: cut-bread-island-right
+    location: island
+    scene: scenes/cut-bread-island.yaml
+    designator: (an action (type cutting) (object (an object (type bread))) (arm right))
+  - name: cut-bread-island-left
+    location: island
+    scene: scenes/cut-bread-island.yaml
+    designator: (an action (type cutting) (object (an object (type bread))) (arm left))
+  - name: cut-bread-sink-right
+    location: sink
+    scene: scenes/cut-bread-sink.yaml
+    designator: (an action (type cutting) (object (an object (type bread))) (arm right))
+  - name: cut-bread-sink-left
+    location: sink
+    scene: scenes/cut-bread-sink.yaml
+    designator: (an action (type cutting) (object (an object (type bread))) (arm left))
+  - name: cut-weisswurst-island-right
+    location: island
+    scene: scenes/cut-weisswurst-island.yaml
+    designator: (an action (type cutting) (object (an object (type weisswurst))) (arm right))
+  - name: cut-weisswurst-island-left
+    location: island
+    scene: scenes/cut-weisswurst-island.yaml
+    designator: (an action (type cutting) (object (an object (type weisswurst))) (arm left))
+  - name: cut-weisswurst-sink-right
+    location: sink
+    scene: scenes/cut-weisswurst-sink.yaml
+    designator: (an action (type cutting) (object (an object (type weisswurst))) (arm right))
+  - name: cut-weisswurst-sink-left
+    location: sink
+    scene: scenes/cut-weisswurst-sink.yaml
+    designator: (an action (type cutting) (object (an object (type weisswurst))) (arm left))
+  - name: pour-cup-island-front
+    location: island
+    scene: scenes/pour-island.yaml
+    designator: (an action (type pouring) (object (an object (type cup) (name cup-2))) (source (an object (type cup) (name cup-1))) (side front))
+  - name: pour-cup-island-back
+    location: island
+    scene: scenes/pour-island.yaml
+    designator: (an action (type pouring) (object (an object (type cup) (name cup-2))) (source (an object (type cup) (name cup-1))) (side back))
+  - name: pour-cup-island-left
+    location: island
+    scene: scenes/pour-island.yaml
+    designator: (an action (type pouring) (object (an object (type cup) (name cup-2))) (source (an object (type cup) (name cup-1))) (side left))
+  - name: pour-cup-island-right
+    location: island
+    scene: scenes/pour-island.yaml
+    designator: (an action (type pouring) (object (an object (type cup) (name cup-2))) (source (an object (type cup) (name cup-1))) (side right))
+  - name: pour-cup-sink-front
+    location: sink
+    scene: scenes/pour-sink.yaml
+    designator: (an action (type pouring) (object (an object (type cup) (name cup-2))) (source (an object (type cup) (name cup-1))) (side front))
+  - name: pour-cup-sink-back
+    location: sink
+    scene: scenes/pour-sink.yaml
+    designator: (an action (type pouring) (object (an object (type cup) (name cup-2))) (source (an object (type cup) (name cup-1))) (side back))
+  - name: pour-cup-sink-left
+    location: sink
+    scene: scenes/pour-sink.yaml
+    designator: (an action (type pouring) (object (an object (type cup) (name cup-2))) (source (an object (type cup) (name cup-1))) (side left))
+  - name: pour-cup-sink-right
+    location: sink
+    scene: scenes/pour-sink.yaml
+    designator: (an action (type pouring) (object (an object (type cup) (name cup-2))) (source (an object (type cup) (name cup-1))) (side right))
+  - name: pour-bottle-island-front
+    location: island
+    scene: scenes/pour-island.yaml
+    designator: (an action (type pouring) (object (an object (type cup) (name cup-2))) (source (an object (type bottle))) (side front))
+  - name: pour-bottle-island-back
+    location: island
+    scene: scenes/pour-island.yaml
+    designator: (an action (type pouring) (object (an object (type cup) (name cup-2))) (source (an object (type bottle))) (side back))
+  - name: pour-bottle-island-left
+    location: island
+    scene: scenes/pour-island.yaml
+    designator: (an action (type pouring) (object (an object (type cup) (name cup-2))) (source (an object (type bottle))) (side left))
+  - name: pour-bottle-island-right
+    location: island
+    scene: scenes/pour-island.yaml
+    designator: (an action (type pouring) (object (an object (type cup) (name cup-2))) (source (an object (type bottle))) (side right))
+  - name: pour-bottle-sink-front
+    location: sink
+    scene: scenes/pour-sink.yaml
+    designator: (an action (type pouring) (object (an object (type cup) (name cup-2))) (source (an object (type bottle))) (side front))
+  - name: pour-bottle-sink-back
+    location: sink
+    scene: scenes/pour-sink.yaml
+    designator: (an action (type pouring) (object (an object (type cup) (name cup-2))) (source (an object (type bottle))) (side back))
+  - name: pour-bottle-sink-left
+    location: sink
+    scene: scenes/pour-sink.yaml
+    designator: (an action (type pouring) (object (an object (type cup) (name cup-2))) (source (an object (type bottle))) (side left))
+  - name: pour-bottle-sink-right
+    location: sink
+    scene: scenes/pour-sink.yaml
+    designator: (an action (type pouring) (object (an object (type cup) (name cup-2))) (source (an object (type bottle))) (side right))

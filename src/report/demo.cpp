@@ -1,0 +1,143 @@
+#include "cutpour/report/demo.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <set>
+
+#include <fmt/format.h>
+
+#include "cutpour/designators/parse.hpp"
+#include "cutpour/designators/schema.hpp"
+#include "cutpour/errors.hpp"
+#include "cutpour/world/world_files.hpp"
+#include "cutpour/yaml_input.hpp"
+
+namespace cutpour {
+namespace {
+
+/// The field `key` of a setup entry; a missing one is reported at the entry's line.
+std::string field(const YamlInput& in, const YAML::Node& entry, const char* key) {
+  const YAML::Node node = entry[key];
+  if (!node.IsDefined() || node.IsNull()) in.fail(entry, fmt::format("setup is missing '{}'", key));
+  return in.string(node, key);
+}
+
+double round_to(double value, double step) {
+  return std::round(value / step) * step;
+}
+
+/// Creates `path` and its parents. @throws InputError naming it if that fails.
+std::string make_directory(const std::string& path) {
+  std::error_code ec;
+  std::filesystem::create_directories(path, ec);
+  if (ec) throw InputError(fmt::format("{}: cannot create the directory: {}", path, ec.message()));
+  return path;
+}
+
+DemoSetup read_setup(const YamlInput& in, const YAML::Node& entry, const std::string& data_root) {
+  in.require_map(entry, "setup", {"name", "location", "scene", "designator"});
+  const std::string name = field(in, entry, "name");
+  const std::string location = field(in, entry, "location");
+  if (location != "island" && location != "sink")
+    in.fail(entry["location"], fmt::format("location must be island or sink, got '{}'", location));
+  const std::string scene = (std::filesystem::path(data_root) / field(in, entry, "scene")).string();
+  if (!std::filesystem::is_regular_file(scene))
+    in.fail(entry["scene"], fmt::format("scene file {} does not exist", scene));
+  const std::string text = field(in, entry, "designator");
+  try {
+    return {name, location, scene, validate(parse_designator(text))};
+  } catch (const InputError& e) {
+    in.fail(entry["designator"], e.what());
+  }
+}
+
+std::vector<DemoSetup> read_setups(const YamlInput& in, const std::string& data_root) {
+  in.require_map(in.root(), "setups file", {"setups"});
+  const YAML::Node list = in.root()["setups"];
+  if (!list.IsDefined()) in.fail(in.root(), "setups file is missing 'setups'");
+  in.require_sequence(list, "setups");
+  std::vector<DemoSetup> setups;
+  std::set<std::string> names;
+  for (const YAML::Node& entry : list) {
+    DemoSetup s = read_setup(in, entry, data_root);
+    if (!names.insert(s.name).second)
+      in.fail(entry["name"], fmt::format("duplicate setup name '{}'", s.name));
+    setups.push_back(std::move(s));
+  }
+  if (setups.empty()) in.fail(list, "setups is empty");
+  return setups;
+}
+
+}  // namespace
+
+std::vector<DemoSetup> read_demo_setups(const std::string& text, const std::string& source,
+                                        const std::string& data_root) {
+  return read_setups(YamlInput(text, source), data_root);
+}
+
+std::vector<DemoSetup> load_demo_setups(const std::string& path, const std::string& data_root) {
+  return read_setups(YamlInput::from_file(path), data_root);
+}
+
+std::vector<DemoSetup> select_demo_setups(const std::vector<DemoSetup>& setups,
+                                          const std::vector<std::string>& names) {
+  for (const std::string& name : names) {
+    bool known = false;
+    for (const DemoSetup& s : setups) known = known || s.name == name;
+    if (!known) throw InputError(fmt::format("--only {}: no setup has this name", name));
+  }
+  std::vector<DemoSetup> selected;
+  for (const DemoSetup& s : setups)
+    if (names.empty() || std::find(names.begin(), names.end(), s.name) != names.end())
+      selected.push_back(s);
+  return selected;
+}
+
+nlohmann::json DemoResult::to_json() const {
+  nlohmann::json j = outcome.to_json();
+  j["name"] = setup.name;
+  j["location"] = setup.location;
+  j["wall_time_s"] = round_to(wall_time_s, 1e-4);
+  return j;
+}
+
+DemoResult run_setup(const DemoSetup& setup, const std::string& out_dir, const std::string& robot) {
+  const auto start = std::chrono::steady_clock::now();
+  EpisodeLog::Sink sink;
+  if (!out_dir.empty())
+    sink = file_sink(make_directory(out_dir + "/" + setup.name) + "/episode.jsonl");
+  EpisodeLog log(sink);
+  WorldFiles files;
+  files.scene = setup.scene;
+  files.robot = robot;
+  World world = load_world(files);
+  SimulatedRobot simulated(world, log);
+  DemoResult r{setup, perform(setup.designator, simulated, log), 0};
+  r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return r;
+}
+
+nlohmann::json demo_report(const std::vector<DemoResult>& results) {
+  nlohmann::json setups = nlohmann::json::array();
+  nlohmann::json failed = nlohmann::json::array();
+  double wall = 0, sim = 0;
+  for (const DemoResult& r : results) {
+    setups.push_back(r.to_json());
+    if (!r.outcome.success) failed.push_back(r.setup.name);
+    wall += r.wall_time_s;
+    sim += r.outcome.sim_time;
+  }
+  const nlohmann::json summary = {
+      {"setups", results.size()},
+      {"succeeded", results.size() - failed.size()},
+      {"failed", failed},
+      {"wall_time_s", round_to(wall, 1e-4)},
+      {"sim_time_s", round_to(sim, 1e-3)},
+      {"real_time_factor",
+       wall > 0 ? nlohmann::json(round_to(sim / wall, 0.1)) : nlohmann::json()}};
+  return {{"setups", setups}, {"summary", summary}};
+}
+
+}  // namespace cutpour
