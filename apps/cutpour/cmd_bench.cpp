@@ -1,4 +1,5 @@
-// `cutpour bench ik`: benchmarks print JSON numbers; speed targets are checked from them.
+// `cutpour bench ik` and `cutpour bench resolve`: benchmarks print JSON numbers; speed targets are
+// checked from them.
 #include <iostream>
 
 #include <fmt/format.h>
@@ -6,6 +7,7 @@
 #include "command.hpp"
 #include "cutpour/robot/robot_model.hpp"
 #include "ik_bench.hpp"
+#include "resolve_bench.hpp"
 
 namespace cutpour::cli {
 namespace {
@@ -29,10 +31,26 @@ int print_ik_bench(const Globals& g, const bench::IkBenchOptions& options, bool 
   return 0;
 }
 
+int print_resolve_bench(const Globals& g, bench::ResolveBenchOptions options, bool json) {
+  options.robot = g.robot_path;
+  const nlohmann::json r = bench::run_resolve_bench(options);
+  if (json) {
+    std::cout << r.dump(2) << "\n";
+    return 0;
+  }
+  std::cout << fmt::format(
+      "resolve benchmark, bread cutting at the sink, {} samples, {} alternatives\n"
+      "  median {:.1f} us  mean {:.1f} us  p95 {:.1f} us\n",
+      r["samples"].get<int>(), r["alternatives"].get<int>(), r["median_us"].get<double>(),
+      r["mean_us"].get<double>(), r["p95_us"].get<double>());
+  return 0;
+}
+
 const bool registered = register_command([](CLI::App& app, CLI::App*& sub) -> Runner {
   sub = app.add_subcommand("bench", "benchmarks that print numbers (JSON with --json)");
   sub->require_subcommand(1);
-  CLI::App* ik = sub->add_subcommand("ik", "analytic IK against KDL on the same poses (TRAC-IK method)");
+  CLI::App* ik =
+      sub->add_subcommand("ik", "analytic IK against KDL on the same poses (TRAC-IK method)");
   auto options = std::make_shared<bench::IkBenchOptions>();
   auto json = std::make_shared<bool>(false);
   auto no_kdl = std::make_shared<bool>(false);
@@ -40,7 +58,14 @@ const bool registered = register_command([](CLI::App& app, CLI::App*& sub) -> Ru
   ik->add_option("--seed", options->seed, "random seed")->capture_default_str();
   ik->add_flag("--no-kdl", *no_kdl, "skip the KDL baseline");
   ik->add_flag("--json", *json, "print JSON");
+  CLI::App* res = sub->add_subcommand(
+      "resolve", "resolving the bread cutting designator at the sink, trajectories included");
+  auto resolve_options = std::make_shared<bench::ResolveBenchOptions>();
+  res->add_option("--samples", resolve_options->samples, "number of resolves")
+      ->capture_default_str();
+  res->add_flag("--json", *json, "print JSON");
   return [=](const Globals& g) {
+    if (res->parsed()) return print_resolve_bench(g, *resolve_options, *json);
     if (ik->parsed()) {
       options->run_kdl = !*no_kdl;
       return print_ik_bench(g, *options, *json);
