@@ -1,0 +1,113 @@
+// `cutpour perform` and `cutpour demo` end to end: success judged from the world, the episode
+// log on disk, determinism, and the demo's report.
+#include <cmath>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "e2e_data.hpp"
+
+namespace cutpour {
+namespace {
+
+using namespace testing;
+
+const std::string kCutBreadRight =
+    "(an action (type cutting) (object (an object (type bread))) (arm right))";
+
+CliResult perform_cli(const std::string& scene, const std::string& designator,
+                      const std::string& out_dir) {
+  return run_cli("perform --json --scene " + shell_quote(scene) + " " + shell_quote(designator) +
+                 " --out " + shell_quote(out_dir));
+}
+
+TEST(CliPerform, CuttingAtTheSinkSucceedsAndLogsTheEpisode) {
+  const TempDir dir("perform_cut");
+  const CliResult r = perform_cli(shipped_scene("cut-bread-sink"), kCutBreadRight, dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["success"], true);
+  EXPECT_TRUE(j["failure"].is_null());
+  EXPECT_GE(j["slices_planned"].get<int>(), 1);
+  EXPECT_EQ(j["checks"]["slices_reached"], j["slices_planned"]);
+  const std::vector<std::string> lines = read_lines(dir / "episode.jsonl");
+  ASSERT_GE(lines.size(), 2u);
+  const nlohmann::json first = nlohmann::json::parse(lines.front());
+  const nlohmann::json last = nlohmann::json::parse(lines.back());
+  EXPECT_EQ(first["event"], "start");
+  EXPECT_EQ(first["seq"], 0);
+  EXPECT_EQ(last["event"], "end");
+  EXPECT_EQ(last["success"], true);
+  EXPECT_EQ(last["seq"].get<size_t>(), lines.size() - 1);
+}
+
+TEST(CliPerform, SameInputGivesByteIdenticalEpisodeLogs) {
+  const TempDir a("perform_det_a"), b("perform_det_b");
+  ASSERT_EQ(perform_cli(shipped_scene("cut-bread-sink"), kCutBreadRight, a.path()).exit_code, 0);
+  ASSERT_EQ(perform_cli(shipped_scene("cut-bread-sink"), kCutBreadRight, b.path()).exit_code, 0);
+  const std::string log = read_text(a / "episode.jsonl");
+  EXPECT_GT(log.size(), 1000u);
+  EXPECT_EQ(log, read_text(b / "episode.jsonl"));
+}
+
+TEST(CliPerform, FailureExitsOneAndIsLogged) {
+  const TempDir dir("perform_fail");
+  const std::string scene = dir.write("bread-only.yaml", bread_at_sink(-M_PI / 2, false));
+  const CliResult r = perform_cli(scene, kCutBread, dir / "out");
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["success"], false);
+  EXPECT_EQ(j["failure"], "no-suitable-tool");
+  const std::vector<std::string> lines = read_lines(dir / "out/episode.jsonl");
+  ASSERT_GE(lines.size(), 3u);
+  EXPECT_EQ(nlohmann::json::parse(lines.front())["event"], "start");
+  bool failure_logged = false;
+  for (const std::string& line : lines) {
+    const nlohmann::json record = nlohmann::json::parse(line);
+    failure_logged =
+        failure_logged || (record["kind"] == "failure" && record["failure"] == "no-suitable-tool");
+  }
+  EXPECT_TRUE(failure_logged);
+  const nlohmann::json last = nlohmann::json::parse(lines.back());
+  EXPECT_EQ(last["event"], "end");
+  EXPECT_EQ(last["failure"], "no-suitable-tool");
+}
+
+TEST(CliDemo, OneSetupWritesItsReportAndEpisode) {
+  const TempDir dir("demo_one");
+  const CliResult r = run_cli("demo --only cut-bread-sink-right --json --out " + dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json printed = nlohmann::json::parse(r.out);
+  const nlohmann::json report = nlohmann::json::parse(read_text(dir / "report.json"));
+  ASSERT_EQ(report["setups"].size(), 1u);
+  const nlohmann::json& s = report["setups"][0];
+  EXPECT_EQ(s["name"], "cut-bread-sink-right");
+  EXPECT_EQ(s["location"], "sink");
+  EXPECT_EQ(s["action"], "cutting");
+  EXPECT_EQ(s["object"], "bread-1");
+  EXPECT_EQ(s["tool"], "big-knife-1");
+  EXPECT_EQ(s["arm"], "right");
+  EXPECT_EQ(s["success"], true);
+  EXPECT_GT(s["wall_time_s"].get<double>(), 0.0);
+  EXPECT_EQ(report["summary"]["setups"], 1);
+  EXPECT_EQ(report["summary"]["succeeded"], 1);
+  EXPECT_EQ(printed["setups"][0]["name"], "cut-bread-sink-right");
+  const std::vector<std::string> episode = read_lines(dir / "cut-bread-sink-right/episode.jsonl");
+  ASSERT_GE(episode.size(), 2u);
+  EXPECT_EQ(nlohmann::json::parse(episode.back())["event"], "end");
+  EXPECT_EQ(read_text(dir / "cut-bread-sink-right/episode.jsonl").find("wall"), std::string::npos);
+}
+
+TEST(CliBenchResolve, PrintsJson) {
+  const CliResult r = run_cli("bench resolve --samples 20 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["samples"], 20);
+  EXPECT_GE(j["alternatives"].get<int>(), 2);
+  EXPECT_GT(j["median_us"].get<double>(), 0.0);
+  EXPECT_LE(j["median_us"].get<double>(), j["p95_us"].get<double>());
+}
+
+}  // namespace
+}  // namespace cutpour
