@@ -36,7 +36,8 @@ void print_row(const nlohmann::json& r) {
 
 void write_report(const std::string& out_dir, const nlohmann::json& report) {
   const std::string path = out_dir + "/report.json";
-  std::filesystem::create_directories(out_dir);
+  std::error_code ec;
+  std::filesystem::create_directories(out_dir, ec);  // a failure shows when writing
   std::ofstream out(path);
   if (!(out << report.dump(2) << "\n"))
     throw InputError(fmt::format("{}: cannot write the report", path));
@@ -60,10 +61,10 @@ int run_demo(const Globals& g, const DemoOptions& o) {
     std::cout << report.dump(2) << "\n";
   } else {
     std::cout << fmt::format(
-        "{} of {} setups succeeded; {:.1f} s simulated in {:.2f} s wall ({}x real time)\n",
+        "{} of {} setups succeeded; {:.1f} s simulated in {:.2f} s wall ({:.0f}x real time)\n",
         summary["succeeded"].get<int>(), summary["setups"].get<int>(),
         summary["sim_time_s"].get<double>(), summary["wall_time_s"].get<double>(),
-        cell(summary["real_time_factor"]));
+        summary["real_time_factor"].get<double>());
   }
   if (summary["failed"].empty()) return 0;
   std::vector<std::string> failed = summary["failed"];

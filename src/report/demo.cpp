@@ -24,8 +24,10 @@ std::string field(const YamlInput& in, const YAML::Node& entry, const char* key)
   return in.string(node, key);
 }
 
-double round_to(double value, double step) {
-  return std::round(value / step) * step;
+/// `value` rounded to `decimals` decimal places (printed without float noise).
+double round_to(double value, int decimals) {
+  const double scale = std::pow(10.0, decimals);
+  return std::round(value * scale) / scale;
 }
 
 /// Creates `path` and its parents. @throws InputError naming it if that fails.
@@ -99,7 +101,7 @@ nlohmann::json DemoResult::to_json() const {
   nlohmann::json j = outcome.to_json();
   j["name"] = setup.name;
   j["location"] = setup.location;
-  j["wall_time_s"] = round_to(wall_time_s, 1e-4);
+  j["wall_time_s"] = round_to(wall_time_s, 4);
   return j;
 }
 
@@ -129,14 +131,12 @@ nlohmann::json demo_report(const std::vector<DemoResult>& results) {
     wall += r.wall_time_s;
     sim += r.outcome.sim_time;
   }
-  const nlohmann::json summary = {
-      {"setups", results.size()},
-      {"succeeded", results.size() - failed.size()},
-      {"failed", failed},
-      {"wall_time_s", round_to(wall, 1e-4)},
-      {"sim_time_s", round_to(sim, 1e-3)},
-      {"real_time_factor",
-       wall > 0 ? nlohmann::json(round_to(sim / wall, 0.1)) : nlohmann::json()}};
+  const nlohmann::json summary = {{"setups", results.size()},
+                                  {"succeeded", results.size() - failed.size()},
+                                  {"failed", failed},
+                                  {"wall_time_s", round_to(wall, 4)},
+                                  {"sim_time_s", round_to(sim, 3)},
+                                  {"real_time_factor", wall > 0 ? round_to(sim / wall, 1) : 0.0}};
   return {{"setups", setups}, {"summary", summary}};
 }
 

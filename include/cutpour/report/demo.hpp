@@ -53,7 +53,8 @@ DemoResult run_setup(const DemoSetup& setup, const std::string& out_dir,
                      const std::string& robot = default_robot_path());
 
 /// {"setups": [DemoResult::to_json()...], "summary": {"setups", "succeeded", "failed": [names],
-/// "wall_time_s", "sim_time_s", "real_time_factor"}}.
+/// "wall_time_s", "sim_time_s", "real_time_factor"}}
+/// (real_time_factor: simulated seconds per wall second).
 nlohmann::json demo_report(const std::vector<DemoResult>& results);
 
 }  // namespace cutpour
