@@ -112,7 +112,7 @@ std::vector<PropertySpec> make_property_specs() {
        {},
        "Where: the place to put the object, to go to, to look at or to search."},
       {"pose",
-       ValueType::Pose,
+       ValueType::PoseValue,
        "m",
        0,
        0,
@@ -272,7 +272,7 @@ std::string_view type_text(ValueType t) {
       return "object designator";
     case ValueType::LocationDesignator:
       return "location designator";
-    case ValueType::Pose:
+    case ValueType::PoseValue:
       return "pose";
     case ValueType::PoseList:
       return "list of poses";

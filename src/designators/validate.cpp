@@ -127,7 +127,7 @@ Value check_value(const PropertySpec& spec, const Value& v, const Where& where) 
       return check_kind(v, Kind::Object, spec.key, where);
     case ValueType::LocationDesignator:
       return check_kind(v, Kind::Location, spec.key, where);
-    case ValueType::Pose:
+    case ValueType::PoseValue:
       check_pose(v, spec.key, where);
       return v;
     case ValueType::PoseList:

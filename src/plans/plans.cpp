@@ -428,7 +428,7 @@ bool needs_placement(const std::string& type) {
 
 Outcome perform(const Designator& action, SimulatedRobot& robot, EpisodeLog& log, const PerformOptions& options) {
   Outcome out;
-  Context ctx{options};
+  Context ctx{options, 0, {}};
   const double start = robot.time();
   log.record("action", start, {{"event", "start"}, {"designator", to_sexpr(action)}});
   std::set<std::string> tried;

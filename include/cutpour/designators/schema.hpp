@@ -18,7 +18,7 @@ enum class ValueType {
   Name,                ///< a symbol or a string
   ObjectDesignator,    ///< (an object ...), validated in turn
   LocationDesignator,  ///< (a location ...), validated in turn
-  Pose,                ///< (x y z) or (x y z qx qy qz qw): metres in the map frame, unit quaternion
+  PoseValue,           ///< (x y z) or (x y z qx qy qz qw): metres in the map frame, unit quaternion
   PoseList,            ///< a list of poses, possibly empty
 };
 
