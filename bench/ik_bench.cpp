@@ -21,7 +21,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double micros(Clock::duration d) { return std::chrono::duration<double, std::micro>(d).count(); }
+double micros(Clock::duration d) {
+  return std::chrono::duration<double, std::micro>(d).count();
+}
 
 /// The KDL chain of our model, built the way kdl_parser builds it from URDF.
 KDL::Chain kdl_chain(const RobotModel& model, const std::vector<int>& joints) {
@@ -33,7 +35,8 @@ KDL::Chain kdl_chain(const RobotModel& model, const std::vector<int>& joints) {
     const KDL::Frame f(KDL::Rotation::Quaternion(q.x(), q.y(), q.z(), q.w()),
                        KDL::Vector(o.translation().x(), o.translation().y(), o.translation().z()));
     const KDL::Vector axis = f.M * KDL::Vector(j.axis.x(), j.axis.y(), j.axis.z());
-    KDL::Joint kj = j.moves() ? KDL::Joint(j.name, f.p, axis, KDL::Joint::RotAxis) : KDL::Joint(j.name, KDL::Joint::None);
+    KDL::Joint kj = j.moves() ? KDL::Joint(j.name, f.p, axis, KDL::Joint::RotAxis)
+                              : KDL::Joint(j.name, KDL::Joint::None);
     chain.addSegment(KDL::Segment(model.links()[j.child_link].name, kj, f));
   }
   return chain;
@@ -49,8 +52,9 @@ nlohmann::json summary(const std::vector<double>& times_us, int successes) {
   std::vector<double> sorted = times_us;
   std::sort(sorted.begin(), sorted.end());
   const double mean = std::accumulate(sorted.begin(), sorted.end(), 0.0) / sorted.size();
-  const double median = sorted.size() % 2 ? sorted[sorted.size() / 2]
-                                          : (sorted[sorted.size() / 2 - 1] + sorted[sorted.size() / 2]) / 2;
+  const double median = sorted.size() % 2
+                            ? sorted[sorted.size() / 2]
+                            : (sorted[sorted.size() / 2 - 1] + sorted[sorted.size() / 2]) / 2;
   return {{"success_rate", double(successes) / sorted.size()},
           {"mean_us", mean},
           {"median_us", median},
@@ -61,7 +65,8 @@ nlohmann::json summary(const std::vector<double>& times_us, int successes) {
 
 nlohmann::json run_ik_bench(const RobotModel& model, const IkBenchOptions& options) {
   if (options.samples < 1 || options.samples > 10'000'000)
-    throw InputError(fmt::format("bench ik: --samples {} is not in [1, 10000000]", options.samples));
+    throw InputError(
+        fmt::format("bench ik: --samples {} is not in [1, 10000000]", options.samples));
   const ArmIk ik(model, Arm::Right, "r_wrist_roll_link");
   const std::vector<int> joints = model.chain(ik.base_link(), ik.tip_link());
 
@@ -89,7 +94,8 @@ nlohmann::json run_ik_bench(const RobotModel& model, const IkBenchOptions& optio
     const std::optional<ArmJoints> q = ik.solve(targets[s], nominal, ik_options);
     ours_us[s] = micros(Clock::now() - start);
     // solve() verifies by FK; checked again here so that the benchmark trusts nothing.
-    if (q && ik.within_limits(*q) && translation_distance(ik.forward(*q), targets[s]) <= options.tolerance &&
+    if (q && ik.within_limits(*q) &&
+        translation_distance(ik.forward(*q), targets[s]) <= options.tolerance &&
         rotation_distance(ik.forward(*q), targets[s]) <= options.tolerance) {
       ++ours_ok;
     }
@@ -120,7 +126,8 @@ nlohmann::json run_ik_bench(const RobotModel& model, const IkBenchOptions& optio
   for (size_t s = 0; s < targets.size(); ++s) {
     const Quat tq(targets[s].linear());
     const Vec3& tp = targets[s].translation();
-    const KDL::Frame goal(KDL::Rotation::Quaternion(tq.x(), tq.y(), tq.z(), tq.w()), KDL::Vector(tp.x(), tp.y(), tp.z()));
+    const KDL::Frame goal(KDL::Rotation::Quaternion(tq.x(), tq.y(), tq.z(), tq.w()),
+                          KDL::Vector(tp.x(), tp.y(), tp.z()));
     result_q = seed;
     int rc;
     const auto start = Clock::now();
@@ -133,7 +140,8 @@ nlohmann::json run_ik_bench(const RobotModel& model, const IkBenchOptions& optio
   }
   result["kdl"] = summary(kdl_us, kdl_ok);
   result["kdl"]["solver"] = "KDL 1.5 ChainIkSolverPos_NR_JL, 1 iteration per call, repeated";
-  const double ratio = result["kdl"]["mean_us"].get<double>() / result["ours"]["mean_us"].get<double>();
+  const double ratio =
+      result["kdl"]["mean_us"].get<double>() / result["ours"]["mean_us"].get<double>();
   result["speedup_mean"] = ratio;
   // Sanity: our FK agrees with KDL's on the same chain (a model error would show here).
   KDL::Frame f;

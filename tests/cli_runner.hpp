@@ -20,8 +20,8 @@ struct CliResult {
 
 /// Runs `cutpour ARGS` (ARGS is shell-quoted by the caller) with stderr captured separately.
 inline CliResult run_cli(const std::string& args) {
-  const std::filesystem::path err_file =
-      std::filesystem::temp_directory_path() / ("cutpour_cli_" + std::to_string(::getpid()) + ".err");
+  const std::filesystem::path err_file = std::filesystem::temp_directory_path() /
+                                         ("cutpour_cli_" + std::to_string(::getpid()) + ".err");
   const std::string cmd = std::string(CUTPOUR_BINARY) + " " + args + " 2>" + err_file.string();
   CliResult r;
   FILE* pipe = ::popen(cmd.c_str(), "r");

@@ -14,7 +14,8 @@ namespace cutpour::cli {
 namespace {
 
 const bool registered = register_command([](CLI::App& app, CLI::App*& sub) -> Runner {
-  sub = app.add_subcommand("perform", "resolve a designator and carry it out in the simulated kitchen");
+  sub = app.add_subcommand("perform",
+                           "resolve a designator and carry it out in the simulated kitchen");
   auto files = add_world_options(sub);
   auto text = std::make_shared<std::string>();
   auto out_dir = std::make_shared<std::string>();
@@ -32,7 +33,9 @@ const bool registered = register_command([](CLI::App& app, CLI::App*& sub) -> Ru
     if (!out_dir->empty()) {
       std::error_code ec;
       std::filesystem::create_directories(*out_dir, ec);
-      if (ec) throw InputError(fmt::format("--out {}: cannot create the directory: {}", *out_dir, ec.message()));
+      if (ec)
+        throw InputError(
+            fmt::format("--out {}: cannot create the directory: {}", *out_dir, ec.message()));
       sink = file_sink(*out_dir + "/episode.jsonl");
     }
     EpisodeLog log(sink);
@@ -41,11 +44,13 @@ const bool registered = register_command([](CLI::App& app, CLI::App*& sub) -> Ru
     if (*json) {
       std::cout << outcome.to_json().dump(2) << "\n";
     } else {
-      std::cout << fmt::format("{}: {}{}\n", outcome.action ? outcome.action->type : std::string(d.type()),
+      std::cout << fmt::format("{}: {}{}\n",
+                               outcome.action ? outcome.action->type : std::string(d.type()),
                                outcome.success ? "succeeded" : "failed: " + outcome.failure,
                                outcome.success ? "" : " (" + outcome.detail + ")");
-      std::cout << fmt::format("  checks {}\n  {} alternative(s) tried, {} retries, {:.1f} s simulated\n", outcome.checks.dump(),
-                               outcome.alternatives_tried, outcome.retries, outcome.sim_time);
+      std::cout << fmt::format(
+          "  checks {}\n  {} alternative(s) tried, {} retries, {:.1f} s simulated\n",
+          outcome.checks.dump(), outcome.alternatives_tried, outcome.retries, outcome.sim_time);
     }
     if (!outcome.success && !*json) std::cerr << "cutpour: failed: " << outcome.failure << "\n";
     return outcome.success ? 0 : 1;

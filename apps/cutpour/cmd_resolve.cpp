@@ -15,10 +15,13 @@ void print_text(const ResolvedAction& a, int index) {
   const nlohmann::json j = a.to_json(false);
   std::cout << fmt::format("alternative {}: {}\n", index + 1, j["type"].get<std::string>());
   for (const auto& [key, value] : j.items())
-    if (key != "segments" && key != "type" && !value.is_null()) std::cout << fmt::format("  {:16} {}\n", key, value.dump());
+    if (key != "segments" && key != "type" && !value.is_null())
+      std::cout << fmt::format("  {:16} {}\n", key, value.dump());
   for (const TrajectorySegment& s : a.segments)
-    std::cout << fmt::format("  segment {:16} {:5} arm, {} pose{}\n", s.label, arm_name(s.arm), s.poses.size(), s.poses.size() == 1 ? "" : "s");
-  for (const auto& [key, why] : a.explanations) std::cout << fmt::format("  why {:12} {}\n", key, why);
+    std::cout << fmt::format("  segment {:16} {:5} arm, {} pose{}\n", s.label, arm_name(s.arm),
+                             s.poses.size(), s.poses.size() == 1 ? "" : "s");
+  for (const auto& [key, why] : a.explanations)
+    std::cout << fmt::format("  why {:12} {}\n", key, why);
 }
 
 const bool registered = register_command([](CLI::App& app, CLI::App*& sub) -> Runner {
@@ -40,16 +43,20 @@ const bool registered = register_command([](CLI::App& app, CLI::App*& sub) -> Ru
       if (*all) {
         out["alternatives"] = nlohmann::json::array();
         for (const ResolvedAction& a : alternatives)
-          out["alternatives"].push_back({{"action", a.to_json()}, {"explanations", a.explanations}});
+          out["alternatives"].push_back(
+              {{"action", a.to_json()}, {"explanations", a.explanations}});
       } else {
-        out = {{"action", alternatives.front().to_json()}, {"explanations", alternatives.front().explanations},
+        out = {{"action", alternatives.front().to_json()},
+               {"explanations", alternatives.front().explanations},
                {"alternatives", alternatives.size()}};
       }
       std::cout << out.dump(2) << "\n";
       return 0;
     }
-    for (size_t i = 0; i < (*all ? alternatives.size() : 1); ++i) print_text(alternatives[i], static_cast<int>(i));
-    if (!*all) std::cout << fmt::format("({} alternatives; --all prints them)\n", alternatives.size());
+    for (size_t i = 0; i < (*all ? alternatives.size() : 1); ++i)
+      print_text(alternatives[i], static_cast<int>(i));
+    if (!*all)
+      std::cout << fmt::format("({} alternatives; --all prints them)\n", alternatives.size());
     return 0;
   };
 });

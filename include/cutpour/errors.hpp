@@ -53,10 +53,10 @@ class Failure : public std::runtime_error {
 }  // namespace cutpour
 
 /// Programmer bug: the condition must hold whatever the input.
-#define CUTPOUR_ASSERT(cond)                                                          \
-  do {                                                                                \
-    if (!(cond)) {                                                                    \
+#define CUTPOUR_ASSERT(cond)                                                            \
+  do {                                                                                  \
+    if (!(cond)) {                                                                      \
       std::fprintf(stderr, "%s:%d: assertion failed: %s\n", __FILE__, __LINE__, #cond); \
-      std::abort();                                                                   \
-    }                                                                                 \
+      std::abort();                                                                     \
+    }                                                                                   \
   } while (0)

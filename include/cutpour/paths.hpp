@@ -11,6 +11,8 @@ inline std::string data_dir() {
   return CUTPOUR_DATA_DIR;
 }
 
-inline std::string default_robot_path() { return data_dir() + "/robots/pr2.urdf"; }
+inline std::string default_robot_path() {
+  return data_dir() + "/robots/pr2.urdf";
+}
 
 }  // namespace cutpour

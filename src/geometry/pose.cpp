@@ -12,10 +12,10 @@ namespace cutpour {
 Pose make_pose(const Vec3& xyz, const Vec3& rpy) {
   Pose p = Pose::Identity();
   p.translation() = xyz;
-  p.linear() = (Eigen::AngleAxisd(rpy.z(), Vec3::UnitZ()) *
-                Eigen::AngleAxisd(rpy.y(), Vec3::UnitY()) *
-                Eigen::AngleAxisd(rpy.x(), Vec3::UnitX()))
-                   .toRotationMatrix();
+  p.linear() =
+      (Eigen::AngleAxisd(rpy.z(), Vec3::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Vec3::UnitY()) *
+       Eigen::AngleAxisd(rpy.x(), Vec3::UnitX()))
+          .toRotationMatrix();
   return p;
 }
 
@@ -26,7 +26,9 @@ Pose make_pose(const Vec3& xyz, const Quat& q) {
   return p;
 }
 
-Pose planar_pose(double x, double y, double yaw) { return make_pose(Vec3(x, y, 0), Vec3(0, 0, yaw)); }
+Pose planar_pose(double x, double y, double yaw) {
+  return make_pose(Vec3(x, y, 0), Vec3(0, 0, yaw));
+}
 
 Pose frame_from_xz(const Vec3& origin, const Vec3& x, const Vec3& z) {
   Pose p = Pose::Identity();
@@ -64,7 +66,9 @@ std::array<double, 7> to_array(const Pose& p) {
   return {t.x(), t.y(), t.z(), q.x(), q.y(), q.z(), q.w()};
 }
 
-bool is_finite(const Pose& p) { return p.matrix().allFinite(); }
+bool is_finite(const Pose& p) {
+  return p.matrix().allFinite();
+}
 
 void require_finite(const Pose& p, const std::string& what) {
   if (!is_finite(p)) throw InputError(fmt::format("{}: pose has a non-finite value", what));
@@ -88,8 +92,8 @@ double wrap_angle(double a) {
 std::string to_string(const Pose& p) {
   const Vec3 t = p.translation();
   const Vec3 r = rpy_of(p.linear());
-  return fmt::format("({:.4f}, {:.4f}, {:.4f} | {:.4f}, {:.4f}, {:.4f})", t.x(), t.y(), t.z(), r.x(),
-                     r.y(), r.z());
+  return fmt::format("({:.4f}, {:.4f}, {:.4f} | {:.4f}, {:.4f}, {:.4f})", t.x(), t.y(), t.z(),
+                     r.x(), r.y(), r.z());
 }
 
 }  // namespace cutpour

@@ -41,7 +41,8 @@ ObjectType read_type(const YamlInput& in, const std::string& name, const YAML::N
     t.wall_thickness = in.number(node["wall-thickness"], "wall-thickness", 1e-4, 0.1);
   if (node["mass"]) t.mass = in.number(node["mass"], "mass", 1e-4, 100.0);
   if (node["colour"]) t.colour = in.numbers(node["colour"], "colour", 4, 0.0, 1.0);
-  if (node["manipulation"]) t.manipulation = read_manipulation(in, node["manipulation"], t.manipulation);
+  if (node["manipulation"])
+    t.manipulation = read_manipulation(in, node["manipulation"], t.manipulation);
   if (t.shape == ShapeKind::Container && t.size) {
     const Vec3& s = *t.size;
     if (2 * t.wall_thickness >= std::min(s.x(), s.y()) || t.wall_thickness >= s.z())

@@ -15,8 +15,8 @@ constexpr double kMaxOffset = 2.0;  // metres: nothing a gripper reaches is furt
 /// Two unit-length, orthogonal axis vectors or an error at `node`.
 void require_axes(const YamlInput& in, const YAML::Node& node, const Vec3& x, const Vec3& z) {
   if (x.norm() < 1e-9 || z.norm() < 1e-9 || std::abs(x.normalized().dot(z.normalized())) > 1e-6)
-    in.fail(node, fmt::format("axes ({}, {}, {}) and ({}, {}, {}) must be non-zero and orthogonal", x.x(), x.y(),
-                              x.z(), z.x(), z.y(), z.z()));
+    in.fail(node, fmt::format("axes ({}, {}, {}) and ({}, {}, {}) must be non-zero and orthogonal",
+                              x.x(), x.y(), x.z(), z.x(), z.y(), z.z()));
 }
 
 GraspSpec read_grasp(const YamlInput& in, const std::string& name, const YAML::Node& node) {
@@ -34,8 +34,12 @@ GraspSpec read_grasp(const YamlInput& in, const std::string& name, const YAML::N
 
 }  // namespace
 
-Pose GraspSpec::pose() const { return frame_from_xz(position, approach, up); }
-Pose EdgeSpec::pose() const { return frame_from_xz(position, along, spine); }
+Pose GraspSpec::pose() const {
+  return frame_from_xz(position, approach, up);
+}
+Pose EdgeSpec::pose() const {
+  return frame_from_xz(position, along, spine);
+}
 
 const GraspSpec* Manipulation::grasp(const std::string& name) const {
   for (const GraspSpec& g : grasps)
@@ -43,13 +47,16 @@ const GraspSpec* Manipulation::grasp(const std::string& name) const {
   return nullptr;
 }
 
-Manipulation read_manipulation(const YamlInput& in, const YAML::Node& node, const Manipulation& inherited) {
+Manipulation read_manipulation(const YamlInput& in, const YAML::Node& node,
+                               const Manipulation& inherited) {
   in.require_map(node, "manipulation",
-                 {"grasp-frame", "grasps", "pregrasp", "lift", "opening", "effort", "hold", "cut", "edge", "pour"});
+                 {"grasp-frame", "grasps", "pregrasp", "lift", "opening", "effort", "hold", "cut",
+                  "edge", "pour"});
   Manipulation m = inherited;
   if (const YAML::Node f = node["grasp-frame"]) {
     const std::string frame = in.string(f, "grasp-frame");
-    if (frame != "work" && frame != "object") in.fail(f, fmt::format("grasp-frame '{}' must be work or object", frame));
+    if (frame != "work" && frame != "object")
+      in.fail(f, fmt::format("grasp-frame '{}' must be work or object", frame));
     m.grasp_in_object_frame = frame == "object";
   }
   if (const YAML::Node grasps = node["grasps"]) {
@@ -69,7 +76,8 @@ Manipulation read_manipulation(const YamlInput& in, const YAML::Node& node, cons
     if (h["depth"]) hold.depth = in.number(h["depth"], "hold depth", 0.0, 0.1);
     if (const YAML::Node mode = h["mode"]) {
       const std::string s = in.string(mode, "hold mode");
-      if (s != "press" && s != "grasp") in.fail(mode, fmt::format("hold mode '{}' must be press or grasp", s));
+      if (s != "press" && s != "grasp")
+        in.fail(mode, fmt::format("hold mode '{}' must be press or grasp", s));
       hold.press = s == "press";
     }
     m.hold = hold;
@@ -92,7 +100,8 @@ Manipulation read_manipulation(const YamlInput& in, const YAML::Node& node, cons
   if (const YAML::Node e = node["edge"]) {
     in.require_map(e, "edge", {"position", "along", "spine", "lean"});
     EdgeSpec edge = m.edge.value_or(EdgeSpec{});
-    if (e["position"]) edge.position = in.vec3(e["position"], "edge position", -kMaxOffset, kMaxOffset);
+    if (e["position"])
+      edge.position = in.vec3(e["position"], "edge position", -kMaxOffset, kMaxOffset);
     if (e["along"]) edge.along = in.vec3(e["along"], "edge along", -1.0, 1.0);
     if (e["spine"]) edge.spine = in.vec3(e["spine"], "edge spine", -1.0, 1.0);
     if (e["lean"]) edge.lean_deg = in.number(e["lean"], "edge lean", 0.0, 60.0);
@@ -108,7 +117,8 @@ Manipulation read_manipulation(const YamlInput& in, const YAML::Node& node, cons
     if (p["duration"]) pour.duration = in.number(p["duration"], "pour duration", 0.0, 60.0);
     if (const YAML::Node lip = p["lip"]) {
       in.require_map(lip, "pour lip", {"left", "right", "front", "back"});
-      for (const auto& kv : lip) pour.lip[kv.first.Scalar()] = in.vec3(kv.second, "lip", -kMaxOffset, kMaxOffset);
+      for (const auto& kv : lip)
+        pour.lip[kv.first.Scalar()] = in.vec3(kv.second, "lip", -kMaxOffset, kMaxOffset);
     }
     m.pour = pour;
   }

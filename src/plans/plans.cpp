@@ -27,7 +27,9 @@ struct Context {
 ArmMoveRequest free_move(const std::string& label, CollisionMode mode = CollisionMode::AvoidAll) {
   return {label, mode, false};
 }
-ArmMoveRequest straight(const std::string& label, CollisionMode mode) { return {label, mode, true}; }
+ArmMoveRequest straight(const std::string& label, CollisionMode mode) {
+  return {label, mode, true};
+}
 
 const std::vector<Pose>& poses(const ResolvedAction& a, const std::string& label) {
   const TrajectorySegment* s = a.segment(label);
@@ -35,7 +37,9 @@ const std::vector<Pose>& poses(const ResolvedAction& a, const std::string& label
   return s->poses;
 }
 
-std::string tool_frame(Arm arm) { return std::string(arm_prefix(arm)) + "_gripper_tool_frame"; }
+std::string tool_frame(Arm arm) {
+  return std::string(arm_prefix(arm)) + "_gripper_tool_frame";
+}
 
 bool attached_to(const World& w, const std::string& object, Arm arm) {
   for (const Attachment& a : w.attachments())
@@ -45,8 +49,9 @@ bool attached_to(const World& w, const std::string& object, Arm arm) {
 
 /// A key telling alternatives apart, so that none is tried twice.
 std::string alternative_key(const ResolvedAction& a) {
-  return fmt::format("{}|{}|{}|{}|{}|{}|{}|{}", a.type, a.object, a.tool, a.arm ? arm_name(*a.arm) : "-",
-                     a.grasp, a.grasp_turned, a.tip_away, a.side ? pour_side_name(*a.side) : "-");
+  return fmt::format("{}|{}|{}|{}|{}|{}|{}|{}", a.type, a.object, a.tool,
+                     a.arm ? arm_name(*a.arm) : "-", a.grasp, a.grasp_turned, a.tip_away,
+                     a.side ? pour_side_name(*a.side) : "-");
 }
 
 /// The collisions a segment's poses may have when projected: none before a grasp or hold,
@@ -81,7 +86,8 @@ std::vector<Move> planned_moves(const ResolvedAction& a) {
       }
       continue;
     }
-    moves.push_back({s.arm, s.label, s.poses, s.label.find("pre-") != std::string::npos || s.label == "approach"});
+    moves.push_back({s.arm, s.label, s.poses,
+                     s.label.find("pre-") != std::string::npos || s.label == "approach"});
   }
   return moves;
 }
@@ -92,7 +98,8 @@ std::vector<Move> planned_moves(const ResolvedAction& a) {
 bool reachable(const ResolvedAction& a, SimulatedRobot& robot, double torso) {
   World& w = robot.world();
   const RobotState start = w.robot_state();
-  w.set_base({a.map_T_base.translation().x(), a.map_T_base.translation().y(), yaw_of(a.map_T_base)});
+  w.set_base(
+      {a.map_T_base.translation().x(), a.map_T_base.translation().y(), yaw_of(a.map_T_base)});
   JointPositions q = start.joints;
   q[robot.ik().torso_index()] = torso;
   const Pose base_inv = a.map_T_base.inverse();
@@ -105,14 +112,16 @@ bool reachable(const ResolvedAction& a, SimulatedRobot& robot, double torso) {
     // does the other arm unless it holds the food.
     if (m.label.find("pre-") != std::string::npos) {
       for (Arm arm : {Arm::Left, Arm::Right})
-        if (arm == m.arm || !holding) robot.ik().arm(arm).insert(robot.ik().arm(arm).extract(park), &q);
+        if (arm == m.arm || !holding)
+          robot.ik().arm(arm).insert(robot.ik().arm(arm).extract(park), &q);
     }
     ArmMotionOptions options;
     options.ik.accept = robot.collision_free(m.arm, projection_mode(m.label));
     std::vector<Pose> straight_poses;
     for (const Pose& p : m.poses) straight_poses.push_back(base_inv * p);
     if (m.free_first) {
-      const std::optional<JointPositions> solved = robot.ik().solve(m.arm, straight_poses.front(), q, options.ik);
+      const std::optional<JointPositions> solved =
+          robot.ik().solve(m.arm, straight_poses.front(), q, options.ik);
       if (!solved) {
         ok = false;
         break;
@@ -140,7 +149,8 @@ struct Placement {
 
 /// The base pose (the current one, else nearby ones) and torso height from which an
 /// alternative's every pose is reachable. @throws Failure object-unreachable.
-Placement choose_placement(const Designator& d, SimulatedRobot& robot, EpisodeLog& log, const PerformOptions& options) {
+Placement choose_placement(const Designator& d, SimulatedRobot& robot, EpisodeLog& log,
+                           const PerformOptions& options) {
   World& world = robot.world();
   const RobotState start = world.robot_state();
   const Pose here = robot.base();
@@ -149,11 +159,13 @@ Placement choose_placement(const Designator& d, SimulatedRobot& robot, EpisodeLo
     for (double r : {0.1, 0.2})
       for (double dx : {0.0, r, -r})
         for (double dy : {0.0, r, -r})
-          if (std::max(std::abs(dx), std::abs(dy)) == r) bases.push_back(here * make_pose(Vec3(dx, dy, 0)));
+          if (std::max(std::abs(dx), std::abs(dy)) == r)
+            bases.push_back(here * make_pose(Vec3(dx, dy, 0)));
   }
   const Joint& torso = world.robot_model().actuated_joint(robot.ik().torso_index());
   std::vector<double> torsos{start.joints[robot.ik().torso_index()]};
-  for (double t = torso.upper; t >= torso.lower - 1e-9; t -= 0.05) torsos.push_back(std::max(t, torso.lower));
+  for (double t = torso.upper; t >= torso.lower - 1e-9; t -= 0.05)
+    torsos.push_back(std::max(t, torso.lower));
   std::optional<Failure> first_failure;
   int probed = 0;
   for (const Pose& base : bases) {
@@ -171,29 +183,38 @@ Placement choose_placement(const Designator& d, SimulatedRobot& robot, EpisodeLo
       const CollisionReport r = world.check_collisions(CollisionMode::AvoidAll, Arm::Right);
       world.set_robot_state(start);
       bool blocked = false;
-      for (const CollisionPair& p : r.pairs) blocked |= p.a == "base_link" || p.a == "torso_lift_link";
+      for (const CollisionPair& p : r.pairs)
+        blocked |= p.a == "base_link" || p.a == "torso_lift_link";
       if (blocked) continue;
     }
-    for (size_t i = 0; i < alternatives.size() && static_cast<int>(i) < options.max_alternatives; ++i) {
+    for (size_t i = 0; i < alternatives.size() && static_cast<int>(i) < options.max_alternatives;
+         ++i) {
       for (double t : torsos) {
         ++probed;
         if (!reachable(alternatives[i], robot, t)) continue;
         std::rotate(alternatives.begin(), alternatives.begin() + i, alternatives.begin() + i + 1);
-        log.record("event", robot.time(), {{"event", "placement"}, {"base", to_array(base)}, {"torso", t},
-                                           {"alternative", static_cast<int>(i)}, {"probed", probed}});
+        log.record("event", robot.time(),
+                   {{"event", "placement"},
+                    {"base", to_array(base)},
+                    {"torso", t},
+                    {"alternative", static_cast<int>(i)},
+                    {"probed", probed}});
         return {base, t, alternatives};
       }
     }
   }
   if (first_failure && probed == 0) throw *first_failure;
-  throw Failure(FailureKind::ObjectUnreachable,
-                fmt::format("no base pose within 0.2 m and no torso height reaches every pose of {} ({} tried)", to_sexpr(d), probed));
+  throw Failure(
+      FailureKind::ObjectUnreachable,
+      fmt::format(
+          "no base pose within 0.2 m and no torso height reaches every pose of {} ({} tried)",
+          to_sexpr(d), probed));
 }
 
 /// Detects `q` looking at `look`; each retry first changes the torso height (another view
 /// over what may hide the object), and the height is restored afterwards.
-std::vector<Detection> detect_with_retries(SimulatedRobot& robot, EpisodeLog& log, Context& ctx, const PerceptionQuery& q,
-                                           const Vec3& look) {
+std::vector<Detection> detect_with_retries(SimulatedRobot& robot, EpisodeLog& log, Context& ctx,
+                                           const PerceptionQuery& q, const Vec3& look) {
   const int torso = robot.ik().torso_index();
   const Joint& joint = robot.world().robot_model().actuated_joint(torso);
   const double height = robot.world().robot_state().joints[torso];
@@ -204,34 +225,43 @@ std::vector<Detection> detect_with_retries(SimulatedRobot& robot, EpisodeLog& lo
     robot.look_at(look);
     try {
       std::vector<Detection> found = robot.detect(q);
-      if (std::abs(height - robot.world().robot_state().joints[torso]) > 1e-9) robot.move_torso(height);
+      if (std::abs(height - robot.world().robot_state().joints[torso]) > 1e-9)
+        robot.move_torso(height);
       return found;
     } catch (const Failure& f) {
-      log.record("failure", robot.time(), {{"failure", f.name()}, {"detail", f.what()}, {"attempt", i}});
+      log.record("failure", robot.time(),
+                 {{"failure", f.name()}, {"detail", f.what()}, {"attempt", i}});
       if (i >= ctx.options.detect_attempts) {
-        if (std::abs(height - robot.world().robot_state().joints[torso]) > 1e-9) robot.move_torso(height);
+        if (std::abs(height - robot.world().robot_state().joints[torso]) > 1e-9)
+          robot.move_torso(height);
         throw;
       }
       ++ctx.retries;
-      log.record("recovery", robot.time(), {{"recovery", "detect again from another torso height"}, {"attempt", i + 1}});
+      log.record("recovery", robot.time(),
+                 {{"recovery", "detect again from another torso height"}, {"attempt", i + 1}});
     }
   }
 }
 
-void pick_up(SimulatedRobot& robot, Context& ctx, const ResolvedAction& a, const std::string& object, const std::string& prefix, Arm arm) {
+void pick_up(SimulatedRobot& robot, Context& ctx, const ResolvedAction& a,
+             const std::string& object, const std::string& prefix, Arm arm) {
   ctx.picked_from[object] = robot.world().object_pose(object);
   robot.open_gripper(arm, a.gripper_opening);
   robot.move_arm(arm, poses(a, prefix + "pre-grasp"), free_move(prefix + "pre-grasp"));
-  robot.move_arm(arm, poses(a, prefix + "grasp"), straight(prefix + "grasp", CollisionMode::AllowHand));
+  robot.move_arm(arm, poses(a, prefix + "grasp"),
+                 straight(prefix + "grasp", CollisionMode::AllowHand));
   const std::string got = robot.close_gripper(arm, a.effort);
   if (got != object)
-    throw Failure(FailureKind::ManipulationLowLevelFailure, fmt::format("the {} hand took {} instead of {}", arm_name(arm), got, object));
-  robot.move_arm(arm, poses(a, prefix + "lift"), straight(prefix + "lift", CollisionMode::AllowAttached));
+    throw Failure(FailureKind::ManipulationLowLevelFailure,
+                  fmt::format("the {} hand took {} instead of {}", arm_name(arm), got, object));
+  robot.move_arm(arm, poses(a, prefix + "lift"),
+                 straight(prefix + "lift", CollisionMode::AllowAttached));
 }
 
 /// Puts a held object back where the robot took it up, holding it as it is held now.
 /// Returns false when the robot never took it up (it was handed over): it stays in the hand.
-bool put_back(SimulatedRobot& robot, Context& ctx, const std::string& object, Arm arm, const Manipulation& m) {
+bool put_back(SimulatedRobot& robot, Context& ctx, const std::string& object, Arm arm,
+              const Manipulation& m) {
   const auto from = ctx.picked_from.find(object);
   if (from == ctx.picked_from.end()) return false;
   World& w = robot.world();
@@ -256,7 +286,9 @@ void hold_food(SimulatedRobot& robot, Context& ctx, const ResolvedAction& a, Arm
     ctx.picked_from[a.object] = robot.world().object_pose(a.object);
     const std::string got = robot.close_gripper(holder, a.effort);
     if (got != a.object)
-      throw Failure(FailureKind::ManipulationLowLevelFailure, fmt::format("the {} hand held {} instead of {}", arm_name(holder), got, a.object));
+      throw Failure(
+          FailureKind::ManipulationLowLevelFailure,
+          fmt::format("the {} hand held {} instead of {}", arm_name(holder), got, a.object));
   }
 }
 
@@ -275,7 +307,8 @@ void put_everything_back(SimulatedRobot& robot, EpisodeLog& log, Context& ctx) {
       if (put_back(robot, ctx, held.object, arm, manipulation_of(w, held.object)))
         log.record("recovery", robot.time(), {{"recovery", "put back"}, {"object", held.object}});
     } catch (const Failure& f) {
-      log.record("failure", robot.time(), {{"failure", f.name()}, {"detail", f.what()}, {"during", "recovery"}});
+      log.record("failure", robot.time(),
+                 {{"failure", f.name()}, {"detail", f.what()}, {"during", "recovery"}});
     }
     robot.park_arms();
   }
@@ -286,11 +319,13 @@ nlohmann::json cut(SimulatedRobot& robot, EpisodeLog& log, Context& ctx, const R
   World& w = robot.world();
   const Arm arm = *a.arm, holder = *a.holding_arm;
   if (!a.tool_held) {
-    detect_with_retries(robot, log, ctx, {std::nullopt, a.tool}, w.object_pose(a.tool).translation());
+    detect_with_retries(robot, log, ctx, {std::nullopt, a.tool},
+                        w.object_pose(a.tool).translation());
     pick_up(robot, ctx, a, a.tool, "tool-", arm);
     robot.park_arms(arm);
   }
-  detect_with_retries(robot, log, ctx, {std::nullopt, a.object}, w.object_pose(a.object).translation());
+  detect_with_retries(robot, log, ctx, {std::nullopt, a.object},
+                      w.object_pose(a.object).translation());
   hold_food(robot, ctx, a, holder);
   // The cut itself is not simulated yet: the blade passes through the food without pushing it.
   w.set_contacts_enabled(a.tool, a.object, false);
@@ -302,15 +337,20 @@ nlohmann::json cut(SimulatedRobot& robot, EpisodeLog& log, Context& ctx, const R
   for (size_t k = 0; k < up.size(); ++k) {
     const std::string n = fmt::format("slice {}/{}", k + 1, up.size());
     // Stricter than the thesis' allow-all: only the knife may touch (the food and the board).
-    robot.move_arm(arm, {up[k]}, k == 0 ? free_move("approaching " + n, CollisionMode::AllowAttached)
-                                          : straight("approaching " + n, CollisionMode::AllowAttached));
+    robot.move_arm(arm, {up[k]},
+                   k == 0 ? free_move("approaching " + n, CollisionMode::AllowAttached)
+                          : straight("approaching " + n, CollisionMode::AllowAttached));
     robot.move_arm(arm, {down[k]}, straight("slicing " + n, CollisionMode::AllowAttached));
     const bool knife_in_hand = attached_to(w, a.tool, arm);
     const bool at_pose = translation_distance(w.link_pose(tool_frame(arm)), down[k]) < 1e-3;
     if (knife_in_hand && at_pose) ++reached;
     food_moved = std::max(food_moved, translation_distance(w.object_pose(a.object), food_start));
-    log.record("event", robot.time(), {{"event", "slice"}, {"slice", k + 1}, {"knife_in_hand", knife_in_hand},
-                                       {"at_pose", at_pose}, {"food_moved_m", std::round(food_moved * 1e6) / 1e6}});
+    log.record("event", robot.time(),
+               {{"event", "slice"},
+                {"slice", k + 1},
+                {"knife_in_hand", knife_in_hand},
+                {"at_pose", at_pose},
+                {"food_moved_m", std::round(food_moved * 1e6) / 1e6}});
     robot.move_arm(arm, {up[k]}, straight("retracting " + n, CollisionMode::AllowAttached));
   }
   // Let go of the food first, so that the knife can go back across the table.
@@ -328,7 +368,8 @@ nlohmann::json cut(SimulatedRobot& robot, EpisodeLog& log, Context& ctx, const R
           {"slices_reached", reached},
           {"food_moved_m", std::round(food_moved * 1e6) / 1e6},
           {"knife_put_down", knife_down},
-          {"ok", reached == static_cast<int>(up.size()) && food_moved <= kFoodMoveTolerance && (!put || knife_down)}};
+          {"ok", reached == static_cast<int>(up.size()) && food_moved <= kFoodMoveTolerance &&
+                     (!put || knife_down)}};
 }
 
 /// The source's tilt from upright (rad) and whether its lip is over the target's opening.
@@ -337,12 +378,14 @@ std::pair<double, bool> pour_state(const World& w, const ResolvedAction& a, Arm 
   const double tilt = std::acos(std::clamp(source.pose.linear().col(2).z(), -1.0, 1.0));
   const Vec3 toward = target.pose.translation() - source.pose.translation();
   const Pose gripper = w.link_pose(tool_frame(arm));
-  const Vec3 lip = source_lip(gripper, gripper.inverse() * source.pose, source.size, Vec3(toward.x(), toward.y(), 0));
+  const Vec3 lip = source_lip(gripper, gripper.inverse() * source.pose, source.size,
+                              Vec3(toward.x(), toward.y(), 0));
   // Upright the lip is on the rim toward the target; tilted about it, it stays there. It must be
   // over the target's opening.
   const Vec3 local = target.pose.inverse() * lip;
   const double inner = std::min(target.size.x(), target.size.y()) / 2;
-  const bool over = std::hypot(local.x(), local.y()) < inner && local.z() > target.size.z() / 2 - 0.005;
+  const bool over =
+      std::hypot(local.x(), local.y()) < inner && local.z() > target.size.z() / 2 - 0.005;
   return {tilt, over};
 }
 
@@ -350,16 +393,21 @@ nlohmann::json pour(SimulatedRobot& robot, EpisodeLog& log, Context& ctx, const 
   World& w = robot.world();
   const Arm arm = *a.arm;
   if (!a.tool_held) {
-    detect_with_retries(robot, log, ctx, {std::nullopt, a.tool}, w.object_pose(a.tool).translation());
+    detect_with_retries(robot, log, ctx, {std::nullopt, a.tool},
+                        w.object_pose(a.tool).translation());
     pick_up(robot, ctx, a, a.tool, "source-", arm);
   }
-  detect_with_retries(robot, log, ctx, {std::nullopt, a.object}, w.object_pose(a.object).translation());
+  detect_with_retries(robot, log, ctx, {std::nullopt, a.object},
+                      w.object_pose(a.object).translation());
   const std::vector<Pose>& approach = poses(a, "approach");
   robot.move_arm(arm, {approach.front()}, free_move("approaching", CollisionMode::AllowAttached));
   robot.move_arm(arm, {approach.back()}, straight("approaching", CollisionMode::AllowAttached));
   robot.move_arm(arm, poses(a, "tilt"), straight("tilting", CollisionMode::AllowAll));
   const auto [tilt, over] = pour_state(w, a, arm);
-  log.record("event", robot.time(), {{"event", "tilted"}, {"angle_deg", std::round(tilt / kDeg * 1e3) / 1e3}, {"lip_over_target", over}});
+  log.record("event", robot.time(),
+             {{"event", "tilted"},
+              {"angle_deg", std::round(tilt / kDeg * 1e3) / 1e3},
+              {"lip_over_target", over}});
   robot.wait(a.duration);
   robot.move_arm(arm, poses(a, "tilt-back"), straight("tilting-back", CollisionMode::AllowAll));
   robot.move_arm(arm, poses(a, "retract"), straight("retracting", CollisionMode::AllowAttached));
@@ -376,7 +424,8 @@ nlohmann::json pour(SimulatedRobot& robot, EpisodeLog& log, Context& ctx, const 
           {"ok", reached_angle && over && (!put || (upright && source.attached_to.empty()))}};
 }
 
-nlohmann::json carry_out(SimulatedRobot& robot, EpisodeLog& log, Context& ctx, const ResolvedAction& a) {
+nlohmann::json carry_out(SimulatedRobot& robot, EpisodeLog& log, Context& ctx,
+                         const ResolvedAction& a) {
   World& w = robot.world();
   if (a.type == "cutting") return cut(robot, log, ctx, a);
   if (a.type == "pouring") return pour(robot, log, ctx, a);
@@ -385,20 +434,23 @@ nlohmann::json carry_out(SimulatedRobot& robot, EpisodeLog& log, Context& ctx, c
     return {{"ok", attached_to(w, a.object, *a.arm)}};
   }
   if (a.type == "placing") {
-    robot.move_arm(*a.arm, poses(a, "pre-place"), free_move("pre-place", CollisionMode::AllowAttached));
+    robot.move_arm(*a.arm, poses(a, "pre-place"),
+                   free_move("pre-place", CollisionMode::AllowAttached));
     robot.move_arm(*a.arm, poses(a, "place"), straight("place", CollisionMode::AllowAttached));
     robot.open_gripper(*a.arm, a.gripper_opening);
     robot.move_arm(*a.arm, poses(a, "retreat"), straight("retreat", CollisionMode::AllowHand));
     robot.wait(0.5);
     const ObjectState obj = w.object(a.object);
-    return {{"ok", obj.attached_to.empty() && !obj.supported_by.empty()}, {"supported_by", obj.supported_by}};
+    return {{"ok", obj.attached_to.empty() && !obj.supported_by.empty()},
+            {"supported_by", obj.supported_by}};
   }
   if (a.type == "holding") {
     hold_food(robot, ctx, a, *a.arm);
     return {{"ok", a.hold == "press" || attached_to(w, a.object, *a.arm)}};
   }
   if (a.type == "detecting") {
-    const auto found = detect_with_retries(robot, log, ctx, {a.object_type, std::nullopt}, *a.look_point);
+    const auto found =
+        detect_with_retries(robot, log, ctx, {a.object_type, std::nullopt}, *a.look_point);
     nlohmann::json names = nlohmann::json::array();
     for (const Detection& d : found) names.push_back(d.name);
     return {{"ok", true}, {"detected", names}};
@@ -416,17 +468,20 @@ nlohmann::json carry_out(SimulatedRobot& robot, EpisodeLog& log, Context& ctx, c
     return {{"ok", true}};
   }
   for (const TrajectorySegment& s : a.segments)  // atomic: move-arms-in-sequence
-    robot.move_arm(s.arm, s.poses, straight(a.type, parse_collision_mode(a.collision_mode.value_or("allow-all"))));
+    robot.move_arm(s.arm, s.poses,
+                   straight(a.type, parse_collision_mode(a.collision_mode.value_or("allow-all"))));
   return {{"ok", true}};
 }
 
 bool needs_placement(const std::string& type) {
-  return type == "cutting" || type == "pouring" || type == "picking-up" || type == "placing" || type == "holding";
+  return type == "cutting" || type == "pouring" || type == "picking-up" || type == "placing" ||
+         type == "holding";
 }
 
 }  // namespace
 
-Outcome perform(const Designator& action, SimulatedRobot& robot, EpisodeLog& log, const PerformOptions& options) {
+Outcome perform(const Designator& action, SimulatedRobot& robot, EpisodeLog& log,
+                const PerformOptions& options) {
   Outcome out;
   Context ctx{options, 0, {}};
   const double start = robot.time();
@@ -439,7 +494,8 @@ Outcome perform(const Designator& action, SimulatedRobot& robot, EpisodeLog& log
       Placement p = choose_placement(d, robot, log, options);
       if (!p.base.isApprox(robot.base())) {
         robot.move_base(p.base);
-        log.record("recovery", robot.time(), {{"recovery", "navigated to a base pose that reaches every pose"}});
+        log.record("recovery", robot.time(),
+                   {{"recovery", "navigated to a base pose that reaches every pose"}});
       }
       robot.move_torso(p.torso);
       alternatives = resolve(d, robot.world());  // from where the robot now stands
@@ -450,7 +506,8 @@ Outcome perform(const Designator& action, SimulatedRobot& robot, EpisodeLog& log
       const ResolvedAction* next = nullptr;
       for (const ResolvedAction& a : alternatives)
         if (!tried.count(alternative_key(a)) &&
-            (!needs_placement(a.type) || reachable(a, robot, robot.world().robot_state().joints[robot.ik().torso_index()]))) {
+            (!needs_placement(a.type) ||
+             reachable(a, robot, robot.world().robot_state().joints[robot.ik().torso_index()]))) {
           next = &a;
           break;
         }
@@ -458,13 +515,16 @@ Outcome perform(const Designator& action, SimulatedRobot& robot, EpisodeLog& log
       tried.insert(alternative_key(*next));
       out.action = *next;
       ++out.alternatives_tried;
-      log.record("action", robot.time(), {{"event", "alternative"}, {"index", attempt}, {"resolved", next->to_json(false)}});
+      log.record(
+          "action", robot.time(),
+          {{"event", "alternative"}, {"index", attempt}, {"resolved", next->to_json(false)}});
       try {
         out.checks = carry_out(robot, log, ctx, *next);
         out.success = out.checks.value("ok", false);
         if (!out.success) {
           out.failure = std::string(failure_name(FailureKind::ManipulationGoalNotReached));
-          out.detail = fmt::format("the world does not show the {} done: {}", next->type, out.checks.dump());
+          out.detail =
+              fmt::format("the world does not show the {} done: {}", next->type, out.checks.dump());
         }
         break;
       } catch (const Failure& f) {
@@ -490,8 +550,11 @@ Outcome perform(const Designator& action, SimulatedRobot& robot, EpisodeLog& log
   if (out.success) out.failure.clear(), out.detail.clear();
   out.retries = ctx.retries;
   out.sim_time = robot.time() - start;
-  log.record("action", robot.time(), {{"event", "end"}, {"success", out.success}, {"failure", out.failure},
-                                      {"checks", out.checks}});
+  log.record("action", robot.time(),
+             {{"event", "end"},
+              {"success", out.success},
+              {"failure", out.failure},
+              {"checks", out.checks}});
   return out;
 }
 
@@ -501,11 +564,13 @@ nlohmann::json Outcome::to_json() const {
   j["object"] = action ? nlohmann::json(action->object) : nlohmann::json();
   j["tool"] = action && !action->tool.empty() ? nlohmann::json(action->tool) : nlohmann::json();
   j["arm"] = action && action->arm ? nlohmann::json(arm_name(*action->arm)) : nlohmann::json();
-  j["side"] = action && action->side ? nlohmann::json(pour_side_name(*action->side)) : nlohmann::json();
+  j["side"] =
+      action && action->side ? nlohmann::json(pour_side_name(*action->side)) : nlohmann::json();
   j["success"] = success;
   j["failure"] = failure.empty() ? nlohmann::json() : nlohmann::json(failure);
   j["detail"] = detail.empty() ? nlohmann::json() : nlohmann::json(detail);
-  j["slices_planned"] = action && action->type == "cutting" ? nlohmann::json(action->slice_count) : nlohmann::json();
+  j["slices_planned"] =
+      action && action->type == "cutting" ? nlohmann::json(action->slice_count) : nlohmann::json();
   j["alternatives_tried"] = alternatives_tried;
   j["retries"] = retries;
   j["checks"] = checks;

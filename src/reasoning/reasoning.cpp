@@ -28,7 +28,9 @@ const Manipulation& manipulation_of(const World& w, const std::string& type) {
   return w.knowledge().type(type).manipulation;
 }
 
-Arm arm_from(std::string_view name) { return name == "left" ? Arm::Left : Arm::Right; }
+Arm arm_from(std::string_view name) {
+  return name == "left" ? Arm::Left : Arm::Right;
+}
 
 /// The tool-frame pose of a grasp in its grasp frame, perhaps rolled half a turn about x.
 Pose grasp_pose(const GraspSpec& g, bool turned) {
@@ -54,12 +56,17 @@ Pose with_z_offset(Pose p, double dz) {
   return p;
 }
 
-std::string describe(const Designator& d) { return to_sexpr(d); }
+std::string describe(const Designator& d) {
+  return to_sexpr(d);
+}
 
-std::string fmt_m(double v) { return fmt::format("{:.4g} m", v); }
+std::string fmt_m(double v) {
+  return fmt::format("{:.4g} m", v);
+}
 
 /// Arms to try: the designator's `key` if given, else the preferred order.
-std::vector<Arm> arms_to_try(const Designator& d, std::string_view key, std::vector<Arm> preferred) {
+std::vector<Arm> arms_to_try(const Designator& d, std::string_view key,
+                             std::vector<Arm> preferred) {
   if (auto a = d.find_symbol(key)) return {arm_from(*a)};
   return preferred;
 }
@@ -85,7 +92,8 @@ bool hand_free_for(const World& w, Arm arm, const std::string& object) {
 std::vector<ObjectState> ground(const Designator& object, const World& w) {
   std::vector<ObjectState> found = matching_objects(object, w);
   if (found.empty())
-    throw Failure(FailureKind::ObjectNowhereToBeFound, fmt::format("nothing in the world matches {}", describe(object)));
+    throw Failure(FailureKind::ObjectNowhereToBeFound,
+                  fmt::format("nothing in the world matches {}", describe(object)));
   return found;
 }
 
@@ -97,7 +105,8 @@ std::string count_phrase(size_t n, const std::string& what) {
 
 /// The tools that can cut `food`: the designator's, or the knowledge's tool types in order of
 /// preference; a tool already in a hand comes first.
-std::vector<ObjectState> cutting_tools(const Designator& d, const World& w, const CutSpec& cut, std::string* why) {
+std::vector<ObjectState> cutting_tools(const Designator& d, const World& w, const CutSpec& cut,
+                                       std::string* why) {
   std::vector<ObjectState> tools;
   auto add = [&](const ObjectState& o) {
     if (!manipulation_of(w, o.type).edge) return;
@@ -115,16 +124,21 @@ std::vector<ObjectState> cutting_tools(const Designator& d, const World& w, cons
         if (w.knowledge().has(type) && w.knowledge().is_a(o.type, type)) add(o);
     *why = fmt::format("knowledge: cut with {}", fmt::join(cut.tools, ", then "));
   }
-  std::stable_partition(tools.begin(), tools.end(), [&](const ObjectState& t) { return !t.attached_to.empty(); });
+  std::stable_partition(tools.begin(), tools.end(),
+                        [&](const ObjectState& t) { return !t.attached_to.empty(); });
   return tools;
 }
 
-void resolve_cutting(const Designator& d, const World& w, const Pose& base, Why& why, std::vector<ResolvedAction>& out) {
+void resolve_cutting(const Designator& d, const World& w, const Pose& base, Why& why,
+                     std::vector<ResolvedAction>& out) {
   const std::vector<ObjectState> foods = ground(d.designator("object"), w);
   for (const ObjectState& food : foods) {
     const Manipulation& fm = manipulation_of(w, food.type);
     if (!fm.cut || !fm.hold) {
-      why.note(FailureKind::DesignatorUnresolvable, fmt::format("{} ({}) cannot be cut: the knowledge has no cut and hold entries for it", food.name, food.type));
+      why.note(
+          FailureKind::DesignatorUnresolvable,
+          fmt::format("{} ({}) cannot be cut: the knowledge has no cut and hold entries for it",
+                      food.name, food.type));
       continue;
     }
     const CutSpec& cut = *fm.cut;
@@ -132,7 +146,8 @@ void resolve_cutting(const Designator& d, const World& w, const Pose& base, Why&
     std::string tool_why;
     const std::vector<ObjectState> tools = cutting_tools(d, w, cut, &tool_why);
     if (tools.empty()) {
-      why.note(FailureKind::NoSuitableTool, fmt::format("no tool in the world cuts {} ({}; {})", food.name, food.type, tool_why));
+      why.note(FailureKind::NoSuitableTool, fmt::format("no tool in the world cuts {} ({}; {})",
+                                                        food.name, food.type, tool_why));
       continue;
     }
     const Pose fw = work_frame(food.pose, food.size, base);
@@ -142,14 +157,20 @@ void resolve_cutting(const Designator& d, const World& w, const Pose& base, Why&
     for (const ObjectState& tool : tools) {
       const Manipulation& tm = manipulation_of(w, tool.type);
       std::vector<Arm> preferred{Arm::Right, Arm::Left};
-      if (!tool.attached_to.empty()) preferred = {tool.attached_to[0] == 'l' ? Arm::Left : Arm::Right};
-      if (auto h = d.find_symbol("holding-arm"); h && !d.has("arm")) preferred = {other_arm(arm_from(*h))};
+      if (!tool.attached_to.empty())
+        preferred = {tool.attached_to[0] == 'l' ? Arm::Left : Arm::Right};
+      if (auto h = d.find_symbol("holding-arm"); h && !d.has("arm"))
+        preferred = {other_arm(arm_from(*h))};
       for (Arm arm : arms_to_try(d, "arm", preferred)) {
-        const Arm holder = d.find_symbol("holding-arm") ? arm_from(*d.find_symbol("holding-arm")) : other_arm(arm);
+        const Arm holder =
+            d.find_symbol("holding-arm") ? arm_from(*d.find_symbol("holding-arm")) : other_arm(arm);
         if (holder == arm) continue;  // validate() refuses this; kept for safety
         if (!hand_free_for(w, arm, tool.name) || !hand_free_for(w, holder, food.name)) {
-          why.note(FailureKind::NoFreeHand, fmt::format("the {} hand must take {} and the {} hand hold {}, but one holds something else",
-                                                        arm_name(arm), tool.name, arm_name(holder), food.name));
+          why.note(
+              FailureKind::NoFreeHand,
+              fmt::format(
+                  "the {} hand must take {} and the {} hand hold {}, but one holds something else",
+                  arm_name(arm), tool.name, arm_name(holder), food.name));
           continue;
         }
         CutRequest request;
@@ -161,8 +182,10 @@ void resolve_cutting(const Designator& d, const World& w, const Pose& base, Why&
         const CutPlan plan = plan_cuts(request, holder);
         if (plan.planes_y.empty() || (count && static_cast<int>(plan.planes_y.size()) < *count)) {
           why.note(FailureKind::DesignatorUnresolvable,
-                   fmt::format("{} slices of {} fit on {} ({} long) with the {} hand holding it {} from the centre",
-                               plan.planes_y.size(), fmt_m(plan.thickness), food.name, fmt_m(fsize.y()), arm_name(holder), fmt_m(hold.offset)));
+                   fmt::format("{} slices of {} fit on {} ({} long) with the {} hand holding it {} "
+                               "from the centre",
+                               plan.planes_y.size(), fmt_m(plan.thickness), food.name,
+                               fmt_m(fsize.y()), arm_name(holder), fmt_m(hold.offset)));
           continue;
         }
         const std::optional<Pose> held = held_pose(w, arm, tool.name);
@@ -174,7 +197,9 @@ void resolve_cutting(const Designator& d, const World& w, const Pose& base, Why&
             grasps.emplace_back(&g, true);
           }
           if (grasps.empty()) {
-            why.note(FailureKind::DesignatorUnresolvable, fmt::format("{} has no grasp {}", tool.type, d.find_symbol("grasp").value_or("")));
+            why.note(
+                FailureKind::DesignatorUnresolvable,
+                fmt::format("{} has no grasp {}", tool.type, d.find_symbol("grasp").value_or("")));
             continue;
           }
         } else {
@@ -217,9 +242,11 @@ void resolve_cutting(const Designator& d, const World& w, const Pose& base, Why&
             const double top = fsize.z() / 2;
             Pose hold_work = Pose::Identity();
             hold_work.linear() = gripper_orientation(Vec3(0, 0, -1), Vec3(0, s, 0));
-            hold_work.translation() = Vec3(0, s * hold.offset, hold.press ? top + kPadReach + 0.001 : top - hold.depth);
+            hold_work.translation() =
+                Vec3(0, s * hold.offset, hold.press ? top + kPadReach + 0.001 : top - hold.depth);
             const Pose map_T_hold = fw * hold_work;
-            a.segments.push_back({"pre-hold", holder, {with_z_offset(map_T_hold, kApproachHeight)}});
+            a.segments.push_back(
+                {"pre-hold", holder, {with_z_offset(map_T_hold, kApproachHeight)}});
             a.segments.push_back({"hold", holder, {map_T_hold}});
             // The slices.
             SliceGeometry g;
@@ -230,7 +257,8 @@ void resolve_cutting(const Designator& d, const World& w, const Pose& base, Why&
             g.lean = tm.edge->lean_deg * kPi / 180;
             g.above = cut.above;
             g.stop = cut.stop;
-            for (const TrajectorySegment& seg : slicing_trajectory(g, plan, arm)) a.segments.push_back(seg);
+            for (const TrajectorySegment& seg : slicing_trajectory(g, plan, arm))
+              a.segments.push_back(seg);
             // Letting go of the food, then putting the knife back where it lay (the order the
             // plan follows: the free arms can then cross).
             a.segments.push_back({"release", holder, {with_z_offset(map_T_hold, kApproachHeight)}});
@@ -238,32 +266,53 @@ void resolve_cutting(const Designator& d, const World& w, const Pose& base, Why&
               const Pose map_T_place = grasp_frame(tool, tm, base) * knife_T_tool;
               a.segments.push_back({"tool-pre-place", arm, {with_z_offset(map_T_place, tm.lift)}});
               a.segments.push_back({"tool-place", arm, {map_T_place}});
-              a.segments.push_back({"tool-retreat", arm, {with_z_offset(map_T_place, tm.pregrasp)}});
+              a.segments.push_back(
+                  {"tool-retreat", arm, {with_z_offset(map_T_place, tm.pregrasp)}});
             }
 
-            a.explanations["object"] = fmt::format("{}: the nearest of {} matching {}", food.name,
-                                                   count_phrase(foods.size(), "object"), describe(d.designator("object")));
-            a.explanations["tool"] = fmt::format("{} ({}): {}{}", tool.name, tool.type, tool_why, held ? "; already in the hand" : "");
-            a.explanations["arm"] = d.has("arm") ? "given" : held ? fmt::format("the {} hand already holds {}", arm_name(arm), tool.name)
-                                  : fmt::format("{}: both assignments are alternatives; the right hand cuts first, as in most "
-                                                "cutting in the MPII cooking data (thesis table 4.1)", arm_name(arm));
-            a.explanations["holding_arm"] = fmt::format("{}: the free hand holds the food at its {} end", arm_name(holder), arm_name(holder));
-            a.explanations["grasp"] = held ? "the knife is already held: its current pose in the hand is used"
-                                           : fmt::format("{}{}: {} knowledge", grasp->name, turned ? " (hand turned)" : "", tool.type);
-            a.explanations["hold"] = hold.press ? fmt::format("press: {} ({} across) is wider than the gripper opens ({})",
-                                                              food.type, fmt_m(fsize.x()), fmt_m(kGripperMaxOpening))
-                                                : fmt::format("grasp across {} ({}) {} below its top", food.type, fmt_m(fsize.x()), fmt_m(hold.depth));
+            a.explanations["object"] =
+                fmt::format("{}: the nearest of {} matching {}", food.name,
+                            count_phrase(foods.size(), "object"), describe(d.designator("object")));
+            a.explanations["tool"] = fmt::format("{} ({}): {}{}", tool.name, tool.type, tool_why,
+                                                 held ? "; already in the hand" : "");
+            a.explanations["arm"] =
+                d.has("arm") ? "given"
+                : held       ? fmt::format("the {} hand already holds {}", arm_name(arm), tool.name)
+                             : fmt::format(
+                                   "{}: both assignments are alternatives; the right hand cuts first, as "
+                                         "in most "
+                                         "cutting in the MPII cooking data (thesis table 4.1)",
+                                   arm_name(arm));
+            a.explanations["holding_arm"] =
+                fmt::format("{}: the free hand holds the food at its {} end", arm_name(holder),
+                            arm_name(holder));
+            a.explanations["grasp"] =
+                held ? "the knife is already held: its current pose in the hand is used"
+                     : fmt::format("{}{}: {} knowledge", grasp->name,
+                                   turned ? " (hand turned)" : "", tool.type);
+            a.explanations["hold"] =
+                hold.press
+                    ? fmt::format("press: {} ({} across) is wider than the gripper opens ({})",
+                                  food.type, fmt_m(fsize.x()), fmt_m(kGripperMaxOpening))
+                    : fmt::format("grasp across {} ({}) {} below its top", food.type,
+                                  fmt_m(fsize.x()), fmt_m(hold.depth));
             a.explanations["slice_thickness"] = fmt::format(
-                "{}: L = length / N with N = round({} / {}) = {} (thesis 5.5.1), d from {}", fmt_m(plan.thickness), fmt_m(fsize.y()),
-                fmt_m(thickness), plan.thesis_n, d.has("slice-thickness") ? "the designator" : food.type + " knowledge");
+                "{}: L = length / N with N = round({} / {}) = {} (thesis 5.5.1), d from {}",
+                fmt_m(plan.thickness), fmt_m(fsize.y()), fmt_m(thickness), plan.thesis_n,
+                d.has("slice-thickness") ? "the designator" : food.type + " knowledge");
             a.explanations["slice_count"] = fmt::format(
-                "{}: {}cut planes from one slice in at the free end toward the holder, none within {} of the holding gripper "
+                "{}: {}cut planes from one slice in at the free end toward the holder, none within "
+                "{} of the holding gripper "
                 "({} left out; the thesis left out 3)",
-                count_phrase(plan.planes_y.size(), "cut"), count ? "the designator's count of " : "", fmt_m(cut.clearance),
+                count_phrase(plan.planes_y.size(), "cut"),
+                count ? "the designator's count of " : "", fmt_m(cut.clearance),
                 plan.dropped_near_holder);
-            a.explanations["tip"] = fmt::format("knife tip {} the robot{}", tip_away ? "away from" : "toward",
-                                                tip_away == natural_tip_away ? ": the hand's arm then comes from its own side" : "");
-            a.explanations["frame"] = "sides from the food's pose relative to the robot (work frame), so any yaw works";
+            a.explanations["tip"] = fmt::format(
+                "knife tip {} the robot{}", tip_away ? "away from" : "toward",
+                tip_away == natural_tip_away ? ": the hand's arm then comes from its own side"
+                                             : "");
+            a.explanations["frame"] =
+                "sides from the food's pose relative to the robot (work frame), so any yaw works";
             out.push_back(std::move(a));
           }
         }
@@ -274,22 +323,28 @@ void resolve_cutting(const Designator& d, const World& w, const Pose& base, Why&
 
 // ---- pouring ----------------------------------------------------------------------------
 
-void resolve_pouring(const Designator& d, const World& w, const Pose& base, Why& why, std::vector<ResolvedAction>& out) {
+void resolve_pouring(const Designator& d, const World& w, const Pose& base, Why& why,
+                     std::vector<ResolvedAction>& out) {
   const std::vector<ObjectState> targets = ground(d.designator("object"), w);
   for (const ObjectState& target : targets) {
     const Manipulation& target_m = manipulation_of(w, target.type);
     if (!target_m.pour || !target_m.pour->into) {
-      why.note(FailureKind::DesignatorUnresolvable, fmt::format("{} ({}) cannot be poured into", target.name, target.type));
+      why.note(FailureKind::DesignatorUnresolvable,
+               fmt::format("{} ({}) cannot be poured into", target.name, target.type));
       continue;
     }
     std::vector<ObjectState> sources;
-    for (const ObjectState& o : d.find_designator("source") ? ground(*d.find_designator("source"), w) : w.objects()) {
+    for (const ObjectState& o :
+         d.find_designator("source") ? ground(*d.find_designator("source"), w) : w.objects()) {
       const Manipulation& m = manipulation_of(w, o.type);
-      if (o.name != target.name && m.pour && m.pour->from && !m.grasps.empty()) sources.push_back(o);
+      if (o.name != target.name && m.pour && m.pour->from && !m.grasps.empty())
+        sources.push_back(o);
     }
-    std::stable_partition(sources.begin(), sources.end(), [](const ObjectState& o) { return !o.attached_to.empty(); });
+    std::stable_partition(sources.begin(), sources.end(),
+                          [](const ObjectState& o) { return !o.attached_to.empty(); });
     if (sources.empty()) {
-      why.note(FailureKind::ObjectNowhereToBeFound, fmt::format("nothing to pour from into {}", target.name));
+      why.note(FailureKind::ObjectNowhereToBeFound,
+               fmt::format("nothing to pour from into {}", target.name));
       continue;
     }
     const Pose tw = work_frame(target.pose, target.size, base);
@@ -299,35 +354,46 @@ void resolve_pouring(const Designator& d, const World& w, const Pose& base, Why&
       if (!source.attached_to.empty()) {
         preferred = {source.attached_to[0] == 'l' ? Arm::Left : Arm::Right};
       } else {  // the arm on the source's side first
-        const double left = (base.inverse() * source.pose.translation()).y() - (base.inverse() * target.pose.translation()).y();
-        preferred = left >= 0 ? std::vector<Arm>{Arm::Left, Arm::Right} : std::vector<Arm>{Arm::Right, Arm::Left};
+        const double left = (base.inverse() * source.pose.translation()).y() -
+                            (base.inverse() * target.pose.translation()).y();
+        preferred = left >= 0 ? std::vector<Arm>{Arm::Left, Arm::Right}
+                              : std::vector<Arm>{Arm::Right, Arm::Left};
       }
       for (Arm arm : arms_to_try(d, "arm", preferred)) {
         if (!hand_free_for(w, arm, source.name)) {
-          why.note(FailureKind::NoFreeHand, fmt::format("the {} hand holds something other than {}", arm_name(arm), source.name));
+          why.note(FailureKind::NoFreeHand, fmt::format("the {} hand holds something other than {}",
+                                                        arm_name(arm), source.name));
           continue;
         }
-        const std::string own = std::string(arm_name(arm)), other = std::string(arm_name(other_arm(arm)));
+        const std::string own = std::string(arm_name(arm)),
+                          other = std::string(arm_name(other_arm(arm)));
         std::vector<std::string> sides = {own, "front", "back", other};
         if (auto given = d.find_symbol("side")) sides = {std::string(*given)};
         for (const std::string& side_name : sides) {
           const PourSide side = parse_pour_side(side_name);
           if (!target_m.pour->lip.count(side_name)) {
-            why.note(FailureKind::DesignatorUnresolvable, fmt::format("{} knowledge has no lip offset for pouring from the {} side", target.type, side_name));
+            why.note(FailureKind::DesignatorUnresolvable,
+                     fmt::format("{} knowledge has no lip offset for pouring from the {} side",
+                                 target.type, side_name));
             continue;
           }
           const bool lateral = side == PourSide::Left || side == PourSide::Right;
           // Tilting is a wrist roll when the hand points along the tilt axis.
-          const std::string grasp_name = d.find_symbol("grasp") ? std::string(*d.find_symbol("grasp")) : lateral ? "front" : own;
+          const std::string grasp_name = d.find_symbol("grasp")
+                                             ? std::string(*d.find_symbol("grasp"))
+                                         : lateral ? "front"
+                                                   : own;
           const std::optional<Pose> held = held_pose(w, arm, source.name);
           const GraspSpec* grasp = sm.grasp(grasp_name);
           if (!held && !grasp) {
-            why.note(FailureKind::DesignatorUnresolvable, fmt::format("{} has no grasp '{}'", source.type, grasp_name));
+            why.note(FailureKind::DesignatorUnresolvable,
+                     fmt::format("{} has no grasp '{}'", source.type, grasp_name));
             continue;
           }
           const Pose sw = work_frame(source.pose, source.size, base);
-          const Pose map_T_grasp = held ? w.link_pose(std::string(arm_prefix(arm)) + "_gripper_tool_frame")
-                                        : grasp_frame(source, sm, base) * grasp->pose();
+          const Pose map_T_grasp =
+              held ? w.link_pose(std::string(arm_prefix(arm)) + "_gripper_tool_frame")
+                   : grasp_frame(source, sm, base) * grasp->pose();
           ResolvedAction a;
           a.type = "pouring";
           a.object = target.name, a.object_type = target.type;
@@ -352,12 +418,15 @@ void resolve_pouring(const Designator& d, const World& w, const Pose& base, Why&
           // The knowledge's lip height, raised so that the upright source clears the target's rim.
           g.lip_offset = target_m.pour->lip.at(side_name);
           const Vec3 target_extent = work_size(target.pose, target.size, tw);
-          g.lip_offset.z() = std::max(g.lip_offset.z(), target_extent.z() / 2 + source.size.z() + kRimClearance);
+          g.lip_offset.z() =
+              std::max(g.lip_offset.z(), target_extent.z() / 2 + source.size.z() + kRimClearance);
           g.gripper_T_source = held ? *held : map_T_grasp.inverse() * source.pose;
-          g.work_R_gripper = held ? tw.linear().transpose() * map_T_grasp.linear() : sw.linear().transpose() * map_T_grasp.linear();
+          g.work_R_gripper = held ? tw.linear().transpose() * map_T_grasp.linear()
+                                  : sw.linear().transpose() * map_T_grasp.linear();
           g.source_size = source.size;
           g.tilt_angle = a.tilt_angle_deg * kPi / 180;
-          for (const TrajectorySegment& s : pouring_trajectory(g, side, arm)) a.segments.push_back(s);
+          for (const TrajectorySegment& s : pouring_trajectory(g, side, arm))
+            a.segments.push_back(s);
           if (!held) {
             a.segments.push_back({"source-pre-place", arm, {with_z_offset(map_T_grasp, sm.lift)}});
             a.segments.push_back({"source-place", arm, {map_T_grasp}});
@@ -365,21 +434,40 @@ void resolve_pouring(const Designator& d, const World& w, const Pose& base, Why&
             retreat.translation() -= map_T_grasp.linear().col(0) * sm.pregrasp;
             a.segments.push_back({"source-retreat", arm, {retreat}});
           }
-          a.explanations["object"] = fmt::format("{}: the nearest of {} matching {}", target.name,
-                                                 count_phrase(targets.size(), "object"), describe(d.designator("object")));
-          a.explanations["source"] = d.has("source") ? fmt::format("{}: given", source.name)
-                                                     : fmt::format("{} ({}): {}", source.name, source.type,
-                                                                   held ? "already in the hand" : "the nearest object knowledge says can be poured from");
-          a.explanations["arm"] = d.has("arm") ? "given" : held ? fmt::format("the {} hand already holds {}", own, source.name)
-                                                               : fmt::format("{}: the hand on the source's side first", own);
-          a.explanations["side"] = d.has("side") ? "given" : fmt::format("{}: sides tried in the order {}, the arm's own side first",
-                                                                        side_name, fmt::join(sides, ", "));
-          a.explanations["grasp"] = held ? "the source is already held" : d.has("grasp") ? "given"
-                                        : fmt::format("{}: {} the tilt is a roll of the wrist", grasp_name,
-                                                      lateral ? "from the front, so that tilting to the side" : "from the arm's side, so that tilting forward or back");
-          a.explanations["tilt_angle"] = d.has("tilt-angle") ? "given" : fmt::format("{} degrees: {} knowledge (thesis default 100)", a.tilt_angle_deg, source.type);
-          a.explanations["lip"] = fmt::format("the source's lip goes to ({:.3f}, {:.3f}, {:.3f}) in {}'s work frame ({} knowledge, {} side)",
-                                              g.lip_offset.x(), g.lip_offset.y(), g.lip_offset.z(), target.name, target.type, side_name);
+          a.explanations["object"] =
+              fmt::format("{}: the nearest of {} matching {}", target.name,
+                          count_phrase(targets.size(), "object"), describe(d.designator("object")));
+          a.explanations["source"] =
+              d.has("source")
+                  ? fmt::format("{}: given", source.name)
+                  : fmt::format("{} ({}): {}", source.name, source.type,
+                                held ? "already in the hand"
+                                     : "the nearest object knowledge says can be poured from");
+          a.explanations["arm"] =
+              d.has("arm") ? "given"
+              : held       ? fmt::format("the {} hand already holds {}", own, source.name)
+                           : fmt::format("{}: the hand on the source's side first", own);
+          a.explanations["side"] =
+              d.has("side")
+                  ? "given"
+                  : fmt::format("{}: sides tried in the order {}, the arm's own side first",
+                                side_name, fmt::join(sides, ", "));
+          a.explanations["grasp"] =
+              held ? "the source is already held"
+              : d.has("grasp")
+                  ? "given"
+                  : fmt::format("{}: {} the tilt is a roll of the wrist", grasp_name,
+                                lateral ? "from the front, so that tilting to the side"
+                                        : "from the arm's side, so that tilting forward or back");
+          a.explanations["tilt_angle"] =
+              d.has("tilt-angle") ? "given"
+                                  : fmt::format("{} degrees: {} knowledge (thesis default 100)",
+                                                a.tilt_angle_deg, source.type);
+          a.explanations["lip"] = fmt::format(
+              "the source's lip goes to ({:.3f}, {:.3f}, {:.3f}) in {}'s work frame ({} knowledge, "
+              "{} side)",
+              g.lip_offset.x(), g.lip_offset.y(), g.lip_offset.z(), target.name, target.type,
+              side_name);
           out.push_back(std::move(a));
         }
       }
@@ -389,13 +477,17 @@ void resolve_pouring(const Designator& d, const World& w, const Pose& base, Why&
 
 // ---- picking up, placing, holding ---------------------------------------------------------
 
-void resolve_picking_up(const Designator& d, const World& w, const Pose& base, Why& why, std::vector<ResolvedAction>& out) {
+void resolve_picking_up(const Designator& d, const World& w, const Pose& base, Why& why,
+                        std::vector<ResolvedAction>& out) {
   for (const ObjectState& o : ground(d.designator("object"), w)) {
     const Manipulation& m = manipulation_of(w, o.type);
     const double left = (base.inverse() * o.pose.translation()).y();
-    for (Arm arm : arms_to_try(d, "arm", left >= 0 ? std::vector<Arm>{Arm::Left, Arm::Right} : std::vector<Arm>{Arm::Right, Arm::Left})) {
+    for (Arm arm : arms_to_try(d, "arm",
+                               left >= 0 ? std::vector<Arm>{Arm::Left, Arm::Right}
+                                         : std::vector<Arm>{Arm::Right, Arm::Left})) {
       if (!hand_free_for(w, arm, o.name) || held_object(w, arm) == o.name) {
-        why.note(FailureKind::NoFreeHand, fmt::format("the {} hand is not free for {}", arm_name(arm), o.name));
+        why.note(FailureKind::NoFreeHand,
+                 fmt::format("the {} hand is not free for {}", arm_name(arm), o.name));
         continue;
       }
       for (const GraspSpec& g : m.grasps) {
@@ -410,25 +502,35 @@ void resolve_picking_up(const Designator& d, const World& w, const Pose& base, W
           a.gripper_opening = std::min(m.opening, kGripperMaxOpening);
           a.effort = m.effort;
           a.map_T_base = base;
-          a.segments = grasp_trajectory(grasp_frame(o, m, base) * grasp_pose(g, turned), m.pregrasp, m.lift, arm);
-          a.explanations["arm"] = d.has("arm") ? "given" : fmt::format("{}: the hand on the object's side first", arm_name(arm));
-          a.explanations["grasp"] = d.has("grasp") ? "given" : fmt::format("{}{}: {} knowledge", g.name, turned ? " (hand turned)" : "", o.type);
+          a.segments = grasp_trajectory(grasp_frame(o, m, base) * grasp_pose(g, turned), m.pregrasp,
+                                        m.lift, arm);
+          a.explanations["arm"] =
+              d.has("arm") ? "given"
+                           : fmt::format("{}: the hand on the object's side first", arm_name(arm));
+          a.explanations["grasp"] = d.has("grasp")
+                                        ? "given"
+                                        : fmt::format("{}{}: {} knowledge", g.name,
+                                                      turned ? " (hand turned)" : "", o.type);
           out.push_back(std::move(a));
         }
       }
-      if (m.grasps.empty()) why.note(FailureKind::DesignatorUnresolvable, fmt::format("{} has no grasps in the knowledge", o.type));
+      if (m.grasps.empty())
+        why.note(FailureKind::DesignatorUnresolvable,
+                 fmt::format("{} has no grasps in the knowledge", o.type));
     }
   }
 }
 
 std::optional<Pose> pose_of(const Value& v);
 
-void resolve_placing(const Designator& d, const World& w, const Pose& base, Why& why, std::vector<ResolvedAction>& out) {
+void resolve_placing(const Designator& d, const World& w, const Pose& base, Why& why,
+                     std::vector<ResolvedAction>& out) {
   for (const ObjectState& o : ground(d.designator("object"), w)) {
     for (Arm arm : arms_to_try(d, "arm", {Arm::Right, Arm::Left})) {
       const std::optional<Pose> gripper_T_object = held_pose(w, arm, o.name);
       if (!gripper_T_object) {
-        why.note(FailureKind::DesignatorUnresolvable, fmt::format("{} is not in the {} hand", o.name, arm_name(arm)));
+        why.note(FailureKind::DesignatorUnresolvable,
+                 fmt::format("{} is not in the {} hand", o.name, arm_name(arm)));
         continue;
       }
       // Where: the location's pose, else straight below where it is now, on the surface.
@@ -436,17 +538,22 @@ void resolve_placing(const Designator& d, const World& w, const Pose& base, Why&
       std::string where = "straight below, on the surface under it";
       if (auto loc = d.find_designator("location")) {
         const Value* p = loc->find("pose");
-        if (!p) throw Failure(FailureKind::DesignatorUnresolvable, fmt::format("cannot ground {}: a placing location needs a pose", describe(*loc)));
+        if (!p)
+          throw Failure(
+              FailureKind::DesignatorUnresolvable,
+              fmt::format("cannot ground {}: a placing location needs a pose", describe(*loc)));
         spot = pose_of(*p)->translation();
         where = "the location's pose";
       }
       const std::optional<Surface> surface = w.surface_below(spot);
       if (!surface) {
-        why.note(FailureKind::DesignatorUnresolvable, fmt::format("no surface below ({:.2f}, {:.2f})", spot.x(), spot.y()));
+        why.note(FailureKind::DesignatorUnresolvable,
+                 fmt::format("no surface below ({:.2f}, {:.2f})", spot.x(), spot.y()));
         continue;
       }
       Pose map_T_object = o.pose;
-      map_T_object.translation() = Vec3(spot.x(), spot.y(), surface->top + w.object(o.name).size.z() / 2 + 0.002);
+      map_T_object.translation() =
+          Vec3(spot.x(), spot.y(), surface->top + w.object(o.name).size.z() / 2 + 0.002);
       const Pose place = map_T_object * gripper_T_object->inverse();
       ResolvedAction a;
       a.type = "placing";
@@ -456,7 +563,9 @@ void resolve_placing(const Designator& d, const World& w, const Pose& base, Why&
       const Manipulation& m = manipulation_of(w, o.type);
       Pose retreat = place;
       retreat.translation() -= place.linear().col(0) * m.pregrasp;
-      a.segments = {{"pre-place", arm, {with_z_offset(place, m.lift)}}, {"place", arm, {place}}, {"retreat", arm, {retreat}}};
+      a.segments = {{"pre-place", arm, {with_z_offset(place, m.lift)}},
+                    {"place", arm, {place}},
+                    {"retreat", arm, {retreat}}};
       a.gripper_opening = std::min(m.opening, kGripperMaxOpening);
       a.explanations["arm"] = fmt::format("{}: the hand holding {}", arm_name(arm), o.name);
       a.explanations["location"] = fmt::format("{} ({})", where, surface->name);
@@ -465,11 +574,13 @@ void resolve_placing(const Designator& d, const World& w, const Pose& base, Why&
   }
 }
 
-void resolve_holding(const Designator& d, const World& w, const Pose& base, Why& why, std::vector<ResolvedAction>& out) {
+void resolve_holding(const Designator& d, const World& w, const Pose& base, Why& why,
+                     std::vector<ResolvedAction>& out) {
   for (const ObjectState& o : ground(d.designator("object"), w)) {
     const Manipulation& m = manipulation_of(w, o.type);
     if (!m.hold) {
-      why.note(FailureKind::DesignatorUnresolvable, fmt::format("{} has no hold knowledge", o.type));
+      why.note(FailureKind::DesignatorUnresolvable,
+               fmt::format("{} has no hold knowledge", o.type));
       continue;
     }
     const Pose fw = work_frame(o.pose, o.size, base);
@@ -482,7 +593,9 @@ void resolve_holding(const Designator& d, const World& w, const Pose& base, Why&
       const double s = side_sign(arm);
       Pose hold_work = Pose::Identity();
       hold_work.linear() = gripper_orientation(Vec3(0, 0, -1), Vec3(0, s, 0));
-      hold_work.translation() = Vec3(0, s * m.hold->offset, m.hold->press ? size.z() / 2 + kPadReach + 0.001 : size.z() / 2 - m.hold->depth);
+      hold_work.translation() =
+          Vec3(0, s * m.hold->offset,
+               m.hold->press ? size.z() / 2 + kPadReach + 0.001 : size.z() / 2 - m.hold->depth);
       ResolvedAction a;
       a.type = "holding";
       a.object = o.name, a.object_type = o.type;
@@ -491,8 +604,10 @@ void resolve_holding(const Designator& d, const World& w, const Pose& base, Why&
       a.hold_opening = m.hold->press ? 0.0 : std::min(m.opening, kGripperMaxOpening);
       a.effort = m.effort;
       a.map_T_base = base;
-      a.segments = {{"pre-hold", arm, {with_z_offset(fw * hold_work, kApproachHeight)}}, {"hold", arm, {fw * hold_work}}};
-      a.explanations["arm"] = d.has("arm") ? "given" : fmt::format("{}: holds the end on its own side", arm_name(arm));
+      a.segments = {{"pre-hold", arm, {with_z_offset(fw * hold_work, kApproachHeight)}},
+                    {"hold", arm, {fw * hold_work}}};
+      a.explanations["arm"] =
+          d.has("arm") ? "given" : fmt::format("{}: holds the end on its own side", arm_name(arm));
       out.push_back(std::move(a));
     }
   }
@@ -518,12 +633,15 @@ Vec3 point_of(const Designator& d, const World& w, std::string* why) {
   if (!p) {
     if (auto loc = d.find_designator("location")) p = loc->find("pose");
   }
-  if (!p) throw Failure(FailureKind::DesignatorUnresolvable, fmt::format("cannot ground {}: it names no object or pose", describe(d)));
+  if (!p)
+    throw Failure(FailureKind::DesignatorUnresolvable,
+                  fmt::format("cannot ground {}: it names no object or pose", describe(d)));
   *why = "the given pose";
   return pose_of(*p)->translation();
 }
 
-void resolve_other(const Designator& d, const World& w, const Pose& base, std::vector<ResolvedAction>& out) {
+void resolve_other(const Designator& d, const World& w, const Pose& base,
+                   std::vector<ResolvedAction>& out) {
   const std::string type(d.type());
   const ActionSpec* spec = find_action_spec(type);
   ResolvedAction a;
@@ -541,7 +659,9 @@ void resolve_other(const Designator& d, const World& w, const Pose& base, std::v
   } else if (type == "navigating") {
     const Value* p = d.find("pose");
     if (!p && d.find_designator("location")) p = d.find_designator("location")->find("pose");
-    if (!p) throw Failure(FailureKind::DesignatorUnresolvable, fmt::format("cannot ground {}: no target pose", describe(d)));
+    if (!p)
+      throw Failure(FailureKind::DesignatorUnresolvable,
+                    fmt::format("cannot ground {}: no target pose", describe(d)));
     const Pose target = *pose_of(*p);
     a.target_pose = planar_pose(target.translation().x(), target.translation().y(), yaw_of(target));
     a.explanations["target"] = "the given pose, on the floor";
@@ -557,9 +677,11 @@ void resolve_other(const Designator& d, const World& w, const Pose& base, std::v
       a.segments.push_back(s);
     }
     a.collision_mode = std::string(d.find_symbol("collision-mode").value_or("allow-all"));
-    a.explanations["collision_mode"] = d.has("collision-mode") ? "given" : "allow-all, as the thesis' atomic actions";
+    a.explanations["collision_mode"] =
+        d.has("collision-mode") ? "given" : "allow-all, as the thesis' atomic actions";
   } else {
-    throw Failure(FailureKind::DesignatorUnresolvable, fmt::format("no grounding rule for actions of type '{}'", type));
+    throw Failure(FailureKind::DesignatorUnresolvable,
+                  fmt::format("no grounding rule for actions of type '{}'", type));
   }
   out.push_back(std::move(a));
 }
@@ -593,27 +715,38 @@ std::vector<ObjectState> matching_objects(const Designator& object, const World&
   }
   const Vec3 base(world.robot_state().base.x, world.robot_state().base.y, 0);
   std::stable_sort(out.begin(), out.end(), [&](const ObjectState& a, const ObjectState& b) {
-    const Vec3 pa(a.pose.translation().x(), a.pose.translation().y(), 0), pb(b.pose.translation().x(), b.pose.translation().y(), 0);
+    const Vec3 pa(a.pose.translation().x(), a.pose.translation().y(), 0),
+        pb(b.pose.translation().x(), b.pose.translation().y(), 0);
     return (pa - base).norm() < (pb - base).norm();
   });
   return out;
 }
 
-std::vector<ResolvedAction> resolve(const Designator& action, const World& world, const ResolveOptions& options) {
+std::vector<ResolvedAction> resolve(const Designator& action, const World& world,
+                                    const ResolveOptions& options) {
   const Designator d = validate(action);
   if (d.kind() != Kind::Action)
-    throw InputError(fmt::format("{}an action designator is needed, not {} designator", error_prefix(d.pos()), kind_name(d.kind())));
+    throw InputError(fmt::format("{}an action designator is needed, not {} designator",
+                                 error_prefix(d.pos()), kind_name(d.kind())));
   const Pose base = options.base ? *options.base : base_pose(world);
   std::vector<ResolvedAction> out;
   Why why;
   const std::string type(d.type());
-  if (type == "cutting") resolve_cutting(d, world, base, why, out);
-  else if (type == "pouring") resolve_pouring(d, world, base, why, out);
-  else if (type == "picking-up") resolve_picking_up(d, world, base, why, out);
-  else if (type == "placing") resolve_placing(d, world, base, why, out);
-  else if (type == "holding") resolve_holding(d, world, base, why, out);
-  else resolve_other(d, world, base, out);
-  if (out.empty()) why.raise(FailureKind::DesignatorUnresolvable, fmt::format("no way to carry out {} in this world", describe(d)));
+  if (type == "cutting")
+    resolve_cutting(d, world, base, why, out);
+  else if (type == "pouring")
+    resolve_pouring(d, world, base, why, out);
+  else if (type == "picking-up")
+    resolve_picking_up(d, world, base, why, out);
+  else if (type == "placing")
+    resolve_placing(d, world, base, why, out);
+  else if (type == "holding")
+    resolve_holding(d, world, base, why, out);
+  else
+    resolve_other(d, world, base, out);
+  if (out.empty())
+    why.raise(FailureKind::DesignatorUnresolvable,
+              fmt::format("no way to carry out {} in this world", describe(d)));
   if (static_cast<int>(out.size()) > options.max_alternatives) out.resize(options.max_alternatives);
   return out;
 }
@@ -627,7 +760,9 @@ const TrajectorySegment* ResolvedAction::segment(const std::string& label) const
 nlohmann::json ResolvedAction::to_json(bool with_poses) const {
   nlohmann::json j;
   j["type"] = type;
-  auto opt = [&](const char* key, const std::string& v) { j[key] = v.empty() ? nlohmann::json() : nlohmann::json(v); };
+  auto opt = [&](const char* key, const std::string& v) {
+    j[key] = v.empty() ? nlohmann::json() : nlohmann::json(v);
+  };
   opt("object", object);
   opt("object_type", object_type);
   opt("tool", tool);

@@ -9,7 +9,8 @@
 namespace cutpour {
 
 void EpisodeLog::record(const std::string& kind, double sim_time, nlohmann::json fields) {
-  CUTPOUR_ASSERT(fields.is_object() && !fields.contains("seq") && !fields.contains("t") && !fields.contains("kind"));
+  CUTPOUR_ASSERT(fields.is_object() && !fields.contains("seq") && !fields.contains("t") &&
+                 !fields.contains("kind"));
   fields["seq"] = records_.size();
   fields["t"] = std::round(sim_time * 1e6) / 1e6;  // microseconds: no float noise in the text
   fields["kind"] = kind;

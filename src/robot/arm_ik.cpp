@@ -15,9 +15,15 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr double kEps = 1e-9;
 
-Mat3 rot_x(double a) { return Eigen::AngleAxisd(a, Vec3::UnitX()).toRotationMatrix(); }
-Mat3 rot_y(double a) { return Eigen::AngleAxisd(a, Vec3::UnitY()).toRotationMatrix(); }
-Mat3 rot_z(double a) { return Eigen::AngleAxisd(a, Vec3::UnitZ()).toRotationMatrix(); }
+Mat3 rot_x(double a) {
+  return Eigen::AngleAxisd(a, Vec3::UnitX()).toRotationMatrix();
+}
+Mat3 rot_y(double a) {
+  return Eigen::AngleAxisd(a, Vec3::UnitY()).toRotationMatrix();
+}
+Mat3 rot_z(double a) {
+  return Eigen::AngleAxisd(a, Vec3::UnitZ()).toRotationMatrix();
+}
 
 /// How far q lies outside [lower, upper] (0 inside).
 double excess(double q, double lower, double upper) {
@@ -39,17 +45,27 @@ double fit_angle(double q, double lower, double upper, double prefer) {
 }
 
 /// The representative of angle q nearest `near` (continuous joints).
-double nearest_turn(double q, double near) { return near + wrap_angle(q - near); }
+double nearest_turn(double q, double near) {
+  return near + wrap_angle(q - near);
+}
 
 void require(bool ok, Arm arm, const std::string& what) {
-  if (!ok) throw InputError(fmt::format("{} arm: not a PR2-like arm for the analytic IK: {}", arm_name(arm), what));
+  if (!ok)
+    throw InputError(
+        fmt::format("{} arm: not a PR2-like arm for the analytic IK: {}", arm_name(arm), what));
 }
 
 }  // namespace
 
-std::string_view arm_name(Arm arm) { return arm == Arm::Left ? "left" : "right"; }
-std::string_view arm_prefix(Arm arm) { return arm == Arm::Left ? "l" : "r"; }
-Arm other_arm(Arm arm) { return arm == Arm::Left ? Arm::Right : Arm::Left; }
+std::string_view arm_name(Arm arm) {
+  return arm == Arm::Left ? "left" : "right";
+}
+std::string_view arm_prefix(Arm arm) {
+  return arm == Arm::Left ? "l" : "r";
+}
+Arm other_arm(Arm arm) {
+  return arm == Arm::Left ? Arm::Right : Arm::Left;
+}
 
 struct ArmIk::Candidate {
   ArmJoints q;
@@ -70,39 +86,47 @@ ArmIk::ArmIk(const RobotModel& model, Arm arm, const std::string& tip) : arm_(ar
       pending = pending * j.origin;
       continue;
     }
-    require(j.mimic_of < 0 && j.type != JointType::Prismatic, arm, fmt::format("joint '{}' is not revolute", j.name));
+    require(j.mimic_of < 0 && j.type != JointType::Prismatic, arm,
+            fmt::format("joint '{}' is not revolute", j.name));
     moving.push_back(&j);
     origins.push_back(pending * j.origin);
     pending = Pose::Identity();
   }
-  require(moving.size() == 7, arm, fmt::format("{} moving joints to the wrist, 7 expected", moving.size()));
+  require(moving.size() == 7, arm,
+          fmt::format("{} moving joints to the wrist, 7 expected", moving.size()));
   require(pending.isApprox(Pose::Identity()), arm, "fixed offset after the wrist roll joint");
   const Vec3 axes[7] = {Vec3::UnitZ(), Vec3::UnitY(), Vec3::UnitX(), Vec3::UnitY(),
                         Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitX()};
   for (int i = 0; i < 7; ++i) {
-    require(moving[i]->axis.isApprox(axes[i], 1e-9), arm, fmt::format("joint '{}' has an unexpected axis", moving[i]->name));
-    require(origins[i].linear().isApprox(Mat3::Identity(), 1e-9), arm, fmt::format("joint '{}' origin is rotated", moving[i]->name));
+    require(moving[i]->axis.isApprox(axes[i], 1e-9), arm,
+            fmt::format("joint '{}' has an unexpected axis", moving[i]->name));
+    require(origins[i].linear().isApprox(Mat3::Identity(), 1e-9), arm,
+            fmt::format("joint '{}' origin is rotated", moving[i]->name));
     const Vec3 t = origins[i].translation();
     if (i > 0) {
       const bool along_x = std::abs(t.y()) < kEps && std::abs(t.z()) < kEps && t.x() >= 0;
       const bool zero = t.norm() < kEps;
       require((i == 1 || i == 3 || i == 5) ? along_x : zero, arm,
-              fmt::format("joint '{}' origin is not where the analytic IK expects it", moving[i]->name));
+              fmt::format("joint '{}' origin is not where the analytic IK expects it",
+                          moving[i]->name));
     }
     position_index_[i] = moving[i]->index;
     continuous_[i] = moving[i]->type == JointType::Continuous;
     lower_[i] = moving[i]->lower;
     upper_[i] = moving[i]->upper;
   }
-  require(!continuous_[0] && !continuous_[1] && !continuous_[2] && !continuous_[3] && !continuous_[5], arm,
-          "only forearm roll and wrist roll may be continuous");
+  require(
+      !continuous_[0] && !continuous_[1] && !continuous_[2] && !continuous_[3] && !continuous_[5],
+      arm, "only forearm roll and wrist roll may be continuous");
   shoulder_ = origins[0].translation();
   lift_offset_ = origins[1].translation().x();
   upper_arm_ = origins[3].translation().x();
   forearm_ = origins[5].translation().x();
   require(upper_arm_ > kEps && forearm_ > kEps, arm, "zero link length");
   wrist_T_tip_ = model.chain_pose(to_tip, model.neutral_positions());
-  for (int ji : to_tip) require(!model.joints()[ji].moves(), arm, fmt::format("tip '{}' is not fixed to the wrist", tip));
+  for (int ji : to_tip)
+    require(!model.joints()[ji].moves(), arm,
+            fmt::format("tip '{}' is not fixed to the wrist", tip));
 }
 
 Pose ArmIk::forward(const ArmJoints& q) const {
@@ -130,12 +154,14 @@ void ArmIk::insert(const ArmJoints& arm_q, JointPositions* q) const {
 bool ArmIk::within_limits(const ArmJoints& q, double tolerance) const {
   for (int i = 0; i < 7; ++i) {
     if (!std::isfinite(q[i])) return false;
-    if (!continuous_[i] && (q[i] < lower_[i] - tolerance || q[i] > upper_[i] + tolerance)) return false;
+    if (!continuous_[i] && (q[i] < lower_[i] - tolerance || q[i] > upper_[i] + tolerance))
+      return false;
   }
   return true;
 }
 
-int ArmIk::candidates_at(double pan, const Vec3& w, const Mat3& r, const ArmJoints& seed, Candidate* out) const {
+int ArmIk::candidates_at(double pan, const Vec3& w, const Mat3& r, const ArmJoints& seed,
+                         Candidate* out) const {
   const double c1 = std::cos(pan), s1 = std::sin(pan);
   // Wrist centre in the frame of the shoulder lift joint (after the pan rotation).
   const double vx = c1 * w.x() + s1 * w.y() - lift_offset_;
@@ -178,7 +204,8 @@ int ArmIk::candidates_at(double pan, const Vec3& w, const Mat3& r, const ArmJoin
     const Mat3 m = (rot_z(q[0]) * rot_y(q[1]) * rot_x(q[2]) * rot_y(q[3])).transpose() * r;
     const double flex = std::acos(std::clamp(m(0, 0), -1.0, 1.0));
     // Of the two wrist flex signs take the one inside the limits (the PR2's is <= 0).
-    const double q6 = excess(-flex, lower_[5], upper_[5]) <= excess(flex, lower_[5], upper_[5]) ? -flex : flex;
+    const double q6 =
+        excess(-flex, lower_[5], upper_[5]) <= excess(flex, lower_[5], upper_[5]) ? -flex : flex;
     const double sb = std::sin(q6);
     if (std::abs(sb) > 1e-9) {
       q[4] = std::atan2(m(1, 0) / sb, -m(2, 0) / sb);
@@ -189,7 +216,8 @@ int ArmIk::candidates_at(double pan, const Vec3& w, const Mat3& r, const ArmJoin
     }
     q[5] = q6;
     for (int i : {4, 6}) {
-      q[i] = continuous_[i] ? nearest_turn(q[i], seed[i]) : fit_angle(q[i], lower_[i], upper_[i], seed[i]);
+      q[i] = continuous_[i] ? nearest_turn(q[i], seed[i])
+                            : fit_angle(q[i], lower_[i], upper_[i], seed[i]);
       if (!continuous_[i]) violation += excess(q[i], lower_[i], upper_[i]);
     }
     violation += excess(q[5], lower_[5], upper_[5]);
@@ -202,11 +230,13 @@ int ArmIk::candidates_at(double pan, const Vec3& w, const Mat3& r, const ArmJoin
 std::optional<ArmJoints> ArmIk::solve(const Pose& torso_T_tip, const ArmJoints& seed_in,
                                       const IkOptions& options) const {
   require_finite(torso_T_tip, fmt::format("IK target of the {} arm", arm_name(arm_)));
-  if (!seed_in.allFinite()) throw InputError(fmt::format("IK seed of the {} arm has a non-finite value", arm_name(arm_)));
+  if (!seed_in.allFinite())
+    throw InputError(fmt::format("IK seed of the {} arm has a non-finite value", arm_name(arm_)));
   if (!(options.pan_step > 0) || !(options.tolerance > 0) || !(options.timeout_s >= 0))
     throw InputError("IK options: step, tolerance and timeout must be positive");
   using Clock = std::chrono::steady_clock;
-  const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options.timeout_s));
+  const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                           std::chrono::duration<double>(options.timeout_s));
 
   ArmJoints seed = seed_in;
   for (int i = 0; i < 7; ++i)
@@ -235,24 +265,28 @@ std::optional<ArmJoints> ArmIk::solve(const Pose& torso_T_tip, const ArmJoints& 
   size_t down = up;  // pans[down - 1] is the next one below
   Candidate c[2];
   std::optional<ArmJoints> best;
-  double best_d = INFINITY, near_miss_pan = NAN, near_miss = INFINITY, near_miss_step = options.pan_step;
+  double best_d = INFINITY, near_miss_pan = NAN, near_miss = INFINITY,
+         near_miss_step = options.pan_step;
   int after_first = 0;
   constexpr int kWindow = 8;  // samples examined past the first solution, for the nearest one
   for (int visited = 0; up < pans.size() || down > 0; ++visited) {
     if ((visited & 15) == 15 && Clock::now() > deadline) break;
-    const bool take_up = down == 0 || (up < pans.size() && pans[up] - seed[0] <= seed[0] - pans[down - 1]);
+    const bool take_up =
+        down == 0 || (up < pans.size() && pans[up] - seed[0] <= seed[0] - pans[down - 1]);
     const size_t at = take_up ? up++ : --down;
     const int n = candidates_at(pans[at], w, r, seed, c);
     for (int i = 0; i < n; ++i) {
       if (c[i].violation > 0) {
         if (c[i].violation < near_miss) {
           near_miss = c[i].violation, near_miss_pan = pans[at];
-          near_miss_step = std::max(at + 1 < pans.size() ? pans[at + 1] - pans[at] : 0.0, at > 0 ? pans[at] - pans[at - 1] : 0.0);
+          near_miss_step = std::max(at + 1 < pans.size() ? pans[at + 1] - pans[at] : 0.0,
+                                    at > 0 ? pans[at] - pans[at - 1] : 0.0);
         }
         continue;
       }
       const double d = (c[i].q - seed).squaredNorm();
-      if (d < best_d && verified(c[i].q) && (!options.accept || options.accept(c[i].q))) best = c[i].q, best_d = d;
+      if (d < best_d && verified(c[i].q) && (!options.accept || options.accept(c[i].q)))
+        best = c[i].q, best_d = d;
     }
     if (best && ++after_first > kWindow) break;
   }
@@ -261,11 +295,13 @@ std::optional<ArmJoints> ArmIk::solve(const Pose& torso_T_tip, const ArmJoints& 
   if (std::isfinite(near_miss)) {
     const int fine = 64;
     for (int k = -fine; k <= fine; ++k) {
-      const double pan = std::clamp(near_miss_pan + k * near_miss_step / fine, lower_[0], upper_[0]);
+      const double pan =
+          std::clamp(near_miss_pan + k * near_miss_step / fine, lower_[0], upper_[0]);
       const int n = candidates_at(pan, w, r, seed, c);
       for (int i = 0; i < n; ++i) {
         const double d = (c[i].q - seed).squaredNorm();
-        if (c[i].violation == 0 && d < best_d && verified(c[i].q) && (!options.accept || options.accept(c[i].q)))
+        if (c[i].violation == 0 && d < best_d && verified(c[i].q) &&
+            (!options.accept || options.accept(c[i].q)))
           best = c[i].q, best_d = d;
       }
     }
@@ -294,7 +330,8 @@ std::vector<std::pair<double, double>> ArmIk::reachable_pans(const Vec3& w) cons
     const double from = side > 0 ? psi + narrowest : psi - widest;
     const double to = side > 0 ? psi + widest : psi - narrowest;
     for (int k = -1; k <= 1; ++k) {
-      const double f = std::max(from + 2 * kPi * k, lower_[0]), t = std::min(to + 2 * kPi * k, upper_[0]);
+      const double f = std::max(from + 2 * kPi * k, lower_[0]),
+                   t = std::min(to + 2 * kPi * k, upper_[0]);
       if (f <= t) out.emplace_back(f, t);
     }
   }

@@ -28,11 +28,15 @@ ArmMotion plan_arm_motion(const BodyIk& ik, Arm arm, const JointPositions& start
     require_finite(to, fmt::format("arm motion waypoint {}", w));
     if (w == 0 && !options.first_leg_straight) {
       const std::optional<JointPositions> goal = ik.solve(arm, to, current, options.ik);
-      if (!goal) throw Failure(FailureKind::ManipulationPoseUnreachable,
-                               fmt::format("{} arm cannot reach waypoint 0 {}", arm_name(arm), to_string(to)));
+      if (!goal)
+        throw Failure(
+            FailureKind::ManipulationPoseUnreachable,
+            fmt::format("{} arm cannot reach waypoint 0 {}", arm_name(arm), to_string(to)));
       const double span = (*goal - current).cwiseAbs().maxCoeff();
-      const int steps = std::max(1, static_cast<int>(std::ceil(span / (options.max_joint_jump / 2))));
-      for (int s = 1; s <= steps; ++s) motion.path.push_back(current + (*goal - current) * (double(s) / steps));
+      const int steps =
+          std::max(1, static_cast<int>(std::ceil(span / (options.max_joint_jump / 2))));
+      for (int s = 1; s <= steps; ++s)
+        motion.path.push_back(current + (*goal - current) * (double(s) / steps));
       current = *goal;
       motion.waypoint_steps.push_back(motion.path.size() - 1);
       from = to;
@@ -42,17 +46,22 @@ ArmMotion plan_arm_motion(const BodyIk& ik, Arm arm, const JointPositions& start
                                       translation_distance(from, to) / options.max_step,
                                       rotation_distance(from, to) / options.max_step_angle))));
     for (int s = 1; s <= steps; ++s) {
-      const std::optional<JointPositions> q = ik.solve(arm, interpolate(from, to, double(s) / steps), current, options.ik);
+      const std::optional<JointPositions> q =
+          ik.solve(arm, interpolate(from, to, double(s) / steps), current, options.ik);
       if (!q) {
-        throw Failure(FailureKind::ManipulationPoseUnreachable,
-                      s == steps ? fmt::format("{} arm cannot reach waypoint {} {}", arm_name(arm), w, to_string(to))
-                                 : fmt::format("{} arm cannot move in a straight line to waypoint {} {} (step {}/{})",
-                                               arm_name(arm), w, to_string(to), s, steps));
+        throw Failure(
+            FailureKind::ManipulationPoseUnreachable,
+            s == steps
+                ? fmt::format("{} arm cannot reach waypoint {} {}", arm_name(arm), w, to_string(to))
+                : fmt::format(
+                      "{} arm cannot move in a straight line to waypoint {} {} (step {}/{})",
+                      arm_name(arm), w, to_string(to), s, steps));
       }
       const double jump = (arm_ik.extract(*q) - arm_ik.extract(current)).cwiseAbs().maxCoeff();
       if (jump > options.max_joint_jump) {
         throw Failure(FailureKind::ManipulationGoalNotReached,
-                      fmt::format("{} arm joints would jump {:.2f} rad on the way to waypoint {}", arm_name(arm), jump, w));
+                      fmt::format("{} arm joints would jump {:.2f} rad on the way to waypoint {}",
+                                  arm_name(arm), jump, w));
       }
       current = *q;
       motion.path.push_back(current);

@@ -16,12 +16,14 @@ BodyIk::BodyIk(const RobotModel& model, const std::string& left_tip, const std::
       to_torso_(model.chain(model.root().name, left_.base_link())),
       torso_index_(model.position_index("torso_lift_joint")) {}
 
-std::optional<JointPositions> BodyIk::solve(Arm which, const Pose& root_T_tip, const JointPositions& seed,
+std::optional<JointPositions> BodyIk::solve(Arm which, const Pose& root_T_tip,
+                                            const JointPositions& seed,
                                             const BodyIkOptions& options) const {
   require_finite(root_T_tip, fmt::format("IK target of the {} arm", arm_name(which)));
   if (seed.size() != model_->dof() || !seed.allFinite())
     throw InputError(fmt::format("IK seed: {} finite joint positions expected", model_->dof()));
-  if (options.use_torso && !(options.torso_step > 0)) throw InputError("IK options: torso step must be positive");
+  if (options.use_torso && !(options.torso_step > 0))
+    throw InputError("IK options: torso step must be positive");
   const ArmIk& ik = arm(which);
   const Joint& torso = model_->actuated_joint(torso_index_);
   const double start = std::clamp(seed[torso_index_], torso.lower, torso.upper);
@@ -31,7 +33,10 @@ std::optional<JointPositions> BodyIk::solve(Arm which, const Pose& root_T_tip, c
   JointPositions q = seed;
   const ArmJoints arm_seed = ik.extract(seed);
   // Torso heights: the seed's, then alternately above and below it.
-  const int steps = options.use_torso ? static_cast<int>(std::ceil((torso.upper - torso.lower) / options.torso_step)) : 0;
+  const int steps =
+      options.use_torso
+          ? static_cast<int>(std::ceil((torso.upper - torso.lower) / options.torso_step))
+          : 0;
   for (int k = 0; k <= steps; ++k) {
     for (int sign : {1, -1}) {
       if (k == 0 && sign < 0) continue;

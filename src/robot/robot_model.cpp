@@ -25,7 +25,8 @@ class CapturingOutput : public console_bridge::OutputHandler {
   std::string first_error;
 };
 
-urdf::ModelInterfaceSharedPtr parse_with_captured_errors(const std::string& xml, std::string* error) {
+urdf::ModelInterfaceSharedPtr parse_with_captured_errors(const std::string& xml,
+                                                         std::string* error) {
   static std::mutex console_mutex;  // console_bridge's handler is process-global
   std::lock_guard lock(console_mutex);
   CapturingOutput out;
@@ -50,10 +51,13 @@ Pose to_pose(const urdf::Pose& p) {
 
 Pose Joint::transform(double q) const {
   switch (type) {
-    case JointType::Fixed: return origin;
-    case JointType::Prismatic: return origin * Eigen::Translation3d(axis * q);
+    case JointType::Fixed:
+      return origin;
+    case JointType::Prismatic:
+      return origin * Eigen::Translation3d(axis * q);
     case JointType::Revolute:
-    case JointType::Continuous: return origin * Eigen::AngleAxisd(q, axis);
+    case JointType::Continuous:
+      return origin * Eigen::AngleAxisd(q, axis);
   }
   return origin;
 }
@@ -107,11 +111,14 @@ RobotModel RobotModel::from_urdf_string(const std::string& xml, const std::strin
           shape.kind = CollisionShape::Kind::Sphere;
           shape.radius = static_cast<const urdf::Sphere&>(*c->geometry).radius;
           break;
-        default: continue;  // meshes: cutpour collides with primitives only (docs/robot.md)
+        default:
+          continue;  // meshes: cutpour collides with primitives only (docs/robot.md)
       }
-      if (!shape.origin.matrix().allFinite() || !shape.box_size.allFinite() || !std::isfinite(shape.radius) ||
-          !std::isfinite(shape.length) || shape.box_size.minCoeff() < 0 || shape.radius < 0 || shape.length < 0) {
-        throw InputError(fmt::format("{}: link '{}' has a collision shape with a bad size or origin", source, ul->name));
+      if (!shape.origin.matrix().allFinite() || !shape.box_size.allFinite() ||
+          !std::isfinite(shape.radius) || !std::isfinite(shape.length) ||
+          shape.box_size.minCoeff() < 0 || shape.radius < 0 || shape.length < 0) {
+        throw InputError(fmt::format(
+            "{}: link '{}' has a collision shape with a bad size or origin", source, ul->name));
       }
       link.shapes.push_back(shape);
     }
@@ -124,27 +131,39 @@ RobotModel RobotModel::from_urdf_string(const std::string& xml, const std::strin
       j.origin = to_pose(uj.parent_to_joint_origin_transform);
       j.axis = Vec3(uj.axis.x, uj.axis.y, uj.axis.z);
       switch (uj.type) {
-        case urdf::Joint::REVOLUTE: j.type = JointType::Revolute; break;
-        case urdf::Joint::CONTINUOUS: j.type = JointType::Continuous; break;
-        case urdf::Joint::PRISMATIC: j.type = JointType::Prismatic; break;
-        case urdf::Joint::FIXED: j.type = JointType::Fixed; break;
+        case urdf::Joint::REVOLUTE:
+          j.type = JointType::Revolute;
+          break;
+        case urdf::Joint::CONTINUOUS:
+          j.type = JointType::Continuous;
+          break;
+        case urdf::Joint::PRISMATIC:
+          j.type = JointType::Prismatic;
+          break;
+        case urdf::Joint::FIXED:
+          j.type = JointType::Fixed;
+          break;
         default:
-          throw InputError(fmt::format("{}: joint '{}' has an unsupported type (floating/planar)", source, uj.name));
+          throw InputError(fmt::format("{}: joint '{}' has an unsupported type (floating/planar)",
+                                       source, uj.name));
       }
       if (j.moves()) {
         if (!(j.axis.norm() > 1e-9) || !j.axis.allFinite())
-          throw InputError(fmt::format("{}: joint '{}' has a zero or non-finite axis", source, uj.name));
+          throw InputError(
+              fmt::format("{}: joint '{}' has a zero or non-finite axis", source, uj.name));
         j.axis.normalize();
       }
       if (j.type == JointType::Continuous) {
         j.lower = -std::numeric_limits<double>::infinity();
         j.upper = std::numeric_limits<double>::infinity();
       } else if (j.moves()) {
-        if (!uj.limits) throw InputError(fmt::format("{}: joint '{}' has no limits", source, uj.name));
+        if (!uj.limits)
+          throw InputError(fmt::format("{}: joint '{}' has no limits", source, uj.name));
         j.lower = uj.limits->lower;
         j.upper = uj.limits->upper;
         if (!std::isfinite(j.lower) || !std::isfinite(j.upper) || j.lower > j.upper) {
-          throw InputError(fmt::format("{}: joint '{}' has bad limits [{}, {}]", source, uj.name, j.lower, j.upper));
+          throw InputError(fmt::format("{}: joint '{}' has bad limits [{}, {}]", source, uj.name,
+                                       j.lower, j.upper));
         }
       }
       if (uj.limits) j.velocity = uj.limits->velocity;
@@ -172,7 +191,8 @@ RobotModel RobotModel::from_urdf_string(const std::string& xml, const std::strin
     if (!j.moves() || !uj->mimic || uj->mimic->joint_name.empty()) continue;
     const int master = model.joint_index(uj->mimic->joint_name);
     if (model.joints_[master].index < 0)
-      throw InputError(fmt::format("{}: joint '{}' mimics '{}', which is not actuated", source, j.name, uj->mimic->joint_name));
+      throw InputError(fmt::format("{}: joint '{}' mimics '{}', which is not actuated", source,
+                                   j.name, uj->mimic->joint_name));
     j.mimic_of = model.joints_[master].index;
     j.mimic_multiplier = uj->mimic->multiplier;
     j.mimic_offset = uj->mimic->offset;
@@ -199,11 +219,14 @@ int RobotModel::joint_index(const std::string& name) const {
 
 int RobotModel::position_index(const std::string& joint_name) const {
   const int index = joints_[joint_index(joint_name)].index;
-  if (index < 0) throw InputError(fmt::format("robot '{}': joint '{}' is not actuated", name_, joint_name));
+  if (index < 0)
+    throw InputError(fmt::format("robot '{}': joint '{}' is not actuated", name_, joint_name));
   return index;
 }
 
-JointPositions RobotModel::neutral_positions() const { return clamped(JointPositions::Zero(dof())); }
+JointPositions RobotModel::neutral_positions() const {
+  return clamped(JointPositions::Zero(dof()));
+}
 
 JointPositions RobotModel::mid_limit_positions() const {
   JointPositions q(dof());
@@ -229,7 +252,9 @@ bool RobotModel::within_limits(const JointPositions& q, double tolerance) const 
   for (int i = 0; i < dof(); ++i) {
     const Joint& j = actuated_joint(i);
     if (!std::isfinite(q[i])) return false;
-    if (j.type != JointType::Continuous && (q[i] < j.lower - tolerance || q[i] > j.upper + tolerance)) return false;
+    if (j.type != JointType::Continuous &&
+        (q[i] < j.lower - tolerance || q[i] > j.upper + tolerance))
+      return false;
   }
   return true;
 }
@@ -242,7 +267,8 @@ double RobotModel::joint_value(const Joint& j, const JointPositions& q) const {
 
 void RobotModel::check_size(const JointPositions& q) const {
   if (q.size() != dof())
-    throw InputError(fmt::format("robot '{}': {} joint positions given, {} expected", name_, q.size(), dof()));
+    throw InputError(
+        fmt::format("robot '{}': {} joint positions given, {} expected", name_, q.size(), dof()));
 }
 
 std::vector<Pose> RobotModel::forward_kinematics(const JointPositions& q) const {

@@ -9,7 +9,9 @@
 namespace cutpour {
 namespace {
 
-Vec3 horizontal(const Vec3& v) { return Vec3(v.x(), v.y(), 0); }
+Vec3 horizontal(const Vec3& v) {
+  return Vec3(v.x(), v.y(), 0);
+}
 
 /// The pose turned by `angle` about the axis through `point` along `axis` (map).
 Pose turned_about(const Pose& pose, const Vec3& point, const Vec3& axis, double angle) {
@@ -20,7 +22,9 @@ Pose turned_about(const Pose& pose, const Vec3& point, const Vec3& axis, double 
 
 }  // namespace
 
-bool is_elongated(const Vec3& size) { return size.x() > 1.3 * size.y(); }
+bool is_elongated(const Vec3& size) {
+  return size.x() > 1.3 * size.y();
+}
 
 Pose work_frame(const Pose& map_T_object, const Vec3& size, const Pose& map_T_base) {
   const Vec3 centre = map_T_object.translation();
@@ -76,10 +80,12 @@ CutPlan plan_cuts(const CutRequest& request, Arm holding_arm) {
 
 Pose edge_target(const SliceGeometry& g, double y, double z) {
   const Vec3 x(g.tip_away ? 1.0 : -1.0, 0, 0);
-  return g.map_T_work * frame_from_xz(Vec3(0, y, z), x, Vec3::UnitZ()) * Eigen::AngleAxisd(-g.lean, Vec3::UnitX());
+  return g.map_T_work * frame_from_xz(Vec3(0, y, z), x, Vec3::UnitZ()) *
+         Eigen::AngleAxisd(-g.lean, Vec3::UnitX());
 }
 
-std::vector<TrajectorySegment> slicing_trajectory(const SliceGeometry& g, const CutPlan& plan, Arm arm) {
+std::vector<TrajectorySegment> slicing_trajectory(const SliceGeometry& g, const CutPlan& plan,
+                                                  Arm arm) {
   TrajectorySegment up{"slice-up", arm, {}}, down{"slice-down", arm, {}};
   const Pose edge_T_gripper = g.gripper_T_edge.inverse();
   const double top = g.work_size.z() / 2, bottom = -g.work_size.z() / 2;
@@ -92,10 +98,14 @@ std::vector<TrajectorySegment> slicing_trajectory(const SliceGeometry& g, const 
 
 std::string_view pour_side_name(PourSide side) {
   switch (side) {
-    case PourSide::Left: return "left";
-    case PourSide::Right: return "right";
-    case PourSide::Front: return "front";
-    case PourSide::Back: return "back";
+    case PourSide::Left:
+      return "left";
+    case PourSide::Right:
+      return "right";
+    case PourSide::Front:
+      return "front";
+    case PourSide::Back:
+      return "back";
   }
   return "left";
 }
@@ -108,10 +118,14 @@ PourSide parse_pour_side(std::string_view name) {
 
 Vec3 side_direction(PourSide side) {
   switch (side) {
-    case PourSide::Left: return Vec3(0, 1, 0);
-    case PourSide::Right: return Vec3(0, -1, 0);
-    case PourSide::Front: return Vec3(-1, 0, 0);
-    case PourSide::Back: return Vec3(1, 0, 0);
+    case PourSide::Left:
+      return Vec3(0, 1, 0);
+    case PourSide::Right:
+      return Vec3(0, -1, 0);
+    case PourSide::Front:
+      return Vec3(-1, 0, 0);
+    case PourSide::Back:
+      return Vec3(1, 0, 0);
   }
   return Vec3(0, 1, 0);
 }
@@ -141,9 +155,12 @@ std::vector<TrajectorySegment> pouring_trajectory(const PourGeometry& g, PourSid
   const Vec3 axis = Vec3::UnitZ().cross(toward).normalized();
   TrajectorySegment tilt{"tilt", arm, {}}, back{"tilt-back", arm, {}};
   const int steps = std::max(1, g.tilt_steps);
-  for (int i = 1; i <= steps; ++i) tilt.poses.push_back(turned_about(approach, lip_target, axis, g.tilt_angle * i / steps));
-  for (int i = steps - 1; i >= 0; --i) back.poses.push_back(turned_about(approach, lip_target, axis, g.tilt_angle * i / steps));
-  return {TrajectorySegment{"approach", arm, {above, approach}}, tilt, back, TrajectorySegment{"retract", arm, {above}}};
+  for (int i = 1; i <= steps; ++i)
+    tilt.poses.push_back(turned_about(approach, lip_target, axis, g.tilt_angle * i / steps));
+  for (int i = steps - 1; i >= 0; --i)
+    back.poses.push_back(turned_about(approach, lip_target, axis, g.tilt_angle * i / steps));
+  return {TrajectorySegment{"approach", arm, {above, approach}}, tilt, back,
+          TrajectorySegment{"retract", arm, {above}}};
 }
 
 std::vector<TrajectorySegment> grasp_trajectory(const Pose& map_T_grasp, double pregrasp_distance,
@@ -152,15 +169,16 @@ std::vector<TrajectorySegment> grasp_trajectory(const Pose& map_T_grasp, double 
   pre.translation() -= map_T_grasp.linear().col(0) * pregrasp_distance;  // back along the approach
   Pose lift = map_T_grasp;
   lift.translation().z() += lift_height;
-  return {TrajectorySegment{"pre-grasp", arm, {pre}}, TrajectorySegment{"grasp", arm, {map_T_grasp}},
-          TrajectorySegment{"lift", arm, {lift}}};
+  return {TrajectorySegment{"pre-grasp", arm, {pre}},
+          TrajectorySegment{"grasp", arm, {map_T_grasp}}, TrajectorySegment{"lift", arm, {lift}}};
 }
 
 Mat3 gripper_orientation(const Vec3& approach_x, const Vec3& up_z) {
-  if (!approach_x.allFinite() || !up_z.allFinite() || approach_x.norm() < 1e-9 || up_z.norm() < 1e-9 ||
-      std::abs(approach_x.normalized().dot(up_z.normalized())) > 1e-6) {
-    throw InputError(fmt::format("gripper orientation: x ({}, {}, {}) and z ({}, {}, {}) must be orthogonal",
-                                 approach_x.x(), approach_x.y(), approach_x.z(), up_z.x(), up_z.y(), up_z.z()));
+  if (!approach_x.allFinite() || !up_z.allFinite() || approach_x.norm() < 1e-9 ||
+      up_z.norm() < 1e-9 || std::abs(approach_x.normalized().dot(up_z.normalized())) > 1e-6) {
+    throw InputError(
+        fmt::format("gripper orientation: x ({}, {}, {}) and z ({}, {}, {}) must be orthogonal",
+                    approach_x.x(), approach_x.y(), approach_x.z(), up_z.x(), up_z.y(), up_z.z()));
   }
   return frame_from_xz(Vec3::Zero(), approach_x, up_z).linear();
 }

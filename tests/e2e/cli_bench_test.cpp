@@ -15,7 +15,8 @@ using testing::run_cli;
 TEST(IkBench, OursSolvesWhatKdlSolvesAndFaster) {
   bench::IkBenchOptions options;
   options.samples = 300;
-  const nlohmann::json r = bench::run_ik_bench(RobotModel::from_urdf_file(default_robot_path()), options);
+  const nlohmann::json r =
+      bench::run_ik_bench(RobotModel::from_urdf_file(default_robot_path()), options);
   EXPECT_EQ(r["samples"], 300);
   EXPECT_GE(r["ours"]["success_rate"].get<double>(), 0.99);
   EXPECT_GT(r["kdl"]["success_rate"].get<double>(), 0.3);  // the baseline ran and converged often
@@ -33,9 +34,9 @@ TEST(CliBench, PrintsJson) {
 }
 
 TEST(CliBench, BadFlagsExitTwoWithOneLine) {
-  for (const char* args : {"bench ik --samples abc", "bench ik --samples 0", "bench ik --samples -5",
-                           "bench ik --frobnicate", "bench", "", "nosuchcommand",
-                           "--robot /nonexistent.urdf bench ik --samples 5"}) {
+  for (const char* args : {"bench ik --samples abc", "bench ik --samples 0",
+                           "bench ik --samples -5", "bench ik --frobnicate", "bench", "",
+                           "nosuchcommand", "--robot /nonexistent.urdf bench ik --samples 5"}) {
     const auto r = run_cli(args);
     EXPECT_EQ(r.exit_code, 2) << args;
     EXPECT_EQ(line_count(r.err), 1) << args << ": " << r.err;

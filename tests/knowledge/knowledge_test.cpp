@@ -30,7 +30,7 @@ TEST(Knowledge, ThesisObjectsHaveTheirSizesAndShapes) {
   EXPECT_EQ(bread.shape, ShapeKind::Box);
   EXPECT_DOUBLE_EQ(bread.mass, 0.2);
   EXPECT_DOUBLE_EQ(objects().type("big-knife").size->x(), 0.372);  // lying flat, x along it
-  EXPECT_EQ(objects().type("cup").shape, ShapeKind::Container);  // inherited from container
+  EXPECT_EQ(objects().type("cup").shape, ShapeKind::Container);    // inherited from container
   EXPECT_EQ(objects().type("bottle").shape, ShapeKind::Container);
   EXPECT_DOUBLE_EQ(objects().type("cup").wall_thickness, 0.005);
   EXPECT_FALSE(objects().type("food").size);  // abstract
@@ -82,7 +82,8 @@ TEST(Knowledge, ParentsMayComeLaterAndManipulationIsInherited) {
   EXPECT_DOUBLE_EQ(k.type("pot").manipulation.effort, 30);
   EXPECT_DOUBLE_EQ(k.type("pot").manipulation.opening, 0.08);  // from container
   ASSERT_NE(k.type("pot").manipulation.grasp("front"), nullptr);
-  EXPECT_TRUE(k.type("pot").manipulation.grasp("front")->pose().translation().isApprox(Vec3(-0.01, 0, 0)));
+  EXPECT_TRUE(
+      k.type("pot").manipulation.grasp("front")->pose().translation().isApprox(Vec3(-0.01, 0, 0)));
   EXPECT_DOUBLE_EQ(k.type("container").manipulation.effort, 50);  // the default
 }
 
@@ -100,16 +101,21 @@ TEST(Knowledge, TheShippedManipulationKnowledge) {
 }
 
 TEST(Knowledge, BadManipulationEntriesNameFileLineAndValue) {
-  auto has = [](const std::string& msg, const std::string& part) { return msg.find(part) != std::string::npos; };
+  auto has = [](const std::string& msg, const std::string& part) {
+    return msg.find(part) != std::string::npos;
+  };
   std::string m = error_of("types:\n  a:\n    manipulation: {frobnicate: 1}\n");
   EXPECT_TRUE(has(m, "k.yaml:3:") && has(m, "frobnicate")) << m;
   m = error_of("types:\n  a:\n    manipulation:\n      hold: {offset: 0.1, mode: squeeze}\n");
   EXPECT_TRUE(has(m, "k.yaml:4:") && has(m, "squeeze")) << m;
-  m = error_of("types:\n  a:\n    manipulation:\n      grasps: {g: {position: [0, 0, 0], approach: [1, 0, 0], up: [1, 0, 0]}}\n");
+  m = error_of(
+      "types:\n  a:\n    manipulation:\n      grasps: {g: {position: [0, 0, 0], approach: [1, 0, "
+      "0], up: [1, 0, 0]}}\n");
   EXPECT_TRUE(has(m, "orthogonal")) << m;
   m = error_of("types:\n  a:\n    manipulation:\n      cut: {tools: [], thickness: 0.02}\n");
   EXPECT_TRUE(has(m, "at least one tool")) << m;
-  m = error_of("types:\n  a:\n    manipulation:\n      pour: {into: true, lip: {up: [0, 0.02, 0.06]}}\n");
+  m = error_of(
+      "types:\n  a:\n    manipulation:\n      pour: {into: true, lip: {up: [0, 0.02, 0.06]}}\n");
   EXPECT_TRUE(has(m, "k.yaml:4:") && has(m, "up")) << m;
   m = error_of("types:\n  a:\n    manipulation: {opening: .nan}\n");
   EXPECT_TRUE(has(m, "k.yaml:3:")) << m;

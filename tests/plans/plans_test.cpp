@@ -51,7 +51,8 @@ TEST(Plans, CuttingBreadAtTheSink) {
 TEST(Plans, CuttingWithTheLeftHandHoldsWithTheRight) {
   World w = load_scene("cut-weisswurst-island");
   w.settle();
-  const Episode e = run(w, "(an action (type cutting) (object (an object (type weisswurst))) (arm left))");
+  const Episode e =
+      run(w, "(an action (type cutting) (object (an object (type weisswurst))) (arm left))");
   ASSERT_TRUE(e.outcome.success) << e.outcome.detail;
   EXPECT_EQ(e.outcome.action->holding_arm, Arm::Right);
   EXPECT_EQ(e.outcome.action->hold, "grasp");
@@ -61,8 +62,9 @@ TEST(Plans, CuttingWithTheLeftHandHoldsWithTheRight) {
 TEST(Plans, PouringFromTheBottleReachesTheAngleOverTheCup) {
   World w = load_scene("pour-island");
   w.settle();
-  const Episode e = run(w, "(an action (type pouring) (object (an object (type cup) (name cup-2))) "
-                           "(source (an object (type bottle))) (side front))");
+  const Episode e = run(w,
+                        "(an action (type pouring) (object (an object (type cup) (name cup-2))) "
+                        "(source (an object (type bottle))) (side front))");
   ASSERT_TRUE(e.outcome.success) << e.outcome.detail;
   EXPECT_GE(e.outcome.checks["tilt_reached_deg"].get<double>(), 98.0);
   EXPECT_TRUE(e.outcome.checks["lip_over_target"].get<bool>());
@@ -77,10 +79,13 @@ TEST(Plans, SameSceneSameLog) {
   for (int i = 0; i < 2; ++i) {
     World w = load_scene("pour-sink");
     w.settle();
-    const Episode e = run(w, "(an action (type pouring) (object (an object (type cup) (name cup-2))) (side left))");
+    const Episode e = run(
+        w, "(an action (type pouring) (object (an object (type cup) (name cup-2))) (side left))");
     EXPECT_TRUE(e.outcome.success);
-    if (i == 0) first = e.lines;
-    else EXPECT_EQ(e.lines, first);
+    if (i == 0)
+      first = e.lines;
+    else
+      EXPECT_EQ(e.lines, first);
   }
 }
 
@@ -112,7 +117,8 @@ TEST(Plans, BothHandsBusyIsNoFreeHand) {
   w.settle();
   w.attach("cup-1", "l_gripper_tool_frame");
   w.attach("bottle-1", "r_gripper_tool_frame");
-  const Episode e = run(w, "(an action (type picking-up) (object (an object (type cup) (name cup-2))))");
+  const Episode e =
+      run(w, "(an action (type picking-up) (object (an object (type cup) (name cup-2))))");
   EXPECT_EQ(e.outcome.failure, "no-free-hand");
 }
 

@@ -48,28 +48,37 @@ TEST(Reasoning, CuttingBreadAtTheSinkIsFullySpecified) {
   EXPECT_EQ(a.thesis_slices, 13);
   EXPECT_NEAR(a.slice_thickness, 0.262 / 13, 1e-9);
   EXPECT_EQ(a.slice_count, 8);
-  for (const char* label : {"tool-pre-grasp", "tool-grasp", "tool-lift", "pre-hold", "hold", "slice-up", "slice-down",
-                            "release", "tool-pre-place", "tool-place", "tool-retreat"})
+  for (const char* label :
+       {"tool-pre-grasp", "tool-grasp", "tool-lift", "pre-hold", "hold", "slice-up", "slice-down",
+        "release", "tool-pre-place", "tool-place", "tool-retreat"})
     EXPECT_NE(a.segment(label), nullptr) << label;
   EXPECT_EQ(a.segment("slice-down")->poses.size(), 8u);
-  for (const char* why : {"object", "tool", "arm", "holding_arm", "grasp", "hold", "slice_thickness", "slice_count"})
+  for (const char* why :
+       {"object", "tool", "arm", "holding_arm", "grasp", "hold", "slice_thickness", "slice_count"})
     EXPECT_FALSE(a.explanations.at(why).empty()) << why;
   // Both arm assignments are offered.
   bool left_cuts = false;
-  for (const ResolvedAction& alt : alternatives) left_cuts |= alt.arm == Arm::Left && alt.holding_arm == Arm::Right;
+  for (const ResolvedAction& alt : alternatives)
+    left_cuts |= alt.arm == Arm::Left && alt.holding_arm == Arm::Right;
   EXPECT_TRUE(left_cuts);
 }
 
 TEST(Reasoning, TheGivenArmAndThicknessWin) {
   World w = load_scene("cut-bread-sink");
   w.settle();
-  const auto alternatives = resolve_in(w, "(an action (type slicing) (object (an object (type bread))) (arm left) (slice-thickness 0.03))");
+  const auto alternatives = resolve_in(w,
+                                       "(an action (type slicing) (object (an object (type "
+                                       "bread))) (arm left) (slice-thickness 0.03))");
   for (const ResolvedAction& a : alternatives) {
     EXPECT_EQ(a.arm, Arm::Left);
     EXPECT_EQ(a.holding_arm, Arm::Right);
     EXPECT_EQ(a.thesis_slices, 9);  // round(0.262 / 0.03)
   }
-  EXPECT_EQ(resolve_in(w, "(an action (type cutting) (object (an object (type bread))) (slice-count 3))").front().slice_count, 3);
+  EXPECT_EQ(
+      resolve_in(w, "(an action (type cutting) (object (an object (type bread))) (slice-count 3))")
+          .front()
+          .slice_count,
+      3);
 }
 
 // The knife edge at each slice-down pose lies on a plane across the loaf, stepping along it.
@@ -83,7 +92,8 @@ void expect_slices_across(const ResolvedAction& a, const Pose& bread, const Vec3
     along.push_back(local.x());
     EXPECT_LT(std::abs(local.x()), bread_size.x() / 2);
   }
-  for (size_t i = 1; i < along.size(); ++i) EXPECT_NEAR(std::abs(along[i] - along[i - 1]), a.slice_thickness, 1e-6);
+  for (size_t i = 1; i < along.size(); ++i)
+    EXPECT_NEAR(std::abs(along[i] - along[i - 1]), a.slice_thickness, 1e-6);
 }
 
 TEST(Reasoning, ARotatedLoafIsCutAcrossAndHeldAtTheRightEnd) {
@@ -102,8 +112,10 @@ TEST(Reasoning, ARotatedLoafIsCutAcrossAndHeldAtTheRightEnd) {
       // The holding hand is at the loaf's end on its own side, seen from the robot.
       const Vec3 hold = base_of(w).inverse() * a.segment("hold")->poses.front().translation();
       const Vec3 centre = base_of(w).inverse() * bread.pose.translation();
-      if (a.holding_arm == Arm::Left) EXPECT_GT(hold.y(), centre.y()) << yaw_deg;
-      else EXPECT_LT(hold.y(), centre.y()) << yaw_deg;
+      if (a.holding_arm == Arm::Left)
+        EXPECT_GT(hold.y(), centre.y()) << yaw_deg;
+      else
+        EXPECT_LT(hold.y(), centre.y()) << yaw_deg;
     }
   }
 }
@@ -111,20 +123,25 @@ TEST(Reasoning, ARotatedLoafIsCutAcrossAndHeldAtTheRightEnd) {
 TEST(Reasoning, PouringPicksASourceSideAndAngle) {
   World w = load_scene("pour-sink");
   w.settle();
-  const auto alternatives = resolve_in(w, "(an action (type pouring) (object (an object (type cup) (name cup-2))))");
+  const auto alternatives =
+      resolve_in(w, "(an action (type pouring) (object (an object (type cup) (name cup-2))))");
   const ResolvedAction& a = alternatives.front();
   EXPECT_EQ(a.object, "cup-2");
   EXPECT_TRUE(a.tool == "cup-1" || a.tool == "bottle-1") << a.tool;
   EXPECT_DOUBLE_EQ(a.tilt_angle_deg, 100);
   ASSERT_TRUE(a.side);
-  for (const char* label : {"source-pre-grasp", "source-grasp", "source-lift", "approach", "tilt", "tilt-back", "retract"})
+  for (const char* label : {"source-pre-grasp", "source-grasp", "source-lift", "approach", "tilt",
+                            "tilt-back", "retract"})
     EXPECT_NE(a.segment(label), nullptr) << label;
   // All four sides are among the alternatives, each with its own lip place.
   std::set<std::string> sides;
-  for (const ResolvedAction& alt : alternatives) sides.insert(std::string(pour_side_name(*alt.side)));
+  for (const ResolvedAction& alt : alternatives)
+    sides.insert(std::string(pour_side_name(*alt.side)));
   EXPECT_EQ(sides.size(), 4u);
-  const auto given = resolve_in(w, "(an action (type pouring) (object (an object (type cup) (name cup-2))) "
-                                   "(source (an object (type bottle))) (side back) (arm right) (tilt-angle 80))");
+  const auto given =
+      resolve_in(w,
+                 "(an action (type pouring) (object (an object (type cup) (name cup-2))) "
+                 "(source (an object (type bottle))) (side back) (arm right) (tilt-angle 80))");
   for (const ResolvedAction& g : given) {
     EXPECT_EQ(g.tool, "bottle-1");
     EXPECT_EQ(*g.side, PourSide::Back);
@@ -136,24 +153,39 @@ TEST(Reasoning, PouringPicksASourceSideAndAngle) {
 TEST(Reasoning, EveryActionTypeResolvesInTheThesisScenes) {
   World w = load_scene("pour-island");
   w.settle();
-  EXPECT_EQ(resolve_in(w, "(an action (type picking-up) (object (an object (type cup) (name cup-1))))").front().segments.size(), 3u);
-  EXPECT_EQ(resolve_in(w, "(an action (type detecting) (object (an object (type bottle))))").front().object, "bottle-1");
-  EXPECT_TRUE(resolve_in(w, "(an action (type looking) (object (an object (type bottle))))").front().look_point);
-  EXPECT_TRUE(resolve_in(w, "(an action (type navigating) (pose (0.0 0.9 0.0)))").front().target_pose);
+  EXPECT_EQ(
+      resolve_in(w, "(an action (type picking-up) (object (an object (type cup) (name cup-1))))")
+          .front()
+          .segments.size(),
+      3u);
+  EXPECT_EQ(resolve_in(w, "(an action (type detecting) (object (an object (type bottle))))")
+                .front()
+                .object,
+            "bottle-1");
+  EXPECT_TRUE(resolve_in(w, "(an action (type looking) (object (an object (type bottle))))")
+                  .front()
+                  .look_point);
+  EXPECT_TRUE(
+      resolve_in(w, "(an action (type navigating) (pose (0.0 0.9 0.0)))").front().target_pose);
   EXPECT_EQ(resolve_in(w, "(an action (type parking))").front().type, "parking");
   const ResolvedAction atomic =
-      resolve_in(w, "(an action (type approaching) (left-poses ((-0.7 0.6 1.0) (-0.7 0.6 0.95))))").front();
+      resolve_in(w, "(an action (type approaching) (left-poses ((-0.7 0.6 1.0) (-0.7 0.6 0.95))))")
+          .front();
   ASSERT_EQ(atomic.segments.size(), 1u);
   EXPECT_EQ(atomic.segments[0].arm, Arm::Left);
   EXPECT_EQ(atomic.segments[0].poses.size(), 2u);
   EXPECT_EQ(atomic.collision_mode, "allow-all");
   World cut = load_scene("cut-weisswurst-sink");
   cut.settle();
-  const ResolvedAction hold = resolve_in(cut, "(an action (type holding) (object (an object (type weisswurst))) (arm left))").front();
+  const ResolvedAction hold =
+      resolve_in(cut,
+                 "(an action (type holding) (object (an object (type weisswurst))) (arm left))")
+          .front();
   EXPECT_EQ(hold.hold, "grasp");  // the sausage fits between the fingers
   // Placing needs the object in a hand.
   cut.attach("knife-1", "r_gripper_tool_frame");
-  const ResolvedAction place = resolve_in(cut, "(an action (type placing) (object (an object (type knife))))").front();
+  const ResolvedAction place =
+      resolve_in(cut, "(an action (type placing) (object (an object (type knife))))").front();
   EXPECT_EQ(place.arm, Arm::Right);
   EXPECT_NE(place.segment("place"), nullptr);
 }
@@ -161,17 +193,25 @@ TEST(Reasoning, EveryActionTypeResolvesInTheThesisScenes) {
 TEST(Reasoning, NamedFailuresWhenTheWorldHasNoSolution) {
   World w = load_scene("cut-bread-sink");
   w.settle();
-  EXPECT_EQ(failure_of(w, "(an action (type cutting) (object (an object (type weisswurst))))"), FailureKind::ObjectNowhereToBeFound);
-  EXPECT_EQ(failure_of(w, "(an action (type cutting) (object (an object (type cup))))"), FailureKind::ObjectNowhereToBeFound);
+  EXPECT_EQ(failure_of(w, "(an action (type cutting) (object (an object (type weisswurst))))"),
+            FailureKind::ObjectNowhereToBeFound);
+  EXPECT_EQ(failure_of(w, "(an action (type cutting) (object (an object (type cup))))"),
+            FailureKind::ObjectNowhereToBeFound);
   w.remove_object("big-knife-1");
   EXPECT_EQ(failure_of(w, kCutBread), FailureKind::NoSuitableTool);
   World busy = load_scene("pour-sink");
   busy.settle();
   busy.attach("cup-1", "l_gripper_tool_frame");
   busy.attach("bottle-1", "r_gripper_tool_frame");
-  EXPECT_EQ(failure_of(busy, "(an action (type picking-up) (object (an object (type cup) (name cup-2))))"), FailureKind::NoFreeHand);
-  EXPECT_THROW(resolve_in(w, "(an action (type cutting) (object (an object (type unicorn))))"), InputError);
-  EXPECT_THROW(resolve_in(w, "(an action (type cutting) (object (an object (type bread))) (arm left) (holding-arm left))"), InputError);
+  EXPECT_EQ(failure_of(
+                busy, "(an action (type picking-up) (object (an object (type cup) (name cup-2))))"),
+            FailureKind::NoFreeHand);
+  EXPECT_THROW(resolve_in(w, "(an action (type cutting) (object (an object (type unicorn))))"),
+               InputError);
+  EXPECT_THROW(resolve_in(w,
+                          "(an action (type cutting) (object (an object (type bread))) (arm left) "
+                          "(holding-arm left))"),
+               InputError);
 }
 
 TEST(Reasoning, ANewFoodIsDataOnly) {
@@ -180,15 +220,19 @@ TEST(Reasoning, ANewFoodIsDataOnly) {
       "  cucumber:\n"
       "    is-a: food\n"
       "    size: [0.20, 0.04, 0.04]\n"
-      "    manipulation: {hold: {offset: 0.07, mode: grasp}, cut: {tools: [knife], thickness: 0.01}}\n",
+      "    manipulation: {hold: {offset: 0.07, mode: grasp}, cut: {tools: [knife], thickness: "
+      "0.01}}\n",
       "cucumber.yaml");
-  World w = World::from_scene(test::pr2(), k, test::kitchen(),
-                              Scene::from_yaml_string("objects:\n"
-                                                      "  - {name: cucumber-1, type: cucumber, position: [1.45, 0.60], yaw: 1.5707963}\n"
-                                                      "  - {name: knife-1, type: knife, position: [1.38, 0.36], yaw: 1.5707963}\n",
-                                                      "scene.yaml"));
+  World w = World::from_scene(
+      test::pr2(), k, test::kitchen(),
+      Scene::from_yaml_string(
+          "objects:\n"
+          "  - {name: cucumber-1, type: cucumber, position: [1.45, 0.60], yaw: 1.5707963}\n"
+          "  - {name: knife-1, type: knife, position: [1.38, 0.36], yaw: 1.5707963}\n",
+          "scene.yaml"));
   w.settle();
-  const ResolvedAction a = resolve_in(w, "(an action (type cutting) (object (an object (type cucumber))))").front();
+  const ResolvedAction a =
+      resolve_in(w, "(an action (type cutting) (object (an object (type cucumber))))").front();
   EXPECT_EQ(a.tool, "knife-1");
   EXPECT_EQ(a.hold, "grasp");
   EXPECT_EQ(a.thesis_slices, 20);

@@ -16,7 +16,8 @@ TEST(EpisodeLog, LinesCarrySequenceAndSimTimeOnly) {
   log.record("action", 0.0, {{"action", "cutting"}, {"event", "start"}});
   log.record("failure", 1.2345678, {{"failure", "manipulation-pose-unreachable"}});
   ASSERT_EQ(lines.size(), 2u);
-  EXPECT_EQ(lines[1], R"({"failure":"manipulation-pose-unreachable","kind":"failure","seq":1,"t":1.234568})");
+  EXPECT_EQ(lines[1],
+            R"({"failure":"manipulation-pose-unreachable","kind":"failure","seq":1,"t":1.234568})");
   EXPECT_EQ(log.of_kind("failure").size(), 1u);
   EXPECT_EQ(log.records()[0]["seq"], 0);
 }

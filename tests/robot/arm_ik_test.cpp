@@ -33,8 +33,8 @@ TEST(ArmIk, ForwardMatchesTheModel) {
     JointPositions q = pr2().mid_limit_positions();
     const ArmJoints a = random_arm(ik, rng);
     ik.insert(a, &q);
-    const Pose torso_T_tool =
-        pr2().link_pose(q, "torso_lift_link").inverse() * pr2().link_pose(q, "r_gripper_tool_frame");
+    const Pose torso_T_tool = pr2().link_pose(q, "torso_lift_link").inverse() *
+                              pr2().link_pose(q, "r_gripper_tool_frame");
     EXPECT_TRUE(ik.forward(a).isApprox(torso_T_tool, 1e-12));
   }
 }
@@ -95,9 +95,9 @@ TEST(ArmIk, ContinuousJointsStayNearTheSeedTurn) {
 TEST(ArmIk, UnreachablePosesAreReportedAsSuch) {
   const ArmIk ik(pr2(), Arm::Right, "r_gripper_tool_frame");
   const ArmJoints seed = ArmJoints::Zero();
-  EXPECT_FALSE(ik.solve(make_pose(Vec3(2.0, 0, 0)), seed));        // 2 m away
-  EXPECT_FALSE(ik.solve(make_pose(Vec3(0.0, -0.188, 0)), seed));   // inside the shoulder
-  EXPECT_FALSE(ik.solve(make_pose(Vec3(-0.6, -0.2, 0)), seed));    // behind the robot
+  EXPECT_FALSE(ik.solve(make_pose(Vec3(2.0, 0, 0)), seed));       // 2 m away
+  EXPECT_FALSE(ik.solve(make_pose(Vec3(0.0, -0.188, 0)), seed));  // inside the shoulder
+  EXPECT_FALSE(ik.solve(make_pose(Vec3(-0.6, -0.2, 0)), seed));   // behind the robot
   Pose nan = Pose::Identity();
   nan.translation().y() = NAN;
   EXPECT_THROW(ik.solve(nan, seed), InputError);

@@ -46,7 +46,8 @@ TEST(RobotModel, ZeroPoseToolFrameIsStraightAhead) {
   EXPECT_TRUE(torso.translation().isApprox(Vec3(-0.05, 0, 0.790675), 1e-12));
   for (const char* side : {"r", "l"}) {
     const double y = side[0] == 'r' ? -0.188 : 0.188;
-    const Pose tool = torso.inverse() * pr2().link_pose(q, std::string(side) + "_gripper_tool_frame");
+    const Pose tool =
+        torso.inverse() * pr2().link_pose(q, std::string(side) + "_gripper_tool_frame");
     EXPECT_NEAR(tool.translation().x(), 0.1 + 0.4 + 0.321 + 0.18, 1e-12);
     EXPECT_NEAR(tool.translation().y(), y, 1e-12);
     EXPECT_NEAR(tool.translation().z(), 0.0, 1e-12);
@@ -74,7 +75,8 @@ TEST(RobotModel, HandComputedArmPoses) {
   q[pr2().position_index("r_shoulder_lift_joint")] = 0.5;
   q[pr2().position_index("r_wrist_flex_joint")] = -0.5;
   const Pose t = tool_in_shoulder();
-  EXPECT_TRUE(t.translation().isApprox(Vec3(0.1 + 0.721 * std::cos(0.5) + 0.18, 0, -0.721 * std::sin(0.5)), 1e-12));
+  EXPECT_TRUE(t.translation().isApprox(
+      Vec3(0.1 + 0.721 * std::cos(0.5) + 0.18, 0, -0.721 * std::sin(0.5)), 1e-12));
   EXPECT_TRUE(t.linear().isApprox(Mat3::Identity(), 1e-12));
 }
 
@@ -82,8 +84,10 @@ TEST(RobotModel, GripperFingersMimicTheOpening) {
   JointPositions q = pr2().neutral_positions();
   q[pr2().position_index("r_gripper_joint")] = 0.08;
   const Pose palm = pr2().link_pose(q, "r_gripper_palm_link");
-  const double l = (palm.inverse() * pr2().link_pose(q, "r_gripper_l_finger_tip_link")).translation().y();
-  const double r = (palm.inverse() * pr2().link_pose(q, "r_gripper_r_finger_tip_link")).translation().y();
+  const double l =
+      (palm.inverse() * pr2().link_pose(q, "r_gripper_l_finger_tip_link")).translation().y();
+  const double r =
+      (palm.inverse() * pr2().link_pose(q, "r_gripper_r_finger_tip_link")).translation().y();
   EXPECT_NEAR(l - r, 0.08 + 0.01, 1e-12);  // opening plus the two 5 mm pad offsets
   EXPECT_NEAR(l + r, 0.0, 1e-12);
 }
@@ -109,17 +113,24 @@ TEST(RobotModel, LimitsAndClamping) {
 }
 
 TEST(RobotModel, BadNamesAndSizesAreErrors) {
-  EXPECT_NE(error_of([] { pr2().link_index("r_gripper_tool_fram"); }).find("r_gripper_tool_fram"), std::string::npos);
+  EXPECT_NE(error_of([] { pr2().link_index("r_gripper_tool_fram"); }).find("r_gripper_tool_fram"),
+            std::string::npos);
   EXPECT_NE(error_of([] { pr2().joint_index("elbow"); }).find("'elbow'"), std::string::npos);
-  EXPECT_NE(error_of([] { pr2().position_index("r_gripper_tool_joint"); }).find("not actuated"), std::string::npos);
-  EXPECT_NE(error_of([] { pr2().forward_kinematics(JointPositions::Zero(3)); }).find("3 joint positions"), std::string::npos);
-  EXPECT_NE(error_of([] { pr2().chain("r_gripper_tool_frame", "base_link"); }).find("not below"), std::string::npos);
+  EXPECT_NE(error_of([] { pr2().position_index("r_gripper_tool_joint"); }).find("not actuated"),
+            std::string::npos);
+  EXPECT_NE(
+      error_of([] { pr2().forward_kinematics(JointPositions::Zero(3)); }).find("3 joint positions"),
+      std::string::npos);
+  EXPECT_NE(error_of([] { pr2().chain("r_gripper_tool_frame", "base_link"); }).find("not below"),
+            std::string::npos);
 }
 
 TEST(RobotModel, MalformedDescriptionsAreOneLineErrors) {
-  const std::string missing = error_of([] { RobotModel::from_urdf_file("/nonexistent/robot.urdf"); });
+  const std::string missing =
+      error_of([] { RobotModel::from_urdf_file("/nonexistent/robot.urdf"); });
   EXPECT_NE(missing.find("/nonexistent/robot.urdf"), std::string::npos);
-  const std::string garbage = error_of([] { RobotModel::from_urdf_string("<robot name='x'><link", "bad.urdf"); });
+  const std::string garbage =
+      error_of([] { RobotModel::from_urdf_string("<robot name='x'><link", "bad.urdf"); });
   EXPECT_NE(garbage.find("bad.urdf"), std::string::npos);
   const std::string no_limits = error_of([] {
     RobotModel::from_urdf_string(
@@ -136,24 +147,29 @@ TEST(RobotModel, MalformedDescriptionsAreOneLineErrors) {
         "swapped.urdf");
   });
   EXPECT_NE(bad_limits.find("'j'"), std::string::npos);
-  for (const std::string& e : {missing, garbage, no_limits, bad_limits}) EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+  for (const std::string& e : {missing, garbage, no_limits, bad_limits})
+    EXPECT_EQ(e.find('\n'), std::string::npos) << e;
 }
 
 // The project's PR2 model must agree with the public description on the arm kinematics.
 TEST(RobotModel, ArmKinematicsMatchThePublicDescription) {
-  const std::string reference = std::string(CUTPOUR_SOURCE_DIR) + "/../shared/reference/pr2_description.urdf";
-  if (!std::filesystem::exists(reference)) GTEST_SKIP() << "no reference description at " << reference;
+  const std::string reference =
+      std::string(CUTPOUR_SOURCE_DIR) + "/../shared/reference/pr2_description.urdf";
+  if (!std::filesystem::exists(reference))
+    GTEST_SKIP() << "no reference description at " << reference;
   const RobotModel ref = RobotModel::from_urdf_file(reference);
   std::mt19937_64 rng(3);
   for (int s = 0; s < 20; ++s) {
     JointPositions ours = pr2().mid_limit_positions(), theirs = ref.mid_limit_positions();
     for (int i = 0; i < pr2().dof(); ++i) {
       const Joint& j = pr2().actuated_joint(i);
-      const double lo = std::isfinite(j.lower) ? j.lower : -M_PI, hi = std::isfinite(j.upper) ? j.upper : M_PI;
+      const double lo = std::isfinite(j.lower) ? j.lower : -M_PI,
+                   hi = std::isfinite(j.upper) ? j.upper : M_PI;
       ours[i] = std::uniform_real_distribution<double>(lo, hi)(rng);
       theirs[ref.position_index(j.name)] = ours[i];
     }
-    for (const char* link : {"r_gripper_tool_frame", "l_gripper_tool_frame", "head_plate_frame", "r_elbow_flex_link"}) {
+    for (const char* link : {"r_gripper_tool_frame", "l_gripper_tool_frame", "head_plate_frame",
+                             "r_elbow_flex_link"}) {
       EXPECT_TRUE(pr2().link_pose(ours, link).isApprox(ref.link_pose(theirs, link), 1e-6)) << link;
     }
   }
@@ -187,7 +203,9 @@ TEST(BodyIk, BothArmsReachTheirSideOfATable) {
     options.use_torso = true;
     const auto q = ik.solve(arm, down, seed, options);
     ASSERT_TRUE(q) << arm_name(arm);
-    EXPECT_LE(rotation_distance(pr2().link_pose(*q, std::string(arm_prefix(arm)) + "_gripper_tool_frame"), down), 1e-5);
+    EXPECT_LE(rotation_distance(
+                  pr2().link_pose(*q, std::string(arm_prefix(arm)) + "_gripper_tool_frame"), down),
+              1e-5);
   }
 }
 

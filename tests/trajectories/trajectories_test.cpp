@@ -39,7 +39,8 @@ TEST(WorkFrame, CompactObjectsFaceTheRobotWithTheirNearestSide) {
   const Vec3 away = (Vec3(-0.85, 0.6, 0) - Vec3(-0.30, 0.90, 0)).normalized();
   // One of the cup's own side axes, the one nearest the view direction (within 45 degrees).
   const Vec3 x = w.linear().col(0);
-  EXPECT_NEAR(std::max(std::abs(x.dot(cup.linear().col(0))), std::abs(x.dot(cup.linear().col(1)))), 1.0, 1e-12);
+  EXPECT_NEAR(std::max(std::abs(x.dot(cup.linear().col(0))), std::abs(x.dot(cup.linear().col(1)))),
+              1.0, 1e-12);
   EXPECT_GT(x.dot(away), std::cos(M_PI / 4) - 1e-12);
   EXPECT_TRUE(w.linear().col(2).isApprox(Vec3::UnitZ()));
 }
@@ -93,7 +94,8 @@ TEST(Slicing, TheEdgeGoesFromAboveTheTopToJustOverTheBottom) {
     const Pose up_edge = g.map_T_work.inverse() * segments[0].poses[i] * g.gripper_T_edge;
     const Pose down_edge = g.map_T_work.inverse() * segments[1].poses[i] * g.gripper_T_edge;
     EXPECT_TRUE(up_edge.translation().isApprox(Vec3(0, plan.planes_y[i], 0.0325 + 0.03), 1e-12));
-    EXPECT_TRUE(down_edge.translation().isApprox(Vec3(0, plan.planes_y[i], -0.0325 + 0.003), 1e-12));
+    EXPECT_TRUE(
+        down_edge.translation().isApprox(Vec3(0, plan.planes_y[i], -0.0325 + 0.003), 1e-12));
     EXPECT_TRUE(up_edge.linear().col(2).isApprox(Vec3::UnitZ(), 1e-12));  // spine up, edge down
     EXPECT_TRUE(up_edge.linear().col(0).isApprox(Vec3::UnitX(), 1e-12));  // tip away
   }
@@ -113,7 +115,8 @@ TEST(Pouring, TheLipStaysOverTheTargetWhileTilting) {
     const Vec3 lip_target = g.map_T_target_work * g.lip_offset;
     const Vec3 toward = -(g.map_T_target_work.linear() * side_direction(side));
     const Pose approach = segs[0].poses.back();
-    EXPECT_TRUE(source_lip(approach, g.gripper_T_source, g.source_size, toward).isApprox(lip_target, 1e-12));
+    EXPECT_TRUE(source_lip(approach, g.gripper_T_source, g.source_size, toward)
+                    .isApprox(lip_target, 1e-12));
     // At full tilt the lip point of the turned source is where it was, and the source's top
     // (its z axis) points past horizontal toward the target.
     const Pose tilted = segs[1].poses.back() * g.gripper_T_source;
@@ -129,7 +132,8 @@ TEST(Pouring, TheLipStaysOverTheTargetWhileTilting) {
 }
 
 TEST(Grasp, PreGraspIsBackAlongTheApproach) {
-  const Pose grasp = make_pose(Vec3(1.5, 0.6, 0.9), Quat(Eigen::AngleAxisd(M_PI / 2, Vec3::UnitY())));
+  const Pose grasp =
+      make_pose(Vec3(1.5, 0.6, 0.9), Quat(Eigen::AngleAxisd(M_PI / 2, Vec3::UnitY())));
   const auto segs = grasp_trajectory(grasp, 0.18, 0.15, Arm::Right);
   EXPECT_TRUE(segs[0].poses[0].translation().isApprox(Vec3(1.5, 0.6, 1.08), 1e-12));  // from above
   EXPECT_TRUE(segs[2].poses[0].translation().isApprox(Vec3(1.5, 0.6, 1.05), 1e-12));

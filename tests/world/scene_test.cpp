@@ -53,8 +53,7 @@ TEST(Scene, TheIssueExampleParses) {
   // As a world it is refused: the knife at (1.50, 0.65), turned along map y, lies across the
   // bread (and cup-2 would stand inside bread-1).
   const std::string m = scene_error(kIssueExample);
-  EXPECT_NE(m.find("scene.yaml:7: 'big-knife-1' overlaps 'bread-1' by 0.0160 m"),
-            std::string::npos)
+  EXPECT_NE(m.find("scene.yaml:7: 'big-knife-1' overlaps 'bread-1' by 0.0160 m"), std::string::npos)
       << m;
 }
 

@@ -15,7 +15,8 @@ struct AABB {
   Vec3 center() const { return (min + max) / 2; }
   Vec3 half_extents() const { return size() / 2; }
   bool contains(const Vec3& p, double tolerance = 0.0) const {
-    return (p.array() >= min.array() - tolerance).all() && (p.array() <= max.array() + tolerance).all();
+    return (p.array() >= min.array() - tolerance).all() &&
+           (p.array() <= max.array() + tolerance).all();
   }
   bool intersects(const AABB& o) const {
     return (min.array() <= o.max.array()).all() && (o.min.array() <= max.array()).all();

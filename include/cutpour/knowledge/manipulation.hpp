@@ -25,9 +25,9 @@ class YamlInput;
 
 struct GraspSpec {
   std::string name;
-  Vec3 position = Vec3::Zero();  ///< tool frame origin (m)
-  Vec3 approach = Vec3::UnitX(); ///< tool x
-  Vec3 up = Vec3::UnitZ();       ///< tool z
+  Vec3 position = Vec3::Zero();   ///< tool frame origin (m)
+  Vec3 approach = Vec3::UnitX();  ///< tool x
+  Vec3 up = Vec3::UnitZ();        ///< tool z
   /// grasp_frame_T_tool.
   Pose pose() const;
 };
@@ -87,6 +87,7 @@ struct Manipulation {
 
 /// Reads a `manipulation:` mapping; fields it omits keep the values of `inherited`.
 /// @throws InputError "file:line: ..." naming the offending key or value.
-Manipulation read_manipulation(const YamlInput& in, const YAML::Node& node, const Manipulation& inherited);
+Manipulation read_manipulation(const YamlInput& in, const YAML::Node& node,
+                               const Manipulation& inherited);
 
 }  // namespace cutpour

@@ -17,28 +17,29 @@
 namespace cutpour {
 
 struct PerformOptions {
-  int max_alternatives = 6;   ///< alternatives tried before giving up
-  int detect_attempts = 5;    ///< as the thesis' demo
-  bool choose_base = true;    ///< navigate to a base pose from which the poses are reachable
-  std::uint64_t seed = 0;     ///< for seeded variations (none are drawn yet)
+  int max_alternatives = 6;  ///< alternatives tried before giving up
+  int detect_attempts = 5;   ///< as the thesis' demo
+  bool choose_base = true;   ///< navigate to a base pose from which the poses are reachable
+  std::uint64_t seed = 0;    ///< for seeded variations (none are drawn yet)
 };
 
 /// What happened, judged from the world.
 struct Outcome {
   bool success = false;
-  std::string failure;         ///< failure name, "" on success
-  std::string detail;          ///< the failure's message
+  std::string failure;                   ///< failure name, "" on success
+  std::string detail;                    ///< the failure's message
   std::optional<ResolvedAction> action;  ///< the alternative carried out (or tried last)
   int alternatives_tried = 0;
-  int retries = 0;             ///< recoveries: further alternatives, repeated detections
+  int retries = 0;  ///< recoveries: further alternatives, repeated detections
   nlohmann::json checks = nlohmann::json::object();  ///< the world-derived success checks
-  double sim_time = 0;         ///< simulated seconds from start to end
+  double sim_time = 0;                               ///< simulated seconds from start to end
   /// {"action", "object", "tool", "arm", "side", "success", "failure", "slices_planned", ...}
   nlohmann::json to_json() const;
 };
 
 /// Resolves and executes `action` with the simulated robot. Never throws Failure: failures
 /// end in the outcome (and the log). @throws InputError for an invalid designator.
-Outcome perform(const Designator& action, SimulatedRobot& robot, EpisodeLog& log, const PerformOptions& options = {});
+Outcome perform(const Designator& action, SimulatedRobot& robot, EpisodeLog& log,
+                const PerformOptions& options = {});
 
 }  // namespace cutpour

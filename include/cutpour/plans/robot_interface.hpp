@@ -13,9 +13,9 @@
 namespace cutpour {
 
 struct ArmMoveRequest {
-  std::string label;                        ///< e.g. "slice-down", for the log
+  std::string label;  ///< e.g. "slice-down", for the log
   CollisionMode collision = CollisionMode::AvoidAll;
-  bool straight = true;                     ///< straight line from where the tool is now
+  bool straight = true;  ///< straight line from where the tool is now
 };
 
 class RobotInterface {
@@ -24,7 +24,8 @@ class RobotInterface {
   /// Moves the arm's tool frame through `map_T_tools`. @throws Failure
   /// manipulation-pose-unreachable, manipulation-goal-not-reached, manipulation-low-level-failure
   /// (a collision the mode does not allow; the arm stops before it).
-  virtual void move_arm(Arm arm, const std::vector<Pose>& map_T_tools, const ArmMoveRequest& request) = 0;
+  virtual void move_arm(Arm arm, const std::vector<Pose>& map_T_tools,
+                        const ArmMoveRequest& request) = 0;
   /// Moves one arm, or both, to the parking posture (joint space).
   virtual void park_arms(std::optional<Arm> only = std::nullopt) = 0;
   /// Opens the gripper to `opening` (m); what it held is let go.

@@ -15,7 +15,8 @@ class SimulatedRobot : public RobotInterface {
  public:
   SimulatedRobot(World& world, EpisodeLog& log);
 
-  void move_arm(Arm arm, const std::vector<Pose>& map_T_tools, const ArmMoveRequest& request) override;
+  void move_arm(Arm arm, const std::vector<Pose>& map_T_tools,
+                const ArmMoveRequest& request) override;
   void park_arms(std::optional<Arm> only = std::nullopt) override;
   void open_gripper(Arm arm, double opening) override;
   std::string close_gripper(Arm arm, double effort) override;
@@ -39,12 +40,14 @@ class SimulatedRobot : public RobotInterface {
  private:
   /// Sets each position in turn, checking collisions (mode, arm) and stepping the physics by
   /// the time the step takes. @throws Failure manipulation-low-level-failure on a collision.
-  void follow(const std::vector<JointPositions>& path, Arm arm, CollisionMode mode, const std::string& label);
+  void follow(const std::vector<JointPositions>& path, Arm arm, CollisionMode mode,
+              const std::string& label);
   /// The first collision along a path, trying it without moving anything for good.
-  std::optional<CollisionPair> first_collision(const std::vector<JointPositions>& path, Arm arm, CollisionMode mode);
+  std::optional<CollisionPair> first_collision(const std::vector<JointPositions>& path, Arm arm,
+                                               CollisionMode mode);
   /// Joint positions for a move (free moves try routes until one is collision-free).
-  std::vector<JointPositions> plan_route(Arm arm, const std::vector<Pose>& root_T_tips, const ArmMoveRequest& request,
-                                         size_t* legs);
+  std::vector<JointPositions> plan_route(Arm arm, const std::vector<Pose>& root_T_tips,
+                                         const ArmMoveRequest& request, size_t* legs);
   /// Seconds a change of joint positions takes at the velocity limits.
   double duration(const JointPositions& from, const JointPositions& to) const;
 

@@ -21,7 +21,8 @@ class EpisodeLog {
 
   /// Appends {"seq": n, "t": sim_time, "kind": kind, ...fields}. `kind` is one of action,
   /// motion, failure, recovery, event. Fields must not use the keys seq, t or kind.
-  void record(const std::string& kind, double sim_time, nlohmann::json fields = nlohmann::json::object());
+  void record(const std::string& kind, double sim_time,
+              nlohmann::json fields = nlohmann::json::object());
 
   const std::vector<nlohmann::json>& records() const { return records_; }
   /// Records of one kind.

@@ -37,8 +37,8 @@ struct IkOptions {
   /// Optional extra test a solution must pass (e.g. collision-free); the search goes on past
   /// solutions it rejects.
   std::function<bool(const ArmJoints&)> accept;
-  double pan_step = 0.01;    ///< search step of the free joint (rad)
-  double tolerance = 1e-5;   ///< FK verification of position (m) and rotation (rad)
+  double pan_step = 0.01;   ///< search step of the free joint (rad)
+  double tolerance = 1e-5;  ///< FK verification of position (m) and rotation (rad)
 };
 
 class ArmIk {
@@ -80,7 +80,7 @@ class ArmIk {
   std::array<int, 7> position_index_{};  // entries in JointPositions
   ArmJoints lower_, upper_;
   std::array<bool, 7> continuous_{};
-  Vec3 shoulder_;      // shoulder pan axis origin in the base frame
+  Vec3 shoulder_;       // shoulder pan axis origin in the base frame
   double lift_offset_;  // pan axis -> lift axis along x
   double upper_arm_, forearm_;
   Pose wrist_T_tip_;

@@ -14,10 +14,10 @@ struct ArmMotionOptions {
   /// The leg from the start to the first pose: a straight line (true) or a joint-space move
   /// to the IK solution nearest the start (false), for free-space moves from any posture.
   bool first_leg_straight = true;
-  double max_step = 0.02;          ///< largest Cartesian step between IK solves (m)
-  double max_step_angle = 0.1;     ///< largest rotation step (rad)
-  double max_joint_jump = 0.5;     ///< largest change of any arm joint between two steps (rad)
-  BodyIkOptions ik;                ///< per step; ik.use_torso lets the motion move the torso
+  double max_step = 0.02;       ///< largest Cartesian step between IK solves (m)
+  double max_step_angle = 0.1;  ///< largest rotation step (rad)
+  double max_joint_jump = 0.5;  ///< largest change of any arm joint between two steps (rad)
+  BodyIkOptions ik;             ///< per step; ik.use_torso lets the motion move the torso
 };
 
 struct ArmMotion {
@@ -31,7 +31,8 @@ struct ArmMotion {
 /// waypoints) that has no IK solution, and manipulation-goal-not-reached when the joints would
 /// have to jump (more than max_joint_jump) between two steps. InputError for non-finite input.
 ArmMotion plan_arm_motion(const BodyIk& ik, Arm arm, const JointPositions& start,
-                          const std::vector<Pose>& root_T_tips, const ArmMotionOptions& options = {});
+                          const std::vector<Pose>& root_T_tips,
+                          const ArmMotionOptions& options = {});
 
 /// Interpolated pose a fraction t in [0, 1] of the way from a to b (lerp + slerp).
 Pose interpolate(const Pose& a, const Pose& b, double t);

@@ -10,9 +10,9 @@
 namespace cutpour {
 
 struct BodyIkOptions {
-  IkOptions arm;            ///< per arm solve (its timeout is the budget of the whole call)
-  bool use_torso = false;   ///< false: keep the seed's torso height
-  double torso_step = 0.02; ///< torso samples outward from the seed's height (m)
+  IkOptions arm;             ///< per arm solve (its timeout is the budget of the whole call)
+  bool use_torso = false;    ///< false: keep the seed's torso height
+  double torso_step = 0.02;  ///< torso samples outward from the seed's height (m)
   /// Optional extra test on the whole-robot positions of a solution (e.g. collision-free).
   std::function<bool(const JointPositions&)> accept;
 };

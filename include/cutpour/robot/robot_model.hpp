@@ -20,12 +20,12 @@ struct Joint {
   JointType type = JointType::Fixed;
   int parent_link = -1;
   int child_link = -1;
-  Pose origin = Pose::Identity();  ///< parent_link_T_joint at zero position
-  Vec3 axis = Vec3::UnitX();       ///< unit axis in the joint frame
-  double lower = 0.0, upper = 0.0; ///< limits (m or rad); +-inf for continuous joints
-  double velocity = 0.0;           ///< velocity limit (m/s or rad/s)
-  int index = -1;                  ///< entry in JointPositions; -1 for fixed and mimic joints
-  int mimic_of = -1;               ///< joint index this one follows, or -1
+  Pose origin = Pose::Identity();   ///< parent_link_T_joint at zero position
+  Vec3 axis = Vec3::UnitX();        ///< unit axis in the joint frame
+  double lower = 0.0, upper = 0.0;  ///< limits (m or rad); +-inf for continuous joints
+  double velocity = 0.0;            ///< velocity limit (m/s or rad/s)
+  int index = -1;                   ///< entry in JointPositions; -1 for fixed and mimic joints
+  int mimic_of = -1;                ///< joint index this one follows, or -1
   double mimic_multiplier = 1.0, mimic_offset = 0.0;
 
   bool moves() const { return type != JointType::Fixed; }

@@ -36,22 +36,25 @@ Vec3 work_size(const Pose& map_T_object, const Vec3& size, const Pose& map_T_wor
 
 /// The sign (+1 or -1) of the work frame's y side an arm works on: +1 (the robot's left) for
 /// the left arm.
-inline double side_sign(Arm arm) { return arm == Arm::Left ? 1.0 : -1.0; }
+inline double side_sign(Arm arm) {
+  return arm == Arm::Left ? 1.0 : -1.0;
+}
 
 /// Where the cuts go along a food's long axis.
 struct CutRequest {
-  double length = 0;       ///< food extent along the work frame's y (m)
-  double thickness = 0.02; ///< wanted slice thickness d (m)
-  std::optional<int> count;///< wanted number of slices (cuts), at most what fits
-  double hold_offset = 0;  ///< |y| of the holding gripper's centre (m)
-  double clearance = 0.05; ///< minimum distance of a cut plane from the holding gripper's centre (m)
+  double length = 0;         ///< food extent along the work frame's y (m)
+  double thickness = 0.02;   ///< wanted slice thickness d (m)
+  std::optional<int> count;  ///< wanted number of slices (cuts), at most what fits
+  double hold_offset = 0;    ///< |y| of the holding gripper's centre (m)
+  double clearance =
+      0.05;  ///< minimum distance of a cut plane from the holding gripper's centre (m)
 };
 
 struct CutPlan {
-  int thesis_n = 0;             ///< N = round(length / d) of the thesis (slices the length holds)
-  double thickness = 0;         ///< L = length / N
-  std::vector<double> planes_y; ///< work-frame y of each cut, in cutting order (free end first)
-  int dropped_near_holder = 0;  ///< cut planes left out because they were too close to the holder
+  int thesis_n = 0;              ///< N = round(length / d) of the thesis (slices the length holds)
+  double thickness = 0;          ///< L = length / N
+  std::vector<double> planes_y;  ///< work-frame y of each cut, in cutting order (free end first)
+  int dropped_near_holder = 0;   ///< cut planes left out because they were too close to the holder
 };
 
 /// The thesis' rule (N, L) with a geometric clearance instead of "three left out": cuts start
@@ -63,16 +66,17 @@ CutPlan plan_cuts(const CutRequest& request, Arm holding_arm);
 /// Gripper poses for cutting: for each plane the knife's cutting edge goes to `above` over the
 /// food's top ("slice-up") and down to `stop` over its bottom ("slice-down").
 struct SliceGeometry {
-  Pose map_T_work;            ///< the food's work frame
-  Vec3 work_size;             ///< food extents along the work axes
-  Pose gripper_T_edge;        ///< the knife's cutting-edge frame in the cutting gripper's frame
-  bool tip_away = true;       ///< blade tip pointing away from the robot (else toward it)
-  double lean = 0.0;          ///< blade lean from vertical (rad), the spine toward the hand's side
-  double above = 0.03;        ///< edge height over the top at slice-up (m)
-  double stop = 0.003;        ///< edge height over the bottom at slice-down (m)
+  Pose map_T_work;       ///< the food's work frame
+  Vec3 work_size;        ///< food extents along the work axes
+  Pose gripper_T_edge;   ///< the knife's cutting-edge frame in the cutting gripper's frame
+  bool tip_away = true;  ///< blade tip pointing away from the robot (else toward it)
+  double lean = 0.0;     ///< blade lean from vertical (rad), the spine toward the hand's side
+  double above = 0.03;   ///< edge height over the top at slice-up (m)
+  double stop = 0.003;   ///< edge height over the bottom at slice-down (m)
 };
 /// Two segments: "slice-up" and "slice-down", one pose per cut plane each.
-std::vector<TrajectorySegment> slicing_trajectory(const SliceGeometry& g, const CutPlan& plan, Arm arm);
+std::vector<TrajectorySegment> slicing_trajectory(const SliceGeometry& g, const CutPlan& plan,
+                                                  Arm arm);
 
 /// The edge frame a slice targets: x along the blade (toward its tip), z from the edge up to the
 /// spine (leaning by g.lean about x, the hand's side up), at work-frame point (0, y, z).
@@ -93,10 +97,10 @@ struct PourGeometry {
   Pose gripper_T_source;   ///< the held source in the gripper's frame (from the grasp)
   Mat3 work_R_gripper = Mat3::Identity();  ///< gripper orientation in the target's work frame
                                            ///< at approach (the grasp's, relative to the robot)
-  Vec3 source_size;        ///< the source's intrinsic size (its lip is on the rim of its top)
-  double tilt_angle = 0;   ///< radians
-  int tilt_steps = 10;     ///< waypoints of the tilt segment
-  double retract = 0.08;   ///< how far above the approach pose to come from and go back to (m)
+  Vec3 source_size;       ///< the source's intrinsic size (its lip is on the rim of its top)
+  double tilt_angle = 0;  ///< radians
+  int tilt_steps = 10;    ///< waypoints of the tilt segment
+  double retract = 0.08;  ///< how far above the approach pose to come from and go back to (m)
 };
 
 /// Segments "approach" (pre-approach above, approach), "tilt" (tilt_steps poses turning about
