@@ -485,7 +485,7 @@ Outcome perform(const Designator& action, SimulatedRobot& robot, EpisodeLog& log
   Outcome out;
   Context ctx{options, 0, {}};
   const double start = robot.time();
-  log.record("action", start, {{"event", "start"}, {"designator", to_sexpr(action)}});
+  log.record("action", start, {{"event", "start"}, {"designator", to_sexpr(action)}, {"seed", options.seed}});
   std::set<std::string> tried;
   try {
     std::vector<ResolvedAction> alternatives;

@@ -20,7 +20,7 @@ struct PerformOptions {
   int max_alternatives = 6;  ///< alternatives tried before giving up
   int detect_attempts = 5;   ///< as the thesis' demo
   bool choose_base = true;   ///< navigate to a base pose from which the poses are reachable
-  std::uint64_t seed = 0;    ///< for seeded variations (none are drawn yet)
+  std::uint64_t seed = 0;    ///< recorded in the log; nothing is random yet
 };
 
 /// What happened, judged from the world.
