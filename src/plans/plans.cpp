@@ -115,7 +115,7 @@ bool reachable(const ResolvedAction& a, SimulatedRobot& robot, double torso) {
         if (arm == m.arm || !holding)
           robot.ik().arm(arm).insert(robot.ik().arm(arm).extract(park), &q);
     }
-    ArmMotionOptions options;
+    ArmMotionOptions options = plan_motion_options();
     options.ik.accept = robot.collision_free(m.arm, projection_mode(m.label));
     std::vector<Pose> straight_poses;
     for (const Pose& p : m.poses) straight_poses.push_back(base_inv * p);

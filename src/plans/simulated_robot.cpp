@@ -25,6 +25,12 @@ constexpr double kReachTolerance =
 
 }  // namespace
 
+ArmMotionOptions plan_motion_options() {
+  ArmMotionOptions o;
+  o.ik.arm.timeout_s = 60.0;  // a bound, never reached: the pan samples bound the search
+  return o;
+}
+
 SimulatedRobot::SimulatedRobot(World& world, EpisodeLog& log)
     : world_(world),
       log_(log),
@@ -105,7 +111,7 @@ std::vector<JointPositions> SimulatedRobot::plan_route(Arm arm,
                                                        const ArmMoveRequest& request,
                                                        size_t* legs) {
   const JointPositions start = world_.robot_state().joints;
-  ArmMotionOptions straight_legs;
+  ArmMotionOptions straight_legs = plan_motion_options();
   straight_legs.ik.accept = collision_free(arm, request.collision);
   if (request.straight) {
     *legs = root_T_tips.size();

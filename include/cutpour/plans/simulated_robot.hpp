@@ -11,6 +11,10 @@
 
 namespace cutpour {
 
+/// Arm motion options for plans: no wall-clock deadline on the IK, whose search is bounded by
+/// its samples anyway, so that what a plan does never depends on how busy the machine is.
+ArmMotionOptions plan_motion_options();
+
 class SimulatedRobot : public RobotInterface {
  public:
   SimulatedRobot(World& world, EpisodeLog& log);
