@@ -29,6 +29,7 @@ YamlInput YamlInput::from_file(const std::string& path) {
 }
 
 std::string YamlInput::where(const YAML::Node& node) const {
+  if (!node.IsDefined()) return source_;  // a missing key has no position of its own
   const YAML::Mark mark = node.Mark();
   if (mark.line < 0) return source_;
   return fmt::format("{}:{}", source_, mark.line + 1);
@@ -38,7 +39,15 @@ void YamlInput::fail(const YAML::Node& node, std::string_view message) const {
   throw InputError(fmt::format("{}: {}", where(node), message));
 }
 
+YAML::Node YamlInput::required(const YAML::Node& map, std::string_view key,
+                               std::string_view what) const {
+  const YAML::Node value = map[std::string(key)];
+  if (!value.IsDefined()) fail(map, fmt::format("{}: '{}' is missing", what, key));
+  return value;
+}
+
 void YamlInput::require_map(const YAML::Node& node, std::string_view what) const {
+  if (!node.IsDefined()) fail(node, fmt::format("{} is missing", what));
   if (!node.IsMap()) fail(node, fmt::format("{} must be a mapping", what));
   std::set<std::string> seen;
   for (const auto& kv : node) {
@@ -59,6 +68,7 @@ void YamlInput::require_map(const YAML::Node& node, std::string_view what,
 }
 
 void YamlInput::require_sequence(const YAML::Node& node, std::string_view what) const {
+  if (!node.IsDefined()) fail(node, fmt::format("{} is missing", what));
   if (!node.IsSequence()) fail(node, fmt::format("{} must be a list", what));
 }
 
@@ -83,14 +93,14 @@ double YamlInput::number(const YAML::Node& node, std::string_view what, double l
 
 bool YamlInput::boolean(const YAML::Node& node, std::string_view what) const {
   bool v = false;
-  if (!node.IsScalar() || !YAML::convert<bool>::decode(node, v))
+  if (!node.IsDefined() || !node.IsScalar() || !YAML::convert<bool>::decode(node, v))
     fail(node, fmt::format("{} must be true or false", what));
   return v;
 }
 
 Eigen::VectorXd YamlInput::numbers(const YAML::Node& node, std::string_view what, int n, double lo,
                                    double hi) const {
-  if (!node.IsSequence() || static_cast<int>(node.size()) != n)
+  if (!node.IsDefined() || !node.IsSequence() || static_cast<int>(node.size()) != n)
     fail(node, fmt::format("{} must be a list of {} numbers", what, n));
   Eigen::VectorXd v(n);
   for (int i = 0; i < n; ++i) v[i] = number(node[i], what, lo, hi);

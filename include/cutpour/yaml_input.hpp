@@ -27,6 +27,10 @@ class YamlInput {
   /// Throws InputError "source:line: message".
   [[noreturn]] void fail(const YAML::Node& node, std::string_view message) const;
 
+  /// The value of a required `key` of mapping `map`. @throws InputError at the mapping's line
+  /// naming the key when it is missing.
+  YAML::Node required(const YAML::Node& map, std::string_view key, std::string_view what) const;
+
   /// Requires a mapping whose keys are all in `allowed`, without duplicates.
   /// @throws InputError naming the unknown or duplicate key.
   void require_map(const YAML::Node& node, std::string_view what,

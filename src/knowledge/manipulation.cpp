@@ -23,11 +23,10 @@ GraspSpec read_grasp(const YamlInput& in, const std::string& name, const YAML::N
   in.require_map(node, fmt::format("grasp '{}'", name), {"position", "approach", "up"});
   GraspSpec g;
   g.name = name;
-  if (!node["position"] || !node["approach"] || !node["up"])
-    in.fail(node, fmt::format("grasp '{}' needs position, approach and up", name));
-  g.position = in.vec3(node["position"], "position", -kMaxOffset, kMaxOffset);
-  g.approach = in.vec3(node["approach"], "approach", -1.0, 1.0);
-  g.up = in.vec3(node["up"], "up", -1.0, 1.0);
+  const std::string what = fmt::format("grasp '{}'", name);
+  g.position = in.vec3(in.required(node, "position", what), "position", -kMaxOffset, kMaxOffset);
+  g.approach = in.vec3(in.required(node, "approach", what), "approach", -1.0, 1.0);
+  g.up = in.vec3(in.required(node, "up", what), "up", -1.0, 1.0);
   require_axes(in, node, g.approach, g.up);
   return g;
 }

@@ -19,9 +19,7 @@ namespace {
 
 /// The field `key` of a setup entry; a missing one is reported at the entry's line.
 std::string field(const YamlInput& in, const YAML::Node& entry, const char* key) {
-  const YAML::Node node = entry[key];
-  if (!node.IsDefined() || node.IsNull()) in.fail(entry, fmt::format("setup is missing '{}'", key));
-  return in.string(node, key);
+  return in.string(in.required(entry, key, "setup"), key);
 }
 
 /// `value` rounded to `decimals` decimal places (printed without float noise).

@@ -15,18 +15,20 @@ constexpr double kMaxCoordinate = 100.0;
 Kitchen read_kitchen(const YamlInput& in) {
   in.require_map(in.root(), "kitchen file", {"name", "bodies"});
   Kitchen k;
-  k.name = in.string(in.root()["name"], "name");
+  k.name = in.string(in.required(in.root(), "name", "kitchen file"), "name");
   const YAML::Node bodies = in.root()["bodies"];
   in.require_sequence(bodies, "bodies");
   std::set<std::string> names;
   for (const YAML::Node& b : bodies) {
     in.require_map(b, "kitchen body", {"name", "min", "max", "surface"});
     KitchenBody body;
-    body.name = in.string(b["name"], "name");
+    body.name = in.string(in.required(b, "name", "kitchen body"), "name");
     if (!names.insert(body.name).second)
       in.fail(b["name"], fmt::format("duplicate body name '{}'", body.name));
-    body.box.min = in.vec3(b["min"], "min", -kMaxCoordinate, kMaxCoordinate);
-    body.box.max = in.vec3(b["max"], "max", -kMaxCoordinate, kMaxCoordinate);
+    body.box.min =
+        in.vec3(in.required(b, "min", "kitchen body"), "min", -kMaxCoordinate, kMaxCoordinate);
+    body.box.max =
+        in.vec3(in.required(b, "max", "kitchen body"), "max", -kMaxCoordinate, kMaxCoordinate);
     if (!(body.box.size().array() > 1e-3).all())
       in.fail(b["max"], fmt::format("body '{}' has max not above min by at least 1 mm", body.name));
     if (b["surface"]) body.surface = in.boolean(b["surface"], "surface");

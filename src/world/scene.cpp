@@ -22,8 +22,8 @@ Scene read_scene(const YamlInput& in) {
     if (const YAML::Node base = robot["base"]) {
       in.require_map(base, "robot base", {"x", "y", "yaw"});
       BasePose b;
-      b.x = in.number(base["x"], "base x", -kMaxCoordinate, kMaxCoordinate);
-      b.y = in.number(base["y"], "base y", -kMaxCoordinate, kMaxCoordinate);
+      b.x = in.number(in.required(base, "x", "base"), "base x", -kMaxCoordinate, kMaxCoordinate);
+      b.y = in.number(in.required(base, "y", "base"), "base y", -kMaxCoordinate, kMaxCoordinate);
       if (base["yaw"]) b.yaw = in.number(base["yaw"], "base yaw", -kMaxAngle, kMaxAngle);
       s.base = b;
     }
@@ -37,11 +37,11 @@ Scene read_scene(const YamlInput& in) {
     in.require_map(o, "object", {"name", "type", "position", "yaw", "size"});
     SceneObject obj;
     obj.where = in.where(o);
-    obj.name = in.string(o["name"], "name");
+    obj.name = in.string(in.required(o, "name", "object"), "name");
     if (!names.insert(obj.name).second)
       in.fail(o["name"], fmt::format("duplicate object name '{}'", obj.name));
-    obj.type = in.string(o["type"], "type");
-    const YAML::Node p = o["position"];
+    obj.type = in.string(in.required(o, "type", "object"), "type");
+    const YAML::Node p = in.required(o, "position", "object");
     if (!p.IsSequence() || (p.size() != 2 && p.size() != 3))
       in.fail(p, fmt::format("position of '{}' must be [x, y] or [x, y, z]", obj.name));
     obj.x = in.number(p[0], "position x", -kMaxCoordinate, kMaxCoordinate);

@@ -56,7 +56,7 @@ TEST(DemoSetups, BadInputNamesFileAndLine) {
   EXPECT_EQ(error_of(one_setup(kGood + "    colour: red\n")),
             "setups.yaml:6: unknown key 'colour' in setup");
   EXPECT_EQ(error_of(one_setup("    location: sink\n    scene: scenes/cut-bread-sink.yaml\n")),
-            "setups.yaml:2: setup is missing 'designator'");
+            "setups.yaml:2: setup: 'designator' is missing");
   EXPECT_EQ(error_of(one_setup("    location: attic\n    scene: scenes/cut-bread-sink.yaml\n"
                                "    designator: " +
                                kCut + "\n")),

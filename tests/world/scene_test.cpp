@@ -179,3 +179,31 @@ TEST(SceneCli, BadSceneExitsTwoWithOneLine) {
 
 }  // namespace
 }  // namespace cutpour
+
+namespace cutpour {
+namespace {
+
+// Found by fuzz/yaml_files_fuzz.cpp: a missing required key used to escape as a yaml-cpp
+// exception instead of an InputError.
+TEST(Scene, MissingRequiredKeysNameTheEntrysLine) {
+  for (const char* text :
+       {"objects:\n  - {name: b3}\n", "objects:\n  - {type: bread, position: [1, 2]}\n",
+        "objects:\n  - {name: a, type: bread}\n", "robot:\n  base: {x: 1}\n"}) {
+    try {
+      Scene::from_yaml_string(text, "s.yaml");
+      ADD_FAILURE() << text;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("s.yaml:2: "), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("is missing"), std::string::npos) << e.what();
+    }
+  }
+  try {
+    Kitchen::from_yaml_string("name: k\nbodies:\n  - {name: table}\n", "k.yaml");
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("'min' is missing"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace cutpour
