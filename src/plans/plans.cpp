@@ -15,6 +15,7 @@ namespace {
 
 constexpr double kDeg = 3.14159265358979323846 / 180;
 constexpr double kFoodMoveTolerance = 0.005;  // m: the food may not move more while cut
+constexpr double kNearby = 0.05;              // m: an atomic action starts straight this near
 constexpr double kPlaceDrop = 0.005;          // m: objects are let go this far above their place
 
 /// What one perform() call carries between its steps and alternatives.
@@ -292,6 +293,47 @@ void hold_food(SimulatedRobot& robot, Context& ctx, const ResolvedAction& a, Arm
   }
 }
 
+/// move-arms-in-sequence, the one plan behind every atomic action (thesis 5.6): each arm with
+/// poses goes through them, the first reached by a free move (if `free_first`, or by default
+/// unless the hand is within kNearby of it),
+/// the rest in straight lines, in the designator's collision mode.
+void move_arms_in_sequence(SimulatedRobot& robot, EpisodeLog& log, const ResolvedAction& atomic,
+                           std::optional<bool> free_first = std::nullopt) {
+  const CollisionMode mode = parse_collision_mode(atomic.collision_mode.value_or("allow-all"));
+  for (const TrajectorySegment& s : atomic.segments) {
+    const Pose now = robot.world().link_pose(tool_frame(s.arm));
+    const bool near = translation_distance(now, s.poses.front()) < kNearby &&
+                      rotation_distance(now, s.poses.front()) < 0.3;
+    std::vector<Pose> rest = s.poses;
+    if (free_first.value_or(!near)) {
+      robot.move_arm(s.arm, {rest.front()}, free_move(atomic.type, mode));
+      rest.erase(rest.begin());
+    }
+    if (!rest.empty()) robot.move_arm(s.arm, rest, straight(atomic.type, mode));
+  }
+  log.record("motion", robot.time(),
+             {{"motion", "move-arms-in-sequence"}, {"action", atomic.type}});
+}
+
+/// Builds the atomic action designator `(an action (type TYPE) (ARM-poses (...)) (collision-mode
+/// MODE))`, resolves it like any designator and carries it out.
+void perform_atomic(SimulatedRobot& robot, EpisodeLog& log, const std::string& type, Arm arm,
+                    const std::vector<Pose>& poses, CollisionMode mode, bool free_first = false) {
+  ValueList list;
+  for (const Pose& p : poses) {
+    ValueList numbers;
+    for (double v : to_array(p)) numbers.emplace_back(v);
+    list.emplace_back(std::move(numbers));
+  }
+  const Designator d =
+      DesignatorBuilder(Kind::Action)
+          .type(type)
+          .set(std::string(arm_name(arm)) + "-poses", Value(std::move(list)))
+          .set("collision-mode", Value::symbol(std::string(collision_mode_name(mode))))
+          .build();
+  move_arms_in_sequence(robot, log, resolve(d, robot.world()).front(), free_first);
+}
+
 const Manipulation& manipulation_of(const World& w, const std::string& object) {
   return w.knowledge().type(w.object(object).type).manipulation;
 }
@@ -335,12 +377,9 @@ nlohmann::json cut(SimulatedRobot& robot, EpisodeLog& log, Context& ctx, const R
   int reached = 0;
   double food_moved = 0;
   for (size_t k = 0; k < up.size(); ++k) {
-    const std::string n = fmt::format("slice {}/{}", k + 1, up.size());
     // Stricter than the thesis' allow-all: only the knife may touch (the food and the board).
-    robot.move_arm(arm, {up[k]},
-                   k == 0 ? free_move("approaching " + n, CollisionMode::AllowAttached)
-                          : straight("approaching " + n, CollisionMode::AllowAttached));
-    robot.move_arm(arm, {down[k]}, straight("slicing " + n, CollisionMode::AllowAttached));
+    perform_atomic(robot, log, "approaching", arm, {up[k]}, CollisionMode::AllowAttached, k == 0);
+    perform_atomic(robot, log, "slicing", arm, {down[k]}, CollisionMode::AllowAttached);
     const bool knife_in_hand = attached_to(w, a.tool, arm);
     const bool at_pose = translation_distance(w.link_pose(tool_frame(arm)), down[k]) < 1e-3;
     if (knife_in_hand && at_pose) ++reached;
@@ -351,7 +390,7 @@ nlohmann::json cut(SimulatedRobot& robot, EpisodeLog& log, Context& ctx, const R
                 {"knife_in_hand", knife_in_hand},
                 {"at_pose", at_pose},
                 {"food_moved_m", std::round(food_moved * 1e6) / 1e6}});
-    robot.move_arm(arm, {up[k]}, straight("retracting " + n, CollisionMode::AllowAttached));
+    perform_atomic(robot, log, "retracting", arm, {up[k]}, CollisionMode::AllowAttached);
   }
   // Let go of the food first, so that the knife can go back across the table.
   robot.open_gripper(holder, std::max(a.hold_opening, 0.05));
@@ -399,18 +438,17 @@ nlohmann::json pour(SimulatedRobot& robot, EpisodeLog& log, Context& ctx, const 
   }
   detect_with_retries(robot, log, ctx, {std::nullopt, a.object},
                       w.object_pose(a.object).translation());
-  const std::vector<Pose>& approach = poses(a, "approach");
-  robot.move_arm(arm, {approach.front()}, free_move("approaching", CollisionMode::AllowAttached));
-  robot.move_arm(arm, {approach.back()}, straight("approaching", CollisionMode::AllowAttached));
-  robot.move_arm(arm, poses(a, "tilt"), straight("tilting", CollisionMode::AllowAll));
+  perform_atomic(robot, log, "approaching", arm, poses(a, "approach"), CollisionMode::AllowAttached,
+                 true);
+  perform_atomic(robot, log, "tilting", arm, poses(a, "tilt"), CollisionMode::AllowAll);
   const auto [tilt, over] = pour_state(w, a, arm);
   log.record("event", robot.time(),
              {{"event", "tilted"},
               {"angle_deg", std::round(tilt / kDeg * 1e3) / 1e3},
               {"lip_over_target", over}});
   robot.wait(a.duration);
-  robot.move_arm(arm, poses(a, "tilt-back"), straight("tilting-back", CollisionMode::AllowAll));
-  robot.move_arm(arm, poses(a, "retract"), straight("retracting", CollisionMode::AllowAttached));
+  perform_atomic(robot, log, "tilting-back", arm, poses(a, "tilt-back"), CollisionMode::AllowAll);
+  perform_atomic(robot, log, "retracting", arm, poses(a, "retract"), CollisionMode::AllowAttached);
   const bool put = put_back(robot, ctx, a.tool, arm, manipulation_of(w, a.tool));
   robot.park_arms();
   robot.wait(0.5);
@@ -467,9 +505,7 @@ nlohmann::json carry_out(SimulatedRobot& robot, EpisodeLog& log, Context& ctx,
     robot.park_arms(a.arm);
     return {{"ok", true}};
   }
-  for (const TrajectorySegment& s : a.segments)  // atomic: move-arms-in-sequence
-    robot.move_arm(s.arm, s.poses,
-                   straight(a.type, parse_collision_mode(a.collision_mode.value_or("allow-all"))));
+  move_arms_in_sequence(robot, log, a);  // an atomic action
   return {{"ok", true}};
 }
 
@@ -485,7 +521,8 @@ Outcome perform(const Designator& action, SimulatedRobot& robot, EpisodeLog& log
   Outcome out;
   Context ctx{options, 0, {}};
   const double start = robot.time();
-  log.record("action", start, {{"event", "start"}, {"designator", to_sexpr(action)}, {"seed", options.seed}});
+  log.record("action", start,
+             {{"event", "start"}, {"designator", to_sexpr(action)}, {"seed", options.seed}});
   std::set<std::string> tried;
   try {
     std::vector<ResolvedAction> alternatives;
