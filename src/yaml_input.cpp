@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "cutpour/errors.hpp"
+#include "cutpour/text_file.hpp"
 
 namespace cutpour {
 
@@ -21,11 +22,7 @@ YamlInput::YamlInput(const std::string& text, std::string source) : source_(std:
 }
 
 YamlInput YamlInput::from_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(fmt::format("{}: cannot read the file", path));
-  std::ostringstream text;
-  text << in.rdbuf();
-  return YamlInput(text.str(), path);
+  return YamlInput(read_text_file(path), path);
 }
 
 std::string YamlInput::where(const YAML::Node& node) const {

@@ -56,6 +56,14 @@ Pose with_z_offset(Pose p, double dz) {
   return p;
 }
 
+/// The holding hand's tool pose: from above at the food's end on the hand's own side, the
+/// fingers across the food, grasping below its top or pressing on it with the pads just touching.
+Pose hold_pose(const Pose& map_T_work, const Vec3& work_size, const HoldSpec& hold, Arm arm) {
+  const double s = side_sign(arm), top = work_size.z() / 2;
+  const Vec3 at(0, s * hold.offset, hold.press ? top + kPadReach + 0.001 : top - hold.depth);
+  return map_T_work * frame_from_xz(at, Vec3(0, 0, -1), Vec3(0, s, 0));
+}
+
 std::string describe(const Designator& d) {
   return to_sexpr(d);
 }
@@ -237,14 +245,7 @@ void resolve_cutting(const Designator& d, const World& w, const Pose& base, Why&
                 a.segments.push_back(s);
               }
             }
-            // Holding the food at its end on the holder's side, from above, fingers across it.
-            const double s = side_sign(holder);
-            const double top = fsize.z() / 2;
-            Pose hold_work = Pose::Identity();
-            hold_work.linear() = gripper_orientation(Vec3(0, 0, -1), Vec3(0, s, 0));
-            hold_work.translation() =
-                Vec3(0, s * hold.offset, hold.press ? top + kPadReach + 0.001 : top - hold.depth);
-            const Pose map_T_hold = fw * hold_work;
+            const Pose map_T_hold = hold_pose(fw, fsize, hold, holder);
             a.segments.push_back(
                 {"pre-hold", holder, {with_z_offset(map_T_hold, kApproachHeight)}});
             a.segments.push_back({"hold", holder, {map_T_hold}});
@@ -590,12 +591,7 @@ void resolve_holding(const Designator& d, const World& w, const Pose& base, Why&
         why.note(FailureKind::NoFreeHand, fmt::format("the {} hand is not free", arm_name(arm)));
         continue;
       }
-      const double s = side_sign(arm);
-      Pose hold_work = Pose::Identity();
-      hold_work.linear() = gripper_orientation(Vec3(0, 0, -1), Vec3(0, s, 0));
-      hold_work.translation() =
-          Vec3(0, s * m.hold->offset,
-               m.hold->press ? size.z() / 2 + kPadReach + 0.001 : size.z() / 2 - m.hold->depth);
+      const Pose map_T_hold = hold_pose(fw, size, *m.hold, arm);
       ResolvedAction a;
       a.type = "holding";
       a.object = o.name, a.object_type = o.type;
@@ -604,8 +600,8 @@ void resolve_holding(const Designator& d, const World& w, const Pose& base, Why&
       a.hold_opening = m.hold->press ? 0.0 : std::min(m.opening, kGripperMaxOpening);
       a.effort = m.effort;
       a.map_T_base = base;
-      a.segments = {{"pre-hold", arm, {with_z_offset(fw * hold_work, kApproachHeight)}},
-                    {"hold", arm, {fw * hold_work}}};
+      a.segments = {{"pre-hold", arm, {with_z_offset(map_T_hold, kApproachHeight)}},
+                    {"hold", arm, {map_T_hold}}};
       a.explanations["arm"] =
           d.has("arm") ? "given" : fmt::format("{}: holds the end on its own side", arm_name(arm));
       out.push_back(std::move(a));

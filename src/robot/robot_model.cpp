@@ -12,6 +12,7 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include "cutpour/errors.hpp"
+#include "cutpour/text_file.hpp"
 
 namespace cutpour {
 namespace {
@@ -63,11 +64,7 @@ Pose Joint::transform(double q) const {
 }
 
 RobotModel RobotModel::from_urdf_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(fmt::format("{}: cannot open robot description", path));
-  std::stringstream text;
-  text << in.rdbuf();
-  return from_urdf_string(text.str(), path);
+  return from_urdf_string(read_text_file(path, "the robot description"), path);
 }
 
 RobotModel RobotModel::from_urdf_string(const std::string& xml, const std::string& source) {
