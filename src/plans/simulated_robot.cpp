@@ -23,6 +23,13 @@ constexpr double kGripperSpeed = 0.05;  // m/s
 constexpr double kReachTolerance =
     1e-3;  // metres / radians between commanded and reached tool pose
 
+/// A floor (a kitchen body whose top is at height 0) under the point.
+bool on_floor(const Kitchen& kitchen, double x, double y) {
+  for (const KitchenBody& b : kitchen.bodies)
+    if (std::abs(b.box.max.z()) < 1e-3 && b.box.contains(Vec3(x, y, 0), 1e-9)) return true;
+  return false;
+}
+
 }  // namespace
 
 ArmMotionOptions plan_motion_options() {
@@ -302,6 +309,10 @@ void SimulatedRobot::move_base(const Pose& map_T_base) {
   const RobotState before = world_.robot_state();
   const BasePose target{map_T_base.translation().x(), map_T_base.translation().y(),
                         yaw_of(map_T_base)};
+  if (!on_floor(world_.kitchen(), target.x, target.y))
+    throw Failure(FailureKind::NavigationPoseUnreachable,
+                  fmt::format("no floor under ({:.2f}, {:.2f}): the base cannot go there", target.x,
+                              target.y));
   world_.set_base(target);
   const CollisionReport report = world_.check_collisions(CollisionMode::AvoidAll, Arm::Right);
   for (const CollisionPair& p : report.pairs) {

@@ -531,7 +531,8 @@ void resolve_placing(const Designator& d, const World& w, const Pose& base, Why&
       const std::optional<Pose> gripper_T_object = held_pose(w, arm, o.name);
       if (!gripper_T_object) {
         why.note(FailureKind::DesignatorUnresolvable,
-                 fmt::format("{} is not in the {} hand", o.name, arm_name(arm)));
+                 d.has("arm") ? fmt::format("{} is not in the {} hand", o.name, arm_name(arm))
+                              : fmt::format("{} is in neither hand", o.name));
         continue;
       }
       // Where: the location's pose, else straight below where it is now, on the surface.

@@ -122,6 +122,19 @@ TEST(Plans, BothHandsBusyIsNoFreeHand) {
   EXPECT_EQ(e.outcome.failure, "no-free-hand");
 }
 
+TEST(Plans, TheBaseGoesOnlyWhereThereIsFloorAndRoom) {
+  World w = load_scene("cut-bread-sink");
+  w.settle();
+  EXPECT_EQ(run(w, "(an action (type navigating) (pose (1000 0 0)))").outcome.failure,
+            "navigation-pose-unreachable");
+  EXPECT_EQ(run(w, "(an action (type navigating) (pose (1.3 0.6 0)))").outcome.failure,
+            "navigation-pose-unreachable");
+  EXPECT_NEAR(w.robot_state().base.x, 0.73, 1e-12);  // refused moves leave the robot where it was
+  const Episode e = run(w, "(an action (type navigating) (pose (0.3 0.6 0)))");
+  EXPECT_TRUE(e.outcome.success) << e.outcome.detail;
+  EXPECT_NEAR(w.robot_state().base.x, 0.3, 1e-12);
+}
+
 TEST(Plans, ClosingOnNothingIsGripperClosedCompletely) {
   World w = load_scene("pour-sink");
   w.settle();
