@@ -1,4 +1,6 @@
 // `cutpour perform --scene FILE DESIGNATOR [--out DIR] [--json] [--seed N]`: resolve and execute.
+#include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 
@@ -28,6 +30,7 @@ const bool registered = register_command([](CLI::App& app, CLI::App*& sub) -> Ru
   return [=](const Globals& g) {
     const Designator d = parse_designator(*text);
     files->robot = g.robot_path;
+    const auto start = std::chrono::steady_clock::now();
     World world = load_world(*files);
     EpisodeLog::Sink sink;
     if (!out_dir->empty()) {
@@ -42,7 +45,14 @@ const bool registered = register_command([](CLI::App& app, CLI::App*& sub) -> Ru
     SimulatedRobot robot(world, log);
     const Outcome outcome = perform(d, robot, log, *options);
     if (*json) {
-      std::cout << outcome.to_json().dump(2) << "\n";
+      // The record of one demo setup (docs/results.md), without the setup's name and location.
+      nlohmann::json j = outcome.to_json();
+      j["wall_time_s"] =
+          std::round(
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() *
+              1e4) /
+          1e4;
+      std::cout << j.dump(2) << "\n";
     } else {
       std::cout << fmt::format("{}: {}{}\n",
                                outcome.action ? outcome.action->type : std::string(d.type()),
