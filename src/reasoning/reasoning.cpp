@@ -522,7 +522,14 @@ void resolve_picking_up(const Designator& d, const World& w, const Pose& base, W
   }
 }
 
-std::optional<Pose> pose_of(const Value& v);
+/// A validated pose value: (x y z) or (x y z qx qy qz qw).
+Pose pose_of(const Value& v) {
+  const ValueList& l = v.as_list();
+  std::vector<double> n;
+  for (const Value& x : l) n.push_back(x.as_number());
+  if (n.size() == 3) return make_pose(Vec3(n[0], n[1], n[2]));
+  return make_pose(Vec3(n[0], n[1], n[2]), Quat(n[6], n[3], n[4], n[5]));
+}
 
 void resolve_placing(const Designator& d, const World& w, const Pose& base, Why& why,
                      std::vector<ResolvedAction>& out) {
@@ -544,7 +551,7 @@ void resolve_placing(const Designator& d, const World& w, const Pose& base, Why&
           throw Failure(
               FailureKind::DesignatorUnresolvable,
               fmt::format("cannot ground {}: a placing location needs a pose", describe(*loc)));
-        spot = pose_of(*p)->translation();
+        spot = pose_of(*p).translation();
         where = "the location's pose";
       }
       const std::optional<Surface> surface = w.surface_below(spot);
@@ -612,14 +619,6 @@ void resolve_holding(const Designator& d, const World& w, const Pose& base, Why&
 
 // ---- perception, navigation, head, arms ----------------------------------------------------
 
-std::optional<Pose> pose_of(const Value& v) {
-  const ValueList& l = v.as_list();
-  std::vector<double> n;
-  for (const Value& x : l) n.push_back(x.as_number());
-  if (n.size() == 3) return make_pose(Vec3(n[0], n[1], n[2]));
-  return make_pose(Vec3(n[0], n[1], n[2]), Quat(n[6], n[3], n[4], n[5]));
-}
-
 Vec3 point_of(const Designator& d, const World& w, std::string* why) {
   if (auto o = d.find_designator("object")) {
     const ObjectState obj = ground(*o, w).front();
@@ -634,7 +633,7 @@ Vec3 point_of(const Designator& d, const World& w, std::string* why) {
     throw Failure(FailureKind::DesignatorUnresolvable,
                   fmt::format("cannot ground {}: it names no object or pose", describe(d)));
   *why = "the given pose";
-  return pose_of(*p)->translation();
+  return pose_of(*p).translation();
 }
 
 void resolve_other(const Designator& d, const World& w, const Pose& base,
@@ -659,7 +658,7 @@ void resolve_other(const Designator& d, const World& w, const Pose& base,
     if (!p)
       throw Failure(FailureKind::DesignatorUnresolvable,
                     fmt::format("cannot ground {}: no target pose", describe(d)));
-    const Pose target = *pose_of(*p);
+    const Pose target = pose_of(*p);
     a.target_pose = planar_pose(target.translation().x(), target.translation().y(), yaw_of(target));
     a.explanations["target"] = "the given pose, on the floor";
   } else if (type == "parking") {
@@ -670,7 +669,7 @@ void resolve_other(const Designator& d, const World& w, const Pose& base,
       const Value* poses = d.find(key);
       if (!poses) continue;
       TrajectorySegment s{type, key[0] == 'l' ? Arm::Left : Arm::Right, {}};
-      for (const Value& p : poses->as_list()) s.poses.push_back(*pose_of(p));
+      for (const Value& p : poses->as_list()) s.poses.push_back(pose_of(p));
       a.segments.push_back(s);
     }
     a.collision_mode = std::string(d.find_symbol("collision-mode").value_or("allow-all"));
