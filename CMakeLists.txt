@@ -19,6 +19,11 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
+# Debian's OMPL config defines variables, no targets. Its OMPL_LIBRARIES also lists boost's
+# development symlinks (libboost_serialization.so, ...), which libompl-dev does not install;
+# libompl.so names its own dependencies, so it is linked alone.
+find_package(ompl REQUIRED)
+find_library(CUTPOUR_OMPL_LIBRARY NAMES ompl PATHS ${OMPL_LIBRARY_DIRS} NO_DEFAULT_PATH REQUIRED)
 # Bullet in double precision (the Debian package ships both builds).
 find_package(Bullet REQUIRED CONFIG CONFIGS BulletConfig-float64.cmake)
 
@@ -28,8 +33,20 @@ if(CUTPOUR_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# The library: every module's sources (src/<module>/*.cpp).
+# Motion planning on OMPL (docs/planning.md): a library of its own that depends on neither the
+# world nor Bullet, with OMPL kept out of its public headers.
+file(GLOB CUTPOUR_PLANNING_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/planning/*.cpp)
+add_library(cutpour_planning STATIC ${CUTPOUR_PLANNING_SOURCES})
+target_include_directories(cutpour_planning PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+target_include_directories(cutpour_planning SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+target_compile_options(cutpour_planning PRIVATE ${CUTPOUR_WARNINGS})
+target_link_libraries(cutpour_planning PUBLIC Eigen3::Eigen fmt::fmt PRIVATE ${CUTPOUR_OMPL_LIBRARY})
+set_target_properties(cutpour_planning PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# The library: every module's sources (src/<module>/*.cpp) but planning's.
 file(GLOB_RECURSE CUTPOUR_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
+list(FILTER CUTPOUR_SOURCES EXCLUDE REGEX "/src/planning/")
 add_library(cutpour_lib STATIC ${CUTPOUR_SOURCES})
 add_library(cutpour::cutpour ALIAS cutpour_lib)
 target_include_directories(cutpour_lib PUBLIC
@@ -39,7 +56,7 @@ target_compile_definitions(cutpour_lib PUBLIC BT_USE_DOUBLE_PRECISION
   CUTPOUR_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 target_compile_options(cutpour_lib PRIVATE ${CUTPOUR_WARNINGS})
 target_link_libraries(cutpour_lib PUBLIC Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json
-  yaml-cpp ${urdfdom_LIBRARIES}
+  yaml-cpp ${urdfdom_LIBRARIES} cutpour_planning
   LinearMath-float64 BulletCollision-float64 BulletDynamics-float64)
 set_target_properties(cutpour_lib PROPERTIES OUTPUT_NAME cutpour POSITION_INDEPENDENT_CODE ON)
 
@@ -56,7 +73,7 @@ add_executable(cutpour ${CUTPOUR_APP_SOURCES})
 target_compile_options(cutpour PRIVATE ${CUTPOUR_WARNINGS})
 target_link_libraries(cutpour PRIVATE cutpour_lib cutpour_bench CLI11::CLI11)
 
-install(TARGETS cutpour cutpour_lib EXPORT cutpourTargets)
+install(TARGETS cutpour cutpour_lib cutpour_planning EXPORT cutpourTargets)
 install(DIRECTORY include/ DESTINATION include)
 install(DIRECTORY data/ DESTINATION share/cutpour/data)
 install(EXPORT cutpourTargets NAMESPACE cutpour:: DESTINATION lib/cmake/cutpour)
