@@ -82,6 +82,7 @@ if(CUTPOUR_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   file(GLOB_RECURSE CUTPOUR_TEST_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/*_test.cpp)
+  list(FILTER CUTPOUR_TEST_SOURCES EXCLUDE REGEX "/tests/planning/")
   add_executable(cutpour_tests ${CUTPOUR_TEST_SOURCES})
   target_include_directories(cutpour_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_options(cutpour_tests PRIVATE ${CUTPOUR_WARNINGS})
@@ -91,6 +92,16 @@ if(CUTPOUR_BUILD_TESTS)
   add_dependencies(cutpour_tests cutpour)
   include(GoogleTest)
   gtest_discover_tests(cutpour_tests DISCOVERY_TIMEOUT 60)
+
+  # The planning tests link the planning library alone.
+  file(GLOB CUTPOUR_PLANNING_TEST_SOURCES CONFIGURE_DEPENDS
+    ${PROJECT_SOURCE_DIR}/tests/planning/*_test.cpp)
+  add_executable(cutpour_planning_tests ${CUTPOUR_PLANNING_TEST_SOURCES})
+  target_include_directories(cutpour_planning_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/planning)
+  target_compile_options(cutpour_planning_tests PRIVATE ${CUTPOUR_WARNINGS})
+  target_link_libraries(cutpour_planning_tests PRIVATE cutpour_planning GTest::gtest
+    GTest::gtest_main)
+  gtest_discover_tests(cutpour_planning_tests DISCOVERY_TIMEOUT 60)
 endif()
 
 # libFuzzer targets (fuzz/*_fuzz.cpp); configure with CXX=clang++-14.
