@@ -73,6 +73,12 @@ add_executable(cutpour ${CUTPOUR_APP_SOURCES})
 target_compile_options(cutpour PRIVATE ${CUTPOUR_WARNINGS})
 target_link_libraries(cutpour PRIVATE cutpour_lib cutpour_bench CLI11::CLI11)
 
+# The planning benchmark: JSON timings of the problems in tests/planning/problems.hpp.
+add_executable(cutpour_planning_bench ${PROJECT_SOURCE_DIR}/bench/planning/planning_bench.cpp)
+target_include_directories(cutpour_planning_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/planning)
+target_compile_options(cutpour_planning_bench PRIVATE ${CUTPOUR_WARNINGS})
+target_link_libraries(cutpour_planning_bench PRIVATE cutpour_planning)
+
 install(TARGETS cutpour cutpour_lib cutpour_planning EXPORT cutpourTargets)
 install(DIRECTORY include/ DESTINATION include)
 install(DIRECTORY data/ DESTINATION share/cutpour/data)
