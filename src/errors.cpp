@@ -26,6 +26,8 @@ std::string_view failure_name(FailureKind kind) {
       return "no-free-hand";
     case FailureKind::NoSuitableTool:
       return "no-suitable-tool";
+    case FailureKind::WorldDisturbed:
+      return "world-disturbed";
     case FailureKind::DesignatorUnresolvable:
       return "designator-unresolvable";
   }

@@ -33,6 +33,7 @@ enum class FailureKind {
   NoFreeHand,
   NoSuitableTool,
   DesignatorUnresolvable,
+  WorldDisturbed,  ///< the world at the end breaks the whole-world rules (docs/plans.md)
 };
 
 /// The kebab-case name of a failure kind, e.g. "manipulation-pose-unreachable".

@@ -9,14 +9,14 @@
 #include "cutpour/designators/schema.hpp"
 #include "cutpour/designators/sexpr.hpp"
 #include "cutpour/errors.hpp"
+#include "cutpour/world/world_entries.hpp"
 
 namespace cutpour {
 namespace {
 
 constexpr double kDeg = 3.14159265358979323846 / 180;
-constexpr double kFoodMoveTolerance = 0.005;  // m: the food may not move more while cut
-constexpr double kNearby = 0.05;              // m: an atomic action starts straight this near
-constexpr double kPlaceDrop = 0.005;          // m: objects are let go this far above their place
+constexpr double kNearby = 0.05;      // m: an atomic action starts straight this near
+constexpr double kPlaceDrop = 0.005;  // m: objects are let go this far above their place
 
 /// What one perform() call carries between its steps and alternatives.
 struct Context {
@@ -25,27 +25,18 @@ struct Context {
   std::map<std::string, Pose> picked_from;  ///< where each object the robot took up lay
 };
 
-ArmMoveRequest free_move(const std::string& label, CollisionMode mode = CollisionMode::AvoidAll) {
-  return {label, mode, false};
-}
-ArmMoveRequest straight(const std::string& label, CollisionMode mode) {
-  return {label, mode, true};
-}
-
-const std::vector<Pose>& poses(const ResolvedAction& a, const std::string& label) {
+const TrajectorySegment& segment(const ResolvedAction& a, const std::string& label) {
   const TrajectorySegment* s = a.segment(label);
   CUTPOUR_ASSERT(s != nullptr);
-  return s->poses;
+  return *s;
 }
 
 std::string tool_frame(Arm arm) {
   return std::string(arm_prefix(arm)) + "_gripper_tool_frame";
 }
 
-bool attached_to(const World& w, const std::string& object, Arm arm) {
-  for (const Attachment& a : w.attachments())
-    if (a.object == object && a.link == tool_frame(arm)) return true;
-  return false;
+bool held_in(const World& w, const std::string& object, Arm arm) {
+  return w.has_object(object) && w.object(object).held_by == arm;
 }
 
 /// A key telling alternatives apart, so that none is tried twice.
@@ -55,40 +46,106 @@ std::string alternative_key(const ResolvedAction& a) {
                      a.side ? pour_side_name(*a.side) : "-");
 }
 
-/// The collisions a segment's poses may have when projected: none before a grasp or hold,
-/// the hand's at grasps and places, anything while slicing and tilting (as executed).
-CollisionMode projection_mode(const std::string& label) {
-  if (label.find("pre-") != std::string::npos) return CollisionMode::AvoidAll;
-  if (label.find("slice") != std::string::npos) return CollisionMode::AllowAttached;
-  if (label.find("tilt") != std::string::npos) return CollisionMode::AllowAll;
-  return CollisionMode::AllowHand;
+/// What an object rests on, or the surface under it while it is held.
+std::string support_of(const World& w, const std::string& object) {
+  if (!w.has_object(object)) return "";
+  const ObjectState o = w.object(object);
+  if (!o.supported_by.empty()) return o.supported_by;
+  const std::optional<Surface> below = w.surface_below(o.pose.translation());
+  return below ? below->name : "";
+}
+
+/// How a phase's motion is made and what it may touch, the same when projected and when
+/// executed: free moves into a pre-pose or a pour's approach touch nothing; a grasp and a lift
+/// may touch the object and what it rests on, a hold and the knife's strokes the food and its
+/// support, a placing and the retreat from it the object and the surface below, the pour's
+/// tilt and retract the target. Everything else is avoided (CollisionMode::AvoidAll).
+ArmMoveRequest request_for(const World& w, const TrajectorySegment& s) {
+  ArmMoveRequest r{s.label, CollisionMode::AvoidAll, true, {}};
+  const std::string& o = s.object;
+  auto surface_below = [&](const Pose& p) {
+    const std::optional<Surface> below = w.surface_below(p.translation());
+    return below ? below->name : std::string();
+  };
+  // The phase's own object is allowed wherever the hand meets it; when it is held, touching
+  // it is the hand's by design anyway, and a projection (which carries nothing) finds it
+  // where it was taken up.
+  switch (s.phase) {
+    case Phase::PreGrasp:
+    case Phase::PreHold:
+    case Phase::Approach:
+      r.straight = false;
+      break;
+    case Phase::PrePlace:
+      r.straight = false;
+      r.may_touch = {o};
+      break;
+    case Phase::Grasp:
+    case Phase::Lift:
+    case Phase::Hold:
+    case Phase::Release:
+    case Phase::SliceUp:
+    case Phase::SliceDown:
+      r.may_touch = {o, support_of(w, o)};
+      break;
+    case Phase::Place:
+    case Phase::Retreat:
+      r.may_touch = {o, surface_below(s.poses.back())};
+      break;
+    case Phase::Tilt:
+    case Phase::TiltBack:
+    case Phase::Retract:
+      r.may_touch = {o};
+      break;
+    case Phase::Atomic:
+      break;
+  }
+  return r;
+}
+
+/// Carries out a segment: a free move into its first pose (free phases), straight lines for
+/// the rest.
+void run_segment(SimulatedRobot& robot, const TrajectorySegment& s) {
+  ArmMoveRequest r = request_for(robot.world(), s);
+  if (r.straight || s.poses.size() == 1) {
+    robot.move_arm(s.arm, s.poses, r);
+    return;
+  }
+  robot.move_arm(s.arm, {s.poses.front()}, r);
+  r.straight = true;
+  robot.move_arm(s.arm, std::vector<Pose>(s.poses.begin() + 1, s.poses.end()), r);
+}
+
+void run_segment(SimulatedRobot& robot, const ResolvedAction& a, const std::string& label) {
+  run_segment(robot, segment(a, label));
 }
 
 /// One arm motion as the plan makes it: the first pose reached by a free move or straight from
 /// where the arm is, the rest in straight lines.
 struct Move {
   Arm arm;
-  std::string label;
+  Phase phase;
+  ArmMoveRequest request;
   std::vector<Pose> poses;
-  bool free_first = false;
 };
 
-/// The motions the plan makes for an alternative, in order: slices interleaved (up, down, up),
-/// free moves into every "pre-" pose and into a pour's approach.
-std::vector<Move> planned_moves(const ResolvedAction& a) {
+/// The motions the plan makes for an alternative, in order: slices interleaved (up, down, up).
+std::vector<Move> planned_moves(const World& w, const ResolvedAction& a) {
   std::vector<Move> moves;
   const TrajectorySegment* down = a.segment("slice-down");
   for (const TrajectorySegment& s : a.segments) {
-    if (s.label == "slice-down") continue;
-    if (s.label == "slice-up" && down) {
+    if (s.phase == Phase::SliceDown) continue;
+    ArmMoveRequest r = request_for(w, s);
+    if (s.phase == Phase::SliceUp && down) {
       for (size_t k = 0; k < s.poses.size(); ++k) {
-        moves.push_back({s.arm, "slice-up", {s.poses[k]}, k == 0});
-        moves.push_back({s.arm, "slice-down", {down->poses[k], s.poses[k]}, false});
+        r.straight = k > 0;
+        moves.push_back({s.arm, Phase::SliceUp, r, {s.poses[k]}});
+        r.straight = true;
+        moves.push_back({s.arm, Phase::SliceDown, r, {down->poses[k], s.poses[k]}});
       }
       continue;
     }
-    moves.push_back({s.arm, s.label, s.poses,
-                     s.label.find("pre-") != std::string::npos || s.label == "approach"});
+    moves.push_back({s.arm, s.phase, r, s.poses});
   }
   return moves;
 }
@@ -107,20 +164,22 @@ bool reachable(const ResolvedAction& a, SimulatedRobot& robot, double torso) {
   const JointPositions park = w.default_robot_state().joints;
   bool ok = true;
   bool holding = false;  // the other hand holds the food (between "hold" and "release")
-  for (const Move& m : planned_moves(a)) {
-    holding = (holding || m.label == "hold") && m.label != "release";
-    // As executed: an arm starts a free move into a "pre-" pose from its park posture, and so
+  for (const Move& m : planned_moves(w, a)) {
+    holding = (holding || m.phase == Phase::Hold) && m.phase != Phase::Release;
+    // As executed: an arm starts a free move into a pre-pose from its park posture, and so
     // does the other arm unless it holds the food.
-    if (m.label.find("pre-") != std::string::npos) {
+    if (m.phase == Phase::PreGrasp || m.phase == Phase::PreHold || m.phase == Phase::PrePlace) {
       for (Arm arm : {Arm::Left, Arm::Right})
         if (arm == m.arm || !holding)
           robot.ik().arm(arm).insert(robot.ik().arm(arm).extract(park), &q);
     }
+    CollisionOptions allowed;
+    allowed.may_touch = m.request.may_touch;
     ArmMotionOptions options = plan_motion_options();
-    options.ik.accept = robot.collision_free(m.arm, projection_mode(m.label));
+    options.ik.accept = robot.collision_free(m.arm, m.request.collision, allowed);
     std::vector<Pose> straight_poses;
     for (const Pose& p : m.poses) straight_poses.push_back(base_inv * p);
-    if (m.free_first) {
+    if (!m.request.straight) {
       const std::optional<JointPositions> solved =
           robot.ik().solve(m.arm, straight_poses.front(), q, options.ik);
       if (!solved) {
@@ -248,15 +307,19 @@ void pick_up(SimulatedRobot& robot, Context& ctx, const ResolvedAction& a,
              const std::string& object, const std::string& prefix, Arm arm) {
   ctx.picked_from[object] = robot.world().object_pose(object);
   robot.open_gripper(arm, a.gripper_opening);
-  robot.move_arm(arm, poses(a, prefix + "pre-grasp"), free_move(prefix + "pre-grasp"));
-  robot.move_arm(arm, poses(a, prefix + "grasp"),
-                 straight(prefix + "grasp", CollisionMode::AllowHand));
+  run_segment(robot, a, prefix + "pre-grasp");
+  run_segment(robot, a, prefix + "grasp");
   const std::string got = robot.close_gripper(arm, a.effort);
   if (got != object)
     throw Failure(FailureKind::ManipulationLowLevelFailure,
                   fmt::format("the {} hand took {} instead of {}", arm_name(arm), got, object));
-  robot.move_arm(arm, poses(a, prefix + "lift"),
-                 straight(prefix + "lift", CollisionMode::AllowAttached));
+  run_segment(robot, a, prefix + "lift");
+}
+
+/// The gripper's widest opening, from the robot description.
+double max_opening(const World& w, Arm arm) {
+  const RobotModel& m = w.robot_model();
+  return m.actuated_joint(m.position_index(std::string(arm_prefix(arm)) + "_gripper_joint")).upper;
 }
 
 /// Puts a held object back where the robot took it up, holding it as it is held now.
@@ -272,17 +335,17 @@ bool put_back(SimulatedRobot& robot, Context& ctx, const std::string& object, Ar
   place.translation().z() += kPlaceDrop;  // let it drop the last millimetres onto the surface
   above.translation().z() += m.lift;
   retreat.translation() -= back_in_place.linear().col(0) * m.pregrasp;  // as resolved
-  robot.move_arm(arm, {above}, free_move("pre-place " + object, CollisionMode::AllowAttached));
-  robot.move_arm(arm, {place}, straight("place " + object, CollisionMode::AllowAttached));
-  robot.open_gripper(arm, std::min(m.opening, 0.09));
-  robot.move_arm(arm, {retreat}, straight("retreat from " + object, CollisionMode::AllowHand));
+  run_segment(robot, {"pre-place " + object, arm, {above}, Phase::PrePlace, object});
+  run_segment(robot, {"place " + object, arm, {place}, Phase::Place, object});
+  robot.open_gripper(arm, std::min(m.opening, max_opening(w, arm)));
+  run_segment(robot, {"retreat from " + object, arm, {retreat}, Phase::Retreat, object});
   return true;
 }
 
 void hold_food(SimulatedRobot& robot, Context& ctx, const ResolvedAction& a, Arm holder) {
   robot.open_gripper(holder, a.hold == "press" ? 0.0 : a.hold_opening);
-  robot.move_arm(holder, poses(a, "pre-hold"), free_move("pre-hold"));
-  robot.move_arm(holder, poses(a, "hold"), straight("hold", CollisionMode::AllowHand));
+  run_segment(robot, a, "pre-hold");
+  run_segment(robot, a, "hold");
   if (a.hold == "grasp") {
     ctx.picked_from[a.object] = robot.world().object_pose(a.object);
     const std::string got = robot.close_gripper(holder, a.effort);
@@ -294,33 +357,40 @@ void hold_food(SimulatedRobot& robot, Context& ctx, const ResolvedAction& a, Arm
 }
 
 /// move-arms-in-sequence, the one plan behind every atomic action (thesis 5.6): each arm with
-/// poses goes through them, the first reached by a free move (if `free_first`, or by default
-/// unless the hand is within kNearby of it),
-/// the rest in straight lines, in the designator's collision mode.
+/// poses goes through them, both arms together pose by pose when both have poses. An arm's first
+/// pose is reached by a free move (if `free_first`, or by default unless the hand is within
+/// kNearby of it), the rest in straight lines, in the designator's collision mode.
 void move_arms_in_sequence(SimulatedRobot& robot, EpisodeLog& log, const ResolvedAction& atomic,
-                           std::optional<bool> free_first = std::nullopt) {
+                           std::optional<bool> free_first = std::nullopt,
+                           const std::vector<std::string>& may_touch = {}) {
   const CollisionMode mode = parse_collision_mode(atomic.collision_mode.value_or("allow-all"));
+  std::vector<Pose> rest[2];
   for (const TrajectorySegment& s : atomic.segments) {
+    if (s.poses.empty()) continue;
     const Pose now = robot.world().link_pose(tool_frame(s.arm));
     const bool near = translation_distance(now, s.poses.front()) < kNearby &&
                       rotation_distance(now, s.poses.front()) < 0.3;
-    std::vector<Pose> rest = s.poses;
+    std::vector<Pose>& poses = rest[static_cast<int>(s.arm)];
+    poses = s.poses;
     if (free_first.value_or(!near)) {
-      robot.move_arm(s.arm, {rest.front()}, free_move(atomic.type, mode));
-      rest.erase(rest.begin());
+      robot.move_arm(s.arm, {poses.front()}, {atomic.type, mode, false, may_touch});
+      poses.erase(poses.begin());
     }
-    if (!rest.empty()) robot.move_arm(s.arm, rest, straight(atomic.type, mode));
   }
+  if (!rest[0].empty() || !rest[1].empty())
+    robot.move_arms(rest[0], rest[1], {atomic.type, mode, true, may_touch});
   log.record("motion", robot.time(),
              {{"motion", "move-arms-in-sequence"}, {"action", atomic.type}});
 }
 
 /// Builds the atomic action designator `(an action (type TYPE) (ARM-poses (...)) (collision-mode
-/// MODE))`, resolves it like any designator and carries it out.
-void perform_atomic(SimulatedRobot& robot, EpisodeLog& log, const std::string& type, Arm arm,
-                    const std::vector<Pose>& poses, CollisionMode mode, bool free_first = false) {
+/// MODE))` for a phase's poses, resolves it like any designator and carries it out with the
+/// phase's collision rule (request_for()).
+void perform_atomic(SimulatedRobot& robot, EpisodeLog& log, const std::string& type,
+                    const TrajectorySegment& phase, bool free_first = false) {
+  const ArmMoveRequest rule = request_for(robot.world(), phase);
   ValueList list;
-  for (const Pose& p : poses) {
+  for (const Pose& p : phase.poses) {
     ValueList numbers;
     for (double v : to_array(p)) numbers.emplace_back(v);
     list.emplace_back(std::move(numbers));
@@ -328,31 +398,44 @@ void perform_atomic(SimulatedRobot& robot, EpisodeLog& log, const std::string& t
   const Designator d =
       DesignatorBuilder(Kind::Action)
           .type(type)
-          .set(std::string(arm_name(arm)) + "-poses", Value(std::move(list)))
-          .set("collision-mode", Value::symbol(std::string(collision_mode_name(mode))))
+          .set(std::string(arm_name(phase.arm)) + "-poses", Value(std::move(list)))
+          .set("collision-mode", Value::symbol(std::string(collision_mode_name(rule.collision))))
           .build();
-  move_arms_in_sequence(robot, log, resolve(d, robot.world()).front(), free_first);
+  move_arms_in_sequence(robot, log, resolve(d, robot.world()).front(), free_first, rule.may_touch);
 }
 
 const Manipulation& manipulation_of(const World& w, const std::string& object) {
   return w.knowledge().type(w.object(object).type).manipulation;
 }
 
+/// Parks (one arm or both); a failure is logged and returned instead of thrown.
+std::optional<Failure> try_park(SimulatedRobot& robot, EpisodeLog& log, const std::string& during,
+                                std::optional<Arm> only = std::nullopt) {
+  try {
+    robot.park_arms(only);
+    return std::nullopt;
+  } catch (const Failure& f) {
+    log.record("failure", robot.time(),
+               {{"failure", f.name()}, {"detail", f.what()}, {"during", during}});
+    return f;
+  }
+}
+
 /// Recovery before the next alternative: whatever the hands took up in this episode goes back
 /// where it lay, then both arms park. A failure on the way is logged and the object stays held.
 void put_everything_back(SimulatedRobot& robot, EpisodeLog& log, Context& ctx) {
   World& w = robot.world();
-  robot.park_arms();
-  for (const Attachment& held : w.attachments()) {
-    const Arm arm = held.link.rfind("l_", 0) == 0 ? Arm::Left : Arm::Right;
+  try_park(robot, log, "recovery");
+  for (const ObjectState& held : w.objects()) {
+    if (!held.held_by) continue;
     try {
-      if (put_back(robot, ctx, held.object, arm, manipulation_of(w, held.object)))
-        log.record("recovery", robot.time(), {{"recovery", "put back"}, {"object", held.object}});
+      if (put_back(robot, ctx, held.name, *held.held_by, manipulation_of(w, held.name)))
+        log.record("recovery", robot.time(), {{"recovery", "put back"}, {"object", held.name}});
     } catch (const Failure& f) {
       log.record("failure", robot.time(),
                  {{"failure", f.name()}, {"detail", f.what()}, {"during", "recovery"}});
     }
-    robot.park_arms();
+    try_park(robot, log, "recovery");
   }
 }
 
@@ -371,44 +454,36 @@ nlohmann::json cut(SimulatedRobot& robot, EpisodeLog& log, Context& ctx, const R
   hold_food(robot, ctx, a, holder);
   // The cut itself is not simulated yet: the blade passes through the food without pushing it.
   w.set_contacts_enabled(a.tool, a.object, false);
-  const Pose food_start = w.object_pose(a.object);
-  const std::vector<Pose>& up = poses(a, "slice-up");
-  const std::vector<Pose>& down = poses(a, "slice-down");
+  const TrajectorySegment& up = segment(a, "slice-up");
+  const TrajectorySegment& down = segment(a, "slice-down");
   int reached = 0;
-  double food_moved = 0;
-  for (size_t k = 0; k < up.size(); ++k) {
-    // Stricter than the thesis' allow-all: only the knife may touch (the food and the board).
-    perform_atomic(robot, log, "approaching", arm, {up[k]}, CollisionMode::AllowAttached, k == 0);
-    perform_atomic(robot, log, "slicing", arm, {down[k]}, CollisionMode::AllowAttached);
-    const bool knife_in_hand = attached_to(w, a.tool, arm);
-    const bool at_pose = translation_distance(w.link_pose(tool_frame(arm)), down[k]) < 1e-3;
+  for (size_t k = 0; k < up.poses.size(); ++k) {
+    TrajectorySegment over = up, through = down;
+    over.poses = {up.poses[k]};
+    through.poses = {down.poses[k]};
+    perform_atomic(robot, log, "approaching", over, k == 0);
+    perform_atomic(robot, log, "slicing", through);
+    const bool knife_in_hand = held_in(w, a.tool, arm);
+    const bool at_pose = translation_distance(w.link_pose(tool_frame(arm)), down.poses[k]) < 1e-3;
     if (knife_in_hand && at_pose) ++reached;
-    food_moved = std::max(food_moved, translation_distance(w.object_pose(a.object), food_start));
     log.record("event", robot.time(),
                {{"event", "slice"},
                 {"slice", k + 1},
                 {"knife_in_hand", knife_in_hand},
-                {"at_pose", at_pose},
-                {"food_moved_m", std::round(food_moved * 1e6) / 1e6}});
-    perform_atomic(robot, log, "retracting", arm, {up[k]}, CollisionMode::AllowAttached);
+                {"at_pose", at_pose}});
+    perform_atomic(robot, log, "retracting", over);
   }
   // Let go of the food first, so that the knife can go back across the table.
   robot.open_gripper(holder, std::max(a.hold_opening, 0.05));
-  robot.move_arm(holder, poses(a, "release"), straight("release", CollisionMode::AllowHand));
+  run_segment(robot, a, "release");
   robot.park_arms(holder);
   w.set_contacts_enabled(a.tool, a.object, true);
-  robot.park_arms(arm);  // back the way the knife came, as the thesis' demo did
-  const bool put = put_back(robot, ctx, a.tool, arm, manipulation_of(w, a.tool));
+  robot.park_arms(arm);  // up and away from the food first when the direct way touches it
+  put_back(robot, ctx, a.tool, arm, manipulation_of(w, a.tool));
   robot.park_arms();
-  robot.wait(0.5);
-  const ObjectState knife = w.object(a.tool);
-  const bool knife_down = knife.attached_to.empty() && !knife.supported_by.empty();
-  return {{"slices_planned", up.size()},
+  return {{"slices_planned", up.poses.size()},
           {"slices_reached", reached},
-          {"food_moved_m", std::round(food_moved * 1e6) / 1e6},
-          {"knife_put_down", knife_down},
-          {"ok", reached == static_cast<int>(up.size()) && food_moved <= kFoodMoveTolerance &&
-                     (!put || knife_down)}};
+          {"ok", reached == static_cast<int>(up.poses.size())}};
 }
 
 /// The source's tilt from upright (rad) and whether its lip is over the target's opening.
@@ -438,28 +513,22 @@ nlohmann::json pour(SimulatedRobot& robot, EpisodeLog& log, Context& ctx, const 
   }
   detect_with_retries(robot, log, ctx, {std::nullopt, a.object},
                       w.object_pose(a.object).translation());
-  perform_atomic(robot, log, "approaching", arm, poses(a, "approach"), CollisionMode::AllowAttached,
-                 true);
-  perform_atomic(robot, log, "tilting", arm, poses(a, "tilt"), CollisionMode::AllowAll);
+  perform_atomic(robot, log, "approaching", segment(a, "approach"), true);
+  perform_atomic(robot, log, "tilting", segment(a, "tilt"));
   const auto [tilt, over] = pour_state(w, a, arm);
   log.record("event", robot.time(),
              {{"event", "tilted"},
               {"angle_deg", std::round(tilt / kDeg * 1e3) / 1e3},
               {"lip_over_target", over}});
   robot.wait(a.duration);
-  perform_atomic(robot, log, "tilting-back", arm, poses(a, "tilt-back"), CollisionMode::AllowAll);
-  perform_atomic(robot, log, "retracting", arm, poses(a, "retract"), CollisionMode::AllowAttached);
-  const bool put = put_back(robot, ctx, a.tool, arm, manipulation_of(w, a.tool));
+  perform_atomic(robot, log, "tilting-back", segment(a, "tilt-back"));
+  perform_atomic(robot, log, "retracting", segment(a, "retract"));
+  put_back(robot, ctx, a.tool, arm, manipulation_of(w, a.tool));
   robot.park_arms();
-  robot.wait(0.5);
-  const ObjectState source = w.object(a.tool);
-  const bool upright = source.pose.linear().col(2).z() > std::cos(5 * kDeg);
   const bool reached_angle = tilt >= a.tilt_angle_deg * kDeg - 2 * kDeg;
   return {{"tilt_reached_deg", std::round(tilt / kDeg * 1e3) / 1e3},
           {"lip_over_target", over},
-          {"source_upright_after", upright},
-          {"source_put_down", put && source.attached_to.empty()},
-          {"ok", reached_angle && over && (!put || (upright && source.attached_to.empty()))}};
+          {"ok", reached_angle && over}};
 }
 
 nlohmann::json carry_out(SimulatedRobot& robot, EpisodeLog& log, Context& ctx,
@@ -469,22 +538,18 @@ nlohmann::json carry_out(SimulatedRobot& robot, EpisodeLog& log, Context& ctx,
   if (a.type == "pouring") return pour(robot, log, ctx, a);
   if (a.type == "picking-up") {
     pick_up(robot, ctx, a, a.object, "", *a.arm);
-    return {{"ok", attached_to(w, a.object, *a.arm)}};
+    return {{"ok", held_in(w, a.object, *a.arm)}};
   }
   if (a.type == "placing") {
-    robot.move_arm(*a.arm, poses(a, "pre-place"),
-                   free_move("pre-place", CollisionMode::AllowAttached));
-    robot.move_arm(*a.arm, poses(a, "place"), straight("place", CollisionMode::AllowAttached));
+    run_segment(robot, a, "pre-place");
+    run_segment(robot, a, "place");
     robot.open_gripper(*a.arm, a.gripper_opening);
-    robot.move_arm(*a.arm, poses(a, "retreat"), straight("retreat", CollisionMode::AllowHand));
-    robot.wait(0.5);
-    const ObjectState obj = w.object(a.object);
-    return {{"ok", obj.attached_to.empty() && !obj.supported_by.empty()},
-            {"supported_by", obj.supported_by}};
+    run_segment(robot, a, "retreat");
+    return {{"ok", !held_in(w, a.object, *a.arm)}};
   }
   if (a.type == "holding") {
     hold_food(robot, ctx, a, *a.arm);
-    return {{"ok", a.hold == "press" || attached_to(w, a.object, *a.arm)}};
+    return {{"ok", a.hold == "press" || held_in(w, a.object, *a.arm)}};
   }
   if (a.type == "detecting") {
     const auto found =
@@ -514,6 +579,77 @@ bool needs_placement(const std::string& type) {
          type == "holding";
 }
 
+/// How the action treated each object, for the verdict: objects held at the start stay held
+/// unless the action puts them down.
+ObjectRoles roles_of(const std::optional<ResolvedAction>& a,
+                     const std::vector<ObjectState>& start) {
+  ObjectRoles r;
+  for (const ObjectState& o : start)
+    if (o.held_by) r.held[o.name] = *o.held_by;
+  if (!a) return r;
+  auto taken_up = [&](const std::string& name, bool already_held) {
+    if (already_held) return;  // it stays in the hand (held at the start)
+    r.held.erase(name);
+    r.returned.push_back(name);
+  };
+  if (a->type == "cutting") {
+    r.food = a->object;
+    taken_up(a->tool, a->tool_held);
+  } else if (a->type == "pouring") {
+    taken_up(a->tool, a->tool_held);
+  } else if (a->type == "picking-up") {
+    r.held[a->object] = *a->arm;
+  } else if (a->type == "placing") {
+    r.held.erase(a->object);
+    r.placed.push_back(a->object);
+  } else if (a->type == "holding") {
+    if (a->hold == "press")
+      r.food = a->object;
+    else
+      r.held[a->object] = *a->arm;
+  }
+  return r;
+}
+
+/// The arms the end of an episode parks: every arm for the manipulation plans (what a hand
+/// holds stays in it), the free arm after holding, none after motions and perception.
+std::vector<Arm> arms_to_park(const std::string& type, const std::optional<ResolvedAction>& a) {
+  if (type == "cutting" || type == "pouring" || type == "picking-up" || type == "placing")
+    return {Arm::Right, Arm::Left};
+  if (type == "holding" && a && a->arm) return {other_arm(*a->arm)};
+  return {};
+}
+
+/// The end of every episode: the free arms park (touching nothing), the world settles, and
+/// the verdict is taken from the world as it is then.
+void end_episode(SimulatedRobot& robot, EpisodeLog& log, Outcome& out,
+                 const PerformOptions& options, const std::string& type) {
+  for (Arm arm : arms_to_park(type, out.action)) {
+    const std::optional<Failure> f = try_park(robot, log, "the end of the episode", arm);
+    if (f && out.success) {
+      out.success = false;
+      out.failure = std::string(f->name());
+      out.detail = f->what();
+    }
+  }
+  robot.wait(options.settle_time);
+  World& w = robot.world();
+  out.world_end = w.objects();
+  out.violations =
+      judge_world(out.world_start, out.world_end, roles_of(out.action, out.world_start),
+                  robot.disturbances(), options.rules);
+  nlohmann::json broken = nlohmann::json::array();
+  for (const Violation& v : out.violations) broken.push_back(v.detail);
+  log.record("event", robot.time(), {{"event", "verdict"}, {"violations", broken}});
+  if (out.success && !out.violations.empty()) {
+    out.success = false;
+    out.failure = std::string(failure_name(FailureKind::WorldDisturbed));
+    std::vector<std::string> details;
+    for (const Violation& v : out.violations) details.push_back(v.detail);
+    out.detail = fmt::format("{}", fmt::join(details, "; "));
+  }
+}
+
 }  // namespace
 
 Outcome perform(const Designator& action, SimulatedRobot& robot, EpisodeLog& log,
@@ -523,11 +659,15 @@ Outcome perform(const Designator& action, SimulatedRobot& robot, EpisodeLog& log
   const double start = robot.time();
   log.record("action", start,
              {{"event", "start"}, {"designator", to_sexpr(action)}, {"seed", options.seed}});
+  robot.begin_episode();
+  out.world_start = robot.world().objects();
   std::set<std::string> tried;
+  std::string type(action.type());
   try {
     std::vector<ResolvedAction> alternatives;
     const Designator d = validate(action);
-    if (needs_placement(std::string(d.type()))) {
+    type = std::string(d.type());
+    if (needs_placement(type)) {
       Placement p = choose_placement(d, robot, log, options);
       if (!p.base.isApprox(robot.base())) {
         robot.move_base(p.base);
@@ -535,10 +675,8 @@ Outcome perform(const Designator& action, SimulatedRobot& robot, EpisodeLog& log
                    {{"recovery", "navigated to a base pose that reaches every pose"}});
       }
       robot.move_torso(p.torso);
-      alternatives = resolve(d, robot.world());  // from where the robot now stands
-    } else {
-      alternatives = resolve(d, robot.world());
     }
+    alternatives = resolve(d, robot.world());  // from where the robot now stands
     for (int attempt = 0; attempt < options.max_alternatives; ++attempt) {
       const ResolvedAction* next = nullptr;
       for (const ResolvedAction& a : alternatives)
@@ -548,7 +686,17 @@ Outcome perform(const Designator& action, SimulatedRobot& robot, EpisodeLog& log
           next = &a;
           break;
         }
-      if (!next) break;
+      if (!next) {
+        if (attempt > 0)
+          log.record("event", robot.time(),
+                     {{"event", "no further alternative"}, {"tried", attempt}});
+        break;
+      }
+      if (attempt > 0) {
+        ++ctx.retries;
+        log.record("recovery", robot.time(),
+                   {{"recovery", "next designator solution"}, {"index", attempt}});
+      }
       tried.insert(alternative_key(*next));
       out.action = *next;
       ++out.alternatives_tried;
@@ -569,8 +717,6 @@ Outcome perform(const Designator& action, SimulatedRobot& robot, EpisodeLog& log
         out.detail = f.what();
         log.record("failure", robot.time(), {{"failure", f.name()}, {"detail", f.what()}});
         if (attempt + 1 >= options.max_alternatives) break;
-        ++ctx.retries;
-        log.record("recovery", robot.time(), {{"recovery", "next designator solution"}});
         put_everything_back(robot, log, ctx);
         alternatives = resolve(d, robot.world());  // the world changed: resolve again
       }
@@ -585,6 +731,7 @@ Outcome perform(const Designator& action, SimulatedRobot& robot, EpisodeLog& log
     log.record("failure", robot.time(), {{"failure", f.name()}, {"detail", f.what()}});
   }
   if (out.success) out.failure.clear(), out.detail.clear();
+  end_episode(robot, log, out, options, type);
   out.retries = ctx.retries;
   out.sim_time = robot.time() - start;
   log.record("action", robot.time(),
@@ -612,6 +759,15 @@ nlohmann::json Outcome::to_json() const {
   j["retries"] = retries;
   j["checks"] = checks;
   j["sim_time_s"] = std::round(sim_time * 1e3) / 1e3;
+  nlohmann::json broken = nlohmann::json::array();
+  for (const Violation& v : violations)
+    broken.push_back({{"object", v.object},
+                      {"rule", v.rule},
+                      {"moved_m", std::round(v.moved_m * 1e4) / 1e4},
+                      {"turned_deg", std::round(v.turned_deg * 10) / 10},
+                      {"detail", v.detail}});
+  j["violations"] = broken;
+  j["world"] = {{"start", world_entries(world_start)}, {"end", world_entries(world_end)}};
   return j;
 }
 

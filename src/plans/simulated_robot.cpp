@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "cutpour/errors.hpp"
+#include "cutpour/planning/arm_planner.hpp"
 
 namespace cutpour {
 namespace {
@@ -38,10 +39,112 @@ ArmMotionOptions plan_motion_options() {
   return o;
 }
 
-SimulatedRobot::SimulatedRobot(World& world, EpisodeLog& log)
+SimulatedRobot::SimulatedRobot(World& world, EpisodeLog& log, const RecordingOptions& recording)
     : world_(world),
       log_(log),
-      ik_(world.robot_model(), "l_gripper_tool_frame", "r_gripper_tool_frame") {}
+      ik_(world.robot_model(), "l_gripper_tool_frame", "r_gripper_tool_frame"),
+      recording_(recording) {
+  if (!std::isfinite(recording.sample_rate_hz) || recording.sample_rate_hz < 0 ||
+      recording.sample_rate_hz > 1000)
+    throw InputError(
+        fmt::format("sample rate {} Hz is out of range [0, 1000]", recording.sample_rate_hz));
+  if (recording_.sample_rate_hz > 0) {
+    world_.set_step_observer([this](const World& w) {
+      if (w.sim_time() + 1e-9 >= next_sample_) record_sample();
+    });
+  }
+}
+
+SimulatedRobot::~SimulatedRobot() {
+  world_.set_step_observer({});
+}
+
+namespace {
+
+double rounded(double v) {
+  const double r = std::round(v * 1e6) / 1e6;
+  return r == 0 ? 0.0 : r;
+}
+
+nlohmann::json rounded_array(const auto& values) {
+  nlohmann::json out = nlohmann::json::array();
+  for (double v : values) out.push_back(rounded(v));
+  return out;
+}
+
+}  // namespace
+
+void SimulatedRobot::record_bodies() {
+  const RobotModel& m = world_.robot_model();
+  nlohmann::json joints = nlohmann::json::array();
+  for (int i = 0; i < m.dof(); ++i) joints.push_back(m.actuated_joint(i).name);
+  nlohmann::json objects = nlohmann::json::array();
+  recorded_objects_.clear();
+  for (const ObjectState& o : world_.objects()) {
+    recorded_objects_.push_back(o.name);
+    objects.push_back({{"name", o.name},
+                       {"type", o.type},
+                       {"shape", shape_name(o.shape)},
+                       {"size", rounded_array(o.size)}});
+  }
+  log_.record("bodies", time(), {{"joints", joints}, {"objects", objects}});
+}
+
+void SimulatedRobot::record_sample() {
+  const double t = time();
+  if (recording_.sample_rate_hz > 0)
+    next_sample_ =
+        (std::floor(t * recording_.sample_rate_hz + 1e-6) + 1) / recording_.sample_rate_hz;
+  if (t <= last_sample_ + 1e-9) return;
+  last_sample_ = t;
+  const std::vector<ObjectState> objects = world_.objects();
+  bool same = objects.size() == recorded_objects_.size();
+  for (size_t i = 0; same && i < objects.size(); ++i)
+    same = objects[i].name == recorded_objects_[i];
+  if (!same) record_bodies();
+  const RobotState& r = world_.robot_state();
+  nlohmann::json poses = nlohmann::json::array();
+  for (const ObjectState& o : objects) poses.push_back(rounded_array(to_array(o.pose)));
+  log_.record("sample", t,
+              {{"base", rounded_array(std::array<double, 3>{r.base.x, r.base.y, r.base.yaw})},
+               {"q", rounded_array(r.joints)},
+               {"poses", poses}});
+}
+
+void SimulatedRobot::begin_episode() {
+  world_.drain_contacts();
+  episode_start_.clear();
+  disturbed_.clear();
+  for (const ObjectState& o : world_.objects()) episode_start_[o.name] = o.pose;
+  record_bodies();
+  last_sample_ = -1;
+  record_sample();
+}
+
+void SimulatedRobot::advance(double seconds) {
+  world_.step(seconds);
+}
+
+void SimulatedRobot::end_motion(const std::string& label) {
+  record_sample();
+  std::map<std::string, std::vector<std::string>> touched;  // object -> parts
+  for (const RobotContact& c : world_.drain_contacts()) {
+    log_.record("contact", time(), {{"motion", label}, {"part", c.part}, {"object", c.object}});
+    touched[c.object].push_back(c.part);
+  }
+  for (const ObjectState& o : world_.objects()) {
+    const auto start = episode_start_.find(o.name);
+    if (start == episode_start_.end() || disturbed_.count(o.name)) continue;
+    const double moved = translation_distance(start->second, o.pose);
+    const double turned = rotation_distance(start->second, o.pose) * 180 / M_PI;
+    if (moved <= recording_.disturb_distance && turned <= recording_.disturb_angle_deg) continue;
+    const auto parts = touched.find(o.name);
+    disturbed_[o.name] = fmt::format(
+        "during {}, {}", label,
+        parts == touched.end() ? "with no robot contact"
+                               : fmt::format("touched by {}", fmt::join(parts->second, ", ")));
+  }
+}
 
 Pose SimulatedRobot::base() const {
   const BasePose& b = world_.robot_state().base;
@@ -58,70 +161,75 @@ double SimulatedRobot::duration(const JointPositions& from, const JointPositions
   return t;
 }
 
-std::optional<CollisionPair> SimulatedRobot::collision(Arm arm, CollisionMode mode) const {
+std::optional<CollisionPair> SimulatedRobot::collision(Arm arm, CollisionMode mode,
+                                                       const CollisionOptions& options) const {
   if (mode == CollisionMode::AllowAll) return std::nullopt;
   // Only what this arm's motion touches: its own links and what its hand holds. Contacts of the
   // other, resting arm (a hand holding the food) are not this motion's.
   const std::string prefix = std::string(arm_prefix(arm)) + "_";
   std::vector<std::string> held;
-  for (const Attachment& a : world_.attachments())
-    if (a.link.rfind(prefix, 0) == 0) held.push_back(a.object);
+  for (const ObjectState& o : world_.objects())
+    if (o.held_by == arm) held.push_back(o.name);
   auto mine = [&](const std::string& name) {
     return name.rfind(prefix, 0) == 0 || std::find(held.begin(), held.end(), name) != held.end();
   };
-  for (const CollisionPair& p : world_.check_collisions(mode, arm).pairs)
+  for (const CollisionPair& p : world_.check_collisions(mode, arm, options).pairs)
     if (mine(p.a) || mine(p.b)) return p;
   return std::nullopt;
 }
 
-std::function<bool(const JointPositions&)> SimulatedRobot::collision_free(Arm arm,
-                                                                          CollisionMode mode) {
+std::function<bool(const JointPositions&)> SimulatedRobot::collision_free(
+    Arm arm, CollisionMode mode, const CollisionOptions& options) {
   if (mode == CollisionMode::AllowAll) return {};
-  return [this, arm, mode](const JointPositions& q) {
+  return [this, arm, mode, options](const JointPositions& q) {
     const JointPositions before = world_.robot_state().joints;
     world_.set_joints(q);
-    const bool free = !collision(arm, mode);
+    const bool free = !collision(arm, mode, options);
     world_.set_joints(before);
     return free;
   };
 }
 
 std::optional<CollisionPair> SimulatedRobot::first_collision(
-    const std::vector<JointPositions>& path, Arm arm, CollisionMode mode) {
+    const std::vector<JointPositions>& path, Arm arm, CollisionMode mode,
+    const CollisionOptions& options) {
   const JointPositions before = world_.robot_state().joints;
   std::optional<CollisionPair> hit;
   for (const JointPositions& q : path) {
     world_.set_joints(q);
-    if ((hit = collision(arm, mode))) break;
+    if ((hit = collision(arm, mode, options))) break;
   }
   world_.set_joints(before);
   return hit;
 }
 
-void SimulatedRobot::follow(const std::vector<JointPositions>& path, Arm arm, CollisionMode mode,
-                            const std::string& label) {
+void SimulatedRobot::follow(const std::vector<JointPositions>& path, const std::vector<Arm>& arms,
+                            CollisionMode mode, const std::string& label,
+                            const CollisionOptions& options) {
   for (const JointPositions& q : path) {
     const JointPositions before = world_.robot_state().joints;
     world_.set_joints(q);
-    if (const std::optional<CollisionPair> hit = collision(arm, mode)) {
-      world_.set_joints(before);  // stop before the collision
-      throw Failure(FailureKind::ManipulationLowLevelFailure,
-                    fmt::format("{} ({} arm): collision {} vs {} ({} mode)", label, arm_name(arm),
-                                hit->a, hit->b, collision_mode_name(mode)));
+    for (Arm arm : arms) {
+      if (const std::optional<CollisionPair> hit = collision(arm, mode, options)) {
+        world_.set_joints(before);  // stop before the collision
+        throw Failure(FailureKind::ManipulationLowLevelFailure,
+                      fmt::format("{} ({} arm): collision {} vs {} ({} mode)", label, arm_name(arm),
+                                  hit->a, hit->b, collision_mode_name(mode)));
+      }
     }
-    world_.step(duration(before, q));
+    advance(duration(before, q));
   }
 }
 
 std::vector<JointPositions> SimulatedRobot::plan_route(Arm arm,
                                                        const std::vector<Pose>& root_T_tips,
-                                                       const ArmMoveRequest& request,
-                                                       size_t* legs) {
+                                                       const ArmMoveRequest& request) {
   const JointPositions start = world_.robot_state().joints;
+  CollisionOptions allowed;
+  allowed.may_touch = request.may_touch;
   ArmMotionOptions straight_legs = plan_motion_options();
-  straight_legs.ik.accept = collision_free(arm, request.collision);
+  straight_legs.ik.accept = collision_free(arm, request.collision, allowed);
   if (request.straight) {
-    *legs = root_T_tips.size();
     try {
       return plan_arm_motion(ik_, arm, start, root_T_tips, straight_legs).path;
     } catch (const Failure& f) {
@@ -130,7 +238,7 @@ std::vector<JointPositions> SimulatedRobot::plan_route(Arm arm,
       std::optional<CollisionPair> hit;
       try {
         hit = first_collision(plan_arm_motion(ik_, arm, start, root_T_tips, plain).path, arm,
-                              request.collision);
+                              request.collision, allowed);
       } catch (const Failure&) {
       }
       if (!hit) throw;
@@ -140,105 +248,221 @@ std::vector<JointPositions> SimulatedRobot::plan_route(Arm arm,
                                 collision_mode_name(request.collision)));
     }
   }
-  // Free-space move: straight in joint space, or, if that collides, up from here, across high
-  // and straight down onto the first pose.
-  ArmMotionOptions joint_first = straight_legs;
-  joint_first.first_leg_straight = false;
-  const Pose here = ik_.root_T_torso(start) * ik_.arm(arm).forward(ik_.arm(arm).extract(start));
-  std::optional<Failure> failure;
-  std::optional<CollisionPair> hit;
-  for (double lift : {0.0, 0.15, 0.3}) {
-    try {
-      std::vector<JointPositions> path;
-      JointPositions q = start;
-      auto add = [&](const std::vector<Pose>& poses, const ArmMotionOptions& o) {
-        for (const JointPositions& p : plan_arm_motion(ik_, arm, q, poses, o).path)
-          path.push_back(p);
-        q = path.back();
-      };
-      if (lift == 0.0) {
-        add(root_T_tips, joint_first);
-      } else {
-        Pose up = here, above = root_T_tips.front();
-        up.translation().z() = std::max(here.translation().z(), above.translation().z()) + lift;
-        above.translation().z() = up.translation().z();
-        add({up}, straight_legs);
-        add({above}, joint_first);
-        add(root_T_tips, straight_legs);
-      }
-      if (!(hit = first_collision(path, arm, request.collision))) {
-        *legs = root_T_tips.size();
-        return path;
-      }
-    } catch (const Failure& f) {
-      if (!failure) failure = f;
-    }
+  // Free-space move: a collision-free joint-space path to an IK solution of the first pose
+  // (solutions near the current, the parked and the mid-limit postures), then straight legs.
+  const JointPositions park = world_.default_robot_state().joints;
+  std::vector<JointPositions> goals;
+  for (const JointPositions& model : {start, park, world_.robot_model().mid_limit_positions()}) {
+    JointPositions seed = start;
+    ik_.arm(arm).insert(ik_.arm(arm).extract(model), &seed);
+    const std::optional<JointPositions> goal =
+        ik_.solve(arm, root_T_tips.front(), seed, straight_legs.ik);
+    if (!goal) continue;
+    const bool known = std::any_of(goals.begin(), goals.end(), [&](const JointPositions& g) {
+      return (g - *goal).cwiseAbs().maxCoeff() < 1e-6;
+    });
+    if (!known) goals.push_back(*goal);
   }
-  if (hit)
-    throw Failure(
-        FailureKind::ManipulationLowLevelFailure,
-        fmt::format("{} ({} arm): every route collides, e.g. {} vs {} ({} mode)", request.label,
-                    arm_name(arm), hit->a, hit->b, collision_mode_name(request.collision)));
-  throw *failure;
+  if (goals.empty())
+    throw Failure(FailureKind::ManipulationPoseUnreachable,
+                  fmt::format("{} ({} arm): no collision-free IK solution for {}", request.label,
+                              arm_name(arm), to_string(root_T_tips.front())));
+  std::vector<JointPositions> path =
+      joint_path(arm, goals, request.collision, allowed, request.label);
+  if (root_T_tips.size() > 1) {
+    const std::vector<Pose> rest(root_T_tips.begin() + 1, root_T_tips.end());
+    for (const JointPositions& q : plan_arm_motion(ik_, arm, path.back(), rest, straight_legs).path)
+      path.push_back(q);
+  }
+  return path;
 }
+
+std::vector<JointPositions> SimulatedRobot::joint_path(Arm arm,
+                                                       const std::vector<JointPositions>& goals,
+                                                       CollisionMode mode,
+                                                       const CollisionOptions& options,
+                                                       const std::string& label) {
+  const ArmIk& arm_ik = ik_.arm(arm);
+  const JointPositions start = world_.robot_state().joints;
+  ArmPlannerOptions o;
+  o.step = 0.05;
+  o.budget.max_iterations = 3000;
+  o.budget.max_checks = 30000;
+  const ArmPlanner planner(
+      joint_bounds(arm_ik.lower(), arm_ik.upper()),
+      [&](const Eigen::VectorXd& arm_q) {
+        JointPositions q = start;
+        arm_ik.insert(arm_q, &q);
+        world_.set_joints(q);
+        return !collision(arm, mode, options);
+      },
+      o);
+  std::vector<Eigen::VectorXd> arm_goals;
+  for (const JointPositions& g : goals) arm_goals.push_back(arm_ik.extract(g));
+  const PlanResult<Eigen::VectorXd> r = planner.plan_to_any(arm_ik.extract(start), arm_goals);
+  world_.set_joints(start);
+  if (!r)
+    throw Failure(FailureKind::ManipulationLowLevelFailure,
+                  fmt::format("{} ({} arm): no collision-free route ({} mode): {}", label,
+                              arm_name(arm), collision_mode_name(mode), r.reason));
+  std::vector<JointPositions> path;
+  for (size_t i = 1; i < r.path->waypoints.size(); ++i) {
+    JointPositions q = goals[r.goal];
+    arm_ik.insert(r.path->waypoints[i], &q);
+    path.push_back(q);
+  }
+  if (path.empty()) path.push_back(start);
+  return path;
+}
+
+namespace {
+
+/// The tool poses reached along `path`, checked against the commanded one.
+void check_reached(const World& w, Arm arm, const Pose& goal, const std::string& label) {
+  const Pose reached = w.link_pose(tool_frame(arm));
+  if (translation_distance(reached, goal) > kReachTolerance ||
+      rotation_distance(reached, goal) > kReachTolerance) {
+    throw Failure(FailureKind::ManipulationGoalNotReached,
+                  fmt::format("{} ({} arm): tool frame at {} instead of {}", label, arm_name(arm),
+                              to_string(reached), to_string(goal)));
+  }
+}
+
+}  // namespace
 
 void SimulatedRobot::move_arm(Arm arm, const std::vector<Pose>& map_T_tools,
                               const ArmMoveRequest& request) {
+  if (map_T_tools.empty()) return;
   const Pose base_inv = base().inverse();
   std::vector<Pose> targets;
   for (const Pose& p : map_T_tools) targets.push_back(base_inv * p);
   const double start = time();
-  size_t legs = 0;
-  const std::vector<JointPositions> path = plan_route(arm, targets, request, &legs);
-  follow(path, arm, request.collision, request.label);
-  const Pose reached = world_.link_pose(tool_frame(arm));
-  if (translation_distance(reached, map_T_tools.back()) > kReachTolerance ||
-      rotation_distance(reached, map_T_tools.back()) > kReachTolerance) {
-    throw Failure(FailureKind::ManipulationGoalNotReached,
-                  fmt::format("{} ({} arm): tool frame at {} instead of {}", request.label,
-                              arm_name(arm), to_string(reached), to_string(map_T_tools.back())));
+  try {
+    const std::vector<JointPositions> path = plan_route(arm, targets, request);
+    CollisionOptions allowed;
+    allowed.may_touch = request.may_touch;
+    follow(path, {arm}, request.collision, request.label, allowed);
+    check_reached(world_, arm, map_T_tools.back(), request.label);
+    log_.record("motion", time(),
+                {{"motion", "move-arm"},
+                 {"label", request.label},
+                 {"arm", arm_name(arm)},
+                 {"waypoints", map_T_tools.size()},
+                 {"steps", path.size()},
+                 {"collision_mode", collision_mode_name(request.collision)},
+                 {"duration", rounded(time() - start)}});
+  } catch (const Failure&) {
+    end_motion(request.label);
+    throw;
   }
-  log_.record("motion", time(),
-              {{"motion", "move-arm"},
-               {"label", request.label},
-               {"arm", arm_name(arm)},
-               {"waypoints", map_T_tools.size()},
-               {"steps", path.size()},
-               {"collision_mode", collision_mode_name(request.collision)},
-               {"duration", std::round((time() - start) * 1e6) / 1e6}});
+  end_motion(request.label);
+}
+
+void SimulatedRobot::move_arms(const std::vector<Pose>& left, const std::vector<Pose>& right,
+                               const ArmMoveRequest& request) {
+  if (left.empty() || right.empty()) {
+    move_arm(left.empty() ? Arm::Right : Arm::Left, left.empty() ? right : left, request);
+    return;
+  }
+  const Pose base_inv = base().inverse();
+  const double start = time();
+  CollisionOptions allowed;
+  allowed.may_touch = request.may_touch;
+  size_t steps = 0;
+  try {
+    for (size_t k = 0; k < std::max(left.size(), right.size()); ++k) {
+      // Leg k of each arm from where it is now, then both in lockstep (the shorter resampled).
+      std::vector<std::vector<JointPositions>> legs;
+      const JointPositions from = world_.robot_state().joints;
+      for (Arm arm : {Arm::Left, Arm::Right}) {
+        const std::vector<Pose>& poses = arm == Arm::Left ? left : right;
+        if (k >= poses.size()) {
+          legs.push_back({from});
+          continue;
+        }
+        ArmMotionOptions o = plan_motion_options();
+        o.ik.accept = collision_free(arm, request.collision, allowed);
+        legs.push_back(plan_arm_motion(ik_, arm, from, {base_inv * poses[k]}, o).path);
+      }
+      const size_t n = std::max(legs[0].size(), legs[1].size());
+      std::vector<JointPositions> path;
+      for (size_t i = 1; i <= n; ++i) {
+        JointPositions q = from;
+        for (Arm arm : {Arm::Left, Arm::Right}) {
+          const auto& leg = legs[static_cast<int>(arm)];
+          const JointPositions& at =
+              leg[std::min(leg.size() - 1, (i * leg.size() + n - 1) / n - 1)];
+          ik_.arm(arm).insert(ik_.arm(arm).extract(at), &q);
+        }
+        path.push_back(q);
+      }
+      follow(path, {Arm::Left, Arm::Right}, request.collision, request.label, allowed);
+      steps += path.size();
+      if (k < left.size()) check_reached(world_, Arm::Left, left[k], request.label);
+      if (k < right.size()) check_reached(world_, Arm::Right, right[k], request.label);
+    }
+    log_.record("motion", time(),
+                {{"motion", "move-arms"},
+                 {"label", request.label},
+                 {"waypoints", {left.size(), right.size()}},
+                 {"steps", steps},
+                 {"collision_mode", collision_mode_name(request.collision)},
+                 {"duration", rounded(time() - start)}});
+  } catch (const Failure&) {
+    end_motion(request.label);
+    throw;
+  }
+  end_motion(request.label);
+}
+
+std::vector<JointPositions> SimulatedRobot::park_route(Arm arm, const JointPositions& park) {
+  CollisionOptions tucked;
+  tucked.held_may_touch_robot = true;
+  JointPositions goal = world_.robot_state().joints;
+  ik_.arm(arm).insert(ik_.arm(arm).extract(park), &goal);
+  return joint_path(arm, {goal}, CollisionMode::AvoidAll, tucked, "park-arms");
 }
 
 void SimulatedRobot::park_arms(std::optional<Arm> only) {
-  JointPositions goal = world_.robot_state().joints;
   const JointPositions park = world_.default_robot_state().joints;
-  for (Arm arm : {Arm::Left, Arm::Right})
-    if (!only || *only == arm) ik_.arm(arm).insert(ik_.arm(arm).extract(park), &goal);
-  const JointPositions start = world_.robot_state().joints;
-  const double span = (goal - start).cwiseAbs().maxCoeff();
-  const int steps = std::max(1, static_cast<int>(std::ceil(span / 0.1)));
-  std::vector<JointPositions> path;
-  for (int s = 1; s <= steps; ++s) path.push_back(start + (goal - start) * (double(s) / steps));
-  // What the hands hold may brush the robot while it is tucked away.
-  follow(path, Arm::Right, CollisionMode::AllowAll, "park-arms");
+  CollisionOptions tucked;
+  tucked.held_may_touch_robot = true;
+  int steps = 0;
+  try {
+    for (Arm arm : {Arm::Right, Arm::Left}) {
+      if (only && *only != arm) continue;
+      const JointPositions now = world_.robot_state().joints;
+      if ((ik_.arm(arm).extract(now) - ik_.arm(arm).extract(park)).cwiseAbs().maxCoeff() < 1e-9)
+        continue;
+      const std::vector<JointPositions> path = park_route(arm, park);
+      follow(path, {arm}, CollisionMode::AvoidAll, "park-arms", tucked);
+      steps += static_cast<int>(path.size());
+    }
+  } catch (const Failure&) {
+    end_motion("park-arms");
+    throw;
+  }
   log_.record(
       "motion", time(),
       {{"motion", "park-arms"}, {"arm", only ? arm_name(*only) : "both"}, {"steps", steps}});
+  end_motion("park-arms");
 }
 
 void SimulatedRobot::open_gripper(Arm arm, double opening) {
   const std::string joint = gripper_joint(arm);
   const double before = world_.robot_state().joints[world_.robot_model().position_index(joint)];
-  for (const Attachment& a : world_.attachments()) {
-    if (a.link == tool_frame(arm)) {
-      world_.detach(a.object);
+  for (const ObjectState& o : world_.objects()) {
+    if (o.held_by == arm) {
+      world_.detach(o.name);
       log_.record("event", time(),
-                  {{"event", "released"}, {"arm", arm_name(arm)}, {"object", a.object}});
+                  {{"event", "released"}, {"arm", arm_name(arm)}, {"object", o.name}});
     }
   }
   world_.set_joint(joint, opening);
-  world_.step(std::abs(opening - before) / kGripperSpeed);
+  advance(std::abs(opening - before) / kGripperSpeed);
   log_.record("motion", time(),
               {{"motion", "open-gripper"}, {"arm", arm_name(arm)}, {"opening", opening}});
+  end_motion("open-gripper");
 }
 
 std::string SimulatedRobot::close_gripper(Arm arm, double effort) {
@@ -250,9 +474,8 @@ std::string SimulatedRobot::close_gripper(Arm arm, double effort) {
   double nearest_distance = INFINITY;
   for (const ObjectState& o : world_.objects()) {
     if (!o.attached_to.empty()) continue;
-    // Between the fingers: the tool frame's point lies in the object's box, and the object's
-    // width across the fingers fits the current opening.
-    // How far the object's box is from the line between the finger pads (0: it crosses it).
+    // How far the object's box is from the line between the finger pads (0: it crosses it), and
+    // its width across the fingers, which must fit the current opening.
     double outside = INFINITY;
     for (int i = -4; i <= 4; ++i) {
       const Vec3 local = o.pose.inverse() * (tool.translation() + across * (opening / 2 * i / 4));
@@ -266,18 +489,20 @@ std::string SimulatedRobot::close_gripper(Arm arm, double effort) {
     }
     if (outside > 0.005 || width > opening + 1e-6) continue;
     world_.set_joint(gripper_joint(arm), width);
-    world_.step((opening - width) / kGripperSpeed);
+    advance((opening - width) / kGripperSpeed);
     world_.attach(o.name, tool_frame(arm));
     log_.record("motion", time(),
                 {{"motion", "close-gripper"},
                  {"arm", arm_name(arm)},
                  {"object", o.name},
-                 {"opening", std::round(width * 1e6) / 1e6},
+                 {"opening", rounded(width)},
                  {"effort", effort}});
+    end_motion("close-gripper");
     return o.name;
   }
   world_.set_joint(gripper_joint(arm), 0.0);
-  world_.step(opening / kGripperSpeed);
+  advance(opening / kGripperSpeed);
+  end_motion("close-gripper");
   throw Failure(FailureKind::GripperClosedCompletely,
                 fmt::format("the {} gripper (open {:.3f} m) closed on nothing: {}", arm_name(arm),
                             opening, nearest));
@@ -289,20 +514,32 @@ void SimulatedRobot::move_torso(double height) {
     throw Failure(
         FailureKind::TorsoGoalNotReached,
         fmt::format("torso height {} m is outside [{}, {}]", height, torso.lower, torso.upper));
-  JointPositions q = world_.robot_state().joints;
-  q[ik_.torso_index()] = height;
-  follow({q}, Arm::Right, CollisionMode::AllowAll, "torso");
+  const JointPositions start = world_.robot_state().joints;
+  JointPositions goal = start;
+  goal[ik_.torso_index()] = height;
+  const int steps =
+      std::max(1, static_cast<int>(std::ceil(std::abs(height - start[ik_.torso_index()]) / 0.01)));
+  std::vector<JointPositions> path;
+  for (int s = 1; s <= steps; ++s) path.push_back(start + (goal - start) * (double(s) / steps));
+  try {
+    follow(path, {Arm::Left, Arm::Right}, CollisionMode::AvoidAll, "move-torso");
+  } catch (const Failure& f) {
+    end_motion("move-torso");
+    throw Failure(FailureKind::TorsoGoalNotReached, f.what());
+  }
   log_.record("motion", time(), {{"motion", "move-torso"}, {"height", height}});
+  end_motion("move-torso");
 }
 
 void SimulatedRobot::look_at(const Vec3& point) {
   const JointPositions before = world_.robot_state().joints;
   const HeadAngles head = world_.point_head_at(point);
-  world_.step(duration(before, world_.robot_state().joints));
+  advance(duration(before, world_.robot_state().joints));
   log_.record("motion", time(),
               {{"motion", "look-at"},
                {"point", {point.x(), point.y(), point.z()}},
                {"within_limits", head.within_limits}});
+  end_motion("look-at");
 }
 
 void SimulatedRobot::move_base(const Pose& map_T_base) {
@@ -313,21 +550,46 @@ void SimulatedRobot::move_base(const Pose& map_T_base) {
     throw Failure(FailureKind::NavigationPoseUnreachable,
                   fmt::format("no floor under ({:.2f}, {:.2f}): the base cannot go there", target.x,
                               target.y));
-  world_.set_base(target);
-  const CollisionReport report = world_.check_collisions(CollisionMode::AvoidAll, Arm::Right);
-  for (const CollisionPair& p : report.pairs) {
-    if (p.a.find("base") != std::string::npos || p.a.find("torso") != std::string::npos) {
-      world_.set_robot_state(before);
-      throw Failure(FailureKind::NavigationPoseUnreachable,
-                    fmt::format("base at ({:.2f}, {:.2f}, {:.2f}) collides: {} vs {}", target.x,
-                                target.y, target.yaw, p.a, p.b));
-    }
+  // The goal must be free (else nothing moves); then straight there in small steps, each
+  // checked: the robot and what it holds touch nothing.
+  auto base_collision = [&](const BasePose& at) -> std::optional<CollisionPair> {
+    world_.set_base(at);
+    for (const CollisionPair& p :
+         world_.check_collisions(CollisionMode::AvoidAll, Arm::Right).pairs)
+      if (!world_.robot_model().find_link(p.b)) return p;  // self-collision is not the base's
+    return std::nullopt;
+  };
+  if (const auto hit = base_collision(target)) {
+    world_.set_base(before.base);
+    throw Failure(FailureKind::NavigationPoseUnreachable,
+                  fmt::format("base at ({:.2f}, {:.2f}, {:.2f}) collides: {} vs {}", target.x,
+                              target.y, target.yaw, hit->a, hit->b));
   }
-  const double t = std::hypot(target.x - before.base.x, target.y - before.base.y) / kBaseSpeed +
-                   std::abs(wrap_angle(target.yaw - before.base.yaw)) / kBaseTurnSpeed;
-  world_.step(t);
+  world_.set_base(before.base);
+  const double distance = std::hypot(target.x - before.base.x, target.y - before.base.y);
+  const double turn = wrap_angle(target.yaw - before.base.yaw);
+  const int steps =
+      std::max(1, static_cast<int>(std::ceil(std::max(distance / 0.02, std::abs(turn) / 0.05))));
+  for (int s = 1; s <= steps; ++s) {
+    const double f = double(s) / steps;
+    const BasePose at{before.base.x + f * (target.x - before.base.x),
+                      before.base.y + f * (target.y - before.base.y),
+                      wrap_angle(before.base.yaw + f * turn)};
+    const BasePose last = world_.robot_state().base;
+    if (const auto hit = base_collision(at)) {
+      world_.set_base(last);
+      end_motion("move-base");
+      throw Failure(FailureKind::NavigationPoseUnreachable,
+                    fmt::format("base on the way to ({:.2f}, {:.2f}, {:.2f}) collides at ({:.2f}, "
+                                "{:.2f}): {} vs {}",
+                                target.x, target.y, target.yaw, at.x, at.y, hit->a, hit->b));
+    }
+    advance(std::hypot(at.x - last.x, at.y - last.y) / kBaseSpeed +
+            std::abs(wrap_angle(at.yaw - last.yaw)) / kBaseTurnSpeed);
+  }
   log_.record("motion", time(),
               {{"motion", "move-base"}, {"x", target.x}, {"y", target.y}, {"yaw", target.yaw}});
+  end_motion("move-base");
 }
 
 std::vector<Detection> SimulatedRobot::detect(const PerceptionQuery& query) {
@@ -339,7 +601,8 @@ std::vector<Detection> SimulatedRobot::detect(const PerceptionQuery& query) {
 }
 
 void SimulatedRobot::wait(double seconds) {
-  world_.step(seconds);
+  advance(seconds);
+  end_motion("wait");
 }
 
 }  // namespace cutpour

@@ -242,13 +242,17 @@ void resolve_cutting(const Designator& d, const World& w, const Pose& base, Why&
               const Pose map_T_grasp = grasp_frame(tool, tm, base) * knife_T_tool;
               for (TrajectorySegment s : grasp_trajectory(map_T_grasp, tm.pregrasp, tm.lift, arm)) {
                 s.label = "tool-" + s.label;
+                s.object = tool.name;
                 a.segments.push_back(s);
               }
             }
             const Pose map_T_hold = hold_pose(fw, fsize, hold, holder);
-            a.segments.push_back(
-                {"pre-hold", holder, {with_z_offset(map_T_hold, kApproachHeight)}});
-            a.segments.push_back({"hold", holder, {map_T_hold}});
+            a.segments.push_back({"pre-hold",
+                                  holder,
+                                  {with_z_offset(map_T_hold, kApproachHeight)},
+                                  Phase::PreHold,
+                                  food.name});
+            a.segments.push_back({"hold", holder, {map_T_hold}, Phase::Hold, food.name});
             // The slices.
             SliceGeometry g;
             g.map_T_work = fw;
@@ -258,17 +262,30 @@ void resolve_cutting(const Designator& d, const World& w, const Pose& base, Why&
             g.lean = tm.edge->lean_deg * kPi / 180;
             g.above = cut.above;
             g.stop = cut.stop;
-            for (const TrajectorySegment& seg : slicing_trajectory(g, plan, arm))
+            for (TrajectorySegment seg : slicing_trajectory(g, plan, arm)) {
+              seg.object = food.name;
               a.segments.push_back(seg);
+            }
             // Letting go of the food, then putting the knife back where it lay (the order the
             // plan follows: the free arms can then cross).
-            a.segments.push_back({"release", holder, {with_z_offset(map_T_hold, kApproachHeight)}});
+            a.segments.push_back({"release",
+                                  holder,
+                                  {with_z_offset(map_T_hold, kApproachHeight)},
+                                  Phase::Release,
+                                  food.name});
             if (!held) {
               const Pose map_T_place = grasp_frame(tool, tm, base) * knife_T_tool;
-              a.segments.push_back({"tool-pre-place", arm, {with_z_offset(map_T_place, tm.lift)}});
-              a.segments.push_back({"tool-place", arm, {map_T_place}});
-              a.segments.push_back(
-                  {"tool-retreat", arm, {with_z_offset(map_T_place, tm.pregrasp)}});
+              a.segments.push_back({"tool-pre-place",
+                                    arm,
+                                    {with_z_offset(map_T_place, tm.lift)},
+                                    Phase::PrePlace,
+                                    tool.name});
+              a.segments.push_back({"tool-place", arm, {map_T_place}, Phase::Place, tool.name});
+              a.segments.push_back({"tool-retreat",
+                                    arm,
+                                    {with_z_offset(map_T_place, tm.pregrasp)},
+                                    Phase::Retreat,
+                                    tool.name});
             }
 
             a.explanations["object"] =
@@ -411,6 +428,7 @@ void resolve_pouring(const Designator& d, const World& w, const Pose& base, Why&
           if (!held) {
             for (TrajectorySegment s : grasp_trajectory(map_T_grasp, sm.pregrasp, sm.lift, arm)) {
               s.label = "source-" + s.label;
+              s.object = source.name;
               a.segments.push_back(s);
             }
           }
@@ -426,14 +444,20 @@ void resolve_pouring(const Designator& d, const World& w, const Pose& base, Why&
                                   : sw.linear().transpose() * map_T_grasp.linear();
           g.source_size = source.size;
           g.tilt_angle = a.tilt_angle_deg * kPi / 180;
-          for (const TrajectorySegment& s : pouring_trajectory(g, side, arm))
+          for (TrajectorySegment s : pouring_trajectory(g, side, arm)) {
+            s.object = target.name;
             a.segments.push_back(s);
+          }
           if (!held) {
-            a.segments.push_back({"source-pre-place", arm, {with_z_offset(map_T_grasp, sm.lift)}});
-            a.segments.push_back({"source-place", arm, {map_T_grasp}});
+            a.segments.push_back({"source-pre-place",
+                                  arm,
+                                  {with_z_offset(map_T_grasp, sm.lift)},
+                                  Phase::PrePlace,
+                                  source.name});
+            a.segments.push_back({"source-place", arm, {map_T_grasp}, Phase::Place, source.name});
             Pose retreat = map_T_grasp;
             retreat.translation() -= map_T_grasp.linear().col(0) * sm.pregrasp;
-            a.segments.push_back({"source-retreat", arm, {retreat}});
+            a.segments.push_back({"source-retreat", arm, {retreat}, Phase::Retreat, source.name});
           }
           a.explanations["object"] =
               fmt::format("{}: the nearest of {} matching {}", target.name,
@@ -505,6 +529,7 @@ void resolve_picking_up(const Designator& d, const World& w, const Pose& base, W
           a.map_T_base = base;
           a.segments = grasp_trajectory(grasp_frame(o, m, base) * grasp_pose(g, turned), m.pregrasp,
                                         m.lift, arm);
+          for (TrajectorySegment& s : a.segments) s.object = o.name;
           a.explanations["arm"] =
               d.has("arm") ? "given"
                            : fmt::format("{}: the hand on the object's side first", arm_name(arm));
@@ -572,9 +597,9 @@ void resolve_placing(const Designator& d, const World& w, const Pose& base, Why&
       const Manipulation& m = manipulation_of(w, o.type);
       Pose retreat = place;
       retreat.translation() -= place.linear().col(0) * m.pregrasp;
-      a.segments = {{"pre-place", arm, {with_z_offset(place, m.lift)}},
-                    {"place", arm, {place}},
-                    {"retreat", arm, {retreat}}};
+      a.segments = {{"pre-place", arm, {with_z_offset(place, m.lift)}, Phase::PrePlace, o.name},
+                    {"place", arm, {place}, Phase::Place, o.name},
+                    {"retreat", arm, {retreat}, Phase::Retreat, o.name}};
       a.gripper_opening = std::min(m.opening, kGripperMaxOpening);
       a.explanations["arm"] = fmt::format("{}: the hand holding {}", arm_name(arm), o.name);
       a.explanations["location"] = fmt::format("{} ({})", where, surface->name);
@@ -608,8 +633,9 @@ void resolve_holding(const Designator& d, const World& w, const Pose& base, Why&
       a.hold_opening = m.hold->press ? 0.0 : std::min(m.opening, kGripperMaxOpening);
       a.effort = m.effort;
       a.map_T_base = base;
-      a.segments = {{"pre-hold", arm, {with_z_offset(map_T_hold, kApproachHeight)}},
-                    {"hold", arm, {map_T_hold}}};
+      a.segments = {
+          {"pre-hold", arm, {with_z_offset(map_T_hold, kApproachHeight)}, Phase::PreHold, o.name},
+          {"hold", arm, {map_T_hold}, Phase::Hold, o.name}};
       a.explanations["arm"] =
           d.has("arm") ? "given" : fmt::format("{}: holds the end on its own side", arm_name(arm));
       out.push_back(std::move(a));
@@ -668,9 +694,9 @@ void resolve_other(const Designator& d, const World& w, const Pose& base,
     for (const char* key : {"left-poses", "right-poses"}) {
       const Value* poses = d.find(key);
       if (!poses) continue;
-      TrajectorySegment s{type, key[0] == 'l' ? Arm::Left : Arm::Right, {}};
+      TrajectorySegment s{type, key[0] == 'l' ? Arm::Left : Arm::Right, {}, Phase::Atomic, ""};
       for (const Value& p : poses->as_list()) s.poses.push_back(pose_of(p));
-      a.segments.push_back(s);
+      if (!s.poses.empty()) a.segments.push_back(s);  // an empty list: that arm stays
     }
     a.collision_mode = std::string(d.find_symbol("collision-mode").value_or("allow-all"));
     a.explanations["collision_mode"] =

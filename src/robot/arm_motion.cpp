@@ -17,7 +17,8 @@ Pose interpolate(const Pose& a, const Pose& b, double t) {
 
 ArmMotion plan_arm_motion(const BodyIk& ik, Arm arm, const JointPositions& start,
                           const std::vector<Pose>& root_T_tips, const ArmMotionOptions& options) {
-  if (!(options.max_step > 0) || !(options.max_step_angle > 0) || !(options.max_joint_jump > 0))
+  if (!(options.max_step > 0) || !(options.max_step_angle > 0) || !(options.max_joint_jump > 0) ||
+      !(options.max_joint_step > 0))
     throw InputError("arm motion: step sizes and the joint jump limit must be positive");
   const ArmIk& arm_ik = ik.arm(arm);
   ArmMotion motion;
@@ -33,8 +34,7 @@ ArmMotion plan_arm_motion(const BodyIk& ik, Arm arm, const JointPositions& start
             FailureKind::ManipulationPoseUnreachable,
             fmt::format("{} arm cannot reach waypoint 0 {}", arm_name(arm), to_string(to)));
       const double span = (*goal - current).cwiseAbs().maxCoeff();
-      const int steps =
-          std::max(1, static_cast<int>(std::ceil(span / (options.max_joint_jump / 2))));
+      const int steps = std::max(1, static_cast<int>(std::ceil(span / options.max_joint_step)));
       for (int s = 1; s <= steps; ++s)
         motion.path.push_back(current + (*goal - current) * (double(s) / steps));
       current = *goal;

@@ -22,6 +22,44 @@ Pose turned_about(const Pose& pose, const Vec3& point, const Vec3& axis, double 
 
 }  // namespace
 
+std::string_view phase_name(Phase phase) {
+  switch (phase) {
+    case Phase::PreGrasp:
+      return "pre-grasp";
+    case Phase::Grasp:
+      return "grasp";
+    case Phase::Lift:
+      return "lift";
+    case Phase::PreHold:
+      return "pre-hold";
+    case Phase::Hold:
+      return "hold";
+    case Phase::Release:
+      return "release";
+    case Phase::SliceUp:
+      return "slice-up";
+    case Phase::SliceDown:
+      return "slice-down";
+    case Phase::Approach:
+      return "approach";
+    case Phase::Tilt:
+      return "tilt";
+    case Phase::TiltBack:
+      return "tilt-back";
+    case Phase::Retract:
+      return "retract";
+    case Phase::PrePlace:
+      return "pre-place";
+    case Phase::Place:
+      return "place";
+    case Phase::Retreat:
+      return "retreat";
+    case Phase::Atomic:
+      return "atomic";
+  }
+  return "atomic";
+}
+
 bool is_elongated(const Vec3& size) {
   return size.x() > 1.3 * size.y();
 }
@@ -86,7 +124,8 @@ Pose edge_target(const SliceGeometry& g, double y, double z) {
 
 std::vector<TrajectorySegment> slicing_trajectory(const SliceGeometry& g, const CutPlan& plan,
                                                   Arm arm) {
-  TrajectorySegment up{"slice-up", arm, {}}, down{"slice-down", arm, {}};
+  TrajectorySegment up{"slice-up", arm, {}, Phase::SliceUp, ""},
+      down{"slice-down", arm, {}, Phase::SliceDown, ""};
   const Pose edge_T_gripper = g.gripper_T_edge.inverse();
   const double top = g.work_size.z() / 2, bottom = -g.work_size.z() / 2;
   for (double y : plan.planes_y) {
@@ -153,14 +192,15 @@ std::vector<TrajectorySegment> pouring_trajectory(const PourGeometry& g, PourSid
 
   // Tilt about the horizontal axis through the lip that turns the source's top toward `toward`.
   const Vec3 axis = Vec3::UnitZ().cross(toward).normalized();
-  TrajectorySegment tilt{"tilt", arm, {}}, back{"tilt-back", arm, {}};
+  TrajectorySegment tilt{"tilt", arm, {}, Phase::Tilt, ""},
+      back{"tilt-back", arm, {}, Phase::TiltBack, ""};
   const int steps = std::max(1, g.tilt_steps);
   for (int i = 1; i <= steps; ++i)
     tilt.poses.push_back(turned_about(approach, lip_target, axis, g.tilt_angle * i / steps));
   for (int i = steps - 1; i >= 0; --i)
     back.poses.push_back(turned_about(approach, lip_target, axis, g.tilt_angle * i / steps));
-  return {TrajectorySegment{"approach", arm, {above, approach}}, tilt, back,
-          TrajectorySegment{"retract", arm, {above}}};
+  return {TrajectorySegment{"approach", arm, {above, approach}, Phase::Approach, ""}, tilt, back,
+          TrajectorySegment{"retract", arm, {above}, Phase::Retract, ""}};
 }
 
 std::vector<TrajectorySegment> grasp_trajectory(const Pose& map_T_grasp, double pregrasp_distance,
@@ -169,8 +209,9 @@ std::vector<TrajectorySegment> grasp_trajectory(const Pose& map_T_grasp, double 
   pre.translation() -= map_T_grasp.linear().col(0) * pregrasp_distance;  // back along the approach
   Pose lift = map_T_grasp;
   lift.translation().z() += lift_height;
-  return {TrajectorySegment{"pre-grasp", arm, {pre}},
-          TrajectorySegment{"grasp", arm, {map_T_grasp}}, TrajectorySegment{"lift", arm, {lift}}};
+  return {TrajectorySegment{"pre-grasp", arm, {pre}, Phase::PreGrasp, ""},
+          TrajectorySegment{"grasp", arm, {map_T_grasp}, Phase::Grasp, ""},
+          TrajectorySegment{"lift", arm, {lift}, Phase::Lift, ""}};
 }
 
 Mat3 gripper_orientation(const Vec3& approach_x, const Vec3& up_z) {

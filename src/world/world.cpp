@@ -245,6 +245,28 @@ void World::Impl::update_robot() {
   wake_all();
 }
 
+void World::Impl::step_once() {
+  world.stepSimulation(kTimeStep, 0, kTimeStep);
+  time += kTimeStep;
+  const int n = dispatcher.getNumManifolds();
+  for (int i = 0; i < n; ++i) {
+    const btPersistentManifold* m = dispatcher.getManifoldByIndexInternal(i);
+    bool touching = false;
+    for (int k = 0; k < m->getNumContacts() && !touching; ++k)
+      touching = m->getContactPoint(k).getDistance() < 0;
+    if (!touching) continue;
+    const auto* a = static_cast<const Body*>(m->getBody0()->getUserPointer());
+    const auto* b = static_cast<const Body*>(m->getBody1()->getUserPointer());
+    auto robot_part = [](const Body* x) {
+      return x->kind == BodyKind::RobotLink || (x->kind == BodyKind::Object && x->attached);
+    };
+    auto free_object = [](const Body* x) { return x->kind == BodyKind::Object && !x->attached; };
+    if (robot_part(a) && free_object(b)) contacts.insert({a->name, b->name});
+    if (robot_part(b) && free_object(a)) contacts.insert({b->name, a->name});
+  }
+  if (observer) observer(*owner);
+}
+
 void World::Impl::wake_all() {
   for (ObjectEntry& e : objects)
     if (!e.attachment) e.body->body->activate(true);
@@ -257,7 +279,11 @@ ObjectState World::Impl::state_of(const ObjectEntry& e) const {
   s.pose = from_bt(e.body->body->getWorldTransform());
   s.size = e.size;
   s.shape = e.shape;
-  if (e.attachment) s.attached_to = e.attachment->link;
+  if (e.attachment) {
+    s.attached_to = e.attachment->link;
+    const int arm = arm_of_link[model.link_index(e.attachment->link)];
+    if (arm >= 0) s.held_by = static_cast<Arm>(arm);
+  }
   const AABB box = AABB::from_center_size(Vec3::Zero(), e.size).transformed(s.pose);
   const Vec3 c = box.center();
   double best = kSupportTolerance;
@@ -305,13 +331,20 @@ std::optional<double> World::Impl::contact_distance(btCollisionObject* a, btColl
 
 World::World(RobotModel robot, Knowledge knowledge, Kitchen kitchen)
     : impl_(std::make_unique<Impl>(std::move(robot), std::move(knowledge), std::move(kitchen))) {
+  impl_->owner = this;
   impl_->state = default_robot_state();
   impl_->update_robot();
 }
 
 World::~World() = default;
-World::World(World&&) noexcept = default;
-World& World::operator=(World&&) noexcept = default;
+World::World(World&& other) noexcept : impl_(std::move(other.impl_)) {
+  if (impl_) impl_->owner = this;
+}
+World& World::operator=(World&& other) noexcept {
+  impl_ = std::move(other.impl_);
+  if (impl_) impl_->owner = this;
+  return *this;
+}
 
 World World::from_scene(RobotModel robot, Knowledge knowledge, Kitchen kitchen,
                         const Scene& scene) {
@@ -514,10 +547,17 @@ void World::step(double dt) {
   m.carry += dt;
   const long n = static_cast<long>(std::floor(m.carry / kTimeStep + 1e-9));
   m.carry = std::max(0.0, m.carry - n * kTimeStep);
-  for (long i = 0; i < n; ++i) {
-    m.world.stepSimulation(kTimeStep, 0, kTimeStep);
-    m.time += kTimeStep;
-  }
+  for (long i = 0; i < n; ++i) m.step_once();
+}
+
+void World::set_step_observer(std::function<void(const World&)> observer) {
+  impl_->observer = std::move(observer);
+}
+
+std::vector<RobotContact> World::drain_contacts() {
+  std::vector<RobotContact> out(impl_->contacts.begin(), impl_->contacts.end());
+  impl_->contacts.clear();
+  return out;
 }
 
 double World::settle(double max_time) {
@@ -528,8 +568,7 @@ double World::settle(double max_time) {
   const int rest_steps_needed = static_cast<int>(std::lround(0.1 / kTimeStep));
   int rest_steps = 0;
   while (m.time - start < max_time - 1e-12 && rest_steps < rest_steps_needed) {
-    m.world.stepSimulation(kTimeStep, 0, kTimeStep);
-    m.time += kTimeStep;
+    m.step_once();
     const bool at_rest = std::all_of(m.objects.begin(), m.objects.end(), [](const ObjectEntry& e) {
       const btRigidBody& b = *e.body->body;
       return e.attachment || !b.isActive() ||
@@ -561,6 +600,7 @@ void World::attach(const std::string& object, const std::string& link) {
   b->setActivationState(DISABLE_DEACTIVATION);
   teleport(*b, pose);
   m.world.addRigidBody(b);
+  e.body->attached = true;
   e.attachment = Attachment{object, link, m.map_T_link[li].inverse() * pose};
 }
 
@@ -585,6 +625,7 @@ void World::detach(const std::string& object) {
   b->forceActivationState(ACTIVE_TAG);
   teleport(*b, from_bt(b->getWorldTransform()));
   m.world.addRigidBody(b);
+  e.body->attached = false;
   e.attachment.reset();
   m.wake_all();
 }

@@ -20,7 +20,13 @@ CollisionReport World::check_collisions(CollisionMode mode, Arm arm,
     const auto li = m.model.find_link(e.attachment->link);
     return li && m.arm_of_link[*li] == a;
   };
+  // may_touch is for the hands and what they hold; the arms touch nothing they may touch.
   auto test = [&](const Body& robot_part, const std::string& name, const Body& other) {
+    const bool hand_or_held = robot_part.kind == BodyKind::Object ||
+                              m.hand_link[0][robot_part.link] || m.hand_link[1][robot_part.link];
+    if (hand_or_held && std::find(options.may_touch.begin(), options.may_touch.end(), other.name) !=
+                            options.may_touch.end())
+      return;
     if (auto d = m.contact_distance(robot_part.body.get(), other.body.get(), options.margin))
       report.pairs.push_back({name, other.name, *d});
   };
@@ -46,7 +52,8 @@ CollisionReport World::check_collisions(CollisionMode mode, Arm arm,
     const int holder_arm = m.arm_of_link[holder];
     for (const auto& link : m.link_bodies) {
       const bool own_hand = holder_arm >= 0 && m.hand_link[holder_arm][link->link];
-      if (!own_hand && link->link != holder) test(*held.body, held.name, *link);
+      if (!own_hand && link->link != holder && !options.held_may_touch_robot)
+        test(*held.body, held.name, *link);
     }
   }
   std::stable_sort(

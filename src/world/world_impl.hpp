@@ -2,6 +2,7 @@
 // World internals shared by world.cpp, world_collision.cpp and world_perception.cpp.
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,7 @@ struct Body {
   std::string name;  ///< kitchen body, object or link name
   int link = -1;     ///< RobotLink: index into RobotModel::links()
   Pose link_T_shape = Pose::Identity();
+  bool attached = false;                                  ///< Object: held by the robot
   std::vector<std::unique_ptr<btCollisionShape>> shapes;  ///< the root shape first
   std::unique_ptr<btRigidBody> body;
 };
@@ -65,6 +67,10 @@ struct World::Impl {
   std::vector<bool> hand_link[2];  ///< per Arm: link index -> is in that arm's hand
   std::vector<int> arm_of_link;    ///< link index -> 0 left, 1 right, -1 neither
 
+  std::set<RobotContact> contacts;  ///< journal of drain_contacts()
+  std::function<void(const World&)> observer;
+  const World* owner = nullptr;
+
   RobotState state;
   std::vector<Pose> map_T_link;
   double time = 0.0, carry = 0.0;
@@ -74,6 +80,8 @@ struct World::Impl {
   /// Moves robot bodies and attached objects to `state` (teleport: no velocity imparted).
   void update_robot();
   void wake_all();
+  /// One physics step; robot contacts go to the journal.
+  void step_once();
   ObjectState state_of(const ObjectEntry& e) const;
   /// Signed distance of the closest contact between two bodies, if within `margin`.
   std::optional<double> contact_distance(btCollisionObject* a, btCollisionObject* b, double margin);

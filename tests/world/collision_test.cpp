@@ -6,6 +6,12 @@
 namespace cutpour {
 namespace {
 
+CollisionOptions with_margin(double margin) {
+  CollisionOptions o;
+  o.margin = margin;
+  return o;
+}
+
 /// A world with a 3 cm cube between the right gripper's fingers (not stepped: it floats).
 World cube_in_right_hand() {
   World w(test::pr2(), test::objects(), test::kitchen());
@@ -72,8 +78,10 @@ TEST(Collision, MarginCountsNearMisses) {
   // base_link front face at x = base + 0.334; the counter starts at 1.28: 5 mm gap.
   w.set_base({1.28 - 0.334 - 0.005, 0.6, 0.0});
   EXPECT_FALSE(w.check_collisions(CollisionMode::AvoidAll, Arm::Right).colliding());
-  EXPECT_TRUE(w.check_collisions(CollisionMode::AvoidAll, Arm::Right, {0.01}).colliding());
-  EXPECT_THROW(w.check_collisions(CollisionMode::AvoidAll, Arm::Right, {-1.0}), InputError);
+  EXPECT_TRUE(
+      w.check_collisions(CollisionMode::AvoidAll, Arm::Right, with_margin(0.01)).colliding());
+  EXPECT_THROW(w.check_collisions(CollisionMode::AvoidAll, Arm::Right, with_margin(-1.0)),
+               InputError);
 }
 
 TEST(Collision, ModeNames) {

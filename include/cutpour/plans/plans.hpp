@@ -11,6 +11,7 @@
 
 #include "cutpour/designators/designator.hpp"
 #include "cutpour/plans/simulated_robot.hpp"
+#include "cutpour/plans/verdict.hpp"
 #include "cutpour/reasoning/reasoning.hpp"
 #include "cutpour/report/episode_log.hpp"
 
@@ -20,10 +21,12 @@ struct PerformOptions {
   int max_alternatives = 6;  ///< alternatives tried before giving up
   int detect_attempts = 5;   ///< as the thesis' demo
   bool choose_base = true;   ///< navigate to a base pose from which the poses are reachable
-  std::uint64_t seed = 0;    ///< recorded in the log; nothing is random yet
+  double settle_time = 1.0;  ///< s the world settles after the last motion, before the verdict
+  VerdictRules rules;
+  std::uint64_t seed = 0;  ///< recorded in the log; nothing is random yet
 };
 
-/// What happened, judged from the world.
+/// What happened, judged from the world after the episode has ended and settled.
 struct Outcome {
   bool success = false;
   std::string failure;                   ///< failure name, "" on success
@@ -33,7 +36,10 @@ struct Outcome {
   int retries = 0;  ///< recoveries: further alternatives, repeated detections
   nlohmann::json checks = nlohmann::json::object();  ///< the world-derived success checks
   double sim_time = 0;                               ///< simulated seconds from start to end
-  /// {"action", "object", "tool", "arm", "side", "success", "failure", "slices_planned", ...}
+  std::vector<ObjectState> world_start, world_end;   ///< every object before and after
+  std::vector<Violation> violations;                 ///< whole-world rules the end breaks
+  /// {"action", "object", "tool", "arm", "side", "success", "failure", "slices_planned", ...,
+  /// "violations": [...], "world": {"start": [...], "end": [...]}} (docs/formats.md)
   nlohmann::json to_json() const;
 };
 

@@ -16,6 +16,10 @@ struct ArmMoveRequest {
   std::string label;  ///< e.g. "slice-down", for the log
   CollisionMode collision = CollisionMode::AvoidAll;
   bool straight = true;  ///< straight line from where the tool is now
+  /// Objects or kitchen bodies the arm and what it holds may touch in this motion (the object
+  /// grasped, the surface a held object is set down on); everything else is avoided as `collision`
+  /// says.
+  std::vector<std::string> may_touch;
 };
 
 class RobotInterface {
@@ -26,7 +30,14 @@ class RobotInterface {
   /// (a collision the mode does not allow; the arm stops before it).
   virtual void move_arm(Arm arm, const std::vector<Pose>& map_T_tools,
                         const ArmMoveRequest& request) = 0;
-  /// Moves one arm, or both, to the parking posture (joint space).
+  /// Moves both arms together, pose by pose: the k-th poses of the two lists are reached at the
+  /// same time (an arm whose list is shorter stays at its last pose). Straight legs only.
+  /// @throws Failure as move_arm.
+  virtual void move_arms(const std::vector<Pose>& left, const std::vector<Pose>& right,
+                         const ArmMoveRequest& request) = 0;
+  /// Moves one arm, or both, to the parking posture without touching anything (first up
+  /// from where the hand is, when the direct way collides). @throws Failure
+  /// manipulation-low-level-failure when every route collides.
   virtual void park_arms(std::optional<Arm> only = std::nullopt) = 0;
   /// Opens the gripper to `opening` (m); what it held is let go.
   virtual void open_gripper(Arm arm, double opening) = 0;

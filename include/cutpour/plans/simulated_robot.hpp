@@ -4,6 +4,14 @@
 /// is between their fingers (attachments), torso, head, base and perception. Simulated time
 /// advances by how long each motion takes at the joints' velocity limits, and the physics
 /// steps along with it.
+///
+/// It also records the episode for replay and for the verdict (docs/formats.md, "Episode
+/// logs"): a `bodies` record naming the joints and objects, a `sample` of the robot's base and
+/// joints and every object's pose at a fixed rate of simulated time and at the end of every
+/// motion, and a `contact` record for every robot part that touched a free object during a
+/// motion. Per object it remembers the first motion that disturbed it.
+#include <map>
+
 #include "cutpour/plans/robot_interface.hpp"
 #include "cutpour/report/episode_log.hpp"
 #include "cutpour/robot/arm_motion.hpp"
@@ -15,12 +23,24 @@ namespace cutpour {
 /// its samples anyway, so that what a plan does never depends on how busy the machine is.
 ArmMotionOptions plan_motion_options();
 
+struct RecordingOptions {
+  double sample_rate_hz = 30.0;    ///< replay samples per simulated second; 0: motion ends only
+  double disturb_distance = 0.01;  ///< m an object moves before its disturbance is attributed
+  double disturb_angle_deg = 5.0;  ///< or degrees it turns
+};
+
 class SimulatedRobot : public RobotInterface {
  public:
-  SimulatedRobot(World& world, EpisodeLog& log);
+  /// @throws InputError for a negative or non-finite sample rate.
+  SimulatedRobot(World& world, EpisodeLog& log, const RecordingOptions& recording = {});
+  ~SimulatedRobot() override;
+  SimulatedRobot(const SimulatedRobot&) = delete;
+  SimulatedRobot& operator=(const SimulatedRobot&) = delete;
 
   void move_arm(Arm arm, const std::vector<Pose>& map_T_tools,
                 const ArmMoveRequest& request) override;
+  void move_arms(const std::vector<Pose>& left, const std::vector<Pose>& right,
+                 const ArmMoveRequest& request) override;
   void park_arms(std::optional<Arm> only = std::nullopt) override;
   void open_gripper(Arm arm, double opening) override;
   std::string close_gripper(Arm arm, double effort) override;
@@ -31,33 +51,64 @@ class SimulatedRobot : public RobotInterface {
   void wait(double seconds) override;
   double time() const override { return world_.sim_time(); }
 
+  /// Starts an episode: writes the bodies record and a sample, and measures disturbances
+  /// against where the objects are now.
+  void begin_episode();
+  /// Object -> "during <motion>, touched by <parts>": the first motion after which the object
+  /// had moved or turned more than the recording thresholds from where the episode started.
+  const std::map<std::string, std::string>& disturbances() const { return disturbed_; }
+
   const BodyIk& ik() const { return ik_; }
   Pose base() const;
   World& world() { return world_; }
   /// The deepest collision of the moving arm (its links and what its hand holds) that `mode`
   /// does not allow, if any, in the world's current state.
-  std::optional<CollisionPair> collision(Arm arm, CollisionMode mode) const;
+  std::optional<CollisionPair> collision(Arm arm, CollisionMode mode,
+                                         const CollisionOptions& options = {}) const;
   /// An IK acceptance test: the whole-robot positions leave the arm free of collisions that
   /// `mode` forbids (tried in the world, which is put back). Empty for allow-all.
-  std::function<bool(const JointPositions&)> collision_free(Arm arm, CollisionMode mode);
+  std::function<bool(const JointPositions&)> collision_free(Arm arm, CollisionMode mode,
+                                                            const CollisionOptions& options = {});
 
  private:
-  /// Sets each position in turn, checking collisions (mode, arm) and stepping the physics by
+  /// Sets each position in turn, checking collisions of `arms` and stepping the physics by
   /// the time the step takes. @throws Failure manipulation-low-level-failure on a collision.
-  void follow(const std::vector<JointPositions>& path, Arm arm, CollisionMode mode,
-              const std::string& label);
+  void follow(const std::vector<JointPositions>& path, const std::vector<Arm>& arms,
+              CollisionMode mode, const std::string& label, const CollisionOptions& options = {});
   /// The first collision along a path, trying it without moving anything for good.
   std::optional<CollisionPair> first_collision(const std::vector<JointPositions>& path, Arm arm,
-                                               CollisionMode mode);
+                                               CollisionMode mode,
+                                               const CollisionOptions& options = {});
   /// Joint positions for a move (free moves try routes until one is collision-free).
   std::vector<JointPositions> plan_route(Arm arm, const std::vector<Pose>& root_T_tips,
-                                         const ArmMoveRequest& request, size_t* legs);
+                                         const ArmMoveRequest& request);
+  /// A joint-space path of one arm from where it is to one of `goals` (whole-robot positions
+  /// of which only the arm's joints count) that touches nothing `mode` and `options` forbid:
+  /// the straight line when it is free, else OMPL's RRTConnect, shortened (docs/planning.md).
+  /// @throws Failure manipulation-low-level-failure naming why there is none.
+  std::vector<JointPositions> joint_path(Arm arm, const std::vector<JointPositions>& goals,
+                                         CollisionMode mode, const CollisionOptions& options,
+                                         const std::string& label);
+  /// The collision-free route of one arm to its park posture (what the hand holds may brush
+  /// the robot). @throws Failure manipulation-low-level-failure.
+  std::vector<JointPositions> park_route(Arm arm, const JointPositions& park);
   /// Seconds a change of joint positions takes at the velocity limits.
   double duration(const JointPositions& from, const JointPositions& to) const;
+  /// Physics steps for `seconds` (samples are taken by the step observer).
+  void advance(double seconds);
+  /// The end of a motion: a sample, its contacts and the disturbances it caused.
+  void end_motion(const std::string& label);
+  void record_bodies();
+  void record_sample();
 
   World& world_;
   EpisodeLog& log_;
   BodyIk ik_;
+  RecordingOptions recording_;
+  double next_sample_ = 0, last_sample_ = -1;
+  std::vector<std::string> recorded_objects_;  ///< the objects of the last bodies record
+  std::map<std::string, Pose> episode_start_;
+  std::map<std::string, std::string> disturbed_;
 };
 
 }  // namespace cutpour

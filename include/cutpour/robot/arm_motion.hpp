@@ -14,10 +14,11 @@ struct ArmMotionOptions {
   /// The leg from the start to the first pose: a straight line (true) or a joint-space move
   /// to the IK solution nearest the start (false), for free-space moves from any posture.
   bool first_leg_straight = true;
-  double max_step = 0.02;       ///< largest Cartesian step between IK solves (m)
-  double max_step_angle = 0.1;  ///< largest rotation step (rad)
-  double max_joint_jump = 0.5;  ///< largest change of any arm joint between two steps (rad)
-  BodyIkOptions ik;             ///< per step; ik.use_torso lets the motion move the torso
+  double max_step = 0.02;        ///< largest Cartesian step between IK solves (m)
+  double max_step_angle = 0.1;   ///< largest rotation step (rad)
+  double max_joint_jump = 0.5;   ///< largest change of any arm joint between two steps (rad)
+  double max_joint_step = 0.05;  ///< joint-space legs: largest change of any joint per step (rad)
+  BodyIkOptions ik;              ///< per step; ik.use_torso lets the motion move the torso
 };
 
 struct ArmMotion {

@@ -17,11 +17,36 @@
 
 namespace cutpour {
 
+/// What a segment's motion does. The plans make each phase's motion the same way and give it
+/// the same collision rule, whether it is projected or executed (docs/plans.md).
+enum class Phase {
+  PreGrasp,
+  Grasp,
+  Lift,  ///< taking an object up
+  PreHold,
+  Hold,
+  Release,  ///< holding food still for the knife, and letting go
+  SliceUp,
+  SliceDown,  ///< the knife over a cut plane, and down through it
+  Approach,
+  Tilt,
+  TiltBack,
+  Retract,  ///< pouring
+  PrePlace,
+  Place,
+  Retreat,  ///< putting an object down
+  Atomic    ///< an atomic action's poses, in the designator's collision mode
+};
+/// "pre-grasp", "slice-down", ...
+std::string_view phase_name(Phase phase);
+
 /// One labelled list of tool-frame poses in map for one arm, e.g. "slice-down".
 struct TrajectorySegment {
-  std::string label;
+  std::string label;  ///< the phase's name, perhaps with the role of the object ("tool-grasp")
   Arm arm = Arm::Right;
   std::vector<Pose> poses;
+  Phase phase = Phase::Atomic;
+  std::string object;  ///< the object the phase acts on (grasped, held, cut, poured into)
 };
 
 /// True when the object's footprint is markedly longer along its x than its y (1.3 times).

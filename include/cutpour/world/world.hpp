@@ -5,6 +5,8 @@
 ///
 /// A World is an independent value: no global state, so separate worlds can run in separate
 /// threads. One World is not thread-safe. It is movable, not copyable.
+#include <compare>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -31,8 +33,15 @@ struct ObjectState {
   Pose pose = Pose::Identity();  ///< map_T_object
   Vec3 size = Vec3::Zero();      ///< metres, in the object frame
   ShapeKind shape = ShapeKind::Box;
-  std::string supported_by;  ///< kitchen body or object it rests on, "" if none
-  std::string attached_to;   ///< robot link holding it, "" if none
+  std::string supported_by;    ///< kitchen body or object it rests on, "" if none
+  std::string attached_to;     ///< robot link holding it, "" if none
+  std::optional<Arm> held_by;  ///< the arm whose link holds it
+};
+
+/// A robot part (a link, or an object the robot holds) touching a free object.
+struct RobotContact {
+  std::string part, object;
+  auto operator<=>(const RobotContact&) const = default;
 };
 
 struct RobotState {
@@ -67,6 +76,11 @@ struct CollisionReport {
 struct CollisionOptions {
   /// Bodies closer than this count as colliding (metres).
   double margin = 0.002;
+  /// Objects the robot holds may touch the robot's own links (an arm tucked away with them).
+  bool held_may_touch_robot = false;
+  /// Bodies (objects or kitchen bodies) that the hands and what they hold may touch: the object
+  /// a hand grasps, the surface a held object is set down on. The arms touch none of them.
+  std::vector<std::string> may_touch;
 };
 
 struct Attachment {
@@ -165,6 +179,11 @@ class World {
   /// `max_time` has passed. Returns the simulated time it took.
   double settle(double max_time = 3.0);
   double sim_time() const;
+  /// Every pair of a robot part and a free object that touched during a physics step since
+  /// the last call, sorted; the journal is emptied.
+  std::vector<RobotContact> drain_contacts();
+  /// Called after every internal physics step (e.g. to record replay samples); empty to stop.
+  void set_step_observer(std::function<void(const World&)> observer);
 
   // Collisions -----------------------------------------------------------------------------
   /// Contacts of the robot (and what it holds) with objects, the kitchen and the other arm,

@@ -1,0 +1,38 @@
+#include "cutpour/world/world_entries.hpp"
+
+#include <cmath>
+
+namespace cutpour {
+namespace {
+
+double rounded(double v) {
+  const double r = std::round(v * 1e6) / 1e6;
+  return r == 0 ? 0.0 : r;  // no "-0.0"
+}
+
+nlohmann::json numbers(std::initializer_list<double> values) {
+  nlohmann::json out = nlohmann::json::array();
+  for (double v : values) out.push_back(rounded(v));
+  return out;
+}
+
+}  // namespace
+
+nlohmann::json world_entry(const ObjectState& o) {
+  const auto p = to_array(o.pose);
+  return {{"name", o.name},
+          {"type", o.type},
+          {"position", numbers({p[0], p[1], p[2]})},
+          {"orientation", numbers({p[3], p[4], p[5], p[6]})},
+          {"size", numbers({o.size.x(), o.size.y(), o.size.z()})},
+          {"supported_by", o.supported_by},
+          {"held_by", o.held_by ? std::string(arm_name(*o.held_by)) : ""}};
+}
+
+nlohmann::json world_entries(const std::vector<ObjectState>& objects) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const ObjectState& o : objects) out.push_back(world_entry(o));
+  return out;
+}
+
+}  // namespace cutpour
