@@ -28,8 +28,26 @@ if(CUTPOUR_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# The library: every module's sources (src/<module>/*.cpp).
+# Rendering (docs/render.md): its own library so that it builds and tests apart from the rest.
+# Offscreen OpenGL through OSMesa (llvmpipe), PNG through libpng, .glb through Debian's
+# tinygltf library; it needs nothing of cutpour but the geometry and error headers.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(PNG REQUIRED)
+find_package(TinyGLTF REQUIRED)
+file(GLOB CUTPOUR_RENDER_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/render/*.cpp)
+add_library(cutpour_render STATIC ${CUTPOUR_RENDER_SOURCES})
+target_include_directories(cutpour_render PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+target_include_directories(cutpour_render SYSTEM PRIVATE /usr/include/stb)
+target_compile_options(cutpour_render PRIVATE ${CUTPOUR_WARNINGS})
+target_link_libraries(cutpour_render PUBLIC Eigen3::Eigen fmt::fmt
+  PRIVATE PkgConfig::OSMESA PNG::PNG TinyGLTF::TinyGLTF)
+set_target_properties(cutpour_render PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# The library: every module's sources (src/<module>/*.cpp) but rendering's.
 file(GLOB_RECURSE CUTPOUR_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
+list(FILTER CUTPOUR_SOURCES EXCLUDE REGEX "/src/render/")
 add_library(cutpour_lib STATIC ${CUTPOUR_SOURCES})
 add_library(cutpour::cutpour ALIAS cutpour_lib)
 target_include_directories(cutpour_lib PUBLIC
@@ -38,7 +56,7 @@ target_include_directories(cutpour_lib SYSTEM PUBLIC ${urdfdom_INCLUDE_DIRS} /us
 target_compile_definitions(cutpour_lib PUBLIC BT_USE_DOUBLE_PRECISION
   CUTPOUR_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 target_compile_options(cutpour_lib PRIVATE ${CUTPOUR_WARNINGS})
-target_link_libraries(cutpour_lib PUBLIC Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json
+target_link_libraries(cutpour_lib PUBLIC cutpour_render Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json
   yaml-cpp ${urdfdom_LIBRARIES}
   LinearMath-float64 BulletCollision-float64 BulletDynamics-float64)
 set_target_properties(cutpour_lib PROPERTIES OUTPUT_NAME cutpour POSITION_INDEPENDENT_CODE ON)
@@ -56,7 +74,7 @@ add_executable(cutpour ${CUTPOUR_APP_SOURCES})
 target_compile_options(cutpour PRIVATE ${CUTPOUR_WARNINGS})
 target_link_libraries(cutpour PRIVATE cutpour_lib cutpour_bench CLI11::CLI11)
 
-install(TARGETS cutpour cutpour_lib EXPORT cutpourTargets)
+install(TARGETS cutpour cutpour_lib cutpour_render EXPORT cutpourTargets)
 install(DIRECTORY include/ DESTINATION include)
 install(DIRECTORY data/ DESTINATION share/cutpour/data)
 install(EXPORT cutpourTargets NAMESPACE cutpour:: DESTINATION lib/cmake/cutpour)
@@ -65,6 +83,7 @@ if(CUTPOUR_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   file(GLOB_RECURSE CUTPOUR_TEST_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/*_test.cpp)
+  list(FILTER CUTPOUR_TEST_SOURCES EXCLUDE REGEX "/tests/render/")
   add_executable(cutpour_tests ${CUTPOUR_TEST_SOURCES})
   target_include_directories(cutpour_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_options(cutpour_tests PRIVATE ${CUTPOUR_WARNINGS})
@@ -74,6 +93,14 @@ if(CUTPOUR_BUILD_TESTS)
   add_dependencies(cutpour_tests cutpour)
   include(GoogleTest)
   gtest_discover_tests(cutpour_tests DISCOVERY_TIMEOUT 60)
+
+  # Rendering's tests link only the rendering library (and tinygltf, to read .glb files back).
+  file(GLOB CUTPOUR_RENDER_TEST_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/render/*_test.cpp)
+  add_executable(cutpour_render_tests ${CUTPOUR_RENDER_TEST_SOURCES})
+  target_compile_options(cutpour_render_tests PRIVATE ${CUTPOUR_WARNINGS})
+  target_link_libraries(cutpour_render_tests PRIVATE cutpour_render TinyGLTF::TinyGLTF
+    GTest::gtest GTest::gtest_main)
+  gtest_discover_tests(cutpour_render_tests DISCOVERY_TIMEOUT 60)
 endif()
 
 # libFuzzer targets (fuzz/*_fuzz.cpp); configure with CXX=clang++-14.

@@ -1,0 +1,28 @@
+#pragma once
+/// Triangle meshes of the primitive shapes, shared by the renderer and the glTF exporter.
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "cutpour/render/scene.hpp"
+
+namespace cutpour {
+
+/// An indexed triangle mesh in the shape's frame: counter-clockwise triangles seen from
+/// outside, one normal per vertex (flat faces have their own vertices).
+struct Mesh {
+  std::vector<Eigen::Vector3f> positions;
+  std::vector<Eigen::Vector3f> normals;
+  std::vector<std::uint32_t> indices;  ///< three per triangle
+};
+
+/// The mesh of `shape` with `size` (see Shape; `wall` for containers). `segments` is the
+/// number of sides of a cylinder and of a sphere's circles of latitude (at least 3).
+Mesh make_mesh(Shape shape, const Vec3& size, double wall = 0.005, int segments = 24);
+/// make_mesh for a drawable.
+Mesh make_mesh(const Drawable& d, int segments = 24);
+/// The low-polygon sphere drawn for each particle (8 segments, 6 rings: 80 triangles).
+Mesh particle_mesh(double radius);
+
+}  // namespace cutpour
