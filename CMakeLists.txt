@@ -45,6 +45,10 @@ target_link_libraries(cutpour_render PUBLIC Eigen3::Eigen fmt::fmt
   PRIVATE PkgConfig::OSMESA PNG::PNG TinyGLTF::TinyGLTF)
 set_target_properties(cutpour_render PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
+add_executable(cutpour_render_bench ${PROJECT_SOURCE_DIR}/bench/render/render_bench.cpp)
+target_compile_options(cutpour_render_bench PRIVATE ${CUTPOUR_WARNINGS})
+target_link_libraries(cutpour_render_bench PRIVATE cutpour_render)
+
 # The library: every module's sources (src/<module>/*.cpp) but rendering's.
 file(GLOB_RECURSE CUTPOUR_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
 list(FILTER CUTPOUR_SOURCES EXCLUDE REGEX "/src/render/")
