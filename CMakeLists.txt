@@ -104,7 +104,7 @@ if(CUTPOUR_BUILD_TESTS)
   target_compile_options(cutpour_render_tests PRIVATE ${CUTPOUR_WARNINGS})
   target_link_libraries(cutpour_render_tests PRIVATE cutpour_render TinyGLTF::TinyGLTF
     GTest::gtest GTest::gtest_main)
-  gtest_discover_tests(cutpour_render_tests DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(cutpour_render_tests TEST_PREFIX "render." DISCOVERY_TIMEOUT 60)
 endif()
 
 # libFuzzer targets (fuzz/*_fuzz.cpp); configure with CXX=clang++-14.

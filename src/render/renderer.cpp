@@ -233,6 +233,7 @@ struct Renderer::Impl {
   GLuint target_fbo = 0, target_colour = 0, target_depth = 0;  // the colour pass's target
   GLuint resolve_fbo = 0, resolve_colour = 0;                  // single-sampled, for reading
   int target_w = 0, target_h = 0, target_samples = 0;
+  std::vector<std::uint8_t> pixels;  // read-back buffer (RGBA), reused across frames
 
   Impl();
   ~Impl() {
@@ -329,8 +330,8 @@ void Renderer::Impl::ensure_shadow_map(int size) {
   }
   glGenTextures(1, &shadow_texture);
   glBindTexture(GL_TEXTURE_2D, shadow_texture);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, size, size, 0, GL_DEPTH_COMPONENT,
-               GL_UNSIGNED_INT, nullptr);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT16, size, size, 0, GL_DEPTH_COMPONENT,
+               GL_UNSIGNED_SHORT, nullptr);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_BORDER);
@@ -483,6 +484,7 @@ void for_programs(std::initializer_list<GLuint> programs, const char* name, F se
 }  // namespace
 
 Image Renderer::render(const DrawList& list, const Camera& camera, const RenderOptions& o) {
+  CUTPOUR_ASSERT(impl_);  // not a moved-from Renderer
   cutpour::validate(list);
   validate(camera, o);
   Impl& r = *impl_;
@@ -494,7 +496,8 @@ Image Renderer::render(const DrawList& list, const Camera& camera, const RenderO
   glFrontFace(GL_CCW);
   glCullFace(GL_BACK);
 
-  // Shadow pass: depth as the light sees the region.
+  // Shadow pass: depth as the light sees the region (16 bits: the scene's depth in light
+  // space is a few metres, a unit is a fraction of a millimetre).
   const Eigen::AlignedBox3d scene = bounds(list);
   const bool shadows = o.shadows && !scene.isEmpty();
   Mat4f light = Mat4f::Identity();
@@ -572,7 +575,8 @@ Image Renderer::render(const DrawList& list, const Camera& camera, const RenderO
   }
   glBindFramebuffer(GL_READ_FRAMEBUFFER, read);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  std::vector<std::uint8_t> rgba(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4);
+  std::vector<std::uint8_t>& rgba = r.pixels;
+  rgba.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4);
   glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
   if (GLenum e = glGetError(); e != GL_NO_ERROR)
     throw std::runtime_error(fmt::format("render: GL error 0x{:x}", e));
