@@ -22,7 +22,7 @@ struct Mesh {
 Mesh make_mesh(Shape shape, const Vec3& size, double wall = 0.005, int segments = 24);
 /// make_mesh for a drawable.
 Mesh make_mesh(const Drawable& d, int segments = 24);
-/// The low-polygon sphere drawn for each particle (8 segments, 6 rings: 80 triangles).
+/// The low-polygon sphere of a particle in a .glb (8 segments, 6 rings: 80 triangles).
 Mesh particle_mesh(double radius);
 
 }  // namespace cutpour

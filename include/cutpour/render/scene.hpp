@@ -32,7 +32,9 @@ struct Drawable {
   double wall = 0.005;  ///< wall thickness of a Container
 };
 
-/// Many spheres of one radius and colour, e.g. liquid particles (drawn instanced).
+/// Many spheres of one radius and colour, e.g. liquid particles. The renderer draws each as a
+/// sphere impostor (one point sprite with a sphere's normal and depth), the glTF exporter as a
+/// node with particle_mesh.
 struct ParticleSet {
   std::string name = "particles";
   double radius = 0.005;
