@@ -44,9 +44,30 @@ target_compile_options(cutpour_planning PRIVATE ${CUTPOUR_WARNINGS})
 target_link_libraries(cutpour_planning PUBLIC Eigen3::Eigen fmt::fmt PRIVATE ${CUTPOUR_OMPL_LIBRARY})
 set_target_properties(cutpour_planning PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-# The library: every module's sources (src/<module>/*.cpp) but planning's.
+# Rendering (docs/render.md): its own library so that it builds and tests apart from the rest.
+# Offscreen OpenGL through OSMesa (llvmpipe), PNG through libpng, .glb through Debian's
+# tinygltf library; it needs nothing of cutpour but the geometry and error headers.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(PNG REQUIRED)
+find_package(TinyGLTF REQUIRED)
+file(GLOB CUTPOUR_RENDER_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/render/*.cpp)
+add_library(cutpour_render STATIC ${CUTPOUR_RENDER_SOURCES})
+target_include_directories(cutpour_render PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+target_include_directories(cutpour_render SYSTEM PRIVATE /usr/include/stb)
+target_compile_options(cutpour_render PRIVATE ${CUTPOUR_WARNINGS})
+target_link_libraries(cutpour_render PUBLIC Eigen3::Eigen fmt::fmt
+  PRIVATE PkgConfig::OSMESA PNG::PNG TinyGLTF::TinyGLTF)
+set_target_properties(cutpour_render PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+add_executable(cutpour_render_bench ${PROJECT_SOURCE_DIR}/bench/render/render_bench.cpp)
+target_compile_options(cutpour_render_bench PRIVATE ${CUTPOUR_WARNINGS})
+target_link_libraries(cutpour_render_bench PRIVATE cutpour_render)
+
+# The library: every module's sources (src/<module>/*.cpp) but planning's and rendering's.
 file(GLOB_RECURSE CUTPOUR_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
-list(FILTER CUTPOUR_SOURCES EXCLUDE REGEX "/src/planning/")
+list(FILTER CUTPOUR_SOURCES EXCLUDE REGEX "/src/(planning|render)/")
 add_library(cutpour_lib STATIC ${CUTPOUR_SOURCES})
 add_library(cutpour::cutpour ALIAS cutpour_lib)
 target_include_directories(cutpour_lib PUBLIC
@@ -55,8 +76,8 @@ target_include_directories(cutpour_lib SYSTEM PUBLIC ${urdfdom_INCLUDE_DIRS} /us
 target_compile_definitions(cutpour_lib PUBLIC BT_USE_DOUBLE_PRECISION
   CUTPOUR_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 target_compile_options(cutpour_lib PRIVATE ${CUTPOUR_WARNINGS})
-target_link_libraries(cutpour_lib PUBLIC Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json
-  yaml-cpp ${urdfdom_LIBRARIES} cutpour_planning
+target_link_libraries(cutpour_lib PUBLIC cutpour_render cutpour_planning Eigen3::Eigen fmt::fmt
+  nlohmann_json::nlohmann_json yaml-cpp ${urdfdom_LIBRARIES}
   LinearMath-float64 BulletCollision-float64 BulletDynamics-float64)
 set_target_properties(cutpour_lib PROPERTIES OUTPUT_NAME cutpour POSITION_INDEPENDENT_CODE ON)
 
@@ -79,7 +100,7 @@ target_include_directories(cutpour_planning_bench PRIVATE ${PROJECT_SOURCE_DIR}/
 target_compile_options(cutpour_planning_bench PRIVATE ${CUTPOUR_WARNINGS})
 target_link_libraries(cutpour_planning_bench PRIVATE cutpour_planning)
 
-install(TARGETS cutpour cutpour_lib cutpour_planning EXPORT cutpourTargets)
+install(TARGETS cutpour cutpour_lib cutpour_planning cutpour_render EXPORT cutpourTargets)
 install(DIRECTORY include/ DESTINATION include)
 install(DIRECTORY data/ DESTINATION share/cutpour/data)
 install(EXPORT cutpourTargets NAMESPACE cutpour:: DESTINATION lib/cmake/cutpour)
@@ -89,6 +110,7 @@ if(CUTPOUR_BUILD_TESTS)
   find_package(GTest REQUIRED)
   file(GLOB_RECURSE CUTPOUR_TEST_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/*_test.cpp)
   list(FILTER CUTPOUR_TEST_SOURCES EXCLUDE REGEX "/tests/planning/")
+  list(FILTER CUTPOUR_TEST_SOURCES EXCLUDE REGEX "/tests/render/")
   add_executable(cutpour_tests ${CUTPOUR_TEST_SOURCES})
   target_include_directories(cutpour_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_options(cutpour_tests PRIVATE ${CUTPOUR_WARNINGS})
@@ -108,6 +130,13 @@ if(CUTPOUR_BUILD_TESTS)
   target_link_libraries(cutpour_planning_tests PRIVATE cutpour_planning GTest::gtest
     GTest::gtest_main)
   gtest_discover_tests(cutpour_planning_tests DISCOVERY_TIMEOUT 60)
+  # Rendering's tests link only the rendering library (and tinygltf, to read .glb files back).
+  file(GLOB CUTPOUR_RENDER_TEST_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/render/*_test.cpp)
+  add_executable(cutpour_render_tests ${CUTPOUR_RENDER_TEST_SOURCES})
+  target_compile_options(cutpour_render_tests PRIVATE ${CUTPOUR_WARNINGS})
+  target_link_libraries(cutpour_render_tests PRIVATE cutpour_render TinyGLTF::TinyGLTF
+    GTest::gtest GTest::gtest_main)
+  gtest_discover_tests(cutpour_render_tests TEST_PREFIX "render." DISCOVERY_TIMEOUT 60)
 endif()
 
 # libFuzzer targets (fuzz/*_fuzz.cpp); configure with CXX=clang++-14.
