@@ -28,8 +28,18 @@ if(CUTPOUR_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# The library: every module's sources (src/<module>/*.cpp).
+# The position-based fluid (docs/fluid.md): its own library that needs only Eigen and fmt.
+file(GLOB CUTPOUR_FLUID_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/fluid/*.cpp)
+add_library(cutpour_fluid STATIC ${CUTPOUR_FLUID_SOURCES})
+target_include_directories(cutpour_fluid PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+target_compile_options(cutpour_fluid PRIVATE ${CUTPOUR_WARNINGS})
+target_link_libraries(cutpour_fluid PUBLIC Eigen3::Eigen fmt::fmt)
+set_target_properties(cutpour_fluid PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# The library: every module's sources (src/<module>/*.cpp) but the fluid's.
 file(GLOB_RECURSE CUTPOUR_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
+list(FILTER CUTPOUR_SOURCES EXCLUDE REGEX "/src/fluid/")
 add_library(cutpour_lib STATIC ${CUTPOUR_SOURCES})
 add_library(cutpour::cutpour ALIAS cutpour_lib)
 target_include_directories(cutpour_lib PUBLIC
@@ -38,13 +48,14 @@ target_include_directories(cutpour_lib SYSTEM PUBLIC ${urdfdom_INCLUDE_DIRS} /us
 target_compile_definitions(cutpour_lib PUBLIC BT_USE_DOUBLE_PRECISION
   CUTPOUR_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 target_compile_options(cutpour_lib PRIVATE ${CUTPOUR_WARNINGS})
-target_link_libraries(cutpour_lib PUBLIC Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json
+target_link_libraries(cutpour_lib PUBLIC cutpour_fluid Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json
   yaml-cpp ${urdfdom_LIBRARIES}
   LinearMath-float64 BulletCollision-float64 BulletDynamics-float64)
 set_target_properties(cutpour_lib PROPERTIES OUTPUT_NAME cutpour POSITION_INDEPENDENT_CODE ON)
 
 # Benchmarks that compare against other libraries (KDL) live apart from the core.
 file(GLOB CUTPOUR_BENCH_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/*.cpp)
+list(FILTER CUTPOUR_BENCH_SOURCES EXCLUDE REGEX "/bench/pour_bench")
 add_library(cutpour_bench STATIC ${CUTPOUR_BENCH_SOURCES})
 target_include_directories(cutpour_bench PUBLIC ${PROJECT_SOURCE_DIR}/bench)
 target_include_directories(cutpour_bench SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
@@ -56,7 +67,16 @@ add_executable(cutpour ${CUTPOUR_APP_SOURCES})
 target_compile_options(cutpour PRIVATE ${CUTPOUR_WARNINGS})
 target_link_libraries(cutpour PRIVATE cutpour_lib cutpour_bench CLI11::CLI11)
 
-install(TARGETS cutpour cutpour_lib EXPORT cutpourTargets)
+# The scripted pour benchmark of the fluid (bench/pour_bench.hpp) and its printer.
+add_library(cutpour_pour_bench_lib STATIC ${PROJECT_SOURCE_DIR}/bench/pour_bench.cpp)
+target_include_directories(cutpour_pour_bench_lib PUBLIC ${PROJECT_SOURCE_DIR}/bench)
+target_compile_options(cutpour_pour_bench_lib PRIVATE ${CUTPOUR_WARNINGS})
+target_link_libraries(cutpour_pour_bench_lib PUBLIC cutpour_fluid nlohmann_json::nlohmann_json)
+add_executable(cutpour_pour_bench ${PROJECT_SOURCE_DIR}/bench/pour_bench_main.cpp)
+target_compile_options(cutpour_pour_bench PRIVATE ${CUTPOUR_WARNINGS})
+target_link_libraries(cutpour_pour_bench PRIVATE cutpour_pour_bench_lib)
+
+install(TARGETS cutpour cutpour_lib cutpour_fluid EXPORT cutpourTargets)
 install(DIRECTORY include/ DESTINATION include)
 install(DIRECTORY data/ DESTINATION share/cutpour/data)
 install(EXPORT cutpourTargets NAMESPACE cutpour:: DESTINATION lib/cmake/cutpour)
@@ -65,6 +85,7 @@ if(CUTPOUR_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   file(GLOB_RECURSE CUTPOUR_TEST_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/*_test.cpp)
+  list(FILTER CUTPOUR_TEST_SOURCES EXCLUDE REGEX "/tests/fluid/")
   add_executable(cutpour_tests ${CUTPOUR_TEST_SOURCES})
   target_include_directories(cutpour_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_options(cutpour_tests PRIVATE ${CUTPOUR_WARNINGS})
@@ -74,6 +95,14 @@ if(CUTPOUR_BUILD_TESTS)
   add_dependencies(cutpour_tests cutpour)
   include(GoogleTest)
   gtest_discover_tests(cutpour_tests DISCOVERY_TIMEOUT 60)
+
+  # The fluid's tests link only the fluid (and its pour scenario).
+  file(GLOB CUTPOUR_FLUID_TEST_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/fluid/*_test.cpp)
+  add_executable(cutpour_fluid_tests ${CUTPOUR_FLUID_TEST_SOURCES})
+  target_compile_options(cutpour_fluid_tests PRIVATE ${CUTPOUR_WARNINGS})
+  target_link_libraries(cutpour_fluid_tests PRIVATE cutpour_fluid cutpour_pour_bench_lib
+    GTest::gtest GTest::gtest_main)
+  gtest_discover_tests(cutpour_fluid_tests DISCOVERY_TIMEOUT 60)
 endif()
 
 # libFuzzer targets (fuzz/*_fuzz.cpp); configure with CXX=clang++-14.

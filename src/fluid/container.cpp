@@ -1,0 +1,114 @@
+// Filling a container's cavity, counting where the liquid is, and the ideal pouring onset.
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "cutpour/errors.hpp"
+#include "cutpour/fluid/fluid.hpp"
+
+namespace cutpour::fluid {
+
+double fill_spacing(const Container& c, int count, double fraction) {
+  c.validate();
+  if (count < 1) throw InputError(fmt::format("fill: particle count {} is below 1", count));
+  if (!std::isfinite(fraction) || fraction <= 0 || fraction > 1)
+    throw InputError(fmt::format("fill: fraction {} is not in (0, 1]", fraction));
+  return std::cbrt(fraction * c.inner_size().prod() / count);
+}
+
+Fluid fill(const Container& c, const Pose& pose, int count, double fraction,
+           const FluidParams& params, double settle_time, const std::vector<Collider>& others) {
+  const double d = fill_spacing(c, count, fraction);
+  if (!pose.matrix().allFinite()) throw InputError("fill: container pose is not finite");
+  if (!std::isfinite(settle_time) || settle_time < 0 || settle_time > 600)
+    throw InputError(fmt::format("fill: settle time {} s is not in [0, 600]", settle_time));
+  Fluid fluid(d, params);
+  // A lattice of nx * ny columns filling the cavity's floor, its layer height chosen so that
+  // every particle has the volume d^3: the filled lattice has the nominal height.
+  const Vec3 inner = c.inner_size();
+  const double r = fluid.particle_radius();
+  const int nx = std::max(1, static_cast<int>(std::floor(inner.x() / d)));
+  const int ny = std::max(1, static_cast<int>(std::floor(inner.y() / d)));
+  const double dx = inner.x() / nx, dy = inner.y() / ny, dz = d * d * d / (dx * dy);
+  const int layer = nx * ny;
+  const int layers = (count + layer - 1) / layer;
+  const double z0 = -c.size.z() / 2 + c.wall + std::max(r, dz / 2);
+  if (z0 + (layers - 1) * dz > c.size.z() / 2 - r)
+    throw InputError(fmt::format("fill: {} particles of {} m do not fit the cavity", count, d));
+  std::vector<Vec3> points;
+  points.reserve(count);
+  uint32_t seed = 12345;
+  const auto jitter = [&] {  // a tiny deterministic offset that breaks the lattice's symmetry
+    seed = seed * 1664525u + 1013904223u;
+    return 0.02 * d * ((seed >> 8) / 16777216.0 - 0.5);
+  };
+  for (int k = 0; k < layers; ++k) {
+    const int here = std::min(layer, count - k * layer);
+    for (int m = 0; m < here; ++m) {
+      const int cell = here == layer ? m : static_cast<int>((m + 0.5) * layer / here);
+      const int i = cell % nx, j = cell / nx;
+      const Vec3 local(-inner.x() / 2 + (i + 0.5) * dx + jitter(),
+                       -inner.y() / 2 + (j + 0.5) * dy + jitter(), z0 + k * dz);
+      points.push_back(pose * local);
+    }
+  }
+  fluid.add_particles(points);
+  std::vector<Collider> colliders = others;
+  colliders.push_back(Collider::container(c, pose));
+  const double frame = 1.0 / 60;
+  for (double t = 0; t < settle_time - 1e-9; t += frame)
+    fluid.step(std::min(frame, settle_time - t), colliders);
+  return fluid;
+}
+
+namespace {
+
+bool in_local_cavity(const Container& c, const Vec3& q, double tolerance) {
+  const Vec3 half = c.inner_size() / 2;
+  return std::abs(q.x()) <= half.x() + tolerance && std::abs(q.y()) <= half.y() + tolerance &&
+         q.z() >= -c.size.z() / 2 + c.wall - tolerance && q.z() <= c.size.z() / 2 + tolerance;
+}
+
+}  // namespace
+
+bool in_cavity(const Container& c, const Pose& pose, const Vec3& point, double tolerance) {
+  return in_local_cavity(c, pose.inverse() * point, tolerance);
+}
+
+FluidCount count(const Fluid& fluid, const std::vector<PlacedContainer>& containers,
+                 double tolerance) {
+  if (!std::isfinite(tolerance) || tolerance < 0)
+    throw InputError(fmt::format("count: tolerance {} m is negative", tolerance));
+  std::vector<Pose> inverse;
+  for (const PlacedContainer& pc : containers) {
+    pc.shape.validate();
+    inverse.push_back(pc.pose.inverse());
+  }
+  FluidCount out;
+  out.in.assign(containers.size(), 0);
+  out.total = static_cast<int>(fluid.size());
+  out.ml_per_particle = fluid.particle_volume_ml();
+  for (const Vec3& x : fluid.positions()) {
+    size_t k = 0;
+    while (k < containers.size() && !in_local_cavity(containers[k].shape, inverse[k] * x, tolerance))
+      ++k;
+    if (k < containers.size()) ++out.in[k];
+    else ++out.elsewhere;
+  }
+  return out;
+}
+
+double ideal_onset_angle(double length, double height, double fraction) {
+  if (!std::isfinite(length) || !std::isfinite(height) || length <= 0 || height <= 0)
+    throw InputError(fmt::format("onset: cavity {} x {} m is not positive", length, height));
+  if (!std::isfinite(fraction) || fraction <= 0 || fraction > 1)
+    throw InputError(fmt::format("onset: fill fraction {} is not in (0, 1]", fraction));
+  // Cross-section L x H, tilted by a about the lower rim edge; the surface is horizontal and
+  // passes through that edge at the onset. f >= 1/2: a trapezoid of mean height H - L tan(a)/2
+  // equals f H; f < 1/2: a triangle with legs H and H / tan(a) of area f H L.
+  if (fraction >= 0.5) return std::atan(2 * (1 - fraction) * height / length);
+  return std::atan(height / (2 * fraction * length));
+}
+
+}  // namespace cutpour::fluid
