@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <ctime>
 
 #include <fmt/format.h>
 
@@ -30,6 +31,7 @@ PourOutcome run_pour(const PourScenario& s) {
       !(s.max_pour_time > 0))
     throw InputError("pour scenario: frame, carry, hold and pour times must be positive");
   const auto wall_start = std::chrono::steady_clock::now();
+  const std::clock_t cpu_start = std::clock();
   s.source.validate();
   s.target.validate();
   // The world: a floor (top at z = 0), a counter box, the target standing on it; the source's
@@ -68,13 +70,16 @@ PourOutcome run_pour(const PourScenario& s) {
 
   // Carry the source over the target (a cosine speed profile, 0.1 m down on the way).
   for (double c = 0; c < s.carry_time - 1e-9; c += s.frame) {
-    const auto at = [&](double time) { return (1 - std::cos(kPi * std::min(1.0, time / s.carry_time))) / 2; };
+    const auto at = [&](double time) {
+      return (1 - std::cos(kPi * std::min(1.0, time / s.carry_time))) / 2;
+    };
     step(source_pose(0, at(c)), source_pose(0, at(c + s.frame)));
   }
 
   // Pour under the flow controller.
   fluid::PourGoal goal = s.goal;
-  if (s.goal_fraction_of_content > 0) goal = fluid::PourGoal::amount(s.goal_fraction_of_content * out.initial_ml);
+  if (s.goal_fraction_of_content > 0)
+    goal = fluid::PourGoal::amount(s.goal_fraction_of_content * out.initial_ml);
   if (goal.kind == fluid::PourGoal::Kind::UntilFull)
     goal = fluid::PourGoal::until_full(
         s.target_capacity_ml > 0 ? s.target_capacity_ml : 0.8 * s.target.inner_volume_ml(),
@@ -101,7 +106,8 @@ PourOutcome run_pour(const PourScenario& s) {
     step(source_pose(tilt, 1), source_pose(next, 1));
     tilt = next;
   }
-  for (double h = 0; h < s.hold_time - 1e-9; h += s.frame) step(source_pose(0, 1), source_pose(0, 1));
+  for (double h = 0; h < s.hold_time - 1e-9; h += s.frame)
+    step(source_pose(0, 1), source_pose(0, 1));
 
   const fluid::FluidCount n = fluid::count(liquid, placed(source_pose(0, 1)));
   out.in_source_ml = n.ml_in(0);
@@ -109,6 +115,7 @@ PourOutcome run_pour(const PourScenario& s) {
   out.elsewhere_ml = n.ml_elsewhere();
   out.left_source_ml = out.initial_ml - out.in_source_ml;
   out.sim_time = s.settle_time + t;
+  out.cpu_time = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
   out.wall_time =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return out;
@@ -116,22 +123,23 @@ PourOutcome run_pour(const PourScenario& s) {
 
 nlohmann::json pour_benchmark(const std::vector<int>& particle_counts) {
   nlohmann::json runs = nlohmann::json::array();
-  const auto round = [](double v, double unit) { return std::round(v / unit) * unit; };
+  const auto round = [](double v, double unit) { return std::round(v / unit) / (1 / unit); };
   for (int particles : particle_counts) {
     PourScenario s;
     s.particles = particles;
     const PourOutcome o = run_pour(s);
     const double deg = 180 / kPi;
-    runs.push_back({{"particles", o.particles},
-                    {"real_time_factor", round(o.sim_time / o.wall_time, 0.1)},
-                    {"poured_fraction", round(o.in_target_ml / o.initial_ml, 0.001)},
-                    {"spilled_fraction", round(o.elsewhere_ml / o.initial_ml, 0.001)},
-                    {"left_fraction", round(o.left_source_ml / o.initial_ml, 0.001)},
-                    {"onset_angle_deg", o.onset_angle < 0 ? nlohmann::json(nullptr)
-                                                          : nlohmann::json(round(o.onset_angle * deg, 0.1))},
-                    {"ideal_onset_angle_deg", round(o.ideal_onset_angle * deg, 0.1)},
-                    {"sim_time_s", round(o.sim_time, 0.01)},
-                    {"wall_time_s", round(o.wall_time, 0.001)}});
+    runs.push_back(
+        {{"particles", o.particles},
+         {"real_time_factor", round(o.sim_time / o.wall_time, 0.1)},
+         {"poured_fraction", round(o.in_target_ml / o.initial_ml, 0.001)},
+         {"spilled_fraction", round(o.elsewhere_ml / o.initial_ml, 0.001)},
+         {"left_fraction", round(o.left_source_ml / o.initial_ml, 0.001)},
+         {"onset_angle_deg", o.onset_angle < 0 ? nlohmann::json(nullptr)
+                                               : nlohmann::json(round(o.onset_angle * deg, 0.1))},
+         {"ideal_onset_angle_deg", round(o.ideal_onset_angle * deg, 0.1)},
+         {"sim_time_s", round(o.sim_time, 0.01)},
+         {"wall_time_s", round(o.wall_time, 0.001)}});
   }
   return {{"runs", runs}};
 }

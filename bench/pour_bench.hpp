@@ -12,16 +12,16 @@ namespace cutpour::bench {
 
 struct PourScenario {
   int particles = 300;
-  double fill = 0.6;           ///< of the source's inner volume
-  fluid::Container source;     ///< the cup of the knowledge (0.080 x 0.081 x 0.088, 5 mm walls)
-  fluid::Container target;     ///< likewise
+  double fill = 0.6;        ///< of the source's inner volume
+  fluid::Container source;  ///< the cup of the knowledge (0.080 x 0.081 x 0.088, 5 mm walls)
+  fluid::Container target;  ///< likewise
   fluid::PourGoal goal = fluid::PourGoal::until_empty();
   /// Builds the goal from the source content (ml) when set: e.g. half of it.
   double goal_fraction_of_content = 0;
   /// Target capacity in ml for an UntilFull goal (0: 80 % of its inner volume).
   double target_capacity_ml = 0;
-  double beyond_lip = 0.03;    ///< m from the source's lip to the target's centre, horizontally
-  double lip_over_rim = 0.021;  ///< m from the target's rim up to the source's lip
+  double beyond_lip = 0.03;      ///< m from the source's lip to the target's centre, horizontally
+  double lip_over_rim = 0.021;   ///< m from the target's rim up to the source's lip
   double carry_distance = 0.25;  ///< m the source travels (and 0.1 m down) to its pour pose
   double carry_time = 1.0;       ///< s
   double settle_time = 1.0;      ///< s to settle the filled source before carrying
@@ -34,17 +34,18 @@ struct PourScenario {
 
 struct PourOutcome {
   double initial_ml = 0;
-  double goal_ml = 0;          ///< the controller's goal in ml (0 for UntilEmpty)
-  double left_source_ml = 0;   ///< initial - in the source at the end
+  double goal_ml = 0;         ///< the controller's goal in ml (0 for UntilEmpty)
+  double left_source_ml = 0;  ///< initial - in the source at the end
   double in_target_ml = 0;
   double in_source_ml = 0;
-  double elsewhere_ml = 0;     ///< spilled (nothing is in flight after the hold)
-  double onset_angle = -1;     ///< rad at which 1 % of the liquid had left the source; -1 never
+  double elsewhere_ml = 0;       ///< spilled (nothing is in flight after the hold)
+  double onset_angle = -1;       ///< rad at which 1 % of the liquid had left the source; -1 never
   double ideal_onset_angle = 0;  ///< rad
   double max_tilt = 0;           ///< rad reached
   bool controller_done = false;
   double sim_time = 0;   ///< s simulated, filling included
   double wall_time = 0;  ///< s of wall clock (steady clock, one thread)
+  double cpu_time = 0;   ///< s of this process's CPU time (std::clock)
   int particles = 0;
 };
 
@@ -52,9 +53,10 @@ struct PourOutcome {
 PourOutcome run_pour(const PourScenario& scenario);
 
 /// The default scenario (until empty) for each particle count: {"runs": [{"particles",
-/// "real_time_factor", "poured_fraction", "spilled_fraction", "left_fraction",
-/// "onset_angle_deg", "ideal_onset_angle_deg", "sim_time_s", "wall_time_s"}, ...]}; fractions
-/// of the initial liquid, poured = in the target, left = what left the source.
+/// "real_time_factor" (wall clock), "cpu_real_time_factor" (process CPU time), "poured_fraction",
+/// "spilled_fraction", "left_fraction", "onset_angle_deg", "ideal_onset_angle_deg", "sim_time_s",
+/// "wall_time_s"}, ...]}; fractions of the initial liquid, poured = in the target, left = what left
+/// the source.
 nlohmann::json pour_benchmark(const std::vector<int>& particle_counts);
 
 }  // namespace cutpour::bench

@@ -91,10 +91,13 @@ FluidCount count(const Fluid& fluid, const std::vector<PlacedContainer>& contain
   out.ml_per_particle = fluid.particle_volume_ml();
   for (const Vec3& x : fluid.positions()) {
     size_t k = 0;
-    while (k < containers.size() && !in_local_cavity(containers[k].shape, inverse[k] * x, tolerance))
+    while (k < containers.size() &&
+           !in_local_cavity(containers[k].shape, inverse[k] * x, tolerance))
       ++k;
-    if (k < containers.size()) ++out.in[k];
-    else ++out.elsewhere;
+    if (k < containers.size())
+      ++out.in[k];
+    else
+      ++out.elsewhere;
   }
   return out;
 }

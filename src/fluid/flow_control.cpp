@@ -43,8 +43,10 @@ double FlowController::tilt_rate(const PourState& s, double dt) {
     const bool reached = goal_.kind == PourGoal::Kind::UntilEmpty
                              ? s.source_ml <= p.empty_ml
                              : s.poured + std::max(0.0, s.flow) * p.tilt_back_lag >= goal_.ml;
-    if (reached || dry) phase_ = Phase::TiltBack;
-    else if (phase_ == Phase::Approach && s.poured >= p.flow_start_ml) phase_ = Phase::Regulate;
+    if (reached || dry)
+      phase_ = Phase::TiltBack;
+    else if (phase_ == Phase::Approach && s.poured >= p.flow_start_ml)
+      phase_ = Phase::Regulate;
   }
   if (phase_ == Phase::TiltBack && s.tilt <= 0) phase_ = Phase::Done;
   double rate = 0;

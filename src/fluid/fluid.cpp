@@ -17,8 +17,12 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kSkin = 1e-6;  // m a projected particle is kept off a collider's face
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-bool finite(const Vec3& v) { return v.allFinite(); }
-bool finite(const Pose& p) { return p.matrix().allFinite(); }
+bool finite(const Vec3& v) {
+  return v.allFinite();
+}
+bool finite(const Pose& p) {
+  return p.matrix().allFinite();
+}
 
 void require(bool ok, const std::string& what) {
   if (!ok) throw InputError(what);
@@ -38,7 +42,9 @@ bool inside(const Box& b, const Vec3& q) {
   return (q.array() > b.lo.array()).all() && (q.array() < b.hi.array()).all();
 }
 
-Box grown(const Box& b, double by) { return Box{b.lo.array() - by, b.hi.array() + by}; }
+Box grown(const Box& b, double by) {
+  return Box{b.lo.array() - by, b.hi.array() + by};
+}
 
 struct Hit {
   double t = 2;
@@ -48,7 +54,10 @@ struct Hit {
 };
 
 // Where the segment a + t (b - a), t in [0, 1], enters the box from outside; t = 2 if it does not.
-Hit entry(const Box& box, const Vec3& a, const Vec3& b) {
+inline Hit entry(const Box& box, const Vec3& a, const Vec3& b) {
+  for (int k = 0; k < 3; ++k)  // the common case first: both ends beyond one face
+    if ((a[k] <= box.lo[k] && b[k] <= box.lo[k]) || (a[k] >= box.hi[k] && b[k] >= box.hi[k]))
+      return Hit{};
   Hit hit;
   double t0 = -kInf, t1 = kInf;
   for (int k = 0; k < 3; ++k) {
@@ -100,7 +109,9 @@ double poly6_cdf(double u) {
   const double u2 = u * u;
   return 0.5 + 315.0 / 256 * u * (1 + u2 * (-4.0 / 3 + u2 * (6.0 / 5 + u2 * (-4.0 / 7 + u2 / 9))));
 }
-double poly6_pdf(double u) { return std::abs(u) >= 1 ? 0 : 315.0 / 256 * ipow(1 - u * u, 4); }
+double poly6_pdf(double u) {
+  return std::abs(u) >= 1 ? 0 : 315.0 / 256 * ipow(1 - u * u, 4);
+}
 
 }  // namespace
 
@@ -138,6 +149,8 @@ void FluidParams::validate() const {
   in(cfl, 0.01, 10, "cfl");
   in(relaxation, 1e-6, 100, "relaxation");
   in(omega, 0.05, 2, "omega");
+  in(cohesion, 0, 1, "cohesion");
+  in(wall_density, 0, 2, "wall_density");
   in(scorr_k, 0, 10, "scorr_k");
   in(scorr_n, 1, 8, "scorr_n");
   in(scorr_dq, 0.01, 0.99, "scorr_dq");
@@ -154,8 +167,9 @@ struct Fluid::Prepared {
   std::array<Box, 5> solids;     // the solid parts (walls standing on the bottom)
   std::array<Box, 5> grown;      // the same grown by the particle radius, overlapping
   int count = 0;
-  Box bound;                    // the outer box grown by the particle radius
-  Box reach;                    // the outer box grown by the kernel radius
+  Box bound;  // the outer box grown by the particle radius
+  Box reach;  // the outer box grown by the kernel radius
+  Box world;  // map-frame box around `reach` at the substep's start and end
   bool has_cavity = false;
   Box free_cavity;  // containers: segments between two points in here hit nothing
   Box deep_cavity;  // containers: points in here are farther than h from every wall
@@ -242,33 +256,35 @@ void Fluid::find_pairs(const std::vector<Vec3>& points, double radius, Grid& gri
     }
   grid.cell_start.push_back(static_cast<int>(n));
 
+  grid.position.resize(n);
+  for (size_t s = 0; s < n; ++s) grid.position[s] = points[grid.order[s].second];
+
+  // Each pair once: the rest of the own cell and x+1 of its row, then the rows after it in key
+  // order (y+1 in the own layer, y-1..y+1 in the layer z+1).
   const double r2max = radius * radius;
   const uint64_t mask = (uint64_t{1} << 21) - 1;
+  constexpr int kRows[5][2] = {{0, 0}, {1, 0}, {-1, 1}, {0, 1}, {1, 1}};  // (dy, dz)
   pairs.clear();
   for (size_t c = 0; c + 1 < grid.cell_start.size(); ++c) {
     const uint64_t k = grid.cell_key[c];
     const uint64_t x = k & mask, y = (k >> 21) & mask, z = k >> 42;
-    // The particle ranges of the 27 cells around, as 9 runs of x-1..x+1.
-    std::array<std::pair<int, int>, 9> runs;
-    int nruns = 0;
-    for (uint64_t dz = 0; dz < 3; ++dz)
-      for (uint64_t dy = 0; dy < 3; ++dy) {
-        const uint64_t lo = key(x - 1, y + dy - 1, z + dz - 1), hi = lo + 2;
-        const auto first = std::lower_bound(grid.cell_key.begin(), grid.cell_key.end(), lo);
-        auto last = first;
-        while (last != grid.cell_key.end() && *last <= hi) ++last;
-        if (first != last)
-          runs[nruns++] = {grid.cell_start[first - grid.cell_key.begin()],
-                           grid.cell_start[last - grid.cell_key.begin()]};
-      }
+    std::array<std::pair<int, int>, 5> runs;
+    for (int r = 0; r < 5; ++r) {
+      const uint64_t lo = key(x - 1, y + kRows[r][0], z + kRows[r][1]), hi = lo + 2;
+      auto first = r == 0 ? grid.cell_key.begin() + c
+                          : std::lower_bound(grid.cell_key.begin(), grid.cell_key.end(), lo);
+      auto last = first;
+      while (last != grid.cell_key.end() && *last <= hi) ++last;
+      runs[r] = {grid.cell_start[first - grid.cell_key.begin()],
+                 grid.cell_start[last - grid.cell_key.begin()]};
+    }
     for (int s = grid.cell_start[c]; s < grid.cell_start[c + 1]; ++s) {
+      const Vec3 pi = grid.position[s];
       const int i = grid.order[s].second;
-      const Vec3& pi = points[i];
-      for (int r = 0; r < nruns; ++r)
-        for (int t = runs[r].first; t < runs[r].second; ++t) {
-          const int j = grid.order[t].second;
-          if (j > i && (points[j] - pi).squaredNorm() < r2max) pairs.push_back({i, j});
-        }
+      for (int r = 0; r < 5; ++r)
+        for (int t = r == 0 ? s + 1 : runs[r].first; t < runs[r].second; ++t)
+          if ((grid.position[t] - pi).squaredNorm() < r2max)
+            pairs.push_back({i, grid.order[t].second});
     }
   }
 }
@@ -322,9 +338,17 @@ void Fluid::step(double dt, const std::vector<Collider>& colliders) {
     for (size_t k = 0; k < colliders.size(); ++k) {
       const Collider& c = colliders[k];
       Prepared& p = prepared[k];
-      p.inv_start = interpolate(c.start, c.end, static_cast<double>(s) / n).inverse();
+      const Pose start = interpolate(c.start, c.end, static_cast<double>(s) / n);
+      p.inv_start = start.inverse();
       p.end = interpolate(c.start, c.end, static_cast<double>(s + 1) / n);
       p.inv_end = p.end.inverse();
+      p.world = Box{Vec3::Constant(kInf), Vec3::Constant(-kInf)};
+      for (const Pose* pose : {&start, static_cast<const Pose*>(&p.end)}) {
+        const Vec3 centre = *pose * Vec3::Zero();
+        const Vec3 half = pose->linear().cwiseAbs() * (c.size / 2 + Vec3::Constant(h_));
+        p.world.lo = p.world.lo.cwiseMin(centre - half);
+        p.world.hi = p.world.hi.cwiseMax(centre + half);
+      }
     }
     substep(dt / n, prepared);
   }
@@ -340,6 +364,9 @@ void Fluid::collide(const std::vector<Prepared>& colliders, bool density) {
   const double keep = 1 - params_.friction;
   for (const Prepared& c : colliders) {
     for (size_t i = 0; i < n; ++i) {
+      if (!inside(c.world, p_[i]) && !inside(c.world, x_[i]) &&
+          entry(c.world, x_[i], p_[i]).axis < 0)
+        continue;
       Vec3 b = c.inv_end * p_[i];
       const bool in_cavity = c.has_cavity && inside(c.free_cavity, b);
       if (!(in_cavity && inside(c.free_cavity, c.inv_start * x_[i]))) {
@@ -390,8 +417,8 @@ void Fluid::collide(const std::vector<Prepared>& colliders, bool density) {
         frac += f[0] * f[1] * f[2];
         grad += Vec3(g[0] * f[1] * f[2], f[0] * g[1] * f[2], f[0] * f[1] * g[2]);
       }
-      wall_rho_[i] += frac * rest_density_;
-      wall_grad_[i] += c.end.linear() * grad;
+      wall_rho_[i] += params_.wall_density * frac * rest_density_;
+      wall_grad_[i] += params_.wall_density * (c.end.linear() * grad);
     }
   }
 }
@@ -417,7 +444,8 @@ void Fluid::substep(double dt, const std::vector<Prepared>& colliders) {
   pair_w_.resize(np);
   lambda_.resize(n);
   for (int it = 0; it < params_.iterations; ++it) {
-    // Densities and lambda_i = -C_i / (sum |grad C_i|^2 + epsilon), C_i = max(rho_i/rho0 - 1, 0).
+    // Densities and lambda_i = -C_i / (sum |grad C_i|^2 + epsilon), C_i = rho_i/rho0 - 1 with a
+    // deficit scaled by `cohesion` (0: only compression is corrected).
     rho_.assign(n, w0);
     sum2_.assign(n, 0);
     grad_ = wall_grad_;
@@ -433,8 +461,8 @@ void Fluid::substep(double dt, const std::vector<Prepared>& colliders) {
       }
       const double w = poly6_ * ipow(h2 - r2, 3);
       const double r = std::sqrt(r2);
-      const Vec3 g = r > 1e-12 * h_ ? Vec3((spiky_ * (h_ - r) * (h_ - r) / r * inv_rho0) * d)
-                                    : Vec3::Zero();
+      const Vec3 g =
+          r > 1e-12 * h_ ? Vec3((spiky_ * (h_ - r) * (h_ - r) / r * inv_rho0) * d) : Vec3::Zero();
       pair_w_[k] = w;
       pair_grad_[k] = g;
       rho_[i] += w;
@@ -446,8 +474,9 @@ void Fluid::substep(double dt, const std::vector<Prepared>& colliders) {
       sum2_[j] += g2;
     }
     for (size_t i = 0; i < n; ++i) {
-      const double c = rho_[i] * inv_rho0 - 1;
-      lambda_[i] = c > 0 ? -c / (sum2_[i] + grad_[i].squaredNorm() + epsilon_) : 0;
+      double c = rho_[i] * inv_rho0 - 1;
+      if (c < 0) c *= params_.cohesion;
+      lambda_[i] = -c / (sum2_[i] + grad_[i].squaredNorm() + epsilon_);
     }
     // dp_i = sum_j (lambda_i + lambda_j + s_corr) grad W_ij / rho0, plus the wall's share.
     dp_.resize(n);

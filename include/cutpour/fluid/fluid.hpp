@@ -17,7 +17,7 @@ namespace cutpour::fluid {
 /// frame at the outer box's centre, z up (the world's Container shape). The rim is z = size/2.
 struct Container {
   Vec3 size = Vec3(0.080, 0.081, 0.088);  ///< outer size, metres
-  double wall = 0.005;                     ///< metres
+  double wall = 0.005;                    ///< metres
 
   /// The cavity's size: size - (2 wall, 2 wall, wall).
   Vec3 inner_size() const { return size - Vec3(2 * wall, 2 * wall, wall); }
@@ -49,21 +49,23 @@ struct Collider {
 
 /// Solver parameters; the defaults are the tuned ones of docs/fluid.md.
 struct FluidParams {
-  double kernel_ratio = 1.8;        ///< kernel radius h / particle spacing
-  double radius_ratio = 0.5;        ///< collision radius / particle spacing
-  int iterations = 3;               ///< density-constraint iterations per substep
-  double max_substep = 1.0 / 120;   ///< seconds
-  int max_substeps = 8;             ///< per step()
-  double cfl = 1.0;                 ///< a substep moves the fastest particle at most cfl spacings
-  double relaxation = 0.05;         ///< lambda's epsilon, relative to a rest particle's gradient sum
-  double omega = 1.0;               ///< scale of each Jacobi position correction (under-relaxation)
-  double scorr_k = 0.05;            ///< tensile correction strength (in units of C)
-  int scorr_n = 4;                  ///< tensile correction exponent
-  double scorr_dq = 0.2;            ///< tensile correction reference distance / h
-  double xsph = 0.05;               ///< XSPH viscosity c
-  double vorticity = 0;             ///< vorticity confinement epsilon (0: off), m/s^2 scale
-  double friction = 0.05;           ///< fraction of the tangential slide removed at a contact
-  double max_speed = 10;            ///< m/s, a safety clamp
+  double kernel_ratio = 1.8;       ///< kernel radius h / particle spacing
+  double radius_ratio = 0.5;       ///< collision radius / particle spacing
+  int iterations = 4;              ///< density-constraint iterations per substep
+  double max_substep = 1.0 / 120;  ///< seconds
+  int max_substeps = 8;            ///< per step()
+  double cfl = 1.0;                ///< a substep moves the fastest particle at most cfl spacings
+  double relaxation = 0.05;        ///< lambda's epsilon, relative to a rest particle's gradient sum
+  double cohesion = 0.03;     ///< share of a density deficit corrected (0 unilateral, 1 bilateral)
+  double wall_density = 1.0;  ///< weight of the colliders' density (solids as liquid at rest)
+  double omega = 1.0;         ///< scale of each Jacobi position correction (under-relaxation)
+  double scorr_k = 0.05;      ///< tensile correction strength (in units of C)
+  int scorr_n = 4;            ///< tensile correction exponent
+  double scorr_dq = 0.2;      ///< tensile correction reference distance / h
+  double xsph = 0.05;         ///< XSPH viscosity c
+  double vorticity = 0;       ///< vorticity confinement epsilon (0: off), m/s^2 scale
+  double friction = 0.05;     ///< fraction of the tangential slide removed at a contact
+  double max_speed = 10;      ///< m/s, a safety clamp
   Vec3 gravity = Vec3(0, 0, -9.81);  ///< m/s^2
 
   /// @throws InputError for a value outside its range (named in the message).
@@ -106,6 +108,7 @@ class Fluid {
   /// Pairs of particles closer than `radius` (i < j), found on a uniform grid of that cell size.
   struct Grid {
     std::vector<std::pair<uint64_t, int>> order;  // (cell key, particle), sorted
+    std::vector<Vec3> position;                   // the particles' positions in that order
     std::vector<uint64_t> cell_key;
     std::vector<int> cell_start;
   };
@@ -194,16 +197,16 @@ struct PourGoal {
 };
 
 struct FlowControllerParams {
-  double fast_rate = 0.6;           ///< rad/s before the flow starts
-  double target_flow = 60;          ///< ml/s
-  double gain = 0.01;               ///< (rad/s) per (ml/s) of flow error
-  double max_rate = 0.6;            ///< rad/s while regulating (both directions)
-  double back_rate = 1.5;           ///< rad/s when tilting back
-  double flow_start_ml = 2;         ///< poured ml at which the flow counts as started
-  double tilt_back_lag = 0.15;      ///< s of the current flow expected while tilting back
+  double fast_rate = 0.6;               ///< rad/s before the flow starts
+  double target_flow = 60;              ///< ml/s
+  double gain = 0.01;                   ///< (rad/s) per (ml/s) of flow error
+  double max_rate = 0.6;                ///< rad/s while regulating (both directions)
+  double back_rate = 1.5;               ///< rad/s when tilting back
+  double flow_start_ml = 2;             ///< poured ml at which the flow counts as started
+  double tilt_back_lag = 0.15;          ///< s of the current flow expected while tilting back
   double max_tilt = 2.356194490192345;  ///< rad (135 degrees)
-  double empty_ml = 1;              ///< UntilEmpty: source content at which it is empty
-  double dry_flow = 2;              ///< UntilEmpty: flow (ml/s) at max tilt counting as dry
+  double empty_ml = 1;                  ///< UntilEmpty: source content at which it is empty
+  double dry_flow = 2;                  ///< UntilEmpty: flow (ml/s) at max tilt counting as dry
 };
 
 /// What the controller measures each control step.
