@@ -132,6 +132,7 @@ nlohmann::json pour_benchmark(const std::vector<int>& particle_counts) {
     runs.push_back(
         {{"particles", o.particles},
          {"real_time_factor", round(o.sim_time / o.wall_time, 0.1)},
+         {"cpu_real_time_factor", round(o.sim_time / o.cpu_time, 0.1)},
          {"poured_fraction", round(o.in_target_ml / o.initial_ml, 0.001)},
          {"spilled_fraction", round(o.elsewhere_ml / o.initial_ml, 0.001)},
          {"left_fraction", round(o.left_source_ml / o.initial_ml, 0.001)},

@@ -242,6 +242,7 @@ TEST(FlowController, ApproachesRegulatesAndTiltsBack) {
 
 TEST(FlowController, ClampsAtMaxTiltAndStopsWhenDry) {
   FlowControllerParams p;
+  p.fast_rate = 1;
   FlowController c(PourGoal::until_empty(), p);
   const double dt = 0.1;
   // Approaching 0.05 rad below the clamp: only 0.05 rad more.

@@ -197,7 +197,7 @@ struct PourGoal {
 };
 
 struct FlowControllerParams {
-  double fast_rate = 0.6;               ///< rad/s before the flow starts
+  double fast_rate = 0.35;              ///< rad/s before the flow starts
   double target_flow = 60;              ///< ml/s
   double gain = 0.01;                   ///< (rad/s) per (ml/s) of flow error
   double max_rate = 0.6;                ///< rad/s while regulating (both directions)
