@@ -63,7 +63,7 @@ struct FluidParams {
   int scorr_n = 4;            ///< tensile correction exponent
   double scorr_dq = 0.2;      ///< tensile correction reference distance / h
   double xsph = 0.05;         ///< XSPH viscosity c
-  double vorticity = 0;       ///< vorticity confinement epsilon (0: off), m/s^2 scale
+  double vorticity = 0;       ///< vorticity confinement strength, m/s (0: off)
   double friction = 0.05;     ///< fraction of the tangential slide removed at a contact
   double max_speed = 10;      ///< m/s, a safety clamp
   Vec3 gravity = Vec3(0, 0, -9.81);  ///< m/s^2
@@ -206,7 +206,7 @@ struct FlowControllerParams {
   double tilt_back_lag = 0.15;          ///< s of the current flow expected while tilting back
   double max_tilt = 2.356194490192345;  ///< rad (135 degrees)
   double empty_ml = 1;                  ///< UntilEmpty: source content at which it is empty
-  double dry_flow = 2;                  ///< UntilEmpty: flow (ml/s) at max tilt counting as dry
+  double dry_flow = 2;                  ///< flow (ml/s) at max tilt that counts as dry: tilt back
 };
 
 /// What the controller measures each control step.
