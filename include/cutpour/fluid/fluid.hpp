@@ -95,7 +95,8 @@ class Fluid {
   double particle_radius() const { return radius_; }
   double particle_volume_ml() const { return spacing_ * spacing_ * spacing_ * 1e6; }
   double volume_ml() const { return particle_volume_ml() * static_cast<double>(size()); }
-  /// Density / rest density of every particle at the current positions.
+  /// Density / rest density of every particle at the current positions, from the other
+  /// particles only (without the colliders' wall density).
   std::vector<double> relative_densities() const;
   /// Substeps taken by the last step().
   int last_substeps() const { return last_substeps_; }
