@@ -8,6 +8,7 @@
 #include "cutpour/knowledge/knowledge.hpp"
 #include "cutpour/robot/robot_model.hpp"
 #include "cutpour/world/world.hpp"
+#include "cutpour/world/world_entries.hpp"
 
 namespace cutpour::cli {
 namespace {
@@ -29,16 +30,7 @@ int run_scene(const Globals& g, const SceneOptions& o) {
   const double t = world.settle(o.settle_time);
   const std::vector<ObjectState> objects = world.objects();
   if (o.json) {
-    nlohmann::json out = {{"objects", nlohmann::json::array()}, {"settle_time", t}};
-    for (const ObjectState& s : objects) {
-      const Vec3 p = s.pose.translation();
-      out["objects"].push_back({{"name", s.name},
-                                {"type", s.type},
-                                {"position", {p.x(), p.y(), p.z()}},
-                                {"yaw", yaw_of(s.pose)},
-                                {"size", {s.size.x(), s.size.y(), s.size.z()}},
-                                {"supported_by", s.supported_by}});
-    }
+    const nlohmann::json out = {{"objects", world_entries(objects)}, {"settle_time", t}};
     std::cout << out.dump(2) << "\n";
     return 0;
   }
