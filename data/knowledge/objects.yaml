@@ -16,6 +16,12 @@ types:
     mass: 0.2
     manipulation: {opening: 0.10, effort: 50, pregrasp: 0.15, lift: 0.15}
 
+  # The kitchen's bodies (data/kitchens): their types, so that designators can name them.
+  furniture: {}
+  counter-top: {is-a: furniture}
+  floor: {is-a: furniture}
+  wall: {is-a: furniture}
+
   food: {is-a: thing}
   bread:
     is-a: food
@@ -46,8 +52,12 @@ types:
       # of the counter, 18 mm toward the spine: the lower pad then ends 8 mm short of the
       # edge (8 mm along the leaning blade), so that the edge can go down to the board without
       # the fingers.
+      # `front` is the thesis' grasp (from the robot's side, fingers closing across the
+      # blade's thickness): for a knife lying flat its lower finger would be in the counter, so
+      # resolving refuses it with that reason.
       grasps:
         top: {position: [-0.126, 0.018, 0.008], approach: [0, 0, -1], up: [1, 0, 0]}
+        front: {position: [-0.126, 0, 0], approach: [0, 1, 0], up: [1, 0, 0]}
       # The blade leans 35 degrees while cutting: upright, the hand on the handle (1.75 cm over
       # the edge) would put the palm and forearm into the counter at the bottom of each cut.
       edge: {position: [0.06, -0.0175, 0], along: [1, 0, 0], spine: [0, 1, 0], lean: 35}
@@ -57,6 +67,7 @@ types:
     manipulation:
       grasps:
         top: {position: [-0.06, 0.018, 0.007], approach: [0, 0, -1], up: [1, 0, 0]}
+        front: {position: [-0.06, 0, 0], approach: [0, 1, 0], up: [1, 0, 0]}
       edge: {position: [0.04, -0.0105, 0], along: [1, 0, 0], spine: [0, 1, 0], lean: 35}
 
   # Containers are open at the top (bottom + four walls) so that liquid can go in.
@@ -72,6 +83,8 @@ types:
         front: {position: [-0.01, 0, 0.02], approach: [0.9396926, 0, -0.3420201], up: [0.3420201, 0, 0.9396926]}
         left: {position: [0, 0.01, 0.02], approach: [0, -0.9396926, -0.3420201], up: [0, -0.3420201, 0.9396926]}
         right: {position: [0, -0.01, 0.02], approach: [0, 0.9396926, -0.3420201], up: [0, 0.3420201, 0.9396926]}
+        # The thesis' cup-back grasp: from the far side, the arm reaching round the container.
+        back: {position: [0.01, 0, 0.02], approach: [-0.9396926, 0, -0.3420201], up: [-0.3420201, 0, 0.9396926]}
       pregrasp: 0.12
       lift: 0.15
       pour: {from: true, into: true, tilt-angle: 100, duration: 2.0}

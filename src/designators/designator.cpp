@@ -138,9 +138,12 @@ Designator Designator::make(Kind kind, std::vector<Property> properties, SourceP
   }
   const auto type = std::find_if(properties.begin(), properties.end(),
                                  [](const Property& p) { return p.key == "type"; });
-  if (type == properties.end() && kind != Kind::Location) {
-    throw InputError(fmt::format("{}{} designator has no (type ...) property", error_prefix(pos),
-                                 kind_name(kind)));
+  const bool named = std::any_of(properties.begin(), properties.end(),
+                                 [](const Property& p) { return p.key == "name"; });
+  if (type == properties.end() && kind != Kind::Location && !(kind == Kind::Object && named)) {
+    throw InputError(fmt::format("{}{} designator has no (type ...) property{}", error_prefix(pos),
+                                 kind_name(kind),
+                                 kind == Kind::Object ? " and no (name ...)" : ""));
   }
   if (type != properties.end() && !type->value.is_symbol()) {
     throw InputError(fmt::format("{}type must be a symbol, got {}", error_prefix(type->value.pos()),

@@ -140,8 +140,10 @@ Designator designator(const Json& j, const std::string& path, int depth) {
     }
     props.push_back(Property{key, value(v, key_path, depth), {}});
   }
-  if (*kind != Kind::Location && !j.contains("type")) {
-    fail(path, fmt::format("{} designator has no \"type\"", kind_name(*kind)));
+  if (*kind != Kind::Location && !j.contains("type") &&
+      !(*kind == Kind::Object && j.contains("name"))) {
+    fail(path, fmt::format("{} designator has no \"type\"{}", kind_name(*kind),
+                           *kind == Kind::Object ? " and no \"name\"" : ""));
   }
   if (j.contains("type") && !j["type"].is_string()) fail(path + ".type", "type must be a symbol");
   return Designator::make(*kind, std::move(props));

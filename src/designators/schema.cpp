@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 
+#include "cutpour/knowledge/colours.hpp"
+
 namespace cutpour {
 
 namespace {
@@ -72,17 +74,17 @@ std::vector<PropertySpec> make_property_specs() {
       {"slice-thickness",
        ValueType::Number,
        "m",
-       0,
+       0.002,
        0.2,
-       true,
+       false,
        {},
        "Cutting: thickness d of a slice; the number of slices N = length / d follows from the "
-       "object's length (thesis, 5.5.1)."},
+       "object's length (thesis, 5.5.1). At least 2 mm, about a blade's thickness."},
       {"slice-count",
        ValueType::Integer,
        "",
        1,
-       1000,
+       100,
        false,
        {},
        "Cutting: number of slices N; the thickness is then length / N. Cannot be given "
@@ -144,6 +146,23 @@ std::vector<PropertySpec> make_property_specs() {
        false,
        {"avoid-all", "allow-hand", "allow-attached", "allow-all"},
        "Atomic actions: which contacts the arm motion may make."},
+      {"colour",
+       ValueType::Symbol,
+       "",
+       0,
+       0,
+       false,
+       colour_names(),
+       "Objects: the colour name nearest the object's colour (docs/designators.md)."},
+      {"on",
+       ValueType::ObjectDesignator,
+       "",
+       0,
+       0,
+       false,
+       {},
+       "Locations: on top of this object or kitchen body (a counter-top, the island, a plate), "
+       "resting on it or on something that rests on it."},
       {"name",
        ValueType::Name,
        "",
@@ -293,7 +312,12 @@ const std::vector<ActionSpec>& action_specs() {
 }
 
 const std::vector<PropertyUse>& object_properties() {
-  static const std::vector<PropertyUse> uses{{"name"}, {"pose"}, {"location"}};
+  static const std::vector<PropertyUse> uses{{"name"}, {"pose"}, {"location"}, {"colour"}};
+  return uses;
+}
+
+const std::vector<PropertyUse>& location_properties() {
+  static const std::vector<PropertyUse> uses{{"pose"}, {"on"}};
   return uses;
 }
 
@@ -353,6 +377,9 @@ std::string schema_markdown() {
     }
     for (const PropertyUse& u : object_properties()) {
       if (u.key == p.key) users += (users.empty() ? "" : ", ") + std::string("objects");
+    }
+    for (const PropertyUse& u : location_properties()) {
+      if (u.key == p.key) users += (users.empty() ? "" : ", ") + std::string("locations");
     }
     out += fmt::format("| `{}` | {} | {} | {} | {} | {} | {} |\n", p.key, type_text(p.type), p.unit,
                        range_text(p), defaults, users, p.doc);

@@ -12,6 +12,8 @@ namespace cutpour {
 
 namespace {
 
+constexpr double kMaxCoordinate = 100.0;  // m: poses lie within the map's bounds (docs)
+
 // Where a value is: its source position if parsed from text, else its JSON path.
 struct Where {
   SourcePos pos;
@@ -65,6 +67,11 @@ void check_pose(const Value& v, std::string_view key, const Where& where) {
   for (const Value& x : xs) {
     if (!x.is_number()) fail_pose();
     require_finite(x.as_number(), key, where);
+  }
+  for (std::size_t i = 0; i < 3; ++i) {
+    if (std::fabs(xs[i].as_number()) > kMaxCoordinate)
+      fail(where, fmt::format("{}: coordinate {} must be within +-{} m of the map origin", key,
+                              xs[i].as_number(), kMaxCoordinate));
   }
   if (xs.size() == 7) {
     const double norm = std::hypot(std::hypot(xs[3].as_number(), xs[4].as_number()),
@@ -252,21 +259,25 @@ Designator check_action(const Designator& d, const Where& where) {
   return out;
 }
 
-// Objects and locations: known keys are typed, others are free-form; neither may contain
-// action or motion designators.
+// Objects and locations: every key is one the reasoning uses to constrain what is meant
+// (schema), so that nothing a programmer writes is silently ignored.
 Designator check_description(const Designator& d, const Where& where,
                              const std::vector<PropertyUse>& known) {
   std::vector<Property> props = d.properties();
+  std::vector<std::string_view> keys{"type"};
+  for (const PropertyUse& u : known) keys.push_back(u.key);
   for (Property& p : props) {
+    if (p.key == "type") continue;
     const Where here = where.child(p.key, p.value.pos());
-    if (p.value.is_designator() && (p.value.as_designator().kind() == Kind::Action ||
-                                    p.value.as_designator().kind() == Kind::Motion)) {
-      fail(here, fmt::format("{} of {} {} designator cannot be {}", p.key, article(d.kind()),
-                             kind_name(d.kind()), p.value.describe()));
+    if (std::find(keys.begin(), keys.end(), p.key) == keys.end()) {
+      fail(where.child(p.key, p.pos),
+           fmt::format("{} designators take {}, not '{}'", kind_name(d.kind()), join(keys, ", "),
+                       p.key));
     }
-    const bool typed = std::any_of(known.begin(), known.end(),
-                                   [&](const PropertyUse& u) { return u.key == p.key; });
-    p.value = typed ? check_value(spec_of(p.key), p.value, here) : check_free(p.value, p.key, here);
+    p.value = check_value(spec_of(p.key), p.value, here);
+    if (d.kind() == Kind::Object && p.key == "pose" && p.value.as_list().size() != 3) {
+      fail(here, "an object's pose is matched by its position: give (x y z)");
+    }
   }
   return Designator::make(d.kind(), std::move(props), d.pos());
 }
@@ -277,10 +288,8 @@ Designator check_designator(const Designator& d, const Where& where) {
       return check_action(d, where);
     case Kind::Object:
       return check_description(d, where, object_properties());
-    case Kind::Location: {
-      static const std::vector<PropertyUse> location_properties{{"pose"}};
-      return check_description(d, where, location_properties);
-    }
+    case Kind::Location:
+      return check_description(d, where, location_properties());
     case Kind::Motion:
       break;
   }

@@ -82,14 +82,20 @@ Manipulation read_manipulation(const YamlInput& in, const YAML::Node& node,
     m.hold = hold;
   }
   if (const YAML::Node c = node["cut"]) {
-    in.require_map(c, "cut", {"tools", "thickness", "above", "stop", "clearance"});
+    in.require_map(c, "cut", {"tools", "thickness", "above", "stop", "clearance", "rule"});
     CutSpec cut = m.cut.value_or(CutSpec{});
     if (const YAML::Node tools = c["tools"]) {
       in.require_sequence(tools, "cut tools");
       cut.tools.clear();
       for (const auto& t : tools) cut.tools.push_back(in.string(t, "cut tool"));
     }
-    if (c["thickness"]) cut.thickness = in.number(c["thickness"], "cut thickness", 1e-3, 1.0);
+    if (c["thickness"]) cut.thickness = in.number(c["thickness"], "cut thickness", 0.002, 0.2);
+    if (c["rule"]) {
+      const std::string rule = in.string(c["rule"], "cut rule");
+      if (rule != "clearance" && rule != "thesis")
+        in.fail(c["rule"], fmt::format("cut rule must be clearance or thesis, got '{}'", rule));
+      cut.thesis_rule = rule == "thesis";
+    }
     if (c["above"]) cut.above = in.number(c["above"], "cut above", 0.0, 0.3);
     if (c["stop"]) cut.stop = in.number(c["stop"], "cut stop", 0.0, 0.1);
     if (c["clearance"]) cut.clearance = in.number(c["clearance"], "cut clearance", 0.0, 0.5);

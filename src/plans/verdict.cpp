@@ -58,11 +58,14 @@ std::vector<Violation> judge_world(const std::vector<ObjectState>& start,
       violate("still-held", fmt::format("is still in the {} hand", arm_name(*after->held_by)));
       continue;
     }
-    if (after->supported_by == "floor") {
+    // Where it already was at the start (on the floor, say) it may stay, untouched.
+    const bool stayed = moved <= rules.move_tolerance && turned <= rules.turn_tolerance_deg &&
+                        after->supported_by == before.supported_by;
+    if (after->supported_by == "floor" && !stayed) {
       violate("on-floor", "ended on the floor");
       continue;
     }
-    if (after->supported_by.empty()) {
+    if (after->supported_by.empty() && !stayed) {
       violate("unsupported", "rests on no surface or object");
       continue;
     }

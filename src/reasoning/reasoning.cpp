@@ -3,19 +3,24 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <set>
 
 #include <fmt/format.h>
 
 #include "cutpour/designators/schema.hpp"
 #include "cutpour/designators/sexpr.hpp"
 #include "cutpour/errors.hpp"
+#include "cutpour/knowledge/colours.hpp"
 
 namespace cutpour {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-constexpr double kGripperMaxOpening = 0.09;  // PR2 (data/robots/pr2.urdf, r_gripper_joint)
-constexpr double kPadReach = 0.01;           // finger pads reach this far past the tool frame
+constexpr double kPadReach = 0.01;       // finger pads reach this far past the tool frame
+constexpr double kPadHalfLength = 0.012;  // the pads' half extent across the fingers' closing
+constexpr double kPadThickness = 0.01;    // a finger pad's thickness, outside the object
+constexpr double kPadLength = 0.03;       // how far the pads reach back from their tips
+constexpr int kMaxCuts = 100;             // cuts one cutting plan may make (docs/reasoning.md)
 constexpr double kApproachHeight = 0.10;     // pre-hold / pre-place height over the target (m)
 constexpr double kRimClearance = 0.01;       // an upright source's bottom over the target's rim (m)
 
@@ -56,11 +61,34 @@ Pose with_z_offset(Pose p, double dz) {
   return p;
 }
 
-/// The holding hand's tool pose: from above at the food's end on the hand's own side, the
-/// fingers across the food, grasping below its top or pressing on it with the pads just touching.
-Pose hold_pose(const Pose& map_T_work, const Vec3& work_size, const HoldSpec& hold, Arm arm) {
+/// The gripper's widest opening, from the robot description (both grippers open alike).
+double max_opening(const World& w) {
+  const RobotModel& m = w.robot_model();
+  return m.actuated_joint(m.position_index("r_gripper_joint")).upper;
+}
+
+/// How wide `o` is across the fingers of a gripper at map_T_tool (the fingers close along the
+/// tool frame's y).
+double width_across_fingers(const ObjectState& o, const Pose& map_T_tool) {
+  return (o.pose.linear().transpose() * map_T_tool.linear().col(1)).cwiseAbs().dot(o.size);
+}
+
+/// Where along the food's long axis the holding hand goes (|y| in the work frame): the
+/// knowledge's offset, made for the type's own length, scaled to this food's length and kept
+/// so that the pads lie on the food.
+double hold_offset(const HoldSpec& hold, const ObjectType& type, double length) {
+  const double nominal = type.size ? std::max(type.size->x(), type.size->y()) : length;
+  return std::clamp(hold.offset * length / nominal, 0.0,
+                    std::max(0.0, length / 2 - kPadHalfLength));
+}
+
+/// The holding hand's tool pose: from above at `offset` toward the hand's own end of the food,
+/// the fingers across it, grasping below its top or pressing on it with the pads just touching.
+Pose hold_pose(const Pose& map_T_work, const Vec3& work_size, const HoldSpec& hold, double offset,
+               Arm arm) {
   const double s = side_sign(arm), top = work_size.z() / 2;
-  const Vec3 at(0, s * hold.offset, hold.press ? top + kPadReach + 0.001 : top - hold.depth);
+  // Pressing: the pads on the top (the hand is kinematic: deeper would shove the food).
+  const Vec3 at(0, s * offset, hold.press ? top + kPadReach : top - hold.depth);
   return map_T_work * frame_from_xz(at, Vec3(0, 0, -1), Vec3(0, s, 0));
 }
 
@@ -90,6 +118,48 @@ struct Why {
     throw Failure(fallback, detail);
   }
 };
+
+/// True when a grasp of `o` with the tool frame at map_T_tool can physically be made: the object
+/// fits the gripper's opening, and neither finger goes into what the object rests on (a front
+/// grasp of a knife lying flat would need its lower finger under the blade). Else the reason is
+/// noted.
+bool grasp_is_physical(const World& w, const ObjectState& o, const Pose& map_T_tool,
+                       const std::string& grasp, Why& why) {
+  const double width = width_across_fingers(o, map_T_tool);
+  if (width > max_opening(w)) {
+    why.note(FailureKind::DesignatorUnresolvable,
+             fmt::format("{} is {} across the fingers of the {} grasp, but the gripper opens only {}",
+                         o.name, fmt_m(width), grasp, fmt_m(max_opening(w))));
+    return false;
+  }
+  if (!o.held_by) {
+    const std::optional<Surface> below = w.surface_below(o.pose.translation());
+    if (!below) return true;
+    // The lowest corner of the two pads' boxes: along the fingers from their tips back, across
+    // from the object's faces outward, and their width.
+    double lowest = INFINITY;
+    for (double x : {-kPadLength + kPadReach, kPadReach})
+      for (double y : {width / 2, width / 2 + kPadThickness})
+        for (double side : {-1.0, 1.0})
+          for (double z : {-kPadHalfLength, kPadHalfLength})
+            lowest = std::min(lowest, (map_T_tool * Vec3(x, side * y, z)).z());
+    if (lowest < below->top - 0.001) {
+      why.note(FailureKind::DesignatorUnresolvable,
+               fmt::format("the {} grasp of {} would put a finger {} into {}", grasp, o.name,
+                           fmt_m(below->top - lowest), below->name));
+      return false;
+    }
+  }
+  return true;
+}
+
+/// The arm that the thesis' slicing position names, `(grasp left-top)` or `(grasp right-top)`.
+std::optional<Arm> slice_position_arm(const Designator& d) {
+  const std::optional<std::string_view> g = d.find_symbol("grasp");
+  if (g == "left-top") return Arm::Right;
+  if (g == "right-top") return Arm::Left;
+  return std::nullopt;
+}
 
 /// Is the hand free for an object (empty, or already holding exactly this object)?
 bool hand_free_for(const World& w, Arm arm, const std::string& object) {
@@ -162,17 +232,32 @@ void resolve_cutting(const Designator& d, const World& w, const Pose& base, Why&
     const Vec3 fsize = work_size(food.pose, food.size, fw);
     const double thickness = d.find_number("slice-thickness").value_or(cut.thickness);
     const std::optional<double> count = d.find_number("slice-count");
+    // The thesis' slicing positions: `(grasp left-top)` is where its listing 5.1 puts the knife,
+    // at +x of its object frame, which (y away from the robot, z up) is the robot's right: the
+    // right arm cuts there and the left holds; right-top is the mirror.
+    const std::optional<Arm> slicing_arm = slice_position_arm(d);
+    const std::optional<std::string_view> knife_grasp =
+        slicing_arm ? std::nullopt : d.find_symbol("grasp");
     for (const ObjectState& tool : tools) {
       const Manipulation& tm = manipulation_of(w, tool.type);
       std::vector<Arm> preferred{Arm::Right, Arm::Left};
-      if (!tool.attached_to.empty())
-        preferred = {tool.attached_to[0] == 'l' ? Arm::Left : Arm::Right};
+      if (tool.held_by) preferred = {*tool.held_by};
       if (auto h = d.find_symbol("holding-arm"); h && !d.has("arm"))
         preferred = {other_arm(arm_from(*h))};
+      if (slicing_arm && !d.has("arm")) preferred = {*slicing_arm};
       for (Arm arm : arms_to_try(d, "arm", preferred)) {
         const Arm holder =
             d.find_symbol("holding-arm") ? arm_from(*d.find_symbol("holding-arm")) : other_arm(arm);
         if (holder == arm) continue;  // validate() refuses this; kept for safety
+        if (slicing_arm && arm != *slicing_arm) {
+          why.note(FailureKind::DesignatorUnresolvable,
+                   fmt::format("the slicing position {} is at the food's {} end (the thesis' "
+                               "object frame): the {} hand cannot cut there while the {} hand "
+                               "holds the other end",
+                               *d.find_symbol("grasp"), arm_name(*slicing_arm), arm_name(arm),
+                               arm_name(holder)));
+          continue;
+        }
         if (!hand_free_for(w, arm, tool.name) || !hand_free_for(w, holder, food.name)) {
           why.note(
               FailureKind::NoFreeHand,
@@ -181,33 +266,43 @@ void resolve_cutting(const Designator& d, const World& w, const Pose& base, Why&
                   arm_name(arm), tool.name, arm_name(holder), food.name));
           continue;
         }
+        const double offset = hold_offset(hold, w.knowledge().type(food.type), fsize.y());
         CutRequest request;
         request.length = fsize.y();
         request.thickness = thickness;
         if (count) request.count = static_cast<int>(*count);
-        request.hold_offset = hold.offset;
+        request.hold_offset = offset;
         request.clearance = cut.clearance;
+        request.thesis_rule = cut.thesis_rule;
         const CutPlan plan = plan_cuts(request, holder);
         if (plan.planes_y.empty() || (count && static_cast<int>(plan.planes_y.size()) < *count)) {
           why.note(FailureKind::DesignatorUnresolvable,
                    fmt::format("{} slices of {} fit on {} ({} long) with the {} hand holding it {} "
                                "from the centre",
                                plan.planes_y.size(), fmt_m(plan.thickness), food.name,
-                               fmt_m(fsize.y()), arm_name(holder), fmt_m(hold.offset)));
+                               fmt_m(fsize.y()), arm_name(holder), fmt_m(offset)));
+          continue;
+        }
+        if (static_cast<int>(plan.planes_y.size()) > kMaxCuts) {
+          why.note(FailureKind::DesignatorUnresolvable,
+                   fmt::format("{} cuts of {} on {} ({} long): a plan has at most {} cuts",
+                               plan.planes_y.size(), fmt_m(plan.thickness), food.name,
+                               fmt_m(fsize.y()), kMaxCuts));
           continue;
         }
         const std::optional<Pose> held = held_pose(w, arm, tool.name);
         std::vector<std::pair<const GraspSpec*, bool>> grasps;
         if (!held) {
           for (const GraspSpec& g : tm.grasps) {
-            if (auto want = d.find_symbol("grasp"); want && *want != g.name) continue;
+            if (knife_grasp && *knife_grasp != g.name) continue;
+            if (!grasp_is_physical(w, tool, grasp_frame(tool, tm, base) * g.pose(), g.name, why))
+              continue;
             grasps.emplace_back(&g, false);
             grasps.emplace_back(&g, true);
           }
           if (grasps.empty()) {
-            why.note(
-                FailureKind::DesignatorUnresolvable,
-                fmt::format("{} has no grasp {}", tool.type, d.find_symbol("grasp").value_or("")));
+            why.note(FailureKind::DesignatorUnresolvable,
+                     fmt::format("{} has no grasp {}", tool.type, knife_grasp.value_or("")));
             continue;
           }
         } else {
@@ -233,9 +328,9 @@ void resolve_cutting(const Designator& d, const World& w, const Pose& base, Why&
             a.slice_thickness = plan.thickness;
             a.slice_count = static_cast<int>(plan.planes_y.size());
             a.thesis_slices = plan.thesis_n;
-            a.gripper_opening = std::min(tm.opening, kGripperMaxOpening);
+            a.gripper_opening = std::min(tm.opening, max_opening(w));
             a.effort = tm.effort;
-            a.hold_opening = hold.press ? 0.0 : std::min(fm.opening, kGripperMaxOpening);
+            a.hold_opening = hold.press ? 0.0 : std::min(fm.opening, max_opening(w));
             a.map_T_base = base;
             // Picking the knife up.
             if (!held) {
@@ -246,7 +341,7 @@ void resolve_cutting(const Designator& d, const World& w, const Pose& base, Why&
                 a.segments.push_back(s);
               }
             }
-            const Pose map_T_hold = hold_pose(fw, fsize, hold, holder);
+            const Pose map_T_hold = hold_pose(fw, fsize, hold, offset, holder);
             a.segments.push_back({"pre-hold",
                                   holder,
                                   {with_z_offset(map_T_hold, kApproachHeight)},
@@ -311,26 +406,42 @@ void resolve_cutting(const Designator& d, const World& w, const Pose& base, Why&
             a.explanations["hold"] =
                 hold.press
                     ? fmt::format("press: {} ({} across) is wider than the gripper opens ({})",
-                                  food.type, fmt_m(fsize.x()), fmt_m(kGripperMaxOpening))
+                                  food.type, fmt_m(fsize.x()), fmt_m(max_opening(w)))
                     : fmt::format("grasp across {} ({}) {} below its top", food.type,
                                   fmt_m(fsize.x()), fmt_m(hold.depth));
+            a.explanations["hold_position"] = fmt::format(
+                "{} from the centre toward the {} end: {} knowledge says {} for its own length, "
+                "scaled to this one's {}, the pads kept on the food",
+                fmt_m(offset), arm_name(holder), food.type, fmt_m(hold.offset), fmt_m(fsize.y()));
             a.explanations["slice_thickness"] = fmt::format(
                 "{}: L = length / N with N = round({} / {}) = {} (thesis 5.5.1), d from {}",
                 fmt_m(plan.thickness), fmt_m(fsize.y()), fmt_m(thickness), plan.thesis_n,
                 d.has("slice-thickness") ? "the designator" : food.type + " knowledge");
-            a.explanations["slice_count"] = fmt::format(
-                "{}: {}cut planes from one slice in at the free end toward the holder, none within "
-                "{} of the holding gripper "
-                "({} left out; the thesis left out 3)",
-                count_phrase(plan.planes_y.size(), "cut"),
-                count ? "the designator's count of " : "", fmt_m(cut.clearance),
-                plan.dropped_near_holder);
+            a.explanations["slice_count"] =
+                cut.thesis_rule
+                    ? fmt::format("{}: {}the thesis' rule (knowledge: cut rule thesis): the first "
+                                  "cut one slice in from the free end, then N - 3 = {} more",
+                                  count_phrase(plan.planes_y.size(), "cut"),
+                                  count ? "the designator's count, at most " : "",
+                                  plan.thesis_n - 3)
+                    : fmt::format("{}: {}cut planes from one slice in at the free end toward the "
+                                  "holder, none within {} of the holding gripper ({} left out; "
+                                  "the thesis left out 3)",
+                                  count_phrase(plan.planes_y.size(), "cut"),
+                                  count ? "the designator's count of " : "",
+                                  fmt_m(cut.clearance), plan.dropped_near_holder);
             a.explanations["tip"] = fmt::format(
                 "knife tip {} the robot{}", tip_away ? "away from" : "toward",
                 tip_away == natural_tip_away ? ": the hand's arm then comes from its own side"
                                              : "");
             a.explanations["frame"] =
                 "sides from the food's pose relative to the robot (work frame), so any yaw works";
+            if (slicing_arm)
+              a.explanations["slice_position"] = fmt::format(
+                  "{} (given): the thesis' slicing position at +x of its object frame, the "
+                  "robot's {}: the {} hand cuts, the {} holds",
+                  *d.find_symbol("grasp"), arm_name(*slicing_arm), arm_name(arm),
+                  arm_name(holder));
             out.push_back(std::move(a));
           }
         }
@@ -412,6 +523,7 @@ void resolve_pouring(const Designator& d, const World& w, const Pose& base, Why&
           const Pose map_T_grasp =
               held ? w.link_pose(std::string(arm_prefix(arm)) + "_gripper_tool_frame")
                    : grasp_frame(source, sm, base) * grasp->pose();
+          if (!held && !grasp_is_physical(w, source, map_T_grasp, grasp_name, why)) continue;
           ResolvedAction a;
           a.type = "pouring";
           a.object = target.name, a.object_type = target.type;
@@ -422,7 +534,7 @@ void resolve_pouring(const Designator& d, const World& w, const Pose& base, Why&
           a.side = side;
           a.tilt_angle_deg = d.find_number("tilt-angle").value_or(sm.pour->tilt_angle_deg);
           a.duration = d.find_number("duration").value_or(sm.pour->duration);
-          a.gripper_opening = std::min(sm.opening, kGripperMaxOpening);
+          a.gripper_opening = std::min(sm.opening, max_opening(w));
           a.effort = sm.effort;
           a.map_T_base = base;
           if (!held) {
@@ -517,6 +629,8 @@ void resolve_picking_up(const Designator& d, const World& w, const Pose& base, W
       }
       for (const GraspSpec& g : m.grasps) {
         if (auto want = d.find_symbol("grasp"); want && *want != g.name) continue;
+        const Pose map_T_grasp = grasp_frame(o, m, base) * grasp_pose(g, false);
+        if (!grasp_is_physical(w, o, map_T_grasp, g.name, why)) continue;
         for (bool turned : {false, true}) {
           ResolvedAction a;
           a.type = "picking-up";
@@ -524,7 +638,7 @@ void resolve_picking_up(const Designator& d, const World& w, const Pose& base, W
           a.arm = arm;
           a.grasp = g.name;
           a.grasp_turned = turned;
-          a.gripper_opening = std::min(m.opening, kGripperMaxOpening);
+          a.gripper_opening = std::min(m.opening, max_opening(w));
           a.effort = m.effort;
           a.map_T_base = base;
           a.segments = grasp_trajectory(grasp_frame(o, m, base) * grasp_pose(g, turned), m.pregrasp,
@@ -600,7 +714,7 @@ void resolve_placing(const Designator& d, const World& w, const Pose& base, Why&
       a.segments = {{"pre-place", arm, {with_z_offset(place, m.lift)}, Phase::PrePlace, o.name},
                     {"place", arm, {place}, Phase::Place, o.name},
                     {"retreat", arm, {retreat}, Phase::Retreat, o.name}};
-      a.gripper_opening = std::min(m.opening, kGripperMaxOpening);
+      a.gripper_opening = std::min(m.opening, max_opening(w));
       a.explanations["arm"] = fmt::format("{}: the hand holding {}", arm_name(arm), o.name);
       a.explanations["location"] = fmt::format("{} ({})", where, surface->name);
       out.push_back(std::move(a));
@@ -624,13 +738,14 @@ void resolve_holding(const Designator& d, const World& w, const Pose& base, Why&
         why.note(FailureKind::NoFreeHand, fmt::format("the {} hand is not free", arm_name(arm)));
         continue;
       }
-      const Pose map_T_hold = hold_pose(fw, size, *m.hold, arm);
+      const Pose map_T_hold =
+          hold_pose(fw, size, *m.hold, hold_offset(*m.hold, w.knowledge().type(o.type), size.y()), arm);
       ResolvedAction a;
       a.type = "holding";
       a.object = o.name, a.object_type = o.type;
       a.arm = arm;
       a.hold = m.hold->press ? "press" : "grasp";
-      a.hold_opening = m.hold->press ? 0.0 : std::min(m.opening, kGripperMaxOpening);
+      a.hold_opening = m.hold->press ? 0.0 : std::min(m.opening, max_opening(w));
       a.effort = m.effort;
       a.map_T_base = base;
       a.segments = {
@@ -724,15 +839,73 @@ std::optional<std::string> held_object(const World& world, Arm arm) {
   return std::nullopt;
 }
 
+namespace {
+
+constexpr double kPoseTolerance = 0.05;  // m: an object is at a pose within its box grown so much
+
+/// True when `point` lies in the object's box grown by kPoseTolerance.
+bool at_point(const ObjectState& o, const Vec3& point) {
+  const Vec3 local = o.pose.inverse() * point;
+  return ((local.cwiseAbs() - o.size / 2).array() <= kPoseTolerance).all();
+}
+
+/// The kitchen bodies and objects that `d` describes (by type, name and, for objects, the
+/// rest of what matching_objects() checks).
+std::set<std::string> matching_names(const Designator& d, const World& w) {
+  std::set<std::string> names;
+  const std::string type(d.type());
+  const std::optional<std::string> name = designated_name(d);
+  if (!d.has("pose") && !d.has("location") && !d.has("colour")) {
+    for (const KitchenBody& b : w.kitchen().bodies)
+      if ((type.empty() || w.knowledge().is_a(b.type, type)) && (!name || b.name == *name))
+        names.insert(b.name);
+  }
+  for (const ObjectState& o : matching_objects(d, w)) names.insert(o.name);
+  return names;
+}
+
+/// True when `o` rests on one of `supports`, directly or on something resting on it.
+bool rests_on(const World& w, const ObjectState& o, const std::set<std::string>& supports) {
+  std::string below = o.supported_by;
+  for (int depth = 0; depth < 16 && !below.empty(); ++depth) {
+    if (supports.count(below)) return true;
+    if (!w.has_object(below)) return false;
+    below = w.object(below).supported_by;
+  }
+  return false;
+}
+
+}  // namespace
+
+std::optional<std::string> designated_name(const Designator& d) {
+  const Value* v = d.find("name");
+  if (!v) return std::nullopt;
+  return std::string(v->is_symbol() ? v->as_symbol() : v->as_string());
+}
+
 std::vector<ObjectState> matching_objects(const Designator& object, const World& world) {
   const std::string type(object.type());
   if (!type.empty() && !world.knowledge().has(type))
     throw InputError(fmt::format("{}unknown object type '{}'", error_prefix(object.pos()), type));
-  const std::optional<std::string_view> name = object.find_symbol("name");
+  const std::optional<std::string> name = designated_name(object);
+  std::optional<Vec3> point;
+  if (const Value* p = object.find("pose")) point = pose_of(*p).translation();
+  std::optional<std::set<std::string>> supports;
+  if (auto loc = object.find_designator("location")) {
+    if (const Value* p = loc->find("pose")) point = pose_of(*p).translation();
+    if (auto on = loc->find_designator("on")) supports = matching_names(*on, world);
+  }
+  const std::optional<std::string_view> colour = object.find_symbol("colour");
   std::vector<ObjectState> out;
   for (const ObjectState& o : world.objects()) {
     if (!type.empty() && !world.knowledge().is_a(o.type, type)) continue;
     if (name && o.name != *name) continue;
+    if (point && !at_point(o, *point)) continue;
+    if (supports && !rests_on(world, o, *supports)) continue;
+    if (colour) {
+      const auto& rgba = world.knowledge().type(o.type).colour;
+      if (!rgba || colour_name(*rgba) != *colour) continue;
+    }
     out.push_back(o);
   }
   const Vec3 base(world.robot_state().base.x, world.robot_state().base.y, 0);

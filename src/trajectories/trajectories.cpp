@@ -104,15 +104,19 @@ CutPlan plan_cuts(const CutRequest& request, Arm holding_arm) {
   const double s = side_sign(holding_arm);  // the holder is at +s * hold_offset
   const double half = request.length / 2;
   // Plane k sits k slices in from the free end (-s * half): the first slice is on the food.
-  for (int k = 1; k < plan.thesis_n; ++k) {
+  const int last = request.thesis_rule ? plan.thesis_n - 2 : plan.thesis_n - 1;
+  for (int k = 1; k <= last; ++k) {
     const double y = -s * (half - k * plan.thickness);
-    if (std::abs(y - s * request.hold_offset) < request.clearance || s * y > request.hold_offset) {
+    const bool near_holder =
+        std::abs(y - s * request.hold_offset) < request.clearance || s * y > request.hold_offset;
+    if (!request.thesis_rule && near_holder) {
       ++plan.dropped_near_holder;
       continue;
     }
     if (request.count && static_cast<int>(plan.planes_y.size()) >= *request.count) break;
     plan.planes_y.push_back(y);
   }
+  if (request.thesis_rule) plan.dropped_near_holder = std::max(0, plan.thesis_n - 1 - last);
   return plan;
 }
 

@@ -20,8 +20,9 @@ Kitchen read_kitchen(const YamlInput& in) {
   in.require_sequence(bodies, "bodies");
   std::set<std::string> names;
   for (const YAML::Node& b : bodies) {
-    in.require_map(b, "kitchen body", {"name", "min", "max", "surface"});
+    in.require_map(b, "kitchen body", {"name", "type", "min", "max", "surface"});
     KitchenBody body;
+    body.where = in.where(b);
     body.name = in.string(in.required(b, "name", "kitchen body"), "name");
     if (!names.insert(body.name).second)
       in.fail(b["name"], fmt::format("duplicate body name '{}'", body.name));
@@ -32,6 +33,7 @@ Kitchen read_kitchen(const YamlInput& in) {
     if (!(body.box.size().array() > 1e-3).all())
       in.fail(b["max"], fmt::format("body '{}' has max not above min by at least 1 mm", body.name));
     if (b["surface"]) body.surface = in.boolean(b["surface"], "surface");
+    body.type = b["type"] ? in.string(b["type"], "type") : body.surface ? "counter-top" : "furniture";
     k.bodies.push_back(body);
   }
   return k;

@@ -14,6 +14,7 @@ namespace {
 constexpr double kOverlapTolerance = 0.001;  // m of penetration tolerated at spawn
 constexpr double kSupportTolerance = 0.01;   // m between a bottom and the top below it
 constexpr double kFriction = 0.8;
+constexpr double kTouching = 0.0005;  // m: bodies this close touch (contact journal)
 
 std::unique_ptr<btCollisionShape> box_shape(const Vec3& size) {
   auto s = std::make_unique<btBoxShape>(to_bt(Vec3(size / 2)));
@@ -178,6 +179,10 @@ World::Impl::Impl(RobotModel m, Knowledge k, Kitchen kit)
   world.setGravity(btVector3(0, 0, -9.81));
   world.getSolverInfo().m_numIterations = 20;
   for (const KitchenBody& kb : kitchen.bodies) {
+    if (!knowledge.has(kb.type))
+      throw InputError(fmt::format("{}{}kitchen body '{}' has type '{}', which the knowledge "
+                                   "does not know",
+                                   kb.where, kb.where.empty() ? "" : ": ", kb.name, kb.type));
     std::vector<std::unique_ptr<btCollisionShape>> shapes;
     shapes.push_back(box_shape(kb.box.size()));
     Pose pose = Pose::Identity();
@@ -253,7 +258,7 @@ void World::Impl::step_once() {
     const btPersistentManifold* m = dispatcher.getManifoldByIndexInternal(i);
     bool touching = false;
     for (int k = 0; k < m->getNumContacts() && !touching; ++k)
-      touching = m->getContactPoint(k).getDistance() < 0;
+      touching = m->getContactPoint(k).getDistance() < kTouching;
     if (!touching) continue;
     const auto* a = static_cast<const Body*>(m->getBody0()->getUserPointer());
     const auto* b = static_cast<const Body*>(m->getBody1()->getUserPointer());

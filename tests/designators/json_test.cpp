@@ -73,8 +73,8 @@ TEST(Json, ErrorsNameThePath) {
        "designator: $: give either \"an\" or \"a\", not both"},
       {R"({"an": "thing", "type": "cup"})",
        "designator: $.an: expected a kind (object, action, location or motion), got \"thing\""},
-      {R"({"an": "action", "object": {"an": "object", "name": "b"}, "type": "cutting"})",
-       "designator: $.object: object designator has no \"type\""},
+      {R"({"an": "action", "object": {"an": "object", "colour": "b"}, "type": "cutting"})",
+       "designator: $.object: object designator has no \"type\" and no \"name\""},
       {R"({"an": "action", "type": 3})", "designator: $.type: type must be a symbol"},
       {R"({"an": "object", "type": "cup", "name": "Cup 2"})",
        "designator: $.name: \"Cup 2\" is not a symbol (a lowercase letter, then lowercase letters, "

@@ -125,7 +125,7 @@ TEST(Plans, BothHandsBusyIsNoFreeHand) {
 TEST(Plans, TheBaseGoesOnlyWhereThereIsFloorAndRoom) {
   World w = load_scene("cut-bread-sink");
   w.settle();
-  EXPECT_EQ(run(w, "(an action (type navigating) (pose (1000 0 0)))").outcome.failure,
+  EXPECT_EQ(run(w, "(an action (type navigating) (pose (10 0 0)))").outcome.failure,
             "navigation-pose-unreachable");
   EXPECT_EQ(run(w, "(an action (type navigating) (pose (1.3 0.6 0)))").outcome.failure,
             "navigation-pose-unreachable");

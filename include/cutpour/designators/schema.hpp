@@ -60,8 +60,10 @@ struct ActionSpec {
 const std::vector<PropertySpec>& property_specs();
 /// Every action type, high-level first, then atomic ones.
 const std::vector<ActionSpec>& action_specs();
-/// The known properties of object designators (others are free-form).
+/// The properties object designators take besides `type` (others are refused).
 const std::vector<PropertyUse>& object_properties();
+/// The properties location designators take besides `type` (others are refused).
+const std::vector<PropertyUse>& location_properties();
 /// nullptr if unknown.
 const PropertySpec* find_property_spec(std::string_view key);
 /// The spec of an action type as written after normalisation (so `slicing` is the atomic

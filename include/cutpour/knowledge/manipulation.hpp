@@ -47,6 +47,9 @@ struct CutSpec {
   double above = 0.03;             ///< slice-up: edge over the top (m)
   double stop = 0.003;             ///< slice-down: edge over the bottom (m)
   double clearance = 0.05;         ///< no cut nearer the holding gripper's centre (m)
+  /// `rule: thesis`: the thesis' count, N - 2 cuts of length / N (three of N + 1 planes left
+  /// out), whatever the clearance; `rule: clearance` (default): none within `clearance`.
+  bool thesis_rule = false;
 };
 
 /// A cutting tool's edge frame in the object frame: x along the edge toward the tip, z from the

@@ -69,9 +69,16 @@ struct ResolveOptions {
 std::vector<ResolvedAction> resolve(const Designator& action, const World& world,
                                     const ResolveOptions& options = {});
 
-/// The world objects an object designator describes (type, including subtypes, and name),
-/// nearest the robot first. Empty if none.
+/// The world objects an object designator describes, nearest the robot first; empty if none.
+/// Every property constrains the match (docs/designators.md): type (with its subtypes), name,
+/// pose (the point lies in the object's box grown by 5 cm), location (its pose likewise, or
+/// `on`: resting on what that object designator describes, a kitchen body or an object,
+/// directly or on something resting on it) and colour (the nearest colour name).
+/// @throws InputError for an unknown type.
 std::vector<ObjectState> matching_objects(const Designator& object, const World& world);
+
+/// The `name` of a designator, given as a symbol or a string.
+std::optional<std::string> designated_name(const Designator& d);
 
 /// The object held in an arm's gripper, if any.
 std::optional<std::string> held_object(const World& world, Arm arm);

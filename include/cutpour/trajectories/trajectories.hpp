@@ -73,6 +73,9 @@ struct CutRequest {
   double hold_offset = 0;    ///< |y| of the holding gripper's centre (m)
   double clearance =
       0.05;  ///< minimum distance of a cut plane from the holding gripper's centre (m)
+  /// The thesis' count instead of the clearance: the first cut one slice in from the free end,
+  /// then N - 3 more (thesis 5.5.1, listing 5.8), N - 2 in all.
+  bool thesis_rule = false;
 };
 
 struct CutPlan {
@@ -84,8 +87,9 @@ struct CutPlan {
 
 /// The thesis' rule (N, L) with a geometric clearance instead of "three left out": cuts start
 /// one slice in from the free end and stop where the knife would come within `clearance` of
-/// the holding gripper. `holding_arm` holds the end on its side. Returns no planes when none
-/// fits; a `count` larger than what fits is cut down to what fits (the caller reports it).
+/// the holding gripper (or, with `thesis_rule`, after the thesis' N - 2 cuts). `holding_arm`
+/// holds the end on its side. Returns no planes when none fits; a `count` larger than what fits
+/// is cut down to what fits (the caller reports it).
 CutPlan plan_cuts(const CutRequest& request, Arm holding_arm);
 
 /// Gripper poses for cutting: for each plane the knife's cutting edge goes to `above` over the

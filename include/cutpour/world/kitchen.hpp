@@ -10,8 +10,10 @@ namespace cutpour {
 
 struct KitchenBody {
   std::string name;
+  std::string type;      ///< a knowledge type: counter-top (surfaces), floor, wall, furniture
   AABB box;              ///< map frame, metres
   bool surface = false;  ///< a work surface objects are placed on (the floor is not one)
+  std::string where;     ///< "file:line" of the entry, for later error messages
 };
 
 /// A work surface: the top face of a surface body.

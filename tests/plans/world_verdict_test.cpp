@@ -1,0 +1,199 @@
+// Issue 8 end to end: verdicts taken from the settled world after the last motion, episodes
+// that can be replayed, and motions that do what the log says.
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include "cutpour/designators/sexpr.hpp"
+#include "cutpour/plans/plans.hpp"
+#include "cutpour/report/demo.hpp"
+#include "world/world_fixture.hpp"
+
+namespace cutpour {
+namespace {
+
+using test::load_scene;
+using test::scene_from_text;
+
+struct Episode {
+  Outcome outcome;
+  std::vector<std::string> lines;
+  std::vector<nlohmann::json> of(const std::string& kind) const {
+    std::vector<nlohmann::json> out;
+    for (const std::string& l : lines)
+      if (auto j = nlohmann::json::parse(l); j["kind"] == kind) out.push_back(j);
+    return out;
+  }
+};
+
+Episode run(World& w, const std::string& designator, const RecordingOptions& recording = {}) {
+  Episode e;
+  EpisodeLog log([&](const std::string& line) { e.lines.push_back(line); });
+  SimulatedRobot robot(w, log, recording);
+  e.outcome = perform(parse_sexpr(designator), robot, log);
+  return e;
+}
+
+const ObjectState& in(const std::vector<ObjectState>& world, const std::string& name) {
+  for (const ObjectState& o : world)
+    if (o.name == name) return o;
+  throw std::runtime_error("no " + name);
+}
+
+TEST(WorldVerdict, TheLoafStaysOnTheCounterInTheDemoSetupsThatDroppedIt) {
+  for (const char* name : {"cut-bread-island-right", "cut-bread-sink-right"}) {
+    const DemoSetup setup = select_demo_setups(load_demo_setups(data_dir() + "/demo/setups.yaml"),
+                                               {name})
+                                .front();
+    const DemoResult r = run_setup(setup, "");
+    ASSERT_TRUE(r.outcome.success) << name << ": " << r.outcome.detail;
+    const ObjectState& before = in(r.outcome.world_start, "bread-1");
+    const ObjectState& after = in(r.outcome.world_end, "bread-1");
+    EXPECT_EQ(after.supported_by, before.supported_by) << name;
+    EXPECT_LT(translation_distance(before.pose, after.pose), 0.01) << name;
+    EXPECT_TRUE(r.outcome.violations.empty());
+  }
+}
+
+TEST(WorldVerdict, ABystanderByTheKnifeIsAvoidedOrTheFailureIsNamed) {
+  for (const char* cup : {"[1.40, 0.40]", "[1.30, 0.47]", "[1.52, 0.48]"}) {
+    World w = scene_from_text(std::string(R"(
+robot: {base: {x: 0.73, y: 0.60, yaw: 0.0}, torso: 0.3}
+objects:
+  - {name: bread-1, type: bread, position: [1.40, 0.60], yaw: -1.5707963}
+  - {name: big-knife-1, type: big-knife, position: [1.50, 0.90], yaw: 1.5707963}
+  - {name: cup-1, type: cup, position: )") + cup + "}\n");
+    w.settle();
+    const Episode e =
+        run(w, "(an action (type cutting) (object (an object (type bread))) (arm right))");
+    const ObjectState& before = in(e.outcome.world_start, "cup-1");
+    const ObjectState& after = in(e.outcome.world_end, "cup-1");
+    const double moved = translation_distance(before.pose, after.pose);
+    if (e.outcome.success)
+      EXPECT_LT(moved, 0.01) << cup;  // never a silent success with the cup pushed
+    else
+      EXPECT_FALSE(e.outcome.failure.empty()) << cup;
+    if (moved >= 0.01) EXPECT_EQ(e.outcome.failure, "world-disturbed") << cup;
+  }
+}
+
+TEST(WorldVerdict, ASmallLoafIsHeldOnTheFoodAndCut) {
+  World w = scene_from_text(R"(
+robot: {base: {x: 0.73, y: 0.60, yaw: 0.0}, torso: 0.3}
+objects:
+  - {name: bread-1, type: bread, position: [1.40, 0.60], yaw: -1.5707963, size: [0.12, 0.097, 0.065]}
+  - {name: big-knife-1, type: big-knife, position: [1.50, 0.90], yaw: 1.5707963}
+)");
+  w.settle();
+  const Episode e = run(w, "(an action (type cutting) (object (an object (type bread))))");
+  ASSERT_TRUE(e.outcome.success) << e.outcome.detail;
+  // The holding hand pressed on the food, not on air: its pads (0.012 m to either side of the
+  // tool frame along the loaf) lie on the top of the 0.12 m loaf.
+  const ObjectState& bread = in(e.outcome.world_start, "bread-1");
+  const Vec3 hold = bread.pose.inverse() * e.outcome.action->segment("hold")->poses[0].translation();
+  EXPECT_LE(std::abs(hold.x()) + 0.012, 0.06);
+  EXPECT_NEAR(hold.z(), 0.065 / 2 + 0.01, 1e-6);  // the pads reach 0.01 m past the tool frame
+  EXPECT_EQ(in(e.outcome.world_end, "bread-1").supported_by, "sink-counter");
+}
+
+TEST(WorldVerdict, EveryResultCarriesTheWorldBeforeAndAfter) {
+  World w = load_scene("pour-sink");
+  w.settle();
+  const Episode e = run(w, "(an action (type pouring) (object (an object (name cup-2))) (source "
+                           "(an object (name bottle-1))))");
+  ASSERT_TRUE(e.outcome.success) << e.outcome.detail;
+  const nlohmann::json j = e.outcome.to_json();
+  ASSERT_EQ(j["world"]["start"].size(), 3u);
+  ASSERT_EQ(j["world"]["end"].size(), 3u);
+  for (const auto& entry : j["world"]["end"]) {
+    for (const char* key :
+         {"name", "type", "position", "orientation", "size", "supported_by", "held_by"})
+      EXPECT_TRUE(entry.contains(key)) << key;
+    EXPECT_EQ(entry["supported_by"], "sink-counter");
+    EXPECT_EQ(entry["held_by"], "");
+  }
+  EXPECT_TRUE(j["violations"].empty());
+}
+
+TEST(WorldVerdict, EpisodesAreSampledForReplayAndByteIdentical) {
+  std::vector<std::string> first;
+  for (int i = 0; i < 2; ++i) {
+    World w = load_scene("cut-weisswurst-sink");
+    w.settle();
+    const Episode e = run(w, "(an action (type cutting) (object (an object (type weisswurst))))");
+    ASSERT_TRUE(e.outcome.success) << e.outcome.detail;
+    const auto samples = e.of("sample");
+    const auto motions = e.of("motion");
+    // 30 Hz of simulated time plus one at the end of every motion (some coincide).
+    const double expected = e.outcome.sim_time * 30;
+    EXPECT_GE(samples.size(), expected - 2);
+    EXPECT_LE(samples.size(), expected + motions.size() + 2);
+    const auto bodies = e.of("bodies");
+    ASSERT_FALSE(bodies.empty());
+    EXPECT_EQ(bodies.front()["objects"].size(), 2u);
+    for (const auto& s : samples) {
+      ASSERT_EQ(s["poses"].size(), 2u);
+      ASSERT_EQ(s["q"].size(), bodies.front()["joints"].size());
+    }
+    if (i == 0) first = e.lines;
+    else EXPECT_EQ(e.lines, first);
+  }
+  World w = load_scene("cut-weisswurst-sink");
+  w.settle();
+  RecordingOptions slow;
+  slow.sample_rate_hz = 5;
+  const Episode e = run(w, "(an action (type looking) (object (an object (type weisswurst))))", slow);
+  EXPECT_LE(e.of("sample").size(), e.outcome.sim_time * 5 + e.of("motion").size() + 4);
+}
+
+TEST(WorldVerdict, AnEmptyPoseListLeavesThatArmWhereItIs) {
+  World w = load_scene("cut-bread-sink");
+  w.settle();
+  const Pose right_before = w.link_pose("r_gripper_tool_frame");
+  const Pose left = w.link_pose("l_gripper_tool_frame") * make_pose(Vec3(0.05, 0, 0));
+  const auto p = to_array(left);
+  const Episode e = run(w, fmt::format("(an action (type approaching) (left-poses (({} {} {} {} {} {} "
+                                      "{}))) (right-poses ()))",
+                                      p[0], p[1], p[2], p[3], p[4], p[5], p[6]));
+  ASSERT_TRUE(e.outcome.success) << e.outcome.detail;
+  EXPECT_LT(translation_distance(w.link_pose("l_gripper_tool_frame"), left), 1e-3);
+  EXPECT_LT(translation_distance(w.link_pose("r_gripper_tool_frame"), right_before), 1e-9);
+  EXPECT_TRUE(run(w, "(an action (type approaching) (left-poses ()) (right-poses ()))")
+                  .outcome.success);
+}
+
+TEST(WorldVerdict, BothArmsMoveTogetherPoseByPose) {
+  World w = load_scene("cut-bread-sink");
+  w.settle();
+  auto text = [](const Pose& p) {
+    const auto a = to_array(p);
+    return fmt::format("({} {} {} {} {} {} {})", a[0], a[1], a[2], a[3], a[4], a[5], a[6]);
+  };
+  const Pose l0 = w.link_pose("l_gripper_tool_frame"), r0 = w.link_pose("r_gripper_tool_frame");
+  const Pose l1 = l0 * make_pose(Vec3(0.04, 0, 0)), l2 = l0 * make_pose(Vec3(0.08, 0, 0));
+  const Pose r1 = r0 * make_pose(Vec3(0.04, 0, 0)), r2 = r0 * make_pose(Vec3(0.08, 0, 0));
+  const Episode e = run(w, "(an action (type approaching) (left-poses (" + text(l1) + " " +
+                               text(l2) + ")) (right-poses (" + text(r1) + " " + text(r2) + ")))");
+  ASSERT_TRUE(e.outcome.success) << e.outcome.detail;
+  int together = 0;
+  for (const auto& m : e.of("motion")) together += m["motion"] == "move-arms";
+  EXPECT_EQ(together, 1);
+  EXPECT_LT(translation_distance(w.link_pose("l_gripper_tool_frame"), l2), 1e-3);
+  EXPECT_LT(translation_distance(w.link_pose("r_gripper_tool_frame"), r2), 1e-3);
+}
+
+TEST(WorldVerdict, ARecoveryLineIsFollowedByTheNextAlternative) {
+  // A knife that cannot be picked up from where it lies for the first alternatives: every
+  // "next designator solution" must be followed by an "alternative" record.
+  World w = load_scene("cut-bread-island");
+  w.settle();
+  const Episode e = run(w, "(an action (type cutting) (object (an object (type bread))) (arm right))");
+  for (size_t i = 0; i < e.lines.size(); ++i) {
+    const auto j = nlohmann::json::parse(e.lines[i]);
+    if (j["kind"] != "recovery" || j["recovery"] != "next designator solution") continue;
+    ASSERT_LT(i + 1, e.lines.size());
+    EXPECT_EQ(nlohmann::json::parse(e.lines[i + 1])["event"], "alternative");
+  }
+}
+
+}  // namespace
+}  // namespace cutpour

@@ -1,0 +1,218 @@
+// Issue 8: every property of a designator means what it says, numbers are bounded, the
+// thesis' examples and rules resolve as in the thesis, and what cannot be grasped is refused
+// before any motion.
+#include <gtest/gtest.h>
+
+#include "cutpour/designators/sexpr.hpp"
+#include "cutpour/errors.hpp"
+#include "cutpour/reasoning/reasoning.hpp"
+#include "world/world_fixture.hpp"
+
+namespace cutpour {
+namespace {
+
+using test::load_scene;
+using test::scene_from_text;
+
+std::vector<std::string> names_matching(const World& w, const std::string& object) {
+  std::vector<std::string> names;
+  for (const ObjectState& o : matching_objects(parse_sexpr(object), w)) names.push_back(o.name);
+  return names;
+}
+
+std::string failure_text(const World& w, const std::string& action) {
+  try {
+    resolve(parse_sexpr(action), w);
+  } catch (const Failure& f) {
+    return f.what();
+  }
+  return "no failure";
+}
+
+using Names = std::vector<std::string>;
+
+TEST(DesignatorMeaning, EveryObjectPropertyConstrainsTheMatch) {
+  World w = load_scene("pour-sink");  // cup-1, cup-2 and bottle-1 on the sink counter
+  w.settle();
+  EXPECT_EQ(names_matching(w, "(an object (name cup-2))"), Names{"cup-2"});  // no type needed
+  EXPECT_EQ(names_matching(w, "(an object (type cup) (name \"cup-2\"))"), Names{"cup-2"});
+  EXPECT_EQ(names_matching(w, "(an object (type container) (colour green))"), Names{"bottle-1"});
+  EXPECT_TRUE(names_matching(w, "(an object (type cup) (colour green))").empty());
+  EXPECT_EQ(names_matching(w, "(an object (type container) (pose (1.4 0.4 0.9)))"),
+            Names{"cup-1"});
+  EXPECT_TRUE(names_matching(w, "(an object (type container) (pose (5 5 5)))").empty());
+  EXPECT_EQ(names_matching(w, "(an object (type bottle) (location (a location (on (an object "
+                              "(name sink-counter))))))"),
+            Names{"bottle-1"});
+  EXPECT_EQ(names_matching(w, "(an object (type cup) (location (a location (on (an object (type "
+                              "counter-top))))))")
+                .size(),
+            2u);
+  EXPECT_TRUE(names_matching(w, "(an object (type cup) (location (a location (on (an object "
+                                "(name kitchen-island))))))")
+                  .empty());
+  EXPECT_EQ(names_matching(w, "(an object (type container) (location (a location (pose (1.4 0.8 "
+                              "0.95)))))"),
+            Names{"bottle-1"});
+}
+
+TEST(DesignatorMeaning, ObjectsOnObjectsAreOnWhatTheyRestOn) {
+  World w = scene_from_text(R"(
+objects:
+  - {name: bread-1, type: bread, position: [1.40, 0.60]}
+  - {name: weisswurst-1, type: weisswurst, position: [1.40, 0.60, 0.932]}
+  - {name: cup-1, type: cup, position: [1.40, 1.0]}
+)");
+  w.settle();
+  ASSERT_EQ(w.object("weisswurst-1").supported_by, "bread-1");
+  EXPECT_EQ(names_matching(w, "(an object (type food) (location (a location (on (an object "
+                              "(type bread))))))"),
+            Names{"weisswurst-1"});
+  EXPECT_EQ(names_matching(w, "(an object (type food) (location (a location (on (an object "
+                              "(type counter-top))))))"),
+            (Names{"bread-1", "weisswurst-1"}));
+  EXPECT_TRUE(names_matching(w, "(an object (type food) (location (a location (on (an object "
+                                "(type cup))))))")
+                  .empty());
+}
+
+TEST(DesignatorMeaning, AThingThatIsNotThereIsNowhereToBeFound) {
+  World w = load_scene("cut-bread-sink");
+  w.settle();
+  EXPECT_NE(failure_text(w, "(an action (type cutting) (object (an object (type bread) (pose (5 5 "
+                            "5)))))")
+                .find("object-nowhere-to-be-found"),
+            std::string::npos);
+  EXPECT_NE(failure_text(w, "(an action (type cutting) (object (an object (type bread) (location "
+                            "(a location (on (an object (name kitchen-island))))))))")
+                .find("object-nowhere-to-be-found"),
+            std::string::npos);
+}
+
+TEST(DesignatorMeaning, TheThesisSlicingPositionResolvesAsInTheThesis) {
+  World w = load_scene("cut-bread-sink");
+  w.settle();
+  const auto a = resolve(parse_sexpr("(an action (type slicing) (object (an object (type bread))) "
+                                     "(arm right) (grasp left-top))"),
+                         w);
+  ASSERT_FALSE(a.empty());
+  EXPECT_EQ(a.front().type, "cutting");
+  EXPECT_EQ(a.front().arm, Arm::Right);
+  EXPECT_EQ(a.front().holding_arm, Arm::Left);
+  EXPECT_EQ(a.front().grasp, "top");  // the knife's grasp comes from its knowledge
+  EXPECT_TRUE(a.front().explanations.count("slice_position"));
+  // right-top without an arm: the left hand cuts; with the right arm it is refused, with why.
+  EXPECT_EQ(resolve(parse_sexpr("(an action (type slicing) (object (an object (type bread))) "
+                                "(grasp right-top))"),
+                    w)
+                .front()
+                .arm,
+            Arm::Left);
+  EXPECT_NE(failure_text(w, "(an action (type slicing) (object (an object (type bread))) (arm "
+                            "right) (grasp right-top))")
+                .find("the right hand cannot cut there"),
+            std::string::npos);
+}
+
+TEST(DesignatorMeaning, GraspsThatCannotBeMadeAreRefusedWithThePhysicalReason) {
+  World w = load_scene("cut-bread-sink");
+  w.settle();
+  EXPECT_NE(failure_text(w, "(an action (type picking-up) (object (an object (type big-knife))) "
+                            "(grasp front))")
+                .find("the front grasp of big-knife-1 would put a finger 0.01 m into sink-counter"),
+            std::string::npos);
+  World cups = load_scene("pour-sink");
+  cups.settle();
+  // The thesis' cup-back grasp is known and can be made; reaching round the cup is the plan's
+  // problem, not the grasp's.
+  const auto back = resolve(
+      parse_sexpr("(an action (type picking-up) (object (an object (name cup-2))) (grasp back))"),
+      cups);
+  ASSERT_FALSE(back.empty());
+  EXPECT_EQ(back.front().grasp, "back");
+}
+
+TEST(DesignatorMeaning, AContainerWiderThanTheGripperOpensIsRefusedAtResolve) {
+  World w = scene_from_text(R"(
+objects:
+  - {name: cup-1, type: cup, position: [1.40, 0.40], size: [0.12, 0.12, 0.088]}
+  - {name: cup-2, type: cup, position: [1.40, 0.65]}
+)");
+  w.settle();
+  const std::string why = failure_text(
+      w, "(an action (type pouring) (object (an object (name cup-2))) (source (an object (name "
+         "cup-1))))");
+  EXPECT_NE(why.find("designator-unresolvable"), std::string::npos) << why;
+  EXPECT_NE(why.find("cup-1 is 0.12 m across the fingers"), std::string::npos) << why;
+  EXPECT_NE(why.find("the gripper opens only 0.09 m"), std::string::npos) << why;
+  EXPECT_NE(failure_text(w, "(an action (type picking-up) (object (an object (name cup-1))))")
+                .find("across the fingers"),
+            std::string::npos);
+}
+
+TEST(DesignatorMeaning, TheHoldScalesWithTheFoodAndLiesOnIt) {
+  World w = scene_from_text(R"(
+objects:
+  - {name: bread-1, type: bread, position: [1.40, 0.60], yaw: -1.5707963, size: [0.12, 0.097, 0.065]}
+  - {name: big-knife-1, type: big-knife, position: [1.50, 0.90], yaw: 1.5707963}
+)");
+  w.settle();
+  const auto a = resolve(parse_sexpr("(an action (type cutting) (object (an object (type bread))))"), w);
+  ASSERT_FALSE(a.empty());
+  const Pose hold = a.front().segment("hold")->poses.front();
+  const Vec3 in_bread = w.object_pose("bread-1").inverse() * hold.translation();
+  // 0.10 m for the 0.262 m loaf, scaled: 0.046 m; the pads (0.012 m) stay on the 0.06 m half.
+  EXPECT_NEAR(std::abs(in_bread.x()), 0.10 * 0.12 / 0.262, 1e-6);
+  EXPECT_LE(std::abs(in_bread.x()) + 0.012, 0.06);
+  EXPECT_GT(a.front().slice_count, 0);
+}
+
+TEST(DesignatorMeaning, TheThesisCutRuleReproducesTheThesisCounts) {
+  const Knowledge k = test::objects().extended(R"(
+types:
+  thesis-bread: {is-a: bread, manipulation: {cut: {rule: thesis}}}
+  thesis-weisswurst: {is-a: weisswurst, manipulation: {cut: {rule: thesis}}}
+)",
+                                               "thesis.yaml");
+  World w = World::from_scene(test::pr2(), k, test::kitchen(), Scene::from_yaml_string(R"(
+objects:
+  - {name: bread-1, type: thesis-bread, position: [1.40, 0.60], yaw: -1.5707963}
+  - {name: weisswurst-1, type: thesis-weisswurst, position: [1.40, 1.0], yaw: -1.5707963}
+  - {name: big-knife-1, type: big-knife, position: [1.55, 0.30], yaw: 1.5707963}
+)"));
+  w.settle();
+  const auto bread = resolve(parse_sexpr("(an action (type cutting) (object (an object (type "
+                                         "thesis-bread))))"),
+                             w);
+  EXPECT_EQ(bread.front().thesis_slices, 13);  // N = round(0.262 / 0.02)
+  EXPECT_EQ(bread.front().slice_count, 11);    // the first cut and N - 3 more
+  const auto wurst = resolve(parse_sexpr("(an action (type cutting) (object (an object (type "
+                                         "thesis-weisswurst))) (tool (an object (type "
+                                         "big-knife))))"),
+                             w);
+  EXPECT_EQ(wurst.front().thesis_slices, 6);  // round(0.110 / 0.02) = round(5.5)
+  EXPECT_EQ(wurst.front().slice_count, 4);
+  // The default rule keeps the knife clear of the holding hand: fewer cuts.
+  World plain = load_scene("cut-bread-sink");
+  plain.settle();
+  EXPECT_EQ(resolve(parse_sexpr("(an action (type cutting) (object (an object (type bread))))"),
+                    plain)
+                .front()
+                .slice_count,
+            8);
+}
+
+TEST(DesignatorMeaning, APlanWithTooManyCutsIsRefused) {
+  World w = scene_from_text(R"(
+objects:
+  - {name: bread-1, type: bread, position: [1.40, 0.60], yaw: -1.5707963, size: [0.6, 0.097, 0.065]}
+  - {name: big-knife-1, type: big-knife, position: [1.55, 1.1], yaw: 1.5707963}
+)");
+  w.settle();
+  const std::string why = failure_text(
+      w, "(an action (type cutting) (object (an object (type bread))) (slice-thickness 0.002))");
+  EXPECT_NE(why.find("a plan has at most 100 cuts"), std::string::npos) << why;
+}
+
+}  // namespace
+}  // namespace cutpour
