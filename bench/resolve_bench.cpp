@@ -21,8 +21,10 @@ nlohmann::json run_resolve_bench(const ResolveBenchOptions& options) {
         fmt::format("bench resolve: --samples {} is not in [1, 10000000]", options.samples));
   WorldFiles files;
   files.scene = data_dir() + "/scenes/cut-bread-sink.yaml";
-  files.robot = options.robot;
+  files.model.robot = options.robot;
   const World world = load_world(files);
+  const WorldState state = world.state();
+  const WorldView view(world.model(), state);  // reasoning reads a model and a state
   const Designator action =
       parse_designator("(an action (type cutting) (object (an object (type bread))))");
   std::vector<double> us;
@@ -30,7 +32,7 @@ nlohmann::json run_resolve_bench(const ResolveBenchOptions& options) {
   size_t alternatives = 0;
   for (int i = 0; i < options.samples; ++i) {
     const auto start = std::chrono::steady_clock::now();
-    alternatives = resolve(action, world).size();
+    alternatives = resolve(action, view).size();
     us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start)
                      .count());
   }

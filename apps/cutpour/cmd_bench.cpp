@@ -6,6 +6,7 @@
 
 #include "command.hpp"
 #include "cutpour/robot/robot_model.hpp"
+#include "cutpour/world/world_model.hpp"
 #include "ik_bench.hpp"
 #include "resolve_bench.hpp"
 
@@ -13,7 +14,8 @@ namespace cutpour::cli {
 namespace {
 
 int print_ik_bench(const Globals& g, const bench::IkBenchOptions& options, bool json) {
-  const RobotModel model = RobotModel::from_urdf_file(g.robot_path);
+  const RobotModel model =
+      RobotModel::from_urdf_file(RobotConfig::from_yaml_file(g.robot_path).urdf);
   const nlohmann::json r = bench::run_ik_bench(model, options);
   if (json) {
     std::cout << r.dump(2) << "\n";

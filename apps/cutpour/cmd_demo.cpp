@@ -49,9 +49,12 @@ int run_demo(const Globals& g, const DemoOptions& o) {
     std::cout << fmt::format("{:28} {:7} {:32} {:5} {:5} {:>6} {:>7} {:>8} {:>7}\n", "setup",
                              "success", "failure", "arm", "side", "slices", "retries", "sim s",
                              "wall s");
+  ModelFiles files = default_model_files();
+  files.robot = g.robot_path;
+  const WorldModelPtr model = WorldModel::load(files);  // parsed once for every setup
   std::vector<DemoResult> results;
   for (const DemoSetup& s : setups) {
-    results.push_back(run_setup(s, o.out_dir, g.robot_path));
+    results.push_back(run_setup(s, o.out_dir, model));
     if (!o.json) print_row(results.back().to_json());  // as it happens: a setup takes a while
   }
   const nlohmann::json report = demo_report(results);

@@ -29,7 +29,7 @@ const bool registered = register_command([](CLI::App& app, CLI::App*& sub) -> Ru
   sub->add_flag("--json", *json, "print JSON");
   return [=](const Globals& g) {
     const Designator d = parse_designator(*text);
-    files->robot = g.robot_path;
+    files->model.robot = g.robot_path;
     const auto start = std::chrono::steady_clock::now();
     World world = load_world(*files);
     EpisodeLog::Sink sink;

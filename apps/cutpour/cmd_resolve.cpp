@@ -35,7 +35,7 @@ const bool registered = register_command([](CLI::App& app, CLI::App*& sub) -> Ru
   sub->add_flag("--all", *all, "print every alternative, not only the first");
   return [=](const Globals& g) {
     const Designator d = parse_designator(*text);  // syntax errors before any file is read
-    files->robot = g.robot_path;
+    files->model.robot = g.robot_path;
     const World world = load_world(*files);
     const std::vector<ResolvedAction> alternatives = resolve(d, world);
     if (*json) {

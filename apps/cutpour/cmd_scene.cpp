@@ -22,11 +22,11 @@ struct SceneOptions {
 };
 
 int run_scene(const Globals& g, const SceneOptions& o) {
-  Knowledge knowledge = Knowledge::from_yaml_file(default_knowledge_path());
-  for (const std::string& path : o.knowledge_paths) knowledge = knowledge.extended_from_file(path);
-  World world = World::from_scene(RobotModel::from_urdf_file(g.robot_path), std::move(knowledge),
-                                  Kitchen::from_yaml_file(o.kitchen_path),
-                                  Scene::from_yaml_file(o.scene_path));
+  ModelFiles files = default_model_files();
+  files.robot = g.robot_path;
+  files.kitchen = o.kitchen_path;
+  files.extra_knowledge = o.knowledge_paths;
+  World world = World::from_scene(WorldModel::load(files), Scene::from_yaml_file(o.scene_path));
   const double t = world.settle(o.settle_time);
   const std::vector<ObjectState> objects = world.objects();
   if (o.json) {

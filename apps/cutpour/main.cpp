@@ -26,7 +26,9 @@ int main(int argc, char** argv) {
   CLI::App app{"cutpour: underdetermined cutting and pouring for a simulated PR2"};
   app.require_subcommand(1);
   cli::Globals globals{default_robot_path()};
-  app.add_option("--robot", globals.robot_path, "robot description (URDF)")->capture_default_str();
+  app.add_option("--robot", globals.robot_path,
+                 "robot file (data/robots/pr2.yaml: its URDF, arms, postures)")
+      ->capture_default_str();
   std::vector<std::pair<CLI::App*, cli::Runner>> commands;
   for (const cli::Registration& r : cli::registrations()) {
     CLI::App* sub = nullptr;

@@ -11,9 +11,9 @@ namespace cutpour::cli {
 inline std::shared_ptr<WorldFiles> add_world_options(CLI::App* sub) {
   auto files = std::make_shared<WorldFiles>();
   sub->add_option("--scene", files->scene, "scene file (YAML)")->required();
-  sub->add_option("--knowledge", files->extra_knowledge,
+  sub->add_option("--knowledge", files->model.extra_knowledge,
                   "extra knowledge file adding object types (repeatable)");
-  sub->add_option("--kitchen", files->kitchen, "kitchen file (YAML)")->capture_default_str();
+  sub->add_option("--kitchen", files->model.kitchen, "kitchen file (YAML)")->capture_default_str();
   return files;
 }
 

@@ -11,8 +11,14 @@ inline std::string data_dir() {
   return CUTPOUR_DATA_DIR;
 }
 
-inline std::string default_robot_path() {
+/// The PR2's URDF as shipped (data/robots/pr2.urdf).
+inline std::string default_urdf_path() {
   return data_dir() + "/robots/pr2.urdf";
+}
+
+/// The robot file (data/robots/pr2.yaml), which names its URDF.
+inline std::string default_robot_path() {
+  return data_dir() + "/robots/pr2.yaml";
 }
 
 }  // namespace cutpour

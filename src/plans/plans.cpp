@@ -31,8 +31,8 @@ const TrajectorySegment& segment(const ResolvedAction& a, const std::string& lab
   return *s;
 }
 
-std::string tool_frame(Arm arm) {
-  return std::string(arm_prefix(arm)) + "_gripper_tool_frame";
+const std::string& tool_frame(const World& w, Arm arm) {
+  return w.model().config().arm(arm).tool_frame;
 }
 
 bool held_in(const World& w, const std::string& object, Arm arm) {
@@ -150,56 +150,66 @@ std::vector<Move> planned_moves(const World& w, const ResolvedAction& a) {
   return moves;
 }
 
-/// Projection: the alternative's motions can be made at this torso height: IK for every pose,
-/// straight legs without joint jumps, and the moving arm free of collisions its mode forbids
-/// at every step. The robot is put back as it was.
-bool reachable(const ResolvedAction& a, SimulatedRobot& robot, double torso) {
-  World& w = robot.world();
-  const RobotState start = w.robot_state();
-  w.set_base(
+}  // namespace
+
+Projection::Projection(const World& live)
+    : start_(live.robot_state()),
+      scratch_(live.model_ptr(), live.state()),
+      ik_(live.robot_model(), live.model().config().left.tool_frame,
+          live.model().config().right.tool_frame) {}
+
+bool Projection::reachable(const ResolvedAction& a, double torso) {
+  World& scratch = scratch_;
+  scratch.set_robot_state(start_);
+  scratch.set_base(
       {a.map_T_base.translation().x(), a.map_T_base.translation().y(), yaw_of(a.map_T_base)});
-  JointPositions q = start.joints;
-  q[robot.ik().torso_index()] = torso;
+  JointPositions q = start_.joints;
+  q[ik_.torso_index()] = torso;
   const Pose base_inv = a.map_T_base.inverse();
-  const JointPositions park = w.default_robot_state().joints;
-  bool ok = true;
+  const JointPositions park = scratch.model().with_posture(q, "park");
   bool holding = false;  // the other hand holds the food (between "hold" and "release")
-  for (const Move& m : planned_moves(w, a)) {
+  for (const Move& m : planned_moves(scratch, a)) {
     holding = (holding || m.phase == Phase::Hold) && m.phase != Phase::Release;
     // As executed: an arm starts a free move into a pre-pose from its park posture, and so
     // does the other arm unless it holds the food.
     if (m.phase == Phase::PreGrasp || m.phase == Phase::PreHold || m.phase == Phase::PrePlace) {
       for (Arm arm : {Arm::Left, Arm::Right})
-        if (arm == m.arm || !holding)
-          robot.ik().arm(arm).insert(robot.ik().arm(arm).extract(park), &q);
+        if (arm == m.arm || !holding) ik_.arm(arm).insert(ik_.arm(arm).extract(park), &q);
     }
     CollisionOptions allowed;
     allowed.may_touch = m.request.may_touch;
     ArmMotionOptions options = plan_motion_options();
-    options.ik.accept = robot.collision_free(m.arm, m.request.collision, allowed);
+    options.ik.accept = collision_free(scratch, m.arm, m.request.collision, allowed);
     std::vector<Pose> straight_poses;
     for (const Pose& p : m.poses) straight_poses.push_back(base_inv * p);
     if (!m.request.straight) {
       const std::optional<JointPositions> solved =
-          robot.ik().solve(m.arm, straight_poses.front(), q, options.ik);
-      if (!solved) {
-        ok = false;
-        break;
-      }
+          ik_.solve(m.arm, straight_poses.front(), q, options.ik);
+      if (!solved) return false;
       q = *solved;
       straight_poses.erase(straight_poses.begin());
     }
     if (straight_poses.empty()) continue;
     try {
-      q = plan_arm_motion(robot.ik(), m.arm, q, straight_poses, options).path.back();
+      q = plan_arm_motion(ik_, m.arm, q, straight_poses, options).path.back();
     } catch (const Failure&) {
-      ok = false;
-      break;
+      return false;
     }
   }
-  w.set_robot_state(start);
-  return ok;
+  return true;
 }
+
+bool Projection::base_fits(const Pose& map_T_base) {
+  scratch_.set_robot_state(start_);
+  scratch_.set_base(
+      {map_T_base.translation().x(), map_T_base.translation().y(), yaw_of(map_T_base)});
+  for (const CollisionPair& p :
+       scratch_.check_collisions(CollisionMode::AvoidAll, Arm::Right).pairs)
+    if (p.a == "base_link" || p.a == "torso_lift_link") return false;
+  return true;
+}
+
+namespace {
 
 struct Placement {
   Pose base;
@@ -211,8 +221,10 @@ struct Placement {
 /// alternative's every pose is reachable. @throws Failure object-unreachable.
 Placement choose_placement(const Designator& d, SimulatedRobot& robot, EpisodeLog& log,
                            const PerformOptions& options) {
-  World& world = robot.world();
-  const RobotState start = world.robot_state();
+  const World& world = robot.world();
+  const WorldState now = world.state();
+  const WorldView view(world.model(), now);
+  Projection projection(world);  // what-if: the live world never moves
   const Pose here = robot.base();
   std::vector<Pose> bases{here};
   if (options.choose_base) {
@@ -223,7 +235,7 @@ Placement choose_placement(const Designator& d, SimulatedRobot& robot, EpisodeLo
             bases.push_back(here * make_pose(Vec3(dx, dy, 0)));
   }
   const Joint& torso = world.robot_model().actuated_joint(robot.ik().torso_index());
-  std::vector<double> torsos{start.joints[robot.ik().torso_index()]};
+  std::vector<double> torsos{now.robot.joints[robot.ik().torso_index()]};
   for (double t = torso.upper; t >= torso.lower - 1e-9; t -= 0.05)
     torsos.push_back(std::max(t, torso.lower));
   std::optional<Failure> first_failure;
@@ -233,25 +245,17 @@ Placement choose_placement(const Designator& d, SimulatedRobot& robot, EpisodeLo
     ro.base = base;
     std::vector<ResolvedAction> alternatives;
     try {
-      alternatives = resolve(d, world, ro);
+      alternatives = resolve(d, view, ro);
     } catch (const Failure& f) {
       if (!first_failure) first_failure = f;
       continue;
     }
-    if (!base.isApprox(here)) {  // the base must fit there
-      world.set_base({base.translation().x(), base.translation().y(), yaw_of(base)});
-      const CollisionReport r = world.check_collisions(CollisionMode::AvoidAll, Arm::Right);
-      world.set_robot_state(start);
-      bool blocked = false;
-      for (const CollisionPair& p : r.pairs)
-        blocked |= p.a == "base_link" || p.a == "torso_lift_link";
-      if (blocked) continue;
-    }
+    if (!base.isApprox(here) && !projection.base_fits(base)) continue;
     for (size_t i = 0; i < alternatives.size() && static_cast<int>(i) < options.max_alternatives;
          ++i) {
       for (double t : torsos) {
         ++probed;
-        if (!reachable(alternatives[i], robot, t)) continue;
+        if (!projection.reachable(alternatives[i], t)) continue;
         std::rotate(alternatives.begin(), alternatives.begin() + i, alternatives.begin() + i + 1);
         log.record("event", robot.time(),
                    {{"event", "placement"},
@@ -318,8 +322,7 @@ void pick_up(SimulatedRobot& robot, Context& ctx, const ResolvedAction& a,
 
 /// The gripper's widest opening, from the robot description.
 double max_opening(const World& w, Arm arm) {
-  const RobotModel& m = w.robot_model();
-  return m.actuated_joint(m.position_index(std::string(arm_prefix(arm)) + "_gripper_joint")).upper;
+  return w.model().max_gripper_opening(arm);
 }
 
 /// Puts a held object back where the robot took it up, holding it as it is held now.
@@ -329,7 +332,7 @@ bool put_back(SimulatedRobot& robot, Context& ctx, const std::string& object, Ar
   const auto from = ctx.picked_from.find(object);
   if (from == ctx.picked_from.end()) return false;
   World& w = robot.world();
-  const Pose gripper_T_object = w.link_pose(tool_frame(arm)).inverse() * w.object_pose(object);
+  const Pose gripper_T_object = w.link_pose(tool_frame(w, arm)).inverse() * w.object_pose(object);
   const Pose back_in_place = from->second * gripper_T_object.inverse();
   Pose place = back_in_place, above = back_in_place, retreat = back_in_place;
   place.translation().z() += kPlaceDrop;  // let it drop the last millimetres onto the surface
@@ -367,7 +370,7 @@ void move_arms_in_sequence(SimulatedRobot& robot, EpisodeLog& log, const Resolve
   std::vector<Pose> rest[2];
   for (const TrajectorySegment& s : atomic.segments) {
     if (s.poses.empty()) continue;
-    const Pose now = robot.world().link_pose(tool_frame(s.arm));
+    const Pose now = robot.world().link_pose(tool_frame(robot.world(), s.arm));
     const bool near = translation_distance(now, s.poses.front()) < kNearby &&
                       rotation_distance(now, s.poses.front()) < 0.3;
     std::vector<Pose>& poses = rest[static_cast<int>(s.arm)];
@@ -464,7 +467,8 @@ nlohmann::json cut(SimulatedRobot& robot, EpisodeLog& log, Context& ctx, const R
     perform_atomic(robot, log, "approaching", over, k == 0);
     perform_atomic(robot, log, "slicing", through);
     const bool knife_in_hand = held_in(w, a.tool, arm);
-    const bool at_pose = translation_distance(w.link_pose(tool_frame(arm)), down.poses[k]) < 1e-3;
+    const bool at_pose =
+        translation_distance(w.link_pose(tool_frame(w, arm)), down.poses[k]) < 1e-3;
     if (knife_in_hand && at_pose) ++reached;
     log.record("event", robot.time(),
                {{"event", "slice"},
@@ -491,7 +495,7 @@ std::pair<double, bool> pour_state(const World& w, const ResolvedAction& a, Arm 
   const ObjectState source = w.object(a.tool), target = w.object(a.object);
   const double tilt = std::acos(std::clamp(source.pose.linear().col(2).z(), -1.0, 1.0));
   const Vec3 toward = target.pose.translation() - source.pose.translation();
-  const Pose gripper = w.link_pose(tool_frame(arm));
+  const Pose gripper = w.link_pose(tool_frame(w, arm));
   const Vec3 lip = source_lip(gripper, gripper.inverse() * source.pose, source.size,
                               Vec3(toward.x(), toward.y(), 0));
   // Upright the lip is on the rim toward the target; tilted about it, it stays there. It must be
@@ -679,13 +683,17 @@ Outcome perform(const Designator& action, SimulatedRobot& robot, EpisodeLog& log
     alternatives = resolve(d, robot.world());  // from where the robot now stands
     for (int attempt = 0; attempt < options.max_alternatives; ++attempt) {
       const ResolvedAction* next = nullptr;
-      for (const ResolvedAction& a : alternatives)
-        if (!tried.count(alternative_key(a)) &&
-            (!needs_placement(a.type) ||
-             reachable(a, robot, robot.world().robot_state().joints[robot.ik().torso_index()]))) {
-          next = &a;
-          break;
+      std::optional<Projection> projection;  // what-if, made only when an alternative needs it
+      const double torso = robot.world().robot_state().joints[robot.ik().torso_index()];
+      for (const ResolvedAction& a : alternatives) {
+        if (tried.count(alternative_key(a))) continue;
+        if (needs_placement(a.type)) {
+          if (!projection) projection.emplace(robot.world());
+          if (!projection->reachable(a, torso)) continue;
         }
+        next = &a;
+        break;
+      }
       if (!next) {
         if (attempt > 0)
           log.record("event", robot.time(),

@@ -11,11 +11,11 @@
 namespace cutpour {
 namespace {
 
-std::string tool_frame(Arm arm) {
-  return std::string(arm_prefix(arm)) + "_gripper_tool_frame";
+const std::string& tool_frame(const World& w, Arm arm) {
+  return w.model().config().arm(arm).tool_frame;
 }
-std::string gripper_joint(Arm arm) {
-  return std::string(arm_prefix(arm)) + "_gripper_joint";
+const std::string& gripper_joint(const World& w, Arm arm) {
+  return w.model().config().arm(arm).gripper_joint;
 }
 
 constexpr double kBaseSpeed = 0.5;      // m/s
@@ -42,7 +42,8 @@ ArmMotionOptions plan_motion_options() {
 SimulatedRobot::SimulatedRobot(World& world, EpisodeLog& log, const RecordingOptions& recording)
     : world_(world),
       log_(log),
-      ik_(world.robot_model(), "l_gripper_tool_frame", "r_gripper_tool_frame"),
+      ik_(world.robot_model(), world.model().config().left.tool_frame,
+          world.model().config().right.tool_frame),
       recording_(recording) {
   if (!std::isfinite(recording.sample_rate_hz) || recording.sample_rate_hz < 0 ||
       recording.sample_rate_hz > 1000)
@@ -97,7 +98,7 @@ void SimulatedRobot::record_sample() {
         (std::floor(t * recording_.sample_rate_hz + 1e-6) + 1) / recording_.sample_rate_hz;
   if (t <= last_sample_ + 1e-9) return;
   last_sample_ = t;
-  const std::vector<ObjectState> objects = world_.objects();
+  const std::vector<ObjectState> objects = world_.state().objects;  // poses only: no supports
   bool same = objects.size() == recorded_objects_.size();
   for (size_t i = 0; same && i < objects.size(); ++i)
     same = objects[i].name == recorded_objects_[i];
@@ -161,31 +162,30 @@ double SimulatedRobot::duration(const JointPositions& from, const JointPositions
   return t;
 }
 
-std::optional<CollisionPair> SimulatedRobot::collision(Arm arm, CollisionMode mode,
-                                                       const CollisionOptions& options) const {
+std::optional<CollisionPair> arm_collision(World& world, Arm arm, CollisionMode mode,
+                                           const CollisionOptions& options) {
   if (mode == CollisionMode::AllowAll) return std::nullopt;
-  // Only what this arm's motion touches: its own links and what its hand holds. Contacts of the
-  // other, resting arm (a hand holding the food) are not this motion's.
   const std::string prefix = std::string(arm_prefix(arm)) + "_";
   std::vector<std::string> held;
-  for (const ObjectState& o : world_.objects())
-    if (o.held_by == arm) held.push_back(o.name);
+  for (const Attachment& a : world.attachments())
+    if (world.robot_model().find_link(a.link) && a.link.rfind(prefix, 0) == 0)
+      held.push_back(a.object);
   auto mine = [&](const std::string& name) {
     return name.rfind(prefix, 0) == 0 || std::find(held.begin(), held.end(), name) != held.end();
   };
-  for (const CollisionPair& p : world_.check_collisions(mode, arm, options).pairs)
+  for (const CollisionPair& p : world.check_collisions(mode, arm, options).pairs)
     if (mine(p.a) || mine(p.b)) return p;
   return std::nullopt;
 }
 
-std::function<bool(const JointPositions&)> SimulatedRobot::collision_free(
-    Arm arm, CollisionMode mode, const CollisionOptions& options) {
+std::function<bool(const JointPositions&)> collision_free(World& world, Arm arm, CollisionMode mode,
+                                                          const CollisionOptions& options) {
   if (mode == CollisionMode::AllowAll) return {};
-  return [this, arm, mode, options](const JointPositions& q) {
-    const JointPositions before = world_.robot_state().joints;
-    world_.set_joints(q);
-    const bool free = !collision(arm, mode, options);
-    world_.set_joints(before);
+  return [&world, arm, mode, options](const JointPositions& q) {
+    const JointPositions before = world.robot_state().joints;
+    world.set_joints(q);
+    const bool free = !arm_collision(world, arm, mode, options);
+    world.set_joints(before);
     return free;
   };
 }
@@ -197,7 +197,7 @@ std::optional<CollisionPair> SimulatedRobot::first_collision(
   std::optional<CollisionPair> hit;
   for (const JointPositions& q : path) {
     world_.set_joints(q);
-    if ((hit = collision(arm, mode, options))) break;
+    if ((hit = arm_collision(world_, arm, mode, options))) break;
   }
   world_.set_joints(before);
   return hit;
@@ -210,7 +210,7 @@ void SimulatedRobot::follow(const std::vector<JointPositions>& path, const std::
     const JointPositions before = world_.robot_state().joints;
     world_.set_joints(q);
     for (Arm arm : arms) {
-      if (const std::optional<CollisionPair> hit = collision(arm, mode, options)) {
+      if (const std::optional<CollisionPair> hit = arm_collision(world_, arm, mode, options)) {
         world_.set_joints(before);  // stop before the collision
         throw Failure(FailureKind::ManipulationLowLevelFailure,
                       fmt::format("{} ({} arm): collision {} vs {} ({} mode)", label, arm_name(arm),
@@ -228,7 +228,7 @@ std::vector<JointPositions> SimulatedRobot::plan_route(Arm arm,
   CollisionOptions allowed;
   allowed.may_touch = request.may_touch;
   ArmMotionOptions straight_legs = plan_motion_options();
-  straight_legs.ik.accept = collision_free(arm, request.collision, allowed);
+  straight_legs.ik.accept = collision_free(world_, arm, request.collision, allowed);
   if (request.straight) {
     try {
       return plan_arm_motion(ik_, arm, start, root_T_tips, straight_legs).path;
@@ -250,7 +250,7 @@ std::vector<JointPositions> SimulatedRobot::plan_route(Arm arm,
   }
   // Free-space move: a collision-free joint-space path to an IK solution of the first pose
   // (solutions near the current, the parked and the mid-limit postures), then straight legs.
-  const JointPositions park = world_.default_robot_state().joints;
+  const JointPositions park = world_.model().with_posture(world_.robot_state().joints, "park");
   std::vector<JointPositions> goals;
   for (const JointPositions& model : {start, park, world_.robot_model().mid_limit_positions()}) {
     JointPositions seed = start;
@@ -294,7 +294,7 @@ std::vector<JointPositions> SimulatedRobot::joint_path(Arm arm,
         JointPositions q = start;
         arm_ik.insert(arm_q, &q);
         world_.set_joints(q);
-        return !collision(arm, mode, options);
+        return !arm_collision(world_, arm, mode, options);
       },
       o);
   std::vector<Eigen::VectorXd> arm_goals;
@@ -319,7 +319,7 @@ namespace {
 
 /// The tool poses reached along `path`, checked against the commanded one.
 void check_reached(const World& w, Arm arm, const Pose& goal, const std::string& label) {
-  const Pose reached = w.link_pose(tool_frame(arm));
+  const Pose reached = w.link_pose(tool_frame(w, arm));
   if (translation_distance(reached, goal) > kReachTolerance ||
       rotation_distance(reached, goal) > kReachTolerance) {
     throw Failure(FailureKind::ManipulationGoalNotReached,
@@ -381,7 +381,7 @@ void SimulatedRobot::move_arms(const std::vector<Pose>& left, const std::vector<
           continue;
         }
         ArmMotionOptions o = plan_motion_options();
-        o.ik.accept = collision_free(arm, request.collision, allowed);
+        o.ik.accept = collision_free(world_, arm, request.collision, allowed);
         legs.push_back(plan_arm_motion(ik_, arm, from, {base_inv * poses[k]}, o).path);
       }
       const size_t n = std::max(legs[0].size(), legs[1].size());
@@ -424,7 +424,7 @@ std::vector<JointPositions> SimulatedRobot::park_route(Arm arm, const JointPosit
 }
 
 void SimulatedRobot::park_arms(std::optional<Arm> only) {
-  const JointPositions park = world_.default_robot_state().joints;
+  const JointPositions park = world_.model().with_posture(world_.robot_state().joints, "park");
   CollisionOptions tucked;
   tucked.held_may_touch_robot = true;
   int steps = 0;
@@ -449,7 +449,7 @@ void SimulatedRobot::park_arms(std::optional<Arm> only) {
 }
 
 void SimulatedRobot::open_gripper(Arm arm, double opening) {
-  const std::string joint = gripper_joint(arm);
+  const std::string joint = gripper_joint(world_, arm);
   const double before = world_.robot_state().joints[world_.robot_model().position_index(joint)];
   for (const ObjectState& o : world_.objects()) {
     if (o.held_by == arm) {
@@ -466,10 +466,10 @@ void SimulatedRobot::open_gripper(Arm arm, double opening) {
 }
 
 std::string SimulatedRobot::close_gripper(Arm arm, double effort) {
-  const Pose tool = world_.link_pose(tool_frame(arm));
+  const Pose tool = world_.link_pose(tool_frame(world_, arm));
   const Vec3 across = tool.linear().col(1);  // the fingers close along the tool frame's y
   const double opening =
-      world_.robot_state().joints[world_.robot_model().position_index(gripper_joint(arm))];
+      world_.robot_state().joints[world_.robot_model().position_index(gripper_joint(world_, arm))];
   std::string nearest = "nothing near";
   double nearest_distance = INFINITY;
   for (const ObjectState& o : world_.objects()) {
@@ -488,9 +488,9 @@ std::string SimulatedRobot::close_gripper(Arm arm, double effort) {
                             width);
     }
     if (outside > 0.005 || width > opening + 1e-6) continue;
-    world_.set_joint(gripper_joint(arm), width);
+    world_.set_joint(gripper_joint(world_, arm), width);
     advance((opening - width) / kGripperSpeed);
-    world_.attach(o.name, tool_frame(arm));
+    world_.attach(o.name, tool_frame(world_, arm));
     log_.record("motion", time(),
                 {{"motion", "close-gripper"},
                  {"arm", arm_name(arm)},
@@ -500,7 +500,7 @@ std::string SimulatedRobot::close_gripper(Arm arm, double effort) {
     end_motion("close-gripper");
     return o.name;
   }
-  world_.set_joint(gripper_joint(arm), 0.0);
+  world_.set_joint(gripper_joint(world_, arm), 0.0);
   advance(opening / kGripperSpeed);
   end_motion("close-gripper");
   throw Failure(FailureKind::GripperClosedCompletely,

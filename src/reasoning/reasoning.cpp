@@ -16,20 +16,20 @@ namespace cutpour {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-constexpr double kPadReach = 0.01;       // finger pads reach this far past the tool frame
+constexpr double kPadReach = 0.01;        // finger pads reach this far past the tool frame
 constexpr double kPadHalfLength = 0.012;  // the pads' half extent across the fingers' closing
 constexpr double kPadThickness = 0.01;    // a finger pad's thickness, outside the object
 constexpr double kPadLength = 0.03;       // how far the pads reach back from their tips
 constexpr int kMaxCuts = 100;             // cuts one cutting plan may make (docs/reasoning.md)
-constexpr double kApproachHeight = 0.10;     // pre-hold / pre-place height over the target (m)
-constexpr double kRimClearance = 0.01;       // an upright source's bottom over the target's rim (m)
+constexpr double kApproachHeight = 0.10;  // pre-hold / pre-place height over the target (m)
+constexpr double kRimClearance = 0.01;    // an upright source's bottom over the target's rim (m)
 
-Pose base_pose(const World& w) {
+Pose base_pose(const WorldView& w) {
   const BasePose& b = w.robot_state().base;
   return planar_pose(b.x, b.y, b.yaw);
 }
 
-const Manipulation& manipulation_of(const World& w, const std::string& type) {
+const Manipulation& manipulation_of(const WorldView& w, const std::string& type) {
   return w.knowledge().type(type).manipulation;
 }
 
@@ -50,10 +50,9 @@ Pose grasp_frame(const ObjectState& o, const Manipulation& m, const Pose& base) 
 }
 
 /// gripper_T_object of an object attached to an arm's hand.
-std::optional<Pose> held_pose(const World& w, Arm arm, const std::string& object) {
+std::optional<Pose> held_pose(const WorldView& w, Arm arm, const std::string& object) {
   if (held_object(w, arm) != object) return std::nullopt;
-  const std::string tool_frame = std::string(arm_prefix(arm)) + "_gripper_tool_frame";
-  return w.link_pose(tool_frame).inverse() * w.object_pose(object);
+  return w.link_pose(w.model().config().arm(arm).tool_frame).inverse() * w.object_pose(object);
 }
 
 Pose with_z_offset(Pose p, double dz) {
@@ -62,9 +61,9 @@ Pose with_z_offset(Pose p, double dz) {
 }
 
 /// The gripper's widest opening, from the robot description (both grippers open alike).
-double max_opening(const World& w) {
-  const RobotModel& m = w.robot_model();
-  return m.actuated_joint(m.position_index("r_gripper_joint")).upper;
+double max_opening(const WorldView& w) {
+  return std::min(w.model().max_gripper_opening(Arm::Left),
+                  w.model().max_gripper_opening(Arm::Right));
 }
 
 /// How wide `o` is across the fingers of a gripper at map_T_tool (the fingers close along the
@@ -123,13 +122,14 @@ struct Why {
 /// fits the gripper's opening, and neither finger goes into what the object rests on (a front
 /// grasp of a knife lying flat would need its lower finger under the blade). Else the reason is
 /// noted.
-bool grasp_is_physical(const World& w, const ObjectState& o, const Pose& map_T_tool,
+bool grasp_is_physical(const WorldView& w, const ObjectState& o, const Pose& map_T_tool,
                        const std::string& grasp, Why& why) {
   const double width = width_across_fingers(o, map_T_tool);
   if (width > max_opening(w)) {
-    why.note(FailureKind::DesignatorUnresolvable,
-             fmt::format("{} is {} across the fingers of the {} grasp, but the gripper opens only {}",
-                         o.name, fmt_m(width), grasp, fmt_m(max_opening(w))));
+    why.note(
+        FailureKind::DesignatorUnresolvable,
+        fmt::format("{} is {} across the fingers of the {} grasp, but the gripper opens only {}",
+                    o.name, fmt_m(width), grasp, fmt_m(max_opening(w))));
     return false;
   }
   if (!o.held_by) {
@@ -162,12 +162,12 @@ std::optional<Arm> slice_position_arm(const Designator& d) {
 }
 
 /// Is the hand free for an object (empty, or already holding exactly this object)?
-bool hand_free_for(const World& w, Arm arm, const std::string& object) {
+bool hand_free_for(const WorldView& w, Arm arm, const std::string& object) {
   const auto held = held_object(w, arm);
   return !held || *held == object;
 }
 
-std::vector<ObjectState> ground(const Designator& object, const World& w) {
+std::vector<ObjectState> ground(const Designator& object, const WorldView& w) {
   std::vector<ObjectState> found = matching_objects(object, w);
   if (found.empty())
     throw Failure(FailureKind::ObjectNowhereToBeFound,
@@ -183,7 +183,7 @@ std::string count_phrase(size_t n, const std::string& what) {
 
 /// The tools that can cut `food`: the designator's, or the knowledge's tool types in order of
 /// preference; a tool already in a hand comes first.
-std::vector<ObjectState> cutting_tools(const Designator& d, const World& w, const CutSpec& cut,
+std::vector<ObjectState> cutting_tools(const Designator& d, const WorldView& w, const CutSpec& cut,
                                        std::string* why) {
   std::vector<ObjectState> tools;
   auto add = [&](const ObjectState& o) {
@@ -207,7 +207,7 @@ std::vector<ObjectState> cutting_tools(const Designator& d, const World& w, cons
   return tools;
 }
 
-void resolve_cutting(const Designator& d, const World& w, const Pose& base, Why& why,
+void resolve_cutting(const Designator& d, const WorldView& w, const Pose& base, Why& why,
                      std::vector<ResolvedAction>& out) {
   const std::vector<ObjectState> foods = ground(d.designator("object"), w);
   for (const ObjectState& food : foods) {
@@ -419,17 +419,18 @@ void resolve_cutting(const Designator& d, const World& w, const Pose& base, Why&
                 d.has("slice-thickness") ? "the designator" : food.type + " knowledge");
             a.explanations["slice_count"] =
                 cut.thesis_rule
-                    ? fmt::format("{}: {}the thesis' rule (knowledge: cut rule thesis): the first "
-                                  "cut one slice in from the free end, then N - 3 = {} more",
-                                  count_phrase(plan.planes_y.size(), "cut"),
-                                  count ? "the designator's count, at most " : "",
-                                  plan.thesis_n - 3)
-                    : fmt::format("{}: {}cut planes from one slice in at the free end toward the "
-                                  "holder, none within {} of the holding gripper ({} left out; "
-                                  "the thesis left out 3)",
-                                  count_phrase(plan.planes_y.size(), "cut"),
-                                  count ? "the designator's count of " : "",
-                                  fmt_m(cut.clearance), plan.dropped_near_holder);
+                    ? fmt::format(
+                          "{}: {}the thesis' rule (knowledge: cut rule thesis): the first "
+                          "cut one slice in from the free end, then N - 3 = {} more",
+                          count_phrase(plan.planes_y.size(), "cut"),
+                          count ? "the designator's count, at most " : "", plan.thesis_n - 3)
+                    : fmt::format(
+                          "{}: {}cut planes from one slice in at the free end toward the "
+                          "holder, none within {} of the holding gripper ({} left out; "
+                          "the thesis left out 3)",
+                          count_phrase(plan.planes_y.size(), "cut"),
+                          count ? "the designator's count of " : "", fmt_m(cut.clearance),
+                          plan.dropped_near_holder);
             a.explanations["tip"] = fmt::format(
                 "knife tip {} the robot{}", tip_away ? "away from" : "toward",
                 tip_away == natural_tip_away ? ": the hand's arm then comes from its own side"
@@ -440,8 +441,7 @@ void resolve_cutting(const Designator& d, const World& w, const Pose& base, Why&
               a.explanations["slice_position"] = fmt::format(
                   "{} (given): the thesis' slicing position at +x of its object frame, the "
                   "robot's {}: the {} hand cuts, the {} holds",
-                  *d.find_symbol("grasp"), arm_name(*slicing_arm), arm_name(arm),
-                  arm_name(holder));
+                  *d.find_symbol("grasp"), arm_name(*slicing_arm), arm_name(arm), arm_name(holder));
             out.push_back(std::move(a));
           }
         }
@@ -452,7 +452,7 @@ void resolve_cutting(const Designator& d, const World& w, const Pose& base, Why&
 
 // ---- pouring ----------------------------------------------------------------------------
 
-void resolve_pouring(const Designator& d, const World& w, const Pose& base, Why& why,
+void resolve_pouring(const Designator& d, const WorldView& w, const Pose& base, Why& why,
                      std::vector<ResolvedAction>& out) {
   const std::vector<ObjectState> targets = ground(d.designator("object"), w);
   for (const ObjectState& target : targets) {
@@ -520,9 +520,8 @@ void resolve_pouring(const Designator& d, const World& w, const Pose& base, Why&
             continue;
           }
           const Pose sw = work_frame(source.pose, source.size, base);
-          const Pose map_T_grasp =
-              held ? w.link_pose(std::string(arm_prefix(arm)) + "_gripper_tool_frame")
-                   : grasp_frame(source, sm, base) * grasp->pose();
+          const Pose map_T_grasp = held ? w.link_pose(w.model().config().arm(arm).tool_frame)
+                                        : grasp_frame(source, sm, base) * grasp->pose();
           if (!held && !grasp_is_physical(w, source, map_T_grasp, grasp_name, why)) continue;
           ResolvedAction a;
           a.type = "pouring";
@@ -614,7 +613,7 @@ void resolve_pouring(const Designator& d, const World& w, const Pose& base, Why&
 
 // ---- picking up, placing, holding ---------------------------------------------------------
 
-void resolve_picking_up(const Designator& d, const World& w, const Pose& base, Why& why,
+void resolve_picking_up(const Designator& d, const WorldView& w, const Pose& base, Why& why,
                         std::vector<ResolvedAction>& out) {
   for (const ObjectState& o : ground(d.designator("object"), w)) {
     const Manipulation& m = manipulation_of(w, o.type);
@@ -670,7 +669,7 @@ Pose pose_of(const Value& v) {
   return make_pose(Vec3(n[0], n[1], n[2]), Quat(n[6], n[3], n[4], n[5]));
 }
 
-void resolve_placing(const Designator& d, const World& w, const Pose& base, Why& why,
+void resolve_placing(const Designator& d, const WorldView& w, const Pose& base, Why& why,
                      std::vector<ResolvedAction>& out) {
   for (const ObjectState& o : ground(d.designator("object"), w)) {
     for (Arm arm : arms_to_try(d, "arm", {Arm::Right, Arm::Left})) {
@@ -722,7 +721,7 @@ void resolve_placing(const Designator& d, const World& w, const Pose& base, Why&
   }
 }
 
-void resolve_holding(const Designator& d, const World& w, const Pose& base, Why& why,
+void resolve_holding(const Designator& d, const WorldView& w, const Pose& base, Why& why,
                      std::vector<ResolvedAction>& out) {
   for (const ObjectState& o : ground(d.designator("object"), w)) {
     const Manipulation& m = manipulation_of(w, o.type);
@@ -738,8 +737,8 @@ void resolve_holding(const Designator& d, const World& w, const Pose& base, Why&
         why.note(FailureKind::NoFreeHand, fmt::format("the {} hand is not free", arm_name(arm)));
         continue;
       }
-      const Pose map_T_hold =
-          hold_pose(fw, size, *m.hold, hold_offset(*m.hold, w.knowledge().type(o.type), size.y()), arm);
+      const Pose map_T_hold = hold_pose(
+          fw, size, *m.hold, hold_offset(*m.hold, w.knowledge().type(o.type), size.y()), arm);
       ResolvedAction a;
       a.type = "holding";
       a.object = o.name, a.object_type = o.type;
@@ -760,7 +759,7 @@ void resolve_holding(const Designator& d, const World& w, const Pose& base, Why&
 
 // ---- perception, navigation, head, arms ----------------------------------------------------
 
-Vec3 point_of(const Designator& d, const World& w, std::string* why) {
+Vec3 point_of(const Designator& d, const WorldView& w, std::string* why) {
   if (auto o = d.find_designator("object")) {
     const ObjectState obj = ground(*o, w).front();
     *why = fmt::format("the centre of {}", obj.name);
@@ -777,7 +776,7 @@ Vec3 point_of(const Designator& d, const World& w, std::string* why) {
   return pose_of(*p).translation();
 }
 
-void resolve_other(const Designator& d, const World& w, const Pose& base,
+void resolve_other(const Designator& d, const WorldView& w, const Pose& base,
                    std::vector<ResolvedAction>& out) {
   const std::string type(d.type());
   const ActionSpec* spec = find_action_spec(type);
@@ -832,10 +831,9 @@ nlohmann::json pose_json(const Pose& p) {
 
 }  // namespace
 
-std::optional<std::string> held_object(const World& world, Arm arm) {
-  const std::string prefix = std::string(arm_prefix(arm)) + "_";
-  for (const Attachment& a : world.attachments())
-    if (a.link.rfind(prefix, 0) == 0) return a.object;
+std::optional<std::string> held_object(const WorldView& world, Arm arm) {
+  for (const ObjectState& o : world.objects())
+    if (o.held_by == arm) return o.name;
   return std::nullopt;
 }
 
@@ -851,7 +849,7 @@ bool at_point(const ObjectState& o, const Vec3& point) {
 
 /// The kitchen bodies and objects that `d` describes (by type, name and, for objects, the
 /// rest of what matching_objects() checks).
-std::set<std::string> matching_names(const Designator& d, const World& w) {
+std::set<std::string> matching_names(const Designator& d, const WorldView& w) {
   std::set<std::string> names;
   const std::string type(d.type());
   const std::optional<std::string> name = designated_name(d);
@@ -865,7 +863,7 @@ std::set<std::string> matching_names(const Designator& d, const World& w) {
 }
 
 /// True when `o` rests on one of `supports`, directly or on something resting on it.
-bool rests_on(const World& w, const ObjectState& o, const std::set<std::string>& supports) {
+bool rests_on(const WorldView& w, const ObjectState& o, const std::set<std::string>& supports) {
   std::string below = o.supported_by;
   for (int depth = 0; depth < 16 && !below.empty(); ++depth) {
     if (supports.count(below)) return true;
@@ -883,7 +881,7 @@ std::optional<std::string> designated_name(const Designator& d) {
   return std::string(v->is_symbol() ? v->as_symbol() : v->as_string());
 }
 
-std::vector<ObjectState> matching_objects(const Designator& object, const World& world) {
+std::vector<ObjectState> matching_objects(const Designator& object, const WorldView& world) {
   const std::string type(object.type());
   if (!type.empty() && !world.knowledge().has(type))
     throw InputError(fmt::format("{}unknown object type '{}'", error_prefix(object.pos()), type));
@@ -918,6 +916,12 @@ std::vector<ObjectState> matching_objects(const Designator& object, const World&
 }
 
 std::vector<ResolvedAction> resolve(const Designator& action, const World& world,
+                                    const ResolveOptions& options) {
+  const WorldState state = world.state();
+  return resolve(action, WorldView(world.model(), state), options);
+}
+
+std::vector<ResolvedAction> resolve(const Designator& action, const WorldView& world,
                                     const ResolveOptions& options) {
   const Designator d = validate(action);
   if (d.kind() != Kind::Action)

@@ -103,16 +103,14 @@ nlohmann::json DemoResult::to_json() const {
   return j;
 }
 
-DemoResult run_setup(const DemoSetup& setup, const std::string& out_dir, const std::string& robot) {
+DemoResult run_setup(const DemoSetup& setup, const std::string& out_dir,
+                     const WorldModelPtr& model) {
   const auto start = std::chrono::steady_clock::now();
   EpisodeLog::Sink sink;
   if (!out_dir.empty())
     sink = file_sink(make_directory(out_dir + "/" + setup.name) + "/episode.jsonl");
   EpisodeLog log(sink);
-  WorldFiles files;
-  files.scene = setup.scene;
-  files.robot = robot;
-  World world = load_world(files);
+  World world = load_world(model, setup.scene);
   SimulatedRobot simulated(world, log);
   DemoResult r{setup, perform(setup.designator, simulated, log), 0};
   r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

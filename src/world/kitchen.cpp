@@ -12,8 +12,34 @@ namespace {
 
 constexpr double kMaxCoordinate = 100.0;
 
+PhysicsParams read_physics(const YamlInput& in, const YAML::Node& node) {
+  in.require_map(node, "physics",
+                 {"time-step", "solver-iterations", "gravity", "friction", "rolling-friction",
+                  "spinning-friction", "linear-damping", "angular-damping", "shape-margin",
+                  "touching", "support-tolerance", "overlap-tolerance"});
+  PhysicsParams p;
+  auto set = [&](const char* key, double& value, double lo, double hi) {
+    if (node[key]) value = in.number(node[key], key, lo, hi);
+  };
+  set("time-step", p.time_step, 1e-4, 0.05);
+  if (node["solver-iterations"])
+    p.solver_iterations =
+        static_cast<int>(in.number(node["solver-iterations"], "solver-iterations", 1, 1000));
+  set("gravity", p.gravity, 0, 100);
+  set("friction", p.friction, 0, 10);
+  set("rolling-friction", p.rolling_friction, 0, 1);
+  set("spinning-friction", p.spinning_friction, 0, 1);
+  set("linear-damping", p.linear_damping, 0, 1);
+  set("angular-damping", p.angular_damping, 0, 1);
+  set("shape-margin", p.shape_margin, 0, 0.01);
+  set("touching", p.touching, 0, 0.01);
+  set("support-tolerance", p.support_tolerance, 0, 0.1);
+  set("overlap-tolerance", p.overlap_tolerance, 0, 0.05);
+  return p;
+}
+
 Kitchen read_kitchen(const YamlInput& in) {
-  in.require_map(in.root(), "kitchen file", {"name", "bodies"});
+  in.require_map(in.root(), "kitchen file", {"name", "bodies", "physics"});
   Kitchen k;
   k.name = in.string(in.required(in.root(), "name", "kitchen file"), "name");
   const YAML::Node bodies = in.root()["bodies"];
@@ -33,9 +59,12 @@ Kitchen read_kitchen(const YamlInput& in) {
     if (!(body.box.size().array() > 1e-3).all())
       in.fail(b["max"], fmt::format("body '{}' has max not above min by at least 1 mm", body.name));
     if (b["surface"]) body.surface = in.boolean(b["surface"], "surface");
-    body.type = b["type"] ? in.string(b["type"], "type") : body.surface ? "counter-top" : "furniture";
+    body.type = b["type"]      ? in.string(b["type"], "type")
+                : body.surface ? "counter-top"
+                               : "furniture";
     k.bodies.push_back(body);
   }
+  if (const YAML::Node physics = in.root()["physics"]) k.physics = read_physics(in, physics);
   return k;
 }
 

@@ -18,7 +18,7 @@ Scene read_scene(const YamlInput& in) {
   s.source = in.source();
   in.require_map(in.root(), "scene file", {"robot", "objects"});
   if (const YAML::Node robot = in.root()["robot"]) {
-    in.require_map(robot, "robot", {"base", "torso"});
+    in.require_map(robot, "robot", {"base", "torso", "joints"});
     if (const YAML::Node base = robot["base"]) {
       in.require_map(base, "robot base", {"x", "y", "yaw"});
       BasePose b;
@@ -28,13 +28,19 @@ Scene read_scene(const YamlInput& in) {
       s.base = b;
     }
     if (robot["torso"]) s.torso = in.number(robot["torso"], "torso", 0.0, 0.33);
+    if (const YAML::Node joints = robot["joints"]) {
+      in.require_map(joints, "joints");
+      for (const auto& j : joints)
+        s.joints[j.first.as<std::string>()] = in.number(j.second, "joint position", -100, 100);
+    }
   }
   const YAML::Node objects = in.root()["objects"];
   if (!objects) return s;
   in.require_sequence(objects, "objects");
   std::set<std::string> names;
   for (const YAML::Node& o : objects) {
-    in.require_map(o, "object", {"name", "type", "position", "yaw", "size"});
+    in.require_map(o, "object",
+                   {"name", "type", "position", "yaw", "orientation", "size", "held-by"});
     SceneObject obj;
     obj.where = in.where(o);
     obj.name = in.string(in.required(o, "name", "object"), "name");
@@ -48,6 +54,19 @@ Scene read_scene(const YamlInput& in) {
     obj.y = in.number(p[1], "position y", -kMaxCoordinate, kMaxCoordinate);
     if (p.size() == 3) obj.z = in.number(p[2], "position z", -kMaxCoordinate, kMaxCoordinate);
     if (o["yaw"]) obj.yaw = in.number(o["yaw"], "yaw", -kMaxAngle, kMaxAngle);
+    if (const YAML::Node q = o["orientation"]) {
+      if (o["yaw"]) in.fail(q, fmt::format("'{}' has both yaw and orientation", obj.name));
+      const Eigen::VectorXd v = in.numbers(q, "orientation [qx, qy, qz, qw]", 4, -1, 1);
+      if (std::abs(v.norm() - 1) > 1e-3)
+        in.fail(q, fmt::format("orientation of '{}' must be a unit quaternion, has length {}",
+                               obj.name, v.norm()));
+      obj.orientation = Quat(v[3], v[0], v[1], v[2]).normalized();
+    }
+    if (const YAML::Node h = o["held-by"]) {
+      obj.held_by = in.string(h, "held-by");
+      if (obj.held_by != "left" && obj.held_by != "right")
+        in.fail(h, fmt::format("held-by must be left or right, got '{}'", obj.held_by));
+    }
     if (const YAML::Node size = o["size"]) {
       obj.size = in.vec3(size, "size", -1e300, 1e300);
       for (int i = 0; i < 3; ++i)
@@ -68,6 +87,49 @@ Scene Scene::from_yaml_string(const std::string& text, const std::string& source
 
 Scene Scene::from_yaml_file(const std::string& path) {
   return read_scene(YamlInput::from_file(path));
+}
+
+namespace {
+
+/// The shortest text that reads back as exactly `v`.
+std::string exact(double v) {
+  return fmt::format("{}", v);
+}
+
+}  // namespace
+
+std::string Scene::to_yaml() const {
+  std::string out = "# written by cutpour (docs/formats.md, scene files)\n";
+  if (base || torso || !joints.empty()) {
+    out += "robot:\n";
+    if (base)
+      out += fmt::format("  base: {{x: {}, y: {}, yaw: {}}}\n", exact(base->x), exact(base->y),
+                         exact(base->yaw));
+    if (torso) out += fmt::format("  torso: {}\n", exact(*torso));
+    if (!joints.empty()) {
+      out += "  joints:\n";
+      for (const auto& [name, value] : joints)
+        out += fmt::format("    {}: {}\n", name, exact(value));
+    }
+  }
+  out += objects.empty() ? "objects: []\n" : "objects:\n";
+  for (const SceneObject& o : objects) {
+    out += fmt::format("  - {{name: {}, type: {}, position: [{}, {}", o.name, o.type, exact(o.x),
+                       exact(o.y));
+    out += o.z ? fmt::format(", {}]", exact(*o.z)) : std::string("]");
+    if (o.orientation)
+      out += fmt::format(", orientation: [{}, {}, {}, {}]", exact(o.orientation->x()),
+                         exact(o.orientation->y()), exact(o.orientation->z()),
+                         exact(o.orientation->w()));
+    else if (o.yaw != 0)
+      out += fmt::format(", yaw: {}", exact(o.yaw));
+    if (o.size)
+      out += fmt::format(", size: [{}, {}, {}]", exact(o.size->x()), exact(o.size->y()),
+                         exact(o.size->z()));
+    if (!o.held_by.empty()) out += fmt::format(", held-by: {}", o.held_by);
+    out += "}\n";
+  }
+  return out;
 }
 
 }  // namespace cutpour

@@ -11,20 +11,38 @@
 namespace cutpour {
 namespace {
 
-constexpr double kOverlapTolerance = 0.001;  // m of penetration tolerated at spawn
-constexpr double kSupportTolerance = 0.01;   // m between a bottom and the top below it
-constexpr double kFriction = 0.8;
-constexpr double kTouching = 0.0005;  // m: bodies this close touch (contact journal)
-
-std::unique_ptr<btCollisionShape> box_shape(const Vec3& size) {
-  auto s = std::make_unique<btBoxShape>(to_bt(Vec3(size / 2)));
-  s->setMargin(kShapeMargin);
-  return s;
+std::unique_ptr<btCollisionShape> link_shape(const CollisionShape& s, double margin) {
+  std::unique_ptr<btConvexInternalShape> out;
+  switch (s.kind) {
+    case CollisionShape::Kind::Box:
+      out = std::make_unique<btBoxShape>(to_bt(Vec3(s.box_size / 2)));
+      break;
+    case CollisionShape::Kind::Cylinder:
+      out = std::make_unique<btCylinderShapeZ>(btVector3(s.radius, s.radius, s.length / 2));
+      break;
+    case CollisionShape::Kind::Sphere:
+      out = std::make_unique<btSphereShape>(s.radius);
+      break;
+  }
+  out->setMargin(margin);
+  return out;
 }
 
-/// The collision shapes of an object; shapes[0] is the root.
-std::vector<std::unique_ptr<btCollisionShape>> object_shapes(ShapeKind kind, const Vec3& size,
-                                                             double wall) {
+bool descends_from(const RobotModel& m, int link, int ancestor) {
+  for (int l = link; l >= 0;) {
+    if (l == ancestor) return true;
+    const int j = m.links()[l].parent_joint;
+    l = j < 0 ? -1 : m.joints()[j].parent_link;
+  }
+  return false;
+}
+
+}  // namespace
+
+std::vector<std::unique_ptr<btCollisionShape>> World::Impl::object_shapes(ShapeKind kind,
+                                                                          const Vec3& size,
+                                                                          double wall) const {
+  const double margin = physics.shape_margin;
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   switch (kind) {
     case ShapeKind::Box:
@@ -33,7 +51,7 @@ std::vector<std::unique_ptr<btCollisionShape>> object_shapes(ShapeKind kind, con
     case ShapeKind::Cylinder: {
       const double r = std::max(size.x(), size.y()) / 2;
       auto c = std::make_unique<btCylinderShapeZ>(btVector3(r, r, size.z() / 2));
-      c->setMargin(kShapeMargin);
+      c->setMargin(margin);
       shapes.push_back(std::move(c));
       break;
     }
@@ -55,7 +73,7 @@ std::vector<std::unique_ptr<btCollisionShape>> object_shapes(ShapeKind kind, con
         t.setOrigin(to_bt(center));
         compound->addChildShape(t, shapes.back().get());
       }
-      compound->setMargin(kShapeMargin);
+      compound->setMargin(margin);
       shapes[0] = std::move(compound);
       break;
     }
@@ -63,26 +81,15 @@ std::vector<std::unique_ptr<btCollisionShape>> object_shapes(ShapeKind kind, con
   return shapes;
 }
 
-std::unique_ptr<btCollisionShape> link_shape(const CollisionShape& s) {
-  std::unique_ptr<btConvexInternalShape> out;
-  switch (s.kind) {
-    case CollisionShape::Kind::Box:
-      out = std::make_unique<btBoxShape>(to_bt(Vec3(s.box_size / 2)));
-      break;
-    case CollisionShape::Kind::Cylinder:
-      out = std::make_unique<btCylinderShapeZ>(btVector3(s.radius, s.radius, s.length / 2));
-      break;
-    case CollisionShape::Kind::Sphere:
-      out = std::make_unique<btSphereShape>(s.radius);
-      break;
-  }
-  out->setMargin(kShapeMargin);
-  return out;
+std::unique_ptr<btCollisionShape> World::Impl::box_shape(const Vec3& size) const {
+  auto s = std::make_unique<btBoxShape>(to_bt(Vec3(size / 2)));
+  s->setMargin(physics.shape_margin);
+  return s;
 }
 
-std::unique_ptr<Body> make_body(BodyKind kind, std::string name,
-                                std::vector<std::unique_ptr<btCollisionShape>> shapes, double mass,
-                                const Pose& pose) {
+std::unique_ptr<Body> World::Impl::make_body(BodyKind kind, std::string name,
+                                             std::vector<std::unique_ptr<btCollisionShape>> shapes,
+                                             double mass, const Pose& pose) const {
   auto b = std::make_unique<Body>();
   b->kind = kind;
   b->name = std::move(name);
@@ -91,11 +98,11 @@ std::unique_ptr<Body> make_body(BodyKind kind, std::string name,
   if (mass > 0) b->shapes[0]->calculateLocalInertia(mass, inertia);
   btRigidBody::btRigidBodyConstructionInfo info(mass, nullptr, b->shapes[0].get(), inertia);
   info.m_startWorldTransform = to_bt(pose);
-  info.m_friction = kFriction;
-  info.m_rollingFriction = 0.001;
-  info.m_spinningFriction = 0.001;
-  info.m_linearDamping = 0.05;
-  info.m_angularDamping = 0.1;
+  info.m_friction = physics.friction;
+  info.m_rollingFriction = physics.rolling_friction;
+  info.m_spinningFriction = physics.spinning_friction;
+  info.m_linearDamping = physics.linear_damping;
+  info.m_angularDamping = physics.angular_damping;
   b->body = std::make_unique<btRigidBody>(info);
   b->body->setUserPointer(b.get());
   if (kind == BodyKind::RobotLink) {
@@ -105,17 +112,6 @@ std::unique_ptr<Body> make_body(BodyKind kind, std::string name,
   }
   return b;
 }
-
-bool descends_from(const RobotModel& m, int link, int ancestor) {
-  for (int l = link; l >= 0;) {
-    if (l == ancestor) return true;
-    const int j = m.links()[l].parent_joint;
-    l = j < 0 ? -1 : m.joints()[j].parent_link;
-  }
-  return false;
-}
-
-}  // namespace
 
 btTransform to_bt(const Pose& p) {
   const Mat3& r = p.linear();
@@ -173,16 +169,16 @@ std::string CollisionReport::first() const {
 
 // ---------------------------------------------------------------------------------------------
 
-World::Impl::Impl(RobotModel m, Knowledge k, Kitchen kit)
-    : model(std::move(m)), knowledge(std::move(k)), kitchen(std::move(kit)) {
-  surfaces = kitchen.surfaces();
-  world.setGravity(btVector3(0, 0, -9.81));
-  world.getSolverInfo().m_numIterations = 20;
+World::Impl::Impl(WorldModelPtr m)
+    : model_ptr(std::move(m)),
+      wm(*model_ptr),
+      model(wm.robot()),
+      knowledge(wm.knowledge()),
+      kitchen(wm.kitchen()),
+      physics(wm.physics()) {
+  world.setGravity(btVector3(0, 0, -physics.gravity));
+  world.getSolverInfo().m_numIterations = physics.solver_iterations;
   for (const KitchenBody& kb : kitchen.bodies) {
-    if (!knowledge.has(kb.type))
-      throw InputError(fmt::format("{}{}kitchen body '{}' has type '{}', which the knowledge "
-                                   "does not know",
-                                   kb.where, kb.where.empty() ? "" : ": ", kb.name, kb.type));
     std::vector<std::unique_ptr<btCollisionShape>> shapes;
     shapes.push_back(box_shape(kb.box.size()));
     Pose pose = Pose::Identity();
@@ -195,7 +191,7 @@ World::Impl::Impl(RobotModel m, Knowledge k, Kitchen kit)
   for (Arm arm : {Arm::Left, Arm::Right}) {
     const int a = static_cast<int>(arm);
     const std::string prefix(arm_prefix(arm));
-    const auto palm = model.find_link(prefix + "_gripper_palm_link");
+    const auto palm = model.find_link(wm.config().arm(arm).palm_link);
     hand_link[a].assign(links.size(), false);
     for (size_t i = 0; i < links.size(); ++i) {
       if (palm && descends_from(model, static_cast<int>(i), *palm)) hand_link[a][i] = true;
@@ -205,7 +201,7 @@ World::Impl::Impl(RobotModel m, Knowledge k, Kitchen kit)
   for (size_t i = 0; i < links.size(); ++i)
     for (const CollisionShape& s : links[i].shapes) {
       std::vector<std::unique_ptr<btCollisionShape>> shapes;
-      shapes.push_back(link_shape(s));
+      shapes.push_back(link_shape(s, physics.shape_margin));
       auto b =
           make_body(BodyKind::RobotLink, links[i].name, std::move(shapes), 0.0, Pose::Identity());
       b->link = static_cast<int>(i);
@@ -228,7 +224,9 @@ ObjectEntry& World::Impl::entry(const std::string& name) {
 }
 
 const ObjectEntry& World::Impl::entry(const std::string& name) const {
-  return const_cast<Impl*>(this)->entry(name);
+  for (const ObjectEntry& e : objects)
+    if (e.name == name) return e;
+  throw InputError(fmt::format("unknown object '{}'", name));
 }
 
 void World::Impl::update_robot() {
@@ -251,14 +249,14 @@ void World::Impl::update_robot() {
 }
 
 void World::Impl::step_once() {
-  world.stepSimulation(kTimeStep, 0, kTimeStep);
-  time += kTimeStep;
+  world.stepSimulation(physics.time_step, 0, physics.time_step);
+  time += physics.time_step;
   const int n = dispatcher.getNumManifolds();
   for (int i = 0; i < n; ++i) {
     const btPersistentManifold* m = dispatcher.getManifoldByIndexInternal(i);
     bool touching = false;
     for (int k = 0; k < m->getNumContacts() && !touching; ++k)
-      touching = m->getContactPoint(k).getDistance() < kTouching;
+      touching = m->getContactPoint(k).getDistance() < physics.touching;
     if (!touching) continue;
     const auto* a = static_cast<const Body*>(m->getBody0()->getUserPointer());
     const auto* b = static_cast<const Body*>(m->getBody1()->getUserPointer());
@@ -281,32 +279,19 @@ ObjectState World::Impl::state_of(const ObjectEntry& e) const {
   ObjectState s;
   s.name = e.name;
   s.type = e.type;
-  s.pose = from_bt(e.body->body->getWorldTransform());
+  const btRigidBody& b = *e.body->body;
+  s.pose = from_bt(b.getWorldTransform());
   s.size = e.size;
   s.shape = e.shape;
   if (e.attachment) {
     s.attached_to = e.attachment->link;
+    s.link_T_object = e.attachment->link_T_object;
     const int arm = arm_of_link[model.link_index(e.attachment->link)];
     if (arm >= 0) s.held_by = static_cast<Arm>(arm);
+  } else {
+    s.linear_velocity = from_bt(b.getLinearVelocity());
+    s.angular_velocity = from_bt(b.getAngularVelocity());
   }
-  const AABB box = AABB::from_center_size(Vec3::Zero(), e.size).transformed(s.pose);
-  const Vec3 c = box.center();
-  double best = kSupportTolerance;
-  auto consider = [&](const std::string& name, const AABB& below) {
-    const double gap = std::abs(box.min.z() - below.max.z());
-    const bool under = c.x() >= below.min.x() && c.x() <= below.max.x() && c.y() >= below.min.y() &&
-                       c.y() <= below.max.y();
-    if (under && gap < best) {
-      best = gap;
-      s.supported_by = name;
-    }
-  };
-  for (const KitchenBody& kb : kitchen.bodies) consider(kb.name, kb.box);
-  for (const ObjectEntry& o : objects)
-    if (&o != &e)
-      consider(o.name, AABB::from_center_size(Vec3::Zero(), o.size)
-                           .transformed(from_bt(o.body->body->getWorldTransform())));
-  if (e.attachment) s.supported_by.clear();
   return s;
 }
 
@@ -334,11 +319,26 @@ std::optional<double> World::Impl::contact_distance(btCollisionObject* a, btColl
 
 // ---------------------------------------------------------------------------------------------
 
-World::World(RobotModel robot, Knowledge knowledge, Kitchen kitchen)
-    : impl_(std::make_unique<Impl>(std::move(robot), std::move(knowledge), std::move(kitchen))) {
+World::World(WorldModelPtr model) : impl_(std::make_unique<Impl>(std::move(model))) {
   impl_->owner = this;
-  impl_->state = default_robot_state();
+  impl_->state = start_robot_state();
   impl_->update_robot();
+}
+
+World::World(WorldModelPtr model, const WorldState& state) : World(std::move(model)) {
+  set_robot_state(state.robot);
+  for (const ObjectState& o : state.objects) {
+    add_object({o.name, o.type, o.pose, o.size, false});
+    ObjectEntry& e = impl_->entry(o.name);
+    if (!o.attached_to.empty()) {
+      attach(o.name, o.attached_to);  // at o.pose exactly; how it is held comes from the state
+      e.attachment->link_T_object = o.link_T_object;
+    } else {
+      e.body->body->setLinearVelocity(to_bt(o.linear_velocity));
+      e.body->body->setAngularVelocity(to_bt(o.angular_velocity));
+    }
+  }
+  impl_->time = state.time;
 }
 
 World::~World() = default;
@@ -351,59 +351,36 @@ World& World::operator=(World&& other) noexcept {
   return *this;
 }
 
-World World::from_scene(RobotModel robot, Knowledge knowledge, Kitchen kitchen,
-                        const Scene& scene) {
-  World w(std::move(robot), std::move(knowledge), std::move(kitchen));
-  RobotState rs = w.robot_state();
-  if (scene.base) rs.base = *scene.base;
-  if (scene.torso) rs.joints[w.robot_model().position_index("torso_lift_joint")] = *scene.torso;
-  w.set_robot_state(rs);
-  for (const SceneObject& o : scene.objects) {
+World World::from_scene(WorldModelPtr model, const Scene& scene) {
+  const WorldState state = state_from_scene(*model, scene);
+  World w(std::move(model));
+  w.set_robot_state(state.robot);
+  for (size_t i = 0; i < state.objects.size(); ++i) {
+    const ObjectState& o = state.objects[i];
     try {
-      ObjectSpec spec{o.name, o.type, planar_pose(o.x, o.y, o.yaw), o.size};
-      const Vec3 size = o.size ? *o.size : w.knowledge().type(o.type).size.value_or(Vec3::Zero());
-      if (!w.knowledge().type(o.type).size && !o.size)
-        throw InputError(
-            fmt::format("type '{}' of '{}' has no size (an abstract type)", o.type, o.name));
-      const auto surface = w.surface_below({o.x, o.y, 1e9});
-      if (o.z) {
-        if (!surface && *o.z - size.z() / 2 > kSupportTolerance)
-          throw InputError(fmt::format("'{}' at ({}, {}, {}) is in the air above no surface",
-                                       o.name, o.x, o.y, *o.z));
-        spec.pose.translation().z() = *o.z;
-      } else {
-        if (!surface)
-          throw InputError(
-              fmt::format("'{}' at ({}, {}) has no surface below it", o.name, o.x, o.y));
-        spec.pose.translation().z() = surface->top + size.z() / 2;
-      }
-      w.add_object(spec);
+      w.add_object({o.name, o.type, o.pose, o.size});
+      if (!o.attached_to.empty()) w.attach(o.name, o.attached_to);
     } catch (const InputError& e) {
-      throw InputError(fmt::format("{}: {}", o.where, e.what()));
+      throw InputError(fmt::format("{}: {}", scene.objects[i].where, e.what()));
     }
   }
   return w;
 }
 
-const RobotModel& World::robot_model() const {
-  return impl_->model;
-}
-const Knowledge& World::knowledge() const {
-  return impl_->knowledge;
-}
-const Kitchen& World::kitchen() const {
-  return impl_->kitchen;
-}
-const std::vector<Surface>& World::surfaces() const {
-  return impl_->surfaces;
+const WorldModel& World::model() const {
+  return impl_->wm;
 }
 
-std::optional<Surface> World::surface_below(const Vec3& point) const {
-  std::optional<Surface> best;
-  for (const Surface& s : impl_->surfaces)
-    if (s.covers(point.x(), point.y()) && s.top <= point.z() + 1e-9 && (!best || s.top > best->top))
-      best = s;
-  return best;
+const WorldModelPtr& World::model_ptr() const {
+  return impl_->model_ptr;
+}
+
+WorldState World::state() const {
+  WorldState s;
+  s.robot = impl_->state;
+  for (const ObjectEntry& e : impl_->objects) s.objects.push_back(impl_->state_of(e));
+  s.time = impl_->time;
+  return s;
 }
 
 void World::add_object(const ObjectSpec& spec) {
@@ -425,16 +402,19 @@ void World::add_object(const ObjectSpec& spec) {
   if (e.shape == ShapeKind::Container &&
       (2 * t.wall_thickness >= std::min(e.size.x(), e.size.y()) || t.wall_thickness >= e.size.z()))
     throw InputError(fmt::format("container '{}' is too small for its walls", spec.name));
-  e.body = make_body(BodyKind::Object, e.name, object_shapes(e.shape, e.size, t.wall_thickness),
-                     e.mass, spec.pose);
+  e.body = m.make_body(BodyKind::Object, e.name, m.object_shapes(e.shape, e.size, t.wall_thickness),
+                       e.mass, spec.pose);
   btRigidBody* body = e.body->body.get();
   auto check = [&](const Body& other) {
-    if (auto d = m.contact_distance(body, other.body.get(), 0.0); d && *d < -kOverlapTolerance)
+    if (auto d = m.contact_distance(body, other.body.get(), 0.0);
+        d && *d < -m.physics.overlap_tolerance)
       throw InputError(fmt::format("'{}' overlaps '{}' by {:.4f} m", e.name, other.name, -*d));
   };
-  for (const auto& b : m.kitchen_bodies) check(*b);
-  for (const auto& o : m.objects) check(*o.body);
-  for (const auto& b : m.link_bodies) check(*b);
+  if (spec.check_overlaps) {
+    for (const auto& b : m.kitchen_bodies) check(*b);
+    for (const auto& o : m.objects) check(*o.body);
+    for (const auto& b : m.link_bodies) check(*b);
+  }
   m.world.addRigidBody(body);
   m.objects.push_back(std::move(e));
 }
@@ -454,11 +434,15 @@ bool World::has_object(const std::string& name) const {
 std::vector<ObjectState> World::objects() const {
   std::vector<ObjectState> out;
   for (const ObjectEntry& e : impl_->objects) out.push_back(impl_->state_of(e));
+  fill_supports(impl_->wm, out);
   return out;
 }
 
 ObjectState World::object(const std::string& name) const {
-  return impl_->state_of(impl_->entry(name));
+  impl_->entry(name);  // throws naming an unknown object
+  for (ObjectState& o : objects())
+    if (o.name == name) return o;
+  CUTPOUR_ASSERT(false);
 }
 
 Pose World::object_pose(const std::string& name) const {
@@ -475,24 +459,8 @@ void World::set_object_pose(const std::string& name, const Pose& pose) {
   impl_->wake_all();
 }
 
-RobotState World::default_robot_state() const {
-  const RobotModel& m = impl_->model;
-  RobotState s;
-  s.base = {0.73, 0.60, 0.0};
-  s.joints = m.neutral_positions();
-  auto set = [&](const std::string& joint, double v) { s.joints[m.position_index(joint)] = v; };
-  set("torso_lift_joint", 0.3);
-  // Arms parked beside the body, forearms up (the PR2's usual park pose).
-  const double right[7] = {-1.7126, -0.2567, -1.4634, -2.1222, 1.7663, -0.0794, 0.0511};
-  const double left[7] = {1.9653, -0.2650, 1.3838, -2.1225, -1.8531, -0.0735, 0.0};
-  const char* names[7] = {"shoulder_pan", "shoulder_lift", "upper_arm_roll", "elbow_flex",
-                          "forearm_roll", "wrist_flex",    "wrist_roll"};
-  for (int i = 0; i < 7; ++i) {
-    set(fmt::format("r_{}_joint", names[i]), right[i]);
-    set(fmt::format("l_{}_joint", names[i]), left[i]);
-  }
-  s.joints = m.clamped(s.joints);
-  return s;
+RobotState World::start_robot_state() const {
+  return {model().config().start_base, model().start_joints()};
 }
 
 const RobotState& World::robot_state() const {
@@ -550,8 +518,9 @@ void World::step(double dt) {
     throw InputError(fmt::format("time step {} s is out of range [0, 1e4]", dt));
   Impl& m = *impl_;
   m.carry += dt;
-  const long n = static_cast<long>(std::floor(m.carry / kTimeStep + 1e-9));
-  m.carry = std::max(0.0, m.carry - n * kTimeStep);
+  const double h = m.physics.time_step;
+  const long n = static_cast<long>(std::floor(m.carry / h + 1e-9));
+  m.carry = std::max(0.0, m.carry - n * h);
   for (long i = 0; i < n; ++i) m.step_once();
 }
 
@@ -570,7 +539,7 @@ double World::settle(double max_time) {
     throw InputError(fmt::format("settle time {} s is out of range [0, 1e4]", max_time));
   Impl& m = *impl_;
   const double start = m.time;
-  const int rest_steps_needed = static_cast<int>(std::lround(0.1 / kTimeStep));
+  const int rest_steps_needed = static_cast<int>(std::lround(0.1 / m.physics.time_step));
   int rest_steps = 0;
   while (m.time - start < max_time - 1e-12 && rest_steps < rest_steps_needed) {
     m.step_once();
@@ -586,6 +555,10 @@ double World::settle(double max_time) {
 
 double World::sim_time() const {
   return impl_->time;
+}
+
+double World::time_step() const {
+  return impl_->physics.time_step;
 }
 
 // Attachments ----------------------------------------------------------------------------------

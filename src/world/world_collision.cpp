@@ -8,7 +8,7 @@
 namespace cutpour {
 
 CollisionReport World::check_collisions(CollisionMode mode, Arm arm,
-                                        const CollisionOptions& options) const {
+                                        const CollisionOptions& options) {
   if (!std::isfinite(options.margin) || options.margin < 0 || options.margin > 0.5)
     throw InputError(fmt::format("collision margin {} m is out of range [0, 0.5]", options.margin));
   CollisionReport report;

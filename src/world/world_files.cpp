@@ -2,15 +2,14 @@
 
 namespace cutpour {
 
-World load_world(const WorldFiles& files, double settle_time) {
-  Knowledge knowledge = Knowledge::from_yaml_file(default_knowledge_path());
-  for (const std::string& path : files.extra_knowledge)
-    knowledge = knowledge.extended_from_file(path);
-  World world =
-      World::from_scene(RobotModel::from_urdf_file(files.robot), std::move(knowledge),
-                        Kitchen::from_yaml_file(files.kitchen), Scene::from_yaml_file(files.scene));
+World load_world(WorldModelPtr model, const std::string& scene, double settle_time) {
+  World world = World::from_scene(std::move(model), Scene::from_yaml_file(scene));
   world.settle(settle_time);
   return world;
+}
+
+World load_world(const WorldFiles& files, double settle_time) {
+  return load_world(WorldModel::load(files.model), files.scene, settle_time);
 }
 
 }  // namespace cutpour

@@ -12,9 +12,6 @@
 
 namespace cutpour {
 
-/// Collision margin of every shape (m): Bullet's default 0.04 is larger than a knife.
-inline constexpr double kShapeMargin = 0.001;
-
 btTransform to_bt(const Pose& p);
 Pose from_bt(const btTransform& t);
 inline btVector3 to_bt(const Vec3& v) {
@@ -47,13 +44,15 @@ struct ObjectEntry {
 };
 
 struct World::Impl {
-  Impl(RobotModel m, Knowledge k, Kitchen kit);
+  explicit Impl(WorldModelPtr m);
   ~Impl();
 
-  RobotModel model;
-  Knowledge knowledge;
-  Kitchen kitchen;
-  std::vector<Surface> surfaces;
+  WorldModelPtr model_ptr;
+  const WorldModel& wm;  ///< *model_ptr
+  const RobotModel& model;
+  const Knowledge& knowledge;
+  const Kitchen& kitchen;
+  const PhysicsParams& physics;
 
   btDefaultCollisionConfiguration config;
   btCollisionDispatcher dispatcher{&config};
@@ -77,11 +76,20 @@ struct World::Impl {
 
   ObjectEntry& entry(const std::string& name);
   const ObjectEntry& entry(const std::string& name) const;
+  /// The bodies' shapes and masses built from the model's physics parameters.
+  std::unique_ptr<Body> make_body(BodyKind kind, std::string name,
+                                  std::vector<std::unique_ptr<btCollisionShape>> shapes,
+                                  double mass, const Pose& pose) const;
+  std::unique_ptr<btCollisionShape> box_shape(const Vec3& size) const;
+  /// The collision shapes of an object; shapes[0] is the root.
+  std::vector<std::unique_ptr<btCollisionShape>> object_shapes(ShapeKind kind, const Vec3& size,
+                                                               double wall) const;
   /// Moves robot bodies and attached objects to `state` (teleport: no velocity imparted).
   void update_robot();
   void wake_all();
   /// One physics step; robot contacts go to the journal.
   void step_once();
+  /// The entry's state, without supported_by (fill_supports does that for all at once).
   ObjectState state_of(const ObjectEntry& e) const;
   /// Signed distance of the closest contact between two bodies, if within `margin`.
   std::optional<double> contact_distance(btCollisionObject* a, btCollisionObject* b, double margin);

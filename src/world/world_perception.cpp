@@ -84,8 +84,8 @@ std::vector<Detection> World::detect(const PerceptionQuery& query,
 HeadAngles World::look_at(const Vec3& target) const {
   if (!target.allFinite()) throw InputError("look_at target is not finite");
   const Impl& m = *impl_;
-  const int pan_i = m.model.position_index("head_pan_joint");
-  const int tilt_i = m.model.position_index("head_tilt_joint");
+  const int pan_i = m.model.position_index(m.wm.config().head_pan_joint);
+  const int tilt_i = m.model.position_index(m.wm.config().head_tilt_joint);
   const Joint& pan_j = m.model.actuated_joint(pan_i);
   const Joint& tilt_j = m.model.actuated_joint(tilt_i);
   const Pose base_T_map = planar_pose(m.state.base.x, m.state.base.y, m.state.base.yaw).inverse();
@@ -93,7 +93,7 @@ HeadAngles World::look_at(const Vec3& target) const {
   JointPositions q = m.state.joints;
   // Fixed-point iteration: the camera is offset from the pan and tilt axes by a few cm.
   for (int it = 0; it < 30; ++it) {
-    const Vec3 c = m.model.link_pose(q, "head_camera_optical_frame").inverse() * t_base;
+    const Vec3 c = m.model.link_pose(q, m.wm.config().camera_frame).inverse() * t_base;
     const double d_pan = -std::atan2(c.x(), c.z());
     const double d_tilt = std::atan2(c.y(), std::hypot(c.x(), c.z()));
     q[pan_i] = wrap_angle(q[pan_i] + d_pan);
@@ -111,8 +111,8 @@ HeadAngles World::look_at(const Vec3& target) const {
 HeadAngles World::point_head_at(const Vec3& target) {
   const HeadAngles h = look_at(target);
   JointPositions q = impl_->state.joints;
-  q[impl_->model.position_index("head_pan_joint")] = h.pan;
-  q[impl_->model.position_index("head_tilt_joint")] = h.tilt;
+  q[impl_->model.position_index(model().config().head_pan_joint)] = h.pan;
+  q[impl_->model.position_index(model().config().head_tilt_joint)] = h.tilt;
   set_joints(q);
   return h;
 }

@@ -16,7 +16,7 @@ TEST(IkBench, OursSolvesWhatKdlSolvesAndFaster) {
   bench::IkBenchOptions options;
   options.samples = 300;
   const nlohmann::json r =
-      bench::run_ik_bench(RobotModel::from_urdf_file(default_robot_path()), options);
+      bench::run_ik_bench(RobotModel::from_urdf_file(default_urdf_path()), options);
   EXPECT_EQ(r["samples"], 300);
   EXPECT_GE(r["ours"]["success_rate"].get<double>(), 0.99);
   EXPECT_GT(r["kdl"]["success_rate"].get<double>(), 0.3);  // the baseline ran and converged often

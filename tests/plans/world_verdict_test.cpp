@@ -41,10 +41,9 @@ const ObjectState& in(const std::vector<ObjectState>& world, const std::string& 
 
 TEST(WorldVerdict, TheLoafStaysOnTheCounterInTheDemoSetupsThatDroppedIt) {
   for (const char* name : {"cut-bread-island-right", "cut-bread-sink-right"}) {
-    const DemoSetup setup = select_demo_setups(load_demo_setups(data_dir() + "/demo/setups.yaml"),
-                                               {name})
-                                .front();
-    const DemoResult r = run_setup(setup, "");
+    const DemoSetup setup =
+        select_demo_setups(load_demo_setups(data_dir() + "/demo/setups.yaml"), {name}).front();
+    const DemoResult r = run_setup(setup, "", test::model());
     ASSERT_TRUE(r.outcome.success) << name << ": " << r.outcome.detail;
     const ObjectState& before = in(r.outcome.world_start, "bread-1");
     const ObjectState& after = in(r.outcome.world_end, "bread-1");
@@ -61,7 +60,8 @@ robot: {base: {x: 0.73, y: 0.60, yaw: 0.0}, torso: 0.3}
 objects:
   - {name: bread-1, type: bread, position: [1.40, 0.60], yaw: -1.5707963}
   - {name: big-knife-1, type: big-knife, position: [1.50, 0.90], yaw: 1.5707963}
-  - {name: cup-1, type: cup, position: )") + cup + "}\n");
+  - {name: cup-1, type: cup, position: )") +
+                              cup + "}\n");
     w.settle();
     const Episode e =
         run(w, "(an action (type cutting) (object (an object (type bread))) (arm right))");
@@ -72,7 +72,9 @@ objects:
       EXPECT_LT(moved, 0.01) << cup;  // never a silent success with the cup pushed
     else
       EXPECT_FALSE(e.outcome.failure.empty()) << cup;
-    if (moved >= 0.01) EXPECT_EQ(e.outcome.failure, "world-disturbed") << cup;
+    if (moved >= 0.01) {
+      EXPECT_EQ(e.outcome.failure, "world-disturbed") << cup;
+    }
   }
 }
 
@@ -89,7 +91,8 @@ objects:
   // The holding hand pressed on the food, not on air: its pads (0.012 m to either side of the
   // tool frame along the loaf) lie on the top of the 0.12 m loaf.
   const ObjectState& bread = in(e.outcome.world_start, "bread-1");
-  const Vec3 hold = bread.pose.inverse() * e.outcome.action->segment("hold")->poses[0].translation();
+  const Vec3 hold =
+      bread.pose.inverse() * e.outcome.action->segment("hold")->poses[0].translation();
   EXPECT_LE(std::abs(hold.x()) + 0.012, 0.06);
   EXPECT_NEAR(hold.z(), 0.065 / 2 + 0.01, 1e-6);  // the pads reach 0.01 m past the tool frame
   EXPECT_EQ(in(e.outcome.world_end, "bread-1").supported_by, "sink-counter");
@@ -98,8 +101,9 @@ objects:
 TEST(WorldVerdict, EveryResultCarriesTheWorldBeforeAndAfter) {
   World w = load_scene("pour-sink");
   w.settle();
-  const Episode e = run(w, "(an action (type pouring) (object (an object (name cup-2))) (source "
-                           "(an object (name bottle-1))))");
+  const Episode e = run(w,
+                        "(an action (type pouring) (object (an object (name cup-2))) (source "
+                        "(an object (name bottle-1))))");
   ASSERT_TRUE(e.outcome.success) << e.outcome.detail;
   const nlohmann::json j = e.outcome.to_json();
   ASSERT_EQ(j["world"]["start"].size(), 3u);
@@ -134,14 +138,17 @@ TEST(WorldVerdict, EpisodesAreSampledForReplayAndByteIdentical) {
       ASSERT_EQ(s["poses"].size(), 2u);
       ASSERT_EQ(s["q"].size(), bodies.front()["joints"].size());
     }
-    if (i == 0) first = e.lines;
-    else EXPECT_EQ(e.lines, first);
+    if (i == 0)
+      first = e.lines;
+    else
+      EXPECT_EQ(e.lines, first);
   }
   World w = load_scene("cut-weisswurst-sink");
   w.settle();
   RecordingOptions slow;
   slow.sample_rate_hz = 5;
-  const Episode e = run(w, "(an action (type looking) (object (an object (type weisswurst))))", slow);
+  const Episode e =
+      run(w, "(an action (type looking) (object (an object (type weisswurst))))", slow);
   EXPECT_LE(e.of("sample").size(), e.outcome.sim_time * 5 + e.of("motion").size() + 4);
 }
 
@@ -151,14 +158,15 @@ TEST(WorldVerdict, AnEmptyPoseListLeavesThatArmWhereItIs) {
   const Pose right_before = w.link_pose("r_gripper_tool_frame");
   const Pose left = w.link_pose("l_gripper_tool_frame") * make_pose(Vec3(0.05, 0, 0));
   const auto p = to_array(left);
-  const Episode e = run(w, fmt::format("(an action (type approaching) (left-poses (({} {} {} {} {} {} "
-                                      "{}))) (right-poses ()))",
-                                      p[0], p[1], p[2], p[3], p[4], p[5], p[6]));
+  const Episode e =
+      run(w, fmt::format("(an action (type approaching) (left-poses (({} {} {} {} {} {} "
+                         "{}))) (right-poses ()))",
+                         p[0], p[1], p[2], p[3], p[4], p[5], p[6]));
   ASSERT_TRUE(e.outcome.success) << e.outcome.detail;
   EXPECT_LT(translation_distance(w.link_pose("l_gripper_tool_frame"), left), 1e-3);
   EXPECT_LT(translation_distance(w.link_pose("r_gripper_tool_frame"), right_before), 1e-9);
-  EXPECT_TRUE(run(w, "(an action (type approaching) (left-poses ()) (right-poses ()))")
-                  .outcome.success);
+  EXPECT_TRUE(
+      run(w, "(an action (type approaching) (left-poses ()) (right-poses ()))").outcome.success);
 }
 
 TEST(WorldVerdict, BothArmsMoveTogetherPoseByPose) {
@@ -186,13 +194,31 @@ TEST(WorldVerdict, ARecoveryLineIsFollowedByTheNextAlternative) {
   // "next designator solution" must be followed by an "alternative" record.
   World w = load_scene("cut-bread-island");
   w.settle();
-  const Episode e = run(w, "(an action (type cutting) (object (an object (type bread))) (arm right))");
+  const Episode e =
+      run(w, "(an action (type cutting) (object (an object (type bread))) (arm right))");
   for (size_t i = 0; i < e.lines.size(); ++i) {
     const auto j = nlohmann::json::parse(e.lines[i]);
     if (j["kind"] != "recovery" || j["recovery"] != "next designator solution") continue;
     ASSERT_LT(i + 1, e.lines.size());
     EXPECT_EQ(nlohmann::json::parse(e.lines[i + 1])["event"], "alternative");
   }
+}
+
+TEST(Projection, TriesMotionsInACopyAndLeavesTheWorldAsItWas) {
+  World w = load_scene("cut-bread-sink");
+  w.settle();
+  const WorldState before = w.state();
+  const auto alternatives =
+      resolve(parse_sexpr("(an action (type cutting) (object (an object (type bread))))"), w);
+  Projection p(w);
+  int reachable = 0;
+  for (const ResolvedAction& a : alternatives) reachable += p.reachable(a, 0.3);
+  EXPECT_GE(reachable, 1);
+  ResolvedAction far = alternatives.front();
+  far.map_T_base = planar_pose(-2.0, 0.6, 0.0);  // the poses cannot be reached from there
+  EXPECT_FALSE(p.reachable(far, 0.3));
+  EXPECT_FALSE(p.base_fits(planar_pose(1.4, 0.6, 0.0)));  // inside the counter
+  EXPECT_TRUE(w.state() == before);                       // bit for bit
 }
 
 }  // namespace

@@ -16,7 +16,9 @@ using test::scene_from_text;
 
 std::vector<std::string> names_matching(const World& w, const std::string& object) {
   std::vector<std::string> names;
-  for (const ObjectState& o : matching_objects(parse_sexpr(object), w)) names.push_back(o.name);
+  const WorldState state = w.state();
+  for (const ObjectState& o : matching_objects(parse_sexpr(object), WorldView(w.model(), state)))
+    names.push_back(o.name);
   return names;
 }
 
@@ -38,21 +40,24 @@ TEST(DesignatorMeaning, EveryObjectPropertyConstrainsTheMatch) {
   EXPECT_EQ(names_matching(w, "(an object (type cup) (name \"cup-2\"))"), Names{"cup-2"});
   EXPECT_EQ(names_matching(w, "(an object (type container) (colour green))"), Names{"bottle-1"});
   EXPECT_TRUE(names_matching(w, "(an object (type cup) (colour green))").empty());
-  EXPECT_EQ(names_matching(w, "(an object (type container) (pose (1.4 0.4 0.9)))"),
-            Names{"cup-1"});
+  EXPECT_EQ(names_matching(w, "(an object (type container) (pose (1.4 0.4 0.9)))"), Names{"cup-1"});
   EXPECT_TRUE(names_matching(w, "(an object (type container) (pose (5 5 5)))").empty());
-  EXPECT_EQ(names_matching(w, "(an object (type bottle) (location (a location (on (an object "
-                              "(name sink-counter))))))"),
+  EXPECT_EQ(names_matching(w,
+                           "(an object (type bottle) (location (a location (on (an object "
+                           "(name sink-counter))))))"),
             Names{"bottle-1"});
-  EXPECT_EQ(names_matching(w, "(an object (type cup) (location (a location (on (an object (type "
-                              "counter-top))))))")
+  EXPECT_EQ(names_matching(w,
+                           "(an object (type cup) (location (a location (on (an object (type "
+                           "counter-top))))))")
                 .size(),
             2u);
-  EXPECT_TRUE(names_matching(w, "(an object (type cup) (location (a location (on (an object "
-                                "(name kitchen-island))))))")
+  EXPECT_TRUE(names_matching(w,
+                             "(an object (type cup) (location (a location (on (an object "
+                             "(name kitchen-island))))))")
                   .empty());
-  EXPECT_EQ(names_matching(w, "(an object (type container) (location (a location (pose (1.4 0.8 "
-                              "0.95)))))"),
+  EXPECT_EQ(names_matching(w,
+                           "(an object (type container) (location (a location (pose (1.4 0.8 "
+                           "0.95)))))"),
             Names{"bottle-1"});
 }
 
@@ -65,26 +70,31 @@ objects:
 )");
   w.settle();
   ASSERT_EQ(w.object("weisswurst-1").supported_by, "bread-1");
-  EXPECT_EQ(names_matching(w, "(an object (type food) (location (a location (on (an object "
-                              "(type bread))))))"),
+  EXPECT_EQ(names_matching(w,
+                           "(an object (type food) (location (a location (on (an object "
+                           "(type bread))))))"),
             Names{"weisswurst-1"});
-  EXPECT_EQ(names_matching(w, "(an object (type food) (location (a location (on (an object "
-                              "(type counter-top))))))"),
+  EXPECT_EQ(names_matching(w,
+                           "(an object (type food) (location (a location (on (an object "
+                           "(type counter-top))))))"),
             (Names{"bread-1", "weisswurst-1"}));
-  EXPECT_TRUE(names_matching(w, "(an object (type food) (location (a location (on (an object "
-                                "(type cup))))))")
+  EXPECT_TRUE(names_matching(w,
+                             "(an object (type food) (location (a location (on (an object "
+                             "(type cup))))))")
                   .empty());
 }
 
 TEST(DesignatorMeaning, AThingThatIsNotThereIsNowhereToBeFound) {
   World w = load_scene("cut-bread-sink");
   w.settle();
-  EXPECT_NE(failure_text(w, "(an action (type cutting) (object (an object (type bread) (pose (5 5 "
-                            "5)))))")
+  EXPECT_NE(failure_text(w,
+                         "(an action (type cutting) (object (an object (type bread) (pose (5 5 "
+                         "5)))))")
                 .find("object-nowhere-to-be-found"),
             std::string::npos);
-  EXPECT_NE(failure_text(w, "(an action (type cutting) (object (an object (type bread) (location "
-                            "(a location (on (an object (name kitchen-island))))))))")
+  EXPECT_NE(failure_text(w,
+                         "(an action (type cutting) (object (an object (type bread) (location "
+                         "(a location (on (an object (name kitchen-island))))))))")
                 .find("object-nowhere-to-be-found"),
             std::string::npos);
 }
@@ -108,8 +118,9 @@ TEST(DesignatorMeaning, TheThesisSlicingPositionResolvesAsInTheThesis) {
                 .front()
                 .arm,
             Arm::Left);
-  EXPECT_NE(failure_text(w, "(an action (type slicing) (object (an object (type bread))) (arm "
-                            "right) (grasp right-top))")
+  EXPECT_NE(failure_text(w,
+                         "(an action (type slicing) (object (an object (type bread))) (arm "
+                         "right) (grasp right-top))")
                 .find("the right hand cannot cut there"),
             std::string::npos);
 }
@@ -117,8 +128,9 @@ TEST(DesignatorMeaning, TheThesisSlicingPositionResolvesAsInTheThesis) {
 TEST(DesignatorMeaning, GraspsThatCannotBeMadeAreRefusedWithThePhysicalReason) {
   World w = load_scene("cut-bread-sink");
   w.settle();
-  EXPECT_NE(failure_text(w, "(an action (type picking-up) (object (an object (type big-knife))) "
-                            "(grasp front))")
+  EXPECT_NE(failure_text(w,
+                         "(an action (type picking-up) (object (an object (type big-knife))) "
+                         "(grasp front))")
                 .find("the front grasp of big-knife-1 would put a finger 0.01 m into sink-counter"),
             std::string::npos);
   World cups = load_scene("pour-sink");
@@ -140,8 +152,9 @@ objects:
 )");
   w.settle();
   const std::string why = failure_text(
-      w, "(an action (type pouring) (object (an object (name cup-2))) (source (an object (name "
-         "cup-1))))");
+      w,
+      "(an action (type pouring) (object (an object (name cup-2))) (source (an object (name "
+      "cup-1))))");
   EXPECT_NE(why.find("designator-unresolvable"), std::string::npos) << why;
   EXPECT_NE(why.find("cup-1 is 0.12 m across the fingers"), std::string::npos) << why;
   EXPECT_NE(why.find("the gripper opens only 0.09 m"), std::string::npos) << why;
@@ -157,7 +170,8 @@ objects:
   - {name: big-knife-1, type: big-knife, position: [1.50, 0.90], yaw: 1.5707963}
 )");
   w.settle();
-  const auto a = resolve(parse_sexpr("(an action (type cutting) (object (an object (type bread))))"), w);
+  const auto a =
+      resolve(parse_sexpr("(an action (type cutting) (object (an object (type bread))))"), w);
   ASSERT_FALSE(a.empty());
   const Pose hold = a.front().segment("hold")->poses.front();
   const Vec3 in_bread = w.object_pose("bread-1").inverse() * hold.translation();
@@ -174,7 +188,7 @@ types:
   thesis-weisswurst: {is-a: weisswurst, manipulation: {cut: {rule: thesis}}}
 )",
                                                "thesis.yaml");
-  World w = World::from_scene(test::pr2(), k, test::kitchen(), Scene::from_yaml_string(R"(
+  World w = World::from_scene(test::model_with(k), Scene::from_yaml_string(R"(
 objects:
   - {name: bread-1, type: thesis-bread, position: [1.40, 0.60], yaw: -1.5707963}
   - {name: weisswurst-1, type: thesis-weisswurst, position: [1.40, 1.0], yaw: -1.5707963}
@@ -195,11 +209,11 @@ objects:
   // The default rule keeps the knife clear of the holding hand: fewer cuts.
   World plain = load_scene("cut-bread-sink");
   plain.settle();
-  EXPECT_EQ(resolve(parse_sexpr("(an action (type cutting) (object (an object (type bread))))"),
-                    plain)
-                .front()
-                .slice_count,
-            8);
+  EXPECT_EQ(
+      resolve(parse_sexpr("(an action (type cutting) (object (an object (type bread))))"), plain)
+          .front()
+          .slice_count,
+      8);
 }
 
 TEST(DesignatorMeaning, APlanWithTooManyCutsIsRefused) {

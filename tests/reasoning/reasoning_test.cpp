@@ -224,7 +224,7 @@ TEST(Reasoning, ANewFoodIsDataOnly) {
       "0.01}}\n",
       "cucumber.yaml");
   World w = World::from_scene(
-      test::pr2(), k, test::kitchen(),
+      test::model_with(k),
       Scene::from_yaml_string(
           "objects:\n"
           "  - {name: cucumber-1, type: cucumber, position: [1.45, 0.60], yaw: 1.5707963}\n"

@@ -31,7 +31,7 @@ double tilt_deg(const nlohmann::json& q) {
 TEST(DemoWorld, EverySuccessLeavesTheWorldAsTheRulesSay) {
   std::vector<DemoResult> results;
   for (const DemoSetup& s : load_demo_setups(data_dir() + "/demo/setups.yaml"))
-    results.push_back(run_setup(s, ""));
+    results.push_back(run_setup(s, "", WorldModel::load()));
   const nlohmann::json report = demo_report(results);
   int successes = 0;
   for (const nlohmann::json& r : report["setups"]) {
@@ -55,7 +55,9 @@ TEST(DemoWorld, EverySuccessLeavesTheWorldAsTheRulesSay) {
         EXPECT_LT(tilt_deg(e["orientation"]), 5.0) << name << ": " << object;
       } else {
         EXPECT_LE(distance(b["position"], e["position"]), 0.01) << name << ": " << object;
-        if (!food) EXPECT_LE(turn_deg(b["orientation"], e["orientation"]), 5.0) << name;
+        if (!food) {
+          EXPECT_LE(turn_deg(b["orientation"], e["orientation"]), 5.0) << name;
+        }
       }
     }
   }

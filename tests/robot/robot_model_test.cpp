@@ -13,7 +13,7 @@ namespace cutpour {
 namespace {
 
 const RobotModel& pr2() {
-  static const RobotModel model = RobotModel::from_urdf_file(default_robot_path());
+  static const RobotModel model = RobotModel::from_urdf_file(default_urdf_path());
   return model;
 }
 

@@ -14,21 +14,21 @@ CollisionOptions with_margin(double margin) {
 
 /// A world with a 3 cm cube between the right gripper's fingers (not stepped: it floats).
 World cube_in_right_hand() {
-  World w(test::pr2(), test::objects(), test::kitchen());
+  World w(test::model());
   w.add_object({"cube-1", "weisswurst", make_pose({1.6, 0.0, 0.9}), Vec3(0.03, 0.03, 0.03)});
   w.set_object_pose("cube-1", w.link_pose("r_gripper_tool_frame"));
   return w;
 }
 
 TEST(Collision, ParkedRobotIsFree) {
-  const World w(test::pr2(), test::objects(), test::kitchen());
+  World w(test::model());
   for (CollisionMode m : {CollisionMode::AvoidAll, CollisionMode::AllowHand,
                           CollisionMode::AllowAttached, CollisionMode::AllowAll})
     EXPECT_FALSE(w.check_collisions(m, Arm::Left).colliding()) << collision_mode_name(m);
 }
 
 TEST(Collision, AvoidAllNamesTheHandAndTheObject) {
-  const World w = cube_in_right_hand();
+  World w = cube_in_right_hand();
   const CollisionReport r = w.check_collisions(CollisionMode::AvoidAll, Arm::Right);
   ASSERT_TRUE(r.colliding());
   EXPECT_EQ(r.pairs.front().b, "cube-1");
@@ -38,7 +38,7 @@ TEST(Collision, AvoidAllNamesTheHandAndTheObject) {
 }
 
 TEST(Collision, AllowHandIgnoresOnlyThatArmsHand) {
-  const World w = cube_in_right_hand();
+  World w = cube_in_right_hand();
   EXPECT_FALSE(w.check_collisions(CollisionMode::AllowHand, Arm::Right).colliding());
   EXPECT_TRUE(w.check_collisions(CollisionMode::AllowHand, Arm::Left).colliding());
   EXPECT_FALSE(w.check_collisions(CollisionMode::AllowAll, Arm::Left).colliding());
@@ -63,7 +63,7 @@ TEST(Collision, AllowAttachedIgnoresWhatThatArmHolds) {
 }
 
 TEST(Collision, BaseDrivenIntoTheCounter) {
-  World w(test::pr2(), test::objects(), test::kitchen());
+  World w(test::model());
   w.set_base({1.2, 0.6, 0.0});
   const CollisionReport r = w.check_collisions(CollisionMode::AvoidAll, Arm::Right);
   ASSERT_TRUE(r.colliding());
@@ -74,7 +74,7 @@ TEST(Collision, BaseDrivenIntoTheCounter) {
 }
 
 TEST(Collision, MarginCountsNearMisses) {
-  World w(test::pr2(), test::objects(), test::kitchen());
+  World w(test::model());
   // base_link front face at x = base + 0.334; the counter starts at 1.28: 5 mm gap.
   w.set_base({1.28 - 0.334 - 0.005, 0.6, 0.0});
   EXPECT_FALSE(w.check_collisions(CollisionMode::AvoidAll, Arm::Right).colliding());
@@ -115,7 +115,7 @@ TEST(Attachment, FollowsTheGripperAndDropsBackOnDetach) {
   EXPECT_THROW(w.attach("bread-1", "l_gripper_tool_frame"), InputError);
   EXPECT_THROW(w.attach("big-knife-1", "no_such_link"), InputError);
   // Back above the counter, then let go.
-  w.set_joints(w.default_robot_state().joints);
+  w.set_joints(w.start_robot_state().joints);
   w.detach("bread-1");
   EXPECT_TRUE(w.attachments().empty());
   w.settle();

@@ -67,7 +67,8 @@ TEST(Perception, ContainersMatchCupsAndBottle) {
 TEST(Perception, OccludedBehindABigBoxIsNotDetected) {
   const Knowledge k = test::objects().extended(
       "types:\n  board: {is-a: thing, size: [0.05, 0.5, 0.4]}\n", "board.yaml");
-  World w = test::load_scene("cut-bread-sink", k);
+  World w = World::from_scene(test::model_with(k),
+                              Scene::from_yaml_file(test::scene_path("cut-bread-sink")));
   w.settle();
   w.point_head_at(w.object_pose("bread-1").translation());
   ASSERT_EQ(w.detect({"bread", std::nullopt}).size(), 1u);
@@ -80,7 +81,8 @@ TEST(Perception, OccludedBehindABigBoxIsNotDetected) {
 TEST(Perception, PartlyHiddenCountsTheVisibleFraction) {
   const Knowledge k = test::objects().extended(
       "types:\n  board: {is-a: thing, size: [0.05, 0.5, 0.4]}\n", "board.yaml");
-  World w = test::load_scene("cut-bread-sink", k);
+  World w = World::from_scene(test::model_with(k),
+                              Scene::from_yaml_file(test::scene_path("cut-bread-sink")));
   w.settle();
   w.point_head_at(w.object_pose("bread-1").translation());
   // The board hides the bread's half at y > 0.6 (bread spans y 0.469 .. 0.731).

@@ -15,7 +15,7 @@ const char* kSetups[] = {"cut-bread-island",    "cut-bread-sink", "cut-weisswurs
                          "cut-weisswurst-sink", "pour-island",    "pour-sink"};
 
 TEST(World, KitchenSurfacesFromTheDataFile) {
-  const World w(test::pr2(), test::objects(), test::kitchen());
+  const World w(test::model());
   ASSERT_EQ(w.surfaces().size(), 2u);
   const auto island = w.surface_below({-1.0, 1.0, 2.0});
   ASSERT_TRUE(island);
@@ -88,13 +88,13 @@ TEST(World, SettlingIsDeterministicBitForBit) {
 }
 
 TEST(World, StepUsesWholeFixedStepsAndCarriesTheRest) {
-  World w(test::pr2(), test::objects(), test::kitchen());
-  w.step(0.5 * World::kTimeStep);
+  World w(test::model());
+  w.step(0.5 * w.time_step());
   EXPECT_EQ(w.sim_time(), 0.0);
-  w.step(0.5 * World::kTimeStep);
-  EXPECT_NEAR(w.sim_time(), World::kTimeStep, 1e-15);
+  w.step(0.5 * w.time_step());
+  EXPECT_NEAR(w.sim_time(), w.time_step(), 1e-15);
   w.step(1.0);
-  EXPECT_NEAR(w.sim_time(), 1.0 + World::kTimeStep, 1e-9);
+  EXPECT_NEAR(w.sim_time(), 1.0 + w.time_step(), 1e-9);
   EXPECT_THROW(w.step(std::nan("")), InputError);
   EXPECT_THROW(w.step(-1.0), InputError);
 }
@@ -130,7 +130,7 @@ TEST(World, RobotStateAndFrames) {
 }
 
 TEST(World, AddAndRemoveObjects) {
-  World w(test::pr2(), test::objects(), test::kitchen());
+  World w(test::model());
   w.add_object({"cup-9", "cup", make_pose({1.6, 0.0, 0.85 + 0.044}), std::nullopt});
   EXPECT_TRUE(w.has_object("cup-9"));
   EXPECT_THROW(w.add_object({"cup-9", "cup", make_pose({1.6, 0.5, 0.9}), std::nullopt}),

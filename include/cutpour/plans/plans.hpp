@@ -43,6 +43,24 @@ struct Outcome {
   nlohmann::json to_json() const;
 };
 
+/// Projection ("what if"): the plan's own motions of an alternative tried in a copy of a world
+/// (docs/plans.md), which never changes the world it was made from.
+class Projection {
+ public:
+  /// Copies `live`'s state; what is tried later never touches `live`.
+  explicit Projection(const World& live);
+  /// The alternative's motions can be made from its base pose at this torso height: IK for
+  /// every pose, straight legs without joint jumps, no collision its phases forbid.
+  bool reachable(const ResolvedAction& a, double torso);
+  /// The robot's base and torso collide with nothing at this base pose.
+  bool base_fits(const Pose& map_T_base);
+
+ private:
+  RobotState start_;
+  World scratch_;
+  BodyIk ik_;
+};
+
 /// Resolves and executes `action` with the simulated robot. Never throws Failure: failures
 /// end in the outcome (and the log). @throws InputError for an invalid designator.
 Outcome perform(const Designator& action, SimulatedRobot& robot, EpisodeLog& log,

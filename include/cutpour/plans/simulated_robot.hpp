@@ -23,6 +23,16 @@ namespace cutpour {
 /// its samples anyway, so that what a plan does never depends on how busy the machine is.
 ArmMotionOptions plan_motion_options();
 
+/// The deepest collision of an arm's motion (its links and what its hand holds) in `world` as it
+/// is now, that `mode` and `options` forbid. Contacts of the other, resting arm are not this
+/// motion's. Not const: the query runs through the world's collision engine.
+std::optional<CollisionPair> arm_collision(World& world, Arm arm, CollisionMode mode,
+                                           const CollisionOptions& options = {});
+/// An IK acceptance test: the whole-robot positions leave the arm free of collisions that `mode`
+/// and `options` forbid (tried in `world`, whose joints are put back). Empty for allow-all.
+std::function<bool(const JointPositions&)> collision_free(World& world, Arm arm, CollisionMode mode,
+                                                          const CollisionOptions& options = {});
+
 struct RecordingOptions {
   double sample_rate_hz = 30.0;    ///< replay samples per simulated second; 0: motion ends only
   double disturb_distance = 0.01;  ///< m an object moves before its disturbance is attributed
@@ -61,14 +71,6 @@ class SimulatedRobot : public RobotInterface {
   const BodyIk& ik() const { return ik_; }
   Pose base() const;
   World& world() { return world_; }
-  /// The deepest collision of the moving arm (its links and what its hand holds) that `mode`
-  /// does not allow, if any, in the world's current state.
-  std::optional<CollisionPair> collision(Arm arm, CollisionMode mode,
-                                         const CollisionOptions& options = {}) const;
-  /// An IK acceptance test: the whole-robot positions leave the arm free of collisions that
-  /// `mode` forbids (tried in the world, which is put back). Empty for allow-all.
-  std::function<bool(const JointPositions&)> collision_free(Arm arm, CollisionMode mode,
-                                                            const CollisionOptions& options = {});
 
  private:
   /// Sets each position in turn, checking collisions of `arms` and stepping the physics by

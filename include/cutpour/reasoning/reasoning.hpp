@@ -1,7 +1,8 @@
 #pragma once
 /// Grounding: a partial action designator resolved against the world and the object knowledge
 /// into fully specified, ranked alternatives, each with the reason for every inferred property
-/// (docs/reasoning.md). Pure: reads the world, changes nothing.
+/// (docs/reasoning.md). Pure: reads a model and a state (a WorldView), changes nothing, needs
+/// no physics.
 #include <map>
 #include <optional>
 #include <string>
@@ -66,6 +67,9 @@ struct ResolveOptions {
 /// Failure when this world has no solution: object-nowhere-to-be-found (no object matches),
 /// no-suitable-tool, no-free-hand, designator-unresolvable (e.g. the food cannot be cut, no
 /// slice fits).
+std::vector<ResolvedAction> resolve(const Designator& action, const WorldView& world,
+                                    const ResolveOptions& options = {});
+/// resolve() of the world's current state.
 std::vector<ResolvedAction> resolve(const Designator& action, const World& world,
                                     const ResolveOptions& options = {});
 
@@ -75,12 +79,12 @@ std::vector<ResolvedAction> resolve(const Designator& action, const World& world
 /// `on`: resting on what that object designator describes, a kitchen body or an object,
 /// directly or on something resting on it) and colour (the nearest colour name).
 /// @throws InputError for an unknown type.
-std::vector<ObjectState> matching_objects(const Designator& object, const World& world);
+std::vector<ObjectState> matching_objects(const Designator& object, const WorldView& world);
 
 /// The `name` of a designator, given as a symbol or a string.
 std::optional<std::string> designated_name(const Designator& d);
 
 /// The object held in an arm's gripper, if any.
-std::optional<std::string> held_object(const World& world, Arm arm);
+std::optional<std::string> held_object(const WorldView& world, Arm arm);
 
 }  // namespace cutpour

@@ -46,11 +46,11 @@ struct DemoResult {
   nlohmann::json to_json() const;
 };
 
-/// Performs `setup` in a fresh world loaded from its scene and `robot`. With a non-empty
-/// `out_dir` the episode log goes to out_dir/<name>/episode.jsonl (directories created).
-/// @throws InputError for a malformed scene or an unwritable `out_dir`.
+/// Performs `setup` in a fresh world of `model` (loaded once for every setup) with the setup's
+/// scene. With a non-empty `out_dir` the episode log goes to out_dir/<name>/episode.jsonl
+/// (directories created). @throws InputError for a malformed scene or an unwritable `out_dir`.
 DemoResult run_setup(const DemoSetup& setup, const std::string& out_dir,
-                     const std::string& robot = default_robot_path());
+                     const WorldModelPtr& model);
 
 /// {"setups": [DemoResult::to_json()...], "summary": {"setups", "succeeded", "failed": [names],
 /// "wall_time_s", "sim_time_s", "real_time_factor"}}

@@ -27,9 +27,28 @@ struct Surface {
   }
 };
 
+/// The physics of the world: Bullet's settings and the geometric tolerances of the world's
+/// queries; a kitchen file may set any of them under `physics:` (docs/formats.md). The defaults
+/// here are the values cutpour is measured with.
+struct PhysicsParams {
+  double time_step = 1.0 / 240.0;  ///< fixed internal step (s)
+  int solver_iterations = 20;
+  double gravity = 9.81;             ///< m/s^2, along -z
+  double friction = 0.8;             ///< every body
+  double rolling_friction = 0.001;   ///< objects
+  double spinning_friction = 0.001;  ///< objects
+  double linear_damping = 0.05;      ///< objects
+  double angular_damping = 0.1;      ///< objects
+  double shape_margin = 0.001;       ///< m, Bullet's collision margin (its 0.04 is a knife)
+  double touching = 0.0005;          ///< m: bodies this close touch (the contact journal)
+  double support_tolerance = 0.01;   ///< m between a bottom and the top it rests on
+  double overlap_tolerance = 0.001;  ///< m of penetration tolerated at spawn
+};
+
 struct Kitchen {
   std::string name;
   std::vector<KitchenBody> bodies;
+  PhysicsParams physics;
 
   /// @throws InputError "source:line: message" naming the offending value.
   static Kitchen from_yaml_string(const std::string& text, const std::string& source = "<kitchen>");

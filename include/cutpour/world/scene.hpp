@@ -2,6 +2,7 @@
 /// Scene files: where the robot and the objects start (docs/formats.md, data/scenes/).
 /// Parsing checks syntax, keys and number ranges; World::from_scene() checks types, names,
 /// support and overlaps, and names the scene line in its errors too.
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -20,19 +21,25 @@ struct SceneObject {
   double x = 0.0, y = 0.0;
   std::optional<double> z;  ///< centre height; absent: placed on the surface below (x, y)
   double yaw = 0.0;
-  std::optional<Vec3> size;  ///< overrides the type's size
-  std::string where;         ///< "file:line" of the entry, for later error messages
+  std::optional<Quat> orientation;  ///< a full orientation instead of the yaw
+  std::optional<Vec3> size;         ///< overrides the type's size
+  std::string held_by;              ///< "left" or "right": in that hand, as it is placed
+  std::string where;                ///< "file:line" of the entry, for later error messages
 };
 
 struct Scene {
   std::string source;
   std::optional<BasePose> base;
-  std::optional<double> torso;  ///< torso_lift_joint position (m)
+  std::optional<double> torso;           ///< torso_lift_joint position (m)
+  std::map<std::string, double> joints;  ///< further joint positions (rad or m)
   std::vector<SceneObject> objects;
 
   /// @throws InputError "source:line: message" naming the offending value.
   static Scene from_yaml_string(const std::string& text, const std::string& source = "<scene>");
   static Scene from_yaml_file(const std::string& path);
+  /// The scene as a scene file that from_yaml_string() reads back to the same values
+  /// (numbers printed so that they read back exactly).
+  std::string to_yaml() const;
 };
 
 }  // namespace cutpour

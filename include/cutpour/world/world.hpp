@@ -3,8 +3,12 @@
 /// dynamic rigid bodies, the robot as kinematic bodies (one per link collision shape), all in
 /// one Bullet world (double precision). Frames: everything in `map` unless stated.
 ///
-/// A World is an independent value: no global state, so separate worlds can run in separate
-/// threads. One World is not thread-safe. It is movable, not copyable.
+/// Model and state are apart (docs/concepts.md): a World shares an immutable WorldModel and
+/// simulates a WorldState, a copyable value (robot, objects, attachments, time) that it is built
+/// from and gives back with state(). "What if" questions are asked of a copy: a World built
+/// from state(), or a WorldView of it, never of the live world. A World is an independent
+/// value: no global state, so separate worlds can run in separate threads. One World is not
+/// thread-safe. It is movable, not copyable.
 #include <compare>
 #include <functional>
 #include <memory>
@@ -18,6 +22,7 @@
 #include "cutpour/robot/robot_model.hpp"
 #include "cutpour/world/kitchen.hpp"
 #include "cutpour/world/scene.hpp"
+#include "cutpour/world/world_model.hpp"
 
 namespace cutpour {
 
@@ -26,16 +31,25 @@ struct ObjectSpec {
   std::string name, type;
   Pose pose = Pose::Identity();
   std::optional<Vec3> size;  ///< overrides the type's size
+  /// Refuse the object where it overlaps a body (off for a state copied from a world: where it
+  /// is, it is, a knife in the fingers included).
+  bool check_overlaps = true;
 };
 
+/// One object: what it is, where, how fast and whether the robot holds it.
 struct ObjectState {
   std::string name, type;
   Pose pose = Pose::Identity();  ///< map_T_object
   Vec3 size = Vec3::Zero();      ///< metres, in the object frame
   ShapeKind shape = ShapeKind::Box;
-  std::string supported_by;    ///< kitchen body or object it rests on, "" if none
-  std::string attached_to;     ///< robot link holding it, "" if none
-  std::optional<Arm> held_by;  ///< the arm whose link holds it
+  Vec3 linear_velocity = Vec3::Zero();    ///< map, m/s (zero while held)
+  Vec3 angular_velocity = Vec3::Zero();   ///< map, rad/s
+  std::string attached_to;                ///< robot link holding it, "" if none
+  Pose link_T_object = Pose::Identity();  ///< how it is held (when attached)
+  std::optional<Arm> held_by;             ///< the arm whose link holds it
+  /// Derived, not state: the kitchen body or object it rests on, "" if none (filled in by
+  /// World::objects() and WorldView from the poses).
+  std::string supported_by;
 };
 
 /// A robot part (a link, or an object the robot holds) touching a free object.
@@ -48,6 +62,55 @@ struct RobotState {
   BasePose base;
   JointPositions joints;  ///< one entry per actuated joint of the RobotModel
 };
+
+/// Everything that changes while the robot acts: a value, copied freely, compared bit for bit,
+/// written as a scene (to_scene) and read back.
+struct WorldState {
+  RobotState robot;
+  std::vector<ObjectState> objects;  ///< in the order they were added
+  double time = 0;                   ///< simulated seconds
+  bool operator==(const WorldState& other) const;
+};
+
+/// The start state of a scene: its robot pose (else the model's start) and its objects where
+/// the scene puts them (on the surface below unless given a height).
+/// @throws InputError "scene:line: message" for an unknown or abstract type, a bad size, an
+/// object with no surface below or in the air (overlaps are checked when a World is built).
+WorldState state_from_scene(const WorldModel& model, const Scene& scene);
+/// A scene that state_from_scene() turns back into `state` (poses with full orientations,
+/// joints, attachments; velocities and time are not part of a scene).
+Scene to_scene(const WorldState& state, const WorldModel& model);
+
+/// Read-only questions about a state, answered from the model and the state alone (no physics):
+/// what reasoning needs. Link poses are computed once, by forward kinematics.
+class WorldView {
+ public:
+  WorldView(const WorldModel& model, const WorldState& state);
+
+  const WorldModel& model() const { return *model_; }
+  const RobotModel& robot_model() const { return model_->robot(); }
+  const Knowledge& knowledge() const { return model_->knowledge(); }
+  const Kitchen& kitchen() const { return model_->kitchen(); }
+  const RobotState& robot_state() const { return state_->robot; }
+  std::optional<Surface> surface_below(const Vec3& p) const { return model_->surface_below(p); }
+  /// Every object with what it rests on.
+  const std::vector<ObjectState>& objects() const { return objects_; }
+  bool has_object(const std::string& name) const;
+  /// @throws InputError naming the object if unknown.
+  const ObjectState& object(const std::string& name) const;
+  Pose object_pose(const std::string& name) const { return object(name).pose; }
+  /// map_T_link. @throws InputError naming the link if unknown.
+  Pose link_pose(const std::string& link) const;
+
+ private:
+  const WorldModel* model_;
+  const WorldState* state_;
+  std::vector<ObjectState> objects_;
+  std::vector<Pose> map_T_link_;
+};
+
+/// What `objects` rest on (ObjectState::supported_by), from their boxes and the kitchen's.
+void fill_supports(const WorldModel& model, std::vector<ObjectState>& objects);
 
 /// Collision modes of arm motions (FACTS.md section 6, docs/world.md).
 enum class CollisionMode {
@@ -115,23 +178,29 @@ struct HeadAngles {
 
 class World {
  public:
-  /// A world with the kitchen and the robot at default_robot_state() and no objects.
-  World(RobotModel robot, Knowledge knowledge, Kitchen kitchen);
+  /// A world with the kitchen and the robot at the model's start state and no objects.
+  explicit World(WorldModelPtr model);
+  /// A world simulating `state` (objects added in order, attachments restored).
+  /// @throws InputError as add_object() for an object that overlaps a body.
+  World(WorldModelPtr model, const WorldState& state);
   /// A world with the scene's robot pose and objects (not settled yet).
   /// @throws InputError "scene:line: message" for an unknown type, an object with no surface
   /// below, in the air or overlapping another body at spawn.
-  static World from_scene(RobotModel robot, Knowledge knowledge, Kitchen kitchen,
-                          const Scene& scene);
+  static World from_scene(WorldModelPtr model, const Scene& scene);
   ~World();
   World(World&&) noexcept;
   World& operator=(World&&) noexcept;
 
-  const RobotModel& robot_model() const;
-  const Knowledge& knowledge() const;
-  const Kitchen& kitchen() const;
-  const std::vector<Surface>& surfaces() const;
+  const WorldModel& model() const;
+  const WorldModelPtr& model_ptr() const;
+  /// The state now: a value to copy, compare, or build another World from.
+  WorldState state() const;
+  const RobotModel& robot_model() const { return model().robot(); }
+  const Knowledge& knowledge() const { return model().knowledge(); }
+  const Kitchen& kitchen() const { return model().kitchen(); }
+  const std::vector<Surface>& surfaces() const { return model().surfaces(); }
   /// The highest work surface whose top is at or below `point` and whose extents cover it.
-  std::optional<Surface> surface_below(const Vec3& point) const;
+  std::optional<Surface> surface_below(const Vec3& p) const { return model().surface_below(p); }
 
   // Objects --------------------------------------------------------------------------------
   /// Adds a dynamic object. @throws InputError for a duplicate name, an unknown or abstract
@@ -149,8 +218,8 @@ class World {
   void set_object_pose(const std::string& name, const Pose& pose);
 
   // Robot ----------------------------------------------------------------------------------
-  /// The documented start pose: sink demo pose (0.73, 0.60, yaw 0), torso 0.3, arms parked.
-  RobotState default_robot_state() const;
+  /// The model's start state: its base pose, torso height and posture (data/robots/pr2.yaml).
+  RobotState start_robot_state() const;
   const RobotState& robot_state() const;
   /// Moves the robot's bodies and every attached object. @throws InputError for a wrong
   /// joint count or non-finite values. Joint positions are clamped into their limits.
@@ -172,7 +241,8 @@ class World {
 
   // Physics --------------------------------------------------------------------------------
   /// Fixed internal step (seconds). Deterministic: the same calls give the same poses.
-  static constexpr double kTimeStep = 1.0 / 240.0;
+  /// The model's physics time step (PhysicsParams::time_step).
+  double time_step() const;
   /// Advances by `dt` seconds in whole internal steps; the remainder carries to the next call.
   void step(double dt);
   /// Steps until every free object is at rest (0.1 s below 5 mm/s and 0.05 rad/s) or
@@ -188,8 +258,9 @@ class World {
   // Collisions -----------------------------------------------------------------------------
   /// Contacts of the robot (and what it holds) with objects, the kitchen and the other arm,
   /// filtered by `mode` for `arm`. Links adjacent in the kinematic tree never count.
+  /// Not const: the query runs through Bullet's collision world.
   CollisionReport check_collisions(CollisionMode mode, Arm arm,
-                                   const CollisionOptions& options = {}) const;
+                                   const CollisionOptions& options = {});
 
   // Attachments ----------------------------------------------------------------------------
   /// The object keeps its current pose relative to `link`, becomes kinematic and follows it.

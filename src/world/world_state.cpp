@@ -1,0 +1,173 @@
+// World states: the value, its scene form, and read-only questions about it.
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "cutpour/errors.hpp"
+#include "cutpour/world/world.hpp"
+
+namespace cutpour {
+namespace {
+
+bool same(const Pose& a, const Pose& b) {
+  return a.matrix() == b.matrix();
+}
+
+bool same_object(const ObjectState& a, const ObjectState& b) {
+  return a.name == b.name && a.type == b.type && same(a.pose, b.pose) && a.size == b.size &&
+         a.shape == b.shape && a.linear_velocity == b.linear_velocity &&
+         a.angular_velocity == b.angular_velocity && a.attached_to == b.attached_to &&
+         same(a.link_T_object, b.link_T_object) && a.held_by == b.held_by;
+}
+
+/// Half the height of the object's box as it stands in map.
+double half_height(const Mat3& map_R_object, const Vec3& size) {
+  return (map_R_object.cwiseAbs() * (size / 2)).z();
+}
+
+Pose map_T_base(const BasePose& b) {
+  return planar_pose(b.x, b.y, b.yaw);
+}
+
+}  // namespace
+
+bool WorldState::operator==(const WorldState& other) const {
+  if (robot.base.x != other.robot.base.x || robot.base.y != other.robot.base.y ||
+      robot.base.yaw != other.robot.base.yaw || robot.joints.size() != other.robot.joints.size() ||
+      robot.joints != other.robot.joints || time != other.time ||
+      objects.size() != other.objects.size())
+    return false;
+  for (size_t i = 0; i < objects.size(); ++i)
+    if (!same_object(objects[i], other.objects[i])) return false;
+  return true;
+}
+
+void fill_supports(const WorldModel& model, std::vector<ObjectState>& objects) {
+  const double tolerance = model.physics().support_tolerance;
+  std::vector<AABB> boxes;
+  for (const ObjectState& o : objects)
+    boxes.push_back(AABB::from_center_size(Vec3::Zero(), o.size).transformed(o.pose));
+  for (size_t i = 0; i < objects.size(); ++i) {
+    ObjectState& o = objects[i];
+    o.supported_by.clear();
+    if (!o.attached_to.empty()) continue;
+    const AABB& box = boxes[i];
+    const Vec3 c = box.center();
+    double best = tolerance;
+    auto consider = [&](const std::string& name, const AABB& below) {
+      const double gap = std::abs(box.min.z() - below.max.z());
+      const bool under = c.x() >= below.min.x() && c.x() <= below.max.x() &&
+                         c.y() >= below.min.y() && c.y() <= below.max.y();
+      if (under && gap < best) {
+        best = gap;
+        o.supported_by = name;
+      }
+    };
+    for (const KitchenBody& kb : model.kitchen().bodies) consider(kb.name, kb.box);
+    for (size_t j = 0; j < objects.size(); ++j)
+      if (j != i && objects[j].attached_to.empty()) consider(objects[j].name, boxes[j]);
+  }
+}
+
+WorldState state_from_scene(const WorldModel& model, const Scene& scene) {
+  const RobotModel& robot = model.robot();
+  WorldState s;
+  s.robot = {model.config().start_base, model.start_joints()};
+  if (scene.base) s.robot.base = *scene.base;
+  if (scene.torso) s.robot.joints[robot.position_index(model.config().torso_joint)] = *scene.torso;
+  for (const auto& [joint, value] : scene.joints) {
+    try {
+      s.robot.joints[robot.position_index(joint)] = value;
+    } catch (const InputError& e) {
+      throw InputError(fmt::format("{}: robot joints: {}", scene.source, e.what()));
+    }
+  }
+  s.robot.joints = robot.clamped(s.robot.joints);
+  const std::vector<Pose> fk = robot.forward_kinematics(s.robot.joints);
+  for (const SceneObject& o : scene.objects) {
+    try {
+      const ObjectType& type = model.knowledge().type(o.type);
+      if (!type.size && !o.size)
+        throw InputError(
+            fmt::format("type '{}' of '{}' has no size (an abstract type)", o.type, o.name));
+      ObjectState obj;
+      obj.name = o.name;
+      obj.type = o.type;
+      obj.size = o.size ? *o.size : *type.size;
+      obj.shape = type.shape;
+      obj.pose = o.orientation ? make_pose(Vec3(o.x, o.y, 0), *o.orientation)
+                               : planar_pose(o.x, o.y, o.yaw);
+      const double half = half_height(obj.pose.linear(), obj.size);
+      const auto surface = model.surface_below({o.x, o.y, 1e9});
+      if (o.z) {
+        if (!surface && o.held_by.empty() && *o.z - half > model.physics().support_tolerance)
+          throw InputError(fmt::format("'{}' at ({}, {}, {}) is in the air above no surface",
+                                       o.name, o.x, o.y, *o.z));
+        obj.pose.translation().z() = *o.z;
+      } else {
+        if (!surface)
+          throw InputError(
+              fmt::format("'{}' at ({}, {}) has no surface below it", o.name, o.x, o.y));
+        obj.pose.translation().z() = surface->top + half;
+      }
+      if (!o.held_by.empty()) {
+        const Arm arm = o.held_by == "left" ? Arm::Left : Arm::Right;
+        obj.attached_to = model.config().arm(arm).tool_frame;
+        obj.held_by = arm;
+        const Pose map_T_link = map_T_base(s.robot.base) * fk[robot.link_index(obj.attached_to)];
+        obj.link_T_object = map_T_link.inverse() * obj.pose;
+      }
+      s.objects.push_back(obj);
+    } catch (const InputError& e) {
+      throw InputError(fmt::format("{}: {}", o.where, e.what()));
+    }
+  }
+  return s;
+}
+
+Scene to_scene(const WorldState& state, const WorldModel& model) {
+  Scene scene;
+  scene.base = state.robot.base;
+  const RobotModel& robot = model.robot();
+  for (int i = 0; i < robot.dof(); ++i)
+    scene.joints[robot.actuated_joint(i).name] = state.robot.joints[i];
+  for (const ObjectState& o : state.objects) {
+    SceneObject so;
+    so.name = o.name;
+    so.type = o.type;
+    so.x = o.pose.translation().x();
+    so.y = o.pose.translation().y();
+    so.z = o.pose.translation().z();
+    so.orientation = Quat(o.pose.linear());
+    so.size = o.size;
+    if (o.held_by) so.held_by = std::string(arm_name(*o.held_by));
+    scene.objects.push_back(so);
+  }
+  return scene;
+}
+
+WorldView::WorldView(const WorldModel& model, const WorldState& state)
+    : model_(&model), state_(&state), objects_(state.objects) {
+  const std::vector<Pose> fk = model.robot().forward_kinematics(state.robot.joints);
+  const Pose base = map_T_base(state.robot.base);
+  for (const Pose& p : fk) map_T_link_.push_back(base * p);
+  fill_supports(model, objects_);
+}
+
+bool WorldView::has_object(const std::string& name) const {
+  return std::any_of(objects_.begin(), objects_.end(),
+                     [&](const ObjectState& o) { return o.name == name; });
+}
+
+const ObjectState& WorldView::object(const std::string& name) const {
+  for (const ObjectState& o : objects_)
+    if (o.name == name) return o;
+  throw InputError(fmt::format("unknown object '{}'", name));
+}
+
+Pose WorldView::link_pose(const std::string& link) const {
+  return map_T_link_[model_->robot().link_index(link)];
+}
+
+}  // namespace cutpour
