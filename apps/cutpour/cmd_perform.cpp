@@ -55,12 +55,14 @@ const bool registered = register_command([](CLI::App& app, CLI::App*& sub) -> Ru
       std::cout << j.dump(2) << "\n";
     } else {
       std::cout << fmt::format("{}: {}{}\n",
-                               outcome.action ? outcome.action->type : std::string(d.type()),
+                               outcome.action ? std::string(action_type_name(outcome.action->type))
+                                              : std::string(d.type()),
                                outcome.success ? "succeeded" : "failed: " + outcome.failure,
                                outcome.success ? "" : " (" + outcome.detail + ")");
       std::cout << fmt::format(
           "  checks {}\n  {} alternative(s) tried, {} retries, {:.1f} s simulated\n",
-          outcome.checks.dump(), outcome.alternatives_tried, outcome.retries, outcome.sim_time);
+          outcome.checks.to_json().dump(), outcome.alternatives_tried, outcome.retries,
+          outcome.sim_time);
     }
     if (!outcome.success && !*json) std::cerr << "cutpour: failed: " << outcome.failure << "\n";
     return outcome.success ? 0 : 1;

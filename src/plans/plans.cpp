@@ -41,9 +41,11 @@ bool held_in(const World& w, const std::string& object, Arm arm) {
 
 /// A key telling alternatives apart, so that none is tried twice.
 std::string alternative_key(const ResolvedAction& a) {
-  return fmt::format("{}|{}|{}|{}|{}|{}|{}|{}", a.type, a.object, a.tool,
-                     a.arm ? arm_name(*a.arm) : "-", a.grasp, a.grasp_turned, a.tip_away,
-                     a.side ? pour_side_name(*a.side) : "-");
+  const CutDetails* cut = std::get_if<CutDetails>(&a.details);
+  const PourDetails* pour = std::get_if<PourDetails>(&a.details);
+  return fmt::format("{}|{}|{}|{}|{}|{}|{}|{}", action_type_name(a.type), a.object, a.tool,
+                     a.arm ? arm_name(*a.arm) : "-", a.grasp, a.grasp_turned,
+                     cut ? cut->tip_away : false, pour ? pour_side_name(pour->side) : "-");
 }
 
 /// What an object rests on, or the surface under it while it is held.
@@ -345,11 +347,12 @@ bool put_back(SimulatedRobot& robot, Context& ctx, const std::string& object, Ar
   return true;
 }
 
-void hold_food(SimulatedRobot& robot, Context& ctx, const ResolvedAction& a, Arm holder) {
-  robot.open_gripper(holder, a.hold == "press" ? 0.0 : a.hold_opening);
+void hold_food(SimulatedRobot& robot, Context& ctx, const ResolvedAction& a, Arm holder,
+               HoldMode mode, double opening) {
+  robot.open_gripper(holder, mode == HoldMode::Press ? 0.0 : opening);
   run_segment(robot, a, "pre-hold");
   run_segment(robot, a, "hold");
-  if (a.hold == "grasp") {
+  if (mode == HoldMode::Grasp) {
     ctx.picked_from[a.object] = robot.world().object_pose(a.object);
     const std::string got = robot.close_gripper(holder, a.effort);
     if (got != a.object)
@@ -366,7 +369,8 @@ void hold_food(SimulatedRobot& robot, Context& ctx, const ResolvedAction& a, Arm
 void move_arms_in_sequence(SimulatedRobot& robot, EpisodeLog& log, const ResolvedAction& atomic,
                            std::optional<bool> free_first = std::nullopt,
                            const std::vector<std::string>& may_touch = {}) {
-  const CollisionMode mode = parse_collision_mode(atomic.collision_mode.value_or("allow-all"));
+  const CollisionMode mode = atomic.atomic().collision;
+  const std::string label(action_type_name(atomic.type));
   std::vector<Pose> rest[2];
   for (const TrajectorySegment& s : atomic.segments) {
     if (s.poses.empty()) continue;
@@ -376,14 +380,13 @@ void move_arms_in_sequence(SimulatedRobot& robot, EpisodeLog& log, const Resolve
     std::vector<Pose>& poses = rest[static_cast<int>(s.arm)];
     poses = s.poses;
     if (free_first.value_or(!near)) {
-      robot.move_arm(s.arm, {poses.front()}, {atomic.type, mode, false, may_touch});
+      robot.move_arm(s.arm, {poses.front()}, {label, mode, false, may_touch});
       poses.erase(poses.begin());
     }
   }
   if (!rest[0].empty() || !rest[1].empty())
-    robot.move_arms(rest[0], rest[1], {atomic.type, mode, true, may_touch});
-  log.record("motion", robot.time(),
-             {{"motion", "move-arms-in-sequence"}, {"action", atomic.type}});
+    robot.move_arms(rest[0], rest[1], {label, mode, true, may_touch});
+  log.record("motion", robot.time(), {{"motion", "move-arms-in-sequence"}, {"action", label}});
 }
 
 /// Builds the atomic action designator `(an action (type TYPE) (ARM-poses (...)) (collision-mode
@@ -443,9 +446,10 @@ void put_everything_back(SimulatedRobot& robot, EpisodeLog& log, Context& ctx) {
 }
 
 /// Carries out a cutting alternative; returns the world-derived checks.
-nlohmann::json cut(SimulatedRobot& robot, EpisodeLog& log, Context& ctx, const ResolvedAction& a) {
+Checks cut(SimulatedRobot& robot, EpisodeLog& log, Context& ctx, const ResolvedAction& a) {
   World& w = robot.world();
-  const Arm arm = *a.arm, holder = *a.holding_arm;
+  const CutDetails& cd = a.cut();
+  const Arm arm = *a.arm, holder = cd.holding_arm;
   if (!a.tool_held) {
     detect_with_retries(robot, log, ctx, {std::nullopt, a.tool},
                         w.object_pose(a.tool).translation());
@@ -454,12 +458,13 @@ nlohmann::json cut(SimulatedRobot& robot, EpisodeLog& log, Context& ctx, const R
   }
   detect_with_retries(robot, log, ctx, {std::nullopt, a.object},
                       w.object_pose(a.object).translation());
-  hold_food(robot, ctx, a, holder);
+  hold_food(robot, ctx, a, holder, cd.hold, cd.hold_opening);
   // The cut itself is not simulated yet: the blade passes through the food without pushing it.
   w.set_contacts_enabled(a.tool, a.object, false);
   const TrajectorySegment& up = segment(a, "slice-up");
   const TrajectorySegment& down = segment(a, "slice-down");
-  int reached = 0;
+  Checks checks;
+  checks.cut = Checks::Cut{static_cast<int>(up.poses.size()), 0};
   for (size_t k = 0; k < up.poses.size(); ++k) {
     TrajectorySegment over = up, through = down;
     over.poses = {up.poses[k]};
@@ -469,7 +474,7 @@ nlohmann::json cut(SimulatedRobot& robot, EpisodeLog& log, Context& ctx, const R
     const bool knife_in_hand = held_in(w, a.tool, arm);
     const bool at_pose =
         translation_distance(w.link_pose(tool_frame(w, arm)), down.poses[k]) < 1e-3;
-    if (knife_in_hand && at_pose) ++reached;
+    if (knife_in_hand && at_pose) ++checks.cut->slices_reached;
     log.record("event", robot.time(),
                {{"event", "slice"},
                 {"slice", k + 1},
@@ -478,16 +483,15 @@ nlohmann::json cut(SimulatedRobot& robot, EpisodeLog& log, Context& ctx, const R
     perform_atomic(robot, log, "retracting", over);
   }
   // Let go of the food first, so that the knife can go back across the table.
-  robot.open_gripper(holder, std::max(a.hold_opening, 0.05));
+  robot.open_gripper(holder, std::max(cd.hold_opening, 0.05));
   run_segment(robot, a, "release");
   robot.park_arms(holder);
   w.set_contacts_enabled(a.tool, a.object, true);
   robot.park_arms(arm);  // up and away from the food first when the direct way touches it
   put_back(robot, ctx, a.tool, arm, manipulation_of(w, a.tool));
   robot.park_arms();
-  return {{"slices_planned", up.poses.size()},
-          {"slices_reached", reached},
-          {"ok", reached == static_cast<int>(up.poses.size())}};
+  checks.ok = checks.cut->slices_reached == checks.cut->slices_planned;
+  return checks;
 }
 
 /// The source's tilt from upright (rad) and whether its lip is over the target's opening.
@@ -507,7 +511,7 @@ std::pair<double, bool> pour_state(const World& w, const ResolvedAction& a, Arm 
   return {tilt, over};
 }
 
-nlohmann::json pour(SimulatedRobot& robot, EpisodeLog& log, Context& ctx, const ResolvedAction& a) {
+Checks pour(SimulatedRobot& robot, EpisodeLog& log, Context& ctx, const ResolvedAction& a) {
   World& w = robot.world();
   const Arm arm = *a.arm;
   if (!a.tool_held) {
@@ -524,63 +528,101 @@ nlohmann::json pour(SimulatedRobot& robot, EpisodeLog& log, Context& ctx, const 
              {{"event", "tilted"},
               {"angle_deg", std::round(tilt / kDeg * 1e3) / 1e3},
               {"lip_over_target", over}});
-  robot.wait(a.duration);
+  robot.wait(a.pour().duration);
   perform_atomic(robot, log, "tilting-back", segment(a, "tilt-back"));
   perform_atomic(robot, log, "retracting", segment(a, "retract"));
   put_back(robot, ctx, a.tool, arm, manipulation_of(w, a.tool));
   robot.park_arms();
-  const bool reached_angle = tilt >= a.tilt_angle_deg * kDeg - 2 * kDeg;
-  return {{"tilt_reached_deg", std::round(tilt / kDeg * 1e3) / 1e3},
-          {"lip_over_target", over},
-          {"ok", reached_angle && over}};
+  Checks checks;
+  checks.pour = Checks::Pour{std::round(tilt / kDeg * 1e3) / 1e3, over};
+  checks.ok = tilt >= a.pour().tilt_angle_deg * kDeg - 2 * kDeg && over;
+  return checks;
 }
 
-nlohmann::json carry_out(SimulatedRobot& robot, EpisodeLog& log, Context& ctx,
-                         const ResolvedAction& a) {
-  World& w = robot.world();
-  if (a.type == "cutting") return cut(robot, log, ctx, a);
-  if (a.type == "pouring") return pour(robot, log, ctx, a);
-  if (a.type == "picking-up") {
-    pick_up(robot, ctx, a, a.object, "", *a.arm);
-    return {{"ok", held_in(w, a.object, *a.arm)}};
-  }
-  if (a.type == "placing") {
-    run_segment(robot, a, "pre-place");
-    run_segment(robot, a, "place");
-    robot.open_gripper(*a.arm, a.gripper_opening);
-    run_segment(robot, a, "retreat");
-    return {{"ok", !held_in(w, a.object, *a.arm)}};
-  }
-  if (a.type == "holding") {
-    hold_food(robot, ctx, a, *a.arm);
-    return {{"ok", a.hold == "press" || held_in(w, a.object, *a.arm)}};
-  }
-  if (a.type == "detecting") {
-    const auto found =
-        detect_with_retries(robot, log, ctx, {a.object_type, std::nullopt}, *a.look_point);
-    nlohmann::json names = nlohmann::json::array();
-    for (const Detection& d : found) names.push_back(d.name);
-    return {{"ok", true}, {"detected", names}};
-  }
-  if (a.type == "looking") {
-    robot.look_at(*a.look_point);
-    return {{"ok", true}};
-  }
-  if (a.type == "navigating") {
-    robot.move_base(*a.target_pose);
-    return {{"ok", translation_distance(robot.base(), *a.target_pose) < 1e-6}};
-  }
-  if (a.type == "parking") {
-    robot.park_arms(a.arm);
-    return {{"ok", true}};
-  }
-  move_arms_in_sequence(robot, log, a);  // an atomic action
-  return {{"ok", true}};
+Checks ok_if(bool ok) {
+  Checks c;
+  c.ok = ok;
+  return c;
 }
 
-bool needs_placement(const std::string& type) {
-  return type == "cutting" || type == "pouring" || type == "picking-up" || type == "placing" ||
-         type == "holding";
+Checks pick(SimulatedRobot& robot, EpisodeLog&, Context& ctx, const ResolvedAction& a) {
+  pick_up(robot, ctx, a, a.object, "", *a.arm);
+  return ok_if(held_in(robot.world(), a.object, *a.arm));
+}
+
+Checks place(SimulatedRobot& robot, EpisodeLog&, Context&, const ResolvedAction& a) {
+  run_segment(robot, a, "pre-place");
+  run_segment(robot, a, "place");
+  robot.open_gripper(*a.arm, a.gripper_opening);
+  run_segment(robot, a, "retreat");
+  return ok_if(!held_in(robot.world(), a.object, *a.arm));
+}
+
+Checks hold(SimulatedRobot& robot, EpisodeLog&, Context& ctx, const ResolvedAction& a) {
+  hold_food(robot, ctx, a, *a.arm, a.holding().hold, a.holding().hold_opening);
+  return ok_if(a.holding().hold == HoldMode::Press || held_in(robot.world(), a.object, *a.arm));
+}
+
+Checks detect(SimulatedRobot& robot, EpisodeLog& log, Context& ctx, const ResolvedAction& a) {
+  Checks c = ok_if(true);
+  for (const Detection& d :
+       detect_with_retries(robot, log, ctx, {a.object_type, std::nullopt}, a.look().look_point))
+    c.detected.push_back(d.name);
+  return c;
+}
+
+Checks look(SimulatedRobot& robot, EpisodeLog&, Context&, const ResolvedAction& a) {
+  robot.look_at(a.look().look_point);
+  return ok_if(true);
+}
+
+Checks navigate(SimulatedRobot& robot, EpisodeLog&, Context&, const ResolvedAction& a) {
+  robot.move_base(a.navigate().target);
+  return ok_if(translation_distance(robot.base(), a.navigate().target) < 1e-6);
+}
+
+Checks park(SimulatedRobot& robot, EpisodeLog&, Context&, const ResolvedAction& a) {
+  robot.park_arms(a.arm);
+  return ok_if(true);
+}
+
+Checks atomic(SimulatedRobot& robot, EpisodeLog& log, Context&, const ResolvedAction& a) {
+  move_arms_in_sequence(robot, log, a);
+  return ok_if(true);
+}
+
+/// Which arms the end of an episode parks: all (what a hand holds stays in it), all but the
+/// acting one (it goes on holding), or none (motions and perception leave the arms as they are).
+enum class EndPark { All, AllButActing, None };
+
+/// How each action type is carried out, and what the verdict must know of it.
+struct Plan {
+  ActionType type;
+  Checks (*carry_out)(SimulatedRobot&, EpisodeLog&, Context&, const ResolvedAction&);
+  bool needs_placement;  ///< choose a base pose and torso height from which it is reachable
+  EndPark end_park;
+};
+
+const Plan& plan_of(ActionType type) {
+  static const std::vector<Plan> plans{
+      {ActionType::Cutting, cut, true, EndPark::All},
+      {ActionType::Pouring, pour, true, EndPark::All},
+      {ActionType::PickingUp, pick, true, EndPark::All},
+      {ActionType::Placing, place, true, EndPark::All},
+      {ActionType::Holding, hold, true, EndPark::AllButActing},
+      {ActionType::Detecting, detect, false, EndPark::None},
+      {ActionType::Looking, look, false, EndPark::None},
+      {ActionType::Navigating, navigate, false, EndPark::None},
+      {ActionType::Parking, park, false, EndPark::None},
+      {ActionType::Approaching, atomic, false, EndPark::None},
+      {ActionType::Slicing, atomic, false, EndPark::None},
+      {ActionType::Tilting, atomic, false, EndPark::None},
+      {ActionType::TiltingBack, atomic, false, EndPark::None},
+      {ActionType::Retracting, atomic, false, EndPark::None},
+  };
+  for (const Plan& p : plans)
+    if (p.type == type) return p;
+  CUTPOUR_ASSERT(false);
 }
 
 /// How the action treated each object, for the verdict: objects held at the start stay held
@@ -596,39 +638,52 @@ ObjectRoles roles_of(const std::optional<ResolvedAction>& a,
     r.held.erase(name);
     r.returned.push_back(name);
   };
-  if (a->type == "cutting") {
-    r.food = a->object;
-    taken_up(a->tool, a->tool_held);
-  } else if (a->type == "pouring") {
-    taken_up(a->tool, a->tool_held);
-  } else if (a->type == "picking-up") {
-    r.held[a->object] = *a->arm;
-  } else if (a->type == "placing") {
-    r.held.erase(a->object);
-    r.placed.push_back(a->object);
-  } else if (a->type == "holding") {
-    if (a->hold == "press")
+  switch (a->type) {
+    case ActionType::Cutting:
       r.food = a->object;
-    else
+      taken_up(a->tool, a->tool_held);
+      break;
+    case ActionType::Pouring:
+      taken_up(a->tool, a->tool_held);
+      break;
+    case ActionType::PickingUp:
       r.held[a->object] = *a->arm;
+      break;
+    case ActionType::Placing:
+      r.held.erase(a->object);
+      r.placed.push_back(a->object);
+      break;
+    case ActionType::Holding:
+      if (a->holding().hold == HoldMode::Press)
+        r.food = a->object;
+      else
+        r.held[a->object] = *a->arm;
+      break;
+    default:
+      break;
   }
   return r;
 }
 
-/// The arms the end of an episode parks: every arm for the manipulation plans (what a hand
-/// holds stays in it), the free arm after holding, none after motions and perception.
-std::vector<Arm> arms_to_park(const std::string& type, const std::optional<ResolvedAction>& a) {
-  if (type == "cutting" || type == "pouring" || type == "picking-up" || type == "placing")
-    return {Arm::Right, Arm::Left};
-  if (type == "holding" && a && a->arm) return {other_arm(*a->arm)};
+/// The arms the end of an episode parks.
+std::vector<Arm> arms_to_park(ActionType type, const std::optional<ResolvedAction>& a) {
+  switch (plan_of(type).end_park) {
+    case EndPark::All:
+      return {Arm::Right, Arm::Left};
+    case EndPark::AllButActing:
+      if (a && a->arm) return {other_arm(*a->arm)};
+      return {Arm::Right, Arm::Left};
+    case EndPark::None:
+      return {};
+  }
   return {};
 }
 
 /// The end of every episode: the free arms park (touching nothing), the world settles, and
 /// the verdict is taken from the world as it is then.
 void end_episode(SimulatedRobot& robot, EpisodeLog& log, Outcome& out,
-                 const PerformOptions& options, const std::string& type) {
-  for (Arm arm : arms_to_park(type, out.action)) {
+                 const PerformOptions& options, std::optional<ActionType> type) {
+  for (Arm arm : type ? arms_to_park(*type, out.action) : std::vector<Arm>{}) {
     const std::optional<Failure> f = try_park(robot, log, "the end of the episode", arm);
     if (f && out.success) {
       out.success = false;
@@ -654,6 +709,89 @@ void end_episode(SimulatedRobot& robot, EpisodeLog& log, Outcome& out,
   }
 }
 
+/// The failure `f` ends the outcome, and is logged.
+void record_failure(Outcome& out, const Failure& f, EpisodeLog& log, double t) {
+  out.failure = std::string(f.name());
+  out.detail = f.what();
+  log.record("failure", t, {{"failure", f.name()}, {"detail", f.what()}});
+}
+
+/// The first untried alternative that the projection finds reachable from where the robot
+/// stands; nullptr if none.
+const ResolvedAction* next_alternative(const std::vector<ResolvedAction>& alternatives,
+                                       const std::set<std::string>& tried, SimulatedRobot& robot) {
+  std::optional<Projection> projection;  // what-if, made only when an alternative needs it
+  const double torso = robot.world().robot_state().joints[robot.ik().torso_index()];
+  for (const ResolvedAction& a : alternatives) {
+    if (tried.count(alternative_key(a))) continue;
+    if (plan_of(a.type).needs_placement) {
+      if (!projection) projection.emplace(robot.world());
+      if (!projection->reachable(a, torso)) continue;
+    }
+    return &a;
+  }
+  return nullptr;
+}
+
+/// Carries out the designator's alternatives until one has been carried out (its checks then
+/// say whether it did what it should) or none is left; after a failure the hands put back what
+/// they took up and the designator is resolved again.
+void try_alternatives(const Designator& d, SimulatedRobot& robot, EpisodeLog& log, Context& ctx,
+                      Outcome& out) {
+  std::vector<ResolvedAction> alternatives = resolve(d, robot.world());
+  std::set<std::string> tried;
+  for (int attempt = 0; attempt < ctx.options.max_alternatives; ++attempt) {
+    const ResolvedAction* next = next_alternative(alternatives, tried, robot);
+    if (!next) {
+      if (attempt > 0)
+        log.record("event", robot.time(),
+                   {{"event", "no further alternative"}, {"tried", attempt}});
+      break;
+    }
+    if (attempt > 0) {
+      ++ctx.retries;
+      log.record("recovery", robot.time(),
+                 {{"recovery", "next designator solution"}, {"index", attempt}});
+    }
+    tried.insert(alternative_key(*next));
+    out.action = *next;
+    ++out.alternatives_tried;
+    log.record("action", robot.time(),
+               {{"event", "alternative"}, {"index", attempt}, {"resolved", next->to_json(false)}});
+    try {
+      out.checks = plan_of(next->type).carry_out(robot, log, ctx, *next);
+      out.success = out.checks.ok;
+      if (!out.success) {
+        out.failure = std::string(failure_name(FailureKind::ManipulationGoalNotReached));
+        out.detail = fmt::format("the world does not show the {} done: {}",
+                                 action_type_name(next->type), out.checks.to_json().dump());
+      }
+      return;
+    } catch (const Failure& f) {
+      record_failure(out, f, log, robot.time());
+      if (attempt + 1 >= ctx.options.max_alternatives) return;
+      put_everything_back(robot, log, ctx);
+      alternatives = resolve(d, robot.world());  // the world changed: resolve again
+    }
+  }
+  if (!out.action) {
+    out.failure = std::string(failure_name(FailureKind::ObjectUnreachable));
+    out.detail = "no alternative is reachable from here";
+  }
+}
+
+/// Drives to the placement's base pose (when it is elsewhere) and torso height.
+void go_to_placement(const Designator& d, SimulatedRobot& robot, EpisodeLog& log,
+                     const PerformOptions& options) {
+  const Placement p = choose_placement(d, robot, log, options);
+  if (!p.base.isApprox(robot.base())) {
+    robot.move_base(p.base);
+    log.record("recovery", robot.time(),
+               {{"recovery", "navigated to a base pose that reaches every pose"}});
+  }
+  robot.move_torso(p.torso);
+}
+
 }  // namespace
 
 Outcome perform(const Designator& action, SimulatedRobot& robot, EpisodeLog& log,
@@ -665,78 +803,14 @@ Outcome perform(const Designator& action, SimulatedRobot& robot, EpisodeLog& log
              {{"event", "start"}, {"designator", to_sexpr(action)}, {"seed", options.seed}});
   robot.begin_episode();
   out.world_start = robot.world().objects();
-  std::set<std::string> tried;
-  std::string type(action.type());
+  std::optional<ActionType> type;
   try {
-    std::vector<ResolvedAction> alternatives;
     const Designator d = validate(action);
-    type = std::string(d.type());
-    if (needs_placement(type)) {
-      Placement p = choose_placement(d, robot, log, options);
-      if (!p.base.isApprox(robot.base())) {
-        robot.move_base(p.base);
-        log.record("recovery", robot.time(),
-                   {{"recovery", "navigated to a base pose that reaches every pose"}});
-      }
-      robot.move_torso(p.torso);
-    }
-    alternatives = resolve(d, robot.world());  // from where the robot now stands
-    for (int attempt = 0; attempt < options.max_alternatives; ++attempt) {
-      const ResolvedAction* next = nullptr;
-      std::optional<Projection> projection;  // what-if, made only when an alternative needs it
-      const double torso = robot.world().robot_state().joints[robot.ik().torso_index()];
-      for (const ResolvedAction& a : alternatives) {
-        if (tried.count(alternative_key(a))) continue;
-        if (needs_placement(a.type)) {
-          if (!projection) projection.emplace(robot.world());
-          if (!projection->reachable(a, torso)) continue;
-        }
-        next = &a;
-        break;
-      }
-      if (!next) {
-        if (attempt > 0)
-          log.record("event", robot.time(),
-                     {{"event", "no further alternative"}, {"tried", attempt}});
-        break;
-      }
-      if (attempt > 0) {
-        ++ctx.retries;
-        log.record("recovery", robot.time(),
-                   {{"recovery", "next designator solution"}, {"index", attempt}});
-      }
-      tried.insert(alternative_key(*next));
-      out.action = *next;
-      ++out.alternatives_tried;
-      log.record(
-          "action", robot.time(),
-          {{"event", "alternative"}, {"index", attempt}, {"resolved", next->to_json(false)}});
-      try {
-        out.checks = carry_out(robot, log, ctx, *next);
-        out.success = out.checks.value("ok", false);
-        if (!out.success) {
-          out.failure = std::string(failure_name(FailureKind::ManipulationGoalNotReached));
-          out.detail =
-              fmt::format("the world does not show the {} done: {}", next->type, out.checks.dump());
-        }
-        break;
-      } catch (const Failure& f) {
-        out.failure = std::string(f.name());
-        out.detail = f.what();
-        log.record("failure", robot.time(), {{"failure", f.name()}, {"detail", f.what()}});
-        if (attempt + 1 >= options.max_alternatives) break;
-        put_everything_back(robot, log, ctx);
-        alternatives = resolve(d, robot.world());  // the world changed: resolve again
-      }
-    }
-    if (!out.action) {
-      out.failure = std::string(failure_name(FailureKind::ObjectUnreachable));
-      out.detail = "no alternative is reachable from here";
-    }
+    type = parse_action_type(d.type());
+    if (plan_of(*type).needs_placement) go_to_placement(d, robot, log, options);
+    try_alternatives(d, robot, log, ctx, out);
   } catch (const Failure& f) {
-    out.failure = std::string(f.name());
-    out.detail = f.what();
-    log.record("failure", robot.time(), {{"failure", f.name()}, {"detail", f.what()}});
+    record_failure(out, f, log, robot.time());
   }
   if (out.success) out.failure.clear(), out.detail.clear();
   end_episode(robot, log, out, options, type);
@@ -746,26 +820,40 @@ Outcome perform(const Designator& action, SimulatedRobot& robot, EpisodeLog& log
              {{"event", "end"},
               {"success", out.success},
               {"failure", out.failure},
-              {"checks", out.checks}});
+              {"checks", out.checks.to_json()}});
   return out;
+}
+
+nlohmann::json Checks::to_json() const {
+  nlohmann::json j = {{"ok", ok}};
+  if (cut) {
+    j["slices_planned"] = cut->slices_planned;
+    j["slices_reached"] = cut->slices_reached;
+  }
+  if (pour) {
+    j["tilt_reached_deg"] = pour->tilt_reached_deg;
+    j["lip_over_target"] = pour->lip_over_target;
+  }
+  if (!detected.empty()) j["detected"] = detected;
+  return j;
 }
 
 nlohmann::json Outcome::to_json() const {
   nlohmann::json j;
-  j["action"] = action ? nlohmann::json(action->type) : nlohmann::json();
+  j["action"] = action ? nlohmann::json(action_type_name(action->type)) : nlohmann::json();
   j["object"] = action ? nlohmann::json(action->object) : nlohmann::json();
   j["tool"] = action && !action->tool.empty() ? nlohmann::json(action->tool) : nlohmann::json();
   j["arm"] = action && action->arm ? nlohmann::json(arm_name(*action->arm)) : nlohmann::json();
-  j["side"] =
-      action && action->side ? nlohmann::json(pour_side_name(*action->side)) : nlohmann::json();
+  const PourDetails* pour = action ? std::get_if<PourDetails>(&action->details) : nullptr;
+  const CutDetails* cut = action ? std::get_if<CutDetails>(&action->details) : nullptr;
+  j["side"] = pour ? nlohmann::json(pour_side_name(pour->side)) : nlohmann::json();
   j["success"] = success;
   j["failure"] = failure.empty() ? nlohmann::json() : nlohmann::json(failure);
   j["detail"] = detail.empty() ? nlohmann::json() : nlohmann::json(detail);
-  j["slices_planned"] =
-      action && action->type == "cutting" ? nlohmann::json(action->slice_count) : nlohmann::json();
+  j["slices_planned"] = cut ? nlohmann::json(cut->slice_count) : nlohmann::json();
   j["alternatives_tried"] = alternatives_tried;
   j["retries"] = retries;
-  j["checks"] = checks;
+  j["checks"] = checks.to_json();
   j["sim_time_s"] = std::round(sim_time * 1e3) / 1e3;
   nlohmann::json broken = nlohmann::json::array();
   for (const Violation& v : violations)

@@ -38,8 +38,8 @@ TEST(Plans, CuttingBreadAtTheSink) {
   const Episode e = run(w, "(an action (type cutting) (object (an object (type bread))))");
   ASSERT_TRUE(e.outcome.success) << e.outcome.detail;
   const ResolvedAction& a = *e.outcome.action;
-  EXPECT_EQ(e.outcome.checks["slices_reached"], a.slice_count);
-  EXPECT_EQ(count_events(e, "slice"), a.slice_count);
+  EXPECT_EQ(e.outcome.checks.cut->slices_reached, a.cut().slice_count);
+  EXPECT_EQ(count_events(e, "slice"), a.cut().slice_count);
   // The food never moved; the knife is back where it lay (dropped from 5 mm), both hands free.
   EXPECT_LT(translation_distance(w.object_pose("bread-1"), bread_before), 1e-3);
   EXPECT_LT(translation_distance(w.object_pose("big-knife-1"), knife_before), 0.01);
@@ -54,9 +54,9 @@ TEST(Plans, CuttingWithTheLeftHandHoldsWithTheRight) {
   const Episode e =
       run(w, "(an action (type cutting) (object (an object (type weisswurst))) (arm left))");
   ASSERT_TRUE(e.outcome.success) << e.outcome.detail;
-  EXPECT_EQ(e.outcome.action->holding_arm, Arm::Right);
-  EXPECT_EQ(e.outcome.action->hold, "grasp");
-  EXPECT_EQ(e.outcome.checks["slices_reached"], e.outcome.checks["slices_planned"]);
+  EXPECT_EQ(e.outcome.action->cut().holding_arm, Arm::Right);
+  EXPECT_EQ(e.outcome.action->cut().hold, HoldMode::Grasp);
+  EXPECT_EQ(e.outcome.checks.cut->slices_reached, e.outcome.checks.cut->slices_planned);
 }
 
 TEST(Plans, PouringFromTheBottleReachesTheAngleOverTheCup) {
@@ -66,8 +66,8 @@ TEST(Plans, PouringFromTheBottleReachesTheAngleOverTheCup) {
                         "(an action (type pouring) (object (an object (type cup) (name cup-2))) "
                         "(source (an object (type bottle))) (side front))");
   ASSERT_TRUE(e.outcome.success) << e.outcome.detail;
-  EXPECT_GE(e.outcome.checks["tilt_reached_deg"].get<double>(), 98.0);
-  EXPECT_TRUE(e.outcome.checks["lip_over_target"].get<bool>());
+  EXPECT_GE(e.outcome.checks.pour->tilt_reached_deg, 98.0);
+  EXPECT_TRUE(e.outcome.checks.pour->lip_over_target);
   EXPECT_EQ(count_events(e, "tilted"), 1);
   // The bottle is back, upright, on the island.
   EXPECT_GT(w.object_pose("bottle-1").linear().col(2).z(), 0.99);

@@ -11,18 +11,21 @@
 namespace cutpour {
 namespace {
 
-using test::load_scene;
-using test::scene_from_text;
+// No physics: states from scenes (test::SceneState), as reasoning reads them.
+using test::SceneState;
 
-std::vector<std::string> names_matching(const World& w, const std::string& object) {
+std::vector<std::string> names_matching(const SceneState& w, const std::string& object) {
   std::vector<std::string> names;
-  const WorldState state = w.state();
-  for (const ObjectState& o : matching_objects(parse_sexpr(object), WorldView(w.model(), state)))
+  for (const ObjectState& o : matching_objects(parse_sexpr(object), w.view()))
     names.push_back(o.name);
   return names;
 }
 
-std::string failure_text(const World& w, const std::string& action) {
+std::vector<ResolvedAction> resolve(const Designator& d, const SceneState& w) {
+  return cutpour::resolve(d, w.view());
+}
+
+std::string failure_text(const SceneState& w, const std::string& action) {
   try {
     resolve(parse_sexpr(action), w);
   } catch (const Failure& f) {
@@ -34,8 +37,7 @@ std::string failure_text(const World& w, const std::string& action) {
 using Names = std::vector<std::string>;
 
 TEST(DesignatorMeaning, EveryObjectPropertyConstrainsTheMatch) {
-  World w = load_scene("pour-sink");  // cup-1, cup-2 and bottle-1 on the sink counter
-  w.settle();
+  SceneState w = test::scene_state("pour-sink");  // cup-1, cup-2 and bottle-1 at the sink
   EXPECT_EQ(names_matching(w, "(an object (name cup-2))"), Names{"cup-2"});  // no type needed
   EXPECT_EQ(names_matching(w, "(an object (type cup) (name \"cup-2\"))"), Names{"cup-2"});
   EXPECT_EQ(names_matching(w, "(an object (type container) (colour green))"), Names{"bottle-1"});
@@ -62,14 +64,13 @@ TEST(DesignatorMeaning, EveryObjectPropertyConstrainsTheMatch) {
 }
 
 TEST(DesignatorMeaning, ObjectsOnObjectsAreOnWhatTheyRestOn) {
-  World w = scene_from_text(R"(
+  SceneState w = test::scene_state_from_text(R"(
 objects:
   - {name: bread-1, type: bread, position: [1.40, 0.60]}
   - {name: weisswurst-1, type: weisswurst, position: [1.40, 0.60, 0.932]}
   - {name: cup-1, type: cup, position: [1.40, 1.0]}
 )");
-  w.settle();
-  ASSERT_EQ(w.object("weisswurst-1").supported_by, "bread-1");
+  ASSERT_EQ(w.view().object("weisswurst-1").supported_by, "bread-1");
   EXPECT_EQ(names_matching(w,
                            "(an object (type food) (location (a location (on (an object "
                            "(type bread))))))"),
@@ -85,8 +86,7 @@ objects:
 }
 
 TEST(DesignatorMeaning, AThingThatIsNotThereIsNowhereToBeFound) {
-  World w = load_scene("cut-bread-sink");
-  w.settle();
+  SceneState w = test::scene_state("cut-bread-sink");
   EXPECT_NE(failure_text(w,
                          "(an action (type cutting) (object (an object (type bread) (pose (5 5 "
                          "5)))))")
@@ -100,15 +100,14 @@ TEST(DesignatorMeaning, AThingThatIsNotThereIsNowhereToBeFound) {
 }
 
 TEST(DesignatorMeaning, TheThesisSlicingPositionResolvesAsInTheThesis) {
-  World w = load_scene("cut-bread-sink");
-  w.settle();
+  SceneState w = test::scene_state("cut-bread-sink");
   const auto a = resolve(parse_sexpr("(an action (type slicing) (object (an object (type bread))) "
                                      "(arm right) (grasp left-top))"),
                          w);
   ASSERT_FALSE(a.empty());
-  EXPECT_EQ(a.front().type, "cutting");
+  EXPECT_EQ(a.front().type, ActionType::Cutting);
   EXPECT_EQ(a.front().arm, Arm::Right);
-  EXPECT_EQ(a.front().holding_arm, Arm::Left);
+  EXPECT_EQ(a.front().cut().holding_arm, Arm::Left);
   EXPECT_EQ(a.front().grasp, "top");  // the knife's grasp comes from its knowledge
   EXPECT_TRUE(a.front().explanations.count("slice_position"));
   // right-top without an arm: the left hand cuts; with the right arm it is refused, with why.
@@ -126,15 +125,13 @@ TEST(DesignatorMeaning, TheThesisSlicingPositionResolvesAsInTheThesis) {
 }
 
 TEST(DesignatorMeaning, GraspsThatCannotBeMadeAreRefusedWithThePhysicalReason) {
-  World w = load_scene("cut-bread-sink");
-  w.settle();
+  SceneState w = test::scene_state("cut-bread-sink");
   EXPECT_NE(failure_text(w,
                          "(an action (type picking-up) (object (an object (type big-knife))) "
                          "(grasp front))")
                 .find("the front grasp of big-knife-1 would put a finger 0.01 m into sink-counter"),
             std::string::npos);
-  World cups = load_scene("pour-sink");
-  cups.settle();
+  SceneState cups = test::scene_state("pour-sink");
   // The thesis' cup-back grasp is known and can be made; reaching round the cup is the plan's
   // problem, not the grasp's.
   const auto back = resolve(
@@ -145,12 +142,11 @@ TEST(DesignatorMeaning, GraspsThatCannotBeMadeAreRefusedWithThePhysicalReason) {
 }
 
 TEST(DesignatorMeaning, AContainerWiderThanTheGripperOpensIsRefusedAtResolve) {
-  World w = scene_from_text(R"(
+  SceneState w = test::scene_state_from_text(R"(
 objects:
   - {name: cup-1, type: cup, position: [1.40, 0.40], size: [0.12, 0.12, 0.088]}
   - {name: cup-2, type: cup, position: [1.40, 0.65]}
 )");
-  w.settle();
   const std::string why = failure_text(
       w,
       "(an action (type pouring) (object (an object (name cup-2))) (source (an object (name "
@@ -164,21 +160,20 @@ objects:
 }
 
 TEST(DesignatorMeaning, TheHoldScalesWithTheFoodAndLiesOnIt) {
-  World w = scene_from_text(R"(
+  SceneState w = test::scene_state_from_text(R"(
 objects:
   - {name: bread-1, type: bread, position: [1.40, 0.60], yaw: -1.5707963, size: [0.12, 0.097, 0.065]}
   - {name: big-knife-1, type: big-knife, position: [1.50, 0.90], yaw: 1.5707963}
 )");
-  w.settle();
   const auto a =
       resolve(parse_sexpr("(an action (type cutting) (object (an object (type bread))))"), w);
   ASSERT_FALSE(a.empty());
   const Pose hold = a.front().segment("hold")->poses.front();
-  const Vec3 in_bread = w.object_pose("bread-1").inverse() * hold.translation();
+  const Vec3 in_bread = w.view().object_pose("bread-1").inverse() * hold.translation();
   // 0.10 m for the 0.262 m loaf, scaled: 0.046 m; the pads (0.012 m) stay on the 0.06 m half.
   EXPECT_NEAR(std::abs(in_bread.x()), 0.10 * 0.12 / 0.262, 1e-6);
   EXPECT_LE(std::abs(in_bread.x()) + 0.012, 0.06);
-  EXPECT_GT(a.front().slice_count, 0);
+  EXPECT_GT(a.front().cut().slice_count, 0);
 }
 
 TEST(DesignatorMeaning, TheThesisCutRuleReproducesTheThesisCounts) {
@@ -188,41 +183,40 @@ types:
   thesis-weisswurst: {is-a: weisswurst, manipulation: {cut: {rule: thesis}}}
 )",
                                                "thesis.yaml");
-  World w = World::from_scene(test::model_with(k), Scene::from_yaml_string(R"(
+  SceneState w = test::scene_state_from_text(R"(
 objects:
   - {name: bread-1, type: thesis-bread, position: [1.40, 0.60], yaw: -1.5707963}
   - {name: weisswurst-1, type: thesis-weisswurst, position: [1.40, 1.0], yaw: -1.5707963}
   - {name: big-knife-1, type: big-knife, position: [1.55, 0.30], yaw: 1.5707963}
-)"));
-  w.settle();
+)",
+                                             test::model_with(k));
   const auto bread = resolve(parse_sexpr("(an action (type cutting) (object (an object (type "
                                          "thesis-bread))))"),
                              w);
-  EXPECT_EQ(bread.front().thesis_slices, 13);  // N = round(0.262 / 0.02)
-  EXPECT_EQ(bread.front().slice_count, 11);    // the first cut and N - 3 more
+  EXPECT_EQ(bread.front().cut().thesis_slices, 13);  // N = round(0.262 / 0.02)
+  EXPECT_EQ(bread.front().cut().slice_count, 11);    // the first cut and N - 3 more
   const auto wurst = resolve(parse_sexpr("(an action (type cutting) (object (an object (type "
                                          "thesis-weisswurst))) (tool (an object (type "
                                          "big-knife))))"),
                              w);
-  EXPECT_EQ(wurst.front().thesis_slices, 6);  // round(0.110 / 0.02) = round(5.5)
-  EXPECT_EQ(wurst.front().slice_count, 4);
+  EXPECT_EQ(wurst.front().cut().thesis_slices, 6);  // round(0.110 / 0.02) = round(5.5)
+  EXPECT_EQ(wurst.front().cut().slice_count, 4);
   // The default rule keeps the knife clear of the holding hand: fewer cuts.
-  World plain = load_scene("cut-bread-sink");
-  plain.settle();
+  SceneState plain = test::scene_state("cut-bread-sink");
   EXPECT_EQ(
       resolve(parse_sexpr("(an action (type cutting) (object (an object (type bread))))"), plain)
           .front()
+          .cut()
           .slice_count,
       8);
 }
 
 TEST(DesignatorMeaning, APlanWithTooManyCutsIsRefused) {
-  World w = scene_from_text(R"(
+  SceneState w = test::scene_state_from_text(R"(
 objects:
   - {name: bread-1, type: bread, position: [1.40, 0.60], yaw: -1.5707963, size: [0.6, 0.097, 0.065]}
   - {name: big-knife-1, type: big-knife, position: [1.55, 1.1], yaw: 1.5707963}
 )");
-  w.settle();
   const std::string why = failure_text(
       w, "(an action (type cutting) (object (an object (type bread))) (slice-thickness 0.002))");
   EXPECT_NE(why.find("a plan has at most 100 cuts"), std::string::npos) << why;

@@ -26,6 +26,23 @@ struct PerformOptions {
   std::uint64_t seed = 0;  ///< recorded in the log; nothing is random yet
 };
 
+/// What the action's own criteria measured, besides the whole-world verdict (docs/plans.md).
+struct Checks {
+  bool ok = false;
+  struct Cut {
+    int slices_planned = 0, slices_reached = 0;  ///< slice-down poses reached, knife in hand
+  };
+  struct Pour {
+    double tilt_reached_deg = 0;  ///< the source's tilt at the end of the tilt
+    bool lip_over_target = false;
+  };
+  std::optional<Cut> cut;
+  std::optional<Pour> pour;
+  std::vector<std::string> detected;  ///< detecting: what was seen
+  /// {"ok", and the fields of the parts that are set: "slices_planned", ...}
+  nlohmann::json to_json() const;
+};
+
 /// What happened, judged from the world after the episode has ended and settled.
 struct Outcome {
   bool success = false;
@@ -33,11 +50,11 @@ struct Outcome {
   std::string detail;                    ///< the failure's message
   std::optional<ResolvedAction> action;  ///< the alternative carried out (or tried last)
   int alternatives_tried = 0;
-  int retries = 0;  ///< recoveries: further alternatives, repeated detections
-  nlohmann::json checks = nlohmann::json::object();  ///< the world-derived success checks
-  double sim_time = 0;                               ///< simulated seconds from start to end
-  std::vector<ObjectState> world_start, world_end;   ///< every object before and after
-  std::vector<Violation> violations;                 ///< whole-world rules the end breaks
+  int retries = 0;      ///< recoveries: further alternatives, repeated detections
+  Checks checks;        ///< the action's own criteria
+  double sim_time = 0;  ///< simulated seconds from start to end
+  std::vector<ObjectState> world_start, world_end;  ///< every object before and after
+  std::vector<Violation> violations;                ///< whole-world rules the end breaks
   /// {"action", "object", "tool", "arm", "side", "success", "failure", "slices_planned", ...,
   /// "violations": [...], "world": {"start": [...], "end": [...]}} (docs/formats.md)
   nlohmann::json to_json() const;

@@ -11,51 +11,11 @@
 #include <nlohmann/json.hpp>
 
 #include "cutpour/designators/designator.hpp"
+#include "cutpour/reasoning/action.hpp"
 #include "cutpour/trajectories/trajectories.hpp"
 #include "cutpour/world/world.hpp"
 
 namespace cutpour {
-
-/// One fully specified action. Which fields are set depends on the type (docs/reasoning.md).
-struct ResolvedAction {
-  std::string type;    ///< canonical action type (cutting, pouring, picking-up, ...)
-  std::string object;  ///< the object acted on: food, pour target, object picked/held/...
-  std::string object_type;
-  std::string tool;  ///< cutting: the knife; pouring: the source poured from
-  std::string tool_type;
-  std::optional<Arm> arm;          ///< the acting arm: the knife's, the source's, the picking one
-  std::optional<Arm> holding_arm;  ///< cutting: the arm holding the food
-  std::string grasp;               ///< grasp of the tool, source or picked object
-  bool grasp_turned = false;  ///< the grasp with the hand rolled half a turn about its approach
-  std::string hold;           ///< cutting: "press" or "grasp"
-  bool tool_held = false;     ///< the tool / source / object is already in the acting hand
-  // cutting
-  double slice_thickness = 0;  ///< L (m)
-  int slice_count = 0;         ///< cuts planned (each makes one slice)
-  int thesis_slices = 0;       ///< N of the thesis: slices the food's length holds
-  bool tip_away = true;        ///< knife tip pointing away from the robot
-  // pouring
-  std::optional<PourSide> side;
-  double tilt_angle_deg = 0;
-  double duration = 0;  ///< seconds held tilted
-  // grippers
-  double gripper_opening = 0;  ///< before grasping the tool / source / object (m)
-  double effort = 0;           ///< gripping effort (N)
-  double hold_opening = 0;     ///< cutting: the holding gripper's opening (m)
-  // navigating, looking
-  std::optional<Pose> target_pose;            ///< map
-  std::optional<Vec3> look_point;             ///< map
-  std::optional<std::string> collision_mode;  ///< atomic actions
-
-  Pose map_T_base = Pose::Identity();               ///< where the robot stands for the poses below
-  std::vector<TrajectorySegment> segments;          ///< tool-frame poses in map, per label and arm
-  std::map<std::string, std::string> explanations;  ///< property -> why it was chosen
-
-  /// The poses of the segment with `label` (and arm, if given); empty if none.
-  const TrajectorySegment* segment(const std::string& label) const;
-  /// {"type", "object", ..., "segments": [{"label", "arm", "poses": [[x y z qx qy qz qw]]}]}
-  nlohmann::json to_json(bool with_poses = true) const;
-};
 
 struct ResolveOptions {
   int max_alternatives = 32;

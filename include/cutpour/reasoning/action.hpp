@@ -1,0 +1,106 @@
+#pragma once
+/// A resolved action: the type, what every action has (objects, arm, grasp, base, trajectory
+/// segments, explanations), and what only its type has (ActionDetails).
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "cutpour/trajectories/trajectories.hpp"
+#include "cutpour/world/world.hpp"
+
+namespace cutpour {
+
+/// Every action the language knows (docs/designators.md); atomic ones are arm motions.
+enum class ActionType {
+  Cutting,
+  Pouring,
+  PickingUp,
+  Placing,
+  Holding,
+  Detecting,
+  Looking,
+  Navigating,
+  Parking,
+  Approaching,
+  Slicing,
+  Tilting,
+  TiltingBack,
+  Retracting,
+};
+/// "cutting", "picking-up", "tilting-back", ... (the designator's type).
+std::string_view action_type_name(ActionType type);
+/// The type of a validated designator's `(type ...)`. @throws InputError for an unknown one.
+ActionType parse_action_type(std::string_view name);
+bool is_atomic(ActionType type);
+
+/// How a hand holds food still: pressing on it with closed fingers, or grasping across it.
+enum class HoldMode { Press, Grasp };
+std::string_view hold_mode_name(HoldMode mode);
+
+struct CutDetails {
+  Arm holding_arm = Arm::Left;  ///< the arm holding the food
+  HoldMode hold = HoldMode::Press;
+  double hold_opening = 0;     ///< the holding gripper's opening (m)
+  double slice_thickness = 0;  ///< L (m)
+  int slice_count = 0;         ///< cuts planned (each makes one slice)
+  int thesis_slices = 0;       ///< N of the thesis: slices the food's length holds
+  bool tip_away = true;        ///< knife tip pointing away from the robot
+};
+struct PourDetails {
+  PourSide side = PourSide::Front;
+  double tilt_angle_deg = 0;
+  double duration = 0;  ///< seconds held tilted
+};
+struct HoldDetails {
+  HoldMode hold = HoldMode::Press;
+  double hold_opening = 0;
+};
+struct LookDetails {
+  Vec3 look_point = Vec3::Zero();  ///< map
+};
+struct NavigateDetails {
+  Pose target = Pose::Identity();  ///< map, planar
+};
+struct AtomicDetails {
+  CollisionMode collision = CollisionMode::AllowAll;
+};
+using ActionDetails = std::variant<std::monostate, CutDetails, PourDetails, HoldDetails,
+                                   LookDetails, NavigateDetails, AtomicDetails>;
+
+/// One fully specified action.
+struct ResolvedAction {
+  ActionType type = ActionType::Parking;
+  std::string object;  ///< the object acted on: food, pour target, object picked/held/...
+  std::string object_type;
+  std::string tool;  ///< cutting: the knife; pouring: the source poured from
+  std::string tool_type;
+  std::optional<Arm> arm;      ///< the acting arm: the knife's, the source's, the picking one
+  std::string grasp;           ///< grasp of the tool, source or picked object ("held" if held)
+  bool grasp_turned = false;   ///< the grasp with the hand rolled half a turn about its approach
+  bool tool_held = false;      ///< the tool / source is already in the acting hand
+  double gripper_opening = 0;  ///< before grasping the tool / source / object (m)
+  double effort = 0;           ///< gripping effort (N)
+  Pose map_T_base = Pose::Identity();               ///< where the robot stands for the poses below
+  std::vector<TrajectorySegment> segments;          ///< tool-frame poses in map, per label and arm
+  std::map<std::string, std::string> explanations;  ///< property -> why it was chosen
+  ActionDetails details;
+
+  /// The details of this action's type. Programmer bug (assertion) for another type's.
+  const CutDetails& cut() const;
+  const PourDetails& pour() const;
+  const HoldDetails& holding() const;
+  const LookDetails& look() const;
+  const NavigateDetails& navigate() const;
+  const AtomicDetails& atomic() const;
+  /// The segment with `label`; nullptr if none.
+  const TrajectorySegment* segment(const std::string& label) const;
+  /// {"type", "object", ..., "segments": [{"label", "arm", "poses": [[x y z qx qy qz qw]]}]}
+  nlohmann::json to_json(bool with_poses = true) const;
+};
+
+}  // namespace cutpour

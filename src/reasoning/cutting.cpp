@@ -1,0 +1,315 @@
+// Grounding cutting: which food, knife, arms, grasp, blade direction and cut planes.
+#include <algorithm>
+
+#include "cutpour/reasoning/choices.hpp"
+#include "grounding.hpp"
+
+namespace cutpour {
+
+using namespace grounding;
+
+namespace {
+
+/// The tools that can cut `food`: the designator's, or the knowledge's tool types in order of
+/// preference; a tool already in a hand comes first.
+std::vector<ObjectState> cutting_tools(const Designator& d, const WorldView& w, const CutSpec& cut,
+                                       std::string* why) {
+  std::vector<ObjectState> tools;
+  auto add = [&](const ObjectState& o) {
+    if (!manipulation_of(w, o.type).edge) return;
+    for (const auto& t : tools)
+      if (t.name == o.name) return;
+    tools.push_back(o);
+  };
+  if (auto given = d.find_designator("tool")) {
+    for (const auto& o : ground(*given, w)) add(o);
+    *why = fmt::format("given: {}", describe(*given));
+  } else {
+    for (const std::string& type : cut.tools)
+      for (const auto& o : w.objects())
+        if (w.knowledge().has(type) && w.knowledge().is_a(o.type, type)) add(o);
+    *why = fmt::format("knowledge: cut with {}", fmt::join(cut.tools, ", then "));
+  }
+  std::stable_partition(tools.begin(), tools.end(),
+                        [&](const ObjectState& t) { return t.held_by.has_value(); });
+  return tools;
+}
+
+/// The arm that the thesis' slicing position names, `(grasp left-top)` or `(grasp right-top)`:
+/// listing 5.1 puts the knife at +x of its object frame, which with its orientation assumption
+/// (y away from the robot, z up) is the robot's right; right-top is the mirror.
+std::optional<Arm> slice_position_arm(const Designator& d) {
+  const std::optional<std::string_view> g = d.find_symbol("grasp");
+  if (g == "left-top") return Arm::Right;
+  if (g == "right-top") return Arm::Left;
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::vector<CutChoice> cut_choices(const Designator& d, const WorldView& w, const Pose& base,
+                                   std::optional<Failure>& failure) {
+  Why why;
+  std::vector<CutChoice> out;
+  const std::vector<ObjectState> foods = ground(d.designator("object"), w);
+  const std::optional<Arm> slicing_arm = slice_position_arm(d);
+  const std::optional<std::string_view> knife_grasp =
+      slicing_arm ? std::nullopt : d.find_symbol("grasp");
+  const std::optional<std::string_view> given_holder = d.find_symbol("holding-arm");
+  for (const ObjectState& food : foods) {
+    const Manipulation& fm = manipulation_of(w, food.type);
+    if (!fm.cut || !fm.hold) {
+      why.note(
+          FailureKind::DesignatorUnresolvable,
+          fmt::format("{} ({}) cannot be cut: the knowledge has no cut and hold entries for it",
+                      food.name, food.type));
+      continue;
+    }
+    const CutSpec& cut = *fm.cut;
+    CutChoice c;
+    c.food = food;
+    c.foods = foods.size();
+    const std::vector<ObjectState> tools = cutting_tools(d, w, cut, &c.tool_why);
+    if (tools.empty()) {
+      why.note(FailureKind::NoSuitableTool, fmt::format("no tool in the world cuts {} ({}; {})",
+                                                        food.name, food.type, c.tool_why));
+      continue;
+    }
+    c.map_T_work = work_frame(food.pose, food.size, base);
+    c.work_size = work_size(food.pose, food.size, c.map_T_work);
+    c.hold_offset = hold_offset(*fm.hold, w.knowledge().type(food.type), c.work_size.y());
+    const std::optional<double> count = d.find_number("slice-count");
+    for (const ObjectState& tool : tools) {
+      c.tool = tool;
+      const Manipulation& tm = manipulation_of(w, tool.type);
+      std::vector<Arm> preferred{Arm::Right, Arm::Left};
+      if (tool.held_by) preferred = {*tool.held_by};
+      if (given_holder && !d.has("arm")) preferred = {other_arm(arm_from(*given_holder))};
+      if (slicing_arm && !d.has("arm")) preferred = {*slicing_arm};
+      for (Arm arm : arms_to_try(d, "arm", preferred)) {
+        c.arm = arm;
+        c.holder = given_holder ? arm_from(*given_holder) : other_arm(arm);
+        if (c.holder == arm) continue;  // validate() refuses this; kept for safety
+        if (slicing_arm && arm != *slicing_arm) {
+          why.note(FailureKind::DesignatorUnresolvable,
+                   fmt::format("the slicing position {} is at the food's {} end (the thesis' "
+                               "object frame): the {} hand cannot cut there while the {} hand "
+                               "holds the other end",
+                               *d.find_symbol("grasp"), arm_name(*slicing_arm), arm_name(arm),
+                               arm_name(c.holder)));
+          continue;
+        }
+        if (!hand_free_for(w, arm, tool.name) || !hand_free_for(w, c.holder, food.name)) {
+          why.note(
+              FailureKind::NoFreeHand,
+              fmt::format(
+                  "the {} hand must take {} and the {} hand hold {}, but one holds something else",
+                  arm_name(arm), tool.name, arm_name(c.holder), food.name));
+          continue;
+        }
+        CutRequest request;
+        request.length = c.work_size.y();
+        request.thickness = d.find_number("slice-thickness").value_or(cut.thickness);
+        if (count) request.count = static_cast<int>(*count);
+        request.hold_offset = c.hold_offset;
+        request.clearance = cut.clearance;
+        request.thesis_rule = cut.thesis_rule;
+        c.plan = plan_cuts(request, c.holder);
+        const int cuts = static_cast<int>(c.plan.planes_y.size());
+        if (cuts == 0 || (count && cuts < *count)) {
+          why.note(FailureKind::DesignatorUnresolvable,
+                   fmt::format("{} slices of {} fit on {} ({} long) with the {} hand holding it {} "
+                               "from the centre",
+                               cuts, fmt_m(c.plan.thickness), food.name, fmt_m(c.work_size.y()),
+                               arm_name(c.holder), fmt_m(c.hold_offset)));
+          continue;
+        }
+        if (cuts > kMaxCuts) {
+          why.note(
+              FailureKind::DesignatorUnresolvable,
+              fmt::format("{} cuts of {} on {} ({} long): a plan has at most {} cuts", cuts,
+                          fmt_m(c.plan.thickness), food.name, fmt_m(c.work_size.y()), kMaxCuts));
+          continue;
+        }
+        c.gripper_T_tool = held_pose(w, arm, tool.name);
+        std::vector<std::pair<std::string, bool>> grasps;  // name, turned
+        if (c.gripper_T_tool) {
+          grasps.emplace_back("held", false);
+        } else {
+          for (const GraspSpec& g : tm.grasps) {
+            if (knife_grasp && *knife_grasp != g.name) continue;
+            if (!grasp_is_physical(w, tool, grasp_frame(tool, tm, base) * g.pose(), g.name, why))
+              continue;
+            grasps.emplace_back(g.name, false);
+            grasps.emplace_back(g.name, true);
+          }
+          if (grasps.empty()) {
+            why.note(FailureKind::DesignatorUnresolvable,
+                     fmt::format("{} has no grasp {}", tool.type, knife_grasp.value_or("")));
+            continue;
+          }
+        }
+        // The hand's palm trails the fingertips: the right hand holds the knife tip-away
+        // (fingers pointing left, arm coming from the right), the left hand tip-toward.
+        const bool natural_tip_away = arm == Arm::Right;
+        for (const auto& [grasp, turned] : grasps)
+          for (bool tip_away : {natural_tip_away, !natural_tip_away}) {
+            c.grasp = grasp;
+            c.turned = turned;
+            c.tip_away = tip_away;
+            out.push_back(c);
+          }
+      }
+    }
+  }
+  if (out.empty()) failure = why.failure;
+  return out;
+}
+
+ResolvedAction cut_action(const CutChoice& c, const WorldView& w, const Pose& base) {
+  const Manipulation& fm = manipulation_of(w, c.food.type);
+  const Manipulation& tm = manipulation_of(w, c.tool.type);
+  const CutSpec& cut = *fm.cut;
+  const HoldSpec& hold = *fm.hold;
+  ResolvedAction a;
+  a.type = ActionType::Cutting;
+  a.object = c.food.name, a.object_type = c.food.type;
+  a.tool = c.tool.name, a.tool_type = c.tool.type;
+  a.arm = c.arm;
+  a.grasp = c.grasp;
+  a.grasp_turned = c.turned;
+  a.tool_held = c.gripper_T_tool.has_value();
+  a.gripper_opening = std::min(tm.opening, max_opening(w));
+  a.effort = tm.effort;
+  a.map_T_base = base;
+  CutDetails details;
+  details.holding_arm = c.holder;
+  details.hold = hold.press ? HoldMode::Press : HoldMode::Grasp;
+  details.hold_opening = hold.press ? 0.0 : std::min(fm.opening, max_opening(w));
+  details.slice_thickness = c.plan.thickness;
+  details.slice_count = static_cast<int>(c.plan.planes_y.size());
+  details.thesis_slices = c.plan.thesis_n;
+  details.tip_away = c.tip_away;
+  a.details = details;
+  // knife_T_tool: from the grasp knowledge, or from how the knife is held now.
+  const Pose knife_T_tool =
+      c.gripper_T_tool ? c.gripper_T_tool->inverse() : grasp_pose(*tm.grasp(c.grasp), c.turned);
+  const Pose map_T_tool_grasp = grasp_frame(c.tool, tm, base) * knife_T_tool;
+  if (!a.tool_held)
+    for (TrajectorySegment s : grasp_trajectory(map_T_tool_grasp, tm.pregrasp, tm.lift, c.arm)) {
+      s.label = "tool-" + s.label;
+      s.object = c.tool.name;
+      a.segments.push_back(s);
+    }
+  const Pose map_T_hold = hold_pose(c.map_T_work, c.work_size, hold, c.hold_offset, c.holder);
+  const Pose above_hold = with_z_offset(map_T_hold, kApproachHeight);
+  a.segments.push_back({"pre-hold", c.holder, {above_hold}, Phase::PreHold, c.food.name});
+  a.segments.push_back({"hold", c.holder, {map_T_hold}, Phase::Hold, c.food.name});
+  SliceGeometry g;
+  g.map_T_work = c.map_T_work;
+  g.work_size = c.work_size;
+  g.gripper_T_edge = knife_T_tool.inverse() * tm.edge->pose();
+  g.tip_away = c.tip_away;
+  g.lean = tm.edge->lean_deg * kPi / 180;
+  g.above = cut.above;
+  g.stop = cut.stop;
+  for (TrajectorySegment s : slicing_trajectory(g, c.plan, c.arm)) {
+    s.object = c.food.name;
+    a.segments.push_back(s);
+  }
+  // Letting go of the food, then putting the knife back where it lay (the order the plan
+  // follows: the free arms can then cross).
+  a.segments.push_back({"release", c.holder, {above_hold}, Phase::Release, c.food.name});
+  if (!a.tool_held) {
+    a.segments.push_back({"tool-pre-place",
+                          c.arm,
+                          {with_z_offset(map_T_tool_grasp, tm.lift)},
+                          Phase::PrePlace,
+                          c.tool.name});
+    a.segments.push_back({"tool-place", c.arm, {map_T_tool_grasp}, Phase::Place, c.tool.name});
+    a.segments.push_back({"tool-retreat",
+                          c.arm,
+                          {with_z_offset(map_T_tool_grasp, tm.pregrasp)},
+                          Phase::Retreat,
+                          c.tool.name});
+  }
+  return a;
+}
+
+void explain_cut(const CutChoice& c, const Designator& d, const WorldView& w, ResolvedAction& a) {
+  const Manipulation& fm = manipulation_of(w, c.food.type);
+  const CutSpec& cut = *fm.cut;
+  const HoldSpec& hold = *fm.hold;
+  const bool held = c.gripper_T_tool.has_value();
+  const int cuts = static_cast<int>(c.plan.planes_y.size());
+  auto& e = a.explanations;
+  e["object"] = fmt::format("{}: the nearest of {} matching {}", c.food.name,
+                            count_phrase(c.foods, "object"), describe(d.designator("object")));
+  e["tool"] = fmt::format("{} ({}): {}{}", c.tool.name, c.tool.type, c.tool_why,
+                          held ? "; already in the hand" : "");
+  e["arm"] = d.has("arm") ? "given"
+             : held ? fmt::format("the {} hand already holds {}", arm_name(c.arm), c.tool.name)
+                    : fmt::format(
+                          "{}: both assignments are alternatives; the right hand "
+                          "cuts first, as in most cutting in the MPII cooking data "
+                          "(thesis table 4.1)",
+                          arm_name(c.arm));
+  e["holding_arm"] = fmt::format("{}: the free hand holds the food at its {} end",
+                                 arm_name(c.holder), arm_name(c.holder));
+  e["grasp"] = held ? "the knife is already held: its current pose in the hand is used"
+                    : fmt::format("{}{}: {} knowledge", c.grasp, c.turned ? " (hand turned)" : "",
+                                  c.tool.type);
+  e["hold"] = hold.press ? fmt::format("press: {} ({} across) is wider than the gripper opens ({})",
+                                       c.food.type, fmt_m(c.work_size.x()), fmt_m(max_opening(w)))
+                         : fmt::format("grasp across {} ({}) {} below its top", c.food.type,
+                                       fmt_m(c.work_size.x()), fmt_m(hold.depth));
+  e["hold_position"] = fmt::format(
+      "{} from the centre toward the {} end: {} knowledge says {} for its own length, scaled to "
+      "this one's {}, the pads kept on the food",
+      fmt_m(c.hold_offset), arm_name(c.holder), c.food.type, fmt_m(hold.offset),
+      fmt_m(c.work_size.y()));
+  e["slice_thickness"] =
+      fmt::format("{}: L = length / N with N = round({} / {}) = {} (thesis 5.5.1), d from {}",
+                  fmt_m(c.plan.thickness), fmt_m(c.work_size.y()),
+                  fmt_m(d.find_number("slice-thickness").value_or(cut.thickness)), c.plan.thesis_n,
+                  d.has("slice-thickness") ? "the designator" : c.food.type + " knowledge");
+  const bool counted = d.has("slice-count");
+  e["slice_count"] =
+      cut.thesis_rule
+          ? fmt::format(
+                "{}: {}the thesis' rule (knowledge: cut rule thesis): the first cut one "
+                "slice in from the free end, then N - 3 = {} more",
+                count_phrase(cuts, "cut"), counted ? "the designator's count, at most " : "",
+                c.plan.thesis_n - 3)
+          : fmt::format(
+                "{}: {}cut planes from one slice in at the free end toward the holder, "
+                "none within {} of the holding gripper ({} left out; the thesis left "
+                "out 3)",
+                count_phrase(cuts, "cut"), counted ? "the designator's count of " : "",
+                fmt_m(cut.clearance), c.plan.dropped_near_holder);
+  const bool natural = c.tip_away == (c.arm == Arm::Right);
+  e["tip"] = fmt::format("knife tip {} the robot{}", c.tip_away ? "away from" : "toward",
+                         natural ? ": the hand's arm then comes from its own side" : "");
+  e["frame"] = "sides from the food's pose relative to the robot (work frame), so any yaw works";
+  if (const auto g = d.find_symbol("grasp"); g == "left-top" || g == "right-top")
+    e["slice_position"] = fmt::format(
+        "{} (given): the thesis' slicing position at +x of its object frame, the robot's {}: "
+        "the {} hand cuts, the {} holds",
+        *g, *g == "left-top" ? "right" : "left", arm_name(c.arm), arm_name(c.holder));
+}
+
+namespace grounding {
+
+void resolve_cutting(const Designator& d, const WorldView& w, const Pose& base, Why& why,
+                     std::vector<ResolvedAction>& out) {
+  std::optional<Failure> failure;
+  for (const CutChoice& c : cut_choices(d, w, base, failure)) {
+    ResolvedAction a = cut_action(c, w, base);
+    explain_cut(c, d, w, a);
+    out.push_back(std::move(a));
+  }
+  if (failure) why.failure = failure;
+}
+
+}  // namespace grounding
+}  // namespace cutpour

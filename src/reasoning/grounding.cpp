@@ -1,0 +1,119 @@
+#include "grounding.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace cutpour::grounding {
+namespace {
+
+/// How wide `o` is across the fingers of a gripper at map_T_tool (the fingers close along the
+/// tool frame's y).
+double width_across_fingers(const ObjectState& o, const Pose& map_T_tool) {
+  return (o.pose.linear().transpose() * map_T_tool.linear().col(1)).cwiseAbs().dot(o.size);
+}
+
+}  // namespace
+
+Pose base_pose(const WorldView& w) {
+  const BasePose& b = w.robot_state().base;
+  return planar_pose(b.x, b.y, b.yaw);
+}
+
+const Manipulation& manipulation_of(const WorldView& w, const std::string& type) {
+  return w.knowledge().type(type).manipulation;
+}
+
+Pose grasp_pose(const GraspSpec& g, bool turned) {
+  Pose p = g.pose();
+  if (turned) p.linear() = p.linear() * Eigen::AngleAxisd(kPi, Vec3::UnitX()).toRotationMatrix();
+  return p;
+}
+
+Pose grasp_frame(const ObjectState& o, const Manipulation& m, const Pose& base) {
+  return m.grasp_in_object_frame ? o.pose : work_frame(o.pose, o.size, base);
+}
+
+std::optional<Pose> held_pose(const WorldView& w, Arm arm, const std::string& object) {
+  if (held_object(w, arm) != object) return std::nullopt;
+  return w.link_pose(w.model().config().arm(arm).tool_frame).inverse() * w.object_pose(object);
+}
+
+double max_opening(const WorldView& w) {
+  return std::min(w.model().max_gripper_opening(Arm::Left),
+                  w.model().max_gripper_opening(Arm::Right));
+}
+
+bool grasp_is_physical(const WorldView& w, const ObjectState& o, const Pose& map_T_tool,
+                       const std::string& grasp, Why& why) {
+  const double width = width_across_fingers(o, map_T_tool);
+  if (width > max_opening(w)) {
+    why.note(
+        FailureKind::DesignatorUnresolvable,
+        fmt::format("{} is {} across the fingers of the {} grasp, but the gripper opens only {}",
+                    o.name, fmt_m(width), grasp, fmt_m(max_opening(w))));
+    return false;
+  }
+  if (o.held_by) return true;
+  const std::optional<Surface> below = w.surface_below(o.pose.translation());
+  if (!below) return true;
+  // The lowest corner of the two pads' boxes: along the fingers from their tips back, across
+  // from the object's faces outward, and their width.
+  double lowest = INFINITY;
+  for (double x : {-kPadLength + kPadReach, kPadReach})
+    for (double y : {width / 2, width / 2 + kPadThickness})
+      for (double side : {-1.0, 1.0})
+        for (double z : {-kPadHalfLength, kPadHalfLength})
+          lowest = std::min(lowest, (map_T_tool * Vec3(x, side * y, z)).z());
+  if (lowest < below->top - 0.001) {
+    why.note(FailureKind::DesignatorUnresolvable,
+             fmt::format("the {} grasp of {} would put a finger {} into {}", grasp, o.name,
+                         fmt_m(below->top - lowest), below->name));
+    return false;
+  }
+  return true;
+}
+
+std::vector<Arm> arms_to_try(const Designator& d, std::string_view key,
+                             std::vector<Arm> preferred) {
+  if (auto a = d.find_symbol(key)) return {arm_from(*a)};
+  return preferred;
+}
+
+bool hand_free_for(const WorldView& w, Arm arm, const std::string& object) {
+  const auto held = held_object(w, arm);
+  return !held || *held == object;
+}
+
+std::vector<ObjectState> ground(const Designator& object, const WorldView& w) {
+  std::vector<ObjectState> found = matching_objects(object, w);
+  if (found.empty())
+    throw Failure(FailureKind::ObjectNowhereToBeFound,
+                  fmt::format("nothing in the world matches {}", describe(object)));
+  return found;
+}
+
+double hold_offset(const HoldSpec& hold, const ObjectType& type, double length) {
+  // The knowledge's offset is made for the type's own length: scaled to this food's, and kept
+  // so that the pads lie on the food.
+  const double nominal = type.size ? std::max(type.size->x(), type.size->y()) : length;
+  return std::clamp(hold.offset * length / nominal, 0.0,
+                    std::max(0.0, length / 2 - kPadHalfLength));
+}
+
+Pose hold_pose(const Pose& map_T_work, const Vec3& work_size, const HoldSpec& hold, double offset,
+               Arm arm) {
+  const double s = side_sign(arm), top = work_size.z() / 2;
+  // From above, the fingers across the food. Pressing puts the pads on the top (the hand is
+  // kinematic: deeper would shove the food); grasping goes hold.depth below it.
+  const Vec3 at(0, s * offset, hold.press ? top + kPadReach : top - hold.depth);
+  return map_T_work * frame_from_xz(at, Vec3(0, 0, -1), Vec3(0, s, 0));
+}
+
+Pose pose_of(const Value& v) {
+  std::vector<double> n;
+  for (const Value& x : v.as_list()) n.push_back(x.as_number());
+  if (n.size() == 3) return make_pose(Vec3(n[0], n[1], n[2]));
+  return make_pose(Vec3(n[0], n[1], n[2]), Quat(n[6], n[3], n[4], n[5]));
+}
+
+}  // namespace cutpour::grounding

@@ -1,0 +1,104 @@
+#pragma once
+// What the grounding rules of every action type share (src/reasoning/*.cpp).
+#include <numbers>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "cutpour/designators/sexpr.hpp"
+#include "cutpour/errors.hpp"
+#include "cutpour/reasoning/reasoning.hpp"
+
+namespace cutpour::grounding {
+
+inline constexpr double kPi = std::numbers::pi;
+inline constexpr double kPadReach = 0.01;        // finger pads reach this far past the tool frame
+inline constexpr double kPadHalfLength = 0.012;  // the pads' half extent across their closing
+inline constexpr double kPadThickness = 0.01;    // a finger pad's thickness, outside the object
+inline constexpr double kPadLength = 0.03;       // how far the pads reach back from their tips
+inline constexpr int kMaxCuts = 100;             // cuts one cutting plan may make (docs)
+inline constexpr double kApproachHeight = 0.10;  // pre-hold / pre-place height over the target
+inline constexpr double kRimClearance = 0.01;    // an upright source's bottom over the rim (m)
+
+/// A failure remembered while searching, reported when no alternative is left.
+struct Why {
+  std::optional<Failure> failure;
+  void note(FailureKind kind, const std::string& detail) {
+    if (!failure) failure.emplace(kind, detail);
+  }
+  [[noreturn]] void raise(FailureKind fallback, const std::string& detail) const {
+    if (failure) throw *failure;
+    throw Failure(fallback, detail);
+  }
+};
+
+inline std::string describe(const Designator& d) {
+  return to_sexpr(d);
+}
+inline std::string fmt_m(double v) {
+  return fmt::format("{:.4g} m", v);
+}
+inline std::string count_phrase(size_t n, const std::string& what) {
+  return fmt::format("{} {}{}", n, what, n == 1 ? "" : "s");
+}
+inline Arm arm_from(std::string_view name) {
+  return name == "left" ? Arm::Left : Arm::Right;
+}
+inline Pose with_z_offset(Pose p, double dz) {
+  p.translation().z() += dz;
+  return p;
+}
+
+Pose base_pose(const WorldView& w);
+const Manipulation& manipulation_of(const WorldView& w, const std::string& type);
+/// The tool-frame pose of a grasp in its grasp frame, perhaps rolled half a turn about x.
+Pose grasp_pose(const GraspSpec& g, bool turned);
+/// map_T_grasp_frame of an object: its own frame or its work frame (knowledge decides).
+Pose grasp_frame(const ObjectState& o, const Manipulation& m, const Pose& base);
+/// gripper_T_object of an object held in an arm's hand.
+std::optional<Pose> held_pose(const WorldView& w, Arm arm, const std::string& object);
+/// The narrower of the two grippers' widest openings.
+double max_opening(const WorldView& w);
+/// True when the grasp can physically be made (the object fits the opening, no finger goes into
+/// the surface below); else the reason is noted.
+bool grasp_is_physical(const WorldView& w, const ObjectState& o, const Pose& map_T_tool,
+                       const std::string& grasp, Why& why);
+/// Arms to try: the designator's `key` if given, else the preferred order.
+std::vector<Arm> arms_to_try(const Designator& d, std::string_view key, std::vector<Arm> preferred);
+/// The hand is empty or already holds exactly this object.
+bool hand_free_for(const WorldView& w, Arm arm, const std::string& object);
+/// The objects `object` describes; none is object-nowhere-to-be-found.
+std::vector<ObjectState> ground(const Designator& object, const WorldView& w);
+/// Where along the food's long axis the holding hand goes (|y| in the work frame).
+double hold_offset(const HoldSpec& hold, const ObjectType& type, double length);
+/// The holding hand's tool pose at `offset` toward the hand's own end of the food.
+Pose hold_pose(const Pose& map_T_work, const Vec3& work_size, const HoldSpec& hold, double offset,
+               Arm arm);
+/// The pose value (x y z) or (x y z qx qy qz qw) of a validated designator.
+Pose pose_of(const Value& v);
+
+// One resolver per action type (registry in reasoning.cpp).
+void resolve_cutting(const Designator&, const WorldView&, const Pose&, Why&,
+                     std::vector<ResolvedAction>&);
+void resolve_pouring(const Designator&, const WorldView&, const Pose&, Why&,
+                     std::vector<ResolvedAction>&);
+void resolve_picking_up(const Designator&, const WorldView&, const Pose&, Why&,
+                        std::vector<ResolvedAction>&);
+void resolve_placing(const Designator&, const WorldView&, const Pose&, Why&,
+                     std::vector<ResolvedAction>&);
+void resolve_holding(const Designator&, const WorldView&, const Pose&, Why&,
+                     std::vector<ResolvedAction>&);
+void resolve_detecting(const Designator&, const WorldView&, const Pose&, Why&,
+                       std::vector<ResolvedAction>&);
+void resolve_looking(const Designator&, const WorldView&, const Pose&, Why&,
+                     std::vector<ResolvedAction>&);
+void resolve_navigating(const Designator&, const WorldView&, const Pose&, Why&,
+                        std::vector<ResolvedAction>&);
+void resolve_parking(const Designator&, const WorldView&, const Pose&, Why&,
+                     std::vector<ResolvedAction>&);
+void resolve_atomic(const Designator&, const WorldView&, const Pose&, Why&,
+                    std::vector<ResolvedAction>&);
+
+}  // namespace cutpour::grounding

@@ -1,0 +1,217 @@
+// Grounding pouring: which target, source, arm, side and grasp; the lip's place and the tilt.
+#include <algorithm>
+
+#include "cutpour/reasoning/choices.hpp"
+#include "grounding.hpp"
+
+namespace cutpour {
+
+using namespace grounding;
+
+namespace {
+
+/// Tilting is a wrist roll when the hand points along the tilt axis: from the front for a pour
+/// to the side, from the arm's own side for a pour forward or back.
+std::string grasp_for(const Designator& d, PourSide side, Arm arm) {
+  if (auto g = d.find_symbol("grasp")) return std::string(*g);
+  const bool lateral = side == PourSide::Left || side == PourSide::Right;
+  return lateral ? "front" : std::string(arm_name(arm));
+}
+
+}  // namespace
+
+std::vector<PourChoice> pour_choices(const Designator& d, const WorldView& w, const Pose& base,
+                                     std::optional<Failure>& failure) {
+  Why why;
+  std::vector<PourChoice> out;
+  const std::vector<ObjectState> targets = ground(d.designator("object"), w);
+  for (const ObjectState& target : targets) {
+    const Manipulation& target_m = manipulation_of(w, target.type);
+    if (!target_m.pour || !target_m.pour->into) {
+      why.note(FailureKind::DesignatorUnresolvable,
+               fmt::format("{} ({}) cannot be poured into", target.name, target.type));
+      continue;
+    }
+    std::vector<ObjectState> sources;
+    for (const ObjectState& o :
+         d.find_designator("source") ? ground(*d.find_designator("source"), w) : w.objects()) {
+      const Manipulation& m = manipulation_of(w, o.type);
+      if (o.name != target.name && m.pour && m.pour->from && !m.grasps.empty())
+        sources.push_back(o);
+    }
+    std::stable_partition(sources.begin(), sources.end(),
+                          [](const ObjectState& o) { return o.held_by.has_value(); });
+    if (sources.empty()) {
+      why.note(FailureKind::ObjectNowhereToBeFound,
+               fmt::format("nothing to pour from into {}", target.name));
+      continue;
+    }
+    for (const ObjectState& source : sources) {
+      const Manipulation& sm = manipulation_of(w, source.type);
+      std::vector<Arm> preferred;
+      if (source.held_by) {
+        preferred = {*source.held_by};
+      } else {  // the arm on the source's side first
+        const double left = (base.inverse() * source.pose.translation()).y() -
+                            (base.inverse() * target.pose.translation()).y();
+        preferred = left >= 0 ? std::vector<Arm>{Arm::Left, Arm::Right}
+                              : std::vector<Arm>{Arm::Right, Arm::Left};
+      }
+      for (Arm arm : arms_to_try(d, "arm", preferred)) {
+        if (!hand_free_for(w, arm, source.name)) {
+          why.note(FailureKind::NoFreeHand, fmt::format("the {} hand holds something other than {}",
+                                                        arm_name(arm), source.name));
+          continue;
+        }
+        const std::string own(arm_name(arm)), other(arm_name(other_arm(arm)));
+        std::vector<std::string> sides = {own, "front", "back", other};
+        if (auto given = d.find_symbol("side")) sides = {std::string(*given)};
+        for (const std::string& side_name : sides) {
+          PourChoice c;
+          c.target = target, c.source = source, c.arm = arm;
+          c.targets = targets.size();
+          c.sides_tried = sides;
+          c.side = parse_pour_side(side_name);
+          if (!target_m.pour->lip.count(side_name)) {
+            why.note(FailureKind::DesignatorUnresolvable,
+                     fmt::format("{} knowledge has no lip offset for pouring from the {} side",
+                                 target.type, side_name));
+            continue;
+          }
+          c.gripper_T_source = held_pose(w, arm, source.name);
+          c.grasp = c.gripper_T_source ? "held" : grasp_for(d, c.side, arm);
+          const GraspSpec* grasp = sm.grasp(c.grasp);
+          if (!c.gripper_T_source && !grasp) {
+            why.note(FailureKind::DesignatorUnresolvable,
+                     fmt::format("{} has no grasp '{}'", source.type, c.grasp));
+            continue;
+          }
+          c.map_T_grasp = c.gripper_T_source ? w.link_pose(w.model().config().arm(arm).tool_frame)
+                                             : grasp_frame(source, sm, base) * grasp->pose();
+          if (!c.gripper_T_source && !grasp_is_physical(w, source, c.map_T_grasp, c.grasp, why))
+            continue;
+          out.push_back(c);
+        }
+      }
+    }
+  }
+  if (out.empty()) failure = why.failure;
+  return out;
+}
+
+namespace {
+
+/// Where the source's lip goes in the target's work frame: the knowledge's offset for the
+/// side, its height raised so that the upright source clears the target's rim.
+Vec3 lip_offset(const PourChoice& c, const WorldView& w, const Pose& map_T_target_work) {
+  Vec3 lip = manipulation_of(w, c.target.type).pour->lip.at(std::string(pour_side_name(c.side)));
+  const Vec3 extent = work_size(c.target.pose, c.target.size, map_T_target_work);
+  lip.z() = std::max(lip.z(), extent.z() / 2 + c.source.size.z() + kRimClearance);
+  return lip;
+}
+
+}  // namespace
+
+ResolvedAction pour_action(const PourChoice& c, const Designator& d, const WorldView& w,
+                           const Pose& base) {
+  const Manipulation& sm = manipulation_of(w, c.source.type);
+  const bool held = c.gripper_T_source.has_value();
+  ResolvedAction a;
+  a.type = ActionType::Pouring;
+  a.object = c.target.name, a.object_type = c.target.type;
+  a.tool = c.source.name, a.tool_type = c.source.type;
+  a.arm = c.arm;
+  a.grasp = c.grasp;
+  a.tool_held = held;
+  a.gripper_opening = std::min(sm.opening, max_opening(w));
+  a.effort = sm.effort;
+  a.map_T_base = base;
+  PourDetails details;
+  details.side = c.side;
+  details.tilt_angle_deg = d.find_number("tilt-angle").value_or(sm.pour->tilt_angle_deg);
+  details.duration = d.find_number("duration").value_or(sm.pour->duration);
+  a.details = details;
+  if (!held)
+    for (TrajectorySegment s : grasp_trajectory(c.map_T_grasp, sm.pregrasp, sm.lift, c.arm)) {
+      s.label = "source-" + s.label;
+      s.object = c.source.name;
+      a.segments.push_back(s);
+    }
+  PourGeometry g;
+  g.map_T_target_work = work_frame(c.target.pose, c.target.size, base);
+  g.lip_offset = lip_offset(c, w, g.map_T_target_work);
+  g.gripper_T_source = held ? *c.gripper_T_source : c.map_T_grasp.inverse() * c.source.pose;
+  const Pose source_work = work_frame(c.source.pose, c.source.size, base);
+  const Mat3 map_R_work = held ? Mat3(g.map_T_target_work.linear()) : Mat3(source_work.linear());
+  g.work_R_gripper = map_R_work.transpose() * c.map_T_grasp.linear();
+  g.source_size = c.source.size;
+  g.tilt_angle = details.tilt_angle_deg * kPi / 180;
+  for (TrajectorySegment s : pouring_trajectory(g, c.side, c.arm)) {
+    s.object = c.target.name;
+    a.segments.push_back(s);
+  }
+  if (!held) {
+    a.segments.push_back({"source-pre-place",
+                          c.arm,
+                          {with_z_offset(c.map_T_grasp, sm.lift)},
+                          Phase::PrePlace,
+                          c.source.name});
+    a.segments.push_back({"source-place", c.arm, {c.map_T_grasp}, Phase::Place, c.source.name});
+    Pose retreat = c.map_T_grasp;
+    retreat.translation() -= c.map_T_grasp.linear().col(0) * sm.pregrasp;
+    a.segments.push_back({"source-retreat", c.arm, {retreat}, Phase::Retreat, c.source.name});
+  }
+  return a;
+}
+
+void explain_pour(const PourChoice& c, const Designator& d, const WorldView& w, ResolvedAction& a) {
+  const bool held = c.gripper_T_source.has_value();
+  const std::string own(arm_name(c.arm));
+  const bool lateral = c.side == PourSide::Left || c.side == PourSide::Right;
+  const Vec3 lip = lip_offset(c, w, work_frame(c.target.pose, c.target.size, a.map_T_base));
+  auto& e = a.explanations;
+  e["object"] = fmt::format("{}: the nearest of {} matching {}", c.target.name,
+                            count_phrase(c.targets, "object"), describe(d.designator("object")));
+  e["source"] = d.has("source")
+                    ? fmt::format("{}: given", c.source.name)
+                    : fmt::format("{} ({}): {}", c.source.name, c.source.type,
+                                  held ? "already in the hand"
+                                       : "the nearest object knowledge says can be poured from");
+  e["arm"] = d.has("arm") ? "given"
+             : held       ? fmt::format("the {} hand already holds {}", own, c.source.name)
+                          : fmt::format("{}: the hand on the source's side first", own);
+  e["side"] = d.has("side")
+                  ? "given"
+                  : fmt::format("{}: sides tried in the order {}, the arm's own side first",
+                                pour_side_name(c.side), fmt::join(c.sides_tried, ", "));
+  e["grasp"] = held ? "the source is already held"
+               : d.has("grasp")
+                   ? "given"
+                   : fmt::format("{}: {} the tilt is a roll of the wrist", c.grasp,
+                                 lateral ? "from the front, so that tilting to the side"
+                                         : "from the arm's side, so that tilting forward or back");
+  e["tilt_angle"] = d.has("tilt-angle")
+                        ? "given"
+                        : fmt::format("{} degrees: {} knowledge (thesis default 100)",
+                                      a.pour().tilt_angle_deg, c.source.type);
+  e["lip"] = fmt::format(
+      "the source's lip goes to ({:.3f}, {:.3f}, {:.3f}) in {}'s work frame ({} knowledge, {} "
+      "side)",
+      lip.x(), lip.y(), lip.z(), c.target.name, c.target.type, pour_side_name(c.side));
+}
+
+namespace grounding {
+
+void resolve_pouring(const Designator& d, const WorldView& w, const Pose& base, Why& why,
+                     std::vector<ResolvedAction>& out) {
+  std::optional<Failure> failure;
+  for (const PourChoice& c : pour_choices(d, w, base, failure)) {
+    ResolvedAction a = pour_action(c, d, w, base);
+    explain_pour(c, d, w, a);
+    out.push_back(std::move(a));
+  }
+  if (failure) why.failure = failure;
+}
+
+}  // namespace grounding
+}  // namespace cutpour

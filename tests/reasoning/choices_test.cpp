@@ -1,0 +1,98 @@
+// The steps of the cutting and pouring rules, each on its own, on states with no physics.
+#include "cutpour/reasoning/choices.hpp"
+
+#include <gtest/gtest.h>
+
+#include "cutpour/designators/schema.hpp"
+#include "cutpour/designators/sexpr.hpp"
+#include "world/world_fixture.hpp"
+
+namespace cutpour {
+namespace {
+
+using test::SceneState;
+
+Designator action(const std::string& text) {
+  return validate(parse_sexpr(text));
+}
+
+Pose base_of(const SceneState& s) {
+  return planar_pose(s.state.robot.base.x, s.state.robot.base.y, s.state.robot.base.yaw);
+}
+
+TEST(CutChoices, EnumerateArmsGraspsAndBladeDirectionsRightHandFirst) {
+  const SceneState s = test::scene_state("cut-bread-sink");
+  std::optional<Failure> why;
+  const auto choices = cut_choices(action("(an action (type cutting) (object (an object (type "
+                                          "bread))))"),
+                                   s.view(), base_of(s), why);
+  // 2 arms x 2 knife grasps (top, front refused: a finger in the counter) x turned x 2 tips.
+  ASSERT_EQ(choices.size(), 8u);
+  EXPECT_FALSE(why);
+  EXPECT_EQ(choices.front().arm, Arm::Right);
+  EXPECT_EQ(choices.front().holder, Arm::Left);
+  EXPECT_TRUE(choices.front().tip_away);
+  EXPECT_EQ(choices.back().arm, Arm::Left);
+  for (const CutChoice& c : choices) {
+    EXPECT_EQ(c.grasp, "top");
+    EXPECT_EQ(c.plan.planes_y.size(), 8u);
+    EXPECT_NEAR(c.hold_offset, 0.10, 1e-12);
+  }
+}
+
+TEST(CutChoices, NoneNamesWhy) {
+  SceneState s = test::scene_state("cut-bread-sink");
+  s.remove("big-knife-1");
+  std::optional<Failure> why;
+  EXPECT_TRUE(cut_choices(action("(an action (type cutting) (object (an object (type bread))))"),
+                          s.view(), base_of(s), why)
+                  .empty());
+  ASSERT_TRUE(why);
+  EXPECT_EQ(why->kind(), FailureKind::NoSuitableTool);
+}
+
+TEST(CutAction, OneChoiceBuildsEverySegmentInThePlansOrder) {
+  const SceneState s = test::scene_state("cut-bread-sink");
+  std::optional<Failure> why;
+  const Designator d = action("(an action (type cutting) (object (an object (type bread))))");
+  const CutChoice c = cut_choices(d, s.view(), base_of(s), why).front();
+  const ResolvedAction a = cut_action(c, s.view(), base_of(s));
+  std::vector<std::string> labels;
+  for (const TrajectorySegment& seg : a.segments) labels.push_back(seg.label);
+  EXPECT_EQ(labels, (std::vector<std::string>{
+                        "tool-pre-grasp", "tool-grasp", "tool-lift", "pre-hold", "hold", "slice-up",
+                        "slice-down", "release", "tool-pre-place", "tool-place", "tool-retreat"}));
+  EXPECT_EQ(a.segment("slice-down")->poses.size(), 8u);
+  EXPECT_EQ(a.cut().slice_count, 8);
+  EXPECT_EQ(a.cut().hold, HoldMode::Press);
+  EXPECT_TRUE(a.explanations.empty());  // explaining is its own step
+  ResolvedAction explained = a;
+  explain_cut(c, d, s.view(), explained);
+  EXPECT_NE(explained.explanations.at("slice_count").find("8 cuts"), std::string::npos);
+  EXPECT_NE(explained.explanations.at("hold").find("press"), std::string::npos);
+}
+
+TEST(PourChoices, SidesInOrderAndTheGraspThatMakesTheTiltAWristRoll) {
+  const SceneState s = test::scene_state("pour-sink");
+  std::optional<Failure> why;
+  const Designator d = action(
+      "(an action (type pouring) (object (an object (name cup-2))) (source (an object (name "
+      "bottle-1))))");
+  const auto choices = pour_choices(d, s.view(), base_of(s), why);
+  ASSERT_GE(choices.size(), 4u);
+  // The bottle stands to the robot's left of cup-2: the left arm, its own side first.
+  EXPECT_EQ(choices[0].arm, Arm::Left);
+  EXPECT_EQ(choices[0].side, PourSide::Left);
+  EXPECT_EQ(choices[0].grasp, "front");  // tilting to the side is a wrist roll
+  EXPECT_EQ(choices[1].side, PourSide::Front);
+  EXPECT_EQ(choices[1].grasp, "left");  // forward or back: from the arm's own side
+  const ResolvedAction a = pour_action(choices[0], d, s.view(), base_of(s));
+  EXPECT_EQ(a.segment("tilt")->poses.size(), 10u);
+  EXPECT_DOUBLE_EQ(a.pour().tilt_angle_deg, 100);
+  ResolvedAction explained = a;
+  explain_pour(choices[0], d, s.view(), explained);
+  EXPECT_NE(explained.explanations.at("side").find("left"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace cutpour
