@@ -53,8 +53,8 @@ std::vector<CutChoice> cut_choices(const Designator& d, const WorldView& w, cons
   std::vector<CutChoice> out;
   const std::vector<ObjectState> foods = ground(d.designator("object"), w);
   const std::optional<Arm> slicing_arm = slice_position_arm(d);
-  const std::optional<std::string_view> knife_grasp =
-      slicing_arm ? std::nullopt : d.find_symbol("grasp");
+  // Any other grasp names the knife's ("" for any).
+  const std::string knife_grasp(slicing_arm ? "" : d.find_symbol("grasp").value_or(""));
   const std::optional<std::string_view> given_holder = d.find_symbol("holding-arm");
   for (const ObjectState& food : foods) {
     const Manipulation& fm = manipulation_of(w, food.type);
@@ -137,7 +137,7 @@ std::vector<CutChoice> cut_choices(const Designator& d, const WorldView& w, cons
           grasps.emplace_back("held", false);
         } else {
           for (const GraspSpec& g : tm.grasps) {
-            if (knife_grasp && *knife_grasp != g.name) continue;
+            if (!knife_grasp.empty() && knife_grasp != g.name) continue;
             if (!grasp_is_physical(w, tool, grasp_frame(tool, tm, base) * g.pose(), g.name, why))
               continue;
             grasps.emplace_back(g.name, false);
@@ -145,7 +145,7 @@ std::vector<CutChoice> cut_choices(const Designator& d, const WorldView& w, cons
           }
           if (grasps.empty()) {
             why.note(FailureKind::DesignatorUnresolvable,
-                     fmt::format("{} has no grasp {}", tool.type, knife_grasp.value_or("")));
+                     fmt::format("{} has no grasp {}", tool.type, knife_grasp));
             continue;
           }
         }
