@@ -8,3 +8,11 @@ bodies:
   - {name: sink-counter, min: [1.28, -0.28, 0.0], max: [1.85, 1.33, 0.85], surface: true}
   # The wall behind the sink counter (the cupboards above it start at 1.4 m).
   - {name: sink-wall, min: [1.85, -0.28, 0.0], max: [1.95, 1.33, 2.2]}
+# Named viewpoints for pictures (`cutpour render --camera NAME`, docs/render.md): eye and target
+# in map (m), fov the horizontal field of view (degrees); image up is map z.
+cameras:
+  - {name: kitchen, eye: [-2.8, -1.6, 3.0], target: [0.4, 1.0, 0.6], fov: 60}
+  - {name: sink, eye: [0.1, 1.9, 2.1], target: [1.45, 0.55, 0.9], fov: 60}
+  - {name: sink-close, eye: [1.0, 1.3, 1.55], target: [1.5, 0.6, 0.88], fov: 55}
+  - {name: island, eye: [-2.5, 1.7, 1.9], target: [-0.8, 0.9, 0.9], fov: 60}
+  - {name: island-close, eye: [-1.75, 1.75, 1.6], target: [-0.95, 0.85, 0.88], fov: 55}

@@ -12,8 +12,26 @@ namespace {
 
 constexpr double kMaxCoordinate = 100.0;
 
+KitchenCamera read_camera(const YamlInput& in, const YAML::Node& c, std::set<std::string>& names) {
+  in.require_map(c, "camera", {"name", "eye", "target", "fov"});
+  KitchenCamera camera;
+  camera.name = in.string(in.required(c, "name", "camera"), "name");
+  if (!names.insert(camera.name).second)
+    in.fail(c["name"], fmt::format("duplicate or reserved camera name '{}'", camera.name));
+  camera.eye = in.vec3(in.required(c, "eye", "camera"), "eye", -kMaxCoordinate, kMaxCoordinate);
+  camera.target =
+      in.vec3(in.required(c, "target", "camera"), "target", -kMaxCoordinate, kMaxCoordinate);
+  const Vec3 view = camera.target - camera.eye;
+  if (view.norm() < 1e-3)
+    in.fail(c["target"], fmt::format("camera '{}' has its target at its eye", camera.name));
+  if (view.head<2>().norm() < 1e-6 * view.norm())
+    in.fail(c["target"], fmt::format("camera '{}' looks straight up or down", camera.name));
+  if (c["fov"]) camera.fov_deg = in.number(c["fov"], "fov", 1.0, 170.0);
+  return camera;
+}
+
 Kitchen read_kitchen(const YamlInput& in) {
-  in.require_map(in.root(), "kitchen file", {"name", "bodies"});
+  in.require_map(in.root(), "kitchen file", {"name", "bodies", "cameras"});
   Kitchen k;
   k.name = in.string(in.required(in.root(), "name", "kitchen file"), "name");
   const YAML::Node bodies = in.root()["bodies"];
@@ -33,6 +51,11 @@ Kitchen read_kitchen(const YamlInput& in) {
       in.fail(b["max"], fmt::format("body '{}' has max not above min by at least 1 mm", body.name));
     if (b["surface"]) body.surface = in.boolean(b["surface"], "surface");
     k.bodies.push_back(body);
+  }
+  if (const YAML::Node cameras = in.root()["cameras"]) {
+    in.require_sequence(cameras, "cameras");
+    std::set<std::string> camera_names{"default", "head"};  // the built-in cameras
+    for (const YAML::Node& c : cameras) k.cameras.push_back(read_camera(in, c, camera_names));
   }
   return k;
 }

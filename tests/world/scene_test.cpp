@@ -207,3 +207,54 @@ TEST(Scene, MissingRequiredKeysNameTheEntrysLine) {
 
 }  // namespace
 }  // namespace cutpour
+
+namespace cutpour {
+namespace {
+
+const char* kKitchenWithCamera =
+    "name: k\nbodies:\n  - {name: a, min: [0, 0, 0], max: [1, 1, 1], surface: true}\n"
+    "cameras:\n";
+
+std::string kitchen_error(const std::string& cameras) {
+  try {
+    Kitchen::from_yaml_string(kKitchenWithCamera + cameras, "k.yaml");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(Kitchen, NamedCamerasAreReadStrictly) {
+  const Kitchen k = Kitchen::from_yaml_string(
+      std::string(kKitchenWithCamera) +
+          "  - {name: top, eye: [2, 0, 3], target: [0.5, 0.5, 1], fov: 45}\n"
+          "  - {name: side, eye: [3, 3, 1], target: [0, 0, 1]}\n",
+      "k.yaml");
+  ASSERT_EQ(k.cameras.size(), 2u);
+  EXPECT_EQ(k.cameras[0].name, "top");
+  EXPECT_EQ(k.cameras[0].eye, Vec3(2, 0, 3));
+  EXPECT_EQ(k.cameras[0].target, Vec3(0.5, 0.5, 1));
+  EXPECT_EQ(k.cameras[0].fov_deg, 45);
+  EXPECT_EQ(k.cameras[1].fov_deg, 60);  // the default
+  const std::pair<const char*, const char*> bad[] = {
+      {"  - {name: c, eye: [0, 0, 2], target: [1, 1, 1], up: [0, 0, 1]}\n", "unknown key 'up'"},
+      {"  - {name: head, eye: [0, 0, 2], target: [1, 1, 1]}\n", "reserved camera name 'head'"},
+      {"  - {name: c, eye: [0, 0, 2], target: [1, 1, 1]}\n"
+       "  - {name: c, eye: [0, 0, 3], target: [1, 1, 1]}\n",
+       "duplicate"},
+      {"  - {name: c, eye: [1, 1, 1], target: [1, 1, 1]}\n", "target at its eye"},
+      {"  - {name: c, eye: [1, 1, 3], target: [1, 1, 1]}\n", "straight up or down"},
+      {"  - {name: c, eye: [0, 0, 2], target: [1, 1, 1], fov: 200}\n", "fov = 200"},
+      {"  - {name: c, eye: [0, 0, 2]}\n", "'target' is missing"},
+      {"  - {name: c, eye: [0, 0, .nan], target: [1, 1, 1]}\n", "eye"},
+  };
+  for (const auto& [text, part] : bad) {
+    const std::string m = kitchen_error(text);
+    EXPECT_NE(m.find("k.yaml:"), std::string::npos) << m;
+    EXPECT_NE(m.find(part), std::string::npos) << m;
+  }
+  EXPECT_GE(Kitchen::from_yaml_file(default_kitchen_path()).cameras.size(), 4u);
+}
+
+}  // namespace
+}  // namespace cutpour

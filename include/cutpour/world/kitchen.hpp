@@ -25,9 +25,18 @@ struct Surface {
   }
 };
 
+/// A named viewpoint for pictures (`cutpour render --camera NAME`): a pinhole camera at `eye`
+/// looking at `target`, image up along map z.
+struct KitchenCamera {
+  std::string name;
+  Vec3 eye = Vec3::Zero(), target = Vec3::UnitX();  ///< map frame, metres
+  double fov_deg = 60.0;                            ///< horizontal field of view
+};
+
 struct Kitchen {
   std::string name;
   std::vector<KitchenBody> bodies;
+  std::vector<KitchenCamera> cameras;  ///< optional; names unique, not "default" or "head"
 
   /// @throws InputError "source:line: message" naming the offending value.
   static Kitchen from_yaml_string(const std::string& text, const std::string& source = "<kitchen>");
