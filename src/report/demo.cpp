@@ -114,8 +114,9 @@ DemoResult run_setup(const DemoSetup& setup, const std::string& out_dir, const s
   files.robot = robot;
   World world = load_world(files);
   SimulatedRobot simulated(world, log);
-  DemoResult r{setup, perform(setup.designator, simulated, log), 0};
+  DemoResult r{setup, perform(setup.designator, simulated, log), 0, {}};
   r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  r.episode = episode_from_records(log.records(), setup.name + "/episode.jsonl");
   return r;
 }
 

@@ -9,6 +9,7 @@
 #include "cutpour/designators/designator.hpp"
 #include "cutpour/paths.hpp"
 #include "cutpour/plans/plans.hpp"
+#include "cutpour/report/replay.hpp"
 
 namespace cutpour {
 
@@ -42,6 +43,7 @@ struct DemoResult {
   DemoSetup setup;
   Outcome outcome;
   double wall_time_s = 0;  ///< loading the world and performing, steady clock
+  Episode episode;         ///< the episode's replay, for pictures (not in to_json())
   /// Outcome::to_json() with "name", "location" and "wall_time_s".
   nlohmann::json to_json() const;
 };

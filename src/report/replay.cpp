@@ -1,0 +1,282 @@
+#include "cutpour/report/replay.hpp"
+
+#include <cmath>
+#include <set>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "cutpour/errors.hpp"
+#include "cutpour/text_file.hpp"
+
+namespace cutpour {
+namespace {
+
+using nlohmann::json;
+
+/// Reads the records of one log, remembering where each is for messages.
+class Reader {
+ public:
+  Reader(const std::string& source) : source_(source) {}
+
+  [[noreturn]] void fail(std::size_t index, const std::string& message) const {
+    throw InputError(fmt::format("{}:{}: {}", source_, index + 1, message));
+  }
+
+  /// Requires an object with exactly the keys `allowed` (all of them).
+  void require_keys(std::size_t i, const json& r,
+                    std::initializer_list<const char*> allowed) const {
+    for (const char* key : allowed)
+      if (!r.contains(key)) fail(i, fmt::format("{} record is missing '{}'", kind(r), key));
+    for (const auto& [key, value] : r.items()) {
+      bool known = false;
+      for (const char* a : allowed) known = known || key == a;
+      if (!known) fail(i, fmt::format("{} record has an unknown key '{}'", kind(r), key));
+    }
+  }
+
+  double number(std::size_t i, const json& v, const std::string& what) const {
+    if (!v.is_number() || !std::isfinite(v.get<double>()))
+      fail(i, fmt::format("{} is not a finite number: {}", what, v.dump()));
+    return v.get<double>();
+  }
+
+  std::string string(std::size_t i, const json& v, const std::string& what) const {
+    if (!v.is_string() || v.get<std::string>().empty())
+      fail(i, fmt::format("{} is not a non-empty string: {}", what, v.dump()));
+    return v.get<std::string>();
+  }
+
+  /// An array of exactly `n` finite numbers.
+  std::vector<double> numbers(std::size_t i, const json& v, std::size_t n,
+                              const std::string& what) const {
+    if (!v.is_array() || v.size() != n)
+      fail(i, fmt::format("{} is not an array of {} numbers: {}", what, n, shorten(v)));
+    std::vector<double> out;
+    for (const json& x : v) out.push_back(number(i, x, what));
+    return out;
+  }
+
+  static std::string kind(const json& r) { return r["kind"].get<std::string>(); }
+  static std::string shorten(const json& v) {
+    const std::string s = v.dump();
+    return s.size() > 60 ? s.substr(0, 57) + "..." : s;
+  }
+
+ private:
+  const std::string& source_;
+};
+
+ShapeKind shape_of(const Reader& in, std::size_t i, const json& v) {
+  const std::string s = in.string(i, v, "shape");
+  for (ShapeKind k : {ShapeKind::Box, ShapeKind::Cylinder, ShapeKind::Container})
+    if (s == shape_name(k)) return k;
+  in.fail(i, fmt::format("unknown shape '{}' (box, cylinder or container)", s));
+}
+
+/// The objects of a bodies record (their poses come with the samples).
+std::vector<ReplayObject> read_bodies(const Reader& in, std::size_t i, const json& r,
+                                      std::vector<std::string>& joints) {
+  in.require_keys(i, r, {"seq", "t", "kind", "joints", "objects"});
+  std::vector<std::string> names;
+  if (!r["joints"].is_array()) in.fail(i, "joints is not an array");
+  for (const json& j : r["joints"]) names.push_back(in.string(i, j, "a joint name"));
+  if (joints.empty() && !names.empty()) joints = names;
+  if (names != joints) in.fail(i, "the joints differ from the first bodies record's");
+  if (!r["objects"].is_array()) in.fail(i, "objects is not an array");
+  std::vector<ReplayObject> objects;
+  std::set<std::string> seen;
+  for (const json& o : r["objects"]) {
+    if (!o.is_object()) in.fail(i, fmt::format("an object is not a JSON object: {}", o.dump()));
+    for (const char* key : {"name", "type", "shape", "size"})
+      if (!o.contains(key)) in.fail(i, fmt::format("an object is missing '{}'", key));
+    if (o.size() != 4) in.fail(i, fmt::format("an object has unknown keys: {}", in.shorten(o)));
+    ReplayObject obj;
+    obj.name = in.string(i, o["name"], "an object's name");
+    if (!seen.insert(obj.name).second)
+      in.fail(i, fmt::format("object '{}' is listed twice", obj.name));
+    obj.type = in.string(i, o["type"], "an object's type");
+    obj.shape = shape_of(in, i, o["shape"]);
+    const std::vector<double> s = in.numbers(i, o["size"], 3, obj.name + " size");
+    obj.size = Vec3(s[0], s[1], s[2]);
+    if (!(obj.size.array() > 0).all())
+      in.fail(i, fmt::format("object '{}' has a size that is not positive", obj.name));
+    objects.push_back(obj);
+  }
+  return objects;
+}
+
+ReplayFrame read_sample(const Reader& in, std::size_t i, const json& r, double t,
+                        const std::vector<std::string>& joints,
+                        const std::vector<ReplayObject>& bodies) {
+  in.require_keys(i, r, {"seq", "t", "kind", "base", "q", "poses"});
+  ReplayFrame f;
+  f.t = t;
+  const std::vector<double> base = in.numbers(i, r["base"], 3, "base");
+  f.base = {base[0], base[1], base[2]};
+  const std::vector<double> q = in.numbers(i, r["q"], joints.size(), "q");
+  f.q = Eigen::Map<const Eigen::VectorXd>(q.data(), static_cast<Eigen::Index>(q.size()));
+  if (!r["poses"].is_array() || r["poses"].size() != bodies.size())
+    in.fail(i, fmt::format("poses does not hold one pose per object of the bodies record ({})",
+                           bodies.size()));
+  f.objects = bodies;
+  for (std::size_t k = 0; k < bodies.size(); ++k) {
+    const std::vector<double> p = in.numbers(i, r["poses"][k], 7, bodies[k].name + " pose");
+    const Quat quat(p[6], p[3], p[4], p[5]);
+    if (std::abs(quat.norm() - 1) > 1e-3)
+      in.fail(i,
+              fmt::format("{} pose has a quaternion of norm {:.6f}", bodies[k].name, quat.norm()));
+    f.objects[k].pose = make_pose(Vec3(p[0], p[1], p[2]), quat);
+  }
+  return f;
+}
+
+/// The string field `key` of a record, "" when it is absent or not a string.
+std::string text(const json& r, const char* key) {
+  const auto it = r.find(key);
+  return it != r.end() && it->is_string() ? it->get<std::string>() : "";
+}
+
+/// The key moments, from the event records (whose fields are checked where they are used).
+class Moments {
+ public:
+  Moments(const Reader& in) : in_(in) {}
+
+  void record(std::size_t i, const json& r, double t) {
+    const std::string kind = Reader::kind(r);
+    const std::string event = text(r, "event");
+    if (kind == "action" && event == "alternative" && r.contains("resolved") &&
+        r["resolved"].is_object() && r["resolved"].contains("tool"))
+      tool_ = in_.string(i, r["resolved"]["tool"], "resolved.tool");
+    if (kind == "motion" && text(r, "motion") == "close-gripper" && r.contains("object")) {
+      const std::string object = in_.string(i, r["object"], "object");
+      if (!picked_ && (tool_.empty() || object == tool_)) {
+        picked_ = true;
+        add("picked-up", fmt::format("picked up {}", object), t);
+      }
+    }
+    if (kind == "event" && event == "slice") {
+      const json& k = r.contains("slice") ? r["slice"] : json();
+      if (!k.is_number_integer()) in_.fail(i, "slice event without an integer 'slice'");
+      const std::string caption = fmt::format("slice {}", k.get<long>());
+      if (first_slice_ < 0) {
+        first_slice_ = static_cast<int>(moments_.size());
+        add("first-slice", caption, t);
+      } else {
+        last_slice_ = {"last-slice", caption, t, 0};
+      }
+    }
+    if (kind == "event" && event == "tilted" && !tilted_) {
+      tilted_ = true;
+      const json& a = r.contains("angle_deg") ? r["angle_deg"] : json();
+      add("full-tilt",
+          a.is_number() ? fmt::format("tilted {:.0f} deg", in_.number(i, a, "angle_deg"))
+                        : std::string("tilted"),
+          t);
+    }
+    if (kind == "action" && event == "end") {
+      const bool ok = r.contains("success") && r["success"] == true;
+      end_ = {"end", ok ? "end: success" : fmt::format("end: failed {}", text(r, "failure")), t, 0};
+    }
+  }
+
+  /// The moments in time order, each with the last frame at or before its time.
+  std::vector<KeyMoment> finish(const std::vector<ReplayFrame>& frames) {
+    if (!last_slice_.step.empty()) add_moment(last_slice_);
+    if (!end_.step.empty()) add_moment(end_);
+    std::vector<KeyMoment> out = {{"start", "start", frames.front().t, 0}};
+    out.insert(out.end(), moments_.begin(), moments_.end());
+    std::stable_sort(out.begin(), out.end(),
+                     [](const KeyMoment& a, const KeyMoment& b) { return a.t < b.t; });
+    for (KeyMoment& m : out) {
+      std::size_t f = 0;
+      while (f + 1 < frames.size() && frames[f + 1].t <= m.t + 1e-9) ++f;
+      m.frame = f;
+    }
+    return out;
+  }
+
+ private:
+  void add(const std::string& step, const std::string& caption, double t) {
+    add_moment({step, caption, t, 0});
+  }
+  void add_moment(const KeyMoment& m) { moments_.push_back(m); }
+
+  const Reader& in_;
+  std::vector<KeyMoment> moments_;
+  std::string tool_;
+  bool picked_ = false, tilted_ = false;
+  int first_slice_ = -1;
+  KeyMoment last_slice_, end_;
+};
+
+}  // namespace
+
+Episode episode_from_records(const std::vector<json>& records, const std::string& source) {
+  const Reader in(source);
+  Episode e;
+  std::vector<ReplayObject> bodies;
+  bool have_bodies = false;
+  double last_t = 0;
+  Moments moments(in);
+  for (std::size_t i = 0; i < records.size(); ++i) {
+    const json& r = records[i];
+    if (!r.is_object()) in.fail(i, "a record is not a JSON object");
+    if (!r.contains("seq") || !r["seq"].is_number_unsigned() || r["seq"].get<std::size_t>() != i)
+      in.fail(i, fmt::format("seq is {}, expected {}", r.value("seq", json()).dump(), i));
+    if (!r.contains("kind") || !r["kind"].is_string()) in.fail(i, "kind is missing");
+    const double t = in.number(i, r.value("t", json()), "t");
+    if (t < last_t) in.fail(i, fmt::format("t = {} goes back in time from {}", t, last_t));
+    last_t = t;
+    const std::string kind = Reader::kind(r);
+    if (kind == "bodies") {
+      bodies = read_bodies(in, i, r, e.joints);
+      have_bodies = true;
+    } else if (kind == "sample") {
+      if (!have_bodies) in.fail(i, "a sample before any bodies record");
+      if (!e.frames.empty() && t <= e.frames.back().t)
+        in.fail(i, fmt::format("a sample at t = {} is not after the previous one", t));
+      e.frames.push_back(read_sample(in, i, r, t, e.joints, bodies));
+    } else {
+      moments.record(i, r, t);
+    }
+  }
+  if (e.frames.empty()) throw InputError(fmt::format("{}: the log has no sample records", source));
+  e.moments = moments.finish(e.frames);
+  return e;
+}
+
+Episode parse_episode(const std::string& text, const std::string& source) {
+  std::vector<json> records;
+  std::istringstream lines(text);
+  std::size_t n = 0;
+  for (std::string line; std::getline(lines, line);) {
+    ++n;
+    try {
+      records.push_back(json::parse(line));
+    } catch (const json::parse_error& err) {
+      throw InputError(fmt::format("{}:{}: not a JSON line: {}", source, n,
+                                   std::string(err.what()).substr(0, 120)));
+    }
+  }
+  return episode_from_records(records, source);
+}
+
+Episode read_episode(const std::string& path) {
+  return parse_episode(read_text_file(path, "the episode log"), path);
+}
+
+void require_same_joints(const Episode& episode, const RobotModel& model,
+                         const std::string& source) {
+  for (int i = 0; i < model.dof() || i < static_cast<int>(episode.joints.size()); ++i) {
+    const std::string want = i < model.dof() ? model.actuated_joint(i).name : "(none)";
+    const std::string got =
+        i < static_cast<int>(episode.joints.size()) ? episode.joints[i] : "(none)";
+    if (want != got)
+      throw InputError(fmt::format(
+          "{}: joint {} of the log is {}, the robot model's is {}: the log is of another robot",
+          source, i, got, want));
+  }
+}
+
+}  // namespace cutpour
