@@ -1,21 +1,28 @@
-// `cutpour demo [--out DIR] [--json] [--only NAME]... [--setups FILE]`: the thesis' evaluation
-// (chapter 6), every setup of data/demo/setups.yaml in a fresh world; a table and report.json.
+// `cutpour demo [--out DIR] [--json] [--only NAME]... [--setups FILE] [--render DIR]`: the
+// thesis' evaluation (chapter 6), every setup of data/demo/setups.yaml in a fresh world; a table,
+// report.json and index.html; key frames of every setup with --render.
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
+#include <optional>
 
 #include <fmt/format.h>
 
 #include "command.hpp"
 #include "cutpour/errors.hpp"
+#include "cutpour/progress.hpp"
 #include "cutpour/report/demo.hpp"
+#include "cutpour/report/pictures.hpp"
+#include "cutpour/report/report_page.hpp"
 
 namespace cutpour::cli {
 namespace {
 
 struct DemoOptions {
   std::string setups = data_dir() + "/demo/setups.yaml";
-  std::string out_dir;
+  std::string out_dir, render_dir;
   std::vector<std::string> only;
   bool json = false;
 };
@@ -34,6 +41,27 @@ void print_row(const nlohmann::json& r) {
                            r["sim_time_s"].get<double>(), r["wall_time_s"].get<double>());
 }
 
+/// The models every demo setup's world is built with (the default kitchen and knowledge).
+struct DemoModels {
+  RobotModel robot;
+  Kitchen kitchen = Kitchen::from_yaml_file(default_kitchen_path());
+  Knowledge knowledge = Knowledge::from_yaml_file(default_knowledge_path());
+  WorldModels view() const { return {robot, kitchen, knowledge}; }
+};
+
+/// Key frames of one setup in render_dir/<setup>/, as figures linked from out_dir's page.
+std::vector<PageFigure> render_setup(Renderer& renderer, const DemoModels& models,
+                                     const DemoResult& result, const DemoOptions& o) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(o.render_dir) / result.setup.name;
+  std::vector<PageFigure> figures;
+  for (const KeyFrame& k : write_key_frames(renderer, models.view(), result.episode, dir))
+    figures.push_back(
+        {fs::relative(dir / k.file, o.out_dir.empty() ? "." : o.out_dir).generic_string(),
+         k.caption()});
+  return figures;
+}
+
 void write_report(const std::string& out_dir, const nlohmann::json& report) {
   const std::string path = out_dir + "/report.json";
   std::error_code ec;
@@ -50,12 +78,32 @@ int run_demo(const Globals& g, const DemoOptions& o) {
                              "success", "failure", "arm", "side", "slices", "retries", "sim s",
                              "wall s");
   std::vector<DemoResult> results;
+  std::map<std::string, std::vector<PageFigure>> figures;
+  std::optional<DemoModels> models;
+  std::optional<Renderer> renderer;
+  if (!o.render_dir.empty()) models.emplace(DemoModels{RobotModel::from_urdf_file(g.robot_path)});
+  double render_s = 0;
+  Progress progress("demo", static_cast<long>(setups.size()));
   for (const DemoSetup& s : setups) {
+    progress.update(static_cast<long>(results.size()), s.name);
     results.push_back(run_setup(s, o.out_dir, g.robot_path));
+    if (models) {
+      const auto start = std::chrono::steady_clock::now();
+      if (!renderer) renderer.emplace();
+      figures[s.name] = render_setup(*renderer, *models, results.back(), o);
+      render_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    }
+    results.back().episode = {};  // the frames are drawn: keep only the outcome
+    progress.clear();
     if (!o.json) print_row(results.back().to_json());  // as it happens: a setup takes a while
   }
+  progress.update(static_cast<long>(results.size()));
+  progress.clear();
   const nlohmann::json report = demo_report(results);
-  if (!o.out_dir.empty()) write_report(o.out_dir, report);
+  if (!o.out_dir.empty()) {
+    write_report(o.out_dir, report);
+    write_demo_page(o.out_dir + "/index.html", report, figures);
+  }
   const nlohmann::json& summary = report["summary"];
   if (o.json) {
     std::cout << report.dump(2) << "\n";
@@ -65,6 +113,9 @@ int run_demo(const Globals& g, const DemoOptions& o) {
         summary["succeeded"].get<int>(), summary["setups"].get<int>(),
         summary["sim_time_s"].get<double>(), summary["wall_time_s"].get<double>(),
         summary["real_time_factor"].get<double>());
+    if (models)
+      std::cout << fmt::format("key frames of {} setups in {}/ in {:.2f} s wall\n", results.size(),
+                               o.render_dir, render_s);
   }
   if (summary["failed"].empty()) return 0;
   std::vector<std::string> failed = summary["failed"];
@@ -77,7 +128,10 @@ const bool registered = register_command([](CLI::App& app, CLI::App*& sub) -> Ru
   sub = app.add_subcommand("demo",
                            "the thesis' evaluation (chapter 6): every setup, a table and a report");
   auto o = std::make_shared<DemoOptions>();
-  sub->add_option("--out", o->out_dir, "directory for report.json and <setup>/episode.jsonl");
+  sub->add_option("--out", o->out_dir,
+                  "directory for report.json, index.html and <setup>/episode.jsonl");
+  sub->add_option("--render", o->render_dir,
+                  "directory for key frames and a contact sheet of every setup (<setup>/*.png)");
   sub->add_option("--only", o->only, "run only the setup of this name (repeatable)");
   sub->add_option("--setups", o->setups, "setups file (YAML)")->capture_default_str();
   sub->add_flag("--json", o->json, "print the report as JSON");

@@ -1,4 +1,5 @@
-// `cutpour perform --scene FILE DESIGNATOR [--out DIR] [--json] [--seed N]`: resolve and execute.
+// `cutpour perform --scene FILE DESIGNATOR [--out DIR] [--json] [--seed N] [--render DIR]
+// [--export FILE.glb]`: resolve and execute; pictures of the episode from its log.
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -10,6 +11,7 @@
 #include "cutpour/designators/parse.hpp"
 #include "cutpour/errors.hpp"
 #include "cutpour/plans/plans.hpp"
+#include "cutpour/report/pictures.hpp"
 #include "world_options.hpp"
 
 namespace cutpour::cli {
@@ -23,10 +25,14 @@ const bool registered = register_command([](CLI::App& app, CLI::App*& sub) -> Ru
   auto out_dir = std::make_shared<std::string>();
   auto json = std::make_shared<bool>(false);
   auto options = std::make_shared<PerformOptions>();
+  auto render_dir = std::make_shared<std::string>();
+  auto export_path = std::make_shared<std::string>();
   sub->add_option("designator", *text, "action designator, S-expression or JSON")->required();
   sub->add_option("--out", *out_dir, "directory for episode.jsonl");
   sub->add_option("--seed", options->seed, "random seed")->capture_default_str();
   sub->add_flag("--json", *json, "print JSON");
+  sub->add_option("--render", *render_dir, "write key frames and a contact sheet to DIR/perform");
+  sub->add_option("--export", *export_path, "write the episode as an animated glTF binary (.glb)");
   return [=](const Globals& g) {
     const Designator d = parse_designator(*text);
     files->robot = g.robot_path;
@@ -44,6 +50,23 @@ const bool registered = register_command([](CLI::App& app, CLI::App*& sub) -> Ru
     EpisodeLog log(sink);
     SimulatedRobot robot(world, log);
     const Outcome outcome = perform(d, robot, log, *options);
+    std::vector<std::string> written;  // pictures of the episode, from its log
+    if (!render_dir->empty() || !export_path->empty()) {
+      const Episode episode = episode_from_records(
+          log.records(), out_dir->empty() ? "episode" : *out_dir + "/episode.jsonl");
+      const WorldModels models{world.robot_model(), world.kitchen(), world.knowledge()};
+      if (!render_dir->empty()) {
+        Renderer renderer;
+        const std::string dir = *render_dir + "/perform";
+        written.push_back(fmt::format("{}: {} key frames and {}", dir,
+                                      write_key_frames(renderer, models, episode, dir).size(),
+                                      kContactSheet));
+      }
+      if (!export_path->empty()) {
+        write_glb(*export_path, episode_gltf(models, episode));
+        written.push_back(fmt::format("{}: {} frames", *export_path, episode.frames.size()));
+      }
+    }
     if (*json) {
       // The record of one demo setup (docs/results.md), without the setup's name and location.
       nlohmann::json j = outcome.to_json();
@@ -61,6 +84,7 @@ const bool registered = register_command([](CLI::App& app, CLI::App*& sub) -> Ru
       std::cout << fmt::format(
           "  checks {}\n  {} alternative(s) tried, {} retries, {:.1f} s simulated\n",
           outcome.checks.dump(), outcome.alternatives_tried, outcome.retries, outcome.sim_time);
+      for (const std::string& w : written) std::cout << "  wrote " << w << "\n";
     }
     if (!outcome.success && !*json) std::cerr << "cutpour: failed: " << outcome.failure << "\n";
     return outcome.success ? 0 : 1;

@@ -1,0 +1,57 @@
+// `cutpour replay EPISODE.jsonl [--out FILE.glb] [--render DIR]`: an episode log, replayed from
+// its samples, as an animated glTF binary and/or key frames (docs/render.md).
+#include <iostream>
+
+#include <fmt/format.h>
+
+#include "command.hpp"
+#include "cutpour/errors.hpp"
+#include "cutpour/report/pictures.hpp"
+
+namespace cutpour::cli {
+namespace {
+
+struct ReplayOptions {
+  std::string log, glb, render_dir;
+  std::string kitchen = default_kitchen_path();
+  std::vector<std::string> knowledge;
+};
+
+int run_replay(const Globals& g, const ReplayOptions& o) {
+  if (o.glb.empty() && o.render_dir.empty())
+    throw InputError("replay: nothing to write: give --out FILE.glb and/or --render DIR");
+  const RobotModel robot = RobotModel::from_urdf_file(g.robot_path);
+  const Kitchen kitchen = Kitchen::from_yaml_file(o.kitchen);
+  Knowledge knowledge = Knowledge::from_yaml_file(default_knowledge_path());
+  for (const std::string& path : o.knowledge) knowledge = knowledge.extended_from_file(path);
+  const Episode episode = read_episode(o.log);
+  require_same_joints(episode, robot, o.log);
+  const WorldModels models{robot, kitchen, knowledge};
+  if (!o.glb.empty()) {
+    write_glb(o.glb, episode_gltf(models, episode));
+    std::cout << fmt::format("{}: {} frames, {:.1f} s\n", o.glb, episode.frames.size(),
+                             episode.frames.back().t - episode.frames.front().t);
+  }
+  if (!o.render_dir.empty()) {
+    Renderer renderer;
+    const std::vector<KeyFrame> frames = write_key_frames(renderer, models, episode, o.render_dir);
+    std::cout << fmt::format("{}: {} key frames and {}\n", o.render_dir, frames.size(),
+                             kContactSheet);
+  }
+  return 0;
+}
+
+const bool registered = register_command([](CLI::App& app, CLI::App*& sub) -> Runner {
+  sub = app.add_subcommand("replay", "an episode log as an animated glTF binary and key frames");
+  auto o = std::make_shared<ReplayOptions>();
+  sub->add_option("EPISODE", o->log, "episode log (episode.jsonl)")->required();
+  sub->add_option("--out", o->glb, "the .glb file to write");
+  sub->add_option("--render", o->render_dir, "directory for key frames and a contact sheet");
+  sub->add_option("--kitchen", o->kitchen, "kitchen file (YAML)")->capture_default_str();
+  sub->add_option("--knowledge", o->knowledge,
+                  "extra knowledge file adding object types (repeatable)");
+  return [o](const Globals& g) { return run_replay(g, *o); };
+});
+
+}  // namespace
+}  // namespace cutpour::cli
