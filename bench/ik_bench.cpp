@@ -14,6 +14,7 @@
 #include <kdl/chainiksolvervel_pinv.hpp>
 
 #include "cutpour/errors.hpp"
+#include "cutpour/progress.hpp"
 #include "cutpour/robot/arm_ik.hpp"
 
 namespace cutpour::bench {
@@ -87,9 +88,13 @@ nlohmann::json run_ik_bench(const RobotModel& model, const IkBenchOptions& optio
   IkOptions ik_options;
   ik_options.tolerance = options.tolerance;
   ik_options.timeout_s = options.timeout_s;
+  // Progress on a terminal: our solves, then KDL's (outside the timed calls).
+  const long solves = static_cast<long>(targets.size()) * (options.run_kdl ? 2 : 1);
+  Progress progress("bench ik", solves);
   std::vector<double> ours_us(targets.size());
   int ours_ok = 0;
   for (size_t s = 0; s < targets.size(); ++s) {
+    if (s % 256 == 0) progress.update(static_cast<long>(s), "ours");
     const auto start = Clock::now();
     const std::optional<ArmJoints> q = ik.solve(targets[s], nominal, ik_options);
     ours_us[s] = micros(Clock::now() - start);
@@ -124,6 +129,7 @@ nlohmann::json run_ik_bench(const RobotModel& model, const IkBenchOptions& optio
   std::vector<double> kdl_us(targets.size());
   int kdl_ok = 0;
   for (size_t s = 0; s < targets.size(); ++s) {
+    if (s % 256 == 0) progress.update(static_cast<long>(targets.size() + s), "KDL");
     const Quat tq(targets[s].linear());
     const Vec3& tp = targets[s].translation();
     const KDL::Frame goal(KDL::Rotation::Quaternion(tq.x(), tq.y(), tq.z(), tq.w()),

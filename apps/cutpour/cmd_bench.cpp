@@ -1,12 +1,14 @@
-// `cutpour bench ik` and `cutpour bench resolve`: benchmarks print JSON numbers; speed targets are
-// checked from them.
+// `cutpour bench ik`, `cutpour bench resolve` and `cutpour bench render`: benchmarks print JSON
+// numbers; speed targets are checked from them.
 #include <iostream>
 
 #include <fmt/format.h>
 
 #include "command.hpp"
+#include "cutpour/report/world_drawing.hpp"
 #include "cutpour/robot/robot_model.hpp"
 #include "ik_bench.hpp"
+#include "render_bench.hpp"
 #include "resolve_bench.hpp"
 
 namespace cutpour::cli {
@@ -46,6 +48,25 @@ int print_resolve_bench(const Globals& g, bench::ResolveBenchOptions options, bo
   return 0;
 }
 
+int print_render_bench(const Globals& g, bench::RenderBenchOptions options, const std::string& size,
+                       bool json) {
+  std::tie(options.width, options.height) = parse_image_size(size);
+  options.robot = g.robot_path;
+  const nlohmann::json r = bench::run_render_bench(options);
+  if (json) {
+    std::cout << r.dump(2) << "\n";
+    return 0;
+  }
+  std::cout << fmt::format(
+      "render benchmark, {} frames of {} at {} x {}, {} drawables, LP_NUM_THREADS={}\n"
+      "  wall median {:.1f} ms  p95 {:.1f} ms   CPU median {:.1f} ms   PNG median {:.1f} ms\n",
+      r["frames"].get<int>(), r["setup"].get<std::string>(), r["width"].get<int>(),
+      r["height"].get<int>(), r["drawables"].get<int>(), r["lp_num_threads"].get<std::string>(),
+      r["wall_ms"]["median"].get<double>(), r["wall_ms"]["p95"].get<double>(),
+      r["cpu_ms"]["median"].get<double>(), r["png_ms"]["median"].get<double>());
+  return 0;
+}
+
 const bool registered = register_command([](CLI::App& app, CLI::App*& sub) -> Runner {
   sub = app.add_subcommand("bench", "benchmarks that print numbers (JSON with --json)");
   sub->require_subcommand(1);
@@ -64,8 +85,17 @@ const bool registered = register_command([](CLI::App& app, CLI::App*& sub) -> Ru
   res->add_option("--samples", resolve_options->samples, "number of resolves")
       ->capture_default_str();
   res->add_flag("--json", *json, "print JSON");
+  CLI::App* ren = sub->add_subcommand(
+      "render", "rendering frames of a real episode (the bread cut at the sink) on one core");
+  auto render_options = std::make_shared<bench::RenderBenchOptions>();
+  auto render_size = std::make_shared<std::string>("640x480");
+  ren->add_option("--frames", render_options->frames, "timed frames")->capture_default_str();
+  ren->add_option("--size", *render_size, "image size WIDTHxHEIGHT")->capture_default_str();
+  ren->add_option("--setup", render_options->setup, "a demo setup")->capture_default_str();
+  ren->add_flag("--json", *json, "print JSON");
   return [=](const Globals& g) {
     if (res->parsed()) return print_resolve_bench(g, *resolve_options, *json);
+    if (ren->parsed()) return print_render_bench(g, *render_options, *render_size, *json);
     if (ik->parsed()) {
       options->run_kdl = !*no_kdl;
       return print_ik_bench(g, *options, *json);

@@ -33,6 +33,21 @@ TEST(CliBench, PrintsJson) {
   EXPECT_FALSE(j.contains("kdl"));
 }
 
+TEST(CliBench, RenderPrintsFrameTimesOfARealEpisode) {
+  const auto r = run_cli("bench render --frames 4 --size 320x240 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err, "");  // no progress or noise off a terminal
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["frames"], 4);
+  EXPECT_EQ(j["width"], 320);
+  EXPECT_EQ(j["lp_num_threads"], "1");
+  EXPECT_GT(j["drawables"].get<int>(), 25);  // 4 kitchen bodies, 23 robot shapes, 2 objects
+  EXPECT_GT(j["wall_ms"]["median"].get<double>(), 0);
+  // The 50 ms target is judged from the full benchmark's numbers (docs/render.md), not here.
+  EXPECT_EQ(run_cli("bench render --frames 0").exit_code, 2);
+  EXPECT_EQ(run_cli("bench render --size 1x1").exit_code, 2);
+}
+
 TEST(CliBench, BadFlagsExitTwoWithOneLine) {
   for (const char* args : {"bench ik --samples abc", "bench ik --samples 0",
                            "bench ik --samples -5", "bench ik --frobnicate", "bench", "",

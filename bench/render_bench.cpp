@@ -1,0 +1,83 @@
+#include "render_bench.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <ctime>
+#include <filesystem>
+#include <numeric>
+
+#include <fmt/format.h>
+
+#include "cutpour/errors.hpp"
+#include "cutpour/report/demo.hpp"
+#include "cutpour/report/world_drawing.hpp"
+
+namespace cutpour::bench {
+namespace {
+
+double cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + ts.tv_nsec * 1e-9;
+}
+
+double wall_seconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+nlohmann::json stats(std::vector<double> ms) {
+  std::sort(ms.begin(), ms.end());
+  const auto round = [](double v) { return std::round(v * 100) / 100; };
+  return {{"median", round(ms[ms.size() / 2])},
+          {"mean", round(std::accumulate(ms.begin(), ms.end(), 0.0) / ms.size())},
+          {"p95", round(ms[std::min(ms.size() - 1, ms.size() * 95 / 100)])},
+          {"max", round(ms.back())}};
+}
+
+}  // namespace
+
+nlohmann::json run_render_bench(const RenderBenchOptions& o) {
+  if (o.frames < 1 || o.frames > 10000)
+    throw InputError(fmt::format("bench render: --frames {} is not in [1, 10000]", o.frames));
+  setenv("LP_NUM_THREADS", "1", 0);  // one rasteriser thread: one core
+  const std::vector<DemoSetup> setups =
+      select_demo_setups(load_demo_setups(data_dir() + "/demo/setups.yaml"), {o.setup});
+  const DemoResult performed = run_setup(setups.front(), "", o.robot);
+  const Episode& e = performed.episode;
+  const RobotModel robot = RobotModel::from_urdf_file(o.robot);
+  const Kitchen kitchen = Kitchen::from_yaml_file(default_kitchen_path());
+  const Knowledge knowledge = Knowledge::from_yaml_file(default_knowledge_path());
+  const WorldModels models{robot, kitchen, knowledge};
+  Eigen::AlignedBox3d view;  // one camera for every frame, as for key frames
+  for (const KeyMoment& m : e.moments) view.extend(work_view(models, e.frames[m.frame]));
+
+  Renderer renderer;
+  const std::string png = (std::filesystem::temp_directory_path() /
+                           fmt::format("cutpour_render_bench_{}.png", ::getpid()))
+                              .string();
+  std::vector<double> wall, cpu, encode;
+  for (int i = 0; i <= o.frames; ++i) {  // frame 0 warms up (meshes, shaders)
+    const ReplayFrame& f = e.frames[e.frames.size() * i / (o.frames + 1)];
+    const double w0 = wall_seconds(), c0 = cpu_seconds();
+    const Image image = render_frame(renderer, models, f, {"default", o.width, o.height}, view);
+    const double w1 = wall_seconds(), c1 = cpu_seconds();
+    write_png(png, image);
+    if (i == 0) continue;
+    wall.push_back((w1 - w0) * 1e3);
+    cpu.push_back((c1 - c0) * 1e3);
+    encode.push_back((wall_seconds() - w1) * 1e3);
+  }
+  std::filesystem::remove(png);
+  return {{"setup", o.setup},
+          {"frames", o.frames},
+          {"width", o.width},
+          {"height", o.height},
+          {"drawables", draw_frame(models, e.frames.front()).drawables.size()},
+          {"lp_num_threads", std::getenv("LP_NUM_THREADS")},
+          {"wall_ms", stats(wall)},
+          {"cpu_ms", stats(cpu)},
+          {"png_ms", stats(encode)}};
+}
+
+}  // namespace cutpour::bench
