@@ -1,5 +1,7 @@
-// `cutpour replay EPISODE.jsonl [--out FILE.glb] [--render DIR]`: an episode log, replayed from
-// its samples, as an animated glTF binary and/or key frames (docs/render.md).
+// `cutpour replay EPISODE.jsonl [--out FILE.glb] [--render DIR] [--camera NAME] [--size WxH]`: an
+// episode log, replayed from its samples, as an animated glTF binary and/or key frames
+// (docs/render.md).
+#include <algorithm>
 #include <iostream>
 
 #include <fmt/format.h>
@@ -13,6 +15,7 @@ namespace {
 
 struct ReplayOptions {
   std::string log, glb, render_dir;
+  std::string camera = "default", size = "640x480";
   std::string kitchen = default_kitchen_path();
   std::vector<std::string> knowledge;
 };
@@ -20,6 +23,7 @@ struct ReplayOptions {
 int run_replay(const Globals& g, const ReplayOptions& o) {
   if (o.glb.empty() && o.render_dir.empty())
     throw InputError("replay: nothing to write: give --out FILE.glb and/or --render DIR");
+  const auto [width, height] = parse_image_size(o.size);
   const RobotModel robot = RobotModel::from_urdf_file(g.robot_path);
   const Kitchen kitchen = Kitchen::from_yaml_file(o.kitchen);
   Knowledge knowledge = Knowledge::from_yaml_file(default_knowledge_path());
@@ -27,6 +31,11 @@ int run_replay(const Globals& g, const ReplayOptions& o) {
   const Episode episode = read_episode(o.log);
   require_same_joints(episode, robot, o.log);
   const WorldModels models{robot, kitchen, knowledge};
+  if (!o.render_dir.empty()) {  // an unknown camera is refused before anything is written
+    const std::vector<std::string> names = camera_names(kitchen);
+    if (std::find(names.begin(), names.end(), o.camera) == names.end())
+      picture_camera(o.camera, models, episode.frames.front(), {}, width, height);  // throws
+  }
   if (!o.glb.empty()) {
     write_glb(o.glb, episode_gltf(models, episode));
     std::cout << fmt::format("{}: {} frames, {:.1f} s\n", o.glb, episode.frames.size(),
@@ -34,7 +43,8 @@ int run_replay(const Globals& g, const ReplayOptions& o) {
   }
   if (!o.render_dir.empty()) {
     Renderer renderer;
-    const std::vector<KeyFrame> frames = write_key_frames(renderer, models, episode, o.render_dir);
+    const std::vector<KeyFrame> frames =
+        write_key_frames(renderer, models, episode, o.render_dir, {o.camera, width, height});
     std::cout << fmt::format("{}: {} key frames and {}\n", o.render_dir, frames.size(),
                              kContactSheet);
   }
@@ -47,6 +57,9 @@ const bool registered = register_command([](CLI::App& app, CLI::App*& sub) -> Ru
   sub->add_option("EPISODE", o->log, "episode log (episode.jsonl)")->required();
   sub->add_option("--out", o->glb, "the .glb file to write");
   sub->add_option("--render", o->render_dir, "directory for key frames and a contact sheet");
+  sub->add_option("--camera", o->camera, "key frames' camera: default, head or the kitchen's")
+      ->capture_default_str();
+  sub->add_option("--size", o->size, "key frames' size WIDTHxHEIGHT")->capture_default_str();
   sub->add_option("--kitchen", o->kitchen, "kitchen file (YAML)")->capture_default_str();
   sub->add_option("--knowledge", o->knowledge,
                   "extra knowledge file adding object types (repeatable)");

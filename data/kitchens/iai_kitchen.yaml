@@ -13,6 +13,6 @@ bodies:
 cameras:
   - {name: kitchen, eye: [-2.8, -1.6, 3.0], target: [0.4, 1.0, 0.6], fov: 60}
   - {name: sink, eye: [0.1, 1.9, 2.1], target: [1.45, 0.55, 0.9], fov: 60}
-  - {name: sink-close, eye: [1.0, 1.3, 1.55], target: [1.5, 0.6, 0.88], fov: 55}
+  - {name: sink-close, eye: [1.45, -0.55, 1.6], target: [1.45, 0.65, 0.88], fov: 55}
   - {name: island, eye: [-2.5, 1.7, 1.9], target: [-0.8, 0.9, 0.9], fov: 60}
-  - {name: island-close, eye: [-1.75, 1.75, 1.6], target: [-0.95, 0.85, 0.88], fov: 55}
+  - {name: island-close, eye: [-0.95, 2.35, 1.6], target: [-0.9, 0.9, 0.88], fov: 55}

@@ -102,6 +102,15 @@ TEST(CliPerform, RenderAndExportPicturesOfTheEpisodeDeterministically) {
   EXPECT_EQ(read_text(a / "replayed.glb"), read_text(a / "cut.glb"));
   EXPECT_EQ(read_text(a / "replayed/03-last-slice.png"),
             read_text(a / "perform/03-last-slice.png"));
+  ASSERT_EQ(run_cli("replay " + a / "episode.jsonl" + " --render " + a / "head" +
+                    " --camera head --size 160x120")
+                .exit_code,
+            0);
+  EXPECT_EQ(read_png(a / "head/02-first-slice.png").width, 160);
+  expect_one_line_error(
+      run_cli("replay " + a / "episode.jsonl" + " --render " + a / "x" + " --camera nope"),
+      "--camera nope: no such camera");
+  EXPECT_FALSE(std::filesystem::exists(a / "x"));
   const GlbSummary g = read_glb_summary(a / "cut.glb");
   EXPECT_EQ(g.animations, 1);
   int samples = 0;
