@@ -7,6 +7,12 @@
 #include "cutpour/errors.hpp"
 #include "cutpour/paths.hpp"
 
+// OSMesa (render, --render) keeps a few hundred bytes of process-wide driver state until exit:
+// not ours to free. LeakSanitizer reads this in sanitizer builds; elsewhere it is unused.
+extern "C" const char* __lsan_default_suppressions() {
+  return "leak:libOSMesa.so\n";
+}
+
 namespace cutpour::cli {
 
 std::vector<Registration>& registrations() {

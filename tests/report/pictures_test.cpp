@@ -13,6 +13,12 @@
 #include "cutpour/report/demo.hpp"
 #include "cutpour/world/world_files.hpp"
 
+// OSMesa keeps a few hundred bytes of process-wide driver state until exit: not ours to free.
+// LeakSanitizer reads this in sanitizer builds (CUTPOUR_SANITIZE); elsewhere it is unused.
+extern "C" const char* __lsan_default_suppressions() {
+  return "leak:libOSMesa.so\n";
+}
+
 namespace cutpour {
 namespace {
 
