@@ -17,7 +17,7 @@ using nlohmann::json;
 /// Reads the records of one log, remembering where each is for messages.
 class Reader {
  public:
-  Reader(const std::string& source) : source_(source) {}
+  explicit Reader(const std::string& source) : source_(source) {}
 
   [[noreturn]] void fail(std::size_t index, const std::string& message) const {
     throw InputError(fmt::format("{}:{}: {}", source_, index + 1, message));
@@ -140,7 +140,7 @@ std::string text(const json& r, const char* key) {
 /// The key moments, from the event records (whose fields are checked where they are used).
 class Moments {
  public:
-  Moments(const Reader& in) : in_(in) {}
+  explicit Moments(const Reader& in) : in_(in) {}
 
   void record(std::size_t i, const json& r, double t) {
     const std::string kind = Reader::kind(r);
@@ -159,8 +159,8 @@ class Moments {
       const json& k = r.contains("slice") ? r["slice"] : json();
       if (!k.is_number_integer()) in_.fail(i, "slice event without an integer 'slice'");
       const std::string caption = fmt::format("slice {}", k.get<long>());
-      if (first_slice_ < 0) {
-        first_slice_ = static_cast<int>(moments_.size());
+      if (!sliced_) {
+        sliced_ = true;
         add("first-slice", caption, t);
       } else {
         last_slice_ = {"last-slice", caption, t, 0};
@@ -182,8 +182,8 @@ class Moments {
 
   /// The moments in time order, each with the last frame at or before its time.
   std::vector<KeyMoment> finish(const std::vector<ReplayFrame>& frames) {
-    if (!last_slice_.step.empty()) add_moment(last_slice_);
-    if (!end_.step.empty()) add_moment(end_);
+    if (!last_slice_.step.empty()) moments_.push_back(last_slice_);
+    if (!end_.step.empty()) moments_.push_back(end_);
     std::vector<KeyMoment> out = {{"start", "start", frames.front().t, 0}};
     out.insert(out.end(), moments_.begin(), moments_.end());
     std::stable_sort(out.begin(), out.end(),
@@ -198,15 +198,13 @@ class Moments {
 
  private:
   void add(const std::string& step, const std::string& caption, double t) {
-    add_moment({step, caption, t, 0});
+    moments_.push_back({step, caption, t, 0});
   }
-  void add_moment(const KeyMoment& m) { moments_.push_back(m); }
 
   const Reader& in_;
   std::vector<KeyMoment> moments_;
   std::string tool_;
-  bool picked_ = false, tilted_ = false;
-  int first_slice_ = -1;
+  bool picked_ = false, tilted_ = false, sliced_ = false;
   KeyMoment last_slice_, end_;
 };
 
