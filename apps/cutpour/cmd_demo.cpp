@@ -97,8 +97,6 @@ int run_demo(const Globals& g, const DemoOptions& o) {
     progress.clear();
     if (!o.json) print_row(results.back().to_json());  // as it happens: a setup takes a while
   }
-  progress.update(static_cast<long>(results.size()));
-  progress.clear();
   const nlohmann::json report = demo_report(results);
   if (!o.out_dir.empty()) {
     write_report(o.out_dir, report);
