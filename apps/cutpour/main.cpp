@@ -8,9 +8,13 @@
 #include "cutpour/paths.hpp"
 
 // OSMesa (render, --render) keeps a few hundred bytes of process-wide driver state until exit:
-// not ours to free. LeakSanitizer reads this in sanitizer builds; elsewhere it is unused.
+// not ours to free. LeakSanitizer reads these in sanitizer builds (and says nothing about the
+// suppression, so that stderr stays one line); elsewhere they are unused.
 extern "C" const char* __lsan_default_suppressions() {
   return "leak:libOSMesa.so\n";
+}
+extern "C" const char* __lsan_default_options() {
+  return "print_suppressions=0";
 }
 
 namespace cutpour::cli {
