@@ -112,8 +112,9 @@ DemoResult run_setup(const DemoSetup& setup, const std::string& out_dir,
   EpisodeLog log(sink);
   World world = load_world(model, setup.scene);
   SimulatedRobot simulated(world, log);
-  DemoResult r{setup, perform(setup.designator, simulated, log), 0};
+  DemoResult r{setup, perform(setup.designator, simulated, log), 0, {}};
   r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  r.episode = episode_from_records(log.records(), setup.name + "/episode.jsonl");
   return r;
 }
 
