@@ -189,16 +189,18 @@ Fluid::Fluid(double spacing, const FluidParams& params) : params_(params) {
   // Rest density and gradient sum of a particle inside a cubic lattice of the spacing.
   const double h2 = h_ * h_;
   const int reach = static_cast<int>(std::ceil(params_.kernel_ratio));
-  double rho = 0, grad2 = 0;
+  double rho = 0, grad2 = 0, surface = 0;
   for (int i = -reach; i <= reach; ++i)
     for (int j = -reach; j <= reach; ++j)
       for (int k = -reach; k <= reach; ++k) {
         const double r2 = (i * i + j * j + k * k) * spacing * spacing;
         if (r2 >= h2) continue;
         rho += poly6_ * ipow(h2 - r2, 3);
+        if (k <= 0) surface += poly6_ * ipow(h2 - r2, 3);
         if (r2 > 0) grad2 += ipow(spiky_ * ipow(h_ - std::sqrt(r2), 2), 2);
       }
   rest_density_ = rho;
+  surface_density_ = surface / rho;
   rest_gradient_sum_ = grad2 / (rho * rho);
   epsilon_ = params_.relaxation * rest_gradient_sum_;
   scorr_scale_ = -params_.scorr_k / (rest_gradient_sum_ + epsilon_);
@@ -444,8 +446,9 @@ void Fluid::substep(double dt, const std::vector<Prepared>& colliders) {
   pair_w_.resize(np);
   lambda_.resize(n);
   for (int it = 0; it < params_.iterations; ++it) {
-    // Densities and lambda_i = -C_i / (sum |grad C_i|^2 + epsilon), C_i = rho_i/rho0 - 1 with a
-    // deficit scaled by `cohesion` (0: only compression is corrected).
+    // Densities and lambda_i = -C_i / (sum |grad C_i|^2 + epsilon), C_i = rho_i/rho0 - 1; below
+    // rest density only the deficit beyond a flat free surface's counts, scaled by `cohesion`
+    // (0: only compression is corrected).
     rho_.assign(n, w0);
     sum2_.assign(n, 0);
     grad_ = wall_grad_;
@@ -475,7 +478,7 @@ void Fluid::substep(double dt, const std::vector<Prepared>& colliders) {
     }
     for (size_t i = 0; i < n; ++i) {
       double c = rho_[i] * inv_rho0 - 1;
-      if (c < 0) c *= params_.cohesion;
+      if (c < 0) c = params_.cohesion * std::min(0.0, rho_[i] * inv_rho0 - surface_density_);
       lambda_[i] = -c / (sum2_[i] + grad_[i].squaredNorm() + epsilon_);
     }
     // dp_i = sum_j (lambda_i + lambda_j + s_corr) grad W_ij / rho0, plus the wall's share.

@@ -49,6 +49,15 @@ TEST(IdealOnset, MatchesHandComputedValues) {
   EXPECT_THROW(ideal_onset_angle(-0.07, 0.083, 0.5), InputError);
 }
 
+TEST(Fluid, CohesionLeavesAFlatSurfaceAlone) {
+  // The top particle of the rest lattice at h = 1.8 d: itself, 4 + 4 neighbours in its layer and
+  // 1 + 4 + 4 in the layer below, of a full sum with both layers (poly6 weights (1 - r^2/h^2)^3).
+  const auto w = [](double r2) { return std::pow(1 - r2 / (1.8 * 1.8), 3); };
+  const double layer = 1 + 4 * w(1) + 4 * w(2), next = w(1) + 4 * w(2) + 4 * w(3);
+  EXPECT_NEAR(Fluid(0.01).surface_density(), (layer + next) / (layer + 2 * next), 1e-12);
+  EXPECT_NEAR(Fluid(0.01).surface_density(), 0.848, 1e-3);
+}
+
 TEST(Fluid, RejectsBadInput) {
   EXPECT_THROW(Fluid(-0.01), InputError);
   FluidParams p;

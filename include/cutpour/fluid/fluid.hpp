@@ -56,7 +56,9 @@ struct FluidParams {
   int max_substeps = 8;            ///< per step()
   double cfl = 1.0;                ///< a substep moves the fastest particle at most cfl spacings
   double relaxation = 0.05;        ///< lambda's epsilon, relative to a rest particle's gradient sum
-  double cohesion = 0.03;     ///< share of a density deficit corrected (0 unilateral, 1 bilateral)
+  /// share of a density deficit corrected (0 unilateral, 1 bilateral), counting only the deficit
+  /// below surface_density(): a flat free surface is not pulled in, stream edges and drops are
+  double cohesion = 0.03;
   double wall_density = 1.0;  ///< weight of the colliders' density (solids as liquid at rest)
   double omega = 1.0;         ///< scale of each Jacobi position correction (under-relaxation)
   double scorr_k = 0.05;      ///< tensile correction strength (in units of C)
@@ -98,6 +100,9 @@ class Fluid {
   /// Density / rest density of every particle at the current positions, from the other
   /// particles only (without the colliders' wall density).
   std::vector<double> relative_densities() const;
+  /// Relative density of a particle in the top layer of the rest lattice (0.848 at the default
+  /// kernel ratio): the deficit of a flat free surface, which cohesion leaves alone.
+  double surface_density() const { return surface_density_; }
   /// Substeps taken by the last step().
   int last_substeps() const { return last_substeps_; }
   /// Simulated seconds so far.
@@ -126,6 +131,7 @@ class Fluid {
   double poly6_, spiky_;      // kernel constants
   double rest_density_;       // kernel sum of a particle inside a cubic lattice of the spacing
   double rest_gradient_sum_;  // its sum of squared constraint gradients
+  double surface_density_;    // relative density of a particle in the top layer of that lattice
   double epsilon_, scorr_scale_, scorr_w_;
   std::vector<Vec3> x_, v_, p_, dp_, grad_, wall_grad_;
   std::vector<double> lambda_, rho_, sum2_, wall_rho_;
