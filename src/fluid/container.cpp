@@ -56,9 +56,10 @@ Fluid fill(const Container& c, const Pose& pose, int count, double fraction,
   fluid.add_particles(points);
   std::vector<Collider> colliders = others;
   colliders.push_back(Collider::container(c, pose));
-  const double frame = 1.0 / 60;
-  for (double t = 0; t < settle_time - 1e-9; t += frame)
-    fluid.step(std::min(frame, settle_time - t), colliders);
+  // Equal steps of at most 1/60 s: a sliver of a last step would turn the solver's position
+  // corrections into huge velocities.
+  const int steps = static_cast<int>(std::ceil(settle_time * 60 - 1e-9));
+  for (int k = 0; k < steps; ++k) fluid.step(settle_time / steps, colliders);
   return fluid;
 }
 
