@@ -115,4 +115,33 @@ double ideal_onset_angle(double length, double height, double fraction) {
   return std::atan(height / (2 * fraction * length));
 }
 
+double particle_onset_angle(double length, double height, double fraction, double spacing,
+                            double radius) {
+  const double ideal = ideal_onset_angle(length, height, fraction);
+  if (!std::isfinite(spacing) || !std::isfinite(radius) || spacing < 0 || radius < 0)
+    throw InputError(fmt::format("onset: spacing {} m, radius {} m", spacing, radius));
+  // The ideal surface's height at the lower wall, in the cavity's frame, at tilt a (the walls
+  // continued above the rim): a trapezoid while it covers the bottom, then a triangle of the
+  // same area f H L.
+  const double h0 = fraction * height;
+  const auto margin = [&](double a) {
+    const double t = std::tan(a);
+    const double lip = t <= 2 * h0 / length ? h0 + length / 2 * t : std::sqrt(2 * h0 * length * t);
+    return lip - height - radius * t - spacing / (2 * std::cos(a));
+  };
+  constexpr double kRight = 1.5707963267948966;
+  const double step = 0.001;
+  double lo = ideal;
+  if (margin(lo) >= 0) return lo;
+  for (double hi = ideal + step; hi < kRight; lo = hi, hi += step) {
+    if (margin(hi) < 0) continue;
+    for (int k = 0; k < 60; ++k) {
+      const double mid = (lo + hi) / 2;
+      (margin(mid) >= 0 ? hi : lo) = mid;
+    }
+    return hi;
+  }
+  return -1;
+}
+
 }  // namespace cutpour::fluid

@@ -49,6 +49,24 @@ TEST(IdealOnset, MatchesHandComputedValues) {
   EXPECT_THROW(ideal_onset_angle(-0.07, 0.083, 0.5), InputError);
 }
 
+TEST(IdealOnset, ParticleSizeDelaysTheCentresReachingTheRim) {
+  // Without a size it is the ideal angle, in both regimes.
+  EXPECT_NEAR(particle_onset_angle(0.070, 0.083, 0.6, 0, 0), ideal_onset_angle(0.070, 0.083, 0.6),
+              1e-9);
+  EXPECT_NEAR(particle_onset_angle(0.070, 0.083, 0.25, 0, 0), ideal_onset_angle(0.070, 0.083, 0.25),
+              1e-9);
+  // The cup at 60 %: tan a (L/2 - r) - d / (2 cos a) = (1 - f) H. 1000 particles (d = 6.28 mm,
+  // r = d/2): 50.09 degrees; 300 (d = 9.38 mm): 53.59, already 10.1 past the ideal 43.49.
+  const Container cup;
+  const double d1000 = fill_spacing(cup, 1000), d300 = fill_spacing(cup, 300);
+  EXPECT_NEAR(d1000, 0.006279, 1e-6);
+  EXPECT_NEAR(particle_onset_angle(0.070, 0.083, 0.6, d1000, d1000 / 2) / kDeg, 50.09, 0.01);
+  EXPECT_NEAR(particle_onset_angle(0.070, 0.083, 0.6, d300, d300 / 2) / kDeg, 53.59, 0.01);
+  // A particle too large for the cavity never reaches the rim.
+  EXPECT_DOUBLE_EQ(particle_onset_angle(0.070, 0.083, 0.25, 0.08, 0.04), -1);
+  EXPECT_THROW(particle_onset_angle(0.070, 0.083, 0.6, -0.01, 0), InputError);
+}
+
 TEST(Fluid, CohesionLeavesAFlatSurfaceAlone) {
   // The top particle of the rest lattice at h = 1.8 d: itself, 4 + 4 neighbours in its layer and
   // 1 + 4 + 4 in the layer below, of a full sum with both layers (poly6 weights (1 - r^2/h^2)^3).

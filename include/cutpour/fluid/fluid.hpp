@@ -192,6 +192,15 @@ FluidCount count(const Fluid& fluid, const std::vector<PlacedContainer>& contain
 /// covers the bottom (f >= 1/2), H / (2 f L) otherwise. @throws InputError for bad values.
 double ideal_onset_angle(double length, double height, double fraction);
 
+/// The tilt (radians) at which a particle liquid first crosses the rim of the same cavity when
+/// its surface is the ideal liquid's: the centre of the top particle at the lower wall sits a
+/// collision `radius` inside that wall and half a `spacing` below the surface, so the surface
+/// must rise `radius tan(a) + spacing / (2 cos a)` above the rim (in the cavity's frame) before
+/// that centre reaches the rim plane. The ideal angle for radius = spacing = 0; -1 if the centre
+/// never reaches the rim before 90 degrees. @throws InputError for bad values.
+double particle_onset_angle(double length, double height, double fraction, double spacing,
+                            double radius);
+
 /// What a pour should achieve.
 struct PourGoal {
   enum class Kind { Amount, UntilEmpty, UntilFull };
