@@ -27,10 +27,11 @@ FlowController::FlowController(const PourGoal& goal, const FlowControllerParams&
   if (!std::isfinite(goal.ml) || goal.ml < 0)
     throw InputError(fmt::format("pour goal {} ml", goal.ml));
   const FlowControllerParams& p = params_;
-  for (double v : {p.fast_rate, p.target_flow, p.gain, p.max_rate, p.back_rate, p.max_tilt})
+  for (double v :
+       {p.fast_rate, p.slow_rate, p.target_flow, p.gain, p.max_rate, p.back_rate, p.max_tilt})
     if (!std::isfinite(v) || v <= 0)
       throw InputError(fmt::format("flow controller: parameter {} is not positive", v));
-  for (double v : {p.flow_start_ml, p.tilt_back_lag, p.empty_ml, p.dry_flow})
+  for (double v : {p.slow_from, p.flow_start_ml, p.tilt_back_lag, p.empty_ml, p.dry_flow})
     if (!std::isfinite(v) || v < 0)
       throw InputError(fmt::format("flow controller: parameter {} is negative", v));
 }
@@ -52,7 +53,10 @@ double FlowController::tilt_rate(const PourState& s, double dt) {
   double rate = 0;
   switch (phase_) {
     case Phase::Approach:
-      rate = p.fast_rate;
+      // Fast up to slow_from (not past it within this step), then slowly.
+      rate = s.tilt >= p.slow_from
+                 ? p.slow_rate
+                 : std::min(p.fast_rate, std::max((p.slow_from - s.tilt) / dt, p.slow_rate));
       break;
     case Phase::Regulate:
       rate = std::clamp(p.gain * (p.target_flow - s.flow), -p.max_rate, p.max_rate);

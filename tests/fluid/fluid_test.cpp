@@ -267,6 +267,23 @@ TEST(FlowController, ApproachesRegulatesAndTiltsBack) {
   EXPECT_TRUE(c.done());
 }
 
+TEST(FlowController, SlowsItsApproachFromSlowFrom) {
+  FlowControllerParams p;
+  p.slow_from = 0.6;
+  FlowController c(PourGoal::amount(100), p);
+  const double dt = 0.01;
+  EXPECT_DOUBLE_EQ(c.tilt_rate({0.3, 0, 0, 200}, dt), p.fast_rate);
+  EXPECT_NEAR(c.tilt_rate({0.599, 0, 0, 200}, dt), 0.1, 1e-9);  // lands on slow_from
+  EXPECT_DOUBLE_EQ(c.tilt_rate({0.6, 0, 0, 200}, dt), p.slow_rate);
+  EXPECT_DOUBLE_EQ(c.tilt_rate({0.9, 0, 1, 199}, dt), p.slow_rate);
+  EXPECT_EQ(c.phase(), FlowController::Phase::Approach);
+  // The flow has started: regulate as before.
+  EXPECT_GT(c.tilt_rate({0.95, 0.5 * p.target_flow, 5, 195}, dt), 0);
+  EXPECT_EQ(c.phase(), FlowController::Phase::Regulate);
+  p.slow_from = -1;
+  EXPECT_THROW(FlowController(PourGoal::amount(100), p), InputError);
+}
+
 TEST(FlowController, ClampsAtMaxTiltAndStopsWhenDry) {
   FlowControllerParams p;
   p.fast_rate = 1;

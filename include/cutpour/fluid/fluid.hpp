@@ -213,7 +213,12 @@ struct PourGoal {
 };
 
 struct FlowControllerParams {
-  double fast_rate = 0.35;              ///< rad/s before the flow starts
+  double fast_rate = 0.35;  ///< rad/s before the flow starts, below slow_from
+  /// rad from which the approach slows to slow_rate (e.g. a few degrees before the ideal onset,
+  /// where the liquid can first reach the lip); the default never slows.
+  double slow_from = 2.356194490192345;
+  /// rad/s (5 degrees/s) from slow_from until the flow starts
+  double slow_rate = 0.0872664625997165;
   double target_flow = 60;              ///< ml/s
   double gain = 0.01;                   ///< (rad/s) per (ml/s) of flow error
   double max_rate = 0.6;                ///< rad/s while regulating (both directions)
