@@ -62,6 +62,9 @@ PourOutcome run_pour(const PourScenario& s) {
   out.initial_ml = fluid::count(liquid, placed(source_pose(0, 0))).ml_in(0);
   out.ideal_onset_angle =
       fluid::ideal_onset_angle(s.source.inner_size().x(), s.source.inner_size().z(), s.fill);
+  out.particle_onset_angle =
+      fluid::particle_onset_angle(s.source.inner_size().x(), s.source.inner_size().z(), s.fill,
+                                  liquid.spacing(), liquid.particle_radius());
   double t = 0;
   const auto step = [&](const Pose& from, const Pose& to) {
     liquid.step(s.frame, {floor, counter, target, Collider::container(s.source, from, to)});
@@ -85,13 +88,30 @@ PourOutcome run_pour(const PourScenario& s) {
         s.target_capacity_ml > 0 ? s.target_capacity_ml : 0.8 * s.target.inner_volume_ml(),
         fluid::count(liquid, placed(source_pose(0, 1))).ml_in(1));
   out.goal_ml = goal.ml;
-  fluid::FlowController controller(goal, s.control);
+  fluid::FlowControllerParams control = s.control;
+  if (s.slow_before_ideal >= 0)
+    control.slow_from = std::max(0.0, out.ideal_onset_angle - s.slow_before_ideal);
+  fluid::FlowController controller(goal, control);
   fluid::FlowMeter meter;
+  // The onset: each particle's tilt when its centre last left the source's cavity (tolerance 0:
+  // the rim plane itself) while the controller tilts; -1 while it is inside.
+  std::vector<double> left_at(liquid.size(), -1);
+  bool pouring = true;
+  const auto track = [&](double tilt_now) {
+    const Pose inverse = source_pose(tilt_now, 1).inverse();
+    for (size_t i = 0; i < liquid.size(); ++i) {
+      if (fluid::in_cavity(s.source, Pose::Identity(), inverse * liquid.positions()[i], 0))
+        left_at[i] = -1;
+      else if (left_at[i] < 0 && pouring)
+        left_at[i] = tilt_now;
+    }
+  };
   double tilt = 0, pour_time = 0;
   while (!controller.done() && pour_time < s.max_pour_time) {
     const fluid::FluidCount n = fluid::count(liquid, placed(source_pose(tilt, 1)));
     const double poured = out.initial_ml - n.ml_in(0);
-    if (out.onset_angle < 0 && poured >= 0.01 * out.initial_ml) out.onset_angle = tilt;
+    track(tilt);
+    if (out.onset_1pct_angle < 0 && poured >= 0.01 * out.initial_ml) out.onset_1pct_angle = tilt;
     const fluid::PourState state{tilt, meter.update(pour_time, poured), poured, n.ml_in(0)};
     const double next = tilt + s.frame * controller.tilt_rate(state, s.frame);
     step(source_pose(tilt, 1), source_pose(next, 1));
@@ -100,14 +120,21 @@ PourOutcome run_pour(const PourScenario& s) {
     pour_time += s.frame;
   }
   out.controller_done = controller.done();
-  // Upright again (if the controller ran out of time), then hold.
+  // Upright again (if the controller ran out of time), then hold; a particle back in the source
+  // by the end does not count for the onset.
+  pouring = false;
   while (tilt > 0) {
     const double next = std::max(0.0, tilt - s.frame * s.control.back_rate);
     step(source_pose(tilt, 1), source_pose(next, 1));
     tilt = next;
+    track(tilt);
   }
-  for (double h = 0; h < s.hold_time - 1e-9; h += s.frame)
+  for (double h = 0; h < s.hold_time - 1e-9; h += s.frame) {
     step(source_pose(0, 1), source_pose(0, 1));
+    track(0);
+  }
+  for (double a : left_at)
+    if (a >= 0 && (out.onset_angle < 0 || a < out.onset_angle)) out.onset_angle = a;
 
   const fluid::FluidCount n = fluid::count(liquid, placed(source_pose(0, 1)));
   out.in_source_ml = n.ml_in(0);
@@ -138,7 +165,11 @@ nlohmann::json pour_benchmark(const std::vector<int>& particle_counts) {
          {"left_fraction", round(o.left_source_ml / o.initial_ml, 0.001)},
          {"onset_angle_deg", o.onset_angle < 0 ? nlohmann::json(nullptr)
                                                : nlohmann::json(round(o.onset_angle * deg, 0.1))},
+         {"onset_1pct_angle_deg", o.onset_1pct_angle < 0
+                                      ? nlohmann::json(nullptr)
+                                      : nlohmann::json(round(o.onset_1pct_angle * deg, 0.1))},
          {"ideal_onset_angle_deg", round(o.ideal_onset_angle * deg, 0.1)},
+         {"particle_onset_angle_deg", round(o.particle_onset_angle * deg, 0.1)},
          {"sim_time_s", round(o.sim_time, 0.01)},
          {"wall_time_s", round(o.wall_time, 0.001)}});
   }

@@ -28,6 +28,9 @@ struct PourScenario {
   double hold_time = 1.0;        ///< s after tilting back, for the liquid in flight to land
   double max_pour_time = 15;     ///< s the controller may take
   double frame = 1.0 / 60;       ///< s per fluid step and control step
+  /// rad before the ideal onset at which the controller's approach slows to control.slow_rate
+  /// (sets control.slow_from; negative: control.slow_from as given).
+  double slow_before_ideal = 5 * 3.14159265358979323846 / 180;
   fluid::FluidParams params;
   fluid::FlowControllerParams control;
 };
@@ -38,10 +41,18 @@ struct PourOutcome {
   double left_source_ml = 0;  ///< initial - in the source at the end
   double in_target_ml = 0;
   double in_source_ml = 0;
-  double elsewhere_ml = 0;       ///< spilled (nothing is in flight after the hold)
-  double onset_angle = -1;       ///< rad at which 1 % of the liquid had left the source; -1 never
+  double elsewhere_ml = 0;  ///< spilled (nothing is in flight after the hold)
+  /// rad at which the first particle that left the source for good crossed its rim plane (its
+  /// centre left the cavity, no tolerance, and was not back in it at the end); -1 never.
+  double onset_angle = -1;
+  /// rad at which 1 % of the liquid had left the source (count() with its 1 mm tolerance, the
+  /// definition of the first measurements); -1 never.
+  double onset_1pct_angle = -1;
   double ideal_onset_angle = 0;  ///< rad
-  double max_tilt = 0;           ///< rad reached
+  /// rad at which the particles' centres can first reach the rim when the surface is the ideal
+  /// one (fluid::particle_onset_angle: the particle size's share of the lag)
+  double particle_onset_angle = 0;
+  double max_tilt = 0;  ///< rad reached
   bool controller_done = false;
   double sim_time = 0;   ///< s simulated, filling included
   double wall_time = 0;  ///< s of wall clock (steady clock, one thread)
@@ -54,9 +65,10 @@ PourOutcome run_pour(const PourScenario& scenario);
 
 /// The default scenario (until empty) for each particle count: {"runs": [{"particles",
 /// "real_time_factor" (wall clock), "cpu_real_time_factor" (process CPU time), "poured_fraction",
-/// "spilled_fraction", "left_fraction", "onset_angle_deg", "ideal_onset_angle_deg", "sim_time_s",
-/// "wall_time_s"}, ...]}; fractions of the initial liquid, poured = in the target, left = what left
-/// the source.
+/// "spilled_fraction", "left_fraction", "onset_angle_deg", "onset_1pct_angle_deg",
+/// "ideal_onset_angle_deg", "particle_onset_angle_deg", "sim_time_s", "wall_time_s"}, ...]};
+/// fractions of the initial liquid, poured = in the target, left = what left the source; angles
+/// as in PourOutcome.
 nlohmann::json pour_benchmark(const std::vector<int>& particle_counts);
 
 }  // namespace cutpour::bench

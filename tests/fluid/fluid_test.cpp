@@ -208,6 +208,13 @@ TEST(Pour, EmptiesIntoTheTargetWithoutSpilling) {
   EXPECT_LE(o.elsewhere_ml, 0.02 * o.initial_ml);
   // Conserved to the particle.
   EXPECT_NEAR(o.in_source_ml + o.in_target_ml + o.elsewhere_ml, o.initial_ml, 1e-9);
+  // The onset: after the ideal, and at most 3 degrees after the particle size's floor, which for
+  // 300 particles is already 10.1 degrees past the ideal (docs/fluid.md). Measured 54.0 to 55.5
+  // over 8 fills against the floor 53.6.
+  EXPECT_GT(o.onset_angle, o.ideal_onset_angle);
+  EXPECT_LT(o.onset_angle, o.particle_onset_angle + 3 * kDeg)
+      << o.onset_angle / kDeg << " vs " << o.particle_onset_angle / kDeg;
+  EXPECT_GE(o.onset_1pct_angle, o.onset_angle);
 }
 
 TEST(Pour, FlowControlledHalfPourHitsTheGoal) {
