@@ -173,25 +173,43 @@ TEST(Fluid, CarriedAndShakenCupLosesNothingThroughItsWalls) {
 }
 
 TEST(Fluid, SlowTiltStartsPouringNearTheIdealOnset) {
-  // 10 degrees/s about the lip; onset = the tilt when 1 % of the liquid has left the cavity.
-  // Measured 54 degrees for 1000 particles against the ideal 43.5 (docs/fluid.md: a particle
-  // centre must rise d/2 (1 + sin a) above the continuum surface's onset to cross the rim),
-  // so the bound is 12 degrees, not the 10 that was the target.
+  // 10 degrees/s about the lip, 1000 particles. The onset (docs/fluid.md): the tilt at which the
+  // first particle whose centre crossed the rim plane (the cavity without tolerance) left, among
+  // those still out 5 degrees later. Measured 51.6 +- 0.3 degrees over 8 fills against the ideal
+  // 43.5; the particle size alone (centres a radius inside the wall, half a spacing below the
+  // surface) accounts for 6.6 of the 8.1 (particle_onset_angle: 50.1).
   const Container cup;
   Fluid f = fill(cup, cup_pose(cup), 1000, 0.6);
   const double ideal = ideal_onset_angle(cup.inner_size().x(), cup.inner_size().z(), 0.6);
+  const double floor = particle_onset_angle(cup.inner_size().x(), cup.inner_size().z(), 0.6,
+                                            f.spacing(), f.particle_radius());
   const double rate = 10 * kDeg, dt = 1.0 / 60;
-  double tilt = 0, onset = -1;
-  while (tilt < 90 * kDeg && onset < 0) {
+  std::vector<double> left_at(f.size(), -1);
+  double tilt = 0, first = -1;
+  while (tilt < 90 * kDeg && (first < 0 || tilt < first + 5 * kDeg)) {
     const double next = tilt + rate * dt;
     f.step(dt,
            {Collider::container(cup, tilted_about_lip(cup, tilt), tilted_about_lip(cup, next))});
     tilt = next;
-    if (count(f, {{cup, tilted_about_lip(cup, tilt)}}).in[0] <= 990) onset = tilt;
+    const Pose inverse = tilted_about_lip(cup, tilt).inverse();
+    for (size_t i = 0; i < f.size(); ++i) {
+      if (in_cavity(cup, Pose::Identity(), inverse * f.positions()[i], 0)) {
+        left_at[i] = -1;
+      } else if (left_at[i] < 0) {
+        left_at[i] = tilt;
+        if (first < 0) first = tilt;
+      }
+    }
   }
+  double onset = -1;
+  for (double a : left_at)
+    if (a >= 0 && (onset < 0 || a < onset)) onset = a;
   ASSERT_GT(onset, 0) << "never poured";
-  EXPECT_GT(onset, ideal - 2 * kDeg);  // not before the liquid can reach the lip
-  EXPECT_LT(std::abs(onset - ideal), 12 * kDeg) << onset / kDeg << " vs " << ideal / kDeg;
+  EXPECT_GT(onset, ideal);  // not before the liquid can reach the lip
+  EXPECT_LT(onset - ideal, 10 * kDeg) << onset / kDeg << " vs " << ideal / kDeg;
+  // Beyond the particle size, little lag: the tilt rate and the solver.
+  EXPECT_GT(onset, floor - 1 * kDeg) << onset / kDeg << " vs " << floor / kDeg;
+  EXPECT_LT(onset, floor + 3 * kDeg) << onset / kDeg << " vs " << floor / kDeg;
 }
 
 bench::PourScenario pour(int particles) {
