@@ -133,8 +133,13 @@ PourOutcome run_pour(const PourScenario& s) {
     step(source_pose(0, 1), source_pose(0, 1));
     track(0);
   }
+  std::vector<double> departures;
   for (double a : left_at)
-    if (a >= 0 && (out.onset_angle < 0 || a < out.onset_angle)) out.onset_angle = a;
+    if (a >= 0) departures.push_back(a);
+  out.onset_angle = fluid::pour_onset(
+      departures,
+      std::max(1, static_cast<int>(std::lround(0.01 * static_cast<double>(liquid.size())))),
+      5 * kPi / 180);
 
   const fluid::FluidCount n = fluid::count(liquid, placed(source_pose(0, 1)));
   out.in_source_ml = n.ml_in(0);

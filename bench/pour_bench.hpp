@@ -43,7 +43,9 @@ struct PourOutcome {
   double in_source_ml = 0;
   double elsewhere_ml = 0;  ///< spilled (nothing is in flight after the hold)
   /// rad at which the first particle that left the source for good crossed its rim plane (its
-  /// centre left the cavity, no tolerance, and was not back in it at the end); -1 never.
+  /// centre left the cavity, no tolerance, and was not back in it at the end), the first of 1 %
+  /// of the particles that left within 5 degrees (fluid::pour_onset: not an isolated stray);
+  /// -1 never.
   double onset_angle = -1;
   /// rad at which 1 % of the liquid had left the source (count() with its 1 mm tolerance, the
   /// definition of the first measurements); -1 never.

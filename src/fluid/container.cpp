@@ -144,4 +144,13 @@ double particle_onset_angle(double length, double height, double fraction, doubl
   return -1;
 }
 
+double pour_onset(std::vector<double> departures, int count, double window) {
+  if (count < 1 || !std::isfinite(window) || window < 0)
+    throw InputError(fmt::format("pour onset: count {}, window {} rad", count, window));
+  std::sort(departures.begin(), departures.end());
+  for (size_t i = 0; i + count - 1 < departures.size(); ++i)
+    if (departures[i + count - 1] - departures[i] <= window) return departures[i];
+  return -1;
+}
+
 }  // namespace cutpour::fluid

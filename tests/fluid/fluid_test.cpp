@@ -67,6 +67,15 @@ TEST(IdealOnset, ParticleSizeDelaysTheCentresReachingTheRim) {
   EXPECT_THROW(particle_onset_angle(0.070, 0.083, 0.6, -0.01, 0), InputError);
 }
 
+TEST(IdealOnset, PourOnsetSkipsAnIsolatedStray) {
+  const std::vector<double> departures{0.95, 0.1, 0.91, 0.9, 1.3};
+  EXPECT_DOUBLE_EQ(pour_onset(departures, 1, 0.1), 0.1);
+  EXPECT_DOUBLE_EQ(pour_onset(departures, 3, 0.1), 0.9);  // 0.1 is alone, 0.9 has 0.91, 0.95
+  EXPECT_DOUBLE_EQ(pour_onset(departures, 4, 0.1), -1);
+  EXPECT_DOUBLE_EQ(pour_onset({}, 1, 0.1), -1);
+  EXPECT_THROW(pour_onset(departures, 0, 0.1), InputError);
+}
+
 TEST(Fluid, CohesionLeavesAFlatSurfaceAlone) {
   // The top particle of the rest lattice at h = 1.8 d: itself, 4 + 4 neighbours in its layer and
   // 1 + 4 + 4 in the layer below, of a full sum with both layers (poly6 weights (1 - r^2/h^2)^3).
@@ -175,35 +184,34 @@ TEST(Fluid, CarriedAndShakenCupLosesNothingThroughItsWalls) {
 TEST(Fluid, SlowTiltStartsPouringNearTheIdealOnset) {
   // 10 degrees/s about the lip, 1000 particles. The onset (docs/fluid.md): the tilt at which the
   // first particle whose centre crossed the rim plane (the cavity without tolerance) left, among
-  // those still out 5 degrees later. Measured 51.6 +- 0.3 degrees over 8 fills against the ideal
-  // 43.5; the particle size alone (centres a radius inside the wall, half a spacing below the
-  // surface) accounts for 6.6 of the 8.1 (particle_onset_angle: 50.1).
+  // those still out at the end, and followed by 1 % of the particles within 5 degrees.
+  // Measured 52.0 (51.5 +- 0.3 over 8 fills) against the ideal 43.5; the particle size alone
+  // (centres a radius inside the wall, half a spacing below the surface) accounts for 6.6 of
+  // the 8.5 (particle_onset_angle: 50.1).
   const Container cup;
   Fluid f = fill(cup, cup_pose(cup), 1000, 0.6);
   const double ideal = ideal_onset_angle(cup.inner_size().x(), cup.inner_size().z(), 0.6);
   const double floor = particle_onset_angle(cup.inner_size().x(), cup.inner_size().z(), 0.6,
                                             f.spacing(), f.particle_radius());
-  const double rate = 10 * kDeg, dt = 1.0 / 60;
+  const double rate = 10 * kDeg, dt = 1.0 / 60, window = 5 * kDeg;
   std::vector<double> left_at(f.size(), -1);
-  double tilt = 0, first = -1;
-  while (tilt < 90 * kDeg && (first < 0 || tilt < first + 5 * kDeg)) {
+  double tilt = 0, onset = -1;
+  while (tilt < 90 * kDeg && (onset < 0 || tilt < onset + window)) {
     const double next = tilt + rate * dt;
     f.step(dt,
            {Collider::container(cup, tilted_about_lip(cup, tilt), tilted_about_lip(cup, next))});
     tilt = next;
     const Pose inverse = tilted_about_lip(cup, tilt).inverse();
+    std::vector<double> departures;
     for (size_t i = 0; i < f.size(); ++i) {
-      if (in_cavity(cup, Pose::Identity(), inverse * f.positions()[i], 0)) {
+      if (in_cavity(cup, Pose::Identity(), inverse * f.positions()[i], 0))
         left_at[i] = -1;
-      } else if (left_at[i] < 0) {
+      else if (left_at[i] < 0)
         left_at[i] = tilt;
-        if (first < 0) first = tilt;
-      }
+      if (left_at[i] >= 0) departures.push_back(left_at[i]);
     }
+    onset = pour_onset(departures, 10, window);  // 1 % of the particles within 5 degrees
   }
-  double onset = -1;
-  for (double a : left_at)
-    if (a >= 0 && (onset < 0 || a < onset)) onset = a;
   ASSERT_GT(onset, 0) << "never poured";
   EXPECT_GT(onset, ideal);  // not before the liquid can reach the lip
   EXPECT_LT(onset - ideal, 10 * kDeg) << onset / kDeg << " vs " << ideal / kDeg;
@@ -227,7 +235,7 @@ TEST(Pour, EmptiesIntoTheTargetWithoutSpilling) {
   // Conserved to the particle.
   EXPECT_NEAR(o.in_source_ml + o.in_target_ml + o.elsewhere_ml, o.initial_ml, 1e-9);
   // The onset: after the ideal, and at most 3 degrees after the particle size's floor, which for
-  // 300 particles is already 10.1 degrees past the ideal (docs/fluid.md). Measured 54.0 to 55.5
+  // 300 particles is already 10.1 degrees past the ideal (docs/fluid.md). Measured 53.6 to 55.2
   // over 8 fills against the floor 53.6.
   EXPECT_GT(o.onset_angle, o.ideal_onset_angle);
   EXPECT_LT(o.onset_angle, o.particle_onset_angle + 3 * kDeg)

@@ -201,6 +201,12 @@ double ideal_onset_angle(double length, double height, double fraction);
 double particle_onset_angle(double length, double height, double fraction, double spacing,
                             double radius);
 
+/// The pour's onset from the tilts (radians) at which particles left the source for good: the
+/// first of them followed by at least `count - 1` more within `window` radians of tilt, so that
+/// an isolated stray (a splash, a particle squeezed up a corner) is not the start of the pour;
+/// -1 if there is none. @throws InputError for count < 1 or a negative window.
+double pour_onset(std::vector<double> departures, int count, double window);
+
 /// What a pour should achieve.
 struct PourGoal {
   enum class Kind { Amount, UntilEmpty, UntilFull };
