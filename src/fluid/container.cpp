@@ -56,9 +56,10 @@ Fluid fill(const Container& c, const Pose& pose, int count, double fraction,
   fluid.add_particles(points);
   std::vector<Collider> colliders = others;
   colliders.push_back(Collider::container(c, pose));
-  const double frame = 1.0 / 60;
-  for (double t = 0; t < settle_time - 1e-9; t += frame)
-    fluid.step(std::min(frame, settle_time - t), colliders);
+  // Equal steps of at most 1/60 s: a sliver of a last step would turn the solver's position
+  // corrections into huge velocities.
+  const int steps = static_cast<int>(std::ceil(settle_time * 60 - 1e-9));
+  for (int k = 0; k < steps; ++k) fluid.step(settle_time / steps, colliders);
   return fluid;
 }
 
@@ -112,6 +113,44 @@ double ideal_onset_angle(double length, double height, double fraction) {
   // equals f H; f < 1/2: a triangle with legs H and H / tan(a) of area f H L.
   if (fraction >= 0.5) return std::atan(2 * (1 - fraction) * height / length);
   return std::atan(height / (2 * fraction * length));
+}
+
+double particle_onset_angle(double length, double height, double fraction, double spacing,
+                            double radius) {
+  const double ideal = ideal_onset_angle(length, height, fraction);
+  if (!std::isfinite(spacing) || !std::isfinite(radius) || spacing < 0 || radius < 0)
+    throw InputError(fmt::format("onset: spacing {} m, radius {} m", spacing, radius));
+  // The ideal surface's height at the lower wall, in the cavity's frame, at tilt a (the walls
+  // continued above the rim): a trapezoid while it covers the bottom, then a triangle of the
+  // same area f H L.
+  const double h0 = fraction * height;
+  const auto margin = [&](double a) {
+    const double t = std::tan(a);
+    const double lip = t <= 2 * h0 / length ? h0 + length / 2 * t : std::sqrt(2 * h0 * length * t);
+    return lip - height - radius * t - spacing / (2 * std::cos(a));
+  };
+  constexpr double kRight = 1.5707963267948966;
+  const double step = 0.001;
+  double lo = ideal;
+  if (margin(lo) >= 0) return lo;
+  for (double hi = ideal + step; hi < kRight; lo = hi, hi += step) {
+    if (margin(hi) < 0) continue;
+    for (int k = 0; k < 60; ++k) {
+      const double mid = (lo + hi) / 2;
+      (margin(mid) >= 0 ? hi : lo) = mid;
+    }
+    return hi;
+  }
+  return -1;
+}
+
+double pour_onset(std::vector<double> departures, int count, double window) {
+  if (count < 1 || !std::isfinite(window) || window < 0)
+    throw InputError(fmt::format("pour onset: count {}, window {} rad", count, window));
+  std::sort(departures.begin(), departures.end());
+  for (size_t i = 0; i + count - 1 < departures.size(); ++i)
+    if (departures[i + count - 1] - departures[i] <= window) return departures[i];
+  return -1;
 }
 
 }  // namespace cutpour::fluid

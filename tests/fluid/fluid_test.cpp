@@ -49,6 +49,42 @@ TEST(IdealOnset, MatchesHandComputedValues) {
   EXPECT_THROW(ideal_onset_angle(-0.07, 0.083, 0.5), InputError);
 }
 
+TEST(IdealOnset, ParticleSizeDelaysTheCentresReachingTheRim) {
+  // Without a size it is the ideal angle, in both regimes.
+  EXPECT_NEAR(particle_onset_angle(0.070, 0.083, 0.6, 0, 0), ideal_onset_angle(0.070, 0.083, 0.6),
+              1e-9);
+  EXPECT_NEAR(particle_onset_angle(0.070, 0.083, 0.25, 0, 0), ideal_onset_angle(0.070, 0.083, 0.25),
+              1e-9);
+  // The cup at 60 %: tan a (L/2 - r) - d / (2 cos a) = (1 - f) H. 1000 particles (d = 6.28 mm,
+  // r = d/2): 50.09 degrees; 300 (d = 9.38 mm): 53.59, already 10.1 past the ideal 43.49.
+  const Container cup;
+  const double d1000 = fill_spacing(cup, 1000), d300 = fill_spacing(cup, 300);
+  EXPECT_NEAR(d1000, 0.006279, 1e-6);
+  EXPECT_NEAR(particle_onset_angle(0.070, 0.083, 0.6, d1000, d1000 / 2) / kDeg, 50.09, 0.01);
+  EXPECT_NEAR(particle_onset_angle(0.070, 0.083, 0.6, d300, d300 / 2) / kDeg, 53.59, 0.01);
+  // A particle too large for the cavity never reaches the rim.
+  EXPECT_DOUBLE_EQ(particle_onset_angle(0.070, 0.083, 0.25, 0.08, 0.04), -1);
+  EXPECT_THROW(particle_onset_angle(0.070, 0.083, 0.6, -0.01, 0), InputError);
+}
+
+TEST(IdealOnset, PourOnsetSkipsAnIsolatedStray) {
+  const std::vector<double> departures{0.95, 0.1, 0.91, 0.9, 1.3};
+  EXPECT_DOUBLE_EQ(pour_onset(departures, 1, 0.1), 0.1);
+  EXPECT_DOUBLE_EQ(pour_onset(departures, 3, 0.1), 0.9);  // 0.1 is alone, 0.9 has 0.91, 0.95
+  EXPECT_DOUBLE_EQ(pour_onset(departures, 4, 0.1), -1);
+  EXPECT_DOUBLE_EQ(pour_onset({}, 1, 0.1), -1);
+  EXPECT_THROW(pour_onset(departures, 0, 0.1), InputError);
+}
+
+TEST(Fluid, CohesionLeavesAFlatSurfaceAlone) {
+  // The top particle of the rest lattice at h = 1.8 d: itself, 4 + 4 neighbours in its layer and
+  // 1 + 4 + 4 in the layer below, of a full sum with both layers (poly6 weights (1 - r^2/h^2)^3).
+  const auto w = [](double r2) { return std::pow(1 - r2 / (1.8 * 1.8), 3); };
+  const double layer = 1 + 4 * w(1) + 4 * w(2), next = w(1) + 4 * w(2) + 4 * w(3);
+  EXPECT_NEAR(Fluid(0.01).surface_density(), (layer + next) / (layer + 2 * next), 1e-12);
+  EXPECT_NEAR(Fluid(0.01).surface_density(), 0.848, 1e-3);
+}
+
 TEST(Fluid, RejectsBadInput) {
   EXPECT_THROW(Fluid(-0.01), InputError);
   FluidParams p;
@@ -146,25 +182,42 @@ TEST(Fluid, CarriedAndShakenCupLosesNothingThroughItsWalls) {
 }
 
 TEST(Fluid, SlowTiltStartsPouringNearTheIdealOnset) {
-  // 10 degrees/s about the lip; onset = the tilt when 1 % of the liquid has left the cavity.
-  // Measured 54 degrees for 1000 particles against the ideal 43.5 (docs/fluid.md: a particle
-  // centre must rise d/2 (1 + sin a) above the continuum surface's onset to cross the rim),
-  // so the bound is 12 degrees, not the 10 that was the target.
+  // 10 degrees/s about the lip, 1000 particles. The onset (docs/fluid.md): the tilt at which the
+  // first particle whose centre crossed the rim plane (the cavity without tolerance) left, among
+  // those still out at the end, and followed by 1 % of the particles within 5 degrees.
+  // Measured 52.0 (51.5 +- 0.3 over 8 fills) against the ideal 43.5; the particle size alone
+  // (centres a radius inside the wall, half a spacing below the surface) accounts for 6.6 of
+  // the 8.5 (particle_onset_angle: 50.1).
   const Container cup;
   Fluid f = fill(cup, cup_pose(cup), 1000, 0.6);
   const double ideal = ideal_onset_angle(cup.inner_size().x(), cup.inner_size().z(), 0.6);
-  const double rate = 10 * kDeg, dt = 1.0 / 60;
+  const double floor = particle_onset_angle(cup.inner_size().x(), cup.inner_size().z(), 0.6,
+                                            f.spacing(), f.particle_radius());
+  const double rate = 10 * kDeg, dt = 1.0 / 60, window = 5 * kDeg;
+  std::vector<double> left_at(f.size(), -1);
   double tilt = 0, onset = -1;
-  while (tilt < 90 * kDeg && onset < 0) {
+  while (tilt < 90 * kDeg && (onset < 0 || tilt < onset + window)) {
     const double next = tilt + rate * dt;
     f.step(dt,
            {Collider::container(cup, tilted_about_lip(cup, tilt), tilted_about_lip(cup, next))});
     tilt = next;
-    if (count(f, {{cup, tilted_about_lip(cup, tilt)}}).in[0] <= 990) onset = tilt;
+    const Pose inverse = tilted_about_lip(cup, tilt).inverse();
+    std::vector<double> departures;
+    for (size_t i = 0; i < f.size(); ++i) {
+      if (in_cavity(cup, Pose::Identity(), inverse * f.positions()[i], 0))
+        left_at[i] = -1;
+      else if (left_at[i] < 0)
+        left_at[i] = tilt;
+      if (left_at[i] >= 0) departures.push_back(left_at[i]);
+    }
+    onset = pour_onset(departures, 10, window);  // 1 % of the particles within 5 degrees
   }
   ASSERT_GT(onset, 0) << "never poured";
-  EXPECT_GT(onset, ideal - 2 * kDeg);  // not before the liquid can reach the lip
-  EXPECT_LT(std::abs(onset - ideal), 12 * kDeg) << onset / kDeg << " vs " << ideal / kDeg;
+  EXPECT_GT(onset, ideal);  // not before the liquid can reach the lip
+  EXPECT_LT(onset - ideal, 10 * kDeg) << onset / kDeg << " vs " << ideal / kDeg;
+  // Beyond the particle size, little lag: the tilt rate and the solver.
+  EXPECT_GT(onset, floor - 1 * kDeg) << onset / kDeg << " vs " << floor / kDeg;
+  EXPECT_LT(onset, floor + 3 * kDeg) << onset / kDeg << " vs " << floor / kDeg;
 }
 
 bench::PourScenario pour(int particles) {
@@ -181,6 +234,13 @@ TEST(Pour, EmptiesIntoTheTargetWithoutSpilling) {
   EXPECT_LE(o.elsewhere_ml, 0.02 * o.initial_ml);
   // Conserved to the particle.
   EXPECT_NEAR(o.in_source_ml + o.in_target_ml + o.elsewhere_ml, o.initial_ml, 1e-9);
+  // The onset: after the ideal, and at most 3 degrees after the particle size's floor, which for
+  // 300 particles is already 10.1 degrees past the ideal (docs/fluid.md). Measured 53.6 to 55.2
+  // over 8 fills against the floor 53.6.
+  EXPECT_GT(o.onset_angle, o.ideal_onset_angle);
+  EXPECT_LT(o.onset_angle, o.particle_onset_angle + 3 * kDeg)
+      << o.onset_angle / kDeg << " vs " << o.particle_onset_angle / kDeg;
+  EXPECT_GE(o.onset_1pct_angle, o.onset_angle);
 }
 
 TEST(Pour, FlowControlledHalfPourHitsTheGoal) {
@@ -238,6 +298,23 @@ TEST(FlowController, ApproachesRegulatesAndTiltsBack) {
   EXPECT_NEAR(c.tilt_rate({0.005, 10, 100, 100}, dt), -0.5, 1e-12);  // stops at 0
   EXPECT_DOUBLE_EQ(c.tilt_rate({0, 0, 100, 100}, dt), 0);
   EXPECT_TRUE(c.done());
+}
+
+TEST(FlowController, SlowsItsApproachFromSlowFrom) {
+  FlowControllerParams p;
+  p.slow_from = 0.6;
+  FlowController c(PourGoal::amount(100), p);
+  const double dt = 0.01;
+  EXPECT_DOUBLE_EQ(c.tilt_rate({0.3, 0, 0, 200}, dt), p.fast_rate);
+  EXPECT_NEAR(c.tilt_rate({0.599, 0, 0, 200}, dt), 0.1, 1e-9);  // lands on slow_from
+  EXPECT_DOUBLE_EQ(c.tilt_rate({0.6, 0, 0, 200}, dt), p.slow_rate);
+  EXPECT_DOUBLE_EQ(c.tilt_rate({0.9, 0, 1, 199}, dt), p.slow_rate);
+  EXPECT_EQ(c.phase(), FlowController::Phase::Approach);
+  // The flow has started: regulate as before.
+  EXPECT_GT(c.tilt_rate({0.95, 0.5 * p.target_flow, 5, 195}, dt), 0);
+  EXPECT_EQ(c.phase(), FlowController::Phase::Regulate);
+  p.slow_from = -1;
+  EXPECT_THROW(FlowController(PourGoal::amount(100), p), InputError);
 }
 
 TEST(FlowController, ClampsAtMaxTiltAndStopsWhenDry) {

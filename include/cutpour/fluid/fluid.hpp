@@ -56,7 +56,9 @@ struct FluidParams {
   int max_substeps = 8;            ///< per step()
   double cfl = 1.0;                ///< a substep moves the fastest particle at most cfl spacings
   double relaxation = 0.05;        ///< lambda's epsilon, relative to a rest particle's gradient sum
-  double cohesion = 0.03;     ///< share of a density deficit corrected (0 unilateral, 1 bilateral)
+  /// share of a density deficit corrected (0 unilateral, 1 bilateral), counting only the deficit
+  /// below surface_density(): a flat free surface is not pulled in, stream edges and drops are
+  double cohesion = 0.03;
   double wall_density = 1.0;  ///< weight of the colliders' density (solids as liquid at rest)
   double omega = 1.0;         ///< scale of each Jacobi position correction (under-relaxation)
   double scorr_k = 0.05;      ///< tensile correction strength (in units of C)
@@ -98,6 +100,9 @@ class Fluid {
   /// Density / rest density of every particle at the current positions, from the other
   /// particles only (without the colliders' wall density).
   std::vector<double> relative_densities() const;
+  /// Relative density of a particle in the top layer of the rest lattice (0.848 at the default
+  /// kernel ratio): the deficit of a flat free surface, which cohesion leaves alone.
+  double surface_density() const { return surface_density_; }
   /// Substeps taken by the last step().
   int last_substeps() const { return last_substeps_; }
   /// Simulated seconds so far.
@@ -126,6 +131,7 @@ class Fluid {
   double poly6_, spiky_;      // kernel constants
   double rest_density_;       // kernel sum of a particle inside a cubic lattice of the spacing
   double rest_gradient_sum_;  // its sum of squared constraint gradients
+  double surface_density_;    // relative density of a particle in the top layer of that lattice
   double epsilon_, scorr_scale_, scorr_w_;
   std::vector<Vec3> x_, v_, p_, dp_, grad_, wall_grad_;
   std::vector<double> lambda_, rho_, sum2_, wall_rho_;
@@ -186,6 +192,21 @@ FluidCount count(const Fluid& fluid, const std::vector<PlacedContainer>& contain
 /// covers the bottom (f >= 1/2), H / (2 f L) otherwise. @throws InputError for bad values.
 double ideal_onset_angle(double length, double height, double fraction);
 
+/// The tilt (radians) at which a particle liquid first crosses the rim of the same cavity when
+/// its surface is the ideal liquid's: the centre of the top particle at the lower wall sits a
+/// collision `radius` inside that wall and half a `spacing` below the surface, so the surface
+/// must rise `radius tan(a) + spacing / (2 cos a)` above the rim (in the cavity's frame) before
+/// that centre reaches the rim plane. The ideal angle for radius = spacing = 0; -1 if the centre
+/// never reaches the rim before 90 degrees. @throws InputError for bad values.
+double particle_onset_angle(double length, double height, double fraction, double spacing,
+                            double radius);
+
+/// The pour's onset from the tilts (radians) at which particles left the source for good: the
+/// first of them followed by at least `count - 1` more within `window` radians of tilt, so that
+/// an isolated stray (a splash, a particle squeezed up a corner) is not the start of the pour;
+/// -1 if there is none. @throws InputError for count < 1 or a negative window.
+double pour_onset(std::vector<double> departures, int count, double window);
+
 /// What a pour should achieve.
 struct PourGoal {
   enum class Kind { Amount, UntilEmpty, UntilFull };
@@ -198,7 +219,12 @@ struct PourGoal {
 };
 
 struct FlowControllerParams {
-  double fast_rate = 0.35;              ///< rad/s before the flow starts
+  double fast_rate = 0.35;  ///< rad/s before the flow starts, below slow_from
+  /// rad from which the approach slows to slow_rate (e.g. a few degrees before the ideal onset,
+  /// where the liquid can first reach the lip); the default never slows.
+  double slow_from = 2.356194490192345;
+  /// rad/s (5 degrees/s) from slow_from until the flow starts
+  double slow_rate = 0.0872664625997165;
   double target_flow = 60;              ///< ml/s
   double gain = 0.01;                   ///< (rad/s) per (ml/s) of flow error
   double max_rate = 0.6;                ///< rad/s while regulating (both directions)
