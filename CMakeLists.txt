@@ -33,62 +33,75 @@ if(CUTPOUR_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# Motion planning on OMPL (docs/planning.md): a library of its own that depends on neither the
-# world nor Bullet, with OMPL kept out of its public headers.
-file(GLOB CUTPOUR_PLANNING_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/planning/*.cpp)
-add_library(cutpour_planning STATIC ${CUTPOUR_PLANNING_SOURCES})
-target_include_directories(cutpour_planning PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-target_include_directories(cutpour_planning SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
-target_compile_options(cutpour_planning PRIVATE ${CUTPOUR_WARNINGS})
-target_link_libraries(cutpour_planning PUBLIC Eigen3::Eigen fmt::fmt PRIVATE ${CUTPOUR_OMPL_LIBRARY})
-set_target_properties(cutpour_planning PROPERTIES POSITION_INDEPENDENT_CODE ON)
-
-# Rendering (docs/render.md): its own library so that it builds and tests apart from the rest.
-# Offscreen OpenGL through OSMesa (llvmpipe), PNG through libpng, .glb through Debian's
-# tinygltf library; it needs nothing of cutpour but the geometry and error headers.
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(OSMESA REQUIRED osmesa)
 find_package(PNG REQUIRED)
 find_package(TinyGLTF REQUIRED)
-file(GLOB CUTPOUR_RENDER_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/render/*.cpp)
-add_library(cutpour_render STATIC ${CUTPOUR_RENDER_SOURCES})
-target_include_directories(cutpour_render PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-target_include_directories(cutpour_render SYSTEM PRIVATE /usr/include/stb)
-target_compile_options(cutpour_render PRIVATE ${CUTPOUR_WARNINGS})
-target_link_libraries(cutpour_render PUBLIC Eigen3::Eigen fmt::fmt
-  PRIVATE PkgConfig::OSMESA PNG::PNG TinyGLTF::TinyGLTF)
-set_target_properties(cutpour_render PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# One static library per module, cutpour_<module>, linking the modules below it as
+# cmake/CutpourLayers.cmake lists them (the `layering` test checks the includes against the same
+# table). A module's sources are src/<module>/*.cpp (core: src/*.cpp), its public headers
+# include/cutpour/<module>/.
+include(cmake/CutpourLayers.cmake)
+foreach(module IN LISTS CUTPOUR_MODULES)
+  cutpour_layer_closure(${module} unused)  # fails on a cycle or an unknown module
+  if(module STREQUAL "core")
+    file(GLOB sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
+  else()
+    file(GLOB sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${module}/*.cpp)
+  endif()
+  add_library(cutpour_${module} STATIC ${sources})
+  target_include_directories(cutpour_${module} PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+  if(module IN_LIST CUTPOUR_PRIVATE_MODULES)  # headers in src/<module>/include/, not installed
+    target_include_directories(cutpour_${module} PUBLIC
+      $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src/${module}/include>)
+  endif()
+  list(TRANSFORM CUTPOUR_DEPS_${module} PREPEND cutpour_ OUTPUT_VARIABLE deps)
+  list(TRANSFORM CUTPOUR_PRIVATE_DEPS_${module} PREPEND cutpour_ OUTPUT_VARIABLE private_deps)
+  target_link_libraries(cutpour_${module} PUBLIC ${deps} PRIVATE ${private_deps})
+  target_compile_options(cutpour_${module} PRIVATE ${CUTPOUR_WARNINGS})
+  set_target_properties(cutpour_${module} PROPERTIES EXPORT_NAME ${module}
+    POSITION_INDEPENDENT_CODE ON)
+endforeach()
+
+# Third-party libraries, each where it is used. Eigen, fmt and nlohmann_json appear in public
+# headers and come with core; all others stay private to their module.
+target_link_libraries(cutpour_core PUBLIC Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json)
+# The data directory is found at run time (src/paths.cpp, docs/concepts.md).
+target_compile_definitions(cutpour_core PRIVATE
+  CUTPOUR_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+  CUTPOUR_BUILD_DIR="${PROJECT_BINARY_DIR}"
+  CUTPOUR_INSTALL_DATA_DIR="${CMAKE_INSTALL_PREFIX}/share/cutpour/data"
+  CUTPOUR_DATA_FROM_BIN="../share/cutpour/data")
+target_link_libraries(cutpour_yaml PUBLIC yaml-cpp)  # private module: yaml-cpp stays inside
+# Debian's OMPL config defines variables, no targets.
+target_include_directories(cutpour_planning SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+target_link_libraries(cutpour_planning PRIVATE ${CUTPOUR_OMPL_LIBRARY})
+# Rendering (docs/render.md): offscreen OpenGL through OSMesa (llvmpipe), PNG through libpng,
+# .glb through Debian's tinygltf library.
+target_include_directories(cutpour_render SYSTEM PRIVATE /usr/include/stb ${OSMESA_INCLUDE_DIRS})
+target_link_libraries(cutpour_render PRIVATE ${OSMESA_LINK_LIBRARIES} PNG::PNG TinyGLTF::TinyGLTF)
+target_include_directories(cutpour_robot SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
+target_link_libraries(cutpour_robot PRIVATE ${urdfdom_LIBRARIES})
+target_include_directories(cutpour_world SYSTEM PRIVATE /usr/include/bullet)
+target_compile_definitions(cutpour_world PRIVATE BT_USE_DOUBLE_PRECISION)
+target_link_libraries(cutpour_world PRIVATE
+  LinearMath-float64 BulletCollision-float64 BulletDynamics-float64)
+
+# The library, cutpour::cutpour: every public module (the private ones come with their users).
+add_library(cutpour_lib INTERFACE)
+list(TRANSFORM CUTPOUR_MODULES PREPEND cutpour_ OUTPUT_VARIABLE CUTPOUR_MODULE_TARGETS)
+set(public_modules ${CUTPOUR_MODULES})
+list(REMOVE_ITEM public_modules ${CUTPOUR_PRIVATE_MODULES})
+list(TRANSFORM public_modules PREPEND cutpour_)
+target_link_libraries(cutpour_lib INTERFACE ${public_modules})
+set_target_properties(cutpour_lib PROPERTIES EXPORT_NAME cutpour)
+add_library(cutpour::cutpour ALIAS cutpour_lib)
 
 add_executable(cutpour_render_bench ${PROJECT_SOURCE_DIR}/bench/render/render_bench.cpp)
 target_compile_options(cutpour_render_bench PRIVATE ${CUTPOUR_WARNINGS})
 target_link_libraries(cutpour_render_bench PRIVATE cutpour_render)
-
-# The position-based fluid (docs/fluid.md): its own library that needs only Eigen and fmt.
-file(GLOB CUTPOUR_FLUID_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/fluid/*.cpp)
-add_library(cutpour_fluid STATIC ${CUTPOUR_FLUID_SOURCES})
-target_include_directories(cutpour_fluid PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-target_compile_options(cutpour_fluid PRIVATE ${CUTPOUR_WARNINGS})
-target_link_libraries(cutpour_fluid PUBLIC Eigen3::Eigen fmt::fmt)
-set_target_properties(cutpour_fluid PROPERTIES POSITION_INDEPENDENT_CODE ON)
-
-# The library: every module's sources (src/<module>/*.cpp) but those with targets of their own.
-file(GLOB_RECURSE CUTPOUR_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
-list(FILTER CUTPOUR_SOURCES EXCLUDE REGEX "/src/(planning|render|fluid)/")
-add_library(cutpour_lib STATIC ${CUTPOUR_SOURCES})
-add_library(cutpour::cutpour ALIAS cutpour_lib)
-target_include_directories(cutpour_lib PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-target_include_directories(cutpour_lib SYSTEM PUBLIC ${urdfdom_INCLUDE_DIRS} /usr/include/bullet)
-target_compile_definitions(cutpour_lib PUBLIC BT_USE_DOUBLE_PRECISION
-  CUTPOUR_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
-target_compile_options(cutpour_lib PRIVATE ${CUTPOUR_WARNINGS})
-target_link_libraries(cutpour_lib PUBLIC cutpour_render cutpour_planning cutpour_fluid
-  Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json yaml-cpp ${urdfdom_LIBRARIES}
-  LinearMath-float64 BulletCollision-float64 BulletDynamics-float64)
-set_target_properties(cutpour_lib PROPERTIES OUTPUT_NAME cutpour POSITION_INDEPENDENT_CODE ON)
 
 # Benchmarks that compare against other libraries (KDL) live apart from the core.
 file(GLOB CUTPOUR_BENCH_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/*.cpp)
@@ -103,6 +116,12 @@ file(GLOB CUTPOUR_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/cutpo
 add_executable(cutpour ${CUTPOUR_APP_SOURCES})
 target_compile_options(cutpour PRIVATE ${CUTPOUR_WARNINGS})
 target_link_libraries(cutpour PRIVATE cutpour_lib cutpour_bench CLI11::CLI11)
+
+# Micro benchmarks on Google Benchmark (IK, FK, resolve); bench/stats.hpp times the others.
+find_package(benchmark REQUIRED)
+add_executable(cutpour_micro_bench ${PROJECT_SOURCE_DIR}/bench/micro/micro_bench.cpp)
+target_compile_options(cutpour_micro_bench PRIVATE ${CUTPOUR_WARNINGS})
+target_link_libraries(cutpour_micro_bench PRIVATE cutpour_lib benchmark::benchmark)
 
 # The planning benchmark: JSON timings of the problems in tests/planning/problems.hpp.
 add_executable(cutpour_planning_bench ${PROJECT_SOURCE_DIR}/bench/planning/planning_bench.cpp)
@@ -120,11 +139,20 @@ add_executable(cutpour_pour_bench ${PROJECT_SOURCE_DIR}/bench/pour_bench_main.cp
 target_compile_options(cutpour_pour_bench PRIVATE ${CUTPOUR_WARNINGS})
 target_link_libraries(cutpour_pour_bench PRIVATE cutpour_pour_bench_lib)
 
-install(TARGETS cutpour cutpour_lib cutpour_planning cutpour_render cutpour_fluid
-  EXPORT cutpourTargets)
+# The package (docs/concepts.md): find_package(cutpour CONFIG) gives cutpour::cutpour, the
+# library (every module, cutpour::<module> each); the program is installed, not exported.
+install(TARGETS ${CUTPOUR_MODULE_TARGETS} cutpour_lib EXPORT cutpourTargets)
+install(TARGETS cutpour)
 install(DIRECTORY include/ DESTINATION include)
 install(DIRECTORY data/ DESTINATION share/cutpour/data)
 install(EXPORT cutpourTargets NAMESPACE cutpour:: DESTINATION lib/cmake/cutpour)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/cutpourConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/cutpourConfig.cmake INSTALL_DESTINATION lib/cmake/cutpour)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/cutpourConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/cutpourConfig.cmake
+  ${PROJECT_BINARY_DIR}/cutpourConfigVersion.cmake DESTINATION lib/cmake/cutpour)
 
 if(CUTPOUR_BUILD_TESTS)
   enable_testing()
@@ -164,12 +192,28 @@ if(CUTPOUR_BUILD_TESTS)
   target_link_libraries(cutpour_fluid_tests PRIVATE cutpour_fluid cutpour_pour_bench_lib
     GTest::gtest GTest::gtest_main)
   gtest_discover_tests(cutpour_fluid_tests DISCOVERY_TIMEOUT 60)
+
+  # The layers (cmake/check_layers.cmake): the tree's includes follow the table, and the check
+  # fails on tests/layering/forbidden/, which breaks each rule once.
+  add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}
+    -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
+  add_test(NAME layering.rejects_forbidden_includes COMMAND ${CMAKE_COMMAND}
+    -DROOT=${PROJECT_SOURCE_DIR}/tests/layering/forbidden -DEXPECT_ERRORS=6
+    -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
+  # The micro benchmarks run (briefly), so that they keep building and working.
+  add_test(NAME micro_bench COMMAND cutpour_micro_bench --benchmark_min_time=0.01)
+  # The package: install, build a downstream program against it, run it (tests/package/).
+  add_test(NAME package COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR}
+    -DSOURCE=${PROJECT_SOURCE_DIR} -DWORK=${PROJECT_BINARY_DIR}/package-test
+    -P ${PROJECT_SOURCE_DIR}/tests/package/run.cmake)
 endif()
 
 # libFuzzer targets (fuzz/*_fuzz.cpp); configure with CXX=clang++-14.
 option(CUTPOUR_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
 if(CUTPOUR_BUILD_FUZZERS)
-  target_compile_options(cutpour_lib PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
+  foreach(target IN LISTS CUTPOUR_MODULE_TARGETS)
+    target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
+  endforeach()
   file(GLOB CUTPOUR_FUZZ_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/fuzz/*_fuzz.cpp)
   foreach(source ${CUTPOUR_FUZZ_SOURCES})
     get_filename_component(name ${source} NAME_WE)

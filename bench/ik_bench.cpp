@@ -1,10 +1,7 @@
 #include "ik_bench.hpp"
 
-#include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
-#include <numeric>
 #include <random>
 #include <vector>
 
@@ -16,15 +13,10 @@
 #include "cutpour/errors.hpp"
 #include "cutpour/progress.hpp"
 #include "cutpour/robot/arm_ik.hpp"
+#include "stats.hpp"
 
 namespace cutpour::bench {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double micros(Clock::duration d) {
-  return std::chrono::duration<double, std::micro>(d).count();
-}
 
 /// The KDL chain of our model, built the way kdl_parser builds it from URDF.
 KDL::Chain kdl_chain(const RobotModel& model, const std::vector<int>& joints) {
@@ -50,16 +42,11 @@ Pose to_pose(const KDL::Frame& f) {
 }
 
 nlohmann::json summary(const std::vector<double>& times_us, int successes) {
-  std::vector<double> sorted = times_us;
-  std::sort(sorted.begin(), sorted.end());
-  const double mean = std::accumulate(sorted.begin(), sorted.end(), 0.0) / sorted.size();
-  const double median = sorted.size() % 2
-                            ? sorted[sorted.size() / 2]
-                            : (sorted[sorted.size() / 2 - 1] + sorted[sorted.size() / 2]) / 2;
-  return {{"success_rate", double(successes) / sorted.size()},
-          {"mean_us", mean},
-          {"median_us", median},
-          {"max_us", sorted.back()}};
+  const Summary s = summarize(times_us);
+  return {{"success_rate", double(successes) / times_us.size()},
+          {"mean_us", s.mean},
+          {"median_us", s.median},
+          {"max_us", s.max}};
 }
 
 }  // namespace
@@ -95,9 +82,9 @@ nlohmann::json run_ik_bench(const RobotModel& model, const IkBenchOptions& optio
   int ours_ok = 0;
   for (size_t s = 0; s < targets.size(); ++s) {
     if (s % 256 == 0) progress.update(static_cast<long>(s), "ours");
-    const auto start = Clock::now();
+    const Stopwatch clock;
     const std::optional<ArmJoints> q = ik.solve(targets[s], nominal, ik_options);
-    ours_us[s] = micros(Clock::now() - start);
+    ours_us[s] = clock.us();
     // solve() verifies by FK; checked again here so that the benchmark trusts nothing.
     if (q && ik.within_limits(*q) &&
         translation_distance(ik.forward(*q), targets[s]) <= options.tolerance &&
@@ -136,12 +123,12 @@ nlohmann::json run_ik_bench(const RobotModel& model, const IkBenchOptions& optio
                           KDL::Vector(tp.x(), tp.y(), tp.z()));
     result_q = seed;
     int rc;
-    const auto start = Clock::now();
+    const Stopwatch clock;
     do {
       q = result_q;
       rc = solver.CartToJnt(q, goal, result_q);
-    } while (rc < 0 && Clock::now() - start < std::chrono::duration<double>(options.timeout_s));
-    kdl_us[s] = micros(Clock::now() - start);
+    } while (rc < 0 && clock.seconds() < options.timeout_s);
+    kdl_us[s] = clock.us();
     if (rc >= 0) ++kdl_ok;
   }
   result["kdl"] = summary(kdl_us, kdl_ok);

@@ -1,17 +1,16 @@
 #include "render_bench.hpp"
 
-#include <algorithm>
-#include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <ctime>
 #include <filesystem>
-#include <numeric>
 
 #include <fmt/format.h>
 
 #include "cutpour/errors.hpp"
 #include "cutpour/report/demo.hpp"
 #include "cutpour/report/world_drawing.hpp"
+#include "stats.hpp"
 
 namespace cutpour::bench {
 namespace {
@@ -22,17 +21,13 @@ double cpu_seconds() {
   return static_cast<double>(ts.tv_sec) + ts.tv_nsec * 1e-9;
 }
 
-double wall_seconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
-nlohmann::json stats(std::vector<double> ms) {
-  std::sort(ms.begin(), ms.end());
+nlohmann::json stats(const std::vector<double>& ms) {
+  const Summary s = summarize(ms);
   const auto round = [](double v) { return std::round(v * 100) / 100; };
-  return {{"median", round(ms[ms.size() / 2])},
-          {"mean", round(std::accumulate(ms.begin(), ms.end(), 0.0) / ms.size())},
-          {"p95", round(ms[std::min(ms.size() - 1, ms.size() * 95 / 100)])},
-          {"max", round(ms.back())}};
+  return {{"median", round(s.median)},
+          {"mean", round(s.mean)},
+          {"p95", round(s.p95)},
+          {"max", round(s.max)}};
 }
 
 }  // namespace
@@ -59,14 +54,16 @@ nlohmann::json run_render_bench(const RenderBenchOptions& o) {
   std::vector<double> wall, cpu, encode;
   for (int i = 0; i <= o.frames; ++i) {  // frame 0 warms up (meshes, shaders)
     const ReplayFrame& f = e.frames[e.frames.size() * i / (o.frames + 1)];
-    const double w0 = wall_seconds(), c0 = cpu_seconds();
+    Stopwatch clock;
+    const double c0 = cpu_seconds();
     const Image image = render_frame(renderer, models, f, {"default", o.width, o.height}, view);
-    const double w1 = wall_seconds(), c1 = cpu_seconds();
+    const double frame_ms = clock.ms(), c1 = cpu_seconds();
+    clock.restart();
     write_png(png, image);
     if (i == 0) continue;
-    wall.push_back((w1 - w0) * 1e3);
+    wall.push_back(frame_ms);
     cpu.push_back((c1 - c0) * 1e3);
-    encode.push_back((wall_seconds() - w1) * 1e3);
+    encode.push_back(clock.ms());
   }
   std::filesystem::remove(png);
   return {{"setup", o.setup},

@@ -1,9 +1,6 @@
 #include "resolve_bench.hpp"
 
-#include <algorithm>
-#include <chrono>
 #include <cmath>
-#include <numeric>
 #include <vector>
 
 #include <fmt/format.h>
@@ -12,6 +9,7 @@
 #include "cutpour/errors.hpp"
 #include "cutpour/reasoning/reasoning.hpp"
 #include "cutpour/world/world_files.hpp"
+#include "stats.hpp"
 
 namespace cutpour::bench {
 
@@ -31,18 +29,16 @@ nlohmann::json run_resolve_bench(const ResolveBenchOptions& options) {
   us.reserve(options.samples);
   size_t alternatives = 0;
   for (int i = 0; i < options.samples; ++i) {
-    const auto start = std::chrono::steady_clock::now();
+    const Stopwatch clock;
     alternatives = resolve(action, view).size();
-    us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start)
-                     .count());
+    us.push_back(clock.us());
   }
-  std::sort(us.begin(), us.end());
+  const Summary s = summarize(us);
   const auto round = [](double v) { return std::round(v * 10) / 10; };
-  const size_t n = us.size();
-  return {{"samples", n},
-          {"median_us", round(n % 2 ? us[n / 2] : (us[n / 2 - 1] + us[n / 2]) / 2)},
-          {"mean_us", round(std::accumulate(us.begin(), us.end(), 0.0) / n)},
-          {"p95_us", round(us[std::min(n - 1, n * 95 / 100)])},
+  return {{"samples", us.size()},
+          {"median_us", round(s.median)},
+          {"mean_us", round(s.mean)},
+          {"p95_us", round(s.p95)},
           {"alternatives", alternatives}};
 }
 

@@ -7,7 +7,8 @@
 
 #include "cutpour/errors.hpp"
 #include "cutpour/paths.hpp"
-#include "cutpour/yaml_input.hpp"
+#include "cutpour/yaml/yaml_input.hpp"
+#include "manipulation_yaml.hpp"
 
 namespace cutpour {
 namespace {

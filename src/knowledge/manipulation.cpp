@@ -5,7 +5,8 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
-#include "cutpour/yaml_input.hpp"
+#include "cutpour/yaml/yaml_input.hpp"
+#include "manipulation_yaml.hpp"
 
 namespace cutpour {
 namespace {

@@ -12,7 +12,7 @@
 #include "cutpour/designators/schema.hpp"
 #include "cutpour/errors.hpp"
 #include "cutpour/world/world_files.hpp"
-#include "cutpour/yaml_input.hpp"
+#include "cutpour/yaml/yaml_input.hpp"
 
 namespace cutpour {
 namespace {

@@ -5,7 +5,7 @@
 #include <fmt/format.h>
 
 #include "cutpour/paths.hpp"
-#include "cutpour/yaml_input.hpp"
+#include "cutpour/yaml/yaml_input.hpp"
 
 namespace cutpour {
 namespace {

@@ -4,7 +4,7 @@
 
 #include <fmt/format.h>
 
-#include "cutpour/yaml_input.hpp"
+#include "cutpour/yaml/yaml_input.hpp"
 
 namespace cutpour {
 namespace {

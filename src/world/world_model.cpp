@@ -6,7 +6,7 @@
 
 #include "cutpour/errors.hpp"
 #include "cutpour/paths.hpp"
-#include "cutpour/yaml_input.hpp"
+#include "cutpour/yaml/yaml_input.hpp"
 
 namespace cutpour {
 namespace {

@@ -8,14 +8,12 @@
 #include <string>
 #include <vector>
 
-#include <yaml-cpp/yaml.h>
-
 #include "cutpour/geometry/pose.hpp"
 #include "cutpour/knowledge/manipulation.hpp"
 
 namespace cutpour {
 
-class YamlInput;
+class YamlInput;  // the private YAML reader (src/yaml/)
 
 /// How an object's collision body is built from its size (object frame at the box centre,
 /// x = long side, z = up).

@@ -15,13 +15,7 @@
 
 #include "cutpour/geometry/pose.hpp"
 
-namespace YAML {
-class Node;
-}
-
 namespace cutpour {
-
-class YamlInput;
 
 struct GraspSpec {
   std::string name;
@@ -87,10 +81,5 @@ struct Manipulation {
 
   const GraspSpec* grasp(const std::string& name) const;
 };
-
-/// Reads a `manipulation:` mapping; fields it omits keep the values of `inherited`.
-/// @throws InputError "file:line: ..." naming the offending key or value.
-Manipulation read_manipulation(const YamlInput& in, const YAML::Node& node,
-                               const Manipulation& inherited);
 
 }  // namespace cutpour

@@ -10,10 +10,10 @@
 #include <nlohmann/json.hpp>
 
 #include "cutpour/designators/designator.hpp"
+#include "cutpour/log/episode_log.hpp"
 #include "cutpour/plans/simulated_robot.hpp"
 #include "cutpour/plans/verdict.hpp"
 #include "cutpour/reasoning/reasoning.hpp"
-#include "cutpour/report/episode_log.hpp"
 
 namespace cutpour {
 

@@ -12,8 +12,8 @@
 /// motion. Per object it remembers the first motion that disturbed it.
 #include <map>
 
+#include "cutpour/log/episode_log.hpp"
 #include "cutpour/plans/robot_interface.hpp"
-#include "cutpour/report/episode_log.hpp"
 #include "cutpour/robot/arm_motion.hpp"
 #include "cutpour/robot/body_ik.hpp"
 

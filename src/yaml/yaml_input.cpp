@@ -1,4 +1,4 @@
-#include "cutpour/yaml_input.hpp"
+#include "cutpour/yaml/yaml_input.hpp"
 
 #include <cmath>
 #include <fstream>

@@ -1,4 +1,4 @@
-#include "cutpour/report/episode_log.hpp"
+#include "cutpour/log/episode_log.hpp"
 
 #include <cmath>
 

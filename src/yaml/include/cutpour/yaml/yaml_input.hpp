@@ -1,6 +1,8 @@
 #pragma once
 /// Strict reading of YAML input files (knowledge, kitchens, scenes). Every error is an
 /// InputError whose message starts with "source:line:" and names the offending key or value.
+/// Private to cutpour (the `yaml` module, docs/concepts.md): not installed, linked PRIVATE by
+/// the modules that parse YAML, so that yaml-cpp's types stay out of every public header.
 #include <initializer_list>
 #include <string>
 #include <string_view>

@@ -1,0 +1,76 @@
+# The layers of cutpour (docs/concepts.md), in one place: the modules, lowest first, and what
+# each one uses. CMakeLists.txt builds one library per module from this table (cutpour_<module>
+# linking cutpour_<dependency> for each entry), and cmake/check_layers.cmake checks every
+# `#include "cutpour/<module>/..."` of src/ and include/ against it (the `layering` test).
+#
+# A module's sources are src/<module>/*.cpp, its public headers include/cutpour/<module>/*.hpp;
+# `core` is the top-level src/*.cpp and include/cutpour/*.hpp. A module may include the
+# headers of the modules it depends on, directly or through them, and no others; each
+# dependency must come before it in CUTPOUR_MODULES, so there are no cycles. Private modules
+# (CUTPOUR_PRIVATE_MODULES) keep their headers in src/<module>/include/ (not installed) and may
+# be used by the sources of a module only (CUTPOUR_PRIVATE_DEPS_<module>), never by a public
+# header.
+
+set(CUTPOUR_MODULES
+  core          # errors, text files, progress, the data directory
+  geometry      # poses, frames, boxes
+  log           # the episode log (JSON lines)
+  yaml          # strict YAML reading (private: yaml-cpp stays out of public headers)
+  fluid         # the position-based liquid
+  planning      # collision-free paths on OMPL
+  render        # headless rendering, PNG, glTF
+  robot         # URDF model, FK, IK, arm motions
+  knowledge     # object types and manipulation knowledge
+  world         # the world model and state, the Bullet kitchen, scenes
+  designators   # the description language
+  trajectories  # work frames, cut and pour geometry
+  reasoning     # grounding into ranked, explained alternatives
+  plans         # robot interface, plans, recovery, verdicts
+  report        # the demo, replay, pictures, the report page
+)
+set(CUTPOUR_PRIVATE_MODULES yaml)
+
+set(CUTPOUR_DEPS_core)
+set(CUTPOUR_DEPS_geometry core)
+set(CUTPOUR_DEPS_log core)
+set(CUTPOUR_DEPS_yaml core geometry)
+set(CUTPOUR_DEPS_fluid core geometry)
+set(CUTPOUR_DEPS_planning core)
+set(CUTPOUR_DEPS_render core geometry)
+set(CUTPOUR_DEPS_robot core geometry)
+set(CUTPOUR_DEPS_knowledge core geometry)
+set(CUTPOUR_PRIVATE_DEPS_knowledge yaml)
+set(CUTPOUR_DEPS_world core geometry robot knowledge)
+set(CUTPOUR_PRIVATE_DEPS_world yaml)
+set(CUTPOUR_DEPS_designators core knowledge)
+set(CUTPOUR_DEPS_trajectories core geometry robot)
+set(CUTPOUR_DEPS_reasoning core designators knowledge trajectories world)
+set(CUTPOUR_DEPS_plans core designators geometry log planning reasoning robot world)
+set(CUTPOUR_DEPS_report core designators knowledge log plans render robot world)
+set(CUTPOUR_PRIVATE_DEPS_report yaml)
+
+# Third-party headers that public headers (include/) may include: the public dependencies of
+# the package. Everything else (yaml-cpp, Bullet, OMPL, urdfdom, OSMesa, libpng, tinygltf, KDL)
+# stays in sources or private headers.
+set(CUTPOUR_PUBLIC_THIRD_PARTY_PREFIXES "Eigen/" "fmt/" "nlohmann/")
+
+# The modules that `module` uses, directly or through others (public and private edges),
+# into `out`. Fails on a module not in the table or a dependency that does not come first.
+function(cutpour_layer_closure module out)
+  list(FIND CUTPOUR_MODULES "${module}" position)
+  if(position LESS 0)
+    message(FATAL_ERROR "layers: '${module}' is not a module of cmake/CutpourLayers.cmake")
+  endif()
+  set(closure)
+  foreach(dep IN LISTS CUTPOUR_DEPS_${module} CUTPOUR_PRIVATE_DEPS_${module})
+    list(FIND CUTPOUR_MODULES "${dep}" dep_position)
+    if(dep_position LESS 0 OR NOT dep_position LESS position)
+      message(FATAL_ERROR
+        "layers: ${module} depends on '${dep}', which is not a module below it")
+    endif()
+    cutpour_layer_closure(${dep} below)
+    list(APPEND closure ${dep} ${below})
+  endforeach()
+  list(REMOVE_DUPLICATES closure)
+  set(${out} ${closure} PARENT_SCOPE)
+endfunction()

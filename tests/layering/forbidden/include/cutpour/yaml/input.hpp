@@ -1,0 +1,2 @@
+#pragma once
+// Forbidden: a private module's header among the installed ones.

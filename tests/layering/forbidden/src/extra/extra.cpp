@@ -1,0 +1,1 @@
+// Forbidden: src/extra/ is not a module of the table.
