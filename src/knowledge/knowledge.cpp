@@ -1,11 +1,13 @@
 #include "cutpour/knowledge/knowledge.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 
 #include <fmt/format.h>
 
 #include "cutpour/errors.hpp"
+#include "cutpour/knowledge/shapes.hpp"
 #include "cutpour/paths.hpp"
 #include "cutpour/yaml_input.hpp"
 
@@ -43,6 +45,9 @@ ObjectType read_type(const YamlInput& in, const std::string& name, const YAML::N
   if (node["colour"]) t.colour = in.numbers(node["colour"], "colour", 4, 0.0, 1.0);
   if (node["manipulation"])
     t.manipulation = read_manipulation(in, node["manipulation"], t.manipulation);
+  if (t.size)
+    if (const std::string problem = shape_size_problem(t.shape, *t.size); !problem.empty())
+      in.fail(node["size"] ? node["size"] : node, fmt::format("type '{}': {}", name, problem));
   if (t.shape == ShapeKind::Container && t.size) {
     const Vec3& s = *t.size;
     if (2 * t.wall_thickness >= std::min(s.x(), s.y()) || t.wall_thickness >= s.z())
@@ -64,6 +69,14 @@ std::string_view shape_name(ShapeKind kind) {
       return "container";
   }
   return "box";
+}
+
+std::string shape_size_problem(ShapeKind shape, const Vec3& size) {
+  if (shape != ShapeKind::Cylinder || std::abs(size.x() - size.y()) <= 1e-3) return "";
+  return fmt::format(
+      "a cylinder stands along z, so its size x and y are its diameter and must be equal, got "
+      "[{}, {}, {}] (a box serves for lying or flat objects)",
+      size.x(), size.y(), size.z());
 }
 
 Knowledge Knowledge::from_yaml_string(const std::string& text, const std::string& source) {
@@ -91,8 +104,9 @@ Knowledge Knowledge::extended_with(const YamlInput& in) const {
   };
   Knowledge k = *this;
   std::map<std::string, Entry> pending;
+  std::vector<std::pair<std::string, YAML::Node>> bodies;  // the file's types, for the checks
   for (const auto& kv : types) {
-    const std::string name = kv.first.Scalar();
+    const std::string name = in.string(kv.first, "type name");
     if (k.has(name))
       in.fail(kv.first, fmt::format("type '{}' is already defined at {}", name,
                                     k.types_.at(name).defined_at));
@@ -100,6 +114,7 @@ Knowledge Knowledge::extended_with(const YamlInput& in) const {
     in.require_map(body, fmt::format("type '{}'", name),
                    {"is-a", "size", "shape", "wall-thickness", "mass", "colour", "manipulation"});
     pending.emplace(name, Entry{kv.first, body});
+    bodies.emplace_back(name, body);
   }
   // Parents may come later in the same file: resolve in dependency order.
   while (!pending.empty()) {
@@ -126,6 +141,20 @@ Knowledge Knowledge::extended_with(const YamlInput& in) const {
     if (!progress) {
       const auto& [name, e] = *pending.begin();
       in.fail(e.body["is-a"], fmt::format("type '{}' is part of an is-a cycle", name));
+    }
+  }
+  // Cut tools may name types defined anywhere in this file or before; each must have an edge.
+  // (read_manipulation has checked the shape of every `tools` list.)
+  for (const auto& [name, body] : bodies) {
+    const YAML::Node m = body["manipulation"];
+    if (!m || !m["cut"] || !m["cut"]["tools"]) continue;
+    for (const YAML::Node& tool : m["cut"]["tools"]) {
+      const std::string t = tool.Scalar();
+      if (!k.has(t))
+        in.fail(tool, fmt::format("cut tool '{}' of '{}' is not a known type", t, name));
+      if (!k.type(t).manipulation.edge)
+        in.fail(tool,
+                fmt::format("cut tool '{}' of '{}' has no edge (manipulation: edge)", t, name));
     }
   }
   return k;

@@ -19,6 +19,7 @@ Scene read_scene(const YamlInput& in) {
   in.require_map(in.root(), "scene file", {"robot", "objects"});
   if (const YAML::Node robot = in.root()["robot"]) {
     in.require_map(robot, "robot", {"base", "torso", "joints"});
+    s.robot_where = in.where(robot["base"] ? robot["base"] : robot);
     if (const YAML::Node base = robot["base"]) {
       in.require_map(base, "robot base", {"x", "y", "yaw"});
       BasePose b;

@@ -1,10 +1,13 @@
 // World states: the value, its scene form, and read-only questions about it.
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <vector>
 
 #include <fmt/format.h>
 
 #include "cutpour/errors.hpp"
+#include "cutpour/knowledge/shapes.hpp"
 #include "cutpour/world/world.hpp"
 
 namespace cutpour {
@@ -28,6 +31,55 @@ double half_height(const Mat3& map_R_object, const Vec3& size) {
 
 Pose map_T_base(const BasePose& b) {
   return planar_pose(b.x, b.y, b.yaw);
+}
+
+/// How deep the box of `size` at `pose` reaches into `box`: the least overlap of the two
+/// boxes' projections on their 15 separating axes (<= 0: apart).
+double box_overlap(const Pose& pose, const Vec3& size, const AABB& box) {
+  const Mat3 r = pose.linear();
+  const Vec3 d = pose.translation() - box.center();
+  std::vector<Vec3> axes;
+  for (int i = 0; i < 3; ++i) {
+    axes.push_back(Vec3::Unit(i));
+    axes.push_back(r.col(i));
+    for (int j = 0; j < 3; ++j) {
+      const Vec3 c = Vec3::Unit(i).cross(r.col(j));
+      if (c.norm() > 1e-9) axes.push_back(c.normalized());
+    }
+  }
+  double least = std::numeric_limits<double>::infinity();
+  for (const Vec3& n : axes) {
+    const double reach = (r.transpose() * n).cwiseAbs().dot(size / 2) +
+                         n.cwiseAbs().dot(box.half_extents()) - std::abs(n.dot(d));
+    least = std::min(least, reach);
+  }
+  return least;
+}
+
+/// Refuses a robot that starts inside a kitchen body (its base in a counter, an arm in a wall):
+/// no box of its links, nor the box inside any of its cylinders and spheres, may reach more
+/// than the overlap tolerance into a body. `where` names the scene's robot entry.
+void require_robot_clear(const WorldModel& model, const RobotState& robot,
+                         const std::vector<Pose>& fk, const std::string& where) {
+  const Pose base = map_T_base(robot.base);
+  const std::vector<Link>& links = model.robot().links();
+  for (std::size_t i = 0; i < links.size(); ++i)
+    for (const CollisionShape& s : links[i].shapes) {
+      Vec3 size = s.box_size;
+      if (s.kind == CollisionShape::Kind::Cylinder)
+        size = Vec3(M_SQRT2 * s.radius, M_SQRT2 * s.radius, s.length);
+      if (s.kind == CollisionShape::Kind::Sphere)
+        size = Vec3::Constant(2 * s.radius / std::sqrt(3));
+      const Pose pose = base * fk[i] * s.origin;
+      for (const KitchenBody& kb : model.kitchen().bodies) {
+        const double depth = box_overlap(pose, size, kb.box);
+        if (depth > model.physics().overlap_tolerance)
+          throw InputError(fmt::format(
+              "{}: the robot at (x {}, y {}, yaw {}) is inside kitchen body '{}': its {} reaches "
+              "{:.3f} m into it",
+              where, robot.base.x, robot.base.y, robot.base.yaw, kb.name, links[i].name, depth));
+      }
+    }
 }
 
 }  // namespace
@@ -76,17 +128,24 @@ WorldState state_from_scene(const WorldModel& model, const Scene& scene) {
   s.robot = {model.config().start_base, model.start_joints()};
   if (scene.base) s.robot.base = *scene.base;
   if (scene.torso) s.robot.joints[robot.position_index(model.config().torso_joint)] = *scene.torso;
+  const std::string robot_where = !scene.robot_where.empty() ? scene.robot_where
+                                  : scene.source.empty()     ? std::string("scene")
+                                                             : scene.source + " (the start pose)";
   for (const auto& [joint, value] : scene.joints) {
     try {
       s.robot.joints[robot.position_index(joint)] = value;
     } catch (const InputError& e) {
-      throw InputError(fmt::format("{}: robot joints: {}", scene.source, e.what()));
+      throw InputError(fmt::format("{}: robot joints: {}", robot_where, e.what()));
     }
   }
   s.robot.joints = robot.clamped(s.robot.joints);
   const std::vector<Pose> fk = robot.forward_kinematics(s.robot.joints);
+  require_robot_clear(model, s.robot, fk, robot_where);
   for (const SceneObject& o : scene.objects) {
     try {
+      for (const KitchenBody& kb : model.kitchen().bodies)
+        if (kb.name == o.name)
+          throw InputError(fmt::format("object name '{}' is the name of a kitchen body", o.name));
       const ObjectType& type = model.knowledge().type(o.type);
       if (!type.size && !o.size)
         throw InputError(
@@ -96,6 +155,8 @@ WorldState state_from_scene(const WorldModel& model, const Scene& scene) {
       obj.type = o.type;
       obj.size = o.size ? *o.size : *type.size;
       obj.shape = type.shape;
+      if (const std::string problem = shape_size_problem(obj.shape, obj.size); !problem.empty())
+        throw InputError(fmt::format("size of '{}' ({}): {}", o.name, o.type, problem));
       obj.pose = o.orientation ? make_pose(Vec3(o.x, o.y, 0), *o.orientation)
                                : planar_pose(o.x, o.y, o.yaw);
       const double half = half_height(obj.pose.linear(), obj.size);

@@ -30,7 +30,8 @@ struct SceneObject {
 struct Scene {
   std::string source;
   std::optional<BasePose> base;
-  std::optional<double> torso;           ///< torso_lift_joint position (m)
+  std::string robot_where;      ///< "file:line" of the robot entry (its base when given), or ""
+  std::optional<double> torso;  ///< torso_lift_joint position (m)
   std::map<std::string, double> joints;  ///< further joint positions (rad or m)
   std::vector<SceneObject> objects;
 
