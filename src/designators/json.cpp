@@ -1,6 +1,9 @@
 #include "cutpour/designators/json.hpp"
 
 #include <cmath>
+#include <set>
+#include <string>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -161,9 +164,20 @@ Designator parse_json(std::string_view text) {
                                  kMaxDesignatorBytes));
   }
   check_nesting(text);
+  // A key given twice in one object is refused: the parser alone would keep one of them.
+  std::vector<std::set<std::string>> keys;  // per open object
+  const auto no_duplicates = [&](int, Json::parse_event_t event, Json& parsed) {
+    using Event = Json::parse_event_t;
+    if (event == Event::object_start) keys.emplace_back();
+    if (event == Event::object_end) keys.pop_back();
+    if (event == Event::key && !keys.back().insert(parsed.get<std::string>()).second)
+      throw InputError(fmt::format("designator: duplicate key \"{}\" in a JSON object",
+                                   parsed.get<std::string>()));
+    return true;
+  };
   Json j;
   try {
-    j = Json::parse(text);
+    j = Json::parse(text, no_duplicates);
   } catch (const nlohmann::json::parse_error& e) {
     const std::size_t offset = e.byte > 0 ? e.byte - 1 : 0;
     throw InputError(fmt::format("{}{}", error_prefix(pos_of(text, offset)), reason(e.what())));
