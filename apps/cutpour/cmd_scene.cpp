@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "command.hpp"
+#include "cutpour/errors.hpp"
 #include "cutpour/knowledge/knowledge.hpp"
 #include "cutpour/robot/robot_model.hpp"
 #include "cutpour/world/world.hpp"
@@ -22,6 +23,8 @@ struct SceneOptions {
 };
 
 int run_scene(const Globals& g, const SceneOptions& o) {
+  if (!(o.settle_time >= 0 && o.settle_time <= 1e4))  // NaN too
+    throw InputError(fmt::format("--settle-time {} s is out of range [0, 1e4]", o.settle_time));
   ModelFiles files = default_model_files();
   files.robot = g.robot_path;
   files.kitchen = o.kitchen_path;
@@ -53,7 +56,9 @@ const bool registered = register_command([](CLI::App& app, CLI::App*& sub) -> Ru
   sub->add_option("FILE", o->scene_path, "scene file (YAML)")->required();
   sub->add_option("--kitchen", o->kitchen_path, "kitchen file (YAML)")->capture_default_str();
   sub->add_option("--knowledge", o->knowledge_paths,
-                  "extra knowledge file(s) adding object types (repeatable)");
+                  "extra knowledge file(s) adding object types (repeatable)")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   sub->add_option("--settle-time", o->settle_time, "longest simulated settling time (s)")
       ->capture_default_str();
   sub->add_flag("--json", o->json, "print JSON");
