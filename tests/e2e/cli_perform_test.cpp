@@ -2,6 +2,8 @@
 // log on disk, determinism, and the demo's report.
 #include <cmath>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -42,13 +44,28 @@ TEST(CliPerform, CuttingAtTheSinkSucceedsAndLogsTheEpisode) {
   EXPECT_EQ(last["seq"].get<size_t>(), lines.size() - 1);
 }
 
-TEST(CliPerform, SameInputGivesByteIdenticalEpisodeLogs) {
-  const TempDir a("perform_det_a"), b("perform_det_b");
-  ASSERT_EQ(perform_cli(shipped_scene("cut-bread-sink"), kCutBreadRight, a.path()).exit_code, 0);
-  ASSERT_EQ(perform_cli(shipped_scene("cut-bread-sink"), kCutBreadRight, b.path()).exit_code, 0);
-  const std::string log = read_text(a / "episode.jsonl");
-  EXPECT_GT(log.size(), 1000u);
-  EXPECT_EQ(log, read_text(b / "episode.jsonl"));
+// Same scene, designator and seed: the same episode log byte for byte, and the same world at
+// the end down to the last bit of every number (JSON prints doubles round-trip exactly).
+TEST(CliPerform, SameInputGivesByteIdenticalEpisodeLogsAndWorlds) {
+  const std::vector<std::pair<std::string, std::string>> actions = {
+      {"cut-bread-sink", kCutBreadRight},
+      {"pour-sink",
+       "(an action (type pouring) (object (an object (type cup) (name cup-2))) "
+       "(side back))"}};
+  for (const auto& [scene, designator] : actions) {
+    SCOPED_TRACE(designator);
+    const TempDir a("perform_det_a"), b("perform_det_b");
+    const CliResult ra = perform_cli(shipped_scene(scene), designator, a.path());
+    const CliResult rb = perform_cli(shipped_scene(scene), designator, b.path());
+    ASSERT_EQ(ra.exit_code, 0) << ra.err;
+    ASSERT_EQ(rb.exit_code, 0) << rb.err;
+    const std::string log = read_text(a / "episode.jsonl");
+    EXPECT_GT(log.size(), 1000u);
+    EXPECT_EQ(log, read_text(b / "episode.jsonl"));
+    const nlohmann::json end = nlohmann::json::parse(ra.out)["world"]["end"];
+    EXPECT_FALSE(end.empty());
+    EXPECT_EQ(end.dump(), nlohmann::json::parse(rb.out)["world"]["end"].dump());
+  }
 }
 
 TEST(CliPerform, FailureExitsOneAndIsLogged) {
