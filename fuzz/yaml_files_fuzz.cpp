@@ -1,5 +1,8 @@
 // libFuzzer target for the YAML file parsers (scene, knowledge, kitchen): any input is either
-// accepted or refused with an InputError, never a crash. The first byte picks the parser.
+// accepted or refused with an InputError, never a crash. The first byte picks the parser
+// ('0' scene, '1' knowledge, '2' kitchen: the byte modulo 3). A scene that parses is also
+// turned into a world state of the shipped model (types, sizes, surfaces, the robot's place),
+// a knowledge file is also read as an extension of the shipped knowledge.
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -8,17 +11,32 @@
 #include "cutpour/knowledge/knowledge.hpp"
 #include "cutpour/world/kitchen.hpp"
 #include "cutpour/world/scene.hpp"
+#include "cutpour/world/world.hpp"
+
+namespace {
+
+const cutpour::WorldModel& shipped_model() {
+  static const cutpour::WorldModelPtr model = cutpour::WorldModel::load();
+  return *model;
+}
+
+}  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size == 0) return 0;
   const std::string text(reinterpret_cast<const char*>(data) + 1, size - 1);
+  const cutpour::WorldModel& model = shipped_model();
   try {
     switch (data[0] % 3) {
       case 0:
-        cutpour::Scene::from_yaml_string(text, "fuzz.yaml");
+        cutpour::state_from_scene(model, cutpour::Scene::from_yaml_string(text, "fuzz.yaml"));
         break;
       case 1:
-        cutpour::Knowledge::from_yaml_string(text, "fuzz.yaml");
+        try {
+          cutpour::Knowledge::from_yaml_string(text, "fuzz.yaml");
+        } catch (const cutpour::InputError&) {
+        }
+        model.knowledge().extended(text, "fuzz.yaml");
         break;
       default:
         cutpour::Kitchen::from_yaml_string(text, "fuzz.yaml");
