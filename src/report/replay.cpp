@@ -252,7 +252,7 @@ Episode parse_episode(const std::string& text, const std::string& source) {
     ++n;
     try {
       records.push_back(json::parse(line));
-    } catch (const json::parse_error& err) {
+    } catch (const json::exception& err) {
       throw InputError(fmt::format("{}:{}: not a JSON line: {}", source, n,
                                    std::string(err.what()).substr(0, 120)));
     }

@@ -146,6 +146,9 @@ TEST(Replay, MalformedLogsNameTheFileAndLine) {
   };
   const Case cases[] = {
       {3, "{not json", "x.jsonl:3: not a JSON line"},
+      // Found by fuzz/episode_log_fuzz.cpp: a number too large for a double escaped as a
+      // nlohmann exception (the CLI's "internal error", exit code 3).
+      {3, "22e2222", "x.jsonl:3: not a JSON line: [json.exception.out_of_range.406]"},
       {3, "[1, 2]", "x.jsonl:3: a record is not a JSON object"},
       {3,
        R"({"base":[0.7,0.6,0.0],"kind":"sample","poses":[[1.4,0.6,0.9,0,0,0,1]],"q":[0,0.1],"seq":7,"t":0.0})",
