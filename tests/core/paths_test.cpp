@@ -1,6 +1,7 @@
 #include "cutpour/paths.hpp"
 
 #include <filesystem>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -10,9 +11,11 @@ namespace {
 namespace fs = std::filesystem;
 
 /// An install tree (prefix/bin, prefix/share/cutpour/data), a build tree and a source tree's
-/// data/, in a fresh temporary folder.
+/// data/, in a fresh temporary folder of the test's own (ctest runs the tests in parallel).
 struct Trees : ::testing::Test {
-  fs::path root = fs::temp_directory_path() / "cutpour_paths_test";
+  fs::path root = fs::temp_directory_path() /
+                  (std::string("cutpour_paths_test_") +
+                   ::testing::UnitTest::GetInstance()->current_test_info()->name());
   DataDirLookup l;
   void SetUp() override {
     fs::remove_all(root);
