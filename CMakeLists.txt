@@ -202,10 +202,14 @@ if(CUTPOUR_BUILD_TESTS)
     -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
   # The micro benchmarks run (briefly), so that they keep building and working.
   add_test(NAME micro_bench COMMAND cutpour_micro_bench --benchmark_min_time=0.01)
-  # The package: install, build a downstream program against it, run it (tests/package/).
-  add_test(NAME package COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR}
-    -DSOURCE=${PROJECT_SOURCE_DIR} -DWORK=${PROJECT_BINARY_DIR}/package-test
-    -P ${PROJECT_SOURCE_DIR}/tests/package/run.cmake)
+  # The package: install, build a downstream program against it, run it (tests/package/). Not
+  # in the sanitizer build: its instrumented libraries need the downstream program built with
+  # the sanitizers too, and what the test checks (packaging) is the same in the plain build.
+  if(NOT CUTPOUR_SANITIZE AND NOT CUTPOUR_BUILD_FUZZERS)
+    add_test(NAME package COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR}
+      -DSOURCE=${PROJECT_SOURCE_DIR} -DWORK=${PROJECT_BINARY_DIR}/package-test
+      -P ${PROJECT_SOURCE_DIR}/tests/package/run.cmake)
+  endif()
 endif()
 
 # libFuzzer targets (fuzz/*_fuzz.cpp); configure with CXX=clang++-14.
