@@ -78,7 +78,9 @@ const bool registered = register_command([](CLI::App& app, CLI::App*& sub) -> Ru
   auto json = std::make_shared<bool>(false);
   auto no_kdl = std::make_shared<bool>(false);
   ik->add_option("--samples", options->samples, "number of random poses")->capture_default_str();
-  ik->add_option("--seed", options->seed, "random seed")->capture_default_str();
+  ik->add_option("--seed", options->seed, "random seed")
+      ->check(kSeed)
+      ->capture_default_str();
   ik->add_flag("--no-kdl", *no_kdl, "skip the KDL baseline");
   ik->add_flag("--json", *json, "print JSON");
   CLI::App* res = sub->add_subcommand(

@@ -29,7 +29,9 @@ const bool registered = register_command([](CLI::App& app, CLI::App*& sub) -> Ru
   auto export_path = std::make_shared<std::string>();
   sub->add_option("designator", *text, "action designator, S-expression or JSON")->required();
   sub->add_option("--out", *out_dir, "directory for episode.jsonl");
-  sub->add_option("--seed", options->seed, "random seed")->capture_default_str();
+  sub->add_option("--seed", options->seed, "random seed")
+      ->check(kSeed)
+      ->capture_default_str();
   sub->add_flag("--json", *json, "print JSON");
   sub->add_option("--render", *render_dir, "write key frames and a contact sheet to DIR/perform");
   sub->add_option("--export", *export_path, "write the episode as an animated glTF binary (.glb)");

@@ -292,6 +292,8 @@ TEST(BadInputs, Flags) {
   const std::string scene = shell_quote(shipped_scene("cut-bread-sink"));
   const std::vector<Bad> cases = {
       {"perform --scene " + scene + " --seed abc '(x)'", "--seed", "abc"},
+      {"perform --scene " + scene + " --seed -5 '(an action (type parking))'", "--seed", "-5"},
+      {"bench ik --seed -1", "--seed", "-1"},
       {"scene " + scene + " --settle-time -1", "--settle-time", "-1"},
       {"scene " + scene + " --settle-time nan", "--settle-time", "nan"},
       {"scene " + scene + " --settle-time 1e9", "--settle-time", "1000000000"},
