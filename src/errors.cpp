@@ -28,6 +28,8 @@ std::string_view failure_name(FailureKind kind) {
       return "no-suitable-tool";
     case FailureKind::WorldDisturbed:
       return "world-disturbed";
+    case FailureKind::OutcomeNotMet:
+      return "outcome-not-met";
     case FailureKind::DesignatorUnresolvable:
       return "designator-unresolvable";
   }

@@ -31,44 +31,51 @@ types:
       # The loaf (0.097 m across) is wider than the gripper opens: the free hand presses
       # on its end from above, 0.1 m from the centre (FACTS.md left-hold / right-hold).
       hold: {offset: 0.10, mode: press}
-      cut: {tools: [big-knife], thickness: 0.02, above: 0.03, stop: 0.003, clearance: 0.05}
+      cut: {tools: [big-knife], thickness: 0.02, above: 0.03, stop: 0.0005, clearance: 0.05}
   weisswurst:
     is-a: food
     size: [0.110, 0.044, 0.032]
     colour: [0.95, 0.92, 0.85, 1.0]
     manipulation:
       hold: {offset: 0.04, mode: grasp, depth: 0.012}
-      cut: {tools: [knife, big-knife], thickness: 0.02, above: 0.03, stop: 0.002, clearance: 0.035}
+      cut: {tools: [knife, big-knife], thickness: 0.02, above: 0.03, stop: 0.0005, clearance: 0.035}
+
+  # A board to cut on: the knife goes down to it and no deeper.
+  cutting-board:
+    is-a: thing
+    size: [0.40, 0.28, 0.025]
+    mass: 0.8
+    colour: [0.72, 0.55, 0.36, 1.0]
 
   cutlery:
     is-a: thing
     colour: [0.75, 0.75, 0.78, 1.0]
-    manipulation: {grasp-frame: object, opening: 0.04, pregrasp: 0.20, lift: 0.15}
+    manipulation: {grasp-frame: object, opening: 0.06, pregrasp: 0.20, lift: 0.15}
   big-knife:
     is-a: cutlery
-    size: [0.372, 0.035, 0.012]
+    size: [0.372, 0.035, 0.003]
     manipulation:
-      # From above on the middle of the handle (the last 0.12 m), the finger pads just clear
-      # of the counter, 18 mm toward the spine: the lower pad then ends 8 mm short of the
-      # edge (8 mm along the leaning blade), so that the edge can go down to the board without
-      # the fingers.
+      # The handle (the last 0.12 m) is taken from its end, the hand pointing along the knife,
+      # 18 mm toward the spine: with the blade upright the lower finger pad stays above the
+      # edge line and the palm behind the handle stays above the board, clear of the food.
+      # So the knife must lie with its handle free (overhanging the board's or counter's edge).
       # `front` is the thesis' grasp (from the robot's side, fingers closing across the
       # blade's thickness): for a knife lying flat its lower finger would be in the counter, so
       # resolving refuses it with that reason.
       grasps:
-        top: {position: [-0.126, 0.018, 0.008], approach: [0, 0, -1], up: [1, 0, 0]}
+        handle: {position: [-0.126, 0.018, 0], approach: [1, 0, 0], up: [0, 0, 1]}
         front: {position: [-0.126, 0, 0], approach: [0, 1, 0], up: [1, 0, 0]}
-      # The blade leans 35 degrees while cutting: upright, the hand on the handle (1.75 cm over
-      # the edge) would put the palm and forearm into the counter at the bottom of each cut.
-      edge: {position: [0.06, -0.0175, 0], along: [1, 0, 0], spine: [0, 1, 0], lean: 35}
+      # The blade (the first 0.25 m from the tip) stays upright, vertical to the board, while
+      # cutting.
+      edge: {position: [0.06, -0.0175, 0], along: [1, 0, 0], spine: [0, 1, 0], lean: 0, length: 0.25}
   knife:
     is-a: cutlery
-    size: [0.200, 0.021, 0.009]
+    size: [0.200, 0.021, 0.005]
     manipulation:
       grasps:
-        top: {position: [-0.06, 0.018, 0.007], approach: [0, 0, -1], up: [1, 0, 0]}
+        handle: {position: [-0.06, 0.018, 0], approach: [1, 0, 0], up: [0, 0, 1]}
         front: {position: [-0.06, 0, 0], approach: [0, 1, 0], up: [1, 0, 0]}
-      edge: {position: [0.04, -0.0105, 0], along: [1, 0, 0], spine: [0, 1, 0], lean: 35}
+      edge: {position: [0.04, -0.0105, 0], along: [1, 0, 0], spine: [0, 1, 0], lean: 0, length: 0.11}
 
   # Containers are open at the top (bottom + four walls) so that liquid can go in.
   container:
@@ -93,15 +100,16 @@ types:
     size: [0.080, 0.081, 0.088]
     colour: [0.2, 0.4, 0.8, 1.0]
     manipulation:
-      # Where the source's lip goes, per side: half the cup's radius in from its rim on that
-      # side, 2.1 cm over it (the original's 0.065 m height; its 0.085 m lateral offsets put
-      # the gripper, not the lip, there, and its "front" entry was declared as left).
+      # Where the source's lip goes, per side: 1 cm inside the cup's rim on that side, low over
+      # it (resolving raises it until the pre-tilted source's wall clears the rim: 2.2 cm for
+      # a 30 degree pre-tilt). The original put the lip 10 cm over a cup (its 0.085 m lateral
+      # offsets put the gripper, not the lip, there, and its "front" entry was declared as left).
       pour:
         lip:
-          left: [0, 0.02, 0.065]
-          right: [0, -0.02, 0.065]
-          front: [-0.02, 0, 0.065]
-          back: [0.02, 0, 0.065]
+          left: [0, 0.03, 0.05]
+          right: [0, -0.03, 0.05]
+          front: [-0.03, 0, 0.05]
+          back: [0.03, 0, 0.05]
   # The bottle is modelled without its neck: an open container of the bottle's bounding box.
   bottle:
     is-a: container
@@ -110,7 +118,7 @@ types:
     manipulation:
       pour:
         lip:
-          left: [0, 0.015, 0.11]
-          right: [0, -0.015, 0.11]
-          front: [-0.015, 0, 0.11]
-          back: [0.015, 0, 0.11]
+          left: [0, 0.026, 0.095]
+          right: [0, -0.026, 0.095]
+          front: [-0.026, 0, 0.095]
+          back: [0.026, 0, 0.095]

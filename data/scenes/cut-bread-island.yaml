@@ -1,7 +1,10 @@
-# metres and radians, map frame (docs/formats.md). Thesis setup, FACTS.md section 3.
+# metres and radians, map frame (docs/formats.md). Thesis setup (FACTS.md section 3), with the
+# food on a cutting board and the knife lying on the board, its handle over the board's front
+# edge so that the hand can take it with the blade upright (docs/plans.md, "Cutting").
 robot:
   base: {x: -0.30, y: 0.90, yaw: 3.1415927}
   torso: 0.3
 objects:
-  - {name: bread-1, type: bread, position: [-0.85, 0.90, 0.95], yaw: 1.5707963}
-  - {name: big-knife-1, type: big-knife, position: [-0.95, 1.20], yaw: 1.5707963}
+  - {name: board-1, type: cutting-board, position: [-0.90, 0.90], yaw: 1.5707963}
+  - {name: bread-1, type: bread, position: [-0.90, 0.86, 0.910], yaw: 1.5707963}
+  - {name: big-knife-1, type: big-knife, position: [-0.86, 1.05, 0.878], yaw: 3.1415927}

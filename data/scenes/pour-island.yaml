@@ -4,5 +4,5 @@ robot:
   torso: 0.3
 objects:
   - {name: cup-1, type: cup, position: [-0.85, 0.60, 0.95]}
-  - {name: cup-2, type: cup, position: [-0.85, 0.90, 0.95]}
+  - {name: cup-2, type: cup, position: [-0.85, 0.90, 0.95], fill: 0}
   - {name: bottle-1, type: bottle, position: [-0.85, 1.10, 0.95]}

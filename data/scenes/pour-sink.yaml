@@ -4,5 +4,5 @@ robot:
   torso: 0.3
 objects:
   - {name: cup-1, type: cup, position: [1.40, 0.40, 0.95]}
-  - {name: cup-2, type: cup, position: [1.40, 0.60, 0.95], yaw: 1.5707963}
+  - {name: cup-2, type: cup, position: [1.40, 0.60, 0.95], yaw: 1.5707963, fill: 0}
   - {name: bottle-1, type: bottle, position: [1.40, 0.80, 0.95]}

@@ -34,6 +34,7 @@ enum class FailureKind {
   NoSuitableTool,
   DesignatorUnresolvable,
   WorldDisturbed,  ///< the world at the end breaks the whole-world rules (docs/plans.md)
+  OutcomeNotMet,   ///< the world at the end lacks what the action was to make (slices, liquid)
 };
 
 /// The kebab-case name of a failure kind, e.g. "manipulation-pose-unreachable".

@@ -215,6 +215,13 @@ void Fluid::add_particles(const std::vector<Vec3>& positions, const Vec3& veloci
   v_.resize(x_.size(), velocity);
 }
 
+void Fluid::add_particles(const std::vector<Vec3>& positions, const std::vector<Vec3>& velocities) {
+  require(positions.size() == velocities.size(), "fluid: one velocity per particle is needed");
+  for (const Vec3& v : velocities) require(finite(v), "fluid: particle velocity is not finite");
+  add_particles(positions);
+  std::copy(velocities.begin(), velocities.end(), v_.end() - static_cast<long>(velocities.size()));
+}
+
 std::vector<double> Fluid::relative_densities() const {
   Grid grid;
   std::vector<std::array<int, 2>> pairs;

@@ -104,21 +104,24 @@ Manipulation read_manipulation(const YamlInput& in, const YAML::Node& node,
     m.cut = cut;
   }
   if (const YAML::Node e = node["edge"]) {
-    in.require_map(e, "edge", {"position", "along", "spine", "lean"});
+    in.require_map(e, "edge", {"position", "along", "spine", "lean", "length"});
     EdgeSpec edge = m.edge.value_or(EdgeSpec{});
     if (e["position"])
       edge.position = in.vec3(e["position"], "edge position", -kMaxOffset, kMaxOffset);
     if (e["along"]) edge.along = in.vec3(e["along"], "edge along", -1.0, 1.0);
     if (e["spine"]) edge.spine = in.vec3(e["spine"], "edge spine", -1.0, 1.0);
     if (e["lean"]) edge.lean_deg = in.number(e["lean"], "edge lean", 0.0, 60.0);
+    if (e["length"]) edge.length = in.number(e["length"], "edge length", 0.005, kMaxOffset);
     require_axes(in, e, edge.along, edge.spine);
     m.edge = edge;
   }
   if (const YAML::Node p = node["pour"]) {
-    in.require_map(p, "pour", {"from", "into", "lip", "tilt-angle", "duration"});
+    in.require_map(p, "pour", {"from", "into", "lip", "tilt-angle", "duration", "fill", "pre-tilt"});
     PourSpec pour = m.pour.value_or(PourSpec{});
     if (p["from"]) pour.from = in.boolean(p["from"], "pour from");
     if (p["into"]) pour.into = in.boolean(p["into"], "pour into");
+    if (p["pre-tilt"]) pour.pre_tilt_deg = in.number(p["pre-tilt"], "pre-tilt", 5.0, 80.0);
+    if (p["fill"]) pour.fill = in.number(p["fill"], "pour fill", 0.0, 1.0);
     if (p["tilt-angle"]) pour.tilt_angle_deg = in.number(p["tilt-angle"], "tilt-angle", 1.0, 180.0);
     if (p["duration"]) pour.duration = in.number(p["duration"], "pour duration", 0.0, 60.0);
     if (const YAML::Node lip = p["lip"]) {

@@ -9,6 +9,7 @@
 #include "cutpour/designators/schema.hpp"
 #include "cutpour/designators/sexpr.hpp"
 #include "cutpour/errors.hpp"
+#include "cutpour/fluid/fluid.hpp"
 #include "cutpour/world/world_entries.hpp"
 
 namespace cutpour {
@@ -17,6 +18,10 @@ namespace {
 constexpr double kDeg = 3.14159265358979323846 / 180;
 constexpr double kNearby = 0.05;      // m: an atomic action starts straight this near
 constexpr double kPlaceDrop = 0.005;  // m: objects are let go this far above their place
+constexpr double kPourStep = 1.0 / 30;    // s between the pour's flow measurements
+constexpr int kMaxPourSteps = 30 * 60;    // a minute of pouring at most
+constexpr double kDripTime = 0.5;         // s upright over the target after tilting back
+constexpr double kFullFraction = 0.9;     // a target is full at this share of its cavity
 
 /// What one perform() call carries between its steps and alternatives.
 struct Context {
@@ -49,11 +54,16 @@ std::string alternative_key(const ResolvedAction& a) {
 }
 
 /// What an object rests on, or the surface under it while it is held.
+/// What `object` rests on, held or not (a grasped weisswurst still lies on its board).
 std::string support_of(const World& w, const std::string& object) {
   if (!w.has_object(object)) return "";
-  const ObjectState o = w.object(object);
-  if (!o.supported_by.empty()) return o.supported_by;
-  const std::optional<Surface> below = w.surface_below(o.pose.translation());
+  std::vector<ObjectState> all = w.objects();
+  for (ObjectState& o : all)
+    if (o.name == object) o.attached_to.clear();
+  fill_supports(w.model(), all);
+  for (const ObjectState& o : all)
+    if (o.name == object && !o.supported_by.empty()) return o.supported_by;
+  const std::optional<Surface> below = w.surface_below(w.object_pose(object).translation());
   return below ? below->name : "";
 }
 
@@ -445,24 +455,77 @@ void put_everything_back(SimulatedRobot& robot, EpisodeLog& log, Context& ctx) {
   }
 }
 
-/// Carries out a cutting alternative; returns the world-derived checks.
+/// Where the blade's edge is after a stroke, measured in the food piece it is in.
+struct Stroke {
+  std::string piece;           ///< the food piece the blade's plane crosses, "" if none
+  double edge_over_bottom = 0;  ///< m, the highest point of the edge across the piece
+  double uncovered = 0;         ///< m of the piece's width the edge does not span
+  Vec3 point = Vec3::Zero(), normal = Vec3::UnitX();  ///< the blade's plane (map)
+};
+
+constexpr double kCutThrough = 0.001;  // m: an edge this near the bottom has cut through
+
+/// The blade of `knife` against the pieces of `food` (the food and the slices cut from it).
+Stroke measure_stroke(const World& w, const std::string& knife, const std::string& food) {
+  const EdgeSpec& edge = *manipulation_of(w, knife).edge;
+  const Pose map_T_edge = w.object_pose(knife) * edge.pose();
+  Stroke s;
+  s.point = map_T_edge.translation();
+  s.normal = map_T_edge.linear().col(1);  // across the blade
+  for (const ObjectState& o : w.objects()) {
+    if (o.name != food && !o.name.starts_with(food + "-slice-")) continue;
+    const Pose food_T_map = o.pose.inverse();
+    const Vec3 a = food_T_map * map_T_edge * Vec3(-edge.length / 2, 0, 0);
+    const Vec3 b = food_T_map * map_T_edge * Vec3(edge.length / 2, 0, 0);
+    const Vec3 mid = (a + b) / 2;
+    if (std::abs(mid.x()) >= o.size.x() / 2) continue;  // the blade is not in this piece
+    // The edge's part within the piece's width (|y| <= width / 2), and its highest point.
+    const double half = o.size.y() / 2, dy = b.y() - a.y();
+    const double lo = std::min(a.y(), b.y()), hi = std::max(a.y(), b.y());
+    s.uncovered = std::max(0.0, lo + half) + std::max(0.0, half - hi);
+    auto z_at = [&](double y) { return std::abs(dy) < 1e-9 ? a.z() : a.z() + (y - a.y()) / dy * (b.z() - a.z()); };
+    const double y0 = std::clamp(-half, lo, hi), y1 = std::clamp(half, lo, hi);
+    s.edge_over_bottom = std::max(z_at(y0), z_at(y1)) + o.size.z() / 2;
+    s.piece = o.name;
+    return s;
+  }
+  return s;
+}
+
+/// The name of the next slice cut from `food`.
+std::string next_slice_name(const World& w, const std::string& food) {
+  for (int k = 1;; ++k)
+    if (std::string name = fmt::format("{}-slice-{}", food, k); !w.has_object(name)) return name;
+}
+
+/// Carries out a cutting alternative: each stroke that reaches through the food across its
+/// width splits it at the blade's plane, the slice on the side away from the holding hand.
+/// Returns the strokes' checks; the slices are counted in the world at the end (measure_cut).
 Checks cut(SimulatedRobot& robot, EpisodeLog& log, Context& ctx, const ResolvedAction& a) {
   World& w = robot.world();
   const CutDetails& cd = a.cut();
   const Arm arm = *a.arm, holder = cd.holding_arm;
+  TrajectorySegment up = segment(a, "slice-up"), down = segment(a, "slice-down");
   if (!a.tool_held) {
     detect_with_retries(robot, log, ctx, {std::nullopt, a.tool},
                         w.object_pose(a.tool).translation());
     pick_up(robot, ctx, a, a.tool, "tool-", arm);
+    // The strokes were planned for the knife as the grasp knowledge holds it; the fingers
+    // closing may have moved it in the hand. The gripper goes where the blade then reaches
+    // the planned places.
+    const Pose planned = segment(a, "tool-grasp").poses.back().inverse() * ctx.picked_from[a.tool];
+    const Pose held = w.link_pose(tool_frame(w, arm)).inverse() * w.object_pose(a.tool);
+    const Pose correction = planned * held.inverse();
+    for (TrajectorySegment* s : {&up, &down})
+      for (Pose& p : s->poses) p = p * correction;
+    log.record("event", robot.time(),
+               {{"event", "knife in hand"},
+                {"off_plan_m", std::round(translation_distance(planned, held) * 1e5) / 1e5}});
     robot.park_arms(arm);
   }
   detect_with_retries(robot, log, ctx, {std::nullopt, a.object},
                       w.object_pose(a.object).translation());
   hold_food(robot, ctx, a, holder, cd.hold, cd.hold_opening);
-  // The cut itself is not simulated yet: the blade passes through the food without pushing it.
-  w.set_contacts_enabled(a.tool, a.object, false);
-  const TrajectorySegment& up = segment(a, "slice-up");
-  const TrajectorySegment& down = segment(a, "slice-down");
   Checks checks;
   checks.cut = Checks::Cut{static_cast<int>(up.poses.size()), 0};
   for (size_t k = 0; k < up.poses.size(); ++k) {
@@ -470,50 +533,67 @@ Checks cut(SimulatedRobot& robot, EpisodeLog& log, Context& ctx, const ResolvedA
     over.poses = {up.poses[k]};
     through.poses = {down.poses[k]};
     perform_atomic(robot, log, "approaching", over, k == 0);
+    // The blade passes through the piece it cuts (the food is not deformed); it touches the
+    // slices already cut and everything else.
+    const Stroke before = measure_stroke(w, a.tool, a.object);
+    const std::string cutting = before.piece.empty() ? a.object : before.piece;
+    w.set_contacts_enabled(a.tool, cutting, false);
     perform_atomic(robot, log, "slicing", through);
+    const Stroke s = measure_stroke(w, a.tool, a.object);
     const bool knife_in_hand = held_in(w, a.tool, arm);
-    const bool at_pose =
-        translation_distance(w.link_pose(tool_frame(w, arm)), down.poses[k]) < 1e-3;
-    if (knife_in_hand && at_pose) ++checks.cut->slices_reached;
-    log.record("event", robot.time(),
-               {{"event", "slice"},
-                {"slice", k + 1},
-                {"knife_in_hand", knife_in_hand},
-                {"at_pose", at_pose}});
+    const bool through_food = knife_in_hand && !s.piece.empty() && s.uncovered < 1e-3 &&
+                              s.edge_over_bottom <= kCutThrough;
+    nlohmann::json event = {{"event", "slice"},
+                            {"stroke", k + 1},
+                            {"knife_in_hand", knife_in_hand},
+                            {"piece", s.piece},
+                            {"edge_over_bottom_m", std::round(s.edge_over_bottom * 1e5) / 1e5},
+                            {"uncovered_m", std::round(s.uncovered * 1e5) / 1e5}};
+    if (through_food) {
+      // The slice is the part away from the hand that holds the food.
+      const Vec3 hold = w.link_pose(tool_frame(w, holder)).translation();
+      const Vec3 away = s.normal.dot(s.point - hold) >= 0 ? s.normal : Vec3(-s.normal);
+      const std::string slice = next_slice_name(w, a.object);
+      w.split_object(s.piece, s.point, away, slice);
+      ++checks.cut->strokes_through;
+      event["slice"] = slice;
+    }
+    log.record("event", robot.time(), event);
     perform_atomic(robot, log, "retracting", over);
+    for (const ObjectState& o : w.objects())
+      if (o.name == a.object || o.name.starts_with(a.object + "-slice-"))
+        w.set_contacts_enabled(a.tool, o.name, true);
   }
   // Let go of the food first, so that the knife can go back across the table.
   robot.open_gripper(holder, std::max(cd.hold_opening, 0.05));
   run_segment(robot, a, "release");
   robot.park_arms(holder);
-  w.set_contacts_enabled(a.tool, a.object, true);
   robot.park_arms(arm);  // up and away from the food first when the direct way touches it
   put_back(robot, ctx, a.tool, arm, manipulation_of(w, a.tool));
   robot.park_arms();
-  checks.ok = checks.cut->slices_reached == checks.cut->slices_planned;
+  checks.ok = checks.cut->strokes_through == checks.cut->slices_planned;
   return checks;
 }
 
-/// The source's tilt from upright (rad) and whether its lip is over the target's opening.
-std::pair<double, bool> pour_state(const World& w, const ResolvedAction& a, Arm arm) {
+/// What a pour should achieve: the designator's amount, else until the source is empty or,
+/// when the target cannot take all the source holds, until the target is full.
+fluid::PourGoal pour_goal(const World& w, const ResolvedAction& a) {
+  if (a.pour().amount_ml) return fluid::PourGoal::amount(*a.pour().amount_ml);
   const ObjectState source = w.object(a.tool), target = w.object(a.object);
-  const double tilt = std::acos(std::clamp(source.pose.linear().col(2).z(), -1.0, 1.0));
-  const Vec3 toward = target.pose.translation() - source.pose.translation();
-  const Pose gripper = w.link_pose(tool_frame(w, arm));
-  const Vec3 lip = source_lip(gripper, gripper.inverse() * source.pose, source.size,
-                              Vec3(toward.x(), toward.y(), 0));
-  // Upright the lip is on the rim toward the target; tilted about it, it stays there. It must be
-  // over the target's opening.
-  const Vec3 local = target.pose.inverse() * lip;
-  const double inner = std::min(target.size.x(), target.size.y()) / 2;
-  const bool over =
-      std::hypot(local.x(), local.y()) < inner && local.z() > target.size.z() / 2 - 0.005;
-  return {tilt, over};
+  const double capacity = kFullFraction * inner_volume_ml(w.model(), target);
+  if (capacity - target.liquid_ml < source.liquid_ml)
+    return fluid::PourGoal::until_full(capacity, target.liquid_ml);
+  return fluid::PourGoal::until_empty();
 }
 
+/// Carries out a pouring alternative: the source's lip over the target, then the flow control
+/// of Yamaguchi and Atkeson turns the source about its lip by the measured outflow (docs/plans.md,
+/// "Pouring"), tilts it back and puts it back. What the liquid did is counted at the end
+/// (measure_pour).
 Checks pour(SimulatedRobot& robot, EpisodeLog& log, Context& ctx, const ResolvedAction& a) {
   World& w = robot.world();
   const Arm arm = *a.arm;
+  const PourDetails& pd = a.pour();
   if (!a.tool_held) {
     detect_with_retries(robot, log, ctx, {std::nullopt, a.tool},
                         w.object_pose(a.tool).translation());
@@ -522,20 +602,46 @@ Checks pour(SimulatedRobot& robot, EpisodeLog& log, Context& ctx, const Resolved
   detect_with_retries(robot, log, ctx, {std::nullopt, a.object},
                       w.object_pose(a.object).translation());
   perform_atomic(robot, log, "approaching", segment(a, "approach"), true);
-  perform_atomic(robot, log, "tilting", segment(a, "tilt"));
-  const auto [tilt, over] = pour_state(w, a, arm);
+  const fluid::PourGoal goal = pour_goal(w, a);
+  fluid::FlowControllerParams params;
+  params.max_tilt = pd.tilt_angle_deg * kDeg;
+  fluid::FlowController control(goal, params);
+  fluid::FlowMeter meter;
+  const double start_ml = w.object(a.tool).liquid_ml;
+  const double pre_tilt = std::min(
+      manipulation_of(w, a.tool).pour->pre_tilt_deg * kDeg, params.max_tilt);
+  double tilt = pre_tilt, flow = 0, max_tilt_since = -1, most = tilt;
+  std::optional<double> onset;
+  const TrajectorySegment& tilt_segment = segment(a, "tilt");
+  const ArmMoveRequest request = request_for(w, tilt_segment);
+  for (int k = 0; !control.done() && k < kMaxPourSteps; ++k) {
+    const double source_ml = w.object(a.tool).liquid_ml, poured = start_ml - source_ml;
+    const double rate = control.tilt_rate({tilt, flow, poured, source_ml}, kPourStep);
+    tilt = std::clamp(tilt + rate * kPourStep, 0.0, params.max_tilt);
+    most = std::max(most, tilt);
+    const double t0 = robot.time();
+    robot.move_arm(arm, {pd.pivot.tilted(tilt)}, request);
+    robot.wait(std::max(0.0, kPourStep - (robot.time() - t0)));
+    flow = meter.update(robot.time(), start_ml - w.object(a.tool).liquid_ml);
+    if (!onset && start_ml - w.object(a.tool).liquid_ml >= params.flow_start_ml) onset = tilt;
+    // The thesis' wait: at the most tilted angle for `duration`, then back however it flows.
+    if (tilt >= params.max_tilt - 1e-9 && max_tilt_since < 0) max_tilt_since = robot.time();
+    if (max_tilt_since >= 0 && robot.time() - max_tilt_since >= pd.duration) break;
+  }
   log.record("event", robot.time(),
-             {{"event", "tilted"},
-              {"angle_deg", std::round(tilt / kDeg * 1e3) / 1e3},
-              {"lip_over_target", over}});
-  robot.wait(a.pour().duration);
-  perform_atomic(robot, log, "tilting-back", segment(a, "tilt-back"));
+             {{"event", "poured"},
+              {"most_tilt_deg", std::round(most / kDeg * 10) / 10},
+              {"onset_deg", onset ? nlohmann::json(std::round(*onset / kDeg * 10) / 10) : nlohmann::json()},
+              {"left_source_ml", std::round((start_ml - w.object(a.tool).liquid_ml) * 10) / 10}});
+  perform_atomic(robot, log, "tilting-back", {"tilt-back", arm, {pd.pivot.tilted(pre_tilt)}, Phase::TiltBack, a.object});
+  robot.wait(kDripTime);
   perform_atomic(robot, log, "retracting", segment(a, "retract"));
   put_back(robot, ctx, a.tool, arm, manipulation_of(w, a.tool));
   robot.park_arms();
   Checks checks;
-  checks.pour = Checks::Pour{std::round(tilt / kDeg * 1e3) / 1e3, over};
-  checks.ok = tilt >= a.pour().tilt_angle_deg * kDeg - 2 * kDeg && over;
+  checks.pour = Checks::Pour{std::round(most / kDeg * 1e3) / 1e3,
+                             onset ? std::optional(*onset / kDeg) : std::nullopt};
+  checks.ok = true;  // judged from the liquid at the end (measure_pour)
   return checks;
 }
 
@@ -699,7 +805,25 @@ void end_episode(SimulatedRobot& robot, EpisodeLog& log, Outcome& out,
                   robot.disturbances(), options.rules);
   nlohmann::json broken = nlohmann::json::array();
   for (const Violation& v : out.violations) broken.push_back(v.detail);
-  log.record("event", robot.time(), {{"event", "verdict"}, {"violations", broken}});
+  std::string shortfall;
+  if (out.action && out.action->type == ActionType::Cutting) {
+    const CutDetails& cd = out.action->cut();
+    out.checks.cut_outcome = measure_cut(out.world_start, out.world_end, out.action->object,
+                                         cd.slice_count, cd.slice_thickness);
+    shortfall = out.checks.cut_outcome->shortfall();
+  }
+  if (out.action && out.action->type == ActionType::Pouring) {
+    out.checks.pour_outcome = measure_pour(out.world_start, out.world_end, out.action->tool,
+                                           out.action->object, out.action->pour().amount_ml);
+    shortfall = out.checks.pour_outcome->shortfall();
+  }
+  log.record("event", robot.time(),
+             {{"event", "verdict"}, {"violations", broken}, {"outcome_shortfall", shortfall}});
+  if (out.success && !shortfall.empty()) {
+    out.success = false;
+    out.failure = std::string(failure_name(FailureKind::OutcomeNotMet));
+    out.detail = shortfall;
+  }
   if (out.success && !out.violations.empty()) {
     out.success = false;
     out.failure = std::string(failure_name(FailureKind::WorldDisturbed));
@@ -828,11 +952,14 @@ nlohmann::json Checks::to_json() const {
   nlohmann::json j = {{"ok", ok}};
   if (cut) {
     j["slices_planned"] = cut->slices_planned;
-    j["slices_reached"] = cut->slices_reached;
+    j["strokes_through"] = cut->strokes_through;
   }
+  if (cut_outcome) j.update(cut_outcome->to_json());
+  if (pour_outcome) j.update(pour_outcome->to_json());
   if (pour) {
     j["tilt_reached_deg"] = pour->tilt_reached_deg;
-    j["lip_over_target"] = pour->lip_over_target;
+    j["onset_angle_deg"] =
+        pour->onset_deg ? nlohmann::json(std::round(*pour->onset_deg * 10) / 10) : nlohmann::json();
   }
   if (!detected.empty()) j["detected"] = detected;
   return j;

@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 namespace cutpour {
 namespace {
@@ -20,6 +22,20 @@ const ObjectState* find(const std::vector<ObjectState>& objects, const std::stri
 bool contains(const std::vector<std::string>& names, const std::string& name) {
   return std::find(names.begin(), names.end(), name) != names.end();
 }
+
+/// How far the food's held end moved: of its two ends along x, the one that stayed (cutting
+/// takes slices off the other).
+double held_end_moved(const ObjectState& before, const ObjectState& after) {
+  double best = std::numeric_limits<double>::infinity();
+  for (double side : {-1.0, 1.0}) {
+    const Vec3 a = before.pose * Vec3(side * before.size.x() / 2, 0, 0);
+    const Vec3 b = after.pose * Vec3(side * after.size.x() / 2, 0, 0);
+    best = std::min(best, (a - b).norm());
+  }
+  return best;
+}
+
+double round_to(double v, double unit) { return std::round(v / unit) * unit; }
 
 double tilt_deg(const ObjectState& o) {
   return std::acos(std::clamp(o.pose.linear().col(2).z(), -1.0, 1.0)) / kDeg;
@@ -75,14 +91,118 @@ std::vector<Violation> judge_world(const std::vector<ObjectState>& start,
       continue;
     }
     if (roles.food == name) {
-      if (moved > rules.food_tolerance || after->supported_by != before.supported_by)
+      if (held_end_moved(before, *after) > rules.food_tolerance ||
+          after->supported_by != before.supported_by)
         violate("food-moved", fmt::format("left where it was held on {}", before.supported_by));
       continue;
     }
     if (moved > rules.move_tolerance || turned > rules.turn_tolerance_deg)
       violate("moved", "was disturbed");
   }
+  for (const ObjectState& o : end) {
+    if (find(start, o.name)) continue;
+    if (o.supported_by == "floor")
+      out.push_back({o.name, "on-floor", 0, 0, fmt::format("{} (new) ended on the floor", o.name)});
+    else if (o.supported_by.empty() && !o.held_by)
+      out.push_back({o.name, "unsupported", 0, 0,
+                     fmt::format("{} (new) rests on no surface or object", o.name)});
+  }
   return out;
+}
+
+CutOutcome measure_cut(const std::vector<ObjectState>& start, const std::vector<ObjectState>& end,
+                       const std::string& food, int slices_planned, double thickness) {
+  CutOutcome c;
+  c.slices_planned = slices_planned;
+  c.thickness_planned = thickness;
+  const ObjectState* whole = find(start, food);
+  if (!whole) return c;
+  double mass = 0;
+  for (const ObjectState& o : end) {
+    const bool slice = o.name.starts_with(food + "-slice-") && !find(start, o.name);
+    if (o.name == food || slice) mass += o.mass;
+    if (!slice) continue;
+    ++c.slices_made;
+    c.slice_thickness_mean += o.size.x();
+    c.slice_thickness_max_error =
+        std::max(c.slice_thickness_max_error, std::abs(o.size.x() - thickness));
+    const bool at_rest = o.linear_velocity.norm() < 0.01 && o.angular_velocity.norm() < 0.1;
+    if (o.supported_by != whole->supported_by || !at_rest) c.not_on_support.push_back(o.name);
+  }
+  if (c.slices_made > 0) c.slice_thickness_mean /= c.slices_made;
+  c.mass_conserved = whole->mass > 0 ? std::abs(mass - whole->mass) / whole->mass : 0;
+  return c;
+}
+
+std::string CutOutcome::shortfall(double tolerance) const {
+  std::vector<std::string> missing;
+  if (slices_made != slices_planned)
+    missing.push_back(fmt::format("{} of {} slices made", slices_made, slices_planned));
+  if (slices_made > 0 && slice_thickness_max_error > tolerance)
+    missing.push_back(fmt::format("a slice is {:.4f} m off the planned {:.4f} m",
+                                  slice_thickness_max_error, thickness_planned));
+  if (!not_on_support.empty())
+    missing.push_back(
+        fmt::format("not at rest where the food lay: {}", fmt::join(not_on_support, ", ")));
+  if (mass_conserved > 0.01)
+    missing.push_back(fmt::format("the pieces' mass is {:.1f} % off", mass_conserved * 100));
+  return fmt::format("{}", fmt::join(missing, "; "));
+}
+
+nlohmann::json CutOutcome::to_json() const {
+  return {{"slices_made", slices_made},
+          {"slice_thickness_mean", round_to(slice_thickness_mean, 1e-5)},
+          {"slice_thickness_max_error", round_to(slice_thickness_max_error, 1e-5)},
+          {"mass_conserved", round_to(mass_conserved, 1e-6)},
+          {"slices_not_on_support", not_on_support}};
+}
+
+
+PourOutcome measure_pour(const std::vector<ObjectState>& start,
+                         const std::vector<ObjectState>& end, const std::string& source,
+                         const std::string& target, std::optional<double> requested_ml) {
+  PourOutcome p;
+  p.requested_ml = requested_ml;
+  auto ml = [](const std::vector<ObjectState>& objects, const std::string& name) {
+    const ObjectState* o = find(objects, name);
+    return o ? o->liquid_ml : 0.0;
+  };
+  auto in_containers = [](const std::vector<ObjectState>& objects) {
+    double sum = 0;
+    for (const ObjectState& o : objects) sum += o.liquid_ml;
+    return sum;
+  };
+  p.liquid_ml = ml(start, source);
+  p.remaining_ml = ml(end, source);
+  p.poured_ml = ml(end, target) - ml(start, target);
+  p.spilled_ml = std::max(0.0, in_containers(start) - in_containers(end));
+  return p;
+}
+
+std::string PourOutcome::shortfall() const {
+  std::vector<std::string> missing;
+  const double left = liquid_ml - remaining_ml;
+  if (liquid_ml <= 0) missing.push_back("the source held no liquid");
+  else if (poured_ml <= 0) missing.push_back("no liquid reached the target");
+  else if (poured_ml < 0.95 * left)
+    missing.push_back(fmt::format("{:.1f} of the {:.1f} ml that left the source are in the target",
+                                  poured_ml, left));
+  if (spilled_ml > 0.02 * liquid_ml)
+    missing.push_back(fmt::format("{:.1f} ml ({:.1f} %) spilled", spilled_ml,
+                                  100 * spilled_ml / std::max(liquid_ml, 1e-9)));
+  if (requested_ml && std::abs(poured_ml - *requested_ml) > 0.05 * liquid_ml)
+    missing.push_back(
+        fmt::format("{:.1f} ml poured of the {:.1f} ml requested", poured_ml, *requested_ml));
+  return fmt::format("{}", fmt::join(missing, "; "));
+}
+
+nlohmann::json PourOutcome::to_json() const {
+  return {{"liquid_ml", round_to(liquid_ml, 0.1)},
+          {"poured_ml", round_to(poured_ml, 0.1)},
+          {"spilled_ml", round_to(spilled_ml, 0.1)},
+          {"remaining_ml", round_to(remaining_ml, 0.1)},
+          {"requested_ml", requested_ml ? nlohmann::json(round_to(*requested_ml, 0.1))
+                                        : nlohmann::json()}};
 }
 
 }  // namespace cutpour

@@ -102,11 +102,15 @@ std::vector<PourChoice> pour_choices(const Designator& d, const WorldView& w, co
 namespace {
 
 /// Where the source's lip goes in the target's work frame: the knowledge's offset for the
-/// side, its height raised so that the upright source clears the target's rim.
+/// side (inside the opening, low over the rim), raised where needed so that the source, which
+/// comes in tilted by its pre-tilt, clears the rim with the wall below its lip.
 Vec3 lip_offset(const PourChoice& c, const WorldView& w, const Pose& map_T_target_work) {
   Vec3 lip = manipulation_of(w, c.target.type).pour->lip.at(std::string(pour_side_name(c.side)));
   const Vec3 extent = work_size(c.target.pose, c.target.size, map_T_target_work);
-  lip.z() = std::max(lip.z(), extent.z() / 2 + c.source.size.z() + kRimClearance);
+  const Vec3 side = side_direction(c.side);
+  const double to_rim = side.cwiseAbs().dot(extent / 2) - side.dot(lip);
+  const double pre_tilt = manipulation_of(w, c.source.type).pour->pre_tilt_deg * kPi / 180;
+  lip.z() = std::max(lip.z(), extent.z() / 2 + to_rim / std::tan(pre_tilt) + kRimClearance / 2);
   return lip;
 }
 
@@ -146,6 +150,10 @@ ResolvedAction pour_action(const PourChoice& c, const Designator& d, const World
   g.work_R_gripper = map_R_work.transpose() * c.map_T_grasp.linear();
   g.source_size = c.source.size;
   g.tilt_angle = details.tilt_angle_deg * kPi / 180;
+  g.pre_tilt = std::min(sm.pour->pre_tilt_deg * kPi / 180, g.tilt_angle);
+  details.pivot = pour_pivot(g, c.side);
+  details.amount_ml = d.find_number("amount");
+  a.details = details;
   for (TrajectorySegment s : pouring_trajectory(g, c.side, c.arm)) {
     s.object = c.target.name;
     a.segments.push_back(s);

@@ -156,9 +156,11 @@ class Moments {
       }
     }
     if (kind == "event" && event == "slice") {
-      const json& k = r.contains("slice") ? r["slice"] : json();
-      if (!k.is_number_integer()) in_.fail(i, "slice event without an integer 'slice'");
-      const std::string caption = fmt::format("slice {}", k.get<long>());
+      const json& k = r.contains("stroke") ? r["stroke"] : json();
+      if (!k.is_number_integer()) in_.fail(i, "slice event without an integer 'stroke'");
+      const std::string caption =
+          r.contains("slice") ? fmt::format("{} cut", in_.string(i, r["slice"], "slice"))
+                              : fmt::format("stroke {}, no slice", k.get<long>());
       if (!sliced_) {
         sliced_ = true;
         add("first-slice", caption, t);
@@ -166,11 +168,11 @@ class Moments {
         last_slice_ = {"last-slice", caption, t, 0};
       }
     }
-    if (kind == "event" && event == "tilted" && !tilted_) {
+    if (kind == "event" && event == "poured" && !tilted_) {
       tilted_ = true;
-      const json& a = r.contains("angle_deg") ? r["angle_deg"] : json();
+      const json& a = r.contains("most_tilt_deg") ? r["most_tilt_deg"] : json();
       add("full-tilt",
-          a.is_number() ? fmt::format("tilted {:.0f} deg", in_.number(i, a, "angle_deg"))
+          a.is_number() ? fmt::format("tilted {:.0f} deg", in_.number(i, a, "most_tilt_deg"))
                         : std::string("tilted"),
           t);
     }

@@ -181,29 +181,37 @@ Vec3 source_lip(const Pose& map_T_gripper, const Pose& gripper_T_source, const V
          horizontal(toward).normalized() * rim;
 }
 
-std::vector<TrajectorySegment> pouring_trajectory(const PourGeometry& g, PourSide side, Arm arm) {
+PourPivot pour_pivot(const PourGeometry& g, PourSide side) {
   const Mat3& work_R = g.map_T_target_work.linear();
-  const Vec3 lip_target = g.map_T_target_work * g.lip_offset;
+  PourPivot p;
+  p.lip = g.map_T_target_work * g.lip_offset;
   const Vec3 toward = -(work_R * side_direction(side));  // from the source toward the target
   // Approach: the upright source's lip at the lip target.
-  Pose approach = Pose::Identity();
-  approach.linear() = work_R * g.work_R_gripper;
-  approach.translation() = Vec3::Zero();
-  const Vec3 lip_at_origin = source_lip(approach, g.gripper_T_source, g.source_size, toward);
-  approach.translation() = lip_target - lip_at_origin;
-  Pose above = approach;
-  above.translation().z() += g.retract;
-
+  p.approach.linear() = work_R * g.work_R_gripper;
+  p.approach.translation() = Vec3::Zero();
+  const Vec3 lip_at_origin = source_lip(p.approach, g.gripper_T_source, g.source_size, toward);
+  p.approach.translation() = p.lip - lip_at_origin;
   // Tilt about the horizontal axis through the lip that turns the source's top toward `toward`.
-  const Vec3 axis = Vec3::UnitZ().cross(toward).normalized();
+  p.axis = Vec3::UnitZ().cross(toward).normalized();
+  return p;
+}
+
+Pose PourPivot::tilted(double angle) const {
+  return turned_about(approach, lip, axis, angle);
+}
+
+std::vector<TrajectorySegment> pouring_trajectory(const PourGeometry& g, PourSide side, Arm arm) {
+  const PourPivot p = pour_pivot(g, side);
+  const Pose start = p.tilted(g.pre_tilt);
+  Pose above = start;
+  above.translation().z() += g.retract;
   TrajectorySegment tilt{"tilt", arm, {}, Phase::Tilt, ""},
       back{"tilt-back", arm, {}, Phase::TiltBack, ""};
   const int steps = std::max(1, g.tilt_steps);
-  for (int i = 1; i <= steps; ++i)
-    tilt.poses.push_back(turned_about(approach, lip_target, axis, g.tilt_angle * i / steps));
-  for (int i = steps - 1; i >= 0; --i)
-    back.poses.push_back(turned_about(approach, lip_target, axis, g.tilt_angle * i / steps));
-  return {TrajectorySegment{"approach", arm, {above, approach}, Phase::Approach, ""}, tilt, back,
+  auto angle = [&](int i) { return g.pre_tilt + (g.tilt_angle - g.pre_tilt) * i / steps; };
+  for (int i = 1; i <= steps; ++i) tilt.poses.push_back(p.tilted(angle(i)));
+  for (int i = steps - 1; i >= 0; --i) back.poses.push_back(p.tilted(angle(i)));
+  return {TrajectorySegment{"approach", arm, {above, start}, Phase::Approach, ""}, tilt, back,
           TrajectorySegment{"retract", arm, {above}, Phase::Retract, ""}};
 }
 

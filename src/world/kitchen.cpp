@@ -16,7 +16,8 @@ PhysicsParams read_physics(const YamlInput& in, const YAML::Node& node) {
   in.require_map(node, "physics",
                  {"time-step", "solver-iterations", "gravity", "friction", "rolling-friction",
                   "spinning-friction", "linear-damping", "angular-damping", "shape-margin",
-                  "touching", "support-tolerance", "overlap-tolerance"});
+                  "touching", "support-tolerance", "overlap-tolerance", "liquid-spacing",
+                  "liquid-step"});
   PhysicsParams p;
   auto set = [&](const char* key, double& value, double lo, double hi) {
     if (node[key]) value = in.number(node[key], key, lo, hi);
@@ -35,6 +36,8 @@ PhysicsParams read_physics(const YamlInput& in, const YAML::Node& node) {
   set("touching", p.touching, 0, 0.01);
   set("support-tolerance", p.support_tolerance, 0, 0.1);
   set("overlap-tolerance", p.overlap_tolerance, 0, 0.05);
+  set("liquid-spacing", p.liquid_spacing, 0.002, 0.05);
+  set("liquid-step", p.liquid_step, 1e-3, 0.1);
   return p;
 }
 

@@ -41,7 +41,7 @@ Scene read_scene(const YamlInput& in) {
   std::set<std::string> names;
   for (const YAML::Node& o : objects) {
     in.require_map(o, "object",
-                   {"name", "type", "position", "yaw", "orientation", "size", "held-by"});
+                   {"name", "type", "position", "yaw", "orientation", "size", "held-by", "fill"});
     SceneObject obj;
     obj.where = in.where(o);
     obj.name = in.string(in.required(o, "name", "object"), "name");
@@ -68,6 +68,7 @@ Scene read_scene(const YamlInput& in) {
       if (obj.held_by != "left" && obj.held_by != "right")
         in.fail(h, fmt::format("held-by must be left or right, got '{}'", obj.held_by));
     }
+    if (const YAML::Node f = o["fill"]) obj.fill = in.number(f, "fill", 0.0, 1.0);
     if (const YAML::Node size = o["size"]) {
       obj.size = in.vec3(size, "size", -1e300, 1e300);
       for (int i = 0; i < 3; ++i)
@@ -128,6 +129,7 @@ std::string Scene::to_yaml() const {
       out += fmt::format(", size: [{}, {}, {}]", exact(o.size->x()), exact(o.size->y()),
                          exact(o.size->z()));
     if (!o.held_by.empty()) out += fmt::format(", held-by: {}", o.held_by);
+    if (o.fill) out += fmt::format(", fill: {}", exact(*o.fill));
     out += "}\n";
   }
   return out;

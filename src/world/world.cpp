@@ -267,6 +267,7 @@ void World::Impl::step_once() {
     if (robot_part(a) && free_object(b)) contacts.insert({a->name, b->name});
     if (robot_part(b) && free_object(a)) contacts.insert({b->name, a->name});
   }
+  step_liquid();
   if (observer) observer(*owner);
 }
 
@@ -283,6 +284,7 @@ ObjectState World::Impl::state_of(const ObjectEntry& e) const {
   s.pose = from_bt(b.getWorldTransform());
   s.size = e.size;
   s.shape = e.shape;
+  s.mass = e.mass;
   if (e.attachment) {
     s.attached_to = e.attachment->link;
     s.link_T_object = e.attachment->link_T_object;
@@ -339,6 +341,8 @@ World::World(WorldModelPtr model, const WorldState& state) : World(std::move(mod
     }
   }
   impl_->time = state.time;
+  impl_->liquid_time = state.time;
+  impl_->restore_liquid(state.liquid);
 }
 
 World::~World() = default;
@@ -364,6 +368,7 @@ World World::from_scene(WorldModelPtr model, const Scene& scene) {
       throw InputError(fmt::format("{}: {}", scene.objects[i].where, e.what()));
     }
   }
+  w.impl_->restore_liquid(state.liquid);
   return w;
 }
 
@@ -380,6 +385,7 @@ WorldState World::state() const {
   s.robot = impl_->state;
   for (const ObjectEntry& e : impl_->objects) s.objects.push_back(impl_->state_of(e));
   s.time = impl_->time;
+  s.liquid = liquid();
   return s;
 }
 
@@ -398,7 +404,7 @@ void World::add_object(const ObjectSpec& spec) {
   if (!(e.size.array() > 0).all() || !(e.size.array() <= 5.0).all())
     throw InputError(fmt::format("size of '{}' must be in (0, 5] m", spec.name));
   e.shape = t.shape;
-  e.mass = t.mass;
+  e.mass = t.mass_at(e.size);
   if (e.shape == ShapeKind::Container &&
       (2 * t.wall_thickness >= std::min(e.size.x(), e.size.y()) || t.wall_thickness >= e.size.z()))
     throw InputError(fmt::format("container '{}' is too small for its walls", spec.name));
@@ -415,15 +421,85 @@ void World::add_object(const ObjectSpec& spec) {
     for (const auto& o : m.objects) check(*o.body);
     for (const auto& b : m.link_bodies) check(*b);
   }
-  m.world.addRigidBody(body);
-  m.objects.push_back(std::move(e));
+  m.add_entry(std::move(e));
+}
+
+void World::Impl::add_entry(ObjectEntry e) {
+  world.addRigidBody(e.body->body.get());
+  objects.push_back(std::move(e));
+  const std::string& name = objects.back().name;
+  for (const auto& [a, b] : contacts_off)
+    if (a == name || b == name)
+      set_ignored(entry(a).body->body.get(), entry(b).body->body.get(), true);
+}
+
+void World::Impl::set_ignored(btRigidBody* a, btRigidBody* b, bool ignored) {
+  a->setIgnoreCollisionCheck(b, ignored);
+  b->setIgnoreCollisionCheck(a, ignored);
 }
 
 void World::remove_object(const std::string& name) {
-  ObjectEntry& e = impl_->entry(name);
-  impl_->world.removeRigidBody(e.body->body.get());
-  impl_->objects.erase(impl_->objects.begin() + (&e - impl_->objects.data()));
-  impl_->wake_all();
+  Impl& m = *impl_;
+  ObjectEntry& e = m.entry(name);
+  btRigidBody* body = e.body->body.get();
+  // No other body may keep a pointer to this one in its list of bodies it passes through.
+  for (auto& o : m.objects)
+    if (&o != &e) m.set_ignored(body, o.body->body.get(), false);
+  m.world.removeRigidBody(body);
+  std::erase_if(m.contacts_off, [&](const auto& p) { return p.first == name || p.second == name; });
+  m.objects.erase(m.objects.begin() + (&e - m.objects.data()));
+  m.wake_all();
+}
+
+void World::split_object(const std::string& name, const Vec3& point, const Vec3& normal,
+                         const std::string& piece) {
+  Impl& m = *impl_;
+  const ObjectEntry& e = m.entry(name);
+  if (e.shape != ShapeKind::Box)
+    throw InputError(fmt::format("'{}' is not a box and cannot be split", name));
+  if (has_object(piece)) throw InputError(fmt::format("duplicate object name '{}'", piece));
+  const btRigidBody& body = *e.body->body;
+  const Pose pose = from_bt(body.getWorldTransform());
+  const Vec3 axis = pose.linear().col(0), centre = pose.translation();
+  const double along = normal.normalized().dot(axis);
+  if (std::abs(along) < 0.1)
+    throw InputError(fmt::format("the cut through '{}' does not cross its long axis", name));
+  // The plane meets the x axis at x = cut (object frame); the piece is the part beyond it.
+  const double half = e.size.x() / 2, cut = normal.normalized().dot(point - centre) / along;
+  const double piece_length = along > 0 ? half - cut : half + cut;
+  const double rest_length = e.size.x() - piece_length;
+  if (piece_length < 1e-3 || rest_length < 1e-3)
+    throw InputError(fmt::format("the cut through '{}' at {:.4f} m from its centre leaves a part "
+                                 "thinner than 1 mm",
+                                 name, cut));
+  const double sign = along > 0 ? 1 : -1;
+  const Vec3 linear = from_bt(body.getLinearVelocity()), angular = from_bt(body.getAngularVelocity());
+  const std::string type = e.type;
+  const Vec3 size = e.size;
+  // A held object stays held by the part that keeps its name (the part in the hand).
+  const std::optional<std::string> held_at =
+      e.attachment ? std::optional(e.attachment->link) : std::nullopt;
+  // Both parts pass through what the whole passed through (the knife that made the cut).
+  std::vector<std::pair<std::string, std::string>> off;
+  for (const auto& [a, b] : m.contacts_off)
+    if (a == name || b == name) {
+      const std::string& other = a == name ? b : a;
+      off.emplace_back(std::minmax(name, other));
+      off.emplace_back(std::minmax(piece, other));
+    }
+  remove_object(name);
+  m.contacts_off.insert(off.begin(), off.end());
+  auto part = [&](const std::string& part_name, double length, double offset) {
+    ObjectSpec spec{part_name, type, pose, Vec3(length, size.y(), size.z()), false};
+    spec.pose.translation() = centre + sign * offset * axis;
+    add_object(spec);
+    btRigidBody& b = *m.objects.back().body->body;
+    b.setLinearVelocity(to_bt(Vec3(linear + angular.cross(sign * offset * axis))));
+    b.setAngularVelocity(to_bt(angular));
+  };
+  part(name, rest_length, -piece_length / 2);
+  part(piece, piece_length, rest_length / 2);
+  if (held_at) attach(name, *held_at);
 }
 
 bool World::has_object(const std::string& name) const {
@@ -435,6 +511,7 @@ std::vector<ObjectState> World::objects() const {
   std::vector<ObjectState> out;
   for (const ObjectEntry& e : impl_->objects) out.push_back(impl_->state_of(e));
   fill_supports(impl_->wm, out);
+  count_liquid(impl_->wm, liquid(), out);
   return out;
 }
 
@@ -583,10 +660,12 @@ void World::attach(const std::string& object, const std::string& link) {
 }
 
 void World::set_contacts_enabled(const std::string& a, const std::string& b, bool enabled) {
-  btRigidBody* ba = impl_->entry(a).body->body.get();
-  btRigidBody* bb = impl_->entry(b).body->body.get();
-  ba->setIgnoreCollisionCheck(bb, !enabled);
-  bb->setIgnoreCollisionCheck(ba, !enabled);
+  Impl& m = *impl_;
+  m.set_ignored(m.entry(a).body->body.get(), m.entry(b).body->body.get(), !enabled);
+  if (enabled)
+    m.contacts_off.erase(std::minmax(a, b));
+  else
+    m.contacts_off.insert(std::minmax(a, b));
 }
 
 void World::detach(const std::string& object) {

@@ -27,6 +27,9 @@ CollisionReport World::check_collisions(CollisionMode mode, Arm arm,
     if (hand_or_held && std::find(options.may_touch.begin(), options.may_touch.end(), other.name) !=
                             options.may_touch.end())
       return;
+    // Objects set to pass through each other (set_contacts_enabled) do here as well.
+    if (robot_part.kind == BodyKind::Object && m.contacts_off.count(std::minmax(name, other.name)))
+      return;
     if (auto d = m.contact_distance(robot_part.body.get(), other.body.get(), options.margin))
       report.pairs.push_back({name, other.name, *d});
   };

@@ -1,5 +1,6 @@
 #pragma once
 // World internals shared by world.cpp, world_collision.cpp and world_perception.cpp.
+#include <map>
 #include <memory>
 #include <optional>
 #include <set>
@@ -8,6 +9,7 @@
 
 #include <btBulletDynamicsCommon.h>
 
+#include "cutpour/fluid/fluid.hpp"
 #include "cutpour/world/world.hpp"
 
 namespace cutpour {
@@ -67,14 +69,23 @@ struct World::Impl {
   std::vector<int> arm_of_link;    ///< link index -> 0 left, 1 right, -1 neither
 
   std::set<RobotContact> contacts;  ///< journal of drain_contacts()
+  /// Object pairs that pass through each other (set_contacts_enabled), names in order.
+  std::set<std::pair<std::string, std::string>> contacts_off;
   std::function<void(const World&)> observer;
   const World* owner = nullptr;
+
+  std::optional<fluid::Fluid> liquid;
+  double liquid_time = 0;                      ///< sim time of the liquid's last step
+  std::map<std::string, Pose> liquid_poses;  ///< the objects' poses at that step
 
   RobotState state;
   std::vector<Pose> map_T_link;
   double time = 0.0, carry = 0.0;
 
   ObjectEntry& entry(const std::string& name);
+  /// Adds the entry's body to the physics, with its contacts_off pairs.
+  void add_entry(ObjectEntry e);
+  void set_ignored(btRigidBody* a, btRigidBody* b, bool ignored);
   const ObjectEntry& entry(const std::string& name) const;
   /// The bodies' shapes and masses built from the model's physics parameters.
   std::unique_ptr<Body> make_body(BodyKind kind, std::string name,
@@ -89,6 +100,12 @@ struct World::Impl {
   void wake_all();
   /// One physics step; robot contacts go to the journal.
   void step_once();
+  /// Steps the liquid when PhysicsParams::liquid_step has passed, the objects and kitchen
+  /// bodies near it as colliders moving from their poses at its last step; at rest it sleeps.
+  void step_liquid();
+  void restore_liquid(const LiquidState& s);
+  /// Every container object, where it is now.
+  std::vector<fluid::PlacedContainer> containers() const;
   /// The entry's state, without supported_by (fill_supports does that for all at once).
   ObjectState state_of(const ObjectEntry& e) const;
   /// Signed distance of the closest contact between two bodies, if within `margin`.

@@ -157,6 +157,7 @@ WorldState state_from_scene(const WorldModel& model, const Scene& scene) {
       obj.shape = type.shape;
       if (const std::string problem = shape_size_problem(obj.shape, obj.size); !problem.empty())
         throw InputError(fmt::format("size of '{}' ({}): {}", o.name, o.type, problem));
+      obj.mass = type.mass_at(obj.size);
       obj.pose = o.orientation ? make_pose(Vec3(o.x, o.y, 0), *o.orientation)
                                : planar_pose(o.x, o.y, o.yaw);
       const double half = half_height(obj.pose.linear(), obj.size);
@@ -180,6 +181,9 @@ WorldState state_from_scene(const WorldModel& model, const Scene& scene) {
         obj.link_T_object = map_T_link.inverse() * obj.pose;
       }
       s.objects.push_back(obj);
+      const Manipulation& m = type.manipulation;
+      const double fill = o.fill.value_or(m.pour && m.pour->from ? m.pour->fill : 0.0);
+      if (fill > 0) fill_container(s.liquid, model, obj, fill);
     } catch (const InputError& e) {
       throw InputError(fmt::format("{}: {}", o.where, e.what()));
     }
@@ -205,6 +209,11 @@ Scene to_scene(const WorldState& state, const WorldModel& model) {
     if (o.held_by) so.held_by = std::string(arm_name(*o.held_by));
     scene.objects.push_back(so);
   }
+  std::vector<ObjectState> objects = state.objects;
+  count_liquid(model, state.liquid, objects);
+  for (size_t i = 0; i < objects.size(); ++i)
+    if (objects[i].shape == ShapeKind::Container)
+      scene.objects[i].fill = objects[i].liquid_ml / inner_volume_ml(model, objects[i]);
   return scene;
 }
 

@@ -32,7 +32,7 @@ TEST(CliPerform, CuttingAtTheSinkSucceedsAndLogsTheEpisode) {
   EXPECT_EQ(j["success"], true);
   EXPECT_TRUE(j["failure"].is_null());
   EXPECT_GE(j["slices_planned"].get<int>(), 1);
-  EXPECT_EQ(j["checks"]["slices_reached"], j["slices_planned"]);
+  EXPECT_EQ(j["checks"]["strokes_through"], j["slices_planned"]);
   const std::vector<std::string> lines = read_lines(dir / "episode.jsonl");
   ASSERT_GE(lines.size(), 2u);
   const nlohmann::json first = nlohmann::json::parse(lines.front());

@@ -38,7 +38,7 @@ TEST(Plans, CuttingBreadAtTheSink) {
   const Episode e = run(w, "(an action (type cutting) (object (an object (type bread))))");
   ASSERT_TRUE(e.outcome.success) << e.outcome.detail;
   const ResolvedAction& a = *e.outcome.action;
-  EXPECT_EQ(e.outcome.checks.cut->slices_reached, a.cut().slice_count);
+  EXPECT_EQ(e.outcome.checks.cut->strokes_through, a.cut().slice_count);
   EXPECT_EQ(count_events(e, "slice"), a.cut().slice_count);
   // The food never moved; the knife is back where it lay (dropped from 5 mm), both hands free.
   EXPECT_LT(translation_distance(w.object_pose("bread-1"), bread_before), 1e-3);
@@ -56,19 +56,22 @@ TEST(Plans, CuttingWithTheLeftHandHoldsWithTheRight) {
   ASSERT_TRUE(e.outcome.success) << e.outcome.detail;
   EXPECT_EQ(e.outcome.action->cut().holding_arm, Arm::Right);
   EXPECT_EQ(e.outcome.action->cut().hold, HoldMode::Grasp);
-  EXPECT_EQ(e.outcome.checks.cut->slices_reached, e.outcome.checks.cut->slices_planned);
+  EXPECT_EQ(e.outcome.checks.cut->strokes_through, e.outcome.checks.cut->slices_planned);
 }
 
-TEST(Plans, PouringFromTheBottleReachesTheAngleOverTheCup) {
+TEST(Plans, PouringFromTheBottleFillsTheCupWithoutSpilling) {
   World w = load_scene("pour-island");
   w.settle();
   const Episode e = run(w,
                         "(an action (type pouring) (object (an object (type cup) (name cup-2))) "
                         "(source (an object (type bottle))) (side front))");
   ASSERT_TRUE(e.outcome.success) << e.outcome.detail;
-  EXPECT_GE(e.outcome.checks.pour->tilt_reached_deg, 98.0);
-  EXPECT_TRUE(e.outcome.checks.pour->lip_over_target);
-  EXPECT_EQ(count_events(e, "tilted"), 1);
+  const PourOutcome& p = *e.outcome.checks.pour_outcome;
+  // The bottle holds more than the cup takes: the pour stops with the cup full, not over.
+  EXPECT_GT(p.liquid_ml, inner_volume_ml(w.model(), w.object("cup-2")));
+  EXPECT_GT(p.poured_ml, 0.8 * inner_volume_ml(w.model(), w.object("cup-2")));
+  EXPECT_LE(p.spilled_ml, 0.02 * p.liquid_ml);
+  EXPECT_EQ(count_events(e, "poured"), 1);
   // The bottle is back, upright, on the island.
   EXPECT_GT(w.object_pose("bottle-1").linear().col(2).z(), 0.99);
   EXPECT_EQ(w.object("bottle-1").supported_by, "kitchen-island");

@@ -37,6 +37,11 @@ struct ObjectType {
   /// Grasps, holding, cutting and pouring knowledge (inherited field by field from the parent).
   Manipulation manipulation;
   std::string defined_at;  ///< "file:line" of the type's entry
+  /// The mass of an object of this type with `size`: the type's mass scaled by volume (its
+  /// density), so that a resized object or a slice weighs its share.
+  double mass_at(const Vec3& object_size) const {
+    return size ? mass * object_size.prod() / size->prod() : mass;
+  }
 };
 
 class Knowledge {

@@ -55,6 +55,7 @@ struct EdgeSpec {
   /// How far the blade leans from vertical while cutting (deg), so that the hand holding the
   /// handle stays above the surface under the food.
   double lean_deg = 0.0;
+  double length = 0.1;  ///< m of sharp edge, centred on the origin
   Pose pose() const;
 };
 
@@ -65,6 +66,10 @@ struct PourSpec {
   std::map<std::string, Vec3> lip;
   double tilt_angle_deg = 100.0;  ///< thesis default
   double duration = 2.0;          ///< how long the source is held tilted (s)
+  double fill = 0.6;              ///< a source's liquid, as a fraction of its cavity, by default
+  /// A source's tilt (deg) as it comes over the target: its lip can then go low over the rim,
+  /// the wall below the lip leaning away from the target. Below the liquid's onset.
+  double pre_tilt_deg = 30.0;
 };
 
 struct Manipulation {

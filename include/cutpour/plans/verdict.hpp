@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "cutpour/world/world.hpp"
 
 namespace cutpour {
@@ -39,10 +41,47 @@ struct Violation {
 };
 
 /// The violations of the rules in the world `end` compared to `start` (objects matched by
-/// name). `causes` gives, per object, the motion that disturbed it (appended to the detail).
+/// name; an object that is new, such as a slice, must rest on a surface). The food is judged by
+/// the end it is held at, which cutting leaves in place. `causes` gives, per object, the motion
+/// that disturbed it (appended to the detail).
 std::vector<Violation> judge_world(const std::vector<ObjectState>& start,
                                    const std::vector<ObjectState>& end, const ObjectRoles& roles,
                                    const std::map<std::string, std::string>& causes = {},
                                    const VerdictRules& rules = {});
+
+/// What a cut made, counted in the world at the end: the slices are the objects named
+/// `<food>-slice-<k>` that were not there at the start.
+struct CutOutcome {
+  int slices_planned = 0, slices_made = 0;
+  double thickness_planned = 0;            ///< m
+  double slice_thickness_mean = 0;         ///< m
+  double slice_thickness_max_error = 0;    ///< m, the largest |thickness - planned|
+  double mass_conserved = 0;               ///< relative error of the pieces' mass sum
+  std::vector<std::string> not_on_support; ///< slices not at rest on what the food lay on
+  /// "" when every planned slice exists within `tolerance` (m) of the planned thickness, at
+  /// rest on the food's support, and the mass is conserved; else what falls short.
+  std::string shortfall(double tolerance = 0.001) const;
+  nlohmann::json to_json() const;
+};
+
+/// What a pour did with the liquid, counted in the world at the end (ml).
+struct PourOutcome {
+  double liquid_ml = 0;     ///< in the source at the start
+  double poured_ml = 0;     ///< gained by the target
+  double spilled_ml = 0;    ///< lost by every container together (on the table, the floor)
+  double remaining_ml = 0;  ///< in the source at the end
+  std::optional<double> requested_ml;
+  /// "" when something was poured, at least 95 % of what left the source is in the target, at
+  /// most 2 % of the liquid spilled and a requested amount is met within 5 % of the liquid.
+  std::string shortfall() const;
+  nlohmann::json to_json() const;
+};
+
+PourOutcome measure_pour(const std::vector<ObjectState>& start,
+                         const std::vector<ObjectState>& end, const std::string& source,
+                         const std::string& target, std::optional<double> requested_ml);
+
+CutOutcome measure_cut(const std::vector<ObjectState>& start, const std::vector<ObjectState>& end,
+                       const std::string& food, int slices_planned, double thickness);
 
 }  // namespace cutpour

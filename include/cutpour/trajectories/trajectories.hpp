@@ -128,12 +128,24 @@ struct PourGeometry {
                                            ///< at approach (the grasp's, relative to the robot)
   Vec3 source_size;       ///< the source's intrinsic size (its lip is on the rim of its top)
   double tilt_angle = 0;  ///< radians
+  double pre_tilt = 0;    ///< radians: the source's tilt as it comes over the target
   int tilt_steps = 10;    ///< waypoints of the tilt segment
   double retract = 0.08;  ///< how far above the approach pose to come from and go back to (m)
 };
 
-/// Segments "approach" (pre-approach above, approach), "tilt" (tilt_steps poses turning about
-/// the lip to tilt_angle), "tilt-back" (the reverse, ending at the approach pose) and "retract".
+/// What the source turns about while pouring: the gripper pose at the approach (source
+/// upright), the lip's place in map and the horizontal tilt axis through it (map).
+struct PourPivot {
+  Pose approach = Pose::Identity();
+  Vec3 lip = Vec3::Zero(), axis = Vec3::UnitY();
+  /// The gripper pose with the source tilted `angle` radians from upright.
+  Pose tilted(double angle) const;
+};
+PourPivot pour_pivot(const PourGeometry& g, PourSide side);
+
+/// Segments "approach" (above, then the lip at its place, the source pre-tilted), "tilt"
+/// (tilt_steps poses turning about the lip to tilt_angle), "tilt-back" (the reverse, back to the
+/// pre-tilt) and "retract" (above).
 /// The source, held upright at approach, turns its top toward the target's centre.
 std::vector<TrajectorySegment> pouring_trajectory(const PourGeometry& g, PourSide side, Arm arm);
 

@@ -24,6 +24,9 @@ struct SceneObject {
   std::optional<Quat> orientation;  ///< a full orientation instead of the yaw
   std::optional<Vec3> size;         ///< overrides the type's size
   std::string held_by;              ///< "left" or "right": in that hand, as it is placed
+  /// Fraction of a container's cavity filled with liquid; absent: the knowledge's default (a
+  /// source's pour fill, else empty).
+  std::optional<double> fill;
   std::string where;                ///< "file:line" of the entry, for later error messages
 };
 

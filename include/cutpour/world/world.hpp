@@ -42,8 +42,13 @@ struct ObjectState {
   Pose pose = Pose::Identity();  ///< map_T_object
   Vec3 size = Vec3::Zero();      ///< metres, in the object frame
   ShapeKind shape = ShapeKind::Box;
+  /// kg: the type's mass scaled by volume (its density), so a slice weighs its share. Derived
+  /// from type and size, not state.
+  double mass = 0;
   Vec3 linear_velocity = Vec3::Zero();    ///< map, m/s (zero while held)
   Vec3 angular_velocity = Vec3::Zero();   ///< map, rad/s
+  /// Derived, not state: ml of the world's liquid in its cavity (containers), else 0.
+  double liquid_ml = 0;
   std::string attached_to;                ///< robot link holding it, "" if none
   Pose link_T_object = Pose::Identity();  ///< how it is held (when attached)
   std::optional<Arm> held_by;             ///< the arm whose link holds it
@@ -63,11 +68,20 @@ struct RobotState {
   JointPositions joints;  ///< one entry per actuated joint of the RobotModel
 };
 
+/// The world's liquid (docs/fluid.md): equal particles `spacing` apart at rest density.
+struct LiquidState {
+  double spacing = 0;  ///< m; 0 while there is no liquid
+  std::vector<Vec3> positions, velocities;
+  double ml_per_particle() const { return spacing * spacing * spacing * 1e6; }
+  bool operator==(const LiquidState&) const = default;
+};
+
 /// Everything that changes while the robot acts: a value, copied freely, compared bit for bit,
-/// written as a scene (to_scene) and read back.
+/// written as a scene (to_scene) and read back (the liquid as each container's fill).
 struct WorldState {
   RobotState robot;
   std::vector<ObjectState> objects;  ///< in the order they were added
+  LiquidState liquid;
   double time = 0;                   ///< simulated seconds
   bool operator==(const WorldState& other) const;
 };
@@ -108,6 +122,18 @@ class WorldView {
   std::vector<ObjectState> objects_;
   std::vector<Pose> map_T_link_;
 };
+
+/// Adds to `liquid` the particles that fill `fraction` (0, 1] of the cavity of `container` at
+/// rest (settled for 1 s), PhysicsParams::liquid_spacing apart unless `liquid` has a spacing.
+/// @throws InputError naming the object if it is not a container, or the bad fraction.
+void fill_container(LiquidState& liquid, const WorldModel& model, const ObjectState& container,
+                    double fraction);
+
+/// Sets ObjectState::liquid_ml of the containers among `objects` from where `liquid` is.
+void count_liquid(const WorldModel& model, const LiquidState& liquid,
+                  std::vector<ObjectState>& objects);
+/// The cavity's volume of a container object (ml).
+double inner_volume_ml(const WorldModel& model, const ObjectState& container);
 
 /// What `objects` rest on (ObjectState::supported_by), from their boxes and the kitchen's.
 void fill_supports(const WorldModel& model, std::vector<ObjectState>& objects);
@@ -208,12 +234,32 @@ class World {
   void add_object(const ObjectSpec& spec);
   /// @throws InputError if unknown.
   void remove_object(const std::string& name);
+  /// Cuts a box object in two across its x axis where the plane through `point` with normal
+  /// `normal` (map) crosses that axis: the part the normal points to becomes a new object
+  /// `piece` (same type, its own size and mass, the velocity of that part of the body), the
+  /// rest keeps the name. Both keep the object's contacts switched off by
+  /// set_contacts_enabled(); a held object stays held by the part that keeps the name.
+  /// @throws InputError for an unknown or non-box object, a
+  /// duplicate `piece` name, a plane parallel to the x axis or one that leaves a part thinner
+  /// than 1 mm.
+  void split_object(const std::string& name, const Vec3& point, const Vec3& normal,
+                    const std::string& piece);
   bool has_object(const std::string& name) const;
   /// Every object, in the order they were added.
   std::vector<ObjectState> objects() const;
   /// @throws InputError naming the object if unknown.
   ObjectState object(const std::string& name) const;
   Pose object_pose(const std::string& name) const;
+  // Liquid ---------------------------------------------------------------------------------
+  /// Fills `fraction` (0, 1] of the container's cavity with liquid at rest, particles
+  /// PhysicsParams::liquid_spacing apart (settled for 1 s in the container as it stands). The
+  /// liquid then moves with the containers and rests on the objects and the kitchen.
+  /// @throws InputError for an unknown object, one that is not a container, or a bad fraction.
+  void add_liquid(const std::string& container, double fraction);
+  LiquidState liquid() const;
+  /// Particles of the liquid in no container's cavity (spilled, or in the air).
+  int liquid_elsewhere() const;
+
   /// Teleports an object (velocities zeroed). @throws InputError if unknown or attached.
   void set_object_pose(const std::string& name, const Pose& pose);
 
