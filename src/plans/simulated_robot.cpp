@@ -21,6 +21,7 @@ const std::string& gripper_joint(const World& w, Arm arm) {
 constexpr double kBaseSpeed = 0.5;      // m/s
 constexpr double kBaseTurnSpeed = 1.0;  // rad/s
 constexpr double kGripperSpeed = 0.05;  // m/s
+constexpr double kCarryTilt = 0.35;    // rad (20 deg): liquid in a held container stays in
 constexpr double kReachTolerance =
     1e-3;  // metres / radians between commanded and reached tool pose
 
@@ -284,6 +285,23 @@ std::vector<JointPositions> SimulatedRobot::joint_path(Arm arm,
                                                        const std::string& label) {
   const ArmIk& arm_ik = ik_.arm(arm);
   const JointPositions start = world_.robot_state().joints;
+  // Containers with liquid in this hand stay upright enough not to spill on the way: no more
+  // tilted than kCarryTilt, or than they are at the start or at a goal.
+  std::vector<std::string> carried;
+  double max_tilt = kCarryTilt;
+  auto tilt_of = [&](const std::string& name) {
+    return std::acos(std::clamp(world_.object_pose(name).linear()(2, 2), -1.0, 1.0));
+  };
+  for (const ObjectState& held : world_.objects())
+    if (held.held_by == arm && held.liquid_ml > 0) carried.push_back(held.name);
+  for (const std::string& name : carried) {
+    max_tilt = std::max(max_tilt, tilt_of(name));
+    for (const JointPositions& g : goals) {
+      world_.set_joints(g);
+      max_tilt = std::max(max_tilt, tilt_of(name));
+    }
+  }
+  world_.set_joints(start);
   ArmPlannerOptions o;
   o.step = 0.05;
   o.budget.max_iterations = 3000;
@@ -294,6 +312,8 @@ std::vector<JointPositions> SimulatedRobot::joint_path(Arm arm,
         JointPositions q = start;
         arm_ik.insert(arm_q, &q);
         world_.set_joints(q);
+        for (const std::string& name : carried)
+          if (tilt_of(name) > max_tilt + 1e-6) return false;
         return !arm_collision(world_, arm, mode, options);
       },
       o);
