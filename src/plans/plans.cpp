@@ -613,7 +613,8 @@ Checks pour(SimulatedRobot& robot, EpisodeLog& log, Context& ctx, const Resolved
   double tilt = pre_tilt, flow = 0, max_tilt_since = -1, most = tilt;
   std::optional<double> onset;
   const TrajectorySegment& tilt_segment = segment(a, "tilt");
-  const ArmMoveRequest request = request_for(w, tilt_segment);
+  ArmMoveRequest request = request_for(w, tilt_segment);
+  request.pace = kPourStep;  // the tilt goes on at the controller's rate, step after step
   for (int k = 0; !control.done() && k < kMaxPourSteps; ++k) {
     const double source_ml = w.object(a.tool).liquid_ml, poured = start_ml - source_ml;
     const double rate = control.tilt_rate({tilt, flow, poured, source_ml}, kPourStep);

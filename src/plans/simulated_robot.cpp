@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <fmt/format.h>
 
@@ -22,6 +23,15 @@ constexpr double kBaseSpeed = 0.5;      // m/s
 constexpr double kBaseTurnSpeed = 1.0;  // rad/s
 constexpr double kGripperSpeed = 0.05;  // m/s
 constexpr double kCarryTilt = 0.35;    // rad (20 deg): liquid in a held container stays in
+// A held container with liquid moves gently: a liquid's surface tilts by atan(a / g) under an
+// acceleration a (8.7 deg at 1.5 m/s^2), and a container stopped dead at speed v throws its
+// liquid v^2 / 2g high (8 cm at 1.25 m/s, more than a cup's headroom).
+constexpr double kCarrySpeed = 0.25;       // m/s
+constexpr double kCarryAccel = 1.5;        // m/s^2
+constexpr double kCarryTurnSpeed = 0.8;    // rad/s
+constexpr double kCarryTurnAccel = 2.5;    // rad/s^2
+constexpr double kCarryStep = 0.002;       // m a fine step moves the container at most
+constexpr double kCarryTurnStep = 0.015;   // rad a fine step turns it at most
 constexpr double kReachTolerance =
     1e-3;  // metres / radians between commanded and reached tool pose
 
@@ -204,12 +214,94 @@ std::optional<CollisionPair> SimulatedRobot::first_collision(
   return hit;
 }
 
+std::vector<std::string> SimulatedRobot::carried_liquid(const std::vector<Arm>& arms) const {
+  std::vector<std::string> carried;
+  for (const ObjectState& held : world_.objects())
+    if (held.held_by && held.liquid_ml > 0 &&
+        std::find(arms.begin(), arms.end(), *held.held_by) != arms.end())
+      carried.push_back(held.name);
+  return carried;
+}
+
+std::vector<SimulatedRobot::TimedStep> SimulatedRobot::timed_path(
+    const std::vector<JointPositions>& path, const std::vector<Arm>& arms, double pace) {
+  const JointPositions start = world_.robot_state().joints;
+  const std::vector<std::string> carried = carried_liquid(arms);
+  std::vector<TimedStep> steps;
+  if (carried.empty() && pace <= 0) {
+    JointPositions from = start;
+    for (const JointPositions& q : path) steps.push_back({q, duration(from, q)}), from = q;
+    return steps;
+  }
+  // Fine steps, each with how far the carried containers move and turn and the joints' time.
+  auto poses_at = [&](const JointPositions& q) {
+    world_.set_joints(q);
+    std::vector<Pose> poses;
+    for (const std::string& name : carried) poses.push_back(world_.object_pose(name));
+    return poses;
+  };
+  std::vector<double> moved, turned;
+  JointPositions from = start;
+  std::vector<Pose> before = poses_at(from);
+  for (const JointPositions& q : path) {
+    const std::vector<Pose> after = poses_at(q);
+    double d = 0, a = 0;
+    for (size_t k = 0; k < carried.size(); ++k) {
+      d = std::max(d, translation_distance(before[k], after[k]));
+      a = std::max(a, rotation_distance(before[k], after[k]));
+    }
+    const int n = std::max(1, static_cast<int>(std::ceil(std::max(d / kCarryStep, a / kCarryTurnStep))));
+    for (int j = 1; j <= n; ++j) {
+      steps.push_back({from + (q - from) * (double(j) / n), duration(from, q) / n});
+      moved.push_back(d / n);
+      turned.push_back(a / n);
+    }
+    from = q;
+    before = after;
+  }
+  world_.set_joints(start);
+  if (pace > 0) {  // even, no ramps: as fast as the limits allow, but no faster than `pace`
+    double t = 0;
+    for (size_t i = 0; i < steps.size(); ++i)
+      t += std::max({steps[i].seconds, moved[i] / kCarrySpeed, turned[i] / kCarryTurnSpeed});
+    const double scale = std::max(1.0, pace / std::max(t, 1e-12));
+    for (size_t i = 0; i < steps.size(); ++i)
+      steps[i].seconds =
+          scale * std::max({steps[i].seconds, moved[i] / kCarrySpeed, turned[i] / kCarryTurnSpeed});
+    if (t == 0) steps.back().seconds = pace;
+    return steps;
+  }
+  // From rest to rest: the speed u (fine steps per second) at each step's end within each
+  // step's speed cap, raised and lowered at most by the step's acceleration (a forward and a
+  // backward pass), each step then at a constant acceleration between its ends' speeds.
+  const size_t m = steps.size();
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<double> cap(m), accel(m);
+  for (size_t i = 0; i < m; ++i) {
+    cap[i] = std::min({steps[i].seconds > 0 ? 1 / steps[i].seconds : inf,
+                       moved[i] > 0 ? kCarrySpeed / moved[i] : inf,
+                       turned[i] > 0 ? kCarryTurnSpeed / turned[i] : inf});
+    accel[i] = std::min(moved[i] > 0 ? kCarryAccel / moved[i] : inf,
+                        turned[i] > 0 ? kCarryTurnAccel / turned[i] : inf);
+  }
+  std::vector<double> u(m + 1, 0);  // u[0] = u[m] = 0: at rest
+  for (size_t i = 1; i < m; ++i) u[i] = std::min(cap[i - 1], cap[i]);
+  for (size_t i = 0; i < m; ++i) u[i + 1] = std::min(u[i + 1], std::sqrt(u[i] * u[i] + 2 * accel[i]));
+  for (size_t i = m; i-- > 0;) u[i] = std::min(u[i], std::sqrt(u[i + 1] * u[i + 1] + 2 * accel[i]));
+  for (size_t i = 0; i < m; ++i) {
+    if (!std::isfinite(cap[i])) continue;  // nothing moves: as the joints allow
+    const double sum = u[i] + u[i + 1];
+    steps[i].seconds = sum > 0 ? 2 / sum : 2 / std::sqrt(accel[i]);
+  }
+  return steps;
+}
+
 void SimulatedRobot::follow(const std::vector<JointPositions>& path, const std::vector<Arm>& arms,
                             CollisionMode mode, const std::string& label,
-                            const CollisionOptions& options) {
-  for (const JointPositions& q : path) {
+                            const CollisionOptions& options, double pace) {
+  for (const TimedStep& step : timed_path(path, arms, pace)) {
     const JointPositions before = world_.robot_state().joints;
-    world_.set_joints(q);
+    world_.set_joints(step.q);
     for (Arm arm : arms) {
       if (const std::optional<CollisionPair> hit = arm_collision(world_, arm, mode, options)) {
         world_.set_joints(before);  // stop before the collision
@@ -218,7 +310,7 @@ void SimulatedRobot::follow(const std::vector<JointPositions>& path, const std::
                                   hit->a, hit->b, collision_mode_name(mode)));
       }
     }
-    advance(duration(before, q));
+    advance(step.seconds);
   }
 }
 
@@ -361,7 +453,7 @@ void SimulatedRobot::move_arm(Arm arm, const std::vector<Pose>& map_T_tools,
     const std::vector<JointPositions> path = plan_route(arm, targets, request);
     CollisionOptions allowed;
     allowed.may_touch = request.may_touch;
-    follow(path, {arm}, request.collision, request.label, allowed);
+    follow(path, {arm}, request.collision, request.label, allowed, request.pace);
     check_reached(world_, arm, map_T_tools.back(), request.label);
     log_.record("motion", time(),
                 {{"motion", "move-arm"},
@@ -416,7 +508,8 @@ void SimulatedRobot::move_arms(const std::vector<Pose>& left, const std::vector<
         }
         path.push_back(q);
       }
-      follow(path, {Arm::Left, Arm::Right}, request.collision, request.label, allowed);
+      follow(path, {Arm::Left, Arm::Right}, request.collision, request.label, allowed,
+             request.pace);
       steps += path.size();
       if (k < left.size()) check_reached(world_, Arm::Left, left[k], request.label);
       if (k < right.size()) check_reached(world_, Arm::Right, right[k], request.label);

@@ -20,6 +20,10 @@ struct ArmMoveRequest {
   /// grasped, the surface a held object is set down on); everything else is avoided as `collision`
   /// says.
   std::vector<std::string> may_touch;
+  /// Seconds the move takes at least, at an even pace and without speeding up or slowing down
+  /// (a caller that moves on at once, as the pour's flow control does); 0: at the robot's own
+  /// limits, from rest to rest.
+  double pace = 0;
 };
 
 class RobotInterface {

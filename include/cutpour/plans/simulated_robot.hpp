@@ -76,7 +76,20 @@ class SimulatedRobot : public RobotInterface {
   /// Sets each position in turn, checking collisions of `arms` and stepping the physics by
   /// the time the step takes. @throws Failure manipulation-low-level-failure on a collision.
   void follow(const std::vector<JointPositions>& path, const std::vector<Arm>& arms,
-              CollisionMode mode, const std::string& label, const CollisionOptions& options = {});
+              CollisionMode mode, const std::string& label, const CollisionOptions& options = {},
+              double pace = 0);
+  /// One step of a timed path: the joint positions and the seconds it takes to get there.
+  struct TimedStep {
+    JointPositions q;
+    double seconds = 0;
+  };
+  /// `path` timed: at the joints' velocity limits; while a hand of `arms` holds a container with
+  /// liquid, also in fine steps that move it gently (kCarry* below), from rest to rest, or at
+  /// an even pace over at least `pace` seconds.
+  std::vector<TimedStep> timed_path(const std::vector<JointPositions>& path,
+                                    const std::vector<Arm>& arms, double pace);
+  /// Held containers with liquid in the hands of `arms`.
+  std::vector<std::string> carried_liquid(const std::vector<Arm>& arms) const;
   /// The first collision along a path, trying it without moving anything for good.
   std::optional<CollisionPair> first_collision(const std::vector<JointPositions>& path, Arm arm,
                                                CollisionMode mode,
