@@ -117,6 +117,7 @@ types:
     colour: [0.2, 0.6, 0.3, 1.0]
     manipulation:
       pour:
+        pre-tilt: 55
         lip:
           left: [0, 0.026, 0.095]
           right: [0, -0.026, 0.095]

@@ -34,6 +34,9 @@ FlowController::FlowController(const PourGoal& goal, const FlowControllerParams&
   for (double v : {p.slow_from, p.flow_start_ml, p.tilt_back_lag, p.empty_ml, p.dry_flow})
     if (!std::isfinite(v) || v < 0)
       throw InputError(fmt::format("flow controller: parameter {} is negative", v));
+  if (!std::isfinite(p.min_tilt) || p.min_tilt < 0 || p.min_tilt >= p.max_tilt)
+    throw InputError(fmt::format("flow controller: min_tilt {} is not in [0, max_tilt {})",
+                                 p.min_tilt, p.max_tilt));
 }
 
 double FlowController::tilt_rate(const PourState& s, double dt) {
@@ -49,7 +52,7 @@ double FlowController::tilt_rate(const PourState& s, double dt) {
     else if (phase_ == Phase::Approach && s.poured >= p.flow_start_ml)
       phase_ = Phase::Regulate;
   }
-  if (phase_ == Phase::TiltBack && s.tilt <= 0) phase_ = Phase::Done;
+  if (phase_ == Phase::TiltBack && s.tilt <= p.min_tilt + 1e-9) phase_ = Phase::Done;
   double rate = 0;
   switch (phase_) {
     case Phase::Approach:
@@ -67,7 +70,8 @@ double FlowController::tilt_rate(const PourState& s, double dt) {
     case Phase::Done:
       return 0;
   }
-  return std::clamp(rate, -std::max(0.0, s.tilt) / dt, std::max(0.0, p.max_tilt - s.tilt) / dt);
+  return std::clamp(rate, -std::max(0.0, s.tilt - p.min_tilt) / dt,
+                    std::max(0.0, p.max_tilt - s.tilt) / dt);
 }
 
 double FlowMeter::update(double t, double poured_ml) {

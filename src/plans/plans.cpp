@@ -594,22 +594,25 @@ Checks pour(SimulatedRobot& robot, EpisodeLog& log, Context& ctx, const Resolved
   World& w = robot.world();
   const Arm arm = *a.arm;
   const PourDetails& pd = a.pour();
+  // The target first, while the hands are free: a source held up in front of the camera hides
+  // what is behind it.
+  detect_with_retries(robot, log, ctx, {std::nullopt, a.object},
+                      w.object_pose(a.object).translation());
   if (!a.tool_held) {
     detect_with_retries(robot, log, ctx, {std::nullopt, a.tool},
                         w.object_pose(a.tool).translation());
     pick_up(robot, ctx, a, a.tool, "source-", arm);
   }
-  detect_with_retries(robot, log, ctx, {std::nullopt, a.object},
-                      w.object_pose(a.object).translation());
   perform_atomic(robot, log, "approaching", segment(a, "approach"), true);
   const fluid::PourGoal goal = pour_goal(w, a);
   fluid::FlowControllerParams params;
   params.max_tilt = pd.tilt_angle_deg * kDeg;
+  const double pre_tilt = std::min(
+      manipulation_of(w, a.tool).pour->pre_tilt_deg * kDeg, params.max_tilt);
+  params.min_tilt = pre_tilt < params.max_tilt ? pre_tilt : 0;
   fluid::FlowController control(goal, params);
   fluid::FlowMeter meter;
   const double start_ml = w.object(a.tool).liquid_ml;
-  const double pre_tilt = std::min(
-      manipulation_of(w, a.tool).pour->pre_tilt_deg * kDeg, params.max_tilt);
   double tilt = pre_tilt, flow = 0, max_tilt_since = -1, most = tilt;
   std::optional<double> onset;
   const TrajectorySegment& tilt_segment = segment(a, "tilt");
@@ -618,15 +621,26 @@ Checks pour(SimulatedRobot& robot, EpisodeLog& log, Context& ctx, const Resolved
   for (int k = 0; !control.done() && k < kMaxPourSteps; ++k) {
     const double source_ml = w.object(a.tool).liquid_ml, poured = start_ml - source_ml;
     const double rate = control.tilt_rate({tilt, flow, poured, source_ml}, kPourStep);
-    tilt = std::clamp(tilt + rate * kPourStep, 0.0, params.max_tilt);
-    most = std::max(most, tilt);
+    const double next = std::clamp(tilt + rate * kPourStep, params.min_tilt, control.max_tilt());
     const double t0 = robot.time();
-    robot.move_arm(arm, {pd.pivot.tilted(tilt)}, request);
+    try {
+      robot.move_arm(arm, {pd.pivot.tilted(next)}, request);
+      tilt = next;
+    } catch (const Failure& f) {
+      // Tilting further is out of reach or collides: the pour goes on at the tilt it has.
+      if (next <= tilt) throw;
+      control.limit_tilt(tilt);
+      log.record("event", robot.time(),
+                 {{"event", "tilt-limited"},
+                  {"tilt_deg", std::round(tilt / kDeg * 10) / 10},
+                  {"detail", f.what()}});
+    }
+    most = std::max(most, tilt);
     robot.wait(std::max(0.0, kPourStep - (robot.time() - t0)));
     flow = meter.update(robot.time(), start_ml - w.object(a.tool).liquid_ml);
     if (!onset && start_ml - w.object(a.tool).liquid_ml >= params.flow_start_ml) onset = tilt;
     // The thesis' wait: at the most tilted angle for `duration`, then back however it flows.
-    if (tilt >= params.max_tilt - 1e-9 && max_tilt_since < 0) max_tilt_since = robot.time();
+    if (tilt >= control.max_tilt() - 1e-9 && max_tilt_since < 0) max_tilt_since = robot.time();
     if (max_tilt_since >= 0 && robot.time() - max_tilt_since >= pd.duration) break;
   }
   log.record("event", robot.time(),

@@ -4,15 +4,10 @@
 #include <cmath>
 
 namespace cutpour::grounding {
-namespace {
 
-/// How wide `o` is across the fingers of a gripper at map_T_tool (the fingers close along the
-/// tool frame's y).
 double width_across_fingers(const ObjectState& o, const Pose& map_T_tool) {
   return (o.pose.linear().transpose() * map_T_tool.linear().col(1)).cwiseAbs().dot(o.size);
 }
-
-}  // namespace
 
 Pose base_pose(const WorldView& w) {
   const BasePose& b = w.robot_state().base;
@@ -43,6 +38,16 @@ double max_opening(const WorldView& w) {
                   w.model().max_gripper_opening(Arm::Right));
 }
 
+std::vector<Vec3> pad_corners(const Pose& map_T_tool, double width) {
+  std::vector<Vec3> corners;
+  for (double x : {-kPadLength + kPadReach, kPadReach})
+    for (double y : {width / 2, width / 2 + kPadThickness})
+      for (double side : {-1.0, 1.0})
+        for (double z : {-kPadHalfLength, kPadHalfLength})
+          corners.push_back(map_T_tool * Vec3(x, side * y, z));
+  return corners;
+}
+
 bool grasp_is_physical(const WorldView& w, const ObjectState& o, const Pose& map_T_tool,
                        const std::string& grasp, Why& why) {
   const double width = width_across_fingers(o, map_T_tool);
@@ -56,14 +61,8 @@ bool grasp_is_physical(const WorldView& w, const ObjectState& o, const Pose& map
   if (o.held_by) return true;
   const std::optional<Surface> below = w.surface_below(o.pose.translation());
   if (!below) return true;
-  // The lowest corner of the two pads' boxes: along the fingers from their tips back, across
-  // from the object's faces outward, and their width.
   double lowest = INFINITY;
-  for (double x : {-kPadLength + kPadReach, kPadReach})
-    for (double y : {width / 2, width / 2 + kPadThickness})
-      for (double side : {-1.0, 1.0})
-        for (double z : {-kPadHalfLength, kPadHalfLength})
-          lowest = std::min(lowest, (map_T_tool * Vec3(x, side * y, z)).z());
+  for (const Vec3& c : pad_corners(map_T_tool, width)) lowest = std::min(lowest, c.z());
   if (lowest < below->top - 0.001) {
     why.note(FailureKind::DesignatorUnresolvable,
              fmt::format("the {} grasp of {} would put a finger {} into {}", grasp, o.name,

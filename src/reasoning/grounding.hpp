@@ -61,6 +61,15 @@ Pose grasp_frame(const ObjectState& o, const Manipulation& m, const Pose& base);
 std::optional<Pose> held_pose(const WorldView& w, Arm arm, const std::string& object);
 /// The narrower of the two grippers' widest openings.
 double max_opening(const WorldView& w);
+/// How wide `o` is across the fingers of a gripper at map_T_tool (the fingers close along the
+/// tool frame's y).
+double width_across_fingers(const ObjectState& o, const Pose& map_T_tool);
+
+/// The corners of the two finger pads' boxes of a gripper at map_T_tool closed on something
+/// `width` across: along the fingers from their tips back, across from its faces outward, and
+/// their width (map).
+std::vector<Vec3> pad_corners(const Pose& map_T_tool, double width);
+
 /// True when the grasp can physically be made (the object fits the opening, no finger goes into
 /// the surface below); else the reason is noted.
 bool grasp_is_physical(const WorldView& w, const ObjectState& o, const Pose& map_T_tool,

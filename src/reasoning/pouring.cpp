@@ -114,6 +114,36 @@ Vec3 lip_offset(const PourChoice& c, const WorldView& w, const Pose& map_T_targe
   return lip;
 }
 
+/// How far the lip must rise so that, at every tilt from the pre-tilt to the most, the finger
+/// pads stay kRimClearance above the target where they are over it (they hold the source on
+/// its lip side: the tilt is a wrist roll) and the source stays that far above the surface the
+/// target stands on (a tall source's bottom swings low at a small tilt).
+double lip_rise(const PourGeometry& g, PourSide side, const PourChoice& c, const WorldView& w) {
+  const PourPivot p = pour_pivot(g, side);
+  const Pose work_inv = g.map_T_target_work.inverse();
+  const Vec3 half = work_size(c.target.pose, c.target.size, g.map_T_target_work) / 2;
+  const double width = width_across_fingers(c.source, c.map_T_grasp);
+  const std::optional<Surface> below = w.surface_below(c.target.pose.translation());
+  double rise = 0;
+  constexpr int kChecks = 10;
+  for (int i = 0; i <= kChecks; ++i) {
+    const Pose gripper = p.tilted(g.pre_tilt + (g.tilt_angle - g.pre_tilt) * i / kChecks);
+    for (const Vec3& corner : pad_corners(gripper, width)) {
+      const Vec3 q = work_inv * corner;
+      if (std::abs(q.x()) < half.x() + kRimClearance && std::abs(q.y()) < half.y() + kRimClearance)
+        rise = std::max(rise, half.z() + kRimClearance - q.z());
+    }
+    if (!below) continue;
+    const Pose source = gripper * g.gripper_T_source;
+    for (int k = 0; k < 8; ++k) {
+      const Vec3 corner(k & 1 ? 0.5 : -0.5, k & 2 ? 0.5 : -0.5, k & 4 ? 0.5 : -0.5);
+      const Vec3 q = source * corner.cwiseProduct(g.source_size);
+      rise = std::max(rise, below->top + kRimClearance - q.z());
+    }
+  }
+  return rise;
+}
+
 }  // namespace
 
 ResolvedAction pour_action(const PourChoice& c, const Designator& d, const WorldView& w,
@@ -151,6 +181,7 @@ ResolvedAction pour_action(const PourChoice& c, const Designator& d, const World
   g.source_size = c.source.size;
   g.tilt_angle = details.tilt_angle_deg * kPi / 180;
   g.pre_tilt = std::min(sm.pour->pre_tilt_deg * kPi / 180, g.tilt_angle);
+  g.lip_offset.z() += lip_rise(g, c.side, c, w);
   details.pivot = pour_pivot(g, c.side);
   details.amount_ml = d.find_number("amount");
   a.details = details;
@@ -176,7 +207,8 @@ void explain_pour(const PourChoice& c, const Designator& d, const WorldView& w, 
   const bool held = c.gripper_T_source.has_value();
   const std::string own(arm_name(c.arm));
   const bool lateral = c.side == PourSide::Left || c.side == PourSide::Right;
-  const Vec3 lip = lip_offset(c, w, work_frame(c.target.pose, c.target.size, a.map_T_base));
+  const Vec3 lip =
+      work_frame(c.target.pose, c.target.size, a.map_T_base).inverse() * a.pour().pivot.lip;
   auto& e = a.explanations;
   e["object"] = fmt::format("{}: the nearest of {} matching {}", c.target.name,
                             count_phrase(c.targets, "object"), describe(d.designator("object")));
@@ -204,7 +236,7 @@ void explain_pour(const PourChoice& c, const Designator& d, const WorldView& w, 
                                       a.pour().tilt_angle_deg, c.source.type);
   e["lip"] = fmt::format(
       "the source's lip goes to ({:.3f}, {:.3f}, {:.3f}) in {}'s work frame ({} knowledge, {} "
-      "side)",
+      "side; raised until the source and the fingers holding it clear the rim and the surface)",
       lip.x(), lip.y(), lip.z(), c.target.name, c.target.type, pour_side_name(c.side));
 }
 

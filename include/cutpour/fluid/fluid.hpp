@@ -234,6 +234,7 @@ struct FlowControllerParams {
   double flow_start_ml = 2;             ///< poured ml at which the flow counts as started
   double tilt_back_lag = 0.15;          ///< s of the current flow expected while tilting back
   double max_tilt = 2.356194490192345;  ///< rad (135 degrees)
+  double min_tilt = 0;  ///< rad: the tilt the pour comes in at and goes back to (below max_tilt)
   double empty_ml = 1;                  ///< UntilEmpty: source content at which it is empty
   double dry_flow = 2;                  ///< flow (ml/s) at max tilt that counts as dry: tilt back
 };
@@ -248,7 +249,7 @@ struct PourState {
 
 /// The pouring flow control of Yamaguchi and Atkeson: tilt fast until the flow starts, then
 /// set the tilt rate from the flow error, and tilt back once poured + flow * tilt_back_lag
-/// reaches the goal; the tilt never passes max_tilt nor goes below 0.
+/// reaches the goal; the tilt never passes max_tilt nor goes below min_tilt.
 class FlowController {
  public:
   enum class Phase { Approach, Regulate, TiltBack, Done };
@@ -256,6 +257,12 @@ class FlowController {
   explicit FlowController(const PourGoal& goal, const FlowControllerParams& params = {});
   /// The tilt rate (rad/s, positive tilts further) for the next `dt` seconds.
   double tilt_rate(const PourState& state, double dt);
+  /// The robot cannot tilt past `max_tilt` (radians; its reach, or a collision): the tilt stops
+  /// there, and a dry flow there ends the pour as it does at the most tilt.
+  void limit_tilt(double max_tilt) {
+    params_.max_tilt = std::clamp(max_tilt, params_.min_tilt, params_.max_tilt);
+  }
+  double max_tilt() const { return params_.max_tilt; }
   Phase phase() const { return phase_; }
   bool done() const { return phase_ == Phase::Done; }
 
