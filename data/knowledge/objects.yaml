@@ -106,10 +106,10 @@ types:
       # offsets put the gripper, not the lip, there, and its "front" entry was declared as left).
       pour:
         lip:
-          left: [0, 0.03, 0.05]
-          right: [0, -0.03, 0.05]
-          front: [-0.03, 0, 0.05]
-          back: [0.03, 0, 0.05]
+          left: [0, 0.02, 0.05]
+          right: [0, -0.02, 0.05]
+          front: [-0.02, 0, 0.05]
+          back: [0.02, 0, 0.05]
   # The bottle is modelled without its neck: an open container of the bottle's bounding box.
   bottle:
     is-a: container

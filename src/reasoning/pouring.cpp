@@ -116,30 +116,58 @@ Vec3 lip_offset(const PourChoice& c, const WorldView& w, const Pose& map_T_targe
 
 /// How far the lip must rise so that, at every tilt from the pre-tilt to the most, the finger
 /// pads stay kRimClearance above the target where they are over it (they hold the source on
-/// its lip side: the tilt is a wrist roll) and the source stays that far above the surface the
-/// target stands on (a tall source's bottom swings low at a small tilt).
+/// its lip side: the tilt is a wrist roll), and the source and the pads stay that far above the
+/// other objects and the surface the target stands on (a tall source's bottom swings low at a
+/// small tilt).
 double lip_rise(const PourGeometry& g, PourSide side, const PourChoice& c, const WorldView& w) {
+  struct Obstacle {
+    Pose inverse;  // map to the obstacle's frame
+    Vec3 half;     // its half size there
+    bool source_may_pass;  // the source over it: the target (its wall is cleared by lip_offset)
+  };
+  std::vector<Obstacle> obstacles;
+  for (const ObjectState& o : w.objects())
+    if (o.name != c.source.name && !o.held_by)
+      obstacles.push_back({o.pose.inverse(), o.size / 2, o.name == c.target.name});
+  if (const std::optional<Surface> below = w.surface_below(c.target.pose.translation())) {
+    Pose top = Pose::Identity();
+    top.translation() = Vec3((below->x_min + below->x_max) / 2, (below->y_min + below->y_max) / 2,
+                             below->top - 0.5);
+    obstacles.push_back(
+        {top.inverse(), Vec3((below->x_max - below->x_min) / 2, (below->y_max - below->y_min) / 2, 0.5),
+         false});
+  }
+  // Points on the source's faces, 5 by 5 on each.
+  std::vector<Vec3> source_points;
+  constexpr int kGrid = 4;
+  for (int axis = 0; axis < 3; ++axis)
+    for (double face : {-0.5, 0.5})
+      for (int i = 0; i <= kGrid; ++i)
+        for (int j = 0; j <= kGrid; ++j) {
+          Vec3 u;
+          u[axis] = face;
+          u[(axis + 1) % 3] = double(i) / kGrid - 0.5;
+          u[(axis + 2) % 3] = double(j) / kGrid - 0.5;
+          source_points.push_back(u.cwiseProduct(g.source_size));
+        }
   const PourPivot p = pour_pivot(g, side);
-  const Pose work_inv = g.map_T_target_work.inverse();
-  const Vec3 half = work_size(c.target.pose, c.target.size, g.map_T_target_work) / 2;
   const double width = width_across_fingers(c.source, c.map_T_grasp);
-  const std::optional<Surface> below = w.surface_below(c.target.pose.translation());
   double rise = 0;
+  auto clear = [&](const Vec3& point, bool of_source) {
+    for (const Obstacle& o : obstacles) {
+      if (of_source && o.source_may_pass) continue;
+      const Vec3 q = o.inverse * point;
+      if (std::abs(q.x()) < o.half.x() + kRimClearance &&
+          std::abs(q.y()) < o.half.y() + kRimClearance && q.z() < o.half.z() + kRimClearance)
+        rise = std::max(rise, o.half.z() + kRimClearance - q.z());
+    }
+  };
   constexpr int kChecks = 10;
   for (int i = 0; i <= kChecks; ++i) {
     const Pose gripper = p.tilted(g.pre_tilt + (g.tilt_angle - g.pre_tilt) * i / kChecks);
-    for (const Vec3& corner : pad_corners(gripper, width)) {
-      const Vec3 q = work_inv * corner;
-      if (std::abs(q.x()) < half.x() + kRimClearance && std::abs(q.y()) < half.y() + kRimClearance)
-        rise = std::max(rise, half.z() + kRimClearance - q.z());
-    }
-    if (!below) continue;
+    for (const Vec3& corner : pad_corners(gripper, width)) clear(corner, false);
     const Pose source = gripper * g.gripper_T_source;
-    for (int k = 0; k < 8; ++k) {
-      const Vec3 corner(k & 1 ? 0.5 : -0.5, k & 2 ? 0.5 : -0.5, k & 4 ? 0.5 : -0.5);
-      const Vec3 q = source * corner.cwiseProduct(g.source_size);
-      rise = std::max(rise, below->top + kRimClearance - q.z());
-    }
+    for (const Vec3& point : source_points) clear(source * point, true);
   }
   return rise;
 }
