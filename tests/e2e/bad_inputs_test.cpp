@@ -262,7 +262,8 @@ TEST(BadInputs, Designators) {
       {cut + " ; comment", "1:70:", "missing ')'"},
       {pour + " (tilt-angle 400))", "1:71:", "400"},
       {pour + " (side up))", "1:65:", "up"},
-      {pour + " (amount -1))", "1:59:", "'amount'"},
+      {pour + " (amount -1))", "1:67:", "got -1"},
+      {pour + " (volume 5))", "1:59:", "'volume'"},
       {std::string(100000, '('), "1:2:", "'('"},
       {[] {
          std::string deep;

@@ -67,9 +67,13 @@ TEST(Plans, PouringFromTheBottleFillsTheCupWithoutSpilling) {
                         "(source (an object (type bottle))) (side front))");
   ASSERT_TRUE(e.outcome.success) << e.outcome.detail;
   const PourOutcome& p = *e.outcome.checks.pour_outcome;
-  // The bottle holds more than the cup takes: the pour stops with the cup full, not over.
-  EXPECT_GT(p.liquid_ml, inner_volume_ml(w.model(), w.object("cup-2")));
-  EXPECT_GT(p.poured_ml, 0.8 * inner_volume_ml(w.model(), w.object("cup-2")));
+  // The bottle holds more than the cup takes when full (90 % of its cavity): the pour stops
+  // there, not over.
+  const double full = 0.9 * inner_volume_ml(w.model(), w.object("cup-2"));
+  EXPECT_GT(p.liquid_ml, full);
+  EXPECT_GT(p.poured_ml, 0.95 * full);
+  EXPECT_LT(p.poured_ml, full + 0.02 * p.liquid_ml);
+  EXPECT_GT(p.remaining_ml, 0.05 * p.liquid_ml);
   EXPECT_LE(p.spilled_ml, 0.02 * p.liquid_ml);
   EXPECT_EQ(count_events(e, "poured"), 1);
   // The bottle is back, upright, on the island.

@@ -180,8 +180,8 @@ TEST(Replay, MalformedLogsNameTheFileAndLine) {
       {4,
        R"({"base":[0.7,0.6,0.0],"kind":"sample","poses":[[1.4,0.6,0.9,0,0,0,1]],"q":[0,0],"seq":3,"t":0.0})",
        "x.jsonl:4: a sample at t = 0 is not after the previous one"},
-      {5, R"({"event":"slice","kind":"event","seq":4,"slice":"two","t":0.1})",
-       "x.jsonl:5: slice event without an integer 'slice'"},
+      {5, R"({"event":"slice","kind":"event","seq":4,"stroke":"two","t":0.1})",
+       "x.jsonl:5: slice event without an integer 'stroke'"},
   };
   for (const Case& c : cases) {
     std::vector<std::string> lines = kMiniLog;
