@@ -114,14 +114,14 @@ TEST(Attachment, FollowsTheGripperAndDropsBackOnDetach) {
 
   EXPECT_THROW(w.attach("bread-1", "l_gripper_tool_frame"), InputError);
   EXPECT_THROW(w.attach("big-knife-1", "no_such_link"), InputError);
-  // Back above the counter, then let go.
+  // Back above the board, then let go.
   w.set_joints(w.start_robot_state().joints);
   w.detach("bread-1");
   EXPECT_TRUE(w.attachments().empty());
   w.settle();
   const ObjectState bread = w.object("bread-1");
-  EXPECT_NEAR(test::bottom_of(bread), 0.85, 0.003);
-  EXPECT_EQ(bread.supported_by, "sink-counter");
+  EXPECT_NEAR(test::bottom_of(bread), 0.85 + 0.025, 0.003);  // on the 0.025 m board
+  EXPECT_EQ(bread.supported_by, "board-1");
   EXPECT_THROW(w.detach("bread-1"), InputError);
 }
 

@@ -32,20 +32,19 @@ TEST(Perception, LookAtPointsTheOpticalAxisAtTheTarget) {
 TEST(Perception, DetectsTheBreadAndTheKnifeByTypeAndName) {
   World w = test::load_scene("cut-bread-sink");
   w.settle();
-  // Between the two: both in view.
-  w.point_head_at(
-      (w.object_pose("bread-1").translation() + w.object_pose("big-knife-1").translation()) / 2);
+  w.point_head_at(w.object_pose("bread-1").translation());
   const std::vector<Detection> bread = w.detect({"bread", std::nullopt});
   ASSERT_EQ(bread.size(), 1u);
   EXPECT_EQ(bread[0].name, "bread-1");
   EXPECT_GE(bread[0].visible_fraction, 0.9);
   EXPECT_TRUE(bread[0].pose.isApprox(w.object_pose("bread-1")));
   EXPECT_DOUBLE_EQ(bread[0].size.x(), 0.262);
+  w.point_head_at(w.object_pose("big-knife-1").translation());
   const std::vector<Detection> cutlery = w.detect({"cutlery", std::nullopt});
   ASSERT_EQ(cutlery.size(), 1u);
   EXPECT_EQ(cutlery[0].name, "big-knife-1");
   EXPECT_EQ(w.detect({std::nullopt, "big-knife-1"}).size(), 1u);
-  EXPECT_EQ(w.detect({"thing", std::nullopt}).size(), 2u);
+  EXPECT_EQ(w.detect({"thing", std::nullopt}).size(), 3u);  // the knife, the bread, the board
   EXPECT_EQ(failure_of(w, {"container", std::nullopt}), FailureKind::PerceptionObjectNotFound);
   EXPECT_EQ(failure_of(w, {"bread", "big-knife-1"}), FailureKind::PerceptionObjectNotFound);
   EXPECT_EQ(failure_of(w, {std::nullopt, "bread-7"}), FailureKind::PerceptionObjectNotFound);
@@ -66,27 +65,27 @@ TEST(Perception, ContainersMatchCupsAndBottle) {
 
 TEST(Perception, OccludedBehindABigBoxIsNotDetected) {
   const Knowledge k = test::objects().extended(
-      "types:\n  board: {is-a: thing, size: [0.05, 0.5, 0.4]}\n", "board.yaml");
+      "types:\n  screen: {is-a: thing, size: [0.05, 0.5, 0.4]}\n", "screen.yaml");
   World w = World::from_scene(test::model_with(k),
                               Scene::from_yaml_file(test::scene_path("cut-bread-sink")));
   w.settle();
   w.point_head_at(w.object_pose("bread-1").translation());
   ASSERT_EQ(w.detect({"bread", std::nullopt}).size(), 1u);
-  w.add_object({"board-1", "board", make_pose({1.31, 0.60, 0.85 + 0.2}), std::nullopt});
+  w.add_object({"screen-1", "screen", make_pose({1.31, 0.60, 0.85 + 0.2}), std::nullopt});
   EXPECT_LT(w.visible_fraction("bread-1"), 0.1);
   EXPECT_EQ(failure_of(w, {"bread", std::nullopt}), FailureKind::PerceptionObjectNotFound);
-  EXPECT_EQ(w.detect({"board", std::nullopt}).size(), 1u);
+  EXPECT_EQ(w.detect({"screen", std::nullopt}).size(), 1u);
 }
 
 TEST(Perception, PartlyHiddenCountsTheVisibleFraction) {
   const Knowledge k = test::objects().extended(
-      "types:\n  board: {is-a: thing, size: [0.05, 0.5, 0.4]}\n", "board.yaml");
+      "types:\n  screen: {is-a: thing, size: [0.05, 0.5, 0.4]}\n", "screen.yaml");
   World w = World::from_scene(test::model_with(k),
                               Scene::from_yaml_file(test::scene_path("cut-bread-sink")));
   w.settle();
   w.point_head_at(w.object_pose("bread-1").translation());
-  // The board hides the bread's half at y > 0.6 (bread spans y 0.469 .. 0.731).
-  w.add_object({"board-1", "board", make_pose({1.31, 0.60 + 0.25, 0.85 + 0.2}), std::nullopt});
+  // The screen hides the bread's half at y > 0.64 (bread spans y 0.509 .. 0.771).
+  w.add_object({"screen-1", "screen", make_pose({1.31, 0.64 + 0.25, 0.85 + 0.2}), std::nullopt});
   const double f = w.visible_fraction("bread-1");
   EXPECT_GT(f, 0.2);
   EXPECT_LT(f, 0.8);

@@ -29,27 +29,35 @@ TEST(World, KitchenSurfacesFromTheDataFile) {
   EXPECT_FALSE(w.surface_below({0.0, 0.0, 2.0}));  // the floor is no work surface
 }
 
-TEST(World, BreadSettlesOnTheIslandTop) {
+// The food and the knife lie on a cutting board (0.025 m thick) on the work surface.
+constexpr double kBoardThickness = 0.025;
+
+TEST(World, BreadSettlesOnItsBoardOnTheIslandTop) {
   World w = load_scene("cut-bread-island");
+  const Vec3 placed = w.object_pose("bread-1").translation();
   const double t = w.settle();
   EXPECT_LT(t, 1.5);
   const ObjectState bread = w.object("bread-1");
-  EXPECT_NEAR(bottom_of(bread), 0.851, 0.003);
-  EXPECT_NEAR(bread.pose.translation().x(), -0.85, 0.005);
-  EXPECT_NEAR(bread.pose.translation().y(), 0.90, 0.005);
-  EXPECT_EQ(bread.supported_by, "kitchen-island");
+  EXPECT_NEAR(bottom_of(bread), 0.851 + kBoardThickness, 0.003);
+  EXPECT_NEAR(bread.pose.translation().x(), placed.x(), 0.005);
+  EXPECT_NEAR(bread.pose.translation().y(), placed.y(), 0.005);
+  EXPECT_EQ(bread.supported_by, "board-1");
+  EXPECT_EQ(w.object("board-1").supported_by, "kitchen-island");
   EXPECT_NEAR(w.sim_time(), t, 1e-12);
 }
 
-TEST(World, BreadSettlesOnTheSinkCounter) {
+TEST(World, BreadAndKnifeSettleOnTheBoardAtTheSink) {
   World w = load_scene("cut-bread-sink");
+  const double knife_yaw = yaw_of(w.object_pose("big-knife-1"));
   w.settle();
   const ObjectState bread = w.object("bread-1");
-  EXPECT_NEAR(bottom_of(bread), 0.85, 0.003);
-  EXPECT_EQ(bread.supported_by, "sink-counter");
+  EXPECT_NEAR(bottom_of(bread), 0.85 + kBoardThickness, 0.003);
+  EXPECT_EQ(bread.supported_by, "board-1");
+  EXPECT_EQ(w.object("board-1").supported_by, "sink-counter");
   const ObjectState knife = w.object("big-knife-1");
-  EXPECT_NEAR(bottom_of(knife), 0.85, 0.003);
-  EXPECT_NEAR(yaw_of(knife.pose), M_PI / 2, 0.01);  // along map y, across the robot
+  EXPECT_NEAR(bottom_of(knife), 0.85 + kBoardThickness, 0.003);
+  EXPECT_EQ(knife.supported_by, "board-1");
+  EXPECT_NEAR(yaw_of(knife.pose), knife_yaw, 0.01);  // its handle stays over the board's edge
 }
 
 TEST(World, AllSixSetupsLoadSettleAndRestOnTheirSurface) {
@@ -63,8 +71,9 @@ TEST(World, AllSixSetupsLoadSettleAndRestOnTheirSurface) {
     const double top = surface == "kitchen-island" ? 0.851 : 0.85;
     for (const ObjectState& s : w.objects()) {
       SCOPED_TRACE(s.name);
-      EXPECT_EQ(s.supported_by, surface);
-      EXPECT_NEAR(bottom_of(s), top, 0.003);
+      const bool on_board = s.supported_by == "board-1";
+      if (!on_board) EXPECT_EQ(s.supported_by, surface);
+      EXPECT_NEAR(bottom_of(s), top + (on_board ? kBoardThickness : 0), 0.003);
       EXPECT_GT(s.pose.linear()(2, 2), 0.999);  // still upright
     }
     // The parked robot at the demo pose touches nothing.
