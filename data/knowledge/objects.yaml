@@ -50,20 +50,22 @@ types:
   cutlery:
     is-a: thing
     colour: [0.75, 0.75, 0.78, 1.0]
-    manipulation: {grasp-frame: object, opening: 0.06, pregrasp: 0.20, lift: 0.15}
+    manipulation: {grasp-frame: object, opening: 0.02, pregrasp: 0.20, lift: 0.15}
   big-knife:
     is-a: cutlery
     size: [0.372, 0.035, 0.003]
     manipulation:
-      # The handle (the last 0.12 m) is taken from its end, the hand pointing along the knife,
-      # 18 mm toward the spine: with the blade upright the lower finger pad stays above the
-      # edge line and the palm behind the handle stays above the board, clear of the food.
-      # So the knife must lie with its handle free (overhanging the board's or counter's edge).
+      # The handle (the last 0.12 m) is taken from its end, the hand pointing along the knife
+      # and the fingers closing across the blade's thickness (across its width they shoved the
+      # knife sideways and twisted it in the hand), 12 mm toward the spine: with the blade
+      # upright the finger pads (20 mm tall) and the palm (50 mm) stay above the edge line.
+      # The lower finger goes under the handle, so the knife must lie with its handle free
+      # (overhanging the board's edge, over the counter) and the hand opens only 2 cm.
       # `front` is the thesis' grasp (from the robot's side, fingers closing across the
       # blade's thickness): for a knife lying flat its lower finger would be in the counter, so
       # resolving refuses it with that reason.
       grasps:
-        handle: {position: [-0.126, 0.018, 0], approach: [1, 0, 0], up: [0, 0, 1]}
+        handle: {position: [-0.126, 0.012, 0], approach: [1, 0, 0], up: [0, 1, 0]}
         front: {position: [-0.126, 0, 0], approach: [0, 1, 0], up: [1, 0, 0]}
       # The blade (the first 0.25 m from the tip) stays upright, vertical to the board, while
       # cutting.
@@ -72,8 +74,10 @@ types:
     is-a: cutlery
     size: [0.200, 0.021, 0.005]
     manipulation:
+      # As the big knife's, 8 mm toward the spine: the pads' middle stays on the narrower blade,
+      # their lower end above the edge line (the palm, 2 cm behind the handle's end, is not).
       grasps:
-        handle: {position: [-0.06, 0.018, 0], approach: [1, 0, 0], up: [0, 0, 1]}
+        handle: {position: [-0.06, 0.008, 0], approach: [1, 0, 0], up: [0, 1, 0]}
         front: {position: [-0.06, 0, 0], approach: [0, 1, 0], up: [1, 0, 0]}
       edge: {position: [0.04, -0.0105, 0], along: [1, 0, 0], spine: [0, 1, 0], lean: 0, length: 0.11}
 
