@@ -227,11 +227,10 @@ ResolvedAction cut_action(const CutChoice& c, const WorldView& w, const Pose& ba
                           Phase::PrePlace,
                           c.tool.name});
     a.segments.push_back({"tool-place", c.arm, {map_T_tool_grasp}, Phase::Place, c.tool.name});
-    a.segments.push_back({"tool-retreat",
-                          c.arm,
-                          {with_z_offset(map_T_tool_grasp, tm.pregrasp)},
-                          Phase::Retreat,
-                          c.tool.name});
+    // Back along the approach, as put_back retreats: the lower finger is under the handle.
+    Pose retreat = map_T_tool_grasp;
+    retreat.translation() -= map_T_tool_grasp.linear().col(0) * tm.pregrasp;
+    a.segments.push_back({"tool-retreat", c.arm, {retreat}, Phase::Retreat, c.tool.name});
   }
   return a;
 }
