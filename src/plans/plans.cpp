@@ -896,7 +896,16 @@ void try_alternatives(const Designator& d, SimulatedRobot& robot, EpisodeLog& lo
       record_failure(out, f, log, robot.time());
       if (attempt + 1 >= ctx.options.max_alternatives) return;
       put_everything_back(robot, log, ctx);
-      alternatives = resolve(d, robot.world());  // the world changed: resolve again
+      try {
+        alternatives = resolve(d, robot.world());  // the world changed: resolve again
+      } catch (const Failure& again) {
+        // Nothing is left to try (a cut food may be too short to cut again): the outcome
+        // keeps the failure that ended the attempt.
+        log.record(
+            "failure", robot.time(),
+            {{"failure", again.name()}, {"detail", again.what()}, {"during", "resolving again"}});
+        return;
+      }
     }
   }
   if (!out.action) {
