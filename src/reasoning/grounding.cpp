@@ -48,6 +48,26 @@ std::vector<Vec3> pad_corners(const Pose& map_T_tool, double width) {
   return corners;
 }
 
+std::vector<Vec3> hand_corners(const WorldView& w, Arm arm, const Pose& map_T_tool, double width) {
+  std::vector<Vec3> corners = pad_corners(map_T_tool, width);
+  const RobotModel& robot = w.robot_model();
+  const Link& tool = robot.links()[robot.link_index(w.model().config().arm(arm).tool_frame)];
+  if (tool.parent_joint < 0) return corners;
+  const Joint& fixed = robot.joints()[tool.parent_joint];
+  const Pose map_T_palm = map_T_tool * fixed.transform(0).inverse();
+  for (const CollisionShape& s : robot.links()[fixed.parent_link].shapes) {
+    const Vec3 half = s.kind == CollisionShape::Kind::Box
+                          ? Vec3(s.box_size / 2)
+                          : Vec3(s.radius, s.radius,
+                                 s.kind == CollisionShape::Kind::Cylinder ? s.length / 2 : s.radius);
+    for (int k = 0; k < 8; ++k)
+      corners.push_back(map_T_palm * s.origin *
+                        Vec3(k & 1 ? half.x() : -half.x(), k & 2 ? half.y() : -half.y(),
+                             k & 4 ? half.z() : -half.z()));
+  }
+  return corners;
+}
+
 bool grasp_is_physical(const WorldView& w, const ObjectState& o, const Pose& map_T_tool,
                        const std::string& grasp, Why& why) {
   const double width = width_across_fingers(o, map_T_tool);

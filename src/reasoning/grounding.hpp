@@ -70,6 +70,10 @@ double width_across_fingers(const ObjectState& o, const Pose& map_T_tool);
 /// their width (map).
 std::vector<Vec3> pad_corners(const Pose& map_T_tool, double width);
 
+/// pad_corners and the corners of the palm's collision boxes (the link the tool frame is
+/// fixed to) of `arm`'s gripper at map_T_tool.
+std::vector<Vec3> hand_corners(const WorldView& w, Arm arm, const Pose& map_T_tool, double width);
+
 /// True when the grasp can physically be made (the object fits the opening, no finger goes into
 /// the surface below); else the reason is noted.
 bool grasp_is_physical(const WorldView& w, const ObjectState& o, const Pose& map_T_tool,

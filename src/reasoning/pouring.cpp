@@ -1,5 +1,6 @@
 // Grounding pouring: which target, source, arm, side and grasp; the lip's place and the tilt.
 #include <algorithm>
+#include <cmath>
 
 #include "cutpour/reasoning/choices.hpp"
 #include "grounding.hpp"
@@ -114,11 +115,11 @@ Vec3 lip_offset(const PourChoice& c, const WorldView& w, const Pose& map_T_targe
   return lip;
 }
 
-/// How far the lip must rise so that, at every tilt from the pre-tilt to the most, the finger
-/// pads stay kRimClearance above the target where they are over it (they hold the source on
-/// its lip side: the tilt is a wrist roll), and the source and the pads stay that far above the
-/// other objects and the surface the target stands on (a tall source's bottom swings low at a
-/// small tilt).
+/// How far the lip must rise so that, at every tilt from the pre-tilt to the most, the hand
+/// (finger pads and palm) stays kRimClearance above the target where it is over it (the pads
+/// hold the source on its lip side: the tilt is a wrist roll), and the source and the hand stay
+/// that far above the other objects and the surface the target stands on (a tall source's
+/// bottom swings low at a small tilt; the rolled palm dips toward what stands beside it).
 double lip_rise(const PourGeometry& g, PourSide side, const PourChoice& c, const WorldView& w) {
   struct Obstacle {
     Pose inverse;  // map to the obstacle's frame
@@ -137,19 +138,33 @@ double lip_rise(const PourGeometry& g, PourSide side, const PourChoice& c, const
         {top.inverse(), Vec3((below->x_max - below->x_min) / 2, (below->y_max - below->y_min) / 2, 0.5),
          false});
   }
-  // Points on the source's faces, 5 by 5 on each.
+  // Points on the source: on its edges 2 mm apart (where it crosses the edge of what is below
+  // it, its lowest point there is on an edge), and 9 by 9 on each face (a face over a corner).
   std::vector<Vec3> source_points;
-  constexpr int kGrid = 4;
-  for (int axis = 0; axis < 3; ++axis)
-    for (double face : {-0.5, 0.5})
+  const Vec3 half_source = g.source_size / 2;
+  for (int axis = 0; axis < 3; ++axis) {
+    const int a = (axis + 1) % 3, b = (axis + 2) % 3;
+    const int along = static_cast<int>(std::ceil(g.source_size[axis] / 0.002));
+    for (double sa : {-1.0, 1.0})
+      for (double sb : {-1.0, 1.0})
+        for (int i = 0; i <= along; ++i) {
+          Vec3 u;
+          u[axis] = (double(i) / along - 0.5) * g.source_size[axis];
+          u[a] = sa * half_source[a];
+          u[b] = sb * half_source[b];
+          source_points.push_back(u);
+        }
+    constexpr int kGrid = 8;
+    for (double face : {-1.0, 1.0})
       for (int i = 0; i <= kGrid; ++i)
         for (int j = 0; j <= kGrid; ++j) {
           Vec3 u;
-          u[axis] = face;
-          u[(axis + 1) % 3] = double(i) / kGrid - 0.5;
-          u[(axis + 2) % 3] = double(j) / kGrid - 0.5;
-          source_points.push_back(u.cwiseProduct(g.source_size));
+          u[axis] = face * half_source[axis];
+          u[a] = (double(i) / kGrid - 0.5) * g.source_size[a];
+          u[b] = (double(j) / kGrid - 0.5) * g.source_size[b];
+          source_points.push_back(u);
         }
+  }
   const PourPivot p = pour_pivot(g, side);
   const double width = width_across_fingers(c.source, c.map_T_grasp);
   double rise = 0;
@@ -165,7 +180,7 @@ double lip_rise(const PourGeometry& g, PourSide side, const PourChoice& c, const
   constexpr int kChecks = 10;
   for (int i = 0; i <= kChecks; ++i) {
     const Pose gripper = p.tilted(g.pre_tilt + (g.tilt_angle - g.pre_tilt) * i / kChecks);
-    for (const Vec3& corner : pad_corners(gripper, width)) clear(corner, false);
+    for (const Vec3& corner : hand_corners(w, c.arm, gripper, width)) clear(corner, false);
     const Pose source = gripper * g.gripper_T_source;
     for (const Vec3& point : source_points) clear(source * point, true);
   }
