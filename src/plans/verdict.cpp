@@ -35,7 +35,11 @@ double held_end_moved(const ObjectState& before, const ObjectState& after) {
   return best;
 }
 
-double round_to(double v, double unit) { return std::round(v / unit) * unit; }
+// To a decimal unit (0.1, 1e-5): divided by its inverse, so that 1.7 prints as 1.7.
+double round_to(double v, double unit) {
+  const double per = std::round(1 / unit);
+  return std::round(v * per) / per;
+}
 
 double tilt_deg(const ObjectState& o) {
   return std::acos(std::clamp(o.pose.linear().col(2).z(), -1.0, 1.0)) / kDeg;

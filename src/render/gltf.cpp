@@ -30,10 +30,16 @@ void require_times(const std::vector<double>& times, const std::string& what) {
   }
 }
 
-bool same_shape(const Drawable& a, const Drawable& b) {
+bool same_size(const Drawable& a, const Drawable& b) {
   // Sizes computed from poses (a link between two joints) may differ in the last bits.
-  return a.shape == b.shape && (a.size - b.size).cwiseAbs().maxCoeff() <= 1e-9 &&
-         (a.shape != Shape::Container || std::abs(a.wall - b.wall) <= 1e-9);
+  return (a.size - b.size).cwiseAbs().maxCoeff() <= 1e-9;
+}
+
+// b can be drawn as a scaled: the same shape, and the same size unless scaling is exact.
+bool scalable_to(const Drawable& a, const Drawable& b) {
+  if (a.shape != b.shape) return false;
+  if (a.shape == Shape::Box || a.shape == Shape::Cylinder) return (b.size.array() > 0).all();
+  return same_size(a, b) && (a.shape != Shape::Container || std::abs(a.wall - b.wall) <= 1e-9);
 }
 
 bool equal(const Pose& a, const Pose& b) {
@@ -111,19 +117,22 @@ GltfScene gltf_scene_from_frames(const std::vector<double>& times,
   scene.times = times;
   std::unordered_map<std::string, std::size_t> index;
   std::vector<std::vector<std::optional<Pose>>> poses;
+  std::vector<std::vector<Vec3>> sizes;
   auto place = [&](const Drawable& d, bool particle, std::size_t frame) {
     auto [it, fresh] = index.try_emplace(d.name, scene.nodes.size());
     if (fresh) {
       scene.nodes.push_back({d, {}, {}, particle});
       poses.emplace_back(n);
+      sizes.emplace_back(n, Vec3::Zero());
     }
     GltfNode& node = scene.nodes[it->second];
-    if (!same_shape(node.drawable, d) || node.particle != particle)
+    if (!scalable_to(node.drawable, d) || node.particle != particle)
       throw InputError(
           fmt::format("glTF frames: '{}' changes its shape or size at frame {}", d.name, frame));
     auto& slot = poses[it->second][frame];
     if (slot) throw InputError(fmt::format("glTF frames: '{}' twice in frame {}", d.name, frame));
     slot = d.map_T_shape;
+    sizes[it->second][frame] = d.size;
   };
   for (std::size_t f = 0; f < n; ++f) {
     validate(frames[f]);
@@ -147,17 +156,18 @@ GltfScene gltf_scene_from_frames(const std::vector<double>& times,
     const Pose first = **std::find_if(slots.begin(), slots.end(),
                                       [](const std::optional<Pose>& s) { return s.has_value(); });
     Pose last = first;
-    for (const std::optional<Pose>& s : slots) {
-      if (s) last = *s;
+    for (std::size_t f = 0; f < n; ++f) {
+      if (slots[f]) last = *slots[f];
       node.poses.push_back(last);
-      node.visible.push_back(s.has_value());
+      node.scales.push_back(sizes[i][f].cwiseQuotient(node.drawable.size));
     }
     node.drawable.map_T_shape = first;
     if (std::all_of(node.poses.begin(), node.poses.end(),
                     [&](const Pose& p) { return equal(p, first); }))
       node.poses.clear();
-    if (std::all_of(node.visible.begin(), node.visible.end(), [](bool v) { return v; }))
-      node.visible.clear();
+    if (std::all_of(node.scales.begin(), node.scales.end(),
+                    [](const Vec3& s) { return (s.array() - 1).abs().maxCoeff() <= 1e-9; }))
+      node.scales.clear();
   }
   return scene;
 }
@@ -167,11 +177,11 @@ void write_glb(const std::string& path, const GltfScene& scene) {
   DrawList shapes;
   for (const GltfNode& node : scene.nodes) {
     shapes.drawables.push_back(node.drawable);
-    const bool animated = !node.poses.empty() || !node.visible.empty();
+    const bool animated = !node.poses.empty() || !node.scales.empty();
     if ((!node.poses.empty() && node.poses.size() != scene.times.size()) ||
-        (!node.visible.empty() && node.visible.size() != scene.times.size()))
-      throw InputError(fmt::format("{}: node '{}' has {} poses and {} visibilities for {} times",
-                                   path, node.drawable.name, node.poses.size(), node.visible.size(),
+        (!node.scales.empty() && node.scales.size() != scene.times.size()))
+      throw InputError(fmt::format("{}: node '{}' has {} poses and {} scales for {} times", path,
+                                   node.drawable.name, node.poses.size(), node.scales.size(),
                                    scene.times.size()));
     if (animated && scene.times.empty())
       throw InputError(fmt::format("{}: node '{}' is animated but there are no times", path,
@@ -180,6 +190,11 @@ void write_glb(const std::string& path, const GltfScene& scene) {
       if (!p.matrix().allFinite())
         throw InputError(
             fmt::format("{}: node '{}' has a pose that is not finite", path, node.drawable.name));
+    for (const Vec3& s : node.scales)
+      if (!s.allFinite() || (s.array() < 0).any())
+        throw InputError(
+            fmt::format("{}: node '{}' has a scale that is not finite and >= 0", path,
+                        node.drawable.name));
   }
   validate(shapes);
 
@@ -295,7 +310,10 @@ void write_glb(const std::string& path, const GltfScene& scene) {
     const auto q = rotation_of(start, nullptr);
     n.translation = {t.x(), t.y(), t.z()};
     n.rotation = {q[0], q[1], q[2], q[3]};
-    if (!node.visible.empty() && !node.visible.front()) n.scale = {0, 0, 0};
+    if (!node.scales.empty()) {
+      const Vec3& s0 = node.scales.front();
+      n.scale = {s0.x(), s0.y(), s0.z()};
+    }
     const int id = static_cast<int>(model.nodes.size());
     model.nodes.push_back(n);
     model.nodes[0].children.push_back(id);
@@ -313,9 +331,11 @@ void write_glb(const std::string& path, const GltfScene& scene) {
       add_channel(id, "translation", std::move(translations), TINYGLTF_TYPE_VEC3, 3, "LINEAR");
       add_channel(id, "rotation", std::move(rotations), TINYGLTF_TYPE_VEC4, 4, "LINEAR");
     }
-    if (!node.visible.empty()) {
+    if (!node.scales.empty()) {
       std::vector<float> scales;
-      for (bool v : node.visible) scales.insert(scales.end(), 3, v ? 1.0f : 0.0f);
+      for (const Vec3& s : node.scales)
+        scales.insert(scales.end(), {static_cast<float>(s.x()), static_cast<float>(s.y()),
+                                     static_cast<float>(s.z())});
       add_channel(id, "scale", std::move(scales), TINYGLTF_TYPE_VEC3, 3, "STEP");
     }
   }

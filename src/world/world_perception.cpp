@@ -26,6 +26,26 @@ void check(const PerceptionOptions& o) {
 
 }  // namespace
 
+namespace {
+
+/// The closest hit of a ray from the camera, ignoring the bodies the camera sits in (the head's
+/// own shapes cannot hide what is in front of the lens; a ray starting inside a box hits it at
+/// fraction 0 or not at all, depending on the broadphase's order).
+struct LensRay : btCollisionWorld::ClosestRayResultCallback {
+  using ClosestRayResultCallback::ClosestRayResultCallback;
+  bool needsCollision(btBroadphaseProxy* proxy) const override {
+    if (!ClosestRayResultCallback::needsCollision(proxy)) return false;
+    const auto* o = static_cast<const btCollisionObject*>(proxy->m_clientObject);
+    btVector3 lo, hi;
+    o->getCollisionShape()->getAabb(o->getWorldTransform(), lo, hi);
+    return !(m_rayFromWorld.x() >= lo.x() && m_rayFromWorld.x() <= hi.x() &&
+             m_rayFromWorld.y() >= lo.y() && m_rayFromWorld.y() <= hi.y() &&
+             m_rayFromWorld.z() >= lo.z() && m_rayFromWorld.z() <= hi.z());
+  }
+};
+
+}  // namespace
+
 double World::visible_fraction(const std::string& object, const PerceptionOptions& options) const {
   check(options);
   const Impl& m = *impl_;
@@ -51,7 +71,7 @@ double World::visible_fraction(const std::string& object, const PerceptionOption
         // Through the point and on, so that a ray into an open container hits its inside.
         const Vec3 dir = (p - map_T_cam.translation()).normalized();
         const btVector3 to = to_bt(Vec3(p + dir * beyond));
-        btCollisionWorld::ClosestRayResultCallback hit(from, to);
+        LensRay hit(from, to);
         m.world.rayTest(from, to, hit);
         if (hit.hasHit() && hit.m_collisionObject->getUserPointer() == e.body.get()) ++visible;
       }

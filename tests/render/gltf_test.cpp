@@ -173,7 +173,7 @@ TEST(Glb, FramesBecomeNodesParticlesAndVisibility) {
   EXPECT_NEAR(s.nodes[2].poses.back().translation().z(), 0.8, 1e-12);
   EXPECT_TRUE(s.nodes[3].poses.empty());  // liquid/1 does not move
   EXPECT_EQ(s.nodes[4].drawable.name, "slice-1");
-  EXPECT_EQ(s.nodes[4].visible, (std::vector<bool>{false, false, true}));
+  EXPECT_EQ(s.nodes[4].scales, (std::vector<Vec3>{Vec3::Zero(), Vec3::Zero(), Vec3::Ones()}));
   const std::string path = temp_path("frames.glb");
   write_glb(path, s);
   const GlbSummary summary = read_glb_summary(path);
@@ -182,7 +182,14 @@ TEST(Glb, FramesBecomeNodesParticlesAndVisibility) {
   EXPECT_EQ(summary.meshes, 4);            // counter, knife, particle, slice
   std::filesystem::remove(path);
 
-  frames[1].drawables[1].size.x() = 0.5;
+  // A box that is cut shrinks: scaled from its first size, stepped.
+  frames[1].drawables[1].size.x() = 0.15;
+  const GltfScene cut = gltf_scene_from_frames(times, frames);
+  ASSERT_EQ(cut.nodes[1].scales.size(), 3u);
+  EXPECT_TRUE(cut.nodes[1].scales[1].isApprox(Vec3(0.5, 1, 1)));
+  EXPECT_TRUE(cut.nodes[1].scales[2].isApprox(Vec3::Ones()));
+  // Another shape may not change.
+  frames[1].drawables[1].shape = Shape::Sphere;
   EXPECT_THROW(gltf_scene_from_frames(times, frames), InputError);
   EXPECT_THROW(gltf_scene_from_frames({0, 0, 1}, frames), InputError);
   EXPECT_THROW(gltf_scene_from_frames({0, 1}, frames), InputError);

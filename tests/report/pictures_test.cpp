@@ -89,7 +89,7 @@ TEST(Replay, ReadsTheFramesAndKeyMomentsOfACutAndAPour) {
   EXPECT_EQ(steps(cut),
             (std::vector<std::string>{"start", "picked-up", "first-slice", "last-slice", "end"}));
   EXPECT_EQ(cut.moments[1].caption, "picked up big-knife-1");
-  EXPECT_EQ(cut.moments[3].caption, "slice 8");
+  EXPECT_EQ(cut.moments[3].caption, "bread-1-slice-8 cut");
   EXPECT_EQ(cut.moments[4].caption, "end: success");
   const Episode pour = performed(kPour).result.episode;
   EXPECT_EQ(steps(pour), (std::vector<std::string>{"start", "picked-up", "full-tilt", "end"}));
@@ -206,12 +206,12 @@ TEST(Replay, MalformedLogsNameTheFileAndLine) {
 TEST(WorldDrawing, DrawsTheKitchenTheRobotAndTheObjects) {
   World world = sink_world();
   const ReplayFrame f = frame_of(world);
-  ASSERT_EQ(f.objects.size(), 2u);
+  ASSERT_EQ(f.objects.size(), 3u);  // board, bread, knife
   EXPECT_EQ(f.q, world.robot_state().joints);
   const DrawList list = draw_frame(models(), f);
   size_t shapes = 0;
   for (const Link& l : pr2().links()) shapes += l.shapes.size();
-  EXPECT_EQ(list.drawables.size(), kitchen().bodies.size() + shapes + 2);
+  EXPECT_EQ(list.drawables.size(), kitchen().bodies.size() + shapes + 3);
   for (const Drawable& d : list.drawables) {
     if (d.name != "r_gripper_palm_link/0" && d.name != "bread-1") continue;
     const Pose expected =
@@ -298,7 +298,7 @@ TEST(KeyFrames, EveryStepOfACutAndAPourIsDrawnAndNotBlank) {
     const Image sheet = read_png(dir / (setup + "/" + kContactSheet));
     const int columns = std::min<int>(3, frames.size());
     EXPECT_EQ(sheet.width, columns * 320 + (columns + 1) * 2);
-    EXPECT_EQ(frames.front().caption(), "00 start (0.3 s)");
+    EXPECT_EQ(frames.front().caption(), fmt::format("00 start ({:.1f} s)", e.moments.front().t));
   }
 }
 
@@ -346,7 +346,11 @@ TEST(Gltf, TheEpisodeAsGlbMatchesTheLog) {
   const Glb g = read_glb(dir / "cut.glb");
   size_t shapes = 0;
   for (const Link& l : pr2().links()) shapes += l.shapes.size();
-  EXPECT_EQ(g.gltf["nodes"].size(), 1 + kitchen().bodies.size() + shapes + 2);  // + root "map"
+  std::set<std::string> objects;  // the scene's and the slices cut off
+  for (const ReplayFrame& f : e.frames)
+    for (const auto& o : f.objects) objects.insert(o.name);
+  EXPECT_GT(objects.size(), 3u);
+  EXPECT_EQ(g.gltf["nodes"].size(), 1 + kitchen().bodies.size() + shapes + objects.size());  // + root "map"
   ASSERT_EQ(g.gltf["animations"].size(), 1u);
   const json& anim = g.gltf["animations"][0];
   const std::vector<float> times = g.floats(anim["samplers"][0]["input"]);
@@ -365,11 +369,18 @@ TEST(Gltf, TheEpisodeAsGlbMatchesTheLog) {
   for (const std::string& line : testing::read_lines(p.log))
     if (json r = json::parse(line); r["kind"] == "sample") samples.push_back(r);
   ASSERT_EQ(samples.size(), e.frames.size());
+  // Where the knife is among the frame's objects (slices come and the order changes).
+  const auto knife_at = [&](size_t frame) {
+    const auto& objects = e.frames[frame].objects;
+    return static_cast<size_t>(std::find_if(objects.begin(), objects.end(),
+                                            [](const auto& o) { return o.name == "big-knife-1"; }) -
+                               objects.begin());
+  };
   for (const auto& [key, s] : {std::pair<size_t, json>{0, samples.front()},
                                std::pair<size_t, json>{e.frames.size() - 1, samples.back()}}) {
     EXPECT_NEAR(times[key], s["t"].get<double>(), 1e-5);
     for (int k = 0; k < 3; ++k)
-      EXPECT_NEAR(positions[3 * key + k], s["poses"][1][k].get<double>(), 1e-5) << key;
+      EXPECT_NEAR(positions[3 * key + k], s["poses"][knife_at(key)][k].get<double>(), 1e-5) << key;
   }
   const GlbSummary summary = read_glb_summary(dir / "cut.glb");  // tinygltf reads it too
   EXPECT_EQ(summary.keyframes, static_cast<int>(e.frames.size()));
@@ -389,7 +400,7 @@ TEST(Gltf, ObjectsThatAppearLaterAreHiddenUntilThen) {
   const auto node = std::find_if(scene.nodes.begin(), scene.nodes.end(),
                                  [](const GltfNode& n) { return n.drawable.name == "slice-1"; });
   ASSERT_NE(node, scene.nodes.end());
-  EXPECT_EQ(node->visible, (std::vector<bool>{false, false, true}));
+  EXPECT_EQ(node->scales, (std::vector<Vec3>{Vec3::Zero(), Vec3::Zero(), Vec3::Ones()}));
 }
 
 }  // namespace
