@@ -13,7 +13,9 @@ namespace cutpour {
 struct GltfNode {
   Drawable drawable;
   std::vector<Pose> poses;    ///< empty (static) or one per time
-  std::vector<bool> visible;  ///< empty (always) or one per time: a step scale of 0 or 1
+  /// Empty (always visible at the drawable's size) or one per time, stepped: the size then over
+  /// the drawable's size per axis (a box that is cut shrinks), 0 where it is not visible.
+  std::vector<Vec3> scales;
   bool particle = false;      ///< a sphere with the particles' low-polygon mesh
 };
 
@@ -25,8 +27,9 @@ struct GltfScene {
 
 /// A scene from frames sampled at `times`: drawables are matched by name, particle i of set
 /// "s" becomes the sphere node "s/i". A node missing from a frame is invisible there (and keeps
-/// its last pose); nodes whose pose never changes are static. Throws InputError when the
-/// sizes differ, times do not increase or a frame has a duplicate name.
+/// its last pose); nodes whose pose never changes are static; a box or cylinder may change its
+/// size (scaled from its first). Throws InputError when another shape changes, times do not
+/// increase or a frame has a duplicate name.
 GltfScene gltf_scene_from_frames(const std::vector<double>& times,
                                  const std::vector<DrawList>& frames);
 
