@@ -1,4 +1,4 @@
-// `cutpour bench ik`, `cutpour bench resolve` and `cutpour bench render`: benchmarks print JSON
+// `cutpour bench ik`, `resolve`, `render` and `pour`: benchmarks print JSON
 // numbers; speed targets are checked from them.
 #include <iostream>
 
@@ -9,6 +9,7 @@
 #include "cutpour/robot/robot_model.hpp"
 #include "cutpour/world/world_model.hpp"
 #include "ik_bench.hpp"
+#include "kitchen_pour_bench.hpp"
 #include "render_bench.hpp"
 #include "resolve_bench.hpp"
 
@@ -47,6 +48,26 @@ int print_resolve_bench(const Globals& g, bench::ResolveBenchOptions options, bo
       "  median {:.1f} us  mean {:.1f} us  p95 {:.1f} us\n",
       r["samples"].get<int>(), r["alternatives"].get<int>(), r["median_us"].get<double>(),
       r["mean_us"].get<double>(), r["p95_us"].get<double>());
+  return 0;
+}
+
+int print_pour_bench(const Globals& g, bench::KitchenPourBenchOptions options, bool json) {
+  options.robot = g.robot_path;
+  const nlohmann::json r = bench::run_kitchen_pour_bench(options);
+  if (json) {
+    std::cout << r.dump(2) << "\n";
+    return 0;
+  }
+  std::cout << "pour benchmark, the cup at the sink (pour-cup-sink-front), one thread\n";
+  for (const nlohmann::json& run : r["runs"])
+    std::cout << fmt::format(
+        "  {:5} particles: {:5.1f}x real time, poured {:.3f}, spilled {:.3f}, onset {} deg "
+        "(ideal {:.1f}), {}\n",
+        run["particles"].get<int>(), run["real_time_factor"].get<double>(),
+        run["poured_fraction"].get<double>(), run["spilled_fraction"].get<double>(),
+        run["onset_angle_deg"].is_null() ? std::string("-") : run["onset_angle_deg"].dump(),
+        run["ideal_onset_angle_deg"].get<double>(),
+        run["success"].get<bool>() ? "success" : "FAILED");
   return 0;
 }
 
@@ -95,7 +116,14 @@ const bool registered = register_command([](CLI::App& app, CLI::App*& sub) -> Ru
   ren->add_option("--size", *render_size, "image size WIDTHxHEIGHT")->capture_default_str();
   ren->add_option("--setup", render_options->setup, "a demo setup")->capture_default_str();
   ren->add_flag("--json", *json, "print JSON");
+  CLI::App* pour = sub->add_subcommand(
+      "pour", "the demo's cup pour at the sink with the robot, 300 and 1000 particles");
+  auto pour_options = std::make_shared<bench::KitchenPourBenchOptions>();
+  pour->add_option("--particles", pour_options->particles, "particle counts")
+      ->capture_default_str();
+  pour->add_flag("--json", *json, "print JSON");
   return [=](const Globals& g) {
+    if (pour->parsed()) return print_pour_bench(g, *pour_options, *json);
     if (res->parsed()) return print_resolve_bench(g, *resolve_options, *json);
     if (ren->parsed()) return print_render_bench(g, *render_options, *render_size, *json);
     if (ik->parsed()) {

@@ -3,6 +3,6 @@ robot:
   base: {x: 0.73, y: 0.60, yaw: 0.0}
   torso: 0.3
 objects:
-  - {name: cup-1, type: cup, position: [1.40, 0.40, 0.95]}
-  - {name: cup-2, type: cup, position: [1.40, 0.60, 0.95], yaw: 1.5707963, fill: 0}
-  - {name: bottle-1, type: bottle, position: [1.40, 0.80, 0.95]}
+  - {name: cup-1, type: cup, position: [1.40, 0.40]}
+  - {name: cup-2, type: cup, position: [1.40, 0.60], yaw: 1.5707963, fill: 0}
+  - {name: bottle-1, type: bottle, position: [1.40, 0.80]}

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <map>
+#include <numbers>
 #include <set>
 
 #include <fmt/format.h>
@@ -19,6 +20,7 @@ constexpr double kDeg = 3.14159265358979323846 / 180;
 constexpr double kNearby = 0.05;      // m: an atomic action starts straight this near
 constexpr double kPlaceDrop = 0.005;  // m: objects are let go this far above their place
 constexpr double kPourStep = 1.0 / 30;    // s between the pour's flow measurements
+constexpr double kSlowBeforeOnset = 5 * std::numbers::pi / 180;  // rad
 constexpr int kMaxPourSteps = 30 * 60;    // a minute of pouring at most
 constexpr double kDripTime = 0.5;         // s upright over the target after tilting back
 constexpr double kFullFraction = 0.9;     // a target is full at this share of its cavity
@@ -586,6 +588,18 @@ fluid::PourGoal pour_goal(const World& w, const ResolvedAction& a) {
   return fluid::PourGoal::until_empty();
 }
 
+/// The tilt at which an ideal liquid starts to leave the source as it is now (its fill of its
+/// cavity, the cavity's extent along the pour; fluid::ideal_onset_angle).
+double ideal_onset(const World& w, const ResolvedAction& a) {
+  const ObjectState source = w.object(a.tool);
+  const fluid::Container cavity{source.size, w.knowledge().type(source.type).wall_thickness};
+  const Vec3 inner = cavity.inner_size();
+  const Vec3 toward = a.pour().pivot.axis.cross(Vec3::UnitZ());
+  const Vec3 along = (source.pose.linear().transpose() * toward).cwiseAbs();
+  const double fill = std::clamp(source.liquid_ml / cavity.inner_volume_ml(), 1e-3, 1.0);
+  return fluid::ideal_onset_angle(along.x() * inner.x() + along.y() * inner.y(), inner.z(), fill);
+}
+
 /// Carries out a pouring alternative: the source's lip over the target, then the flow control
 /// of Yamaguchi and Atkeson turns the source about its lip by the measured outflow (docs/plans.md,
 /// "Pouring"), tilts it back and puts it back. What the liquid did is counted at the end
@@ -610,6 +624,8 @@ Checks pour(SimulatedRobot& robot, EpisodeLog& log, Context& ctx, const Resolved
   const double pre_tilt = std::min(
       manipulation_of(w, a.tool).pour->pre_tilt_deg * kDeg, params.max_tilt);
   params.min_tilt = pre_tilt < params.max_tilt ? pre_tilt : 0;
+  // Fast to a little before the ideal liquid would flow, then slowly until it does.
+  params.slow_from = std::clamp(ideal_onset(w, a) - kSlowBeforeOnset, pre_tilt, params.max_tilt);
   fluid::FlowController control(goal, params);
   fluid::FlowMeter meter;
   const double start_ml = w.object(a.tool).liquid_ml;

@@ -1,0 +1,28 @@
+#pragma once
+/// The pour of `cutpour bench pour`: the demo's cup pour at the sink (pour-cup-sink-front, the
+/// bottle left out so that only the source holds liquid) with the robot in the full kitchen, the
+/// source filled with about N particles (the liquid's spacing chosen for N), one thread.
+/// Everything else as `cutpour perform` runs it.
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "cutpour/paths.hpp"
+
+namespace cutpour::bench {
+
+struct KitchenPourBenchOptions {
+  std::vector<int> particles{300, 1000};
+  std::string robot = default_robot_path();
+};
+
+/// {"runs": [{"particles", "real_time_factor", "poured_fraction", "spilled_fraction",
+/// "onset_angle_deg", "ideal_onset_angle_deg", "success", "sim_time_s", "wall_time_s"}, ...]}:
+/// fractions of the liquid in the source at the start; real-time factor = simulated seconds of
+/// the whole episode (carrying and putting back included) / wall seconds (steady clock); the
+/// onset as the plan measures it (the tilt at which 2 ml had left), the ideal one from the
+/// source's fill and cavity. @throws InputError for a count outside [10, 100000].
+nlohmann::json run_kitchen_pour_bench(const KitchenPourBenchOptions& options);
+
+}  // namespace cutpour::bench
