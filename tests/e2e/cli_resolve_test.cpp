@@ -107,9 +107,10 @@ TEST(CliResolve, TypeAddedAsKnowledgeIsCutWithoutCodeChanges) {
 )");
   const std::string scene = dir.write(
       "scene.yaml",
-      sink_scene("  - {name: cucumber-1, type: cucumber, position: [1.40, 0.60, 0.95], yaw: "
-                 "-1.5707963}\n  - {name: knife-1, type: knife, position: [1.50, 0.90], yaw: "
-                 "1.5707963}\n"));
+      sink_scene(kSinkBoard +  // on the board, the knife as in cut-weisswurst-sink
+                 "  - {name: cucumber-1, type: cucumber, position: [1.50, 0.62, 0.95], yaw: "
+                 "-1.5707963}\n  - {name: knife-1, type: knife, position: [1.39, 0.48, 0.878], "
+                 "yaw: 0.0}\n"));
   const std::string cut = "(an action (type cutting) (object (an object (type cucumber))))";
   const nlohmann::json a =
       resolve_json(scene, cut, "--json --knowledge " + shell_quote(knowledge))["action"];

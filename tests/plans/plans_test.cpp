@@ -34,16 +34,29 @@ TEST(Plans, CuttingBreadAtTheSink) {
   World w = load_scene("cut-bread-sink");
   w.settle();
   const Pose knife_before = w.object_pose("big-knife-1");
-  const Pose bread_before = w.object_pose("bread-1");
+  const ObjectState bread_before = w.object("bread-1");
   const Episode e = run(w, "(an action (type cutting) (object (an object (type bread))))");
   ASSERT_TRUE(e.outcome.success) << e.outcome.detail;
   const ResolvedAction& a = *e.outcome.action;
   EXPECT_EQ(e.outcome.checks.cut->strokes_through, a.cut().slice_count);
   EXPECT_EQ(count_events(e, "slice"), a.cut().slice_count);
-  // The food never moved; the knife is back where it lay (dropped from 5 mm), both hands free.
-  EXPECT_LT(translation_distance(w.object_pose("bread-1"), bread_before), 1e-3);
+  // The food was cut where it lay: the remainder (its centre moves as slices come off) and every
+  // slice rest on the board within 1 cm of the loaf's box. The knife is back where it lay on
+  // the board (dropped from 5 mm), both hands free.
+  ASSERT_EQ(bread_before.supported_by, "board-1");
+  int slices = 0;
+  for (const ObjectState& o : w.objects()) {
+    if (o.name != "bread-1" && !o.name.starts_with("bread-1-slice-")) continue;
+    slices += o.name != "bread-1";
+    EXPECT_EQ(o.supported_by, "board-1") << o.name;
+    const Vec3 c = bread_before.pose.inverse() * o.pose.translation();
+    for (int i = 0; i < 3; ++i)
+      EXPECT_LE(std::abs(c[i]), bread_before.size[i] / 2 + 0.01) << o.name << " " << i;
+  }
+  EXPECT_EQ(slices, a.cut().slice_count);
+  EXPECT_TRUE(w.has_object("bread-1"));
   EXPECT_LT(translation_distance(w.object_pose("big-knife-1"), knife_before), 0.01);
-  EXPECT_EQ(w.object("big-knife-1").supported_by, "sink-counter");
+  EXPECT_EQ(w.object("big-knife-1").supported_by, "board-1");
   EXPECT_TRUE(w.attachments().empty());
   EXPECT_GT(e.outcome.sim_time, 5.0);
 }
@@ -110,9 +123,10 @@ TEST(Plans, AMissingKnifeFailsByNameAndTheLogKeepsIt) {
 TEST(Plans, FoodOutOfReachFromEveryBasePoseFails) {
   World w = test::scene_from_text(
       "robot: {base: {x: 0.73, y: 0.6, yaw: 0.0}}\n"
-      "objects:\n"
-      "  - {name: bread-1, type: bread, position: [1.80, -0.20], yaw: 1.5707963}\n"
-      "  - {name: big-knife-1, type: big-knife, position: [1.75, 1.25], yaw: 1.5707963}\n");
+      "objects:\n"  // the board and knife as in cut-bread-sink, the loaf at the counter's back
+      "  - {name: board-1, type: cutting-board, position: [1.50, 0.60], yaw: 1.5707963}\n"
+      "  - {name: big-knife-1, type: big-knife, position: [1.46, 0.45, 0.877], yaw: 0.0}\n"
+      "  - {name: bread-1, type: bread, position: [1.80, -0.20], yaw: 1.5707963}\n");
   w.settle();
   const Episode e = run(w, "(an action (type cutting) (object (an object (type bread))))");
   EXPECT_FALSE(e.outcome.success);

@@ -39,16 +39,44 @@ const ObjectState& in(const std::vector<ObjectState>& world, const std::string& 
   throw std::runtime_error("no " + name);
 }
 
+/// `food` (as it lay at the start) was cut where it lay: its remainder (which keeps its name)
+/// and `slices` slices (`<food>-slice-k`, new) rest on what the food rested on, each centre
+/// within 1 cm of the food's box at the start (along, across and up).
+void expect_cut_where_it_lay(const ObjectState& food, const std::vector<ObjectState>& end,
+                             int slices, const std::string& where) {
+  int found = 0;
+  bool remainder = false;
+  for (const ObjectState& o : end) {
+    if (o.name != food.name && !o.name.starts_with(food.name + "-slice-")) continue;
+    if (o.name == food.name)
+      remainder = true;
+    else
+      ++found;
+    EXPECT_EQ(o.supported_by, food.supported_by) << where << ": " << o.name;
+    EXPECT_FALSE(o.held_by) << where << ": " << o.name;
+    const Vec3 c = food.pose.inverse() * o.pose.translation();
+    for (int i = 0; i < 3; ++i)
+      EXPECT_LE(std::abs(c[i]), food.size[i] / 2 + 0.01) << where << ": " << o.name << " " << i;
+  }
+  EXPECT_TRUE(remainder) << where;
+  EXPECT_EQ(found, slices) << where;
+}
+
 TEST(WorldVerdict, TheLoafStaysOnTheCounterInTheDemoSetupsThatDroppedIt) {
+  // The loaf now lies on the cutting board on the counter: the remainder and the slices stay on
+  // it where the loaf lay (the remainder's centre moves as slices come off).
   for (const char* name : {"cut-bread-island-right", "cut-bread-sink-right"}) {
     const DemoSetup setup =
         select_demo_setups(load_demo_setups(data_dir() + "/demo/setups.yaml"), {name}).front();
     const DemoResult r = run_setup(setup, "", test::model());
     ASSERT_TRUE(r.outcome.success) << name << ": " << r.outcome.detail;
     const ObjectState& before = in(r.outcome.world_start, "bread-1");
-    const ObjectState& after = in(r.outcome.world_end, "bread-1");
-    EXPECT_EQ(after.supported_by, before.supported_by) << name;
-    EXPECT_LT(translation_distance(before.pose, after.pose), 0.01) << name;
+    EXPECT_EQ(before.supported_by, "board-1") << name;
+    expect_cut_where_it_lay(before, r.outcome.world_end, r.outcome.action->cut().slice_count,
+                            name);
+    EXPECT_EQ(in(r.outcome.world_end, "board-1").supported_by,
+              in(r.outcome.world_start, "board-1").supported_by)
+        << name;
     EXPECT_TRUE(r.outcome.violations.empty());
   }
 }
@@ -81,9 +109,10 @@ objects:
 TEST(WorldVerdict, ASmallLoafIsHeldOnTheFoodAndCut) {
   World w = scene_from_text(R"(
 robot: {base: {x: 0.73, y: 0.60, yaw: 0.0}, torso: 0.3}
-objects:
-  - {name: bread-1, type: bread, position: [1.40, 0.60], yaw: -1.5707963, size: [0.12, 0.097, 0.065]}
-  - {name: big-knife-1, type: big-knife, position: [1.50, 0.90], yaw: 1.5707963}
+objects:  # as cut-bread-sink, the loaf shorter
+  - {name: board-1, type: cutting-board, position: [1.50, 0.60], yaw: 1.5707963}
+  - {name: bread-1, type: bread, position: [1.50, 0.64, 0.909], yaw: -1.5707963, size: [0.12, 0.097, 0.065]}
+  - {name: big-knife-1, type: big-knife, position: [1.46, 0.45, 0.877], yaw: 0.0}
 )");
   w.settle();
   const Episode e = run(w, "(an action (type cutting) (object (an object (type bread))))");
@@ -95,7 +124,9 @@ objects:
       bread.pose.inverse() * e.outcome.action->segment("hold")->poses[0].translation();
   EXPECT_LE(std::abs(hold.x()) + 0.012, 0.06);
   EXPECT_NEAR(hold.z(), 0.065 / 2 + 0.01, 1e-6);  // the pads reach 0.01 m past the tool frame
-  EXPECT_EQ(in(e.outcome.world_end, "bread-1").supported_by, "sink-counter");
+  EXPECT_EQ(bread.supported_by, "board-1");
+  expect_cut_where_it_lay(bread, e.outcome.world_end, e.outcome.action->cut().slice_count,
+                          "small loaf");
 }
 
 TEST(WorldVerdict, EveryResultCarriesTheWorldBeforeAndAfter) {
@@ -133,10 +164,20 @@ TEST(WorldVerdict, EpisodesAreSampledForReplayAndByteIdentical) {
     EXPECT_LE(samples.size(), expected + motions.size() + 2);
     const auto bodies = e.of("bodies");
     ASSERT_FALSE(bodies.empty());
-    EXPECT_EQ(bodies.front()["objects"].size(), 2u);
-    for (const auto& s : samples) {
-      ASSERT_EQ(s["poses"].size(), 2u);
-      ASSERT_EQ(s["q"].size(), bodies.front()["joints"].size());
+    // The board, the weisswurst and the knife; every slice cut off is a new body, announced by
+    // a new bodies record before the first sample that has it.
+    EXPECT_EQ(bodies.front()["objects"].size(), 3u);
+    const size_t slices = static_cast<size_t>(e.outcome.action->cut().slice_count);
+    EXPECT_EQ(bodies.back()["objects"].size(), 3u + slices);
+    EXPECT_EQ(bodies.back()["objects"].back()["name"],
+              fmt::format("weisswurst-1-slice-{}", slices));
+    size_t objects = 0;
+    for (const std::string& l : e.lines) {
+      const nlohmann::json j = nlohmann::json::parse(l);
+      if (j["kind"] == "bodies") objects = j["objects"].size();
+      if (j["kind"] != "sample") continue;
+      ASSERT_EQ(j["poses"].size(), objects);
+      ASSERT_EQ(j["q"].size(), bodies.front()["joints"].size());
     }
     if (i == 0)
       first = e.lines;

@@ -26,15 +26,24 @@ TEST(CutChoices, EnumerateArmsGraspsAndBladeDirectionsRightHandFirst) {
   const auto choices = cut_choices(action("(an action (type cutting) (object (an object (type "
                                           "bread))))"),
                                    s.view(), base_of(s), why);
-  // 2 arms x 2 knife grasps (top, front refused: a finger in the counter) x turned x 2 tips.
-  ASSERT_EQ(choices.size(), 8u);
+  // 2 arms x 2 knife grasps x turned x 2 tips. The knife lies on the board with its handle
+  // 8.6 cm over the board's front edge (x 1.36), so both grasps, which close the fingers across
+  // the blade's thickness, have the lower finger under the handle in the air, above the counter:
+  // the handle grasp (along the knife, the knowledge's first) and the thesis' front grasp (from
+  // the robot's side). Lying flat on the counter both are refused (DesignatorMeaning tests).
+  ASSERT_EQ(choices.size(), 16u);
   EXPECT_FALSE(why);
   EXPECT_EQ(choices.front().arm, Arm::Right);
   EXPECT_EQ(choices.front().holder, Arm::Left);
   EXPECT_TRUE(choices.front().tip_away);
+  EXPECT_EQ(choices.front().grasp, "handle");
   EXPECT_EQ(choices.back().arm, Arm::Left);
-  for (const CutChoice& c : choices) {
-    EXPECT_EQ(c.grasp, "top");
+  for (size_t i = 0; i < choices.size(); ++i) {
+    const CutChoice& c = choices[i];
+    EXPECT_EQ(c.arm, i < 8 ? Arm::Right : Arm::Left) << i;
+    EXPECT_EQ(c.grasp, i % 8 < 4 ? "handle" : "front") << i;  // each arm: handle first
+    EXPECT_EQ(c.turned, i % 4 >= 2) << i;
+    EXPECT_EQ(c.tip_away, (i % 2 == 0) == (c.arm == Arm::Right)) << i;  // natural tip first
     EXPECT_EQ(c.plan.planes_y.size(), 8u);
     EXPECT_NEAR(c.hold_offset, 0.10, 1e-12);
   }

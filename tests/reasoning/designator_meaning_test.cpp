@@ -108,7 +108,7 @@ TEST(DesignatorMeaning, TheThesisSlicingPositionResolvesAsInTheThesis) {
   EXPECT_EQ(a.front().type, ActionType::Cutting);
   EXPECT_EQ(a.front().arm, Arm::Right);
   EXPECT_EQ(a.front().cut().holding_arm, Arm::Left);
-  EXPECT_EQ(a.front().grasp, "top");  // the knife's grasp comes from its knowledge
+  EXPECT_EQ(a.front().grasp, "handle");  // the knife's grasp comes from its knowledge
   EXPECT_TRUE(a.front().explanations.count("slice_position"));
   // right-top without an arm: the left hand cuts; with the right arm it is refused, with why.
   EXPECT_EQ(resolve(parse_sexpr("(an action (type slicing) (object (an object (type bread))) "
@@ -125,12 +125,27 @@ TEST(DesignatorMeaning, TheThesisSlicingPositionResolvesAsInTheThesis) {
 }
 
 TEST(DesignatorMeaning, GraspsThatCannotBeMadeAreRefusedWithThePhysicalReason) {
-  SceneState w = test::scene_state("cut-bread-sink");
+  // A knife lying flat on the counter: both its grasps close the fingers across the blade's
+  // thickness, so the lower finger would be in the counter.
+  SceneState w = test::scene_state_from_text(R"(
+objects:
+  - {name: big-knife-1, type: big-knife, position: [1.46, 0.45], yaw: 0.0}
+)");
   EXPECT_NE(failure_text(w,
                          "(an action (type picking-up) (object (an object (type big-knife))) "
                          "(grasp front))")
                 .find("the front grasp of big-knife-1 would put a finger 0.01 m into sink-counter"),
             std::string::npos);
+  EXPECT_NE(failure_text(w, "(an action (type picking-up) (object (an object (type big-knife))))")
+                .find("the handle grasp of big-knife-1 would put a finger 0.01 m into sink-counter"),
+            std::string::npos);
+  // On the cutting board with its handle over the board's front edge, as the cutting scenes lay
+  // it, the lower finger goes under the handle: the same grasp can be made.
+  const auto front = resolve(parse_sexpr("(an action (type picking-up) (object (an object (type "
+                                         "big-knife))) (grasp front))"),
+                             test::scene_state("cut-bread-sink"));
+  ASSERT_FALSE(front.empty());
+  EXPECT_EQ(front.front().grasp, "front");
   SceneState cups = test::scene_state("pour-sink");
   // The thesis' cup-back grasp is known and can be made; reaching round the cup is the plan's
   // problem, not the grasp's.
@@ -162,9 +177,10 @@ objects:
 TEST(DesignatorMeaning, TheHoldScalesWithTheFoodAndLiesOnIt) {
   SceneState w = test::scene_state_from_text(R"(
 objects:
-  - {name: bread-1, type: bread, position: [1.40, 0.60], yaw: -1.5707963, size: [0.12, 0.097, 0.065]}
-  - {name: big-knife-1, type: big-knife, position: [1.50, 0.90], yaw: 1.5707963}
-)");
+  - {name: board-1, type: cutting-board, position: [1.50, 0.60], yaw: 1.5707963}
+  - {name: bread-1, type: bread, position: [1.50, 0.64, 0.909], yaw: -1.5707963, size: [0.12, 0.097, 0.065]}
+  - {name: big-knife-1, type: big-knife, position: [1.46, 0.45, 0.877], yaw: 0.0}
+)");  // as cut-bread-sink, the loaf shorter
   const auto a =
       resolve(parse_sexpr("(an action (type cutting) (object (an object (type bread))))"), w);
   ASSERT_FALSE(a.empty());
@@ -185,10 +201,12 @@ types:
                                                "thesis.yaml");
   SceneState w = test::scene_state_from_text(R"(
 objects:
-  - {name: bread-1, type: thesis-bread, position: [1.40, 0.60], yaw: -1.5707963}
-  - {name: weisswurst-1, type: thesis-weisswurst, position: [1.40, 1.0], yaw: -1.5707963}
-  - {name: big-knife-1, type: big-knife, position: [1.55, 0.30], yaw: 1.5707963}
-)",
+  - {name: board-1, type: cutting-board, position: [1.50, 0.60], yaw: 1.5707963}
+  - {name: bread-1, type: thesis-bread, position: [1.50, 0.64, 0.909], yaw: -1.5707963}
+  - {name: big-knife-1, type: big-knife, position: [1.46, 0.45, 0.877], yaw: 0.0}
+  - {name: board-2, type: cutting-board, position: [1.50, 1.05], yaw: 1.5707963}
+  - {name: weisswurst-1, type: thesis-weisswurst, position: [1.50, 1.05, 0.892], yaw: -1.5707963}
+)",  // as cut-bread-sink, a second board with the weisswurst beside it
                                              test::model_with(k));
   const auto bread = resolve(parse_sexpr("(an action (type cutting) (object (an object (type "
                                          "thesis-bread))))"),

@@ -99,9 +99,10 @@ TEST(Reasoning, ARotatedLoafIsCutAcrossAndHeldAtTheRightEnd) {
   for (double yaw_deg : {-90.0, 30.0, 90.0}) {
     const std::string scene = fmt::format(
         "robot: {{base: {{x: 0.73, y: 0.6, yaw: 0.0}}, torso: 0.3}}\n"
-        "objects:\n"
-        "  - {{name: bread-1, type: bread, position: [1.45, 0.55], yaw: {}}}\n"
-        "  - {{name: big-knife-1, type: big-knife, position: [1.50, 0.95], yaw: 1.5707963}}\n",
+        "objects:\n"  // as cut-bread-sink, the loaf turned on the board
+        "  - {{name: board-1, type: cutting-board, position: [1.50, 0.60], yaw: 1.5707963}}\n"
+        "  - {{name: bread-1, type: bread, position: [1.50, 0.64, 0.909], yaw: {}}}\n"
+        "  - {{name: big-knife-1, type: big-knife, position: [1.46, 0.45, 0.877], yaw: 0.0}}\n",
         yaw_deg * M_PI / 180);
     SceneState w = test::scene_state_from_text(scene);
     const ObjectState bread = w.view().object("bread-1");
@@ -225,9 +226,10 @@ TEST(Reasoning, ANewFoodIsDataOnly) {
       "0.01}}\n",
       "cucumber.yaml");
   SceneState w = test::scene_state_from_text(
-      "objects:\n"
-      "  - {name: cucumber-1, type: cucumber, position: [1.45, 0.60], yaw: 1.5707963}\n"
-      "  - {name: knife-1, type: knife, position: [1.38, 0.36], yaw: 1.5707963}\n",
+      "objects:\n"  // as cut-weisswurst-sink
+      "  - {name: board-1, type: cutting-board, position: [1.50, 0.60], yaw: 1.5707963}\n"
+      "  - {name: cucumber-1, type: cucumber, position: [1.50, 0.62, 0.896], yaw: 1.5707963}\n"
+      "  - {name: knife-1, type: knife, position: [1.39, 0.48, 0.878], yaw: 0.0}\n",
       test::model_with(k));
   const ResolvedAction a =
       resolve_in(w, "(an action (type cutting) (object (an object (type cucumber))))").front();

@@ -51,9 +51,11 @@ TEST(Scene, TheIssueExampleParses) {
   EXPECT_DOUBLE_EQ(*s.torso, 0.3);
   EXPECT_DOUBLE_EQ(s.base->x, 0.73);
   // As a world it is refused: the knife at (1.50, 0.65), turned along map y, lies across the
-  // bread (and cup-2 would stand inside bread-1).
+  // bread (and cup-2 would stand inside bread-1). The knife (0.003 m thick, centre at z 0.86)
+  // reaches up to 0.8615 inside the loaf standing on the counter from z 0.85: the shortest way
+  // out is 0.8615 - 0.85 = 0.0115 m down (across x it would be 1.531 - 1.4825 = 0.0485 m).
   const std::string m = scene_error(kIssueExample);
-  EXPECT_NE(m.find("scene.yaml:7: 'big-knife-1' overlaps 'bread-1' by 0.0160 m"), std::string::npos)
+  EXPECT_NE(m.find("scene.yaml:7: 'big-knife-1' overlaps 'bread-1' by 0.0115 m"), std::string::npos)
       << m;
 }
 
@@ -158,12 +160,19 @@ TEST(SceneCli, PrintsSettledObjectsAsJson) {
   std::string out;
   ASSERT_EQ(run("scene --json " + test::scene_path("cut-bread-island"), &out), 0) << out;
   const nlohmann::json j = nlohmann::json::parse(out);
-  ASSERT_EQ(j["objects"].size(), 2u);
-  EXPECT_EQ(j["objects"][0]["name"], "bread-1");
-  EXPECT_EQ(j["objects"][0]["type"], "bread");
+  // The board, the bread on it and the knife on it, in the scene's order.
+  ASSERT_EQ(j["objects"].size(), 3u);
+  EXPECT_EQ(j["objects"][0]["name"], "board-1");
+  EXPECT_EQ(j["objects"][0]["type"], "cutting-board");
   EXPECT_EQ(j["objects"][0]["supported_by"], "kitchen-island");
-  EXPECT_NEAR(j["objects"][0]["position"][2].get<double>(), 0.851 + 0.0325, 0.003);
-  EXPECT_DOUBLE_EQ(j["objects"][0]["size"][0].get<double>(), 0.262);
+  EXPECT_NEAR(j["objects"][0]["position"][2].get<double>(), 0.851 + 0.0125, 0.003);
+  EXPECT_EQ(j["objects"][1]["name"], "bread-1");
+  EXPECT_EQ(j["objects"][1]["type"], "bread");
+  EXPECT_EQ(j["objects"][1]["supported_by"], "board-1");
+  EXPECT_NEAR(j["objects"][1]["position"][2].get<double>(), 0.851 + 0.025 + 0.0325, 0.003);
+  EXPECT_DOUBLE_EQ(j["objects"][1]["size"][0].get<double>(), 0.262);
+  EXPECT_EQ(j["objects"][2]["name"], "big-knife-1");
+  EXPECT_EQ(j["objects"][2]["supported_by"], "board-1");
 }
 
 TEST(SceneCli, BadSceneExitsTwoWithOneLine) {
