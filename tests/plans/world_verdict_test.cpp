@@ -82,12 +82,14 @@ TEST(WorldVerdict, TheLoafStaysOnTheCounterInTheDemoSetupsThatDroppedIt) {
 }
 
 TEST(WorldVerdict, ABystanderByTheKnifeIsAvoidedOrTheFailureIsNamed) {
-  for (const char* cup : {"[1.40, 0.40]", "[1.30, 0.47]", "[1.52, 0.48]"}) {
+  // As cut-bread-sink, a cup on the counter beside the knife's handle (right, left) and blade.
+  for (const char* cup : {"[1.30, 0.36]", "[1.30, 0.54]", "[1.56, 0.35]"}) {
     World w = scene_from_text(std::string(R"(
 robot: {base: {x: 0.73, y: 0.60, yaw: 0.0}, torso: 0.3}
 objects:
-  - {name: bread-1, type: bread, position: [1.40, 0.60], yaw: -1.5707963}
-  - {name: big-knife-1, type: big-knife, position: [1.50, 0.90], yaw: 1.5707963}
+  - {name: board-1, type: cutting-board, position: [1.50, 0.60], yaw: 1.5707963}
+  - {name: bread-1, type: bread, position: [1.50, 0.64, 0.909], yaw: -1.5707963}
+  - {name: big-knife-1, type: big-knife, position: [1.46, 0.45, 0.877], yaw: 0.0}
   - {name: cup-1, type: cup, position: )") +
                               cup + "}\n");
     w.settle();
