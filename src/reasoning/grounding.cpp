@@ -59,15 +59,32 @@ bool grasp_is_physical(const WorldView& w, const ObjectState& o, const Pose& map
     return false;
   }
   if (o.held_by) return true;
-  const std::optional<Surface> below = w.surface_below(o.pose.translation());
-  if (!below) return true;
-  double lowest = INFINITY;
-  for (const Vec3& c : pad_corners(map_T_tool, width)) lowest = std::min(lowest, c.z());
-  if (lowest < below->top - 0.001) {
+  const std::vector<Vec3> pads = pad_corners(map_T_tool, width);
+  auto refuse = [&](double depth, const std::string& into) {
     why.note(FailureKind::DesignatorUnresolvable,
              fmt::format("the {} grasp of {} would put a finger {} into {}", grasp, o.name,
-                         fmt_m(below->top - lowest), below->name));
+                         fmt_m(depth), into));
     return false;
+  };
+  if (const std::optional<Surface> below = w.surface_below(o.pose.translation())) {
+    double lowest = INFINITY;
+    for (const Vec3& c : pads) lowest = std::min(lowest, c.z());
+    if (lowest < below->top - 0.001) return refuse(below->top - lowest, below->name);
+  }
+  // An object the grasped one lies on (a knife on a cutting board): a pad corner over its box
+  // must not be under its top.
+  for (const ObjectState& under : w.objects()) {
+    if (under.name == o.name || under.held_by) continue;
+    const Vec3 half = 0.5 * (under.pose.linear().cwiseAbs() * under.size);
+    const double top = under.pose.translation().z() + half.z();
+    if (top > o.pose.translation().z() + 0.001) continue;  // not below the object
+    double lowest = INFINITY;
+    for (const Vec3& c : pads) {
+      const Vec3 local = under.pose.inverse() * c;
+      if (std::abs(local.x()) <= under.size.x() / 2 && std::abs(local.y()) <= under.size.y() / 2)
+        lowest = std::min(lowest, c.z());
+    }
+    if (lowest < top - 0.001) return refuse(top - lowest, under.name);
   }
   return true;
 }

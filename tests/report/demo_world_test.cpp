@@ -1,5 +1,6 @@
 // No false success: the whole demo is run and every setup's world.end is checked here from the
 // report's JSON alone, independently of the verdict code (plans/verdict.cpp).
+#include <array>
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -28,6 +29,26 @@ double tilt_deg(const nlohmann::json& q) {
   return std::acos(std::clamp(1 - 2 * (x * x + y * y), -1.0, 1.0)) * 180 / M_PI;
 }
 
+/// `p` in the frame of a box at `position` turned by the unit quaternion `q` [qx, qy, qz, qw].
+std::array<double, 3> in_frame(const nlohmann::json& p, const nlohmann::json& position,
+                               const nlohmann::json& q) {
+  const double x = q[0], y = q[1], z = q[2], w = q[3];
+  const double r[3][3] = {{1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)},
+                          {2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)},
+                          {2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)}};
+  std::array<double, 3> d, out{};
+  for (int i = 0; i < 3; ++i) d[i] = p[i].get<double>() - position[i].get<double>();
+  for (int i = 0; i < 3; ++i)
+    for (int k = 0; k < 3; ++k) out[i] += r[k][i] * d[k];  // R^T d
+  return out;
+}
+
+const nlohmann::json* named(const nlohmann::json& world, const std::string& name) {
+  for (const nlohmann::json& o : world)
+    if (o["name"] == name) return &o;
+  return nullptr;
+}
+
 TEST(DemoWorld, EverySuccessLeavesTheWorldAsTheRulesSay) {
   std::vector<DemoResult> results;
   for (const DemoSetup& s : load_demo_setups(data_dir() + "/demo/setups.yaml"))
@@ -40,12 +61,23 @@ TEST(DemoWorld, EverySuccessLeavesTheWorldAsTheRulesSay) {
     const std::string name = r["name"];
     const auto& start = r["world"]["start"];
     const auto& end = r["world"]["end"];
-    ASSERT_EQ(start.size(), end.size()) << name;
-    for (size_t i = 0; i < end.size(); ++i) {
-      const auto& b = start[i];
-      const auto& e = end[i];
-      const std::string object = e["name"];
-      ASSERT_EQ(b["name"], e["name"]);
+    // A cut splits the food: the remainder keeps its name and each planned slice is a new
+    // object, <food>-slice-k. Nothing else is new and nothing is gone.
+    const bool cutting = r["action"] == "cutting";
+    const size_t slices = cutting ? r["slices_planned"].get<size_t>() : 0;
+    ASSERT_EQ(end.size(), start.size() + slices) << name;
+    for (size_t k = 1; k <= slices; ++k) {
+      const std::string slice = r["object"].get<std::string>() + "-slice-" + std::to_string(k);
+      ASSERT_TRUE(named(end, slice)) << name << ": " << slice;
+      ASSERT_FALSE(named(start, slice)) << name << ": " << slice;
+    }
+    std::vector<const nlohmann::json*> pieces;  // the food's remainder and slices at the end
+    for (const nlohmann::json& e : end)
+      if (cutting && (e["name"] == r["object"] || !named(start, e["name"]))) pieces.push_back(&e);
+    for (const nlohmann::json& b : start) {
+      const std::string object = b["name"];
+      ASSERT_TRUE(named(end, object)) << name << ": " << object;
+      const nlohmann::json& e = *named(end, object);
       EXPECT_EQ(e["held_by"], "") << name << ": " << object;
       EXPECT_NE(e["supported_by"], "") << name << ": " << object;
       EXPECT_NE(e["supported_by"], "floor") << name << ": " << object;
@@ -53,11 +85,21 @@ TEST(DemoWorld, EverySuccessLeavesTheWorldAsTheRulesSay) {
       const bool taken_up = object == r["tool"];  // the knife or the source
       if (taken_up) {
         EXPECT_LT(tilt_deg(e["orientation"]), 5.0) << name << ": " << object;
+      } else if (food) {
+        // The remainder's centre moves as slices come off: it and every slice rest where the
+        // food lay, on what it lay on, each centre within 1 cm of the food's box at the start.
+        ASSERT_EQ(pieces.size(), slices + 1) << name;
+        for (const nlohmann::json* piece : pieces) {
+          const std::string what = name + ": " + (*piece)["name"].get<std::string>();
+          EXPECT_EQ((*piece)["held_by"], "") << what;
+          EXPECT_EQ((*piece)["supported_by"], b["supported_by"]) << what;
+          const auto c = in_frame((*piece)["position"], b["position"], b["orientation"]);
+          for (int i = 0; i < 3; ++i)
+            EXPECT_LE(std::abs(c[i]), b["size"][i].get<double>() / 2 + 0.01) << what << " " << i;
+        }
       } else {
         EXPECT_LE(distance(b["position"], e["position"]), 0.01) << name << ": " << object;
-        if (!food) {
-          EXPECT_LE(turn_deg(b["orientation"], e["orientation"]), 5.0) << name;
-        }
+        EXPECT_LE(turn_deg(b["orientation"], e["orientation"]), 5.0) << name;
       }
     }
   }
