@@ -113,14 +113,17 @@ GltfScene gltf_scene_from_frames(const std::vector<double>& times,
   std::vector<std::vector<std::optional<Pose>>> poses;
   auto place = [&](const Drawable& d, bool particle, std::size_t frame) {
     auto [it, fresh] = index.try_emplace(d.name, scene.nodes.size());
-    if (fresh) {
+    // A body whose shape or size changes (the remainder of a food a slice came off) is a new
+    // node from this frame on, the old one hidden from here.
+    const bool changed = !fresh && (!same_shape(scene.nodes[it->second].drawable, d) ||
+                                    scene.nodes[it->second].particle != particle);
+    if (changed && poses[it->second][frame])
+      throw InputError(fmt::format("glTF frames: '{}' twice in frame {}", d.name, frame));
+    if (fresh || changed) {
+      it->second = scene.nodes.size();
       scene.nodes.push_back({d, {}, {}, particle});
       poses.emplace_back(n);
     }
-    GltfNode& node = scene.nodes[it->second];
-    if (!same_shape(node.drawable, d) || node.particle != particle)
-      throw InputError(
-          fmt::format("glTF frames: '{}' changes its shape or size at frame {}", d.name, frame));
     auto& slot = poses[it->second][frame];
     if (slot) throw InputError(fmt::format("glTF frames: '{}' twice in frame {}", d.name, frame));
     slot = d.map_T_shape;

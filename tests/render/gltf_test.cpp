@@ -182,8 +182,20 @@ TEST(Glb, FramesBecomeNodesParticlesAndVisibility) {
   EXPECT_EQ(summary.meshes, 4);            // counter, knife, particle, slice
   std::filesystem::remove(path);
 
+  // A body whose size changes (the remainder of a food a slice came off) is a new node from
+  // that frame on, the old one hidden there; twice in one frame is still refused.
   frames[1].drawables[1].size.x() = 0.5;
-  EXPECT_THROW(gltf_scene_from_frames(times, frames), InputError);
+  frames[2].drawables[1].size.x() = 0.5;
+  const GltfScene cut = gltf_scene_from_frames(times, frames);
+  ASSERT_EQ(cut.nodes.size(), 6u);  // counter, knife, liquid/0, liquid/1, knife (longer), slice-1
+  EXPECT_EQ(cut.nodes[1].visible, (std::vector<bool>{true, false, false}));
+  EXPECT_EQ(cut.nodes[4].drawable.name, "knife");
+  EXPECT_DOUBLE_EQ(cut.nodes[4].drawable.size.x(), 0.5);
+  EXPECT_EQ(cut.nodes[4].visible, (std::vector<bool>{false, true, true}));
+  EXPECT_NEAR(cut.nodes[4].poses.back().translation().x(), 0.2, 1e-12);
+  std::vector<DrawList> twice = frames;
+  twice[1].drawables.push_back(twice[0].drawables[1]);  // the 0.3 m knife beside the 0.5 m one
+  EXPECT_THROW(gltf_scene_from_frames(times, twice), InputError);
   EXPECT_THROW(gltf_scene_from_frames({0, 0, 1}, frames), InputError);
   EXPECT_THROW(gltf_scene_from_frames({0, 1}, frames), InputError);
 }

@@ -346,7 +346,15 @@ TEST(Gltf, TheEpisodeAsGlbMatchesTheLog) {
   const Glb g = read_glb(dir / "cut.glb");
   size_t shapes = 0;
   for (const Link& l : pr2().links()) shapes += l.shapes.size();
-  EXPECT_EQ(g.gltf["nodes"].size(), 1 + kitchen().bodies.size() + shapes + 2);  // + root "map"
+  // The objects: the board, the knife, each slice, and the loaf once per size it had (each
+  // slice that comes off leaves a shorter remainder, a new node of the same name).
+  const size_t slices = static_cast<size_t>(p.result.outcome.action->cut().slice_count);
+  ASSERT_GT(slices, 0u);
+  EXPECT_EQ(g.gltf["nodes"].size(),
+            1 + kitchen().bodies.size() + shapes + 2 + (slices + 1) + slices);  // + root "map"
+  size_t loaves = 0;
+  for (const json& n : g.gltf["nodes"]) loaves += n["name"] == "bread-1";
+  EXPECT_EQ(loaves, slices + 1);
   ASSERT_EQ(g.gltf["animations"].size(), 1u);
   const json& anim = g.gltf["animations"][0];
   const std::vector<float> times = g.floats(anim["samplers"][0]["input"]);
@@ -361,15 +369,23 @@ TEST(Gltf, TheEpisodeAsGlbMatchesTheLog) {
     if (c["target"]["node"] == knife && c["target"]["path"] == "translation")
       positions = g.floats(anim["samplers"][c["sampler"].get<int>()]["output"]);
   ASSERT_EQ(positions.size(), 3 * e.frames.size());
-  std::vector<json> samples;
-  for (const std::string& line : testing::read_lines(p.log))
-    if (json r = json::parse(line); r["kind"] == "sample") samples.push_back(r);
+  std::vector<json> samples;  // each with the knife's pose, found by name in the last bodies
+  json objects = json::array();
+  for (const std::string& line : testing::read_lines(p.log)) {
+    json r = json::parse(line);
+    if (r["kind"] == "bodies") objects = r["objects"];
+    if (r["kind"] != "sample") continue;
+    for (size_t i = 0; i < objects.size(); ++i)
+      if (objects[i]["name"] == "big-knife-1") r["knife"] = r["poses"][i];
+    ASSERT_TRUE(r.contains("knife")) << line;
+    samples.push_back(r);
+  }
   ASSERT_EQ(samples.size(), e.frames.size());
   for (const auto& [key, s] : {std::pair<size_t, json>{0, samples.front()},
                                std::pair<size_t, json>{e.frames.size() - 1, samples.back()}}) {
     EXPECT_NEAR(times[key], s["t"].get<double>(), 1e-5);
     for (int k = 0; k < 3; ++k)
-      EXPECT_NEAR(positions[3 * key + k], s["poses"][1][k].get<double>(), 1e-5) << key;
+      EXPECT_NEAR(positions[3 * key + k], s["knife"][k].get<double>(), 1e-5) << key;
   }
   const GlbSummary summary = read_glb_summary(dir / "cut.glb");  // tinygltf reads it too
   EXPECT_EQ(summary.keyframes, static_cast<int>(e.frames.size()));

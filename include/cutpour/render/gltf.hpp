@@ -25,8 +25,9 @@ struct GltfScene {
 
 /// A scene from frames sampled at `times`: drawables are matched by name, particle i of set
 /// "s" becomes the sphere node "s/i". A node missing from a frame is invisible there (and keeps
-/// its last pose); nodes whose pose never changes are static. Throws InputError when the
-/// sizes differ, times do not increase or a frame has a duplicate name.
+/// its last pose); nodes whose pose never changes are static. A drawable whose shape or size
+/// changes (a cut food's remainder) becomes a new node of that name from then on, the old one
+/// invisible. Throws InputError when times do not increase or a frame has a duplicate name.
 GltfScene gltf_scene_from_frames(const std::vector<double>& times,
                                  const std::vector<DrawList>& frames);
 
