@@ -27,9 +27,10 @@ inline const std::string kSinkBoard =
 /// The sink's bread at `yaw` (radians) on the board, optionally with the big knife beside it on
 /// the board as in cut-bread-sink (its handle over the board's front edge).
 inline std::string bread_at_sink(double yaw, bool with_knife = true) {
-  std::string objects = kSinkBoard +
-                        "  - {name: bread-1, type: bread, position: [1.50, 0.64, 0.95], yaw: " +
-                        std::to_string(yaw) + "}\n";
+  std::string objects =
+      kSinkBoard +
+      "  - {name: bread-1, type: bread, position: [1.50, 0.64, 0.95], yaw: " + std::to_string(yaw) +
+      "}\n";
   if (with_knife)
     objects +=
         "  - {name: big-knife-1, type: big-knife, position: [1.46, 0.45, 0.877], yaw: 0.0}\n";

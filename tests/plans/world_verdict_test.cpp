@@ -72,8 +72,7 @@ TEST(WorldVerdict, TheLoafStaysOnTheCounterInTheDemoSetupsThatDroppedIt) {
     ASSERT_TRUE(r.outcome.success) << name << ": " << r.outcome.detail;
     const ObjectState& before = in(r.outcome.world_start, "bread-1");
     EXPECT_EQ(before.supported_by, "board-1") << name;
-    expect_cut_where_it_lay(before, r.outcome.world_end, r.outcome.action->cut().slice_count,
-                            name);
+    expect_cut_where_it_lay(before, r.outcome.world_end, r.outcome.action->cut().slice_count, name);
     EXPECT_EQ(in(r.outcome.world_end, "board-1").supported_by,
               in(r.outcome.world_start, "board-1").supported_by)
         << name;

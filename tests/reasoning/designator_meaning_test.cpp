@@ -136,19 +136,20 @@ objects:
                          "(grasp front))")
                 .find("the front grasp of big-knife-1 would put a finger 0.01 m into sink-counter"),
             std::string::npos);
-  EXPECT_NE(failure_text(w, "(an action (type picking-up) (object (an object (type big-knife))))")
-                .find("the handle grasp of big-knife-1 would put a finger 0.01 m into sink-counter"),
-            std::string::npos);
+  EXPECT_NE(
+      failure_text(w, "(an action (type picking-up) (object (an object (type big-knife))))")
+          .find("the handle grasp of big-knife-1 would put a finger 0.01 m into sink-counter"),
+      std::string::npos);
   // Lying wholly on the cutting board, the lower finger would be in the board.
   SceneState on_board = test::scene_state_from_text(R"(
 objects:
   - {name: board-1, type: cutting-board, position: [1.50, 0.60], yaw: 1.5707963}
   - {name: big-knife-1, type: big-knife, position: [1.52, 0.50, 0.877], yaw: 0.0}
 )");
-  EXPECT_NE(failure_text(on_board,
-                         "(an action (type picking-up) (object (an object (type big-knife))))")
-                .find("the handle grasp of big-knife-1 would put a finger 0.01 m into board-1"),
-            std::string::npos);
+  EXPECT_NE(
+      failure_text(on_board, "(an action (type picking-up) (object (an object (type big-knife))))")
+          .find("the handle grasp of big-knife-1 would put a finger 0.01 m into board-1"),
+      std::string::npos);
   // On the cutting board with its handle over the board's front edge, as the cutting scenes lay
   // it, the lower finger goes under the handle: the same grasp can be made.
   const auto front = resolve(parse_sexpr("(an action (type picking-up) (object (an object (type "
