@@ -49,8 +49,8 @@ nlohmann::json run_kitchen_pour_bench(const KitchenPourBenchOptions& options) {
     const double ml = cup_type.manipulation.pour->fill * cup.inner_volume_ml();
     Kitchen kitchen = shipped->kitchen();
     kitchen.physics.liquid_spacing = std::cbrt(ml * 1e-6 / n);
-    const auto model = std::make_shared<const WorldModel>(shipped->robot(), shipped->config(),
-                                                          k, kitchen);
+    const auto model =
+        std::make_shared<const WorldModel>(shipped->robot(), shipped->config(), k, kitchen);
     const Stopwatch clock;
     World world = World::from_scene(model, Scene::from_yaml_string(kScene, "bench pour scene"));
     world.settle();

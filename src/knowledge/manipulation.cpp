@@ -116,7 +116,8 @@ Manipulation read_manipulation(const YamlInput& in, const YAML::Node& node,
     m.edge = edge;
   }
   if (const YAML::Node p = node["pour"]) {
-    in.require_map(p, "pour", {"from", "into", "lip", "tilt-angle", "duration", "fill", "pre-tilt"});
+    in.require_map(p, "pour",
+                   {"from", "into", "lip", "tilt-angle", "duration", "fill", "pre-tilt"});
     PourSpec pour = m.pour.value_or(PourSpec{});
     if (p["from"]) pour.from = in.boolean(p["from"], "pour from");
     if (p["into"]) pour.into = in.boolean(p["into"], "pour into");

@@ -17,13 +17,13 @@ namespace cutpour {
 namespace {
 
 constexpr double kDeg = 3.14159265358979323846 / 180;
-constexpr double kNearby = 0.05;      // m: an atomic action starts straight this near
-constexpr double kPlaceDrop = 0.005;  // m: objects are let go this far above their place
-constexpr double kPourStep = 1.0 / 30;    // s between the pour's flow measurements
+constexpr double kNearby = 0.05;        // m: an atomic action starts straight this near
+constexpr double kPlaceDrop = 0.005;    // m: objects are let go this far above their place
+constexpr double kPourStep = 1.0 / 30;  // s between the pour's flow measurements
 constexpr double kSlowBeforeOnset = 5 * std::numbers::pi / 180;  // rad
-constexpr int kMaxPourSteps = 30 * 60;    // a minute of pouring at most
-constexpr double kDripTime = 0.5;         // s upright over the target after tilting back
-constexpr double kFullFraction = 0.9;     // a target is full at this share of its cavity
+constexpr int kMaxPourSteps = 30 * 60;                           // a minute of pouring at most
+constexpr double kDripTime = 0.5;      // s upright over the target after tilting back
+constexpr double kFullFraction = 0.9;  // a target is full at this share of its cavity
 
 /// What one perform() call carries between its steps and alternatives.
 struct Context {
@@ -459,7 +459,7 @@ void put_everything_back(SimulatedRobot& robot, EpisodeLog& log, Context& ctx) {
 
 /// Where the blade's edge is after a stroke, measured in the food piece it is in.
 struct Stroke {
-  std::string piece;           ///< the food piece the blade's plane crosses, "" if none
+  std::string piece;            ///< the food piece the blade's plane crosses, "" if none
   double edge_over_bottom = 0;  ///< m, the highest point of the edge across the piece
   double uncovered = 0;         ///< m of the piece's width the edge does not span
   Vec3 point = Vec3::Zero(), normal = Vec3::UnitX();  ///< the blade's plane (map)
@@ -485,7 +485,9 @@ Stroke measure_stroke(const World& w, const std::string& knife, const std::strin
     const double half = o.size.y() / 2, dy = b.y() - a.y();
     const double lo = std::min(a.y(), b.y()), hi = std::max(a.y(), b.y());
     s.uncovered = std::max(0.0, lo + half) + std::max(0.0, half - hi);
-    auto z_at = [&](double y) { return std::abs(dy) < 1e-9 ? a.z() : a.z() + (y - a.y()) / dy * (b.z() - a.z()); };
+    auto z_at = [&](double y) {
+      return std::abs(dy) < 1e-9 ? a.z() : a.z() + (y - a.y()) / dy * (b.z() - a.z());
+    };
     const double y0 = std::clamp(-half, lo, hi), y1 = std::clamp(half, lo, hi);
     s.edge_over_bottom = std::max(z_at(y0), z_at(y1)) + o.size.z() / 2;
     s.piece = o.name;
@@ -621,8 +623,8 @@ Checks pour(SimulatedRobot& robot, EpisodeLog& log, Context& ctx, const Resolved
   const fluid::PourGoal goal = pour_goal(w, a);
   fluid::FlowControllerParams params;
   params.max_tilt = pd.tilt_angle_deg * kDeg;
-  const double pre_tilt = std::min(
-      manipulation_of(w, a.tool).pour->pre_tilt_deg * kDeg, params.max_tilt);
+  const double pre_tilt =
+      std::min(manipulation_of(w, a.tool).pour->pre_tilt_deg * kDeg, params.max_tilt);
   params.min_tilt = pre_tilt < params.max_tilt ? pre_tilt : 0;
   // Fast to a little before the ideal liquid would flow, then slowly until it does.
   params.slow_from = std::clamp(ideal_onset(w, a) - kSlowBeforeOnset, pre_tilt, params.max_tilt);
@@ -662,9 +664,11 @@ Checks pour(SimulatedRobot& robot, EpisodeLog& log, Context& ctx, const Resolved
   log.record("event", robot.time(),
              {{"event", "poured"},
               {"most_tilt_deg", std::round(most / kDeg * 10) / 10},
-              {"onset_deg", onset ? nlohmann::json(std::round(*onset / kDeg * 10) / 10) : nlohmann::json()},
+              {"onset_deg",
+               onset ? nlohmann::json(std::round(*onset / kDeg * 10) / 10) : nlohmann::json()},
               {"left_source_ml", std::round((start_ml - w.object(a.tool).liquid_ml) * 10) / 10}});
-  perform_atomic(robot, log, "tilting-back", {"tilt-back", arm, {pd.pivot.tilted(pre_tilt)}, Phase::TiltBack, a.object});
+  perform_atomic(robot, log, "tilting-back",
+                 {"tilt-back", arm, {pd.pivot.tilted(pre_tilt)}, Phase::TiltBack, a.object});
   robot.wait(kDripTime);
   perform_atomic(robot, log, "retracting", segment(a, "retract"));
   put_back(robot, ctx, a.tool, arm, manipulation_of(w, a.tool));

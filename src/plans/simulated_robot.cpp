@@ -22,16 +22,16 @@ const std::string& gripper_joint(const World& w, Arm arm) {
 constexpr double kBaseSpeed = 0.5;      // m/s
 constexpr double kBaseTurnSpeed = 1.0;  // rad/s
 constexpr double kGripperSpeed = 0.05;  // m/s
-constexpr double kCarryTilt = 0.35;    // rad (20 deg): liquid in a held container stays in
+constexpr double kCarryTilt = 0.35;     // rad (20 deg): liquid in a held container stays in
 // A held container with liquid moves gently: a liquid's surface tilts by atan(a / g) under an
 // acceleration a (8.7 deg at 1.5 m/s^2), and a container stopped dead at speed v throws its
 // liquid v^2 / 2g high (8 cm at 1.25 m/s, more than a cup's headroom).
-constexpr double kCarrySpeed = 0.25;       // m/s
-constexpr double kCarryAccel = 1.5;        // m/s^2
-constexpr double kCarryTurnSpeed = 0.8;    // rad/s
-constexpr double kCarryTurnAccel = 2.5;    // rad/s^2
-constexpr double kCarryStep = 0.002;       // m a fine step moves the container at most
-constexpr double kCarryTurnStep = 0.015;   // rad a fine step turns it at most
+constexpr double kCarrySpeed = 0.25;      // m/s
+constexpr double kCarryAccel = 1.5;       // m/s^2
+constexpr double kCarryTurnSpeed = 0.8;   // rad/s
+constexpr double kCarryTurnAccel = 2.5;   // rad/s^2
+constexpr double kCarryStep = 0.002;      // m a fine step moves the container at most
+constexpr double kCarryTurnStep = 0.015;  // rad a fine step turns it at most
 constexpr double kReachTolerance =
     1e-3;  // metres / radians between commanded and reached tool pose
 
@@ -250,7 +250,8 @@ std::vector<SimulatedRobot::TimedStep> SimulatedRobot::timed_path(
       d = std::max(d, translation_distance(before[k], after[k]));
       a = std::max(a, rotation_distance(before[k], after[k]));
     }
-    const int n = std::max(1, static_cast<int>(std::ceil(std::max(d / kCarryStep, a / kCarryTurnStep))));
+    const int n =
+        std::max(1, static_cast<int>(std::ceil(std::max(d / kCarryStep, a / kCarryTurnStep))));
     for (int j = 1; j <= n; ++j) {
       steps.push_back({from + (q - from) * (double(j) / n), duration(from, q) / n});
       moved.push_back(d / n);
@@ -286,7 +287,8 @@ std::vector<SimulatedRobot::TimedStep> SimulatedRobot::timed_path(
   }
   std::vector<double> u(m + 1, 0);  // u[0] = u[m] = 0: at rest
   for (size_t i = 1; i < m; ++i) u[i] = std::min(cap[i - 1], cap[i]);
-  for (size_t i = 0; i < m; ++i) u[i + 1] = std::min(u[i + 1], std::sqrt(u[i] * u[i] + 2 * accel[i]));
+  for (size_t i = 0; i < m; ++i)
+    u[i + 1] = std::min(u[i + 1], std::sqrt(u[i] * u[i] + 2 * accel[i]));
   for (size_t i = m; i-- > 0;) u[i] = std::min(u[i], std::sqrt(u[i + 1] * u[i + 1] + 2 * accel[i]));
   for (size_t i = 0; i < m; ++i) {
     if (!std::isfinite(cap[i])) continue;  // nothing moves: as the joints allow

@@ -161,10 +161,9 @@ nlohmann::json CutOutcome::to_json() const {
           {"slices_not_on_support", not_on_support}};
 }
 
-
-PourOutcome measure_pour(const std::vector<ObjectState>& start,
-                         const std::vector<ObjectState>& end, const std::string& source,
-                         const std::string& target, std::optional<double> requested_ml) {
+PourOutcome measure_pour(const std::vector<ObjectState>& start, const std::vector<ObjectState>& end,
+                         const std::string& source, const std::string& target,
+                         std::optional<double> requested_ml) {
   PourOutcome p;
   p.requested_ml = requested_ml;
   auto ml = [](const std::vector<ObjectState>& objects, const std::string& name) {
@@ -186,8 +185,10 @@ PourOutcome measure_pour(const std::vector<ObjectState>& start,
 std::string PourOutcome::shortfall() const {
   std::vector<std::string> missing;
   const double left = liquid_ml - remaining_ml;
-  if (liquid_ml <= 0) missing.push_back("the source held no liquid");
-  else if (poured_ml <= 0) missing.push_back("no liquid reached the target");
+  if (liquid_ml <= 0)
+    missing.push_back("the source held no liquid");
+  else if (poured_ml <= 0)
+    missing.push_back("no liquid reached the target");
   else if (poured_ml < 0.95 * left)
     missing.push_back(fmt::format("{:.1f} of the {:.1f} ml that left the source are in the target",
                                   poured_ml, left));
@@ -205,8 +206,8 @@ nlohmann::json PourOutcome::to_json() const {
           {"poured_ml", round_to(poured_ml, 0.1)},
           {"spilled_ml", round_to(spilled_ml, 0.1)},
           {"remaining_ml", round_to(remaining_ml, 0.1)},
-          {"requested_ml", requested_ml ? nlohmann::json(round_to(*requested_ml, 0.1))
-                                        : nlohmann::json()}};
+          {"requested_ml",
+           requested_ml ? nlohmann::json(round_to(*requested_ml, 0.1)) : nlohmann::json()}};
 }
 
 }  // namespace cutpour

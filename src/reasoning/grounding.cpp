@@ -56,10 +56,11 @@ std::vector<Vec3> hand_corners(const WorldView& w, Arm arm, const Pose& map_T_to
   const Joint& fixed = robot.joints()[tool.parent_joint];
   const Pose map_T_palm = map_T_tool * fixed.transform(0).inverse();
   for (const CollisionShape& s : robot.links()[fixed.parent_link].shapes) {
-    const Vec3 half = s.kind == CollisionShape::Kind::Box
-                          ? Vec3(s.box_size / 2)
-                          : Vec3(s.radius, s.radius,
-                                 s.kind == CollisionShape::Kind::Cylinder ? s.length / 2 : s.radius);
+    const Vec3 half =
+        s.kind == CollisionShape::Kind::Box
+            ? Vec3(s.box_size / 2)
+            : Vec3(s.radius, s.radius,
+                   s.kind == CollisionShape::Kind::Cylinder ? s.length / 2 : s.radius);
     for (int k = 0; k < 8; ++k)
       corners.push_back(map_T_palm * s.origin *
                         Vec3(k & 1 ? half.x() : -half.x(), k & 2 ? half.y() : -half.y(),

@@ -122,8 +122,8 @@ Vec3 lip_offset(const PourChoice& c, const WorldView& w, const Pose& map_T_targe
 /// bottom swings low at a small tilt; the rolled palm dips toward what stands beside it).
 double lip_rise(const PourGeometry& g, PourSide side, const PourChoice& c, const WorldView& w) {
   struct Obstacle {
-    Pose inverse;  // map to the obstacle's frame
-    Vec3 half;     // its half size there
+    Pose inverse;          // map to the obstacle's frame
+    Vec3 half;             // its half size there
     bool source_may_pass;  // the source over it: the target (its wall is cleared by lip_offset)
   };
   std::vector<Obstacle> obstacles;
@@ -135,8 +135,8 @@ double lip_rise(const PourGeometry& g, PourSide side, const PourChoice& c, const
     top.translation() = Vec3((below->x_min + below->x_max) / 2, (below->y_min + below->y_max) / 2,
                              below->top - 0.5);
     obstacles.push_back(
-        {top.inverse(), Vec3((below->x_max - below->x_min) / 2, (below->y_max - below->y_min) / 2, 0.5),
-         false});
+        {top.inverse(),
+         Vec3((below->x_max - below->x_min) / 2, (below->y_max - below->y_min) / 2, 0.5), false});
   }
   // Points on the source: on its edges 2 mm apart (where it crosses the edge of what is below
   // it, its lowest point there is on an edge), and 9 by 9 on each face (a face over a corner).

@@ -192,9 +192,8 @@ void write_glb(const std::string& path, const GltfScene& scene) {
             fmt::format("{}: node '{}' has a pose that is not finite", path, node.drawable.name));
     for (const Vec3& s : node.scales)
       if (!s.allFinite() || (s.array() < 0).any())
-        throw InputError(
-            fmt::format("{}: node '{}' has a scale that is not finite and >= 0", path,
-                        node.drawable.name));
+        throw InputError(fmt::format("{}: node '{}' has a scale that is not finite and >= 0", path,
+                                     node.drawable.name));
   }
   validate(shapes);
 

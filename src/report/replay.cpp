@@ -158,9 +158,9 @@ class Moments {
     if (kind == "event" && event == "slice") {
       const json& k = r.contains("stroke") ? r["stroke"] : json();
       if (!k.is_number_integer()) in_.fail(i, "slice event without an integer 'stroke'");
-      const std::string caption =
-          r.contains("slice") ? fmt::format("{} cut", in_.string(i, r["slice"], "slice"))
-                              : fmt::format("stroke {}, no slice", k.get<long>());
+      const std::string caption = r.contains("slice")
+                                      ? fmt::format("{} cut", in_.string(i, r["slice"], "slice"))
+                                      : fmt::format("stroke {}, no slice", k.get<long>());
       if (!sliced_) {
         sliced_ = true;
         add("first-slice", caption, t);

@@ -13,11 +13,11 @@ namespace {
 constexpr double kMaxCoordinate = 100.0;
 
 PhysicsParams read_physics(const YamlInput& in, const YAML::Node& node) {
-  in.require_map(node, "physics",
-                 {"time-step", "solver-iterations", "gravity", "friction", "rolling-friction",
-                  "spinning-friction", "linear-damping", "angular-damping", "shape-margin",
-                  "touching", "support-tolerance", "overlap-tolerance", "liquid-spacing",
-                  "liquid-step"});
+  in.require_map(
+      node, "physics",
+      {"time-step", "solver-iterations", "gravity", "friction", "rolling-friction",
+       "spinning-friction", "linear-damping", "angular-damping", "shape-margin", "touching",
+       "support-tolerance", "overlap-tolerance", "liquid-spacing", "liquid-step"});
   PhysicsParams p;
   auto set = [&](const char* key, double& value, double lo, double hi) {
     if (node[key]) value = in.number(node[key], key, lo, hi);

@@ -469,11 +469,13 @@ void World::split_object(const std::string& name, const Vec3& point, const Vec3&
   const double piece_length = along > 0 ? half - cut : half + cut;
   const double rest_length = e.size.x() - piece_length;
   if (piece_length < 1e-3 || rest_length < 1e-3)
-    throw InputError(fmt::format("the cut through '{}' at {:.4f} m from its centre leaves a part "
-                                 "thinner than 1 mm",
-                                 name, cut));
+    throw InputError(
+        fmt::format("the cut through '{}' at {:.4f} m from its centre leaves a part "
+                    "thinner than 1 mm",
+                    name, cut));
   const double sign = along > 0 ? 1 : -1;
-  const Vec3 linear = from_bt(body.getLinearVelocity()), angular = from_bt(body.getAngularVelocity());
+  const Vec3 linear = from_bt(body.getLinearVelocity()),
+             angular = from_bt(body.getAngularVelocity());
   const std::string type = e.type;
   const Vec3 size = e.size;
   // A held object stays held by the part that keeps its name (the part in the hand).

@@ -75,7 +75,7 @@ struct World::Impl {
   const World* owner = nullptr;
 
   std::optional<fluid::Fluid> liquid;
-  double liquid_time = 0;                      ///< sim time of the liquid's last step
+  double liquid_time = 0;                    ///< sim time of the liquid's last step
   std::map<std::string, Pose> liquid_poses;  ///< the objects' poses at that step
 
   RobotState state;

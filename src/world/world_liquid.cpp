@@ -12,9 +12,9 @@
 namespace cutpour {
 namespace {
 
-constexpr double kReach = 0.15;        // m around the liquid within which bodies collide with it
-constexpr double kRestSpeed = 0.05;    // m/s: slower than this everywhere, the liquid sleeps
-constexpr double kFillSettle = 1.0;    // s a new filling settles in its container
+constexpr double kReach = 0.15;      // m around the liquid within which bodies collide with it
+constexpr double kRestSpeed = 0.05;  // m/s: slower than this everywhere, the liquid sleeps
+constexpr double kFillSettle = 1.0;  // s a new filling settles in its container
 
 fluid::Container container_of(const Knowledge& k, const std::string& type, const Vec3& size) {
   return {size, k.type(type).wall_thickness};
@@ -35,8 +35,8 @@ fluid::Fluid make_fluid(const LiquidState& s) {
 void fill_container(LiquidState& liquid, const WorldModel& model, const ObjectState& container,
                     double fraction) {
   if (container.shape != ShapeKind::Container)
-    throw InputError(fmt::format("'{}' ({}) is not a container and holds no liquid",
-                                 container.name, container.type));
+    throw InputError(fmt::format("'{}' ({}) is not a container and holds no liquid", container.name,
+                                 container.type));
   if (!std::isfinite(fraction) || fraction <= 0 || fraction > 1)
     throw InputError(
         fmt::format("fill of '{}' is {}: it must be in (0, 1]", container.name, fraction));
@@ -71,8 +71,8 @@ std::vector<fluid::PlacedContainer> World::Impl::containers() const {
   std::vector<fluid::PlacedContainer> out;
   for (const ObjectEntry& e : objects)
     if (e.shape == ShapeKind::Container)
-      out.push_back({container_of(knowledge, e.type, e.size),
-                     from_bt(e.body->body->getWorldTransform())});
+      out.push_back(
+          {container_of(knowledge, e.type, e.size), from_bt(e.body->body->getWorldTransform())});
   return out;
 }
 
@@ -107,8 +107,8 @@ void World::Impl::step_liquid() {
   liquid_poses = std::move(now);
   liquid_time = time;
   const auto& v = liquid->velocities();
-  const bool at_rest = std::all_of(v.begin(), v.end(),
-                                   [](const Vec3& x) { return x.norm() < kRestSpeed; });
+  const bool at_rest =
+      std::all_of(v.begin(), v.end(), [](const Vec3& x) { return x.norm() < kRestSpeed; });
   if (!moved && at_rest) return;
   liquid->step(dt, colliders);
 }

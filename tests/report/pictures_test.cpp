@@ -350,7 +350,8 @@ TEST(Gltf, TheEpisodeAsGlbMatchesTheLog) {
   for (const ReplayFrame& f : e.frames)
     for (const auto& o : f.objects) objects.insert(o.name);
   EXPECT_GT(objects.size(), 3u);
-  EXPECT_EQ(g.gltf["nodes"].size(), 1 + kitchen().bodies.size() + shapes + objects.size());  // + root "map"
+  EXPECT_EQ(g.gltf["nodes"].size(),
+            1 + kitchen().bodies.size() + shapes + objects.size());  // + root "map"
   ASSERT_EQ(g.gltf["animations"].size(), 1u);
   const json& anim = g.gltf["animations"][0];
   const std::vector<float> times = g.floats(anim["samplers"][0]["input"]);

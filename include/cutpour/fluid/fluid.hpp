@@ -235,8 +235,8 @@ struct FlowControllerParams {
   double tilt_back_lag = 0.15;          ///< s of the current flow expected while tilting back
   double max_tilt = 2.356194490192345;  ///< rad (135 degrees)
   double min_tilt = 0;  ///< rad: the tilt the pour comes in at and goes back to (below max_tilt)
-  double empty_ml = 1;                  ///< UntilEmpty: source content at which it is empty
-  double dry_flow = 2;                  ///< flow (ml/s) at max tilt that counts as dry: tilt back
+  double empty_ml = 1;  ///< UntilEmpty: source content at which it is empty
+  double dry_flow = 2;  ///< flow (ml/s) at max tilt that counts as dry: tilt back
 };
 
 /// What the controller measures each control step.

@@ -34,14 +34,14 @@ struct Checks {
     int strokes_through = 0;  ///< strokes whose edge went through the food across its width
   };
   struct Pour {
-    double tilt_reached_deg = 0;       ///< the source's largest tilt
-    std::optional<double> onset_deg;   ///< the tilt at which the liquid began to flow
+    double tilt_reached_deg = 0;      ///< the source's largest tilt
+    std::optional<double> onset_deg;  ///< the tilt at which the liquid began to flow
   };
   std::optional<Cut> cut;
   std::optional<CutOutcome> cut_outcome;  ///< measured in the world at the end
   std::optional<Pour> pour;
   std::optional<PourOutcome> pour_outcome;  ///< measured in the world at the end
-  std::vector<std::string> detected;  ///< detecting: what was seen
+  std::vector<std::string> detected;        ///< detecting: what was seen
   /// {"ok", and the fields of the parts that are set: "slices_planned", ...}
   nlohmann::json to_json() const;
 };

@@ -53,11 +53,11 @@ std::vector<Violation> judge_world(const std::vector<ObjectState>& start,
 /// `<food>-slice-<k>` that were not there at the start.
 struct CutOutcome {
   int slices_planned = 0, slices_made = 0;
-  double thickness_planned = 0;            ///< m
-  double slice_thickness_mean = 0;         ///< m
-  double slice_thickness_max_error = 0;    ///< m, the largest |thickness - planned|
-  double mass_conserved = 0;               ///< relative error of the pieces' mass sum
-  std::vector<std::string> not_on_support; ///< slices not at rest on what the food lay on
+  double thickness_planned = 0;             ///< m
+  double slice_thickness_mean = 0;          ///< m
+  double slice_thickness_max_error = 0;     ///< m, the largest |thickness - planned|
+  double mass_conserved = 0;                ///< relative error of the pieces' mass sum
+  std::vector<std::string> not_on_support;  ///< slices not at rest on what the food lay on
   /// "" when every planned slice exists within `tolerance` (m) of the planned thickness, at
   /// rest on the food's support, and the mass is conserved; else what falls short.
   std::string shortfall(double tolerance = 0.001) const;
@@ -77,9 +77,9 @@ struct PourOutcome {
   nlohmann::json to_json() const;
 };
 
-PourOutcome measure_pour(const std::vector<ObjectState>& start,
-                         const std::vector<ObjectState>& end, const std::string& source,
-                         const std::string& target, std::optional<double> requested_ml);
+PourOutcome measure_pour(const std::vector<ObjectState>& start, const std::vector<ObjectState>& end,
+                         const std::string& source, const std::string& target,
+                         std::optional<double> requested_ml);
 
 CutOutcome measure_cut(const std::vector<ObjectState>& start, const std::vector<ObjectState>& end,
                        const std::string& food, int slices_planned, double thickness);

@@ -53,8 +53,8 @@ struct CutDetails {
 };
 struct PourDetails {
   PourSide side = PourSide::Front;
-  double tilt_angle_deg = 0;  ///< the most the source is tilted
-  double duration = 0;        ///< seconds held tilted (the thesis' open-loop pour)
+  double tilt_angle_deg = 0;        ///< the most the source is tilted
+  double duration = 0;              ///< seconds held tilted (the thesis' open-loop pour)
   std::optional<double> amount_ml;  ///< (amount ml); else until the source is empty
   PourPivot pivot;                  ///< what the source turns about
 };

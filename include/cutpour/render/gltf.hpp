@@ -12,11 +12,11 @@ namespace cutpour {
 /// poses at the scene's times.
 struct GltfNode {
   Drawable drawable;
-  std::vector<Pose> poses;    ///< empty (static) or one per time
+  std::vector<Pose> poses;  ///< empty (static) or one per time
   /// Empty (always visible at the drawable's size) or one per time, stepped: the size then over
   /// the drawable's size per axis (a box that is cut shrinks), 0 where it is not visible.
   std::vector<Vec3> scales;
-  bool particle = false;      ///< a sphere with the particles' low-polygon mesh
+  bool particle = false;  ///< a sphere with the particles' low-polygon mesh
 };
 
 /// The nodes and the animation's shared times (seconds, strictly increasing).

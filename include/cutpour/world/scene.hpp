@@ -27,7 +27,7 @@ struct SceneObject {
   /// Fraction of a container's cavity filled with liquid; absent: the knowledge's default (a
   /// source's pour fill, else empty).
   std::optional<double> fill;
-  std::string where;                ///< "file:line" of the entry, for later error messages
+  std::string where;  ///< "file:line" of the entry, for later error messages
 };
 
 struct Scene {

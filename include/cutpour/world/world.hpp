@@ -45,8 +45,8 @@ struct ObjectState {
   /// kg: the type's mass scaled by volume (its density), so a slice weighs its share. Derived
   /// from type and size, not state.
   double mass = 0;
-  Vec3 linear_velocity = Vec3::Zero();    ///< map, m/s (zero while held)
-  Vec3 angular_velocity = Vec3::Zero();   ///< map, rad/s
+  Vec3 linear_velocity = Vec3::Zero();   ///< map, m/s (zero while held)
+  Vec3 angular_velocity = Vec3::Zero();  ///< map, rad/s
   /// Derived, not state: ml of the world's liquid in its cavity (containers), else 0.
   double liquid_ml = 0;
   std::string attached_to;                ///< robot link holding it, "" if none
@@ -82,7 +82,7 @@ struct WorldState {
   RobotState robot;
   std::vector<ObjectState> objects;  ///< in the order they were added
   LiquidState liquid;
-  double time = 0;                   ///< simulated seconds
+  double time = 0;  ///< simulated seconds
   bool operator==(const WorldState& other) const;
 };
 
