@@ -62,13 +62,15 @@ nlohmann::json run_kitchen_pour_bench(const KitchenPourBenchOptions& options) {
     const double ideal = fluid::ideal_onset_angle(cup.inner_size().x(), cup.inner_size().z(),
                                                   p.liquid_ml / cup.inner_volume_ml());
     const auto round = [](double v, double per) { return std::round(v * per) / per; };
-    const std::optional<double> onset = o.checks.pour ? o.checks.pour->onset_deg : std::nullopt;
+    const nlohmann::json onset = o.checks.pour && o.checks.pour->onset_deg
+                                     ? nlohmann::json(*o.checks.pour->onset_deg)
+                                     : nlohmann::json();
     runs.push_back(
         {{"particles", world.liquid().positions.size()},  // all in the source at the start
          {"real_time_factor", round(o.sim_time / wall, 10)},
          {"poured_fraction", round(p.poured_ml / p.liquid_ml, 1000)},
          {"spilled_fraction", round(p.spilled_ml / p.liquid_ml, 1000)},
-         {"onset_angle_deg", onset ? nlohmann::json(*onset) : nlohmann::json()},
+         {"onset_angle_deg", onset},
          {"ideal_onset_angle_deg", round(ideal * 180 / M_PI, 10)},
          {"success", o.success},
          {"sim_time_s", round(o.sim_time, 100)},

@@ -246,7 +246,8 @@ ResolvedAction pour_action(const PourChoice& c, const Designator& d, const World
   return a;
 }
 
-void explain_pour(const PourChoice& c, const Designator& d, const WorldView& w, ResolvedAction& a) {
+void explain_pour(const PourChoice& c, const Designator& d, const WorldView& /*w*/,
+                  ResolvedAction& a) {
   const bool held = c.gripper_T_source.has_value();
   const std::string own(arm_name(c.arm));
   const bool lateral = c.side == PourSide::Left || c.side == PourSide::Right;

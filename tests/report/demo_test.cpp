@@ -92,7 +92,7 @@ TEST(DemoSetups, SelectsByNameInFileOrder) {
 
 TEST(DemoReport, SummarisesResults) {
   const std::vector<DemoSetup> all = load_demo_setups(data_dir() + "/demo/setups.yaml");
-  DemoResult ok{all[0], {}, 0.5}, failed{all[1], {}, 0.25};
+  DemoResult ok{all[0], {}, 0.5, {}}, failed{all[1], {}, 0.25, {}};
   ok.outcome.success = true;
   ok.outcome.sim_time = 10;
   failed.outcome.failure = "no-free-hand";

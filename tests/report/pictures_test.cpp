@@ -372,10 +372,10 @@ TEST(Gltf, TheEpisodeAsGlbMatchesTheLog) {
   ASSERT_EQ(samples.size(), e.frames.size());
   // Where the knife is among the frame's objects (slices come and the order changes).
   const auto knife_at = [&](size_t frame) {
-    const auto& objects = e.frames[frame].objects;
-    return static_cast<size_t>(std::find_if(objects.begin(), objects.end(),
+    const auto& in_frame = e.frames[frame].objects;
+    return static_cast<size_t>(std::find_if(in_frame.begin(), in_frame.end(),
                                             [](const auto& o) { return o.name == "big-knife-1"; }) -
-                               objects.begin());
+                               in_frame.begin());
   };
   for (const auto& [key, s] : {std::pair<size_t, json>{0, samples.front()},
                                std::pair<size_t, json>{e.frames.size() - 1, samples.back()}}) {

@@ -1,0 +1,177 @@
+// Issue 9's outcome tests: the cut and the pour judged from what the simulated world holds at
+// the end (slices that exist, liquid where it is), and the verdict turning to failure when the
+// world is broken on purpose.
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include "cutpour/designators/sexpr.hpp"
+#include "cutpour/plans/plans.hpp"
+#include "cutpour/plans/verdict.hpp"
+#include "world/world_fixture.hpp"
+
+namespace cutpour {
+namespace {
+
+Outcome run(World& w, const std::string& designator) {
+  EpisodeLog log;
+  SimulatedRobot robot(w, log);
+  return perform(parse_sexpr(designator), robot, log);
+}
+
+/// A shipped scene's text with one object's yaw replaced.
+std::string with_yaw(const std::string& scene, const std::string& object, double yaw) {
+  std::ifstream in(test::scene_path(scene));
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string s = text.str();
+  const size_t at = s.find("{name: " + object + ",");
+  const size_t y = s.find("yaw: ", at);
+  const size_t end = s.find('}', y);
+  EXPECT_TRUE(at != std::string::npos && y < end) << object << " in " << scene;
+  return s.replace(y + 5, end - y - 5, std::to_string(yaw));
+}
+
+struct CutCase {
+  const char* scene;
+  const char* food;
+  double yaw;
+};
+
+class PhysicalCut : public testing::TestWithParam<CutCase> {};
+
+TEST_P(PhysicalCut, MakesThePlannedSlicesThatRestOnTheBoard) {
+  const CutCase& c = GetParam();
+  World w = test::scene_from_text(with_yaw(c.scene, std::string(c.food) + "-1", c.yaw));
+  w.settle();
+  const double mass = w.object(std::string(c.food) + "-1").mass;
+  const Outcome o =
+      run(w, fmt::format("(an action (type cutting) (object (an object (type {}))))", c.food));
+  ASSERT_TRUE(o.success) << o.failure << ": " << o.detail;
+  const CutOutcome& cut = *o.checks.cut_outcome;
+  EXPECT_EQ(cut.slices_made, cut.slices_planned);
+  EXPECT_GE(cut.slices_planned, 3);
+  EXPECT_NEAR(cut.slice_thickness_mean, cut.thickness_planned, 0.001);
+  EXPECT_LT(cut.slice_thickness_max_error, 0.001);
+  EXPECT_LT(cut.mass_conserved, 1e-6);
+  // One second later every piece is at rest on the board, and they weigh what the food did.
+  w.step(1.0);
+  double pieces = 0;
+  int slices = 0;
+  for (const ObjectState& o2 : w.objects()) {
+    if (o2.name.rfind(std::string(c.food) + "-1", 0) != 0) continue;
+    SCOPED_TRACE(o2.name);
+    EXPECT_EQ(o2.supported_by, "board-1");
+    EXPECT_LT(o2.linear_velocity.norm(), 0.01);
+    EXPECT_GT(o2.pose.linear()(2, 2), 0.99);  // lying as cut, not toppled
+    pieces += o2.mass;
+    slices += o2.name.find("-slice-") != std::string::npos;
+  }
+  EXPECT_EQ(slices, cut.slices_planned);
+  EXPECT_NEAR(pieces, mass, 1e-9);
+}
+
+INSTANTIATE_TEST_SUITE_P(BreadAndWeisswurstAtTwoYaws, PhysicalCut,
+                         testing::Values(CutCase{"cut-bread-sink", "bread", -M_PI / 2},
+                                         CutCase{"cut-bread-sink", "bread", -1.85},
+                                         CutCase{"cut-weisswurst-sink", "weisswurst", -M_PI / 2},
+                                         CutCase{"cut-weisswurst-sink", "weisswurst", -1.85}));
+
+TEST(PhysicalCut, ASliceTakenAwayFailsTheVerdict) {
+  World w = test::load_scene("cut-bread-sink");
+  w.settle();
+  const Outcome o = run(w, "(an action (type cutting) (object (an object (type bread))))");
+  ASSERT_TRUE(o.success) << o.detail;
+  const CutDetails& cd = o.action->cut();
+  std::vector<ObjectState> end = w.objects();
+  EXPECT_EQ(
+      measure_cut(o.world_start, end, "bread-1", cd.slice_count, cd.slice_thickness).shortfall(),
+      "");
+  w.remove_object("bread-1-slice-3");
+  const CutOutcome broken =
+      measure_cut(o.world_start, w.objects(), "bread-1", cd.slice_count, cd.slice_thickness);
+  EXPECT_EQ(broken.slices_made, cd.slice_count - 1);
+  EXPECT_NE(broken.shortfall(), "");
+}
+
+/// Particles per container and elsewhere add up to all of them.
+void expect_liquid_conserved(const World& w) {
+  const LiquidState l = w.liquid();
+  const double per = std::pow(l.spacing, 3) * 1e6;
+  long counted = w.liquid_elsewhere();
+  for (const ObjectState& o : w.objects()) counted += std::lround(o.liquid_ml / per);
+  EXPECT_EQ(counted, static_cast<long>(l.positions.size()));
+}
+
+constexpr const char* kCupPour =
+    "(an action (type pouring) (object (an object (name cup-2))) (source (an object (name "
+    "cup-1))) (side front)";
+
+TEST(PhysicalPour, EmptiesTheCupIntoTheOtherAndConservesTheLiquid) {
+  World w = test::load_scene("pour-sink");
+  w.settle();
+  const Outcome o = run(w, std::string(kCupPour) + ")");
+  ASSERT_TRUE(o.success) << o.detail;
+  const PourOutcome& p = *o.checks.pour_outcome;
+  EXPECT_NEAR(p.liquid_ml, 247.5, 1.0);
+  EXPECT_GE(p.poured_ml, 0.95 * (p.liquid_ml - p.remaining_ml));
+  EXPECT_LE(p.spilled_ml, 0.02 * p.liquid_ml);
+  EXPECT_NEAR(p.poured_ml + p.spilled_ml + p.remaining_ml, p.liquid_ml, 1e-6);
+  expect_liquid_conserved(w);
+  // Broken on purpose: the full cup knocked over. The same measure now sees the spill.
+  Pose tipped = w.object_pose("cup-2");
+  tipped.linear() = Eigen::AngleAxisd(2.0, Vec3::UnitY()).toRotationMatrix();
+  w.set_object_pose("cup-2", tipped);
+  w.step(1.5);
+  expect_liquid_conserved(w);
+  const PourOutcome after = measure_pour(o.world_start, w.objects(), "cup-1", "cup-2", {});
+  EXPECT_GT(after.spilled_ml, 0.5 * p.liquid_ml);
+  EXPECT_NE(after.shortfall(), "");
+}
+
+TEST(PhysicalPour, AHalfAmountIsMet) {
+  World w = test::load_scene("pour-sink");
+  w.settle();
+  const Outcome o = run(w, std::string(kCupPour) + " (amount 120))");
+  ASSERT_TRUE(o.success) << o.detail;
+  const PourOutcome& p = *o.checks.pour_outcome;
+  EXPECT_NEAR(p.poured_ml, 120, 0.05 * p.liquid_ml);
+  EXPECT_GT(p.remaining_ml, 0.4 * p.liquid_ml);  // the rest stayed in the source
+  EXPECT_LE(p.spilled_ml, 0.02 * p.liquid_ml);
+  expect_liquid_conserved(w);
+}
+
+TEST(PhysicalPour, ALipMisplacedOffTheTargetSpillsAndFails) {
+  // A target whose knowledge puts the lip 12 cm from its centre, 8 cm outside its rim.
+  const Knowledge k = test::objects().extended(
+      "types:\n"
+      "  offset-cup:\n"
+      "    is-a: cup\n"
+      "    manipulation:\n"
+      "      pour:\n"
+      "        into: true\n"
+      "        lip: {front: [-0.12, 0, 0.05], back: [0.12, 0, 0.05], left: [0, 0.12, 0.05],"
+      " right: [0, -0.12, 0.05]}\n",
+      "offset.yaml");
+  std::ifstream in(test::scene_path("pour-sink"));
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string scene = text.str();
+  scene.replace(scene.find("{name: cup-2, type: cup,"), 24, "{name: cup-2, type: offset-cup,");
+  World w = test::scene_from_text(scene, test::model_with(k));
+  w.settle();
+  const Outcome o = run(w, std::string(kCupPour) + ")");
+  EXPECT_FALSE(o.success);
+  EXPECT_EQ(o.failure, "outcome-not-met");
+  const PourOutcome& p = *o.checks.pour_outcome;
+  EXPECT_LT(p.poured_ml, 0.05 * p.liquid_ml);
+  EXPECT_GT(p.spilled_ml, 0.5 * p.liquid_ml);
+  EXPECT_NE(o.detail.find("spilled"), std::string::npos) << o.detail;
+  expect_liquid_conserved(w);
+}
+
+}  // namespace
+}  // namespace cutpour
