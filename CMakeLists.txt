@@ -92,6 +92,11 @@ target_link_libraries(cutpour_world PRIVATE
 # The library, cutpour::cutpour: every public module (the private ones come with their users).
 add_library(cutpour_lib INTERFACE)
 list(TRANSFORM CUTPOUR_MODULES PREPEND cutpour_ OUTPUT_VARIABLE CUTPOUR_MODULE_TARGETS)
+if(CUTPOUR_SANITIZE)
+  # The fluid's inner loops at -O2 under the sanitizers too (the sanitizer build is -O1): a
+  # pour took 45 times as long as in the plain build.
+  target_compile_options(cutpour_fluid PRIVATE -O2)
+endif()
 set(public_modules ${CUTPOUR_MODULES})
 list(REMOVE_ITEM public_modules ${CUTPOUR_PRIVATE_MODULES})
 list(TRANSFORM public_modules PREPEND cutpour_)
@@ -215,8 +220,12 @@ endif()
 # libFuzzer targets (fuzz/*_fuzz.cpp); configure with CXX=clang++-14.
 option(CUTPOUR_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
 if(CUTPOUR_BUILD_FUZZERS)
+  # Coverage for the fuzzers in every module but the fluid: no fuzz target exercises the
+  # solver, and its inner loops with coverage counters made a pour 45 times slower.
   foreach(target IN LISTS CUTPOUR_MODULE_TARGETS)
-    target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
+    if(NOT target STREQUAL "cutpour_fluid")
+      target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
+    endif()
   endforeach()
   file(GLOB CUTPOUR_FUZZ_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/fuzz/*_fuzz.cpp)
   foreach(source ${CUTPOUR_FUZZ_SOURCES})
