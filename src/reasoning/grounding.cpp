@@ -4,15 +4,10 @@
 #include <cmath>
 
 namespace cutpour::grounding {
-namespace {
 
-/// How wide `o` is across the fingers of a gripper at map_T_tool (the fingers close along the
-/// tool frame's y).
 double width_across_fingers(const ObjectState& o, const Pose& map_T_tool) {
   return (o.pose.linear().transpose() * map_T_tool.linear().col(1)).cwiseAbs().dot(o.size);
 }
-
-}  // namespace
 
 Pose base_pose(const WorldView& w) {
   const BasePose& b = w.robot_state().base;
@@ -43,6 +38,37 @@ double max_opening(const WorldView& w) {
                   w.model().max_gripper_opening(Arm::Right));
 }
 
+std::vector<Vec3> pad_corners(const Pose& map_T_tool, double width) {
+  std::vector<Vec3> corners;
+  for (double x : {-kPadLength + kPadReach, kPadReach})
+    for (double y : {width / 2, width / 2 + kPadThickness})
+      for (double side : {-1.0, 1.0})
+        for (double z : {-kPadHalfLength, kPadHalfLength})
+          corners.push_back(map_T_tool * Vec3(x, side * y, z));
+  return corners;
+}
+
+std::vector<Vec3> hand_corners(const WorldView& w, Arm arm, const Pose& map_T_tool, double width) {
+  std::vector<Vec3> corners = pad_corners(map_T_tool, width);
+  const RobotModel& robot = w.robot_model();
+  const Link& tool = robot.links()[robot.link_index(w.model().config().arm(arm).tool_frame)];
+  if (tool.parent_joint < 0) return corners;
+  const Joint& fixed = robot.joints()[tool.parent_joint];
+  const Pose map_T_palm = map_T_tool * fixed.transform(0).inverse();
+  for (const CollisionShape& s : robot.links()[fixed.parent_link].shapes) {
+    const Vec3 half =
+        s.kind == CollisionShape::Kind::Box
+            ? Vec3(s.box_size / 2)
+            : Vec3(s.radius, s.radius,
+                   s.kind == CollisionShape::Kind::Cylinder ? s.length / 2 : s.radius);
+    for (int k = 0; k < 8; ++k)
+      corners.push_back(map_T_palm * s.origin *
+                        Vec3(k & 1 ? half.x() : -half.x(), k & 2 ? half.y() : -half.y(),
+                             k & 4 ? half.z() : -half.z()));
+  }
+  return corners;
+}
+
 bool grasp_is_physical(const WorldView& w, const ObjectState& o, const Pose& map_T_tool,
                        const std::string& grasp, Why& why) {
   const double width = width_across_fingers(o, map_T_tool);
@@ -54,21 +80,32 @@ bool grasp_is_physical(const WorldView& w, const ObjectState& o, const Pose& map
     return false;
   }
   if (o.held_by) return true;
-  const std::optional<Surface> below = w.surface_below(o.pose.translation());
-  if (!below) return true;
-  // The lowest corner of the two pads' boxes: along the fingers from their tips back, across
-  // from the object's faces outward, and their width.
-  double lowest = INFINITY;
-  for (double x : {-kPadLength + kPadReach, kPadReach})
-    for (double y : {width / 2, width / 2 + kPadThickness})
-      for (double side : {-1.0, 1.0})
-        for (double z : {-kPadHalfLength, kPadHalfLength})
-          lowest = std::min(lowest, (map_T_tool * Vec3(x, side * y, z)).z());
-  if (lowest < below->top - 0.001) {
+  const std::vector<Vec3> pads = pad_corners(map_T_tool, width);
+  auto refuse = [&](double depth, const std::string& into) {
     why.note(FailureKind::DesignatorUnresolvable,
              fmt::format("the {} grasp of {} would put a finger {} into {}", grasp, o.name,
-                         fmt_m(below->top - lowest), below->name));
+                         fmt_m(depth), into));
     return false;
+  };
+  if (const std::optional<Surface> below = w.surface_below(o.pose.translation())) {
+    double lowest = INFINITY;
+    for (const Vec3& c : pads) lowest = std::min(lowest, c.z());
+    if (lowest < below->top - 0.001) return refuse(below->top - lowest, below->name);
+  }
+  // An object the grasped one lies on (a knife on a cutting board): a pad corner over its box
+  // must not be under its top.
+  for (const ObjectState& under : w.objects()) {
+    if (under.name == o.name || under.held_by) continue;
+    const Vec3 half = 0.5 * (under.pose.linear().cwiseAbs() * under.size);
+    const double top = under.pose.translation().z() + half.z();
+    if (top > o.pose.translation().z() + 0.001) continue;  // not below the object
+    double lowest = INFINITY;
+    for (const Vec3& c : pads) {
+      const Vec3 local = under.pose.inverse() * c;
+      if (std::abs(local.x()) <= under.size.x() / 2 && std::abs(local.y()) <= under.size.y() / 2)
+        lowest = std::min(lowest, c.z());
+    }
+    if (lowest < top - 0.001) return refuse(top - lowest, under.name);
   }
   return true;
 }

@@ -1,5 +1,6 @@
 // Grounding pouring: which target, source, arm, side and grasp; the lip's place and the tilt.
 #include <algorithm>
+#include <cmath>
 
 #include "cutpour/reasoning/choices.hpp"
 #include "grounding.hpp"
@@ -102,12 +103,88 @@ std::vector<PourChoice> pour_choices(const Designator& d, const WorldView& w, co
 namespace {
 
 /// Where the source's lip goes in the target's work frame: the knowledge's offset for the
-/// side, its height raised so that the upright source clears the target's rim.
+/// side (inside the opening, low over the rim), raised where needed so that the source, which
+/// comes in tilted by its pre-tilt, clears the rim with the wall below its lip.
 Vec3 lip_offset(const PourChoice& c, const WorldView& w, const Pose& map_T_target_work) {
   Vec3 lip = manipulation_of(w, c.target.type).pour->lip.at(std::string(pour_side_name(c.side)));
   const Vec3 extent = work_size(c.target.pose, c.target.size, map_T_target_work);
-  lip.z() = std::max(lip.z(), extent.z() / 2 + c.source.size.z() + kRimClearance);
+  const Vec3 side = side_direction(c.side);
+  const double to_rim = side.cwiseAbs().dot(extent / 2) - side.dot(lip);
+  const double pre_tilt = manipulation_of(w, c.source.type).pour->pre_tilt_deg * kPi / 180;
+  lip.z() = std::max(lip.z(), extent.z() / 2 + to_rim / std::tan(pre_tilt) + kRimClearance / 2);
   return lip;
+}
+
+/// How far the lip must rise so that, at every tilt from the pre-tilt to the most, the hand
+/// (finger pads and palm) stays kRimClearance above the target where it is over it (the pads
+/// hold the source on its lip side: the tilt is a wrist roll), and the source and the hand stay
+/// that far above the other objects and the surface the target stands on (a tall source's
+/// bottom swings low at a small tilt; the rolled palm dips toward what stands beside it).
+double lip_rise(const PourGeometry& g, PourSide side, const PourChoice& c, const WorldView& w) {
+  struct Obstacle {
+    Pose inverse;          // map to the obstacle's frame
+    Vec3 half;             // its half size there
+    bool source_may_pass;  // the source over it: the target (its wall is cleared by lip_offset)
+  };
+  std::vector<Obstacle> obstacles;
+  for (const ObjectState& o : w.objects())
+    if (o.name != c.source.name && !o.held_by)
+      obstacles.push_back({o.pose.inverse(), o.size / 2, o.name == c.target.name});
+  if (const std::optional<Surface> below = w.surface_below(c.target.pose.translation())) {
+    Pose top = Pose::Identity();
+    top.translation() = Vec3((below->x_min + below->x_max) / 2, (below->y_min + below->y_max) / 2,
+                             below->top - 0.5);
+    obstacles.push_back(
+        {top.inverse(),
+         Vec3((below->x_max - below->x_min) / 2, (below->y_max - below->y_min) / 2, 0.5), false});
+  }
+  // Points on the source: on its edges 2 mm apart (where it crosses the edge of what is below
+  // it, its lowest point there is on an edge), and 9 by 9 on each face (a face over a corner).
+  std::vector<Vec3> source_points;
+  const Vec3 half_source = g.source_size / 2;
+  for (int axis = 0; axis < 3; ++axis) {
+    const int a = (axis + 1) % 3, b = (axis + 2) % 3;
+    const int along = static_cast<int>(std::ceil(g.source_size[axis] / 0.002));
+    for (double sa : {-1.0, 1.0})
+      for (double sb : {-1.0, 1.0})
+        for (int i = 0; i <= along; ++i) {
+          Vec3 u;
+          u[axis] = (double(i) / along - 0.5) * g.source_size[axis];
+          u[a] = sa * half_source[a];
+          u[b] = sb * half_source[b];
+          source_points.push_back(u);
+        }
+    constexpr int kGrid = 8;
+    for (double face : {-1.0, 1.0})
+      for (int i = 0; i <= kGrid; ++i)
+        for (int j = 0; j <= kGrid; ++j) {
+          Vec3 u;
+          u[axis] = face * half_source[axis];
+          u[a] = (double(i) / kGrid - 0.5) * g.source_size[a];
+          u[b] = (double(j) / kGrid - 0.5) * g.source_size[b];
+          source_points.push_back(u);
+        }
+  }
+  const PourPivot p = pour_pivot(g, side);
+  const double width = width_across_fingers(c.source, c.map_T_grasp);
+  double rise = 0;
+  auto clear = [&](const Vec3& point, bool of_source) {
+    for (const Obstacle& o : obstacles) {
+      if (of_source && o.source_may_pass) continue;
+      const Vec3 q = o.inverse * point;
+      if (std::abs(q.x()) < o.half.x() + kRimClearance &&
+          std::abs(q.y()) < o.half.y() + kRimClearance && q.z() < o.half.z() + kRimClearance)
+        rise = std::max(rise, o.half.z() + kRimClearance - q.z());
+    }
+  };
+  constexpr int kChecks = 10;
+  for (int i = 0; i <= kChecks; ++i) {
+    const Pose gripper = p.tilted(g.pre_tilt + (g.tilt_angle - g.pre_tilt) * i / kChecks);
+    for (const Vec3& corner : hand_corners(w, c.arm, gripper, width)) clear(corner, false);
+    const Pose source = gripper * g.gripper_T_source;
+    for (const Vec3& point : source_points) clear(source * point, true);
+  }
+  return rise;
 }
 
 }  // namespace
@@ -146,6 +223,11 @@ ResolvedAction pour_action(const PourChoice& c, const Designator& d, const World
   g.work_R_gripper = map_R_work.transpose() * c.map_T_grasp.linear();
   g.source_size = c.source.size;
   g.tilt_angle = details.tilt_angle_deg * kPi / 180;
+  g.pre_tilt = std::min(sm.pour->pre_tilt_deg * kPi / 180, g.tilt_angle);
+  g.lip_offset.z() += lip_rise(g, c.side, c, w);
+  details.pivot = pour_pivot(g, c.side);
+  details.amount_ml = d.find_number("amount");
+  a.details = details;
   for (TrajectorySegment s : pouring_trajectory(g, c.side, c.arm)) {
     s.object = c.target.name;
     a.segments.push_back(s);
@@ -164,11 +246,13 @@ ResolvedAction pour_action(const PourChoice& c, const Designator& d, const World
   return a;
 }
 
-void explain_pour(const PourChoice& c, const Designator& d, const WorldView& w, ResolvedAction& a) {
+void explain_pour(const PourChoice& c, const Designator& d, const WorldView& /*w*/,
+                  ResolvedAction& a) {
   const bool held = c.gripper_T_source.has_value();
   const std::string own(arm_name(c.arm));
   const bool lateral = c.side == PourSide::Left || c.side == PourSide::Right;
-  const Vec3 lip = lip_offset(c, w, work_frame(c.target.pose, c.target.size, a.map_T_base));
+  const Vec3 lip =
+      work_frame(c.target.pose, c.target.size, a.map_T_base).inverse() * a.pour().pivot.lip;
   auto& e = a.explanations;
   e["object"] = fmt::format("{}: the nearest of {} matching {}", c.target.name,
                             count_phrase(c.targets, "object"), describe(d.designator("object")));
@@ -196,7 +280,7 @@ void explain_pour(const PourChoice& c, const Designator& d, const WorldView& w, 
                                       a.pour().tilt_angle_deg, c.source.type);
   e["lip"] = fmt::format(
       "the source's lip goes to ({:.3f}, {:.3f}, {:.3f}) in {}'s work frame ({} knowledge, {} "
-      "side)",
+      "side; raised until the source and the fingers holding it clear the rim and the surface)",
       lip.x(), lip.y(), lip.z(), c.target.name, c.target.type, pour_side_name(c.side));
 }
 
