@@ -72,7 +72,9 @@ TEST(World, AllSixSetupsLoadSettleAndRestOnTheirSurface) {
     for (const ObjectState& s : w.objects()) {
       SCOPED_TRACE(s.name);
       const bool on_board = s.supported_by == "board-1";
-      if (!on_board) EXPECT_EQ(s.supported_by, surface);
+      if (!on_board) {
+        EXPECT_EQ(s.supported_by, surface);
+      }
       EXPECT_NEAR(bottom_of(s), top + (on_board ? kBoardThickness : 0), 0.003);
       EXPECT_GT(s.pose.linear()(2, 2), 0.999);  // still upright
     }
