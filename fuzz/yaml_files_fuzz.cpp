@@ -5,6 +5,7 @@
 // a knowledge file is also read as an extension of the shipped knowledge.
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <string>
 
 #include "cutpour/errors.hpp"
@@ -15,8 +16,17 @@
 
 namespace {
 
+// The shipped model with a coarse liquid (5 cm apart: a few particles per container), so that
+// filling a scene's containers (a second of simulated settling) stays far below the fuzzer's
+// per-input timeout; the loaders under test are the same.
 const cutpour::WorldModel& shipped_model() {
-  static const cutpour::WorldModelPtr model = cutpour::WorldModel::load();
+  static const cutpour::WorldModelPtr model = [] {
+    const cutpour::WorldModelPtr shipped = cutpour::WorldModel::load();
+    cutpour::Kitchen kitchen = shipped->kitchen();
+    kitchen.physics.liquid_spacing = 0.05;
+    return std::make_shared<const cutpour::WorldModel>(shipped->robot(), shipped->config(),
+                                                       shipped->knowledge(), kitchen);
+  }();
   return *model;
 }
 
