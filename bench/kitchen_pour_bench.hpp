@@ -14,11 +14,15 @@ namespace cutpour::bench {
 
 struct KitchenPourBenchOptions {
   std::vector<int> particles{300, 1000};
+  int repeat = 3;  ///< runs per particle count
   std::string robot = default_robot_path();
 };
 
-/// {"runs": [{"particles", "real_time_factor", "poured_fraction", "spilled_fraction",
-/// "onset_angle_deg", "ideal_onset_angle_deg", "success", "sim_time_s", "wall_time_s"}, ...]}:
+/// {"runs": [{"particles", "real_time_factor", "best_real_time_factor", "cpu_real_time_factor",
+/// "repeat", "poured_fraction", "spilled_fraction", "onset_angle_deg", "ideal_onset_angle_deg",
+/// "success", "sim_time_s", "wall_time_s", "setup_wall_time_s"}, ...]}: wall_time_s is the pour
+/// episode's (of sim_time_s), the median of `repeat` runs (the factor from it; best: from the
+/// fastest run; cpu: from the median process CPU time); setup is the filling and settling before;
 /// fractions of the liquid in the source at the start; real-time factor = simulated seconds of
 /// the whole episode (carrying and putting back included) / wall seconds (steady clock); the
 /// onset as the plan measures it (the tilt at which 2 ml had left), the ideal one from the

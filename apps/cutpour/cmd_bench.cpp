@@ -61,9 +61,10 @@ int print_pour_bench(const Globals& g, bench::KitchenPourBenchOptions options, b
   std::cout << "pour benchmark, the cup at the sink (pour-cup-sink-front), one thread\n";
   for (const nlohmann::json& run : r["runs"])
     std::cout << fmt::format(
-        "  {:5} particles: {:5.1f}x real time, poured {:.3f}, spilled {:.3f}, onset {} deg "
-        "(ideal {:.1f}), {}\n",
+        "  {:5} particles: {:5.1f}x real time (best {:.1f}, CPU {:.1f}), poured {:.3f}, spilled "
+        "{:.3f}, onset {} deg (ideal {:.1f}), {}\n",
         run["particles"].get<int>(), run["real_time_factor"].get<double>(),
+        run["best_real_time_factor"].get<double>(), run["cpu_real_time_factor"].get<double>(),
         run["poured_fraction"].get<double>(), run["spilled_fraction"].get<double>(),
         run["onset_angle_deg"].is_null() ? std::string("-") : run["onset_angle_deg"].dump(),
         run["ideal_onset_angle_deg"].get<double>(),
@@ -99,9 +100,7 @@ const bool registered = register_command([](CLI::App& app, CLI::App*& sub) -> Ru
   auto json = std::make_shared<bool>(false);
   auto no_kdl = std::make_shared<bool>(false);
   ik->add_option("--samples", options->samples, "number of random poses")->capture_default_str();
-  ik->add_option("--seed", options->seed, "random seed")
-      ->check(kSeed)
-      ->capture_default_str();
+  ik->add_option("--seed", options->seed, "random seed")->check(kSeed)->capture_default_str();
   ik->add_flag("--no-kdl", *no_kdl, "skip the KDL baseline");
   ik->add_flag("--json", *json, "print JSON");
   CLI::App* res = sub->add_subcommand(
@@ -122,6 +121,9 @@ const bool registered = register_command([](CLI::App& app, CLI::App*& sub) -> Ru
       "pour", "the demo's cup pour at the sink with the robot, 300 and 1000 particles");
   auto pour_options = std::make_shared<bench::KitchenPourBenchOptions>();
   pour->add_option("--particles", pour_options->particles, "particle counts")
+      ->capture_default_str();
+  pour->add_option("--repeat", pour_options->repeat, "runs per particle count (median reported)")
+      ->check(CLI::Range(1, 100))
       ->capture_default_str();
   pour->add_flag("--json", *json, "print JSON");
   return [=](const Globals& g) {

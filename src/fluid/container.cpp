@@ -77,8 +77,8 @@ bool in_cavity(const Container& c, const Pose& pose, const Vec3& point, double t
   return in_local_cavity(c, pose.inverse() * point, tolerance);
 }
 
-FluidCount count(const Fluid& fluid, const std::vector<PlacedContainer>& containers,
-                 double tolerance) {
+FluidCount count(const std::vector<Vec3>& positions, double ml_per_particle,
+                 const std::vector<PlacedContainer>& containers, double tolerance) {
   if (!std::isfinite(tolerance) || tolerance < 0)
     throw InputError(fmt::format("count: tolerance {} m is negative", tolerance));
   std::vector<Pose> inverse;
@@ -88,9 +88,9 @@ FluidCount count(const Fluid& fluid, const std::vector<PlacedContainer>& contain
   }
   FluidCount out;
   out.in.assign(containers.size(), 0);
-  out.total = static_cast<int>(fluid.size());
-  out.ml_per_particle = fluid.particle_volume_ml();
-  for (const Vec3& x : fluid.positions()) {
+  out.total = static_cast<int>(positions.size());
+  out.ml_per_particle = ml_per_particle;
+  for (const Vec3& x : positions) {
     size_t k = 0;
     while (k < containers.size() &&
            !in_local_cavity(containers[k].shape, inverse[k] * x, tolerance))

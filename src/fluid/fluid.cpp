@@ -548,4 +548,52 @@ void Fluid::apply_viscosity_and_vorticity(double dt) {
   }
 }
 
+std::vector<std::vector<int>> islands(const std::vector<Vec3>& positions, double gap) {
+  require(std::isfinite(gap) && gap > 0, fmt::format("fluid islands: gap {} m", gap));
+  // Cells of size `gap`: particles closer than the gap lie in the same or neighbouring cells.
+  // Union-find over the occupied cells, which are visited in key order (deterministic).
+  std::vector<std::pair<std::array<int64_t, 3>, int>> cell_of;  // (cell, particle)
+  cell_of.reserve(positions.size());
+  for (size_t i = 0; i < positions.size(); ++i) {
+    const Vec3 c = (positions[i] / gap).array().floor();
+    cell_of.push_back(
+        {{static_cast<int64_t>(c.x()), static_cast<int64_t>(c.y()), static_cast<int64_t>(c.z())},
+         static_cast<int>(i)});
+  }
+  std::sort(cell_of.begin(), cell_of.end());
+  std::vector<std::array<int64_t, 3>> cells;
+  std::vector<int> cell_index(positions.size());
+  for (const auto& [cell, i] : cell_of) {
+    if (cells.empty() || cells.back() != cell) cells.push_back(cell);
+    cell_index[i] = static_cast<int>(cells.size()) - 1;
+  }
+  std::vector<int> parent(cells.size());
+  for (size_t c = 0; c < cells.size(); ++c) parent[c] = static_cast<int>(c);
+  const auto root = [&](int c) {
+    while (parent[c] != c) c = parent[c] = parent[parent[c]];
+    return c;
+  };
+  for (size_t c = 0; c < cells.size(); ++c)
+    for (int64_t dx = -1; dx <= 1; ++dx)
+      for (int64_t dy = -1; dy <= 1; ++dy)
+        for (int64_t dz = -1; dz <= 1; ++dz) {
+          const std::array<int64_t, 3> n{cells[c][0] + dx, cells[c][1] + dy, cells[c][2] + dz};
+          const auto it = std::lower_bound(cells.begin(), cells.end(), n);
+          if (it == cells.end() || *it != n) continue;
+          const int a = root(static_cast<int>(c)), b = root(static_cast<int>(it - cells.begin()));
+          if (a != b) parent[std::max(a, b)] = std::min(a, b);
+        }
+  std::vector<std::vector<int>> out;
+  std::vector<int> island_of_root(cells.size(), -1);
+  for (size_t i = 0; i < positions.size(); ++i) {
+    int& k = island_of_root[root(cell_index[i])];
+    if (k < 0) {
+      k = static_cast<int>(out.size());
+      out.emplace_back();
+    }
+    out[k].push_back(static_cast<int>(i));
+  }
+  return out;
+}
+
 }  // namespace cutpour::fluid

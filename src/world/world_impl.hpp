@@ -74,7 +74,7 @@ struct World::Impl {
   std::function<void(const World&)> observer;
   const World* owner = nullptr;
 
-  std::optional<fluid::Fluid> liquid;
+  LiquidState liquid;  ///< its particles (spacing 0: none)
   double liquid_time = 0;                    ///< sim time of the liquid's last step
   std::map<std::string, Pose> liquid_poses;  ///< the objects' poses at that step
 

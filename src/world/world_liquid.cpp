@@ -13,8 +13,20 @@ namespace cutpour {
 namespace {
 
 constexpr double kReach = 0.15;      // m around the liquid within which bodies collide with it
-constexpr double kRestSpeed = 0.05;  // m/s: slower than this everywhere, the liquid sleeps
+// An island of liquid in containers is at rest, and sleeps while nothing near it moves, when its
+// particles are slower than this on average and none is faster than the second (none falls: one step of
+// free fall is 0.16 m/s). A column at rest keeps a jitter of a few cm/s (a tall bottle's
+// 0.015 to 0.025 m/s on average, 0.07 to 0.13 m/s at most).
+constexpr double kRestMeanSpeed = 0.03;  // m/s
+constexpr double kRestMaxSpeed = 0.2;    // m/s
+// A free body has moved when it is this far from where it last moved (the sum of smaller steps
+// counts: a slow creep wakes the liquid too).
+constexpr double kStillDistance = 5e-5;  // m
+constexpr double kStillAngle = 5e-4;     // rad
 constexpr double kFillSettle = 1.0;  // s a new filling settles in its container
+// m between liquid islands that step on their own: a kernel radius (1.8 spacings, 17 mm) and
+// more than a step's travel at any pouring speed (1/60 s at 1 m/s: 17 mm).
+constexpr double kIslandGap = 0.04;
 
 fluid::Container container_of(const Knowledge& k, const std::string& type, const Vec3& size) {
   return {size, k.type(type).wall_thickness};
@@ -22,12 +34,6 @@ fluid::Container container_of(const Knowledge& k, const std::string& type, const
 
 AABB box_around(const Vec3& size, const Pose& pose) {
   return AABB::from_center_size(Vec3::Zero(), size).transformed(pose);
-}
-
-fluid::Fluid make_fluid(const LiquidState& s) {
-  fluid::Fluid f(s.spacing);
-  f.add_particles(s.positions, s.velocities);
-  return f;
 }
 
 }  // namespace
@@ -57,7 +63,7 @@ void count_liquid(const WorldModel& model, const LiquidState& liquid,
   for (const ObjectState& o : objects)
     if (o.shape == ShapeKind::Container)
       placed.push_back({container_of(model.knowledge(), o.type, o.size), o.pose});
-  const fluid::FluidCount c = fluid::count(make_fluid(liquid), placed);
+  const fluid::FluidCount c = fluid::count(liquid.positions, liquid.ml_per_particle(), placed);
   size_t k = 0;
   for (ObjectState& o : objects)
     if (o.shape == ShapeKind::Container) o.liquid_ml = c.ml_in(k++);
@@ -77,64 +83,113 @@ std::vector<fluid::PlacedContainer> World::Impl::containers() const {
 }
 
 void World::Impl::step_liquid() {
-  if (!liquid || liquid->size() == 0 || time - liquid_time < physics.liquid_step - 1e-12) return;
+  if (liquid.positions.empty() || time - liquid_time < physics.liquid_step - 1e-12) return;
   const double dt = time - liquid_time;
-  AABB region{liquid->positions()[0], liquid->positions()[0]};
-  for (const Vec3& p : liquid->positions()) region = region.merged({p, p});
-  region = {region.min - Vec3::Constant(kReach), region.max + Vec3::Constant(kReach)};
-  std::vector<fluid::Collider> colliders;
-  bool moved = false;
-  std::map<std::string, Pose> now;
+  // Per object: where it was when it last moved (liquid_poses), where it is, and whether it has
+  // moved since by more than a resting body's jitter (a woken Bullet body creeps by microns).
+  std::vector<Pose> start, end;
+  std::vector<bool> body_moved;
   for (const ObjectEntry& e : objects) {
-    const Pose end = from_bt(e.body->body->getWorldTransform());
-    now[e.name] = end;
+    end.push_back(from_bt(e.body->body->getWorldTransform()));
     const auto before = liquid_poses.find(e.name);
-    const Pose start = before == liquid_poses.end() ? end : before->second;
-    if (!region.intersects(box_around(e.size, end))) continue;
-    moved = moved || !start.isApprox(end, 1e-9);
+    start.push_back(before == liquid_poses.end() ? end.back() : before->second);
+    // A held object moves only with the robot, exactly: any change counts (a slow tilt too).
+    const double still_distance = e.attachment ? 1e-12 : kStillDistance;
+    const double still_angle = e.attachment ? 1e-12 : kStillAngle;
+    body_moved.push_back(translation_distance(start.back(), end.back()) > still_distance ||
+                         rotation_distance(start.back(), end.back()) > still_angle);
+  }
+  // Islands farther apart than a kernel radius and a step's travel do not interact. One sleeps
+  // while its particles are at rest and the bodies near it do not move (the liquid in a cup
+  // standing by while another is poured); the others step together, with the bodies near them.
+  const std::vector<fluid::PlacedContainer> cavities = containers();
+  std::vector<int> active;
+  std::vector<bool> collides(objects.size(), false), kitchen_collides(kitchen.bodies.size());
+  for (const std::vector<int>& island : fluid::islands(liquid.positions, kIslandGap)) {
+    AABB region{liquid.positions[island[0]], liquid.positions[island[0]]};
+    double speed_sum = 0, speed_max = 0;
+    for (const int i : island) {
+      region = region.merged({liquid.positions[i], liquid.positions[i]});
+      const double speed = liquid.velocities[i].norm();
+      speed_sum += speed;
+      speed_max = std::max(speed_max, speed);
+    }
+    // Liquid outside every cavity (on a rim, on the counter) keeps moving: frozen on a rim it
+    // would stay there, spilled, where a drop rolls off or into the cup.
+    const bool in_cavities = std::all_of(island.begin(), island.end(), [&](int i) {
+      return std::any_of(cavities.begin(), cavities.end(), [&](const fluid::PlacedContainer& c) {
+        return fluid::in_cavity(c.shape, c.pose, liquid.positions[i]);
+      });
+    });
+    const bool at_rest = speed_sum < kRestMeanSpeed * static_cast<double>(island.size()) &&
+                         speed_max < kRestMaxSpeed && in_cavities;
+    region = {region.min - Vec3::Constant(kReach), region.max + Vec3::Constant(kReach)};
+    std::vector<size_t> near;
+    bool moved = false;
+    for (size_t k = 0; k < objects.size(); ++k)
+      if (region.intersects(box_around(objects[k].size, end[k]))) {
+        near.push_back(k);
+        moved = moved || body_moved[k];
+      }
+    if (!moved && at_rest) continue;
+    active.insert(active.end(), island.begin(), island.end());
+    for (const size_t k : near) collides[k] = true;
+    for (size_t k = 0; k < kitchen.bodies.size(); ++k)
+      if (region.intersects(kitchen.bodies[k].box)) kitchen_collides[k] = true;
+  }
+  liquid_time = time;
+  liquid_poses.clear();
+  for (size_t k = 0; k < objects.size(); ++k)
+    liquid_poses[objects[k].name] = body_moved[k] ? end[k] : start[k];
+  if (active.empty()) return;
+  std::vector<fluid::Collider> colliders;
+  for (size_t k = 0; k < objects.size(); ++k) {
+    if (!collides[k]) continue;
+    const ObjectEntry& e = objects[k];
     if (e.shape == ShapeKind::Container)
       colliders.push_back(
-          fluid::Collider::container(container_of(knowledge, e.type, e.size), start, end));
+          fluid::Collider::container(container_of(knowledge, e.type, e.size), start[k], end[k]));
     else
-      colliders.push_back(fluid::Collider::box(e.size, start, end));
+      colliders.push_back(fluid::Collider::box(e.size, start[k], end[k]));
   }
-  for (const KitchenBody& kb : kitchen.bodies)
-    if (region.intersects(kb.box)) {
+  for (size_t k = 0; k < kitchen.bodies.size(); ++k)
+    if (kitchen_collides[k]) {
       Pose p = Pose::Identity();
-      p.translation() = kb.box.center();
-      colliders.push_back(fluid::Collider::box(kb.box.size(), p));
+      p.translation() = kitchen.bodies[k].box.center();
+      colliders.push_back(fluid::Collider::box(kitchen.bodies[k].box.size(), p));
     }
-  liquid_poses = std::move(now);
-  liquid_time = time;
-  const auto& v = liquid->velocities();
-  const bool at_rest =
-      std::all_of(v.begin(), v.end(), [](const Vec3& x) { return x.norm() < kRestSpeed; });
-  if (!moved && at_rest) return;
-  liquid->step(dt, colliders);
+  std::sort(active.begin(), active.end());
+  std::vector<Vec3> x, v;
+  for (const int i : active) {
+    x.push_back(liquid.positions[i]);
+    v.push_back(liquid.velocities[i]);
+  }
+  fluid::Fluid part(liquid.spacing);
+  part.add_particles(x, v);
+  part.step(dt, colliders);
+  for (size_t k = 0; k < active.size(); ++k) {
+    liquid.positions[active[k]] = part.positions()[k];
+    liquid.velocities[active[k]] = part.velocities()[k];
+  }
 }
 
 void World::add_liquid(const std::string& container, double fraction) {
   Impl& m = *impl_;
   m.entry(container);  // throws naming an unknown object
-  LiquidState s = liquid();
-  fill_container(s, model(), object(container), fraction);
-  m.liquid = make_fluid(s);
+  fill_container(m.liquid, model(), object(container), fraction);
 }
 
 LiquidState World::liquid() const {
-  const Impl& m = *impl_;
-  if (!m.liquid) return {};
-  return {m.liquid->spacing(), m.liquid->positions(), m.liquid->velocities()};
+  return impl_->liquid;
 }
 
 int World::liquid_elsewhere() const {
-  if (!impl_->liquid) return 0;
-  return fluid::count(*impl_->liquid, impl_->containers()).elsewhere;
+  const LiquidState& s = impl_->liquid;
+  return fluid::count(s.positions, s.ml_per_particle(), impl_->containers()).elsewhere;
 }
 
 void World::Impl::restore_liquid(const LiquidState& s) {
-  liquid.reset();
-  if (s.spacing > 0) liquid = make_fluid(s);
+  liquid = s;
 }
 
 }  // namespace cutpour

@@ -281,6 +281,23 @@ TEST(Fluid, IsDeterministic) {
   EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec3)), 0);
 }
 
+TEST(Fluid, IslandsSplitWhereParticlesAreFartherApartThanTheGap) {
+  // Two clusters 10 cm apart, a stray 4.5 cm from the second, a chain of 1.5 cm steps.
+  const std::vector<Vec3> x{Vec3(0, 0, 0),     Vec3(0.10, 0, 0),  Vec3(0.005, 0, 0),
+                            Vec3(0.15, 0, 0),  Vec3(0.105, 0, 0), Vec3(0.5, 0, 0),
+                            Vec3(0.515, 0, 0), Vec3(0.53, 0, 0)};
+  const std::vector<std::vector<int>> split = islands(x, 0.02);
+  ASSERT_EQ(split.size(), 4u);
+  EXPECT_EQ(split[0], (std::vector<int>{0, 2}));
+  EXPECT_EQ(split[1], (std::vector<int>{1, 4}));
+  EXPECT_EQ(split[2], (std::vector<int>{3}));
+  EXPECT_EQ(split[3], (std::vector<int>{5, 6, 7}));             // each neighbour within the gap
+  EXPECT_EQ(islands(x, 0.04)[1], (std::vector<int>{1, 3, 4}));  // the stray joins at 4 cm
+  EXPECT_TRUE(islands({}, 0.02).empty());
+  EXPECT_THROW(islands(x, 0), InputError);
+  EXPECT_THROW(islands(x, std::nan("")), InputError);
+}
+
 TEST(FlowController, ApproachesRegulatesAndTiltsBack) {
   FlowControllerParams p;
   FlowController c(PourGoal::amount(100), p);

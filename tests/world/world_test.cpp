@@ -155,5 +155,35 @@ TEST(World, AddAndRemoveObjects) {
   EXPECT_THROW(w.remove_object("cup-9"), InputError);
 }
 
+TEST(World, LiquidStandingBySleepsWhileAnotherContainerMoves) {
+  // The bottle's liquid is 40 cm from cup-1's: lifting cup-1 steps its liquid only.
+  World w = load_scene("pour-sink");
+  w.settle(2.0);
+  w.step(1.0);  // until the rigid bodies sleep (Bullet: 2 s at rest) and the liquid with them
+  const auto inside = [&](const std::string& name) {
+    const ObjectState o = w.object(name);
+    std::vector<size_t> at;
+    const LiquidState s = w.liquid();
+    for (size_t i = 0; i < s.positions.size(); ++i)
+      if (translation_distance(o.pose, make_pose(s.positions[i])) < 0.1) at.push_back(i);
+    return at;
+  };
+  const std::vector<size_t> bottle = inside("bottle-1"), cup = inside("cup-1");
+  ASSERT_FALSE(bottle.empty());
+  ASSERT_FALSE(cup.empty());
+  const LiquidState before = w.liquid();
+  const double cup_ml = w.object("cup-1").liquid_ml;
+  for (int k = 0; k < 30; ++k) {
+    w.set_object_pose("cup-1", w.object_pose("cup-1") * make_pose(Vec3(0, 0, 0.002)));
+    w.step(1.0 / 60);
+  }
+  const LiquidState after = w.liquid();
+  for (const size_t i : bottle) EXPECT_EQ(after.positions[i], before.positions[i]) << i;
+  size_t moved = 0;
+  for (const size_t i : cup) moved += after.positions[i] != before.positions[i];
+  EXPECT_EQ(moved, cup.size());
+  EXPECT_EQ(w.object("cup-1").liquid_ml, cup_ml);  // carried along, nothing lost
+}
+
 }  // namespace
 }  // namespace cutpour

@@ -145,6 +145,13 @@ class Fluid {
   double time_ = 0;
 };
 
+/// The particles split into islands: two particles closer than `gap` are in the same island
+/// (a little farther apart, up to 3.5 gaps, they may be), so particles of different islands are
+/// at least `gap` apart and, with gap > kernel radius, do not interact. Each island lists its
+/// particle indices in increasing order; the islands are ordered by their first index. @throws
+/// InputError for a gap that is not positive.
+std::vector<std::vector<int>> islands(const std::vector<Vec3>& positions, double gap);
+
 // ---- Filling and counting -------------------------------------------------------------------
 
 /// Particle spacing at which `count` particles at rest density fill `fraction` of the cavity.
@@ -182,8 +189,13 @@ struct FluidCount {
   double ml_elsewhere() const { return elsewhere * ml_per_particle; }
 };
 
-FluidCount count(const Fluid& fluid, const std::vector<PlacedContainer>& containers,
+FluidCount count(const std::vector<Vec3>& positions, double ml_per_particle,
+                 const std::vector<PlacedContainer>& containers,
                  double tolerance = kCavityTolerance);
+inline FluidCount count(const Fluid& fluid, const std::vector<PlacedContainer>& containers,
+                        double tolerance = kCavityTolerance) {
+  return count(fluid.positions(), fluid.particle_volume_ml(), containers, tolerance);
+}
 
 // ---- Pouring --------------------------------------------------------------------------------
 
