@@ -2,7 +2,6 @@
 // [--export FILE.glb]`: resolve and execute; pictures of the episode from its log.
 #include <chrono>
 #include <cmath>
-#include <filesystem>
 #include <iostream>
 
 #include <fmt/format.h>
@@ -29,9 +28,7 @@ const bool registered = register_command([](CLI::App& app, CLI::App*& sub) -> Ru
   auto export_path = std::make_shared<std::string>();
   sub->add_option("designator", *text, "action designator, S-expression or JSON")->required();
   sub->add_option("--out", *out_dir, "directory for episode.jsonl");
-  sub->add_option("--seed", options->seed, "random seed")
-      ->check(kSeed)
-      ->capture_default_str();
+  sub->add_option("--seed", options->seed, "random seed")->check(kSeed)->capture_default_str();
   sub->add_flag("--json", *json, "print JSON");
   sub->add_option("--render", *render_dir, "write key frames and a contact sheet to DIR/perform");
   sub->add_option("--export", *export_path, "write the episode as an animated glTF binary (.glb)");
@@ -40,16 +37,7 @@ const bool registered = register_command([](CLI::App& app, CLI::App*& sub) -> Ru
     files->model.robot = g.robot_path;
     const auto start = std::chrono::steady_clock::now();
     World world = load_world(*files);
-    EpisodeLog::Sink sink;
-    if (!out_dir->empty()) {
-      std::error_code ec;
-      std::filesystem::create_directories(*out_dir, ec);
-      if (ec)
-        throw InputError(
-            fmt::format("--out {}: cannot create the directory: {}", *out_dir, ec.message()));
-      sink = file_sink(*out_dir + "/episode.jsonl");
-    }
-    EpisodeLog log(sink);
+    EpisodeLog log(episode_sink(*out_dir));
     SimulatedRobot robot(world, log);
     const Outcome outcome = perform(d, robot, log, *options);
     std::vector<std::string> written;  // pictures of the episode, from its log

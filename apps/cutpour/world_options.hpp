@@ -1,22 +1,45 @@
 #pragma once
-// The options every world-using command shares: --scene, --knowledge, --kitchen.
+// The options every world-using command shares: --scene, --knowledge, --kitchen, and the
+// episode log of --out.
+#include <filesystem>
 #include <memory>
 
+#include <fmt/format.h>
+
 #include "command.hpp"
+#include "cutpour/errors.hpp"
+#include "cutpour/log/episode_log.hpp"
 #include "cutpour/world/world_files.hpp"
 
 namespace cutpour::cli {
+
+/// Adds --knowledge (repeatable) and --kitchen to `sub`.
+inline void add_model_options(CLI::App* sub, ModelFiles& model) {
+  sub->add_option("--knowledge", model.extra_knowledge,
+                  "extra knowledge file adding object types (repeatable, one per --knowledge)")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  sub->add_option("--kitchen", model.kitchen, "kitchen file (YAML)")->capture_default_str();
+}
 
 /// Adds --scene (required), --knowledge (repeatable) and --kitchen to `sub`.
 inline std::shared_ptr<WorldFiles> add_world_options(CLI::App* sub) {
   auto files = std::make_shared<WorldFiles>();
   sub->add_option("--scene", files->scene, "scene file (YAML)")->required();
-  sub->add_option("--knowledge", files->model.extra_knowledge,
-                  "extra knowledge file adding object types (repeatable, one per --knowledge)")
-      ->expected(1)
-      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-  sub->add_option("--kitchen", files->model.kitchen, "kitchen file (YAML)")->capture_default_str();
+  add_model_options(sub, files->model);
   return files;
+}
+
+/// The episode log's sink: out_dir/episode.jsonl (the directory created), none for "".
+/// @throws InputError naming --out when the directory cannot be created.
+inline EpisodeLog::Sink episode_sink(const std::string& out_dir) {
+  if (out_dir.empty()) return {};
+  std::error_code ec;
+  std::filesystem::create_directories(out_dir, ec);
+  if (ec)
+    throw InputError(
+        fmt::format("--out {}: cannot create the directory: {}", out_dir, ec.message()));
+  return file_sink(out_dir + "/episode.jsonl");
 }
 
 }  // namespace cutpour::cli

@@ -231,8 +231,41 @@ struct Placement {
   std::vector<ResolvedAction> alternatives;  ///< resolved from `base`, the reachable one first
 };
 
-/// The base pose (the current one, else nearby ones) and torso height from which an
-/// alternative's every pose is reachable. @throws Failure object-unreachable.
+/// Base poses farther away than the search around `here`, with here's heading, from which the
+/// action's work (the centre of the first alternative's gripper poses) is straight ahead, or 0.1
+/// or 0.2 m to a side, at the distance the robot stands from the food in the thesis' setups: the
+/// robot moves along a counter to work out of reach (the second board of a task, a place to put
+/// something down). None when the action does not resolve.
+std::vector<Pose> bases_facing_the_work(const Designator& d, const WorldView& view,
+                                        const Pose& here) {
+  constexpr double kReachAhead = 0.57;  // m from the base to the food ahead (FACTS.md 3)
+  std::vector<ResolvedAction> alternatives;
+  try {
+    ResolveOptions ro;
+    ro.base = here;
+    alternatives = resolve(d, view, ro);
+  } catch (const Failure&) {
+    return {};
+  }
+  Vec3 sum = Vec3::Zero();
+  int count = 0;
+  if (!alternatives.empty())
+    for (const TrajectorySegment& s : alternatives.front().segments)
+      for (const Pose& p : s.poses) sum += p.translation(), ++count;
+  if (count == 0) return {};
+  const Vec3 at = here.inverse() * (sum / count);
+  std::vector<Pose> out;
+  for (const double side : {0.0, 0.1, -0.1, 0.2, -0.2}) {
+    const Vec3 shift(at.x() - kReachAhead, at.y() - side, 0);
+    if (std::max(std::abs(shift.x()), std::abs(shift.y())) > 0.2 + 1e-9)
+      out.push_back(here * make_pose(shift));
+  }
+  return out;
+}
+
+/// The base pose (the current one, else nearby ones, else ones facing the work) and torso
+/// height from which an alternative's every pose is reachable. @throws Failure
+/// object-unreachable.
 Placement choose_placement(const Designator& d, SimulatedRobot& robot, EpisodeLog& log,
                            const PerformOptions& options) {
   const World& world = robot.world();
@@ -247,6 +280,7 @@ Placement choose_placement(const Designator& d, SimulatedRobot& robot, EpisodeLo
         for (double dy : {0.0, r, -r})
           if (std::max(std::abs(dx), std::abs(dy)) == r)
             bases.push_back(here * make_pose(Vec3(dx, dy, 0)));
+    for (const Pose& b : bases_facing_the_work(d, view, here)) bases.push_back(b);
   }
   const Joint& torso = world.robot_model().actuated_joint(robot.ik().torso_index());
   std::vector<double> torsos{now.robot.joints[robot.ik().torso_index()]};
@@ -284,9 +318,9 @@ Placement choose_placement(const Designator& d, SimulatedRobot& robot, EpisodeLo
   if (first_failure && probed == 0) throw *first_failure;
   throw Failure(
       FailureKind::ObjectUnreachable,
-      fmt::format(
-          "no base pose within 0.2 m and no torso height reaches every pose of {} ({} tried)",
-          to_sexpr(d), probed));
+      fmt::format("no base pose within 0.2 m or facing the work and no torso height reaches every "
+                  "pose of {} ({} tried)",
+                  to_sexpr(d), probed));
 }
 
 /// Detects `q` looking at `look`; each retry first changes the torso height (another view

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #include <fmt/format.h>
 
@@ -414,11 +415,25 @@ std::vector<JointPositions> SimulatedRobot::joint_path(Arm arm,
   std::vector<Eigen::VectorXd> arm_goals;
   for (const JointPositions& g : goals) arm_goals.push_back(arm_ik.extract(g));
   const PlanResult<Eigen::VectorXd> r = planner.plan_to_any(arm_ik.extract(start), arm_goals);
-  world_.set_joints(start);
-  if (!r)
+  if (!r) {
+    // Name what blocks the start or the first goal itself: a route cannot begin or end there.
+    std::string blocked;
+    for (const auto& [where, q] : {std::pair{"start", start}, std::pair{"goal", goals.front()}}) {
+      world_.set_joints(q);
+      if (const std::optional<CollisionPair> hit = arm_collision(world_, arm, mode, options))
+        blocked += fmt::format("; at the {} {} touches {} ({:.1f} mm)", where, hit->a, hit->b,
+                               hit->distance * 1000);
+      for (const std::string& name : carried)
+        if (tilt_of(name) > max_tilt + 1e-6)
+          blocked += fmt::format("; at the {} {} tilts {:.0f} deg", where, name,
+                                 tilt_of(name) * 180 / std::numbers::pi);
+    }
+    world_.set_joints(start);
     throw Failure(FailureKind::ManipulationLowLevelFailure,
-                  fmt::format("{} ({} arm): no collision-free route ({} mode): {}", label,
-                              arm_name(arm), collision_mode_name(mode), r.reason));
+                  fmt::format("{} ({} arm): no collision-free route ({} mode): {}{}", label,
+                              arm_name(arm), collision_mode_name(mode), r.reason, blocked));
+  }
+  world_.set_joints(start);
   std::vector<JointPositions> path;
   for (size_t i = 1; i < r.path->waypoints.size(); ++i) {
     JointPositions q = goals[r.goal];
@@ -533,9 +548,26 @@ void SimulatedRobot::move_arms(const std::vector<Pose>& left, const std::vector<
 std::vector<JointPositions> SimulatedRobot::park_route(Arm arm, const JointPositions& park) {
   CollisionOptions tucked;
   tucked.held_may_touch_robot = true;
-  JointPositions goal = world_.robot_state().joints;
+  const JointPositions start = world_.robot_state().joints;
+  JointPositions goal = start;
   ik_.arm(arm).insert(ik_.arm(arm).extract(park), &goal);
-  return joint_path(arm, {goal}, CollisionMode::AvoidAll, tucked, "park-arms");
+  try {
+    return joint_path(arm, {goal}, CollisionMode::AvoidAll, tucked, "park-arms");
+  } catch (const Failure& search_failed) {
+    // A joint-space search rarely samples the thin set of postures that keep a carried liquid
+    // upright; a straight line of the tool frame to its parked pose stays within the tilt of
+    // its two ends (a lifted bottle parks this way).
+    if (carried_liquid({arm}).empty()) throw;
+    ArmMotionOptions straight = plan_motion_options();
+    straight.ik.accept = collision_free(world_, arm, CollisionMode::AvoidAll, tucked);
+    const Pose root_T_parked =
+        world_.robot_model().link_pose(goal, world_.model().config().arm(arm).tool_frame);
+    try {
+      return plan_arm_motion(ik_, arm, start, {root_T_parked}, straight).path;
+    } catch (const Failure&) {
+      throw search_failed;
+    }
+  }
 }
 
 void SimulatedRobot::park_arms(std::optional<Arm> only) {

@@ -218,9 +218,20 @@ ResolvedAction pour_action(const PourChoice& c, const Designator& d, const World
   g.map_T_target_work = work_frame(c.target.pose, c.target.size, base);
   g.lip_offset = lip_offset(c, w, g.map_T_target_work);
   g.gripper_T_source = held ? *c.gripper_T_source : c.map_T_grasp.inverse() * c.source.pose;
-  const Pose source_work = work_frame(c.source.pose, c.source.size, base);
-  const Mat3 map_R_work = held ? Mat3(g.map_T_target_work.linear()) : Mat3(source_work.linear());
-  g.work_R_gripper = map_R_work.transpose() * c.map_T_grasp.linear();
+  // The hand holds the source as its grasp does relative to the source's work frame. A held
+  // source may hang tilted in the hand (a parked cup leans 25 deg) and stand beside the robot:
+  // its frame is taken upright (turned by the rotation that takes its axis to the vertical)
+  // and as if it stood at the target, so that its faces are chosen as for a source in front.
+  const Mat3 uprighting =
+      held ? Mat3(Quat::FromTwoVectors(c.source.pose.linear().col(2), Vec3::UnitZ()))
+           : Mat3::Identity();
+  Pose source_seen = c.source.pose;
+  if (held) {
+    source_seen.linear() = uprighting * c.source.pose.linear();
+    source_seen.translation() = c.target.pose.translation();
+  }
+  const Mat3 map_R_work = work_frame(source_seen, c.source.size, base).linear();
+  g.work_R_gripper = map_R_work.transpose() * uprighting * c.map_T_grasp.linear();
   g.source_size = c.source.size;
   g.tilt_angle = details.tilt_angle_deg * kPi / 180;
   g.pre_tilt = std::min(sm.pour->pre_tilt_deg * kPi / 180, g.tilt_angle);

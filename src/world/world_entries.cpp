@@ -20,13 +20,15 @@ nlohmann::json numbers(std::initializer_list<double> values) {
 
 nlohmann::json world_entry(const ObjectState& o) {
   const auto p = to_array(o.pose);
-  return {{"name", o.name},
-          {"type", o.type},
-          {"position", numbers({p[0], p[1], p[2]})},
-          {"orientation", numbers({p[3], p[4], p[5], p[6]})},
-          {"size", numbers({o.size.x(), o.size.y(), o.size.z()})},
-          {"supported_by", o.supported_by},
-          {"held_by", o.held_by ? std::string(arm_name(*o.held_by)) : ""}};
+  nlohmann::json j = {{"name", o.name},
+                      {"type", o.type},
+                      {"position", numbers({p[0], p[1], p[2]})},
+                      {"orientation", numbers({p[3], p[4], p[5], p[6]})},
+                      {"size", numbers({o.size.x(), o.size.y(), o.size.z()})},
+                      {"supported_by", o.supported_by},
+                      {"held_by", o.held_by ? std::string(arm_name(*o.held_by)) : ""}};
+  if (o.shape == ShapeKind::Container) j["liquid_ml"] = std::round(o.liquid_ml * 10) / 10;
+  return j;
 }
 
 nlohmann::json world_entries(const std::vector<ObjectState>& objects) {

@@ -229,6 +229,31 @@ TEST(BadInputs, RobotAndSetupsFiles) {
   });
 }
 
+TEST(BadInputs, TaskFiles) {
+  const std::string scene = "scene: " + shipped_scene("cut-bread-sink") + "\n";
+  const std::string cut = "(an action (type cutting) (object (an object (type bread))))";
+  const std::vector<Bad> cases = {
+      {"steps: [\"" + cut + "\"]\n", ":1:", "'scene' is missing"},
+      {scene, ":1:", "'steps' is missing"},
+      {scene + "steps: []\n", ":2:", "steps is empty"},
+      {scene + "steps: {a: 1}\n", ":2:", "steps"},
+      {"scene: nowhere.yaml\nsteps: [\"" + cut + "\"]\n", ":1:", "nowhere.yaml"},
+      {"scene: \"\"\nsteps: [\"" + cut + "\"]\n", ":1:", "scene must be a non-empty"},
+      {scene + "steps:\n  - \"(an action (type cutting)\"\n", ":3:", "missing ')'"},
+      {scene + "steps:\n  - \"\"\n", ":3:", "designator must be a non-empty"},
+      {scene + "steps:\n  - {designator: \"" + cut + "\", on_failure: retry}\n", ":3:", "'retry'"},
+      {scene + "steps:\n  - {on_failure: stop}\n", ":3:", "'designator' is missing"},
+      {scene + "steps:\n  - {designator: \"" + cut + "\", then: x}\n", ":3:", "'then'"},
+      {scene + "steps:\n  - [1, 2]\n", ":3:", "designator"},
+      {scene + "steps: [\"" + cut + "\"]\nrepeat: 2\n", ":3:", "'repeat'"},
+      {scene + "steps: [\"(an action (type cutting) (slice-count -3) (object (an object (type "
+               "bread))))\"]\n",
+       ":2:", "-3"},
+  };
+  expect_file_refused("task.yaml", cases,
+                      [](const std::string& path) { return "run " + shell_quote(path); });
+}
+
 TEST(BadInputs, Designators) {
   const std::string cut = "(an action (type cutting) (object (an object (type bread)))";
   const std::string pour = "(an action (type pouring) (object (an object (type cup)))";
@@ -307,6 +332,9 @@ TEST(BadInputs, Flags) {
       {"resolve --frobnicate --scene " + scene + " '(x)'", "--frobnicate", "frobnicate"},
       {"demo --only", "--only", "missing"},
       {"demo --only no-such-setup", "", "no-such-setup"},
+      {"run", "task", "required"},
+      {"run no-such-task.yaml", "no-such-task.yaml", "no-such-task.yaml"},
+      {"run " + scene + " --seed x", "--seed", "x"},
   };
   expect_refused(
       cases, [](const std::string& args) { return args; }, "");
