@@ -26,7 +26,7 @@ set(CUTPOUR_MODULES
   trajectories  # work frames, cut and pour geometry
   reasoning     # grounding into ranked, explained alternatives
   plans         # robot interface, plans, recovery, verdicts
-  report        # the demo, tasks, replay, pictures, the report page
+  report        # the demo, tasks, campaigns, replay, pictures, the report page
 )
 set(CUTPOUR_PRIVATE_MODULES yaml)
 

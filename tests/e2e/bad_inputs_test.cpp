@@ -335,6 +335,12 @@ TEST(BadInputs, Flags) {
       {"run", "task", "required"},
       {"run no-such-task.yaml", "no-such-task.yaml", "no-such-task.yaml"},
       {"run " + scene + " --seed x", "--seed", "x"},
+      {"campaign --trials 0", "--trials", "0"},
+      {"campaign --trials 5 --shard 3/2", "--shard", "3/2"},
+      {"campaign --trials 5 --shard 1-2", "--shard", "1-2"},
+      {"campaign --jobs 0", "--jobs", "0"},
+      {"campaign --seed -1", "--seed", "-1"},
+      {"campaign merge /no/such/dir --out /tmp/x", "/no/such/dir", "cannot be read"},
   };
   expect_refused(
       cases, [](const std::string& args) { return args; }, "");

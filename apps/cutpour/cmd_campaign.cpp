@@ -1,0 +1,195 @@
+// `cutpour campaign --trials N --seed S [--jobs J] [--shard I/K] [--out DIR] [--json]` and
+// `cutpour campaign merge DIR... --out DIR [--json]`: randomized trials in worker processes,
+// DIR/trials.jsonl and DIR/summary.json (docs/campaigns.md).
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <thread>
+
+#include <fmt/format.h>
+
+#include "command.hpp"
+#include "cutpour/errors.hpp"
+#include "cutpour/progress.hpp"
+#include "cutpour/report/campaign.hpp"
+#include "cutpour/text_file.hpp"
+#include "world_options.hpp"
+
+namespace cutpour::cli {
+namespace {
+
+std::string make_out_dir(const std::string& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec)
+    throw InputError(fmt::format("--out {}: cannot create the directory: {}", dir, ec.message()));
+  return dir;
+}
+
+/// The records of a trials.jsonl (or a worker's part), by line. @throws InputError naming the
+/// file and line of one that is not a record.
+std::vector<nlohmann::json> read_records(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(fmt::format("{}: cannot be read", path));
+  std::vector<nlohmann::json> out;
+  std::string line;
+  for (int n = 1; std::getline(in, line); ++n) {
+    if (line.empty()) continue;
+    nlohmann::json j = nlohmann::json::parse(line, nullptr, false);
+    if (j.is_discarded() || !j.is_object() || !j.contains("trial") ||
+        !j["trial"].is_number_integer())
+      throw InputError(fmt::format("{}:{}: not a trial record", path, n));
+    out.push_back(std::move(j));
+  }
+  return out;
+}
+
+/// Sorts by trial index and writes DIR/trials.jsonl and DIR/summary.json; prints the summary.
+/// @throws InputError for a trial index that occurs twice.
+int finish(std::vector<nlohmann::json> records, const std::string& dir, double wall, bool json) {
+  std::sort(records.begin(), records.end(), [](const nlohmann::json& a, const nlohmann::json& b) {
+    return a["trial"].get<int>() < b["trial"].get<int>();
+  });
+  for (size_t i = 1; i < records.size(); ++i)
+    if (records[i]["trial"] == records[i - 1]["trial"])
+      throw InputError(fmt::format("trial {} occurs twice", records[i]["trial"].get<int>()));
+  std::ofstream trials(dir + "/trials.jsonl");
+  for (const nlohmann::json& r : records) trials << r.dump() << "\n";
+  const nlohmann::json summary = campaign_summary(records, wall);
+  std::ofstream(dir + "/summary.json") << summary.dump(2) << "\n";
+  if (!trials) throw InputError(fmt::format("{}/trials.jsonl: cannot be written", dir));
+  std::cout << (json ? summary.dump(2) + "\n" : summary_table(summary));
+  return 0;
+}
+
+/// Runs `indices` in `jobs` forked workers (each writes its records to DIR/.worker-<w>.jsonl)
+/// with a progress bar, and returns all records.
+std::vector<nlohmann::json> run_workers(const std::vector<int>& indices, std::uint64_t seed,
+                                        int jobs, const std::string& dir,
+                                        const WorldModelPtr& model) {
+  std::vector<pid_t> workers;
+  std::vector<std::string> parts;
+  for (int w = 0; w < jobs; ++w) {
+    parts.push_back(fmt::format("{}/.worker-{}.jsonl", dir, w));
+    std::fflush(nullptr);
+    const pid_t pid = fork();
+    if (pid < 0) throw std::runtime_error("campaign: fork failed");
+    if (pid == 0) {
+      int code = 0;
+      try {
+        std::ofstream out(parts.back());
+        for (size_t k = w; k < indices.size(); k += jobs)
+          out << run_trial(draw_trial(seed, indices[k]), model).dump() << "\n" << std::flush;
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "cutpour: campaign worker %d: %s\n", w, e.what());
+        code = 3;
+      }
+      std::_Exit(code);
+    }
+    workers.push_back(pid);
+  }
+  Progress progress("campaign", static_cast<long>(indices.size()));
+  const auto lines_done = [&] {
+    long n = 0;
+    for (const std::string& p : parts) {
+      std::ifstream in(p);
+      n += std::count(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>(), '\n');
+    }
+    return n;
+  };
+  size_t running = workers.size();
+  bool failed = false;
+  while (running > 0) {
+    for (pid_t& pid : workers) {
+      if (pid == 0) continue;
+      int status = 0;
+      if (waitpid(pid, &status, WNOHANG) == pid) {
+        failed = failed || !WIFEXITED(status) || WEXITSTATUS(status) != 0;
+        pid = 0;
+        --running;
+      }
+    }
+    progress.update(lines_done());
+    if (running > 0) std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  }
+  progress.clear();
+  if (failed) throw std::runtime_error("campaign: a worker failed (its message is above)");
+  std::vector<nlohmann::json> records;
+  for (const std::string& p : parts) {
+    for (nlohmann::json& r : read_records(p)) records.push_back(std::move(r));
+    std::filesystem::remove(p);
+  }
+  return records;
+}
+
+const bool registered = register_command([](CLI::App& app, CLI::App*& sub) -> Runner {
+  sub = app.add_subcommand("campaign", "randomized trials of cutting and pouring, summarised");
+  auto trials = std::make_shared<int>(100);
+  auto seed = std::make_shared<std::uint64_t>(1);
+  auto jobs = std::make_shared<int>(2);
+  auto shard = std::make_shared<std::string>("1/1");
+  auto out_dir = std::make_shared<std::string>("campaign");
+  auto json = std::make_shared<bool>(false);
+  auto model_files = std::make_shared<ModelFiles>(default_model_files());
+  sub->add_option("--trials", *trials, "number of trials")
+      ->check(CLI::Range(1, 1000000))
+      ->capture_default_str();
+  sub->add_option("--seed", *seed, "campaign seed")->check(kSeed)->capture_default_str();
+  sub->add_option("--jobs", *jobs, "worker processes")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
+  sub->add_option("--shard", *shard, "run the I-th of K disjoint slices, I/K")
+      ->capture_default_str();
+  sub->add_option("--out", *out_dir, "directory for trials.jsonl and summary.json")
+      ->capture_default_str();
+  sub->add_flag("--json", *json, "print the summary as JSON");
+  add_model_options(sub, *model_files);
+  CLI::App* merge = sub->add_subcommand("merge", "one summary of the shards' directories");
+  auto merge_dirs = std::make_shared<std::vector<std::string>>();
+  auto merge_out = std::make_shared<std::string>();
+  merge->add_option("dirs", *merge_dirs, "campaign directories (each with trials.jsonl)")
+      ->required();
+  merge->add_option("--out", *merge_out, "directory for the merged trials.jsonl and summary.json")
+      ->required();
+  merge->add_flag("--json", *json, "print the summary as JSON");
+  return [=](const Globals& g) {
+    const auto start = std::chrono::steady_clock::now();
+    if (merge->parsed()) {
+      std::vector<nlohmann::json> records;
+      double wall = 0;
+      for (const std::string& d : *merge_dirs) {
+        for (nlohmann::json& r : read_records(d + "/trials.jsonl")) records.push_back(std::move(r));
+        const std::string summary = d + "/summary.json";
+        if (std::filesystem::is_regular_file(summary)) {
+          const nlohmann::json s = nlohmann::json::parse(read_text_file(summary), nullptr, false);
+          if (s.is_object() && s.contains("wall_time_s") && s["wall_time_s"].is_number())
+            wall += s["wall_time_s"].get<double>();
+        }
+      }
+      return finish(std::move(records), make_out_dir(*merge_out), wall, *json);
+    }
+    int i = 0, k = 0;
+    char rest = 0;
+    if (std::sscanf(shard->c_str(), "%d/%d%c", &i, &k, &rest) != 2)
+      throw InputError(fmt::format("--shard {}: must be I/K, e.g. 2/8", *shard));
+    const std::vector<int> indices = shard_indices(*trials, i, k);
+    ModelFiles files = *model_files;
+    files.robot = g.robot_path;
+    const WorldModelPtr model = WorldModel::load(files);
+    const std::string dir = make_out_dir(*out_dir);
+    std::vector<nlohmann::json> records = run_workers(
+        indices, *seed, std::max(1, std::min(*jobs, static_cast<int>(indices.size()))), dir, model);
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return finish(std::move(records), dir, wall, *json);
+  };
+});
+
+}  // namespace
+}  // namespace cutpour::cli

@@ -1,0 +1,269 @@
+#include "cutpour/report/campaign.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numbers>
+
+#include <fmt/format.h>
+
+#include "cutpour/designators/parse.hpp"
+#include "cutpour/errors.hpp"
+#include "cutpour/plans/plans.hpp"
+#include "cutpour/world/scene.hpp"
+
+namespace cutpour {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+/// splitmix64: a small generator whose stream is the same on every platform.
+class Draw {
+ public:
+  Draw(std::uint64_t seed, int index)
+      : state_(seed * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(index) + 1) {}
+  double uniform(double lo, double hi) {
+    return lo + (hi - lo) * static_cast<double>(next() >> 11) * 0x1.0p-53;
+  }
+  int pick(int n) { return static_cast<int>(next() % static_cast<std::uint64_t>(n)); }
+  bool chance(double p) { return uniform(0, 1) < p; }
+
+ private:
+  std::uint64_t next() {
+    std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+  }
+  std::uint64_t state_;
+};
+
+double round_to(double v, double per) {
+  return std::round(v * per) / per;
+}
+
+/// Where a location's work is (the thesis' setups, FACTS.md 3): the robot's base, the direction
+/// away from it across the counter, the counter top and the centre of the work.
+struct Place {
+  double base_x, base_y, base_yaw;
+  double away;  ///< +1: the work lies towards +x of the robot, -1: towards -x
+  double top;   ///< counter top height
+  double work_x, work_y;
+  double pour_x;  ///< the line of the containers across the counter
+};
+
+Place place_of(const std::string& location) {
+  if (location == "island") return {-0.30, 0.90, kPi, -1, 0.851, -0.87, 0.90, -0.85};
+  return {0.73, 0.60, 0.0, 1, 0.85, 1.50, 0.60, 1.40};
+}
+
+std::string entry(const std::string& name, const std::string& type, double x, double y, double yaw,
+                  const std::string& extra = "") {
+  return fmt::format("  - {{name: {}, type: {}, position: [{:.4f}, {:.4f}], yaw: {:.4f}{}}}\n",
+                     name, type, x, y, yaw, extra);
+}
+
+std::string size_of(const std::array<double, 3>& s) {
+  return fmt::format(", size: [{:.4f}, {:.4f}, {:.4f}]", s[0], s[1], s[2]);
+}
+
+}  // namespace
+
+CampaignTrial draw_trial(std::uint64_t seed, int index) {
+  if (index < 0) throw InputError(fmt::format("campaign: trial index {} is negative", index));
+  Draw d(seed, index);
+  CampaignTrial t;
+  t.index = index;
+  static const char* kinds[] = {"cut-bread", "cut-weisswurst", "pour-cup", "pour-bottle"};
+  t.kind = kinds[d.pick(4)];
+  t.location = d.chance(0.5) ? "island" : "sink";
+  const Place p = place_of(t.location);
+  // The robot starts up to 0.3 m along the counter and 0.02 to 0.12 m back from where the
+  // thesis' robot stands, turned by up to 0.15 rad; the work is moved up to 0.15 m along the
+  // counter and 0.04 m across it.
+  const double start_along = d.uniform(-0.3, 0.3), start_back = d.uniform(0.02, 0.12);
+  const double start_turn = d.uniform(-0.15, 0.15);
+  // (The island ends 0.38 m before its centre line's pour source: pours there stay on it.)
+  const bool pour = t.kind == "pour-cup" || t.kind == "pour-bottle";
+  const double along = d.uniform(pour && t.location == "island" ? -0.08 : -0.15, 0.15);
+  const double across = d.uniform(-0.04, 0.04);
+  const double yaw = d.uniform(-kPi, kPi);  // of the food or the containers
+  const double wx = p.work_x + across, wy = p.work_y + along;
+  std::string objects;
+  std::string designator;
+  nlohmann::json f = {
+      {"start_along_m", round_to(start_along, 1e4)}, {"start_back_m", round_to(start_back, 1e4)},
+      {"start_turn_rad", round_to(start_turn, 1e4)}, {"work_along_m", round_to(along, 1e4)},
+      {"work_across_m", round_to(across, 1e4)},      {"yaw_deg", round_to(yaw * 180 / kPi, 10)}};
+  if (t.kind == "cut-bread" || t.kind == "cut-weisswurst") {
+    const bool bread = t.kind == "cut-bread";
+    // The food on its board, each side of its size scaled by 0.8 to 1.2; the knife beside it.
+    const std::array<double, 3> base_size =
+        bread ? std::array{0.262, 0.097, 0.065} : std::array{0.110, 0.044, 0.032};
+    std::array<double, 3> size{};
+    for (int k = 0; k < 3; ++k) size[k] = base_size[k] * d.uniform(0.8, 1.2);
+    const double food_z = p.top + 0.025 + size[2] / 2 + 0.002;
+    // Offsets from the board as in the shipped scenes, mirrored by the side the work lies on.
+    const double a = p.away, knife_yaw = a > 0 ? 0.0 : kPi;
+    // The board moves along the counter only, the food on it also across (the knife's handle
+    // lies over the board's front edge: only so can the fingers close around it).
+    objects += entry("board-1", "cutting-board", p.work_x, wy, kPi / 2);
+    objects += fmt::format(
+        "  - {{name: {0}-1, type: {0}, position: [{1:.4f}, {2:.4f}, {3:.4f}], yaw: {4:.4f}{5}}}\n",
+        bread ? "bread" : "weisswurst", wx, wy + (bread ? 0.04 : 0.02) * a, food_z,
+        -a * kPi / 2 + yaw, size_of(size));
+    objects +=
+        fmt::format("  - {{name: {}, type: {}, position: [{:.4f}, {:.4f}, {:.4f}], yaw: {:.4f}}}\n",
+                    bread ? "big-knife-1" : "knife-1", bread ? "big-knife" : "knife",
+                    p.work_x - (bread ? 0.04 : 0.11) * a, wy - (bread ? 0.15 : 0.12) * a,
+                    p.top + (bread ? 0.027 : 0.028), knife_yaw);
+    static const char* arms[] = {"", " (arm left)", " (arm right)"};
+    const int arm = d.pick(3);
+    designator = fmt::format("(an action (type cutting) (object (an object (type {}))){})",
+                             bread ? "bread" : "weisswurst", arms[arm]);
+    f["size_scale"] = {round_to(size[0] / base_size[0], 1e3), round_to(size[1] / base_size[1], 1e3),
+                       round_to(size[2] / base_size[2], 1e3)};
+    f["arm"] = arm == 0 ? "inferred" : arm == 1 ? "left" : "right";
+  } else {
+    // Three places along the counter, as in the shipped scenes: the source 0.25 m to one side
+    // of the target, the third container (present with probability 0.7) 0.2 m to the other;
+    // each moved by up to 3 cm, at its own yaw.
+    const bool from_bottle = t.kind == "pour-bottle";
+    const double lane = p.pour_x + across;
+    const double ys[] = {wy - 0.25, wy, wy + 0.2};
+    const auto jitter = [&] { return d.uniform(-0.03, 0.03); };
+    const double scale = d.uniform(0.9, 1.1);
+    const std::string source = from_bottle ? "bottle-1" : "cup-1";
+    const std::string other = from_bottle ? "cup-1" : "bottle-1";
+    const bool third = d.chance(0.7);
+    const std::array<double, 3> cup{0.080 * scale, 0.081 * scale, 0.088 * scale};
+    objects += entry(source, from_bottle ? "bottle" : "cup", lane + jitter(), ys[0] + jitter(), yaw,
+                     from_bottle ? "" : size_of(cup));
+    objects += entry("cup-2", "cup", lane + jitter(), ys[1] + jitter(), d.uniform(-kPi, kPi),
+                     size_of(cup) + ", fill: 0");
+    if (third)
+      objects += entry(other, from_bottle ? "cup" : "bottle", lane + jitter(), ys[2] + jitter(),
+                       d.uniform(-kPi, kPi));
+    static const char* sides[] = {"", " (side front)", " (side back)", " (side left)",
+                                  " (side right)"};
+    const int s = d.pick(5);
+    designator = fmt::format(
+        "(an action (type pouring) (source (an object (name {}))) (object (an object (name "
+        "cup-2))){})",
+        source, sides[s]);
+    f["cup_scale"] = round_to(scale, 1e3);
+    f["third_container"] = third;
+    f["side"] =
+        s == 0 ? "inferred" : std::string(sides[s]).substr(7, std::string(sides[s]).size() - 8);
+  }
+  // The robot's base: `back` away from the counter, `along` to its side.
+  const double c = std::cos(p.base_yaw), s = std::sin(p.base_yaw);
+  const double bx = p.base_x - start_back * c - start_along * s;
+  const double by = p.base_y - start_back * s + start_along * c;
+  t.scene = fmt::format(
+      "robot:\n  base: {{x: {:.4f}, y: {:.4f}, yaw: {:.4f}}}\n  torso: 0.3\nobjects:\n{}", bx, by,
+      p.base_yaw + start_turn, objects);
+  t.designator = designator;
+  t.factors = f;
+  return t;
+}
+
+nlohmann::json run_trial(const CampaignTrial& t, const WorldModelPtr& model) {
+  nlohmann::json r = {{"trial", t.index},           {"kind", t.kind},
+                      {"location", t.location},     {"factors", t.factors},
+                      {"designator", t.designator}, {"scene", t.scene}};
+  try {
+    World world = World::from_scene(
+        model, Scene::from_yaml_string(t.scene, fmt::format("trial {} scene", t.index)));
+    world.settle(3.0);
+    EpisodeLog log;
+    SimulatedRobot robot(world, log);
+    const Outcome o = perform(parse_designator(t.designator), robot, log);
+    r["success"] = o.success;
+    r["failure"] = o.failure;
+    r["detail"] = o.detail;
+    r["result"] = o.to_json();
+  } catch (const InputError& e) {
+    r["success"] = false;
+    r["failure"] = "scene-refused";
+    r["detail"] = e.what();
+  }
+  return r;
+}
+
+std::vector<int> shard_indices(int trials, int shard, int shards) {
+  if (trials < 0 || shards < 1 || shard < 1 || shard > shards)
+    throw InputError(fmt::format("--shard {}/{} of {} trials: it must be I/K with 1 <= I <= K",
+                                 shard, shards, trials));
+  std::vector<int> out;
+  for (int i = shard - 1; i < trials; i += shards) out.push_back(i);
+  return out;
+}
+
+std::array<double, 2> wilson_interval(int k, int n) {
+  if (n <= 0) return {0, 1};
+  constexpr double z = 1.959963984540054;
+  const double p = static_cast<double>(k) / n, z2n = z * z / n;
+  const double centre = (p + z2n / 2) / (1 + z2n);
+  const double half = z * std::sqrt(p * (1 - p) / n + z2n / (4 * n)) / (1 + z2n);
+  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
+}
+
+nlohmann::json campaign_summary(const std::vector<nlohmann::json>& records, double wall_time_s) {
+  int succeeded = 0;
+  std::map<std::string, int> failures;
+  std::map<std::string, std::map<std::string, std::array<int, 2>>> by;  // factor -> bin -> (n, k)
+  const auto bin = [](double v, double width, const char* unit) {
+    const double lo = std::floor(std::abs(v) / width) * width;
+    return fmt::format("{:g}-{:g} {}", lo, lo + width, unit);
+  };
+  for (const nlohmann::json& r : records) {
+    const bool ok = r.at("success").get<bool>();
+    succeeded += ok;
+    if (!ok) ++failures[r.at("failure").get<std::string>()];
+    const nlohmann::json& f = r.at("factors");
+    const std::string bins[][2] = {
+        {"kind", r.at("kind")},
+        {"location", r.at("location")},
+        {"yaw", bin(f.at("yaw_deg").get<double>(), 45, "deg")},
+        {"start", bin(f.at("start_along_m").get<double>(), 0.1, "m along")}};
+    for (const auto& [factor, value] : bins) {
+      auto& cell = by[factor][value];
+      ++cell[0];
+      cell[1] += ok;
+    }
+  }
+  const int n = static_cast<int>(records.size());
+  const auto ci = wilson_interval(succeeded, n);
+  nlohmann::json by_json = nlohmann::json::object();
+  for (const auto& [factor, cells] : by)
+    for (const auto& [value, cell] : cells)
+      by_json[factor][value] = {{"trials", cell[0]}, {"succeeded", cell[1]}};
+  return {{"trials", n},
+          {"succeeded", succeeded},
+          {"success_rate", n ? round_to(static_cast<double>(succeeded) / n, 1e4) : 0.0},
+          {"ci95", {round_to(ci[0], 1e4), round_to(ci[1], 1e4)}},
+          {"failures", failures},
+          {"wall_time_s", round_to(wall_time_s, 100)},
+          {"by", by_json}};
+}
+
+std::string summary_table(const nlohmann::json& s) {
+  std::string out = fmt::format(
+      "{} of {} trials succeeded: {:.1f} % (95 % interval {:.1f} to {:.1f} %), {:.1f} s wall\n",
+      s["succeeded"].get<int>(), s["trials"].get<int>(), 100 * s["success_rate"].get<double>(),
+      100 * s["ci95"][0].get<double>(), 100 * s["ci95"][1].get<double>(),
+      s["wall_time_s"].get<double>());
+  for (const auto& [factor, cells] : s["by"].items()) {
+    out += fmt::format("  by {}:\n", factor);
+    for (const auto& [value, cell] : cells.items())
+      out += fmt::format("    {:<16} {:>4} of {:>4}\n", value, cell["succeeded"].get<int>(),
+                         cell["trials"].get<int>());
+  }
+  if (!s["failures"].empty()) out += "  failures:\n";
+  for (const auto& [name, count] : s["failures"].items())
+    out += fmt::format("    {:<34} {:>4}\n", name, count.get<int>());
+  return out;
+}
+
+}  // namespace cutpour

@@ -1,0 +1,103 @@
+// Campaigns: trials drawn from a seed are the same every time, shards are disjoint and cover the
+// campaign, the summary's numbers follow from the records.
+#include "cutpour/report/campaign.hpp"
+
+#include <set>
+
+#include <gtest/gtest.h>
+
+#include "cutpour/errors.hpp"
+#include "cutpour/world/scene.hpp"
+#include "cutpour/world/world.hpp"
+
+namespace cutpour {
+namespace {
+
+TEST(Campaign, TrialsAreTheSameForASeedAndDifferAcrossSeedsAndIndices) {
+  const CampaignTrial a = draw_trial(7, 3), b = draw_trial(7, 3);
+  EXPECT_EQ(a.scene, b.scene);
+  EXPECT_EQ(a.designator, b.designator);
+  EXPECT_EQ(a.factors, b.factors);
+  EXPECT_NE(draw_trial(8, 3).scene, a.scene);
+  EXPECT_NE(draw_trial(7, 4).scene, a.scene);
+  EXPECT_THROW(draw_trial(7, -1), InputError);
+}
+
+TEST(Campaign, EveryKindAndPlaceIsDrawnAndEverySceneLoads) {
+  // 40 trials of one seed: all four kinds and both counters occur, and the world accepts every
+  // drawn scene (nothing inside a counter or another object, everything on a surface).
+  std::set<std::string> kinds, places;
+  const WorldModelPtr model = WorldModel::load(default_model_files());
+  for (int i = 0; i < 40; ++i) {
+    const CampaignTrial t = draw_trial(1, i);
+    kinds.insert(t.kind);
+    places.insert(t.location);
+    EXPECT_NO_THROW(World::from_scene(model, Scene::from_yaml_string(t.scene, "trial")))
+        << i << "\n" << t.scene;
+    const double yaw = t.factors["yaw_deg"];
+    EXPECT_LE(std::abs(yaw), 180.0);
+  }
+  EXPECT_EQ(kinds.size(), 4u);
+  EXPECT_EQ(places.size(), 2u);
+}
+
+TEST(Campaign, ShardsAreDisjointAndCoverTheCampaign) {
+  std::set<int> all;
+  size_t count = 0;
+  for (int shard = 1; shard <= 3; ++shard)
+    for (int i : shard_indices(10, shard, 3)) {
+      all.insert(i);
+      ++count;
+    }
+  EXPECT_EQ(count, 10u);
+  EXPECT_EQ(all.size(), 10u);
+  EXPECT_EQ(*all.rbegin(), 9);
+  EXPECT_EQ(shard_indices(10, 2, 3), (std::vector<int>{1, 4, 7}));
+  EXPECT_THROW(shard_indices(10, 0, 3), InputError);
+  EXPECT_THROW(shard_indices(10, 4, 3), InputError);
+}
+
+TEST(Campaign, WilsonIntervalMatchesHandValues) {
+  const auto a = wilson_interval(95, 100);  // 0.8883 to 0.9785
+  EXPECT_NEAR(a[0], 0.8883, 1e-4);
+  EXPECT_NEAR(a[1], 0.9785, 1e-4);
+  const auto none = wilson_interval(0, 10);
+  EXPECT_EQ(none[0], 0.0);
+  EXPECT_NEAR(none[1], 0.2775, 1e-4);
+  EXPECT_EQ(wilson_interval(0, 0)[1], 1.0);
+}
+
+TEST(Campaign, SummaryCountsWhatTheRecordsSay) {
+  const auto record = [](int i, bool ok, const char* failure, double yaw) {
+    return nlohmann::json{{"trial", i},         {"kind", "pour-cup"},
+                          {"location", "sink"}, {"success", ok},
+                          {"failure", failure}, {"factors", {{"yaw_deg", yaw}, {"start_along_m", 0.15}}}};
+  };
+  const nlohmann::json s = campaign_summary(
+      {record(0, true, "", 10), record(1, false, "object-unreachable", -50),
+       record(2, false, "object-unreachable", 100), record(3, true, "", 170)},
+      12.5);
+  EXPECT_EQ(s["trials"], 4);
+  EXPECT_EQ(s["succeeded"], 2);
+  EXPECT_EQ(s["success_rate"], 0.5);
+  EXPECT_EQ(s["failures"]["object-unreachable"], 2);
+  EXPECT_EQ(s["by"]["yaw"]["45-90 deg"]["trials"], 1);
+  EXPECT_EQ(s["by"]["start"]["0.1-0.2 m along"]["succeeded"], 2);
+  EXPECT_EQ(s["wall_time_s"], 12.5);
+  EXPECT_NE(summary_table(s).find("2 of 4 trials succeeded"), std::string::npos);
+}
+
+TEST(Campaign, ATrialRecordIsTheSameWhenRunAgain) {
+  const WorldModelPtr model = WorldModel::load(default_model_files());
+  // The first pour of seed 1 (a cutting trial would be as good; pours exercise the liquid).
+  int i = 0;
+  while (draw_trial(1, i).kind != "pour-cup") ++i;
+  const CampaignTrial t = draw_trial(1, i);
+  const nlohmann::json a = run_trial(t, model), b = run_trial(t, model);
+  EXPECT_EQ(a.dump(), b.dump());
+  EXPECT_EQ(a["trial"], i);
+  EXPECT_TRUE(a.contains("result")) << a.dump();
+}
+
+}  // namespace
+}  // namespace cutpour
