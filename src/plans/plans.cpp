@@ -141,6 +141,7 @@ struct Move {
   Phase phase;
   ArmMoveRequest request;
   std::vector<Pose> poses;
+  std::string object;  ///< what the segment acts on (grasped, placed, ...)
 };
 
 /// The motions the plan makes for an alternative, in order: slices interleaved (up, down, up).
@@ -153,13 +154,13 @@ std::vector<Move> planned_moves(const World& w, const ResolvedAction& a) {
     if (s.phase == Phase::SliceUp && down) {
       for (size_t k = 0; k < s.poses.size(); ++k) {
         r.straight = k > 0;
-        moves.push_back({s.arm, Phase::SliceUp, r, {s.poses[k]}});
+        moves.push_back({s.arm, Phase::SliceUp, r, {s.poses[k]}, s.object});
         r.straight = true;
-        moves.push_back({s.arm, Phase::SliceDown, r, {down->poses[k], s.poses[k]}});
+        moves.push_back({s.arm, Phase::SliceDown, r, {down->poses[k], s.poses[k]}, s.object});
       }
       continue;
     }
-    moves.push_back({s.arm, s.phase, r, s.poses});
+    moves.push_back({s.arm, s.phase, r, s.poses, s.object});
   }
   return moves;
 }
@@ -182,7 +183,31 @@ bool Projection::reachable(const ResolvedAction& a, double torso) {
   const Pose base_inv = a.map_T_base.inverse();
   const JointPositions park = scratch.model().with_posture(q, "park");
   bool holding = false;  // the other hand holds the food (between "hold" and "release")
+  // What a grasp takes up leaves its place until it is placed again: the hand that holds the
+  // knife must not be blocked by the knife where it lay. The scratch world gets it back after.
+  std::vector<std::pair<std::string, Pose>> taken;
+  struct PutBack {
+    World& world;
+    std::vector<std::pair<std::string, Pose>>& taken;
+    ~PutBack() {
+      for (const auto& [name, pose] : taken) world.set_object_pose(name, pose);
+    }
+  } put_back{scratch, taken};
+  const auto take = [&](const std::string& name) {
+    if (name.empty() || !scratch.has_object(name)) return;
+    taken.push_back({name, scratch.object_pose(name)});
+    scratch.set_object_pose(name, make_pose(Vec3(0, 0, -100)));  // out of every check's way
+  };
+  const auto put = [&](const std::string& name) {
+    for (auto it = taken.begin(); it != taken.end(); ++it)
+      if (it->first == name) {
+        scratch.set_object_pose(name, it->second);
+        taken.erase(it);
+        return;
+      }
+  };
   for (const Move& m : planned_moves(scratch, a)) {
+    if (m.phase == Phase::Place) put(m.object);
     holding = (holding || m.phase == Phase::Hold) && m.phase != Phase::Release;
     // As executed: an arm starts a free move into a pre-pose from its park posture, and so
     // does the other arm unless it holds the food.
@@ -203,12 +228,14 @@ bool Projection::reachable(const ResolvedAction& a, double torso) {
       q = *solved;
       straight_poses.erase(straight_poses.begin());
     }
-    if (straight_poses.empty()) continue;
-    try {
-      q = plan_arm_motion(ik_, m.arm, q, straight_poses, options).path.back();
-    } catch (const Failure&) {
-      return false;
+    if (!straight_poses.empty()) {
+      try {
+        q = plan_arm_motion(ik_, m.arm, q, straight_poses, options).path.back();
+      } catch (const Failure&) {
+        return false;
+      }
     }
+    if (m.phase == Phase::Grasp) take(m.object);
   }
   return true;
 }

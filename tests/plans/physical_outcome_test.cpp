@@ -74,11 +74,18 @@ TEST_P(PhysicalCut, MakesThePlannedSlicesThatRestOnTheBoard) {
   EXPECT_NEAR(pieces, mass, 1e-9);
 }
 
-INSTANTIATE_TEST_SUITE_P(BreadAndWeisswurstAtTwoYaws, PhysicalCut,
+// -1.3, -1.0 and -0.785 (45 deg off the board) failed until the projection took the knife out
+// of its place once grasped: the knife lying where the first slice is made blocked the cut.
+// (The weisswurst still fails at -0.5, 0, -2.2 and -2.8: docs/results.md, "Campaigns".)
+INSTANTIATE_TEST_SUITE_P(BreadAndWeisswurstAtFourYaws, PhysicalCut,
                          testing::Values(CutCase{"cut-bread-sink", "bread", -M_PI / 2},
                                          CutCase{"cut-bread-sink", "bread", -1.85},
+                                         CutCase{"cut-bread-sink", "bread", -1.3},
+                                         CutCase{"cut-bread-sink", "bread", -0.785},
                                          CutCase{"cut-weisswurst-sink", "weisswurst", -M_PI / 2},
-                                         CutCase{"cut-weisswurst-sink", "weisswurst", -1.85}));
+                                         CutCase{"cut-weisswurst-sink", "weisswurst", -1.85},
+                                         CutCase{"cut-weisswurst-sink", "weisswurst", -1.3},
+                                         CutCase{"cut-weisswurst-sink", "weisswurst", -1.0}));
 
 TEST(PhysicalCut, ASliceTakenAwayFailsTheVerdict) {
   World w = test::load_scene("cut-bread-sink");
