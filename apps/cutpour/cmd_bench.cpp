@@ -1,4 +1,4 @@
-// `cutpour bench ik`, `resolve`, `render` and `pour`: benchmarks print JSON
+// `cutpour bench ik`, `resolve`, `render`, `pour` and `place`: benchmarks print JSON
 // numbers; speed targets are checked from them.
 #include <iostream>
 
@@ -10,6 +10,7 @@
 #include "cutpour/world/world_model.hpp"
 #include "ik_bench.hpp"
 #include "kitchen_pour_bench.hpp"
+#include "placement_bench.hpp"
 #include "render_bench.hpp"
 #include "resolve_bench.hpp"
 
@@ -48,6 +49,21 @@ int print_resolve_bench(const Globals& g, bench::ResolveBenchOptions options, bo
       "  median {:.1f} us  mean {:.1f} us  p95 {:.1f} us\n",
       r["samples"].get<int>(), r["alternatives"].get<int>(), r["median_us"].get<double>(),
       r["mean_us"].get<double>(), r["p95_us"].get<double>());
+  return 0;
+}
+
+int print_placement_bench(const Globals& g, bench::PlacementBenchOptions options, bool json) {
+  options.robot = g.robot_path;
+  const nlohmann::json r = bench::run_placement_bench(options);
+  if (json) {
+    std::cout << r.dump(2) << "\n";
+    return 0;
+  }
+  std::cout << fmt::format(
+      "placement benchmark, the demo's {} placements\n"
+      "  median {:.1f} ms  mean {:.1f} ms  p95 {:.1f} ms  max {:.1f} ms  failed {}\n",
+      r["placements"].get<int>(), r["median_ms"].get<double>(), r["mean_ms"].get<double>(),
+      r["p95_ms"].get<double>(), r["max_ms"].get<double>(), r["failed"].get<int>());
   return 0;
 }
 
@@ -126,7 +142,15 @@ const bool registered = register_command([](CLI::App& app, CLI::App*& sub) -> Ru
       ->check(CLI::Range(1, 100))
       ->capture_default_str();
   pour->add_flag("--json", *json, "print JSON");
+  CLI::App* place = sub->add_subcommand(
+      "place", "choosing where to stand (base and torso) for every setup of the demo");
+  auto place_options = std::make_shared<bench::PlacementBenchOptions>();
+  place->add_option("--repeat", place_options->repeat, "placements per setup")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  place->add_flag("--json", *json, "print JSON");
   return [=](const Globals& g) {
+    if (place->parsed()) return print_placement_bench(g, *place_options, *json);
     if (pour->parsed()) return print_pour_bench(g, *pour_options, *json);
     if (res->parsed()) return print_resolve_bench(g, *resolve_options, *json);
     if (ren->parsed()) return print_render_bench(g, *render_options, *render_size, *json);

@@ -252,12 +252,6 @@ bool Projection::base_fits(const Pose& map_T_base) {
 
 namespace {
 
-struct Placement {
-  Pose base;
-  double torso = 0;
-  std::vector<ResolvedAction> alternatives;  ///< resolved from `base`, the reachable one first
-};
-
 /// Base poses farther away than the search around `here`, with here's heading, from which the
 /// action's work (the centre of the first alternative's gripper poses) is straight ahead, or 0.1
 /// or 0.2 m to a side, at the distance the robot stands from the food in the thesis' setups: the
@@ -290,9 +284,8 @@ std::vector<Pose> bases_facing_the_work(const Designator& d, const WorldView& vi
   return out;
 }
 
-/// The base pose (the current one, else nearby ones, else ones facing the work) and torso
-/// height from which an alternative's every pose is reachable. @throws Failure
-/// object-unreachable.
+}  // namespace
+
 Placement choose_placement(const Designator& d, SimulatedRobot& robot, EpisodeLog& log,
                            const PerformOptions& options) {
   const World& world = robot.world();
@@ -349,6 +342,8 @@ Placement choose_placement(const Designator& d, SimulatedRobot& robot, EpisodeLo
                   "pose of {} ({} tried)",
                   to_sexpr(d), probed));
 }
+
+namespace {
 
 /// Detects `q` looking at `look`; each retry first changes the torso height (another view
 /// over what may hide the object), and the height is restored afterwards.

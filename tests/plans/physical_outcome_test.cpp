@@ -2,8 +2,6 @@
 // the end (slices that exist, liquid where it is), and the verdict turning to failure when the
 // world is broken on purpose.
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -24,10 +22,7 @@ Outcome run(World& w, const std::string& designator) {
 
 /// A shipped scene's text with one object's yaw replaced.
 std::string with_yaw(const std::string& scene, const std::string& object, double yaw) {
-  std::ifstream in(test::scene_path(scene));
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string s = text.str();
+  std::string s = test::scene_text(scene);
   const size_t at = s.find("{name: " + object + ",");
   const size_t y = s.find("yaw: ", at);
   const size_t end = s.find('}', y);
@@ -163,10 +158,7 @@ TEST(PhysicalPour, ALipMisplacedOffTheTargetSpillsAndFails) {
       "        lip: {front: [-0.12, 0, 0.05], back: [0.12, 0, 0.05], left: [0, 0.12, 0.05],"
       " right: [0, -0.12, 0.05]}\n",
       "offset.yaml");
-  std::ifstream in(test::scene_path("pour-sink"));
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string scene = text.str();
+  std::string scene = test::scene_text("pour-sink");
   scene.replace(scene.find("{name: cup-2, type: cup,"), 24, "{name: cup-2, type: offset-cup,");
   World w = test::scene_from_text(scene, test::model_with(k));
   w.settle();

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "cutpour/paths.hpp"
+#include "cutpour/text_file.hpp"
 #include "cutpour/world/world.hpp"
 
 namespace cutpour::test {
@@ -28,6 +29,10 @@ inline WorldModelPtr model_with(const Knowledge& k) {
 }
 inline std::string scene_path(const std::string& name) {
   return data_dir() + "/scenes/" + name + ".yaml";
+}
+/// The text of a shipped scene, e.g. scene_text("pour-sink").
+inline std::string scene_text(const std::string& name) {
+  return read_text_file(scene_path(name));
 }
 inline World load_scene(const std::string& name) {
   return World::from_scene(model(), Scene::from_yaml_file(scene_path(name)));

@@ -81,6 +81,21 @@ class Projection {
   BodyIk ik_;
 };
 
+/// Where to stand for an action: a base pose and torso height from which its alternative's
+/// every pose is reachable (docs/plans.md, "Choosing where to stand").
+struct Placement {
+  Pose base;
+  double torso = 0;
+  std::vector<ResolvedAction> alternatives;  ///< resolved from `base`, the reachable one first
+};
+
+/// The placement for `action` (validated) in the robot's world as it is: the current base, the
+/// poses 0.1 and 0.2 m around it and those facing the action's work, each torso height, tried
+/// in a projection; the robot does not move. Logs the chosen one (event "placement").
+/// @throws Failure object-unreachable (or the resolution's failure when nothing resolves).
+Placement choose_placement(const Designator& action, SimulatedRobot& robot, EpisodeLog& log,
+                           const PerformOptions& options = {});
+
 /// Resolves and executes `action` with the simulated robot. Never throws Failure: failures
 /// end in the outcome (and the log). @throws InputError for an invalid designator.
 Outcome perform(const Designator& action, SimulatedRobot& robot, EpisodeLog& log,
