@@ -17,14 +17,17 @@
 namespace cutpour::cli {
 namespace {
 
+/// A benchmark's result as --json prints it (the numbers speed targets are checked from).
+int print_json(const nlohmann::json& result) {
+  std::cout << result.dump(2) << "\n";
+  return 0;
+}
+
 int print_ik_bench(const Globals& g, const bench::IkBenchOptions& options, bool json) {
   const RobotModel model =
       RobotModel::from_urdf_file(RobotConfig::from_yaml_file(g.robot_path).urdf);
   const nlohmann::json r = bench::run_ik_bench(model, options);
-  if (json) {
-    std::cout << r.dump(2) << "\n";
-    return 0;
-  }
+  if (json) return print_json(r);
   std::cout << fmt::format("IK benchmark, {} samples, chain {}, tolerance {}\n", options.samples,
                            r["chain"].get<std::string>(), options.tolerance);
   for (const char* who : {"ours", "kdl"}) {
@@ -40,10 +43,7 @@ int print_ik_bench(const Globals& g, const bench::IkBenchOptions& options, bool 
 int print_resolve_bench(const Globals& g, bench::ResolveBenchOptions options, bool json) {
   options.robot = g.robot_path;
   const nlohmann::json r = bench::run_resolve_bench(options);
-  if (json) {
-    std::cout << r.dump(2) << "\n";
-    return 0;
-  }
+  if (json) return print_json(r);
   std::cout << fmt::format(
       "resolve benchmark, bread cutting at the sink, {} samples, {} alternatives\n"
       "  median {:.1f} us  mean {:.1f} us  p95 {:.1f} us\n",
@@ -55,10 +55,7 @@ int print_resolve_bench(const Globals& g, bench::ResolveBenchOptions options, bo
 int print_placement_bench(const Globals& g, bench::PlacementBenchOptions options, bool json) {
   options.robot = g.robot_path;
   const nlohmann::json r = bench::run_placement_bench(options);
-  if (json) {
-    std::cout << r.dump(2) << "\n";
-    return 0;
-  }
+  if (json) return print_json(r);
   std::cout << fmt::format(
       "placement benchmark, the demo's {} placements\n"
       "  median {:.1f} ms  mean {:.1f} ms  p95 {:.1f} ms  max {:.1f} ms  failed {}\n",
@@ -70,10 +67,7 @@ int print_placement_bench(const Globals& g, bench::PlacementBenchOptions options
 int print_pour_bench(const Globals& g, bench::KitchenPourBenchOptions options, bool json) {
   options.robot = g.robot_path;
   const nlohmann::json r = bench::run_kitchen_pour_bench(options);
-  if (json) {
-    std::cout << r.dump(2) << "\n";
-    return 0;
-  }
+  if (json) return print_json(r);
   std::cout << "pour benchmark, the cup at the sink (pour-cup-sink-front), one thread\n";
   for (const nlohmann::json& run : r["runs"])
     std::cout << fmt::format(
@@ -93,10 +87,7 @@ int print_render_bench(const Globals& g, bench::RenderBenchOptions options, cons
   std::tie(options.width, options.height) = parse_image_size(size);
   options.robot = g.robot_path;
   const nlohmann::json r = bench::run_render_bench(options);
-  if (json) {
-    std::cout << r.dump(2) << "\n";
-    return 0;
-  }
+  if (json) return print_json(r);
   std::cout << fmt::format(
       "render benchmark, {} frames of {} at {} x {}, {} drawables, LP_NUM_THREADS={}\n"
       "  wall median {:.1f} ms  p95 {:.1f} ms   CPU median {:.1f} ms   PNG median {:.1f} ms\n",

@@ -24,14 +24,6 @@
 namespace cutpour::cli {
 namespace {
 
-std::string make_out_dir(const std::string& dir) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec)
-    throw InputError(fmt::format("--out {}: cannot create the directory: {}", dir, ec.message()));
-  return dir;
-}
-
 /// The records of a trials.jsonl (or a worker's part), by line. @throws InputError naming the
 /// file and line of one that is not a record.
 std::vector<nlohmann::json> read_records(const std::string& path) {
@@ -166,13 +158,13 @@ const bool registered = register_command([](CLI::App& app, CLI::App*& sub) -> Ru
       for (const std::string& d : *merge_dirs) {
         for (nlohmann::json& r : read_records(d + "/trials.jsonl")) records.push_back(std::move(r));
         const std::string summary = d + "/summary.json";
-        if (std::filesystem::is_regular_file(summary)) {
+        if (is_file(summary)) {
           const nlohmann::json s = nlohmann::json::parse(read_text_file(summary), nullptr, false);
           if (s.is_object() && s.contains("wall_time_s") && s["wall_time_s"].is_number())
             wall += s["wall_time_s"].get<double>();
         }
       }
-      return finish(std::move(records), make_out_dir(*merge_out), wall, *json);
+      return finish(std::move(records), make_directory(*merge_out, "--out "), wall, *json);
     }
     int i = 0, k = 0;
     char rest = 0;
@@ -182,7 +174,7 @@ const bool registered = register_command([](CLI::App& app, CLI::App*& sub) -> Ru
     ModelFiles files = *model_files;
     files.robot = g.robot_path;
     const WorldModelPtr model = WorldModel::load(files);
-    const std::string dir = make_out_dir(*out_dir);
+    const std::string dir = make_directory(*out_dir, "--out ");
     std::vector<nlohmann::json> records = run_workers(
         indices, *seed, std::max(1, std::min(*jobs, static_cast<int>(indices.size()))), dir, model);
     const double wall =

@@ -16,6 +16,7 @@
 #include "cutpour/report/demo.hpp"
 #include "cutpour/report/pictures.hpp"
 #include "cutpour/report/report_page.hpp"
+#include "cutpour/text_file.hpp"
 
 namespace cutpour::cli {
 namespace {
@@ -56,8 +57,7 @@ std::vector<PageFigure> render_setup(Renderer& renderer, const WorldModel& model
 
 void write_report(const std::string& out_dir, const nlohmann::json& report) {
   const std::string path = out_dir + "/report.json";
-  std::error_code ec;
-  std::filesystem::create_directories(out_dir, ec);  // a failure shows when writing
+  make_directory(out_dir, "--out ");
   std::ofstream out(path);
   if (!(out << report.dump(2) << "\n"))
     throw InputError(fmt::format("{}: cannot write the report", path));

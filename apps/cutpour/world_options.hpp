@@ -1,14 +1,12 @@
 #pragma once
 // The options every world-using command shares: --scene, --knowledge, --kitchen, and the
 // episode log of --out.
-#include <filesystem>
 #include <memory>
-
-#include <fmt/format.h>
 
 #include "command.hpp"
 #include "cutpour/errors.hpp"
 #include "cutpour/log/episode_log.hpp"
+#include "cutpour/text_file.hpp"
 #include "cutpour/world/world_files.hpp"
 
 namespace cutpour::cli {
@@ -34,12 +32,7 @@ inline std::shared_ptr<WorldFiles> add_world_options(CLI::App* sub) {
 /// @throws InputError naming --out when the directory cannot be created.
 inline EpisodeLog::Sink episode_sink(const std::string& out_dir) {
   if (out_dir.empty()) return {};
-  std::error_code ec;
-  std::filesystem::create_directories(out_dir, ec);
-  if (ec)
-    throw InputError(
-        fmt::format("--out {}: cannot create the directory: {}", out_dir, ec.message()));
-  return file_sink(out_dir + "/episode.jsonl");
+  return file_sink(make_directory(out_dir, "--out ") + "/episode.jsonl");
 }
 
 }  // namespace cutpour::cli

@@ -67,6 +67,15 @@ std::string size_of(const std::array<double, 3>& s) {
   return fmt::format(", size: [{:.4f}, {:.4f}, {:.4f}]", s[0], s[1], s[2]);
 }
 
+/// A designator property left to inference or set to one of `values`, drawn evenly in one draw:
+/// " (KEY VALUE)" or "" for the designator; VALUE or "inferred" goes into `factor`.
+std::string optional_property(Draw& d, const std::string& key,
+                              const std::vector<std::string>& values, nlohmann::json& factor) {
+  const int k = d.pick(static_cast<int>(values.size()) + 1);
+  factor = k == 0 ? "inferred" : values[k - 1];
+  return k == 0 ? "" : fmt::format(" ({} {})", key, values[k - 1]);
+}
+
 }  // namespace
 
 CampaignTrial draw_trial(std::uint64_t seed, int index) {
@@ -117,13 +126,11 @@ CampaignTrial draw_trial(std::uint64_t seed, int index) {
                     bread ? "big-knife-1" : "knife-1", bread ? "big-knife" : "knife",
                     p.work_x - (bread ? 0.04 : 0.11) * a, wy - (bread ? 0.15 : 0.12) * a,
                     p.top + (bread ? 0.027 : 0.028), knife_yaw);
-    static const char* arms[] = {"", " (arm left)", " (arm right)"};
-    const int arm = d.pick(3);
+    const std::string arm = optional_property(d, "arm", {"left", "right"}, f["arm"]);
     designator = fmt::format("(an action (type cutting) (object (an object (type {}))){})",
-                             bread ? "bread" : "weisswurst", arms[arm]);
+                             bread ? "bread" : "weisswurst", arm);
     f["size_scale"] = {round_to(size[0] / base_size[0], 1e3), round_to(size[1] / base_size[1], 1e3),
                        round_to(size[2] / base_size[2], 1e3)};
-    f["arm"] = arm == 0 ? "inferred" : arm == 1 ? "left" : "right";
   } else {
     // Three places along the counter, as in the shipped scenes: the source 0.25 m to one side
     // of the target, the third container (present with probability 0.7) 0.2 m to the other;
@@ -144,17 +151,14 @@ CampaignTrial draw_trial(std::uint64_t seed, int index) {
     if (third)
       objects += entry(other, from_bottle ? "cup" : "bottle", lane + jitter(), ys[2] + jitter(),
                        d.uniform(-kPi, kPi));
-    static const char* sides[] = {"", " (side front)", " (side back)", " (side left)",
-                                  " (side right)"};
-    const int s = d.pick(5);
+    const std::string side =
+        optional_property(d, "side", {"front", "back", "left", "right"}, f["side"]);
     designator = fmt::format(
         "(an action (type pouring) (source (an object (name {}))) (object (an object (name "
         "cup-2))){})",
-        source, sides[s]);
+        source, side);
     f["cup_scale"] = round_to(scale, 1e3);
     f["third_container"] = third;
-    f["side"] =
-        s == 0 ? "inferred" : std::string(sides[s]).substr(7, std::string(sides[s]).size() - 8);
   }
   // The robot's base: `back` away from the counter, `along` to its side.
   const double c = std::cos(p.base_yaw), s = std::sin(p.base_yaw);

@@ -11,6 +11,7 @@
 #include "cutpour/designators/parse.hpp"
 #include "cutpour/designators/schema.hpp"
 #include "cutpour/errors.hpp"
+#include "cutpour/text_file.hpp"
 #include "cutpour/world/world_files.hpp"
 #include "cutpour/yaml/yaml_input.hpp"
 
@@ -28,14 +29,6 @@ double round_to(double value, int decimals) {
   return std::round(value * scale) / scale;
 }
 
-/// Creates `path` and its parents. @throws InputError naming it if that fails.
-std::string make_directory(const std::string& path) {
-  std::error_code ec;
-  std::filesystem::create_directories(path, ec);
-  if (ec) throw InputError(fmt::format("{}: cannot create the directory: {}", path, ec.message()));
-  return path;
-}
-
 DemoSetup read_setup(const YamlInput& in, const YAML::Node& entry, const std::string& data_root) {
   in.require_map(entry, "setup", {"name", "location", "scene", "designator"});
   const std::string name = field(in, entry, "name");
@@ -43,8 +36,7 @@ DemoSetup read_setup(const YamlInput& in, const YAML::Node& entry, const std::st
   if (location != "island" && location != "sink")
     in.fail(entry["location"], fmt::format("location must be island or sink, got '{}'", location));
   const std::string scene = (std::filesystem::path(data_root) / field(in, entry, "scene")).string();
-  if (!std::filesystem::is_regular_file(scene))
-    in.fail(entry["scene"], fmt::format("scene file {} does not exist", scene));
+  if (!is_file(scene)) in.fail(entry["scene"], fmt::format("scene file {} does not exist", scene));
   const std::string text = field(in, entry, "designator");
   try {
     return {name, location, scene, validate(parse_designator(text))};

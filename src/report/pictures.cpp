@@ -1,10 +1,9 @@
 #include "cutpour/report/pictures.hpp"
 
-#include <filesystem>
-
 #include <fmt/format.h>
 
 #include "cutpour/errors.hpp"
+#include "cutpour/text_file.hpp"
 
 namespace cutpour {
 std::string KeyFrame::caption() const {
@@ -14,9 +13,7 @@ std::string KeyFrame::caption() const {
 std::vector<KeyFrame> write_key_frames(Renderer& renderer, const WorldModel& models,
                                        const Episode& episode, const std::string& dir,
                                        const PictureOptions& options) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw InputError(fmt::format("{}: cannot create the directory: {}", dir, ec.message()));
+  make_directory(dir);
   Eigen::AlignedBox3d view;
   for (const KeyMoment& m : episode.moments)
     view.extend(work_view(models, episode.frames[m.frame]));

@@ -8,6 +8,7 @@
 #include "cutpour/designators/parse.hpp"
 #include "cutpour/designators/schema.hpp"
 #include "cutpour/errors.hpp"
+#include "cutpour/text_file.hpp"
 #include "cutpour/world/world_entries.hpp"
 #include "cutpour/yaml/yaml_input.hpp"
 
@@ -41,8 +42,7 @@ Task read(const YamlInput& in, const std::string& base_dir) {
   const YAML::Node scene = in.required(in.root(), "scene", "task file");
   const std::string name = in.string(scene, "scene");
   task.scene = (std::filesystem::path(base_dir) / name).lexically_normal().string();
-  if (!std::filesystem::is_regular_file(task.scene))
-    in.fail(scene, fmt::format("scene file {} does not exist", task.scene));
+  if (!is_file(task.scene)) in.fail(scene, fmt::format("scene file {} does not exist", task.scene));
   const YAML::Node steps = in.required(in.root(), "steps", "task file");
   in.require_sequence(steps, "steps");
   for (const YAML::Node& s : steps) task.steps.push_back(read_step(in, s));

@@ -66,6 +66,11 @@ TEST(DemoSetups, BadInputNamesFileAndLine) {
                                kCut + "\n"))
                 .rfind("setups.yaml:4: scene file ", 0),
             0u);
+  // A name longer than the file system allows is no file, not a crash (found by the fuzzer).
+  EXPECT_EQ(error_of(one_setup("    location: sink\n    scene: " + std::string(5000, 'x') +
+                               "\n    designator: " + kCut + "\n"))
+                .rfind("setups.yaml:4: scene file ", 0),
+            0u);
   const std::string bad_designator = error_of(one_setup(
       "    location: sink\n    scene: scenes/cut-bread-sink.yaml\n    designator: (an action\n"));
   EXPECT_EQ(bad_designator.rfind("setups.yaml:5: designator:1:", 0), 0u) << bad_designator;
