@@ -46,6 +46,7 @@ set(CUTPOUR_DEPS_designators core knowledge)
 set(CUTPOUR_DEPS_trajectories core geometry robot)
 set(CUTPOUR_DEPS_reasoning core designators knowledge trajectories world)
 set(CUTPOUR_DEPS_plans core designators fluid geometry log planning reasoning robot world)
+set(CUTPOUR_PRIVATE_DEPS_plans yaml)
 set(CUTPOUR_DEPS_report core designators knowledge log plans render robot world)
 set(CUTPOUR_PRIVATE_DEPS_report yaml)
 

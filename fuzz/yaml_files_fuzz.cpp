@@ -1,6 +1,7 @@
-// libFuzzer target for the YAML file parsers (scene, knowledge, kitchen): any input is either
-// accepted or refused with an InputError, never a crash. The first byte picks the parser
-// ('0' scene, '1' knowledge, '2' kitchen: the byte modulo 3). A scene that parses is also
+// libFuzzer target for the YAML file parsers (scene, knowledge, kitchen, faults, task): any input
+// is either accepted or refused with an InputError, never a crash. The first byte picks the
+// parser ('0' scene, '1' knowledge, '2' kitchen, '3' faults, '4' task: its distance from '0'
+// modulo 5). A scene that parses is also
 // turned into a world state of the shipped model (types, sizes, surfaces, the robot's place),
 // a knowledge file is also read as an extension of the shipped knowledge.
 #include <cstddef>
@@ -10,6 +11,9 @@
 
 #include "cutpour/errors.hpp"
 #include "cutpour/knowledge/knowledge.hpp"
+#include "cutpour/paths.hpp"
+#include "cutpour/plans/faults.hpp"
+#include "cutpour/report/task.hpp"
 #include "cutpour/world/kitchen.hpp"
 #include "cutpour/world/scene.hpp"
 #include "cutpour/world/world.hpp"
@@ -37,7 +41,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string text(reinterpret_cast<const char*>(data) + 1, size - 1);
   const cutpour::WorldModel& model = shipped_model();
   try {
-    switch (data[0] % 3) {
+    switch ((data[0] - '0' + 256) % 5) {
       case 0:
         cutpour::state_from_scene(model, cutpour::Scene::from_yaml_string(text, "fuzz.yaml"));
         break;
@@ -48,8 +52,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         }
         model.knowledge().extended(text, "fuzz.yaml");
         break;
-      default:
+      case 2:
         cutpour::Kitchen::from_yaml_string(text, "fuzz.yaml");
+        break;
+      case 3:
+        cutpour::FaultSettings::from_yaml_string(text, "fuzz.yaml");
+        break;
+      default:  // scene paths relative to the shipped tasks' directory
+        cutpour::read_task(text, "fuzz.yaml", cutpour::data_dir() + "/tasks");
         break;
     }
   } catch (const cutpour::InputError&) {

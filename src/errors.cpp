@@ -32,6 +32,8 @@ std::string_view failure_name(FailureKind kind) {
       return "outcome-not-met";
     case FailureKind::DesignatorUnresolvable:
       return "designator-unresolvable";
+    case FailureKind::EpisodeTimeout:
+      return "episode-timeout";
   }
   return "unknown-failure";
 }

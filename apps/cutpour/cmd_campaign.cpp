@@ -1,5 +1,5 @@
-// `cutpour campaign --trials N --seed S [--jobs J] [--shard I/K] [--out DIR] [--json]` and
-// `cutpour campaign merge DIR... --out DIR [--json]`: randomized trials in worker processes,
+// `cutpour campaign --trials N --seed S [--jobs J] [--shard I/K] [--out DIR] [--json] [--faults F]`
+// and `cutpour campaign merge DIR... --out DIR [--json]`: randomized trials in worker processes,
 // DIR/trials.jsonl and DIR/summary.json (docs/campaigns.md).
 #include <sys/wait.h>
 #include <unistd.h>
@@ -64,7 +64,7 @@ int finish(std::vector<nlohmann::json> records, const std::string& dir, double w
 /// with a progress bar, and returns all records.
 std::vector<nlohmann::json> run_workers(const std::vector<int>& indices, std::uint64_t seed,
                                         int jobs, const std::string& dir,
-                                        const WorldModelPtr& model) {
+                                        const WorldModelPtr& model, const FaultSettings& faults) {
   std::vector<pid_t> workers;
   std::vector<std::string> parts;
   for (int w = 0; w < jobs; ++w) {
@@ -77,7 +77,8 @@ std::vector<nlohmann::json> run_workers(const std::vector<int>& indices, std::ui
       try {
         std::ofstream out(parts.back());
         for (size_t k = w; k < indices.size(); k += jobs)
-          out << run_trial(draw_trial(seed, indices[k]), model).dump() << "\n" << std::flush;
+          out << run_trial(draw_trial(seed, indices[k]), model, faults).dump() << "\n"
+              << std::flush;
       } catch (const std::exception& e) {
         std::fprintf(stderr, "cutpour: campaign worker %d: %s\n", w, e.what());
         code = 3;
@@ -142,6 +143,7 @@ const bool registered = register_command([](CLI::App& app, CLI::App*& sub) -> Ru
       ->capture_default_str();
   sub->add_flag("--json", *json, "print the summary as JSON");
   add_model_options(sub, *model_files);
+  auto faults_path = add_faults_option(sub);
   CLI::App* merge = sub->add_subcommand("merge", "one summary of the shards' directories");
   auto merge_dirs = std::make_shared<std::vector<std::string>>();
   auto merge_out = std::make_shared<std::string>();
@@ -171,12 +173,14 @@ const bool registered = register_command([](CLI::App& app, CLI::App*& sub) -> Ru
     if (std::sscanf(shard->c_str(), "%d/%d%c", &i, &k, &rest) != 2)
       throw InputError(fmt::format("--shard {}: must be I/K, e.g. 2/8", *shard));
     const std::vector<int> indices = shard_indices(*trials, i, k);
+    const FaultSettings faults = read_faults(*faults_path);
     ModelFiles files = *model_files;
     files.robot = g.robot_path;
     const WorldModelPtr model = WorldModel::load(files);
     const std::string dir = make_directory(*out_dir, "--out ");
-    std::vector<nlohmann::json> records = run_workers(
-        indices, *seed, std::max(1, std::min(*jobs, static_cast<int>(indices.size()))), dir, model);
+    std::vector<nlohmann::json> records =
+        run_workers(indices, *seed, std::max(1, std::min(*jobs, static_cast<int>(indices.size()))),
+                    dir, model, faults);
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return finish(std::move(records), dir, wall, *json);

@@ -17,13 +17,14 @@
 #include "cutpour/report/pictures.hpp"
 #include "cutpour/report/report_page.hpp"
 #include "cutpour/text_file.hpp"
+#include "world_options.hpp"
 
 namespace cutpour::cli {
 namespace {
 
 struct DemoOptions {
   std::string setups = data_dir() + "/demo/setups.yaml";
-  std::string out_dir, render_dir;
+  std::string out_dir, render_dir, faults;
   std::vector<std::string> only;
   bool json = false;
 };
@@ -65,6 +66,7 @@ void write_report(const std::string& out_dir, const nlohmann::json& report) {
 
 int run_demo(const Globals& g, const DemoOptions& o) {
   const std::vector<DemoSetup> setups = select_demo_setups(load_demo_setups(o.setups), o.only);
+  const FaultSettings faults = read_faults(o.faults);
   if (!o.json)
     std::cout << fmt::format("{:28} {:7} {:32} {:5} {:5} {:>6} {:>7} {:>8} {:>7}\n", "setup",
                              "success", "failure", "arm", "side", "slices", "retries", "sim s",
@@ -79,7 +81,7 @@ int run_demo(const Globals& g, const DemoOptions& o) {
   Progress progress("demo", static_cast<long>(setups.size()));
   for (const DemoSetup& s : setups) {
     progress.update(static_cast<long>(results.size()), s.name);
-    results.push_back(run_setup(s, o.out_dir, model));
+    results.push_back(run_setup(s, o.out_dir, model, faults));
     if (!o.render_dir.empty()) {
       const auto start = std::chrono::steady_clock::now();
       if (!renderer) renderer.emplace();
@@ -126,7 +128,11 @@ const bool registered = register_command([](CLI::App& app, CLI::App*& sub) -> Ru
   sub->add_option("--only", o->only, "run only the setup of this name (repeatable)");
   sub->add_option("--setups", o->setups, "setups file (YAML)")->capture_default_str();
   sub->add_flag("--json", o->json, "print the report as JSON");
-  return [o](const Globals& g) { return run_demo(g, *o); };
+  auto faults = add_faults_option(sub);
+  return [o, faults](const Globals& g) {
+    o->faults = *faults;
+    return run_demo(g, *o);
+  };
 });
 
 }  // namespace

@@ -1,5 +1,5 @@
 // `cutpour perform --scene FILE DESIGNATOR [--out DIR] [--json] [--seed N] [--render DIR]
-// [--export FILE.glb]`: resolve and execute; pictures of the episode from its log.
+// [--export FILE.glb] [--faults FILE]`: resolve and execute; pictures of the episode from its log.
 #include <chrono>
 #include <cmath>
 #include <iostream>
@@ -26,6 +26,7 @@ const bool registered = register_command([](CLI::App& app, CLI::App*& sub) -> Ru
   auto options = std::make_shared<PerformOptions>();
   auto render_dir = std::make_shared<std::string>();
   auto export_path = std::make_shared<std::string>();
+  auto faults_path = add_faults_option(sub);
   sub->add_option("designator", *text, "action designator, S-expression or JSON")->required();
   sub->add_option("--out", *out_dir, "directory for episode.jsonl");
   sub->add_option("--seed", options->seed, "random seed")->check(kSeed)->capture_default_str();
@@ -34,11 +35,13 @@ const bool registered = register_command([](CLI::App& app, CLI::App*& sub) -> Ru
   sub->add_option("--export", *export_path, "write the episode as an animated glTF binary (.glb)");
   return [=](const Globals& g) {
     const Designator d = parse_designator(*text);
+    const FaultSettings faults = read_faults(*faults_path);
     files->model.robot = g.robot_path;
     const auto start = std::chrono::steady_clock::now();
     World world = load_world(*files);
     EpisodeLog log(episode_sink(*out_dir));
     SimulatedRobot robot(world, log);
+    if (faults.any()) robot.inject_faults(faults, options->seed);
     const Outcome outcome = perform(d, robot, log, *options);
     std::vector<std::string> written;  // pictures of the episode, from its log
     if (!render_dir->empty() || !export_path->empty()) {

@@ -1,4 +1,5 @@
-// `cutpour run TASK.yaml [--out DIR] [--json] [--seed N]`: a task's steps in one persistent world.
+// `cutpour run TASK.yaml [--out DIR] [--json] [--seed N] [--faults FILE]`: a task's steps in one
+// persistent world.
 #include <chrono>
 #include <cmath>
 #include <iostream>
@@ -24,14 +25,17 @@ const bool registered = register_command([](CLI::App& app, CLI::App*& sub) -> Ru
   sub->add_option("--out", *out_dir, "directory for episode.jsonl (all steps in one log)");
   sub->add_option("--seed", options->seed, "random seed")->check(kSeed)->capture_default_str();
   sub->add_flag("--json", *json, "print JSON");
+  auto faults_path = add_faults_option(sub);
   return [=](const Globals& g) {
     const auto start = std::chrono::steady_clock::now();
     const Task task = load_task(*task_path);
+    const FaultSettings faults = read_faults(*faults_path);
     ModelFiles files = *model;
     files.robot = g.robot_path;
     World world = load_world(WorldModel::load(files), task.scene);
     EpisodeLog log(episode_sink(*out_dir));
     SimulatedRobot robot(world, log);
+    if (faults.any()) robot.inject_faults(faults, options->seed);  // one stream for every step
     const TaskResult r = run_task(task, robot, log, *options);
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

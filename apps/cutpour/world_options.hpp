@@ -1,11 +1,12 @@
 #pragma once
-// The options every world-using command shares: --scene, --knowledge, --kitchen, and the
-// episode log of --out.
+// The options every world-using command shares: --scene, --knowledge, --kitchen, the episode
+// log of --out and the injected faults of --faults.
 #include <memory>
 
 #include "command.hpp"
 #include "cutpour/errors.hpp"
 #include "cutpour/log/episode_log.hpp"
+#include "cutpour/plans/faults.hpp"
 #include "cutpour/text_file.hpp"
 #include "cutpour/world/world_files.hpp"
 
@@ -33,6 +34,20 @@ inline std::shared_ptr<WorldFiles> add_world_options(CLI::App* sub) {
 inline EpisodeLog::Sink episode_sink(const std::string& out_dir) {
   if (out_dir.empty()) return {};
   return file_sink(make_directory(out_dir, "--out ") + "/episode.jsonl");
+}
+
+/// Adds --faults FILE (docs/faults.md) to `sub`; the settings are read when the command runs.
+inline std::shared_ptr<std::string> add_faults_option(CLI::App* sub) {
+  auto path = std::make_shared<std::string>();
+  sub->add_option("--faults", *path,
+                  "inject faults: YAML map of probabilities (perception_miss, ik_failure, "
+                  "grasp_slip, motion_short), flow_noise and seed");
+  return path;
+}
+
+/// The settings of a --faults file; none injected for "". @throws InputError naming the file.
+inline FaultSettings read_faults(const std::string& path) {
+  return path.empty() ? FaultSettings{} : FaultSettings::from_yaml_file(path);
 }
 
 }  // namespace cutpour::cli

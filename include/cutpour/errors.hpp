@@ -35,6 +35,7 @@ enum class FailureKind {
   DesignatorUnresolvable,
   WorldDisturbed,  ///< the world at the end breaks the whole-world rules (docs/plans.md)
   OutcomeNotMet,   ///< the world at the end lacks what the action was to make (slices, liquid)
+  EpisodeTimeout,  ///< the episode ran longer than the watchdog allows (sim or wall time)
 };
 
 /// The kebab-case name of a failure kind, e.g. "manipulation-pose-unreachable".

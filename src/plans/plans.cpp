@@ -1,6 +1,8 @@
 #include "cutpour/plans/plans.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <numbers>
 #include <set>
@@ -22,14 +24,20 @@ constexpr double kPlaceDrop = 0.005;    // m: objects are let go this far above 
 constexpr double kPourStep = 1.0 / 30;  // s between the pour's flow measurements
 constexpr double kSlowBeforeOnset = 5 * std::numbers::pi / 180;  // rad
 constexpr int kMaxPourSteps = 30 * 60;                           // a minute of pouring at most
-constexpr double kDripTime = 0.5;      // s upright over the target after tilting back
+constexpr int kMotionRetries = 2;  // an arm motion short of its goal is tried 3 times in all
+constexpr int kTiltTries = 5;      // control steps in a row whose tilt fails: the tilt is limited
+constexpr double kDripTime = 0.5;  // s upright over the target after tilting back
 constexpr double kFullFraction = 0.9;  // a target is full at this share of its cavity
 
 /// What one perform() call carries between its steps and alternatives.
 struct Context {
   const PerformOptions& options;
+  EpisodeLog& log;
   int retries = 0;
   std::map<std::string, Pose> picked_from;  ///< where each object the robot took up lay
+  /// Slices this episode made before its last cutting alternative began (an earlier one
+  /// failed partway): the verdict expects them too.
+  int slices_before_last = 0;
 };
 
 const TrajectorySegment& segment(const ResolvedAction& a, const std::string& label) {
@@ -117,21 +125,51 @@ ArmMoveRequest request_for(const World& w, const TrajectorySegment& s) {
   return r;
 }
 
-/// Carries out a segment: a free move into its first pose (free phases), straight lines for
-/// the rest.
-void run_segment(SimulatedRobot& robot, const TrajectorySegment& s) {
-  ArmMoveRequest r = request_for(robot.world(), s);
-  if (r.straight || s.poses.size() == 1) {
-    robot.move_arm(s.arm, s.poses, r);
-    return;
+/// Runs one arm motion; when it ends short of its goal (no IK solution found, the goal not
+/// reached: what an IK service or a controller does now and then) it is tried again from where
+/// the arm is, at most kMotionRetries times (the thesis' per-step retries), each retry logged.
+/// A motion that fails the same way every time costs only its planning again.
+void with_retries(SimulatedRobot& robot, Context& ctx, const std::string& label,
+                  const std::function<void()>& motion) {
+  for (int attempt = 1;; ++attempt) {
+    try {
+      motion();
+      return;
+    } catch (const Failure& f) {
+      const bool short_of_goal = f.kind() == FailureKind::ManipulationPoseUnreachable ||
+                                 f.kind() == FailureKind::ManipulationGoalNotReached;
+      if (!short_of_goal || attempt > kMotionRetries) throw;
+      ++ctx.retries;
+      ctx.log.record("recovery", robot.time(),
+                     {{"recovery", "retry the motion"},
+                      {"motion", label},
+                      {"attempt", attempt + 1},
+                      {"after", f.what()}});
+    }
   }
-  robot.move_arm(s.arm, {s.poses.front()}, r);
-  r.straight = true;
-  robot.move_arm(s.arm, std::vector<Pose>(s.poses.begin() + 1, s.poses.end()), r);
 }
 
-void run_segment(SimulatedRobot& robot, const ResolvedAction& a, const std::string& label) {
-  run_segment(robot, segment(a, label));
+void move_arm(SimulatedRobot& robot, Context& ctx, Arm arm, const std::vector<Pose>& poses,
+              const ArmMoveRequest& r) {
+  with_retries(robot, ctx, r.label, [&] { robot.move_arm(arm, poses, r); });
+}
+
+/// Carries out a segment: a free move into its first pose (free phases), straight lines for
+/// the rest.
+void run_segment(SimulatedRobot& robot, Context& ctx, const TrajectorySegment& s) {
+  ArmMoveRequest r = request_for(robot.world(), s);
+  if (r.straight || s.poses.size() == 1) {
+    move_arm(robot, ctx, s.arm, s.poses, r);
+    return;
+  }
+  move_arm(robot, ctx, s.arm, {s.poses.front()}, r);
+  r.straight = true;
+  move_arm(robot, ctx, s.arm, std::vector<Pose>(s.poses.begin() + 1, s.poses.end()), r);
+}
+
+void run_segment(SimulatedRobot& robot, Context& ctx, const ResolvedAction& a,
+                 const std::string& label) {
+  run_segment(robot, ctx, segment(a, label));
 }
 
 /// One arm motion as the plan makes it: the first pose reached by a free move or straight from
@@ -381,13 +419,13 @@ void pick_up(SimulatedRobot& robot, Context& ctx, const ResolvedAction& a,
              const std::string& object, const std::string& prefix, Arm arm) {
   ctx.picked_from[object] = robot.world().object_pose(object);
   robot.open_gripper(arm, a.gripper_opening);
-  run_segment(robot, a, prefix + "pre-grasp");
-  run_segment(robot, a, prefix + "grasp");
+  run_segment(robot, ctx, a, prefix + "pre-grasp");
+  run_segment(robot, ctx, a, prefix + "grasp");
   const std::string got = robot.close_gripper(arm, a.effort);
   if (got != object)
     throw Failure(FailureKind::ManipulationLowLevelFailure,
                   fmt::format("the {} hand took {} instead of {}", arm_name(arm), got, object));
-  run_segment(robot, a, prefix + "lift");
+  run_segment(robot, ctx, a, prefix + "lift");
 }
 
 /// The gripper's widest opening, from the robot description.
@@ -408,18 +446,18 @@ bool put_back(SimulatedRobot& robot, Context& ctx, const std::string& object, Ar
   place.translation().z() += kPlaceDrop;  // let it drop the last millimetres onto the surface
   above.translation().z() += m.lift;
   retreat.translation() -= back_in_place.linear().col(0) * m.pregrasp;  // as resolved
-  run_segment(robot, {"pre-place " + object, arm, {above}, Phase::PrePlace, object});
-  run_segment(robot, {"place " + object, arm, {place}, Phase::Place, object});
+  run_segment(robot, ctx, {"pre-place " + object, arm, {above}, Phase::PrePlace, object});
+  run_segment(robot, ctx, {"place " + object, arm, {place}, Phase::Place, object});
   robot.open_gripper(arm, std::min(m.opening, max_opening(w, arm)));
-  run_segment(robot, {"retreat from " + object, arm, {retreat}, Phase::Retreat, object});
+  run_segment(robot, ctx, {"retreat from " + object, arm, {retreat}, Phase::Retreat, object});
   return true;
 }
 
 void hold_food(SimulatedRobot& robot, Context& ctx, const ResolvedAction& a, Arm holder,
                HoldMode mode, double opening) {
   robot.open_gripper(holder, mode == HoldMode::Press ? 0.0 : opening);
-  run_segment(robot, a, "pre-hold");
-  run_segment(robot, a, "hold");
+  run_segment(robot, ctx, a, "pre-hold");
+  run_segment(robot, ctx, a, "hold");
   if (mode == HoldMode::Grasp) {
     ctx.picked_from[a.object] = robot.world().object_pose(a.object);
     const std::string got = robot.close_gripper(holder, a.effort);
@@ -434,7 +472,7 @@ void hold_food(SimulatedRobot& robot, Context& ctx, const ResolvedAction& a, Arm
 /// poses goes through them, both arms together pose by pose when both have poses. An arm's first
 /// pose is reached by a free move (if `free_first`, or by default unless the hand is within
 /// kNearby of it), the rest in straight lines, in the designator's collision mode.
-void move_arms_in_sequence(SimulatedRobot& robot, EpisodeLog& log, const ResolvedAction& atomic,
+void move_arms_in_sequence(SimulatedRobot& robot, Context& ctx, const ResolvedAction& atomic,
                            std::optional<bool> free_first = std::nullopt,
                            const std::vector<std::string>& may_touch = {}) {
   const CollisionMode mode = atomic.atomic().collision;
@@ -448,19 +486,21 @@ void move_arms_in_sequence(SimulatedRobot& robot, EpisodeLog& log, const Resolve
     std::vector<Pose>& poses = rest[static_cast<int>(s.arm)];
     poses = s.poses;
     if (free_first.value_or(!near)) {
-      robot.move_arm(s.arm, {poses.front()}, {label, mode, false, may_touch});
+      move_arm(robot, ctx, s.arm, {poses.front()}, {label, mode, false, may_touch});
       poses.erase(poses.begin());
     }
   }
   if (!rest[0].empty() || !rest[1].empty())
-    robot.move_arms(rest[0], rest[1], {label, mode, true, may_touch});
-  log.record("motion", robot.time(), {{"motion", "move-arms-in-sequence"}, {"action", label}});
+    with_retries(robot, ctx, label, [&] {
+      robot.move_arms(rest[0], rest[1], {label, mode, true, may_touch});
+    });
+  ctx.log.record("motion", robot.time(), {{"motion", "move-arms-in-sequence"}, {"action", label}});
 }
 
 /// Builds the atomic action designator `(an action (type TYPE) (ARM-poses (...)) (collision-mode
 /// MODE))` for a phase's poses, resolves it like any designator and carries it out with the
 /// phase's collision rule (request_for()).
-void perform_atomic(SimulatedRobot& robot, EpisodeLog& log, const std::string& type,
+void perform_atomic(SimulatedRobot& robot, Context& ctx, const std::string& type,
                     const TrajectorySegment& phase, bool free_first = false) {
   const ArmMoveRequest rule = request_for(robot.world(), phase);
   ValueList list;
@@ -475,7 +515,7 @@ void perform_atomic(SimulatedRobot& robot, EpisodeLog& log, const std::string& t
           .set(std::string(arm_name(phase.arm)) + "-poses", Value(std::move(list)))
           .set("collision-mode", Value::symbol(std::string(collision_mode_name(rule.collision))))
           .build();
-  move_arms_in_sequence(robot, log, resolve(d, robot.world()).front(), free_first, rule.may_touch);
+  move_arms_in_sequence(robot, ctx, resolve(d, robot.world()).front(), free_first, rule.may_touch);
 }
 
 const Manipulation& manipulation_of(const World& w, const std::string& object) {
@@ -495,11 +535,44 @@ std::optional<Failure> try_park(SimulatedRobot& robot, EpisodeLog& log, const st
   }
 }
 
+/// A hand that holds nothing backs away from where it is: open, then kBackOff back along its
+/// approach (its tool frame's x) and up, its fingers free to brush what they are at (an object
+/// that slipped out of them). Whether it could is logged.
+void back_off_empty_hands(SimulatedRobot& robot, EpisodeLog& log) {
+  constexpr double kBackOff = 0.06;  // m
+  World& w = robot.world();
+  for (Arm arm : {Arm::Left, Arm::Right}) {
+    bool holds = false;
+    for (const ObjectState& o : w.objects()) holds = holds || o.held_by == arm;
+    if (holds) continue;
+    const Pose at = w.link_pose(tool_frame(w, arm));
+    robot.open_gripper(arm, 0.05);
+    // Back and up, else straight up, else straight back.
+    for (const Vec3& away :
+         {Vec3(-kBackOff, 0, kBackOff), Vec3(0, 0, kBackOff), Vec3(-kBackOff, 0, 0)}) {
+      Pose to = at;
+      to.translation() += at.linear().col(0) * away.x() + Vec3::UnitZ() * away.z();
+      try {
+        robot.move_arm(arm, {to}, {"back off", CollisionMode::AllowHand, true, {}});
+        log.record("recovery", robot.time(), {{"recovery", "backed off"}, {"arm", arm_name(arm)}});
+        break;
+      } catch (const Failure& f) {
+        log.record("failure", robot.time(),
+                   {{"failure", f.name()}, {"detail", f.what()}, {"during", "backing off"}});
+      }
+    }
+  }
+}
+
 /// Recovery before the next alternative: whatever the hands took up in this episode goes back
-/// where it lay, then both arms park. A failure on the way is logged and the object stays held.
+/// where it lay, then both arms park (an empty hand that cannot park backs off first). A failure
+/// on the way is logged and the object stays held.
 void put_everything_back(SimulatedRobot& robot, EpisodeLog& log, Context& ctx) {
   World& w = robot.world();
-  try_park(robot, log, "recovery");
+  if (try_park(robot, log, "recovery")) {
+    back_off_empty_hands(robot, log);
+    try_park(robot, log, "recovery");
+  }
   for (const ObjectState& held : w.objects()) {
     if (!held.held_by) continue;
     try {
@@ -592,13 +665,13 @@ Checks cut(SimulatedRobot& robot, EpisodeLog& log, Context& ctx, const ResolvedA
     TrajectorySegment over = up, through = down;
     over.poses = {up.poses[k]};
     through.poses = {down.poses[k]};
-    perform_atomic(robot, log, "approaching", over, k == 0);
+    perform_atomic(robot, ctx, "approaching", over, k == 0);
     // The blade passes through the piece it cuts (the food is not deformed); it touches the
     // slices already cut and everything else.
     const Stroke before = measure_stroke(w, a.tool, a.object);
     const std::string cutting = before.piece.empty() ? a.object : before.piece;
     w.set_contacts_enabled(a.tool, cutting, false);
-    perform_atomic(robot, log, "slicing", through);
+    perform_atomic(robot, ctx, "slicing", through);
     const Stroke s = measure_stroke(w, a.tool, a.object);
     const bool knife_in_hand = held_in(w, a.tool, arm);
     const bool through_food = knife_in_hand && !s.piece.empty() && s.uncovered < 1e-3 &&
@@ -619,14 +692,14 @@ Checks cut(SimulatedRobot& robot, EpisodeLog& log, Context& ctx, const ResolvedA
       event["slice"] = slice;
     }
     log.record("event", robot.time(), event);
-    perform_atomic(robot, log, "retracting", over);
+    perform_atomic(robot, ctx, "retracting", over);
     for (const ObjectState& o : w.objects())
       if (o.name == a.object || o.name.starts_with(a.object + "-slice-"))
         w.set_contacts_enabled(a.tool, o.name, true);
   }
   // Let go of the food first, so that the knife can go back across the table.
   robot.open_gripper(holder, std::max(cd.hold_opening, 0.05));
-  run_segment(robot, a, "release");
+  run_segment(robot, ctx, a, "release");
   robot.park_arms(holder);
   robot.park_arms(arm);  // up and away from the food first when the direct way touches it
   put_back(robot, ctx, a.tool, arm, manipulation_of(w, a.tool));
@@ -675,7 +748,7 @@ Checks pour(SimulatedRobot& robot, EpisodeLog& log, Context& ctx, const Resolved
                         w.object_pose(a.tool).translation());
     pick_up(robot, ctx, a, a.tool, "source-", arm);
   }
-  perform_atomic(robot, log, "approaching", segment(a, "approach"), true);
+  perform_atomic(robot, ctx, "approaching", segment(a, "approach"), true);
   const fluid::PourGoal goal = pour_goal(w, a);
   fluid::FlowControllerParams params;
   params.max_tilt = pd.tilt_angle_deg * kDeg;
@@ -688,31 +761,39 @@ Checks pour(SimulatedRobot& robot, EpisodeLog& log, Context& ctx, const Resolved
   fluid::FlowMeter meter;
   const double start_ml = w.object(a.tool).liquid_ml;
   double tilt = pre_tilt, flow = 0, max_tilt_since = -1, most = tilt;
+  int failed_steps = 0;  // control steps in a row whose tilt could not be reached
   std::optional<double> onset;
   const TrajectorySegment& tilt_segment = segment(a, "tilt");
   ArmMoveRequest request = request_for(w, tilt_segment);
   request.pace = kPourStep;  // the tilt goes on at the controller's rate, step after step
   for (int k = 0; !control.done() && k < kMaxPourSteps; ++k) {
-    const double source_ml = w.object(a.tool).liquid_ml, poured = start_ml - source_ml;
+    // What the robot senses of the liquid (noisy when faults say so), once per control step.
+    const double source_ml = robot.sensed_liquid_ml(a.tool), poured = start_ml - source_ml;
     const double rate = control.tilt_rate({tilt, flow, poured, source_ml}, kPourStep);
     const double next = std::clamp(tilt + rate * kPourStep, params.min_tilt, control.max_tilt());
     const double t0 = robot.time();
     try {
-      robot.move_arm(arm, {pd.pivot.tilted(next)}, request);
+      move_arm(robot, ctx, arm, {pd.pivot.tilted(next)}, request);
       tilt = next;
+      failed_steps = 0;
     } catch (const Failure& f) {
-      // Tilting further is out of reach or collides: the pour goes on at the tilt it has.
-      if (next <= tilt) throw;
-      control.limit_tilt(tilt);
-      log.record("event", robot.time(),
-                 {{"event", "tilt-limited"},
-                  {"tilt_deg", std::round(tilt / kDeg * 10) / 10},
-                  {"detail", f.what()}});
+      // The step's tilt is out of reach or collides: the pour holds the tilt it has for this
+      // step. After kTiltTries such steps in a row, tilting further is limited to it for good,
+      // and tilting back that cannot be done ends the pour.
+      if (++failed_steps >= kTiltTries) {
+        if (next <= tilt) throw;
+        control.limit_tilt(tilt);
+        log.record("event", robot.time(),
+                   {{"event", "tilt-limited"},
+                    {"tilt_deg", std::round(tilt / kDeg * 10) / 10},
+                    {"detail", f.what()}});
+      }
     }
     most = std::max(most, tilt);
     robot.wait(std::max(0.0, kPourStep - (robot.time() - t0)));
-    flow = meter.update(robot.time(), start_ml - w.object(a.tool).liquid_ml);
-    if (!onset && start_ml - w.object(a.tool).liquid_ml >= params.flow_start_ml) onset = tilt;
+    const double sensed = robot.sensed_liquid_ml(a.tool);
+    flow = meter.update(robot.time(), start_ml - sensed);
+    if (!onset && start_ml - sensed >= params.flow_start_ml) onset = tilt;
     // The thesis' wait: at the most tilted angle for `duration`, then back however it flows.
     if (tilt >= control.max_tilt() - 1e-9 && max_tilt_since < 0) max_tilt_since = robot.time();
     if (max_tilt_since >= 0 && robot.time() - max_tilt_since >= pd.duration) break;
@@ -723,10 +804,10 @@ Checks pour(SimulatedRobot& robot, EpisodeLog& log, Context& ctx, const Resolved
               {"onset_deg",
                onset ? nlohmann::json(std::round(*onset / kDeg * 10) / 10) : nlohmann::json()},
               {"left_source_ml", std::round((start_ml - w.object(a.tool).liquid_ml) * 10) / 10}});
-  perform_atomic(robot, log, "tilting-back",
+  perform_atomic(robot, ctx, "tilting-back",
                  {"tilt-back", arm, {pd.pivot.tilted(pre_tilt)}, Phase::TiltBack, a.object});
   robot.wait(kDripTime);
-  perform_atomic(robot, log, "retracting", segment(a, "retract"));
+  perform_atomic(robot, ctx, "retracting", segment(a, "retract"));
   put_back(robot, ctx, a.tool, arm, manipulation_of(w, a.tool));
   robot.park_arms();
   Checks checks;
@@ -747,11 +828,11 @@ Checks pick(SimulatedRobot& robot, EpisodeLog&, Context& ctx, const ResolvedActi
   return ok_if(held_in(robot.world(), a.object, *a.arm));
 }
 
-Checks place(SimulatedRobot& robot, EpisodeLog&, Context&, const ResolvedAction& a) {
-  run_segment(robot, a, "pre-place");
-  run_segment(robot, a, "place");
+Checks place(SimulatedRobot& robot, EpisodeLog&, Context& ctx, const ResolvedAction& a) {
+  run_segment(robot, ctx, a, "pre-place");
+  run_segment(robot, ctx, a, "place");
   robot.open_gripper(*a.arm, a.gripper_opening);
-  run_segment(robot, a, "retreat");
+  run_segment(robot, ctx, a, "retreat");
   return ok_if(!held_in(robot.world(), a.object, *a.arm));
 }
 
@@ -783,8 +864,8 @@ Checks park(SimulatedRobot& robot, EpisodeLog&, Context&, const ResolvedAction& 
   return ok_if(true);
 }
 
-Checks atomic(SimulatedRobot& robot, EpisodeLog& log, Context&, const ResolvedAction& a) {
-  move_arms_in_sequence(robot, log, a);
+Checks atomic(SimulatedRobot& robot, EpisodeLog&, Context& ctx, const ResolvedAction& a) {
+  move_arms_in_sequence(robot, ctx, a);
   return ok_if(true);
 }
 
@@ -878,8 +959,9 @@ std::vector<Arm> arms_to_park(ActionType type, const std::optional<ResolvedActio
 
 /// The end of every episode: the free arms park (touching nothing), the world settles, and
 /// the verdict is taken from the world as it is then.
-void end_episode(SimulatedRobot& robot, EpisodeLog& log, Outcome& out,
-                 const PerformOptions& options, std::optional<ActionType> type) {
+void end_episode(SimulatedRobot& robot, EpisodeLog& log, Outcome& out, const Context& ctx,
+                 std::optional<ActionType> type) {
+  const PerformOptions& options = ctx.options;
   for (Arm arm : type ? arms_to_park(*type, out.action) : std::vector<Arm>{}) {
     const std::optional<Failure> f = try_park(robot, log, "the end of the episode", arm);
     if (f && out.success) {
@@ -899,8 +981,9 @@ void end_episode(SimulatedRobot& robot, EpisodeLog& log, Outcome& out,
   std::string shortfall;
   if (out.action && out.action->type == ActionType::Cutting) {
     const CutDetails& cd = out.action->cut();
-    out.checks.cut_outcome = measure_cut(out.world_start, out.world_end, out.action->object,
-                                         cd.slice_count, cd.slice_thickness);
+    out.checks.cut_outcome =
+        measure_cut(out.world_start, out.world_end, out.action->object,
+                    ctx.slices_before_last + cd.slice_count, cd.slice_thickness);
     shortfall = out.checks.cut_outcome->shortfall();
   }
   if (out.action && out.action->type == ActionType::Pouring) {
@@ -969,6 +1052,14 @@ void try_alternatives(const Designator& d, SimulatedRobot& robot, EpisodeLog& lo
                  {{"recovery", "next designator solution"}, {"index", attempt}});
     }
     tried.insert(alternative_key(*next));
+    if (next->type == ActionType::Cutting) {
+      ctx.slices_before_last = 0;
+      for (const ObjectState& o : robot.world().objects())
+        ctx.slices_before_last +=
+            o.name.starts_with(next->object + "-slice-") &&
+            std::none_of(out.world_start.begin(), out.world_start.end(),
+                         [&](const ObjectState& s) { return s.name == o.name; });
+    }
     out.action = *next;
     ++out.alternatives_tried;
     log.record("action", robot.time(),
@@ -984,7 +1075,10 @@ void try_alternatives(const Designator& d, SimulatedRobot& robot, EpisodeLog& lo
       return;
     } catch (const Failure& f) {
       record_failure(out, f, log, robot.time());
-      if (attempt + 1 >= ctx.options.max_alternatives) return;
+      if (attempt + 1 >= ctx.options.max_alternatives || f.kind() == FailureKind::EpisodeTimeout)
+        return;
+      // What slipped out of the hand is taken up again the same way, from where it lies now.
+      if (f.kind() == FailureKind::GripperClosedCompletely) tried.erase(alternative_key(*next));
       put_everything_back(robot, log, ctx);
       try {
         alternatives = resolve(d, robot.world());  // the world changed: resolve again
@@ -1021,10 +1115,11 @@ void go_to_placement(const Designator& d, SimulatedRobot& robot, EpisodeLog& log
 Outcome perform(const Designator& action, SimulatedRobot& robot, EpisodeLog& log,
                 const PerformOptions& options) {
   Outcome out;
-  Context ctx{options, 0, {}};
+  Context ctx{options, log, 0, {}};
   const double start = robot.time();
   log.record("action", start,
              {{"event", "start"}, {"designator", to_sexpr(action)}, {"seed", options.seed}});
+  robot.set_watchdog(options.max_sim_time, options.max_wall_time);
   robot.begin_episode();
   out.world_start = robot.world().objects();
   std::optional<ActionType> type;
@@ -1037,7 +1132,7 @@ Outcome perform(const Designator& action, SimulatedRobot& robot, EpisodeLog& log
     record_failure(out, f, log, robot.time());
   }
   if (out.success) out.failure.clear(), out.detail.clear();
-  end_episode(robot, log, out, options, type);
+  end_episode(robot, log, out, ctx, type);
   out.retries = ctx.retries;
   out.sim_time = robot.time() - start;
   log.record("action", robot.time(),

@@ -125,6 +125,8 @@ void SimulatedRobot::record_sample() {
 }
 
 void SimulatedRobot::begin_episode() {
+  episode_t0_ = time();
+  episode_wall0_ = std::chrono::steady_clock::now();
   world_.drain_contacts();
   episode_start_.clear();
   disturbed_.clear();
@@ -462,14 +464,37 @@ void check_reached(const World& w, Arm arm, const Pose& goal, const std::string&
 void SimulatedRobot::move_arm(Arm arm, const std::vector<Pose>& map_T_tools,
                               const ArmMoveRequest& request) {
   if (map_T_tools.empty()) return;
+  check_watchdog(request.label);
   const Pose base_inv = base().inverse();
   std::vector<Pose> targets;
   for (const Pose& p : map_T_tools) targets.push_back(base_inv * p);
   const double start = time();
+  const nlohmann::json during = {{"during", request.label}, {"arm", arm_name(arm)}};
   try {
-    const std::vector<JointPositions> path = plan_route(arm, targets, request);
+    if (fault(Fault::IkFailure, during))
+      throw Failure(
+          FailureKind::ManipulationPoseUnreachable,
+          fmt::format("{} ({} arm): no IK solution (injected)", request.label, arm_name(arm)));
+    std::vector<JointPositions> path = plan_route(arm, targets, request);
     CollisionOptions allowed;
     allowed.may_touch = request.may_touch;
+    // An injected slip lets go of the object halfway; an injected short motion stops within
+    // 30 to 90 % of the path (the check below then finds the goal not reached).
+    const auto slip = slipping_.find(arm);
+    if (slip != slipping_.end()) {
+      const std::string object = slip->second;
+      slipping_.erase(slip);
+      path.resize(std::max<size_t>(1, path.size() / 2));
+      follow(path, {arm}, request.collision, request.label, allowed, request.pace);
+      world_.detach(object);
+      world_.set_joint(gripper_joint(world_, arm), 0.0);
+      throw Failure(FailureKind::GripperClosedCompletely,
+                    fmt::format("{} slipped out of the {} gripper during {}", object, arm_name(arm),
+                                request.label));
+    }
+    if (path.size() > 1 && fault(Fault::MotionShort, during))
+      path.resize(
+          std::max<size_t>(1, static_cast<size_t>(path.size() * (0.3 + 0.6 * faults_.uniform()))));
     follow(path, {arm}, request.collision, request.label, allowed, request.pace);
     check_reached(world_, arm, map_T_tools.back(), request.label);
     log_.record("motion", time(),
@@ -493,6 +518,10 @@ void SimulatedRobot::move_arms(const std::vector<Pose>& left, const std::vector<
     move_arm(left.empty() ? Arm::Right : Arm::Left, left.empty() ? right : left, request);
     return;
   }
+  check_watchdog(request.label);
+  if (fault(Fault::IkFailure, {{"during", request.label}, {"arm", "both"}}))
+    throw Failure(FailureKind::ManipulationPoseUnreachable,
+                  fmt::format("{} (both arms): no IK solution (injected)", request.label));
   const Pose base_inv = base().inverse();
   const double start = time();
   CollisionOptions allowed;
@@ -571,6 +600,7 @@ std::vector<JointPositions> SimulatedRobot::park_route(Arm arm, const JointPosit
 }
 
 void SimulatedRobot::park_arms(std::optional<Arm> only) {
+  check_watchdog("park-arms");
   const JointPositions park = world_.model().with_posture(world_.robot_state().joints, "park");
   CollisionOptions tucked;
   tucked.held_may_touch_robot = true;
@@ -596,6 +626,7 @@ void SimulatedRobot::park_arms(std::optional<Arm> only) {
 }
 
 void SimulatedRobot::open_gripper(Arm arm, double opening) {
+  slipping_.erase(arm);  // what would have slipped is let go of anyway
   const std::string joint = gripper_joint(world_, arm);
   const double before = world_.robot_state().joints[world_.robot_model().position_index(joint)];
   for (const ObjectState& o : world_.objects()) {
@@ -638,6 +669,8 @@ std::string SimulatedRobot::close_gripper(Arm arm, double effort) {
     world_.set_joint(gripper_joint(world_, arm), width);
     advance((opening - width) / kGripperSpeed);
     world_.attach(o.name, tool_frame(world_, arm));
+    if (fault(Fault::GraspSlip, {{"object", o.name}, {"arm", arm_name(arm)}}))
+      slipping_[arm] = o.name;
     log_.record("motion", time(),
                 {{"motion", "close-gripper"},
                  {"arm", arm_name(arm)},
@@ -656,6 +689,7 @@ std::string SimulatedRobot::close_gripper(Arm arm, double effort) {
 }
 
 void SimulatedRobot::move_torso(double height) {
+  check_watchdog("move-torso");
   const Joint& torso = world_.robot_model().actuated_joint(ik_.torso_index());
   if (!(height >= torso.lower && height <= torso.upper))
     throw Failure(
@@ -690,6 +724,7 @@ void SimulatedRobot::look_at(const Vec3& point) {
 }
 
 void SimulatedRobot::move_base(const Pose& map_T_base) {
+  check_watchdog("move-base");
   const RobotState before = world_.robot_state();
   const BasePose target{map_T_base.translation().x(), map_T_base.translation().y(),
                         yaw_of(map_T_base)};
@@ -740,11 +775,54 @@ void SimulatedRobot::move_base(const Pose& map_T_base) {
 }
 
 std::vector<Detection> SimulatedRobot::detect(const PerceptionQuery& query) {
+  check_watchdog("detect");
   std::vector<Detection> found = world_.detect(query);
+  if (fault(Fault::PerceptionMiss, {{"during", "detect"}})) {
+    log_.record("event", time(), {{"event", "detected"}, {"objects", nlohmann::json::array()}});
+    throw Failure(FailureKind::PerceptionObjectNotFound,
+                  fmt::format("{} object(s) in view, none seen (injected)", found.size()));
+  }
   nlohmann::json names = nlohmann::json::array();
   for (const Detection& d : found) names.push_back(d.name);
   log_.record("event", time(), {{"event", "detected"}, {"objects", names}});
   return found;
+}
+
+void SimulatedRobot::inject_faults(const FaultSettings& settings, std::uint64_t episode_seed) {
+  faults_ = FaultInjector(settings, episode_seed);
+}
+
+bool SimulatedRobot::fault(Fault f, nlohmann::json fields) {
+  if (!faults_.happens(f)) return false;
+  fields["fault"] = fault_name(f);
+  log_.record("fault", time(), fields);
+  return true;
+}
+
+double SimulatedRobot::sensed_liquid_ml(const std::string& container) {
+  const double ml = world_.object(container).liquid_ml;
+  const double noise = faults_.settings().flow_noise;
+  return noise > 0 ? ml + noise * faults_.normal() : ml;
+}
+
+void SimulatedRobot::set_watchdog(double sim_seconds, double wall_seconds) {
+  if (!(sim_seconds > 0) || !(wall_seconds > 0))
+    throw InputError(
+        fmt::format("watchdog: limits must be positive, got {} s simulated and {} s "
+                    "wall time",
+                    sim_seconds, wall_seconds));
+  max_sim_ = sim_seconds, max_wall_ = wall_seconds;
+}
+
+void SimulatedRobot::check_watchdog(const std::string& label) const {
+  const double sim = time() - episode_t0_;
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - episode_wall0_).count();
+  if (sim > max_sim_ || wall > max_wall_)
+    throw Failure(FailureKind::EpisodeTimeout,
+                  fmt::format("before {}: the episode has run {:.1f} s simulated and {:.1f} s wall "
+                              "time (limits {} and {} s)",
+                              label, sim, wall, max_sim_, max_wall_));
 }
 
 void SimulatedRobot::wait(double seconds) {

@@ -172,7 +172,8 @@ CampaignTrial draw_trial(std::uint64_t seed, int index) {
   return t;
 }
 
-nlohmann::json run_trial(const CampaignTrial& t, const WorldModelPtr& model) {
+nlohmann::json run_trial(const CampaignTrial& t, const WorldModelPtr& model,
+                         const FaultSettings& faults) {
   nlohmann::json r = {{"trial", t.index},           {"kind", t.kind},
                       {"location", t.location},     {"factors", t.factors},
                       {"designator", t.designator}, {"scene", t.scene}};
@@ -182,6 +183,7 @@ nlohmann::json run_trial(const CampaignTrial& t, const WorldModelPtr& model) {
     world.settle(3.0);
     EpisodeLog log;
     SimulatedRobot robot(world, log);
+    if (faults.any()) robot.inject_faults(faults, static_cast<std::uint64_t>(t.index));
     const Outcome o = perform(parse_designator(t.designator), robot, log);
     r["success"] = o.success;
     r["failure"] = o.failure;

@@ -254,6 +254,28 @@ TEST(BadInputs, TaskFiles) {
                       [](const std::string& path) { return "run " + shell_quote(path); });
 }
 
+TEST(BadInputs, FaultsFiles) {
+  const std::vector<Bad> cases = {
+      {"ik_failure: 0.1\ncolour: red\n", ":2:", "'colour'"},
+      {"grasp_slip: 1.5\n", ":1:", "1.5"},
+      {"perception_miss: -0.2\n", ":1:", "-0.2"},
+      {"perception_miss: .nan\n", ":1:", ".nan"},
+      {"motion_short: .inf\n", ":1:", ".inf"},
+      {"ik_failure: high\n", ":1:", "high"},
+      {"flow_noise: -1\n", ":1:", "-1"},
+      {"seed: 2.5\n", ":1:", "2.5"},
+      {"seed: -1\n", ":1:", "-1"},
+      {"ik_failure: 0.1\nik_failure: 0.2\n", ":2:", "duplicate"},
+      {"[0.1, 0.2]\n", ":1:", "faults file"},
+      {"ik_failure: [0.1\n", ":", "malformed YAML"},
+  };
+  const std::string scene = shipped_scene("cut-bread-sink");
+  expect_file_refused("faults.yaml", cases, [&](const std::string& path) {
+    return "perform --scene " + shell_quote(scene) + " --faults " + shell_quote(path) +
+           " '(an action (type cutting) (object (an object (type bread))))'";
+  });
+}
+
 TEST(BadInputs, Designators) {
   const std::string cut = "(an action (type cutting) (object (an object (type bread)))";
   const std::string pour = "(an action (type pouring) (object (an object (type cup)))";

@@ -33,7 +33,8 @@ TEST(Campaign, EveryKindAndPlaceIsDrawnAndEverySceneLoads) {
     kinds.insert(t.kind);
     places.insert(t.location);
     EXPECT_NO_THROW(World::from_scene(model, Scene::from_yaml_string(t.scene, "trial")))
-        << i << "\n" << t.scene;
+        << i << "\n"
+        << t.scene;
     const double yaw = t.factors["yaw_deg"];
     EXPECT_LE(std::abs(yaw), 180.0);
   }
@@ -69,14 +70,15 @@ TEST(Campaign, WilsonIntervalMatchesHandValues) {
 
 TEST(Campaign, SummaryCountsWhatTheRecordsSay) {
   const auto record = [](int i, bool ok, const char* failure, double yaw) {
-    return nlohmann::json{{"trial", i},         {"kind", "pour-cup"},
-                          {"location", "sink"}, {"success", ok},
-                          {"failure", failure}, {"factors", {{"yaw_deg", yaw}, {"start_along_m", 0.15}}}};
+    return nlohmann::json{
+        {"trial", i},         {"kind", "pour-cup"},
+        {"location", "sink"}, {"success", ok},
+        {"failure", failure}, {"factors", {{"yaw_deg", yaw}, {"start_along_m", 0.15}}}};
   };
-  const nlohmann::json s = campaign_summary(
-      {record(0, true, "", 10), record(1, false, "object-unreachable", -50),
-       record(2, false, "object-unreachable", 100), record(3, true, "", 170)},
-      12.5);
+  const nlohmann::json s =
+      campaign_summary({record(0, true, "", 10), record(1, false, "object-unreachable", -50),
+                        record(2, false, "object-unreachable", 100), record(3, true, "", 170)},
+                       12.5);
   EXPECT_EQ(s["trials"], 4);
   EXPECT_EQ(s["succeeded"], 2);
   EXPECT_EQ(s["success_rate"], 0.5);
@@ -97,6 +99,18 @@ TEST(Campaign, ATrialRecordIsTheSameWhenRunAgain) {
   EXPECT_EQ(a.dump(), b.dump());
   EXPECT_EQ(a["trial"], i);
   EXPECT_TRUE(a.contains("result")) << a.dump();
+}
+
+TEST(Campaign, ATrialWithFaultsIsTheSameWhenRunAgain) {
+  const WorldModelPtr model = WorldModel::load(default_model_files());
+  int i = 0;
+  while (draw_trial(1, i).kind != "cut-weisswurst") ++i;
+  const CampaignTrial t = draw_trial(1, i);
+  const FaultSettings faults = FaultSettings::from_yaml_string(
+      "perception_miss: 0.2\nik_failure: 0.2\ngrasp_slip: 0.05\nseed: 4\n", "faults.yaml");
+  const nlohmann::json a = run_trial(t, model, faults), b = run_trial(t, model, faults);
+  EXPECT_EQ(a.dump(), b.dump());
+  EXPECT_GT(a["result"]["retries"].get<int>(), 0) << a.dump();
 }
 
 }  // namespace

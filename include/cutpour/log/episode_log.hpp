@@ -20,7 +20,8 @@ class EpisodeLog {
   explicit EpisodeLog(Sink sink = {}) : sink_(std::move(sink)) {}
 
   /// Appends {"seq": n, "t": sim_time, "kind": kind, ...fields}. `kind` is one of action,
-  /// motion, failure, recovery, event. Fields must not use the keys seq, t or kind.
+  /// motion, failure, recovery, fault (an injected one), event. Fields must not use the keys seq, t
+  /// or kind.
   void record(const std::string& kind, double sim_time,
               nlohmann::json fields = nlohmann::json::object());
 

@@ -23,7 +23,10 @@ struct PerformOptions {
   bool choose_base = true;   ///< navigate to a base pose from which the poses are reachable
   double settle_time = 1.0;  ///< s the world settles after the last motion, before the verdict
   VerdictRules rules;
-  std::uint64_t seed = 0;  ///< recorded in the log; nothing is random yet
+  std::uint64_t seed = 0;  ///< recorded in the log; with injected faults it seeds their stream
+  /// The watchdog: an episode longer than this (simulated or wall-clock seconds) ends with
+  /// episode-timeout at its next motion.
+  double max_sim_time = 900, max_wall_time = 900;
 };
 
 /// What the action's own criteria measured, besides the whole-world verdict (docs/plans.md).

@@ -10,9 +10,12 @@
 /// joints and every object's pose at a fixed rate of simulated time and at the end of every
 /// motion, and a `contact` record for every robot part that touched a free object during a
 /// motion. Per object it remembers the first motion that disturbed it.
+#include <chrono>
+#include <limits>
 #include <map>
 
 #include "cutpour/log/episode_log.hpp"
+#include "cutpour/plans/faults.hpp"
 #include "cutpour/plans/robot_interface.hpp"
 #include "cutpour/robot/arm_motion.hpp"
 #include "cutpour/robot/body_ik.hpp"
@@ -68,6 +71,16 @@ class SimulatedRobot : public RobotInterface {
   /// had moved or turned more than the recording thresholds from where the episode started.
   const std::map<std::string, std::string>& disturbances() const { return disturbed_; }
 
+  /// Injects faults from now on (docs/faults.md), drawn from the settings' seed and
+  /// `episode_seed`; each one is logged as a `fault` record.
+  void inject_faults(const FaultSettings& settings, std::uint64_t episode_seed);
+  /// The liquid in `container` as the robot senses it (ml): the world's, with the noise of the
+  /// injected faults.
+  double sensed_liquid_ml(const std::string& container);
+  /// Bounds each episode (from begin_episode) to `sim_seconds` of simulated and `wall_seconds`
+  /// of wall-clock time: every motion after that throws Failure episode-timeout.
+  void set_watchdog(double sim_seconds, double wall_seconds);
+
   const BodyIk& ik() const { return ik_; }
   Pose base() const;
   World& world() { return world_; }
@@ -115,6 +128,10 @@ class SimulatedRobot : public RobotInterface {
   void end_motion(const std::string& label);
   void record_bodies();
   void record_sample();
+  /// @throws Failure episode-timeout once the episode has run longer than the watchdog allows.
+  void check_watchdog(const std::string& label) const;
+  /// Whether an injected `fault` happens now; if so it is logged with `fields`.
+  bool fault(Fault fault, nlohmann::json fields);
 
   World& world_;
   EpisodeLog& log_;
@@ -124,6 +141,11 @@ class SimulatedRobot : public RobotInterface {
   std::vector<std::string> recorded_objects_;  ///< the objects of the last bodies record
   std::map<std::string, Pose> episode_start_;
   std::map<std::string, std::string> disturbed_;
+  FaultInjector faults_;
+  std::map<Arm, std::string> slipping_;  ///< arm -> the object that slips at its next motion
+  double max_sim_ = std::numeric_limits<double>::infinity(), max_wall_ = max_sim_;
+  double episode_t0_ = 0;
+  std::chrono::steady_clock::time_point episode_wall0_ = std::chrono::steady_clock::now();
 };
 
 }  // namespace cutpour

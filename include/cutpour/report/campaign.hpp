@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cutpour/plans/faults.hpp"
 #include "cutpour/world/world_model.hpp"
 
 namespace cutpour {
@@ -32,8 +33,10 @@ CampaignTrial draw_trial(std::uint64_t seed, int index);
 /// "location", "factors", "designator", "scene" (the YAML text, to rerun it with `perform`),
 /// "success", "failure", "detail", "result": the perform record (Outcome::to_json(), with the
 /// world's start and end)}. No wall time: the record is the same for the same trial. A scene the
-/// world refuses is a failure named "scene-refused".
-nlohmann::json run_trial(const CampaignTrial& trial, const WorldModelPtr& model);
+/// world refuses is a failure named "scene-refused". `faults` are injected (their stream seeded
+/// by the trial's index too).
+nlohmann::json run_trial(const CampaignTrial& trial, const WorldModelPtr& model,
+                         const FaultSettings& faults = {});
 
 /// The trial indices of shard `shard` (1-based) of `shards`: i with i % shards == shard - 1.
 /// @throws InputError unless 1 <= shard <= shards and trials >= 0.

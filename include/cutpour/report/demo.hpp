@@ -49,10 +49,11 @@ struct DemoResult {
 };
 
 /// Performs `setup` in a fresh world of `model` (loaded once for every setup) with the setup's
-/// scene. With a non-empty `out_dir` the episode log goes to out_dir/<name>/episode.jsonl
-/// (directories created). @throws InputError for a malformed scene or an unwritable `out_dir`.
-DemoResult run_setup(const DemoSetup& setup, const std::string& out_dir,
-                     const WorldModelPtr& model);
+/// scene, injecting `faults` (their stream seeded by the setup's name too). With a non-empty
+/// `out_dir` the episode log goes to out_dir/<name>/episode.jsonl (directories created).
+/// @throws InputError for a malformed scene or an unwritable `out_dir`.
+DemoResult run_setup(const DemoSetup& setup, const std::string& out_dir, const WorldModelPtr& model,
+                     const FaultSettings& faults = {});
 
 /// {"setups": [DemoResult::to_json()...], "summary": {"setups", "succeeded", "failed": [names],
 /// "wall_time_s", "sim_time_s", "real_time_factor"}}

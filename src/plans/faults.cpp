@@ -1,0 +1,111 @@
+#include "cutpour/plans/faults.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "cutpour/yaml/yaml_input.hpp"
+
+namespace cutpour {
+
+std::string_view fault_name(Fault fault) {
+  switch (fault) {
+    case Fault::PerceptionMiss:
+      return "perception-miss";
+    case Fault::IkFailure:
+      return "ik-failure";
+    case Fault::GraspSlip:
+      return "grasp-slip";
+    case Fault::MotionShort:
+      return "motion-short";
+  }
+  return "perception-miss";
+}
+
+bool FaultSettings::any() const {
+  for (double p : probability)
+    if (p > 0) return true;
+  return flow_noise > 0;
+}
+
+namespace {
+
+/// The file's key of a fault: its name with underscores ("perception_miss").
+std::string key_of(Fault f) {
+  std::string k(fault_name(f));
+  for (char& c : k)
+    if (c == '-') c = '_';
+  return k;
+}
+
+FaultSettings read(const YamlInput& in) {
+  const YAML::Node& root = in.root();
+  in.require_map(
+      root, "faults file",
+      {"perception_miss", "ik_failure", "grasp_slip", "motion_short", "flow_noise", "seed"});
+  FaultSettings s;
+  for (Fault f : kFaults)
+    if (const YAML::Node v = root[key_of(f)]; v.IsDefined())
+      s.probability[static_cast<size_t>(f)] = in.number(v, key_of(f), 0, 1);
+  if (const YAML::Node v = root["flow_noise"]; v.IsDefined())
+    s.flow_noise = in.number(v, "flow_noise", 0, 1000);
+  if (const YAML::Node v = root["seed"]; v.IsDefined()) {
+    const double seed = in.number(v, "seed", 0, 4294967295.0);
+    if (seed != std::floor(seed))
+      in.fail(v, fmt::format("seed must be a whole number, got {}", seed));
+    s.seed = static_cast<std::uint64_t>(seed);
+  }
+  return s;
+}
+
+std::uint64_t splitmix(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
+}  // namespace
+
+FaultSettings FaultSettings::from_yaml_string(const std::string& text, const std::string& source) {
+  return read(YamlInput(text, source));
+}
+
+FaultSettings FaultSettings::from_yaml_file(const std::string& path) {
+  return read(YamlInput::from_file(path));
+}
+
+std::uint64_t seed_of(std::string_view name) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (unsigned char c : name) h = (h ^ c) * 0x100000001b3ULL;
+  return h;
+}
+
+FaultInjector::FaultInjector(const FaultSettings& settings, std::uint64_t episode_seed)
+    : settings_(settings), state_(splitmix(settings.seed) ^ splitmix(~episode_seed)) {}
+
+std::uint64_t FaultInjector::next() {
+  state_ += 0x9e3779b97f4a7c15ULL;
+  return splitmix(state_);
+}
+
+double FaultInjector::uniform() {
+  return static_cast<double>(next() >> 11) * 0x1.0p-53;
+}
+
+double FaultInjector::normal() {
+  const double u = std::max(uniform(), 1e-300), v = uniform();
+  return std::sqrt(-2 * std::log(u)) * std::cos(2 * std::numbers::pi * v);
+}
+
+bool FaultInjector::happens(Fault fault) {
+  const double p = settings_.of(fault);
+  if (!(p > 0)) return false;
+  const bool yes = uniform() < p;
+  injected_[static_cast<size_t>(fault)] += yes;
+  return yes;
+}
+
+}  // namespace cutpour
