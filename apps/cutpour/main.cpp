@@ -1,7 +1,11 @@
 // cutpour: the command-line program. Thin: parses flags, calls the library, prints results.
 // Exit codes: 0 success, 1 the action failed (failure name printed), 2 bad input.
+#include <algorithm>
 #include <iostream>
 #include <utility>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "command.hpp"
 #include "cutpour/errors.hpp"
@@ -44,6 +48,20 @@ int main(int argc, char** argv) {
     CLI::App* sub = nullptr;
     cli::Runner run = r(app, sub);
     commands.emplace_back(sub, std::move(run));
+  }
+  // The first word that is not a global option names the command: an unknown one is named.
+  for (int i = 1; i < argc; ++i) {
+    const std::string word = argv[i];
+    if (word == "--robot") ++i;
+    if (word.starts_with("-")) continue;
+    std::vector<std::string> names;
+    for (const auto& [sub, run] : commands) names.push_back(sub->get_name());
+    if (std::find(names.begin(), names.end(), word) == names.end()) {
+      std::cerr << fmt::format("cutpour: error: unknown command '{}' (commands: {})\n", word,
+                               fmt::join(names, ", "));
+      return 2;
+    }
+    break;
   }
   try {
     app.parse(argc, argv);

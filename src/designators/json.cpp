@@ -182,7 +182,14 @@ Designator parse_json(std::string_view text) {
     const std::size_t offset = e.byte > 0 ? e.byte - 1 : 0;
     throw InputError(fmt::format("{}{}", error_prefix(pos_of(text, offset)), reason(e.what())));
   } catch (const nlohmann::json::exception& e) {
-    throw InputError(fmt::format("designator: {}", reason(e.what())));
+    // Such as "number overflow parsing '1e999'": no byte offset, so the quoted text is found.
+    const std::string why = reason(e.what());
+    const std::size_t open = why.find('\''), close = why.rfind('\'');
+    const std::size_t at =
+        open < close ? text.find(why.substr(open + 1, close - open - 1)) : std::string_view::npos;
+    if (at != std::string_view::npos)
+      throw InputError(fmt::format("{}{}", error_prefix(pos_of(text, at)), why));
+    throw InputError(fmt::format("designator: {}", why));
   }
   return from_json(j);
 }

@@ -92,7 +92,7 @@ TEST(Json, ErrorsNameThePath) {
        "designator: $.x: an object must be a designator (with an \"an\" or \"a\" key) or a string "
        "{\"string\": \"text\"}"},
       {R"({"an": "object", "type": "cup", "x": [1e999]})",
-       "designator: number overflow parsing '1e999'"},
+       "designator:1:39: number overflow parsing '1e999'"},
   };
   for (const Case& c : cases) EXPECT_EQ(error_of(c.text), c.message) << c.text;
 }

@@ -324,7 +324,7 @@ TEST(BadInputs, Designators) {
       {R"({"an": "action", "type": "cutting", "type": "pouring"})", " ", "duplicate key \"type\""},
       {R"({"an": "action", "type": 3})", " $.type: ", "type must be a symbol"},
       {json + R"("slice-count": "many"})", " $.slice-count: ", "many"},
-      {json + R"("slice-thickness": 1e999})", " ", "1e999"},
+      {json + R"("slice-thickness": 1e999})", "1:101:", "1e999"},
       {"{}", " $: ", "\"an\""},
   };
   expect_refused(
@@ -363,6 +363,10 @@ TEST(BadInputs, Flags) {
       {"campaign --jobs 0", "--jobs", "0"},
       {"campaign --seed -1", "--seed", "-1"},
       {"campaign merge /no/such/dir --out /tmp/x", "/no/such/dir", "cannot be read"},
+      {"frobnicate", "", "unknown command 'frobnicate'"},
+      {"--robot " + shell_quote(data_dir() + "/robots/pr2.yaml") + " perfrom", "",
+       "unknown command 'perfrom'"},
+      {"demo --faults /no/such/faults.yaml", "/no/such/faults.yaml", "cannot"},
   };
   expect_refused(
       cases, [](const std::string& args) { return args; }, "");
