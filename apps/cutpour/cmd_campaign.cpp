@@ -55,6 +55,7 @@ int finish(std::vector<nlohmann::json> records, const std::string& dir, double w
   for (const nlohmann::json& r : records) trials << r.dump() << "\n";
   const nlohmann::json summary = campaign_summary(records, wall);
   std::ofstream(dir + "/summary.json") << summary.dump(2) << "\n";
+  write_png(dir + "/success.png", campaign_plot(records));
   if (!trials) throw InputError(fmt::format("{}/trials.jsonl: cannot be written", dir));
   std::cout << (json ? summary.dump(2) + "\n" : summary_table(summary));
   return 0;

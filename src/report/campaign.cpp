@@ -273,3 +273,68 @@ std::string summary_table(const nlohmann::json& s) {
 }
 
 }  // namespace cutpour
+
+namespace cutpour {
+namespace {
+
+void fill_rect(Image& image, int x0, int y0, int x1, int y1, Rgb8 colour) {
+  for (int y = std::max(0, y0); y < std::min(image.height, y1); ++y)
+    for (int x = std::max(0, x0); x < std::min(image.width, x1); ++x) image.set(x, y, colour);
+}
+
+constexpr Rgb8 kCutColour{230, 140, 40}, kPourColour{70, 150, 230};
+
+/// One panel: per bin of `factor` (from `lo`, `bins` of `width`), a cutting and a pouring bar.
+void draw_panel(Image& image, int left, const std::vector<nlohmann::json>& records,
+                const std::string& factor, double lo, double width, int bins,
+                const std::string& title, const std::string& unit) {
+  constexpr int kTop = 40, kBottom = 360, kPanelWidth = 440;
+  const Rgb8 axis{200, 200, 200};
+  std::vector<std::array<int, 4>> cells(bins);  // cut trials, cut successes, pour ..., pour ...
+  for (const nlohmann::json& r : records) {
+    const double v = r.at("factors").at(factor).get<double>();
+    const int b = std::clamp(static_cast<int>(std::floor((v - lo) / width)), 0, bins - 1);
+    const int offset = r.at("kind").get<std::string>().starts_with("cut") ? 0 : 2;
+    ++cells[b][offset];
+    cells[b][offset + 1] += r.at("success").get<bool>();
+  }
+  draw_text(image, left, 8, title, 2);
+  for (int pct : {0, 50, 100}) {
+    const int y = kBottom - (kBottom - kTop) * pct / 100;
+    fill_rect(image, left + 40, y, left + kPanelWidth, y + 1, {70, 70, 70});
+    draw_text(image, left, y - 6, fmt::format("{}%", pct), 1, axis);
+  }
+  const int slot = (kPanelWidth - 40) / bins;
+  for (int b = 0; b < bins; ++b) {
+    const int x = left + 40 + b * slot;
+    for (int kind = 0; kind < 2; ++kind) {
+      const int n = cells[b][2 * kind], k = cells[b][2 * kind + 1];
+      if (n == 0) continue;
+      const int bar_left = x + 2 + kind * (slot - 4) / 2, bar_right = bar_left + (slot - 4) / 2 - 1;
+      const int top = kBottom - (kBottom - kTop) * k / n;
+      fill_rect(image, bar_left, std::min(top, kBottom - 2), bar_right, kBottom,
+                kind == 0 ? kCutColour : kPourColour);
+      draw_text(image, bar_left, kBottom + 4 + 10 * kind, std::to_string(n), 1,
+                kind == 0 ? kCutColour : kPourColour);
+    }
+    draw_text(image, x, kBottom + 28, fmt::format("{:g}", round_to(lo + b * width, 1e6)), 1, axis);
+  }
+  const int unit_width = 6 * static_cast<int>(unit.size());  // the font's characters, scale 1
+  draw_text(image, left + kPanelWidth - unit_width, kBottom + 42, unit, 1, axis);
+}
+
+}  // namespace
+
+Image campaign_plot(const std::vector<nlohmann::json>& records) {
+  Image image(960, 420, {28, 28, 32});
+  draw_panel(image, 20, records, "yaw_deg", -180, 30, 12, "success by yaw", "yaw (deg)");
+  draw_panel(image, 500, records, "work_along_m", -0.15, 0.05, 6, "success by place",
+             "along the counter (m)");
+  fill_rect(image, 20, 404, 30, 414, kCutColour);
+  draw_text(image, 34, 404, "cutting", 1, kCutColour);
+  fill_rect(image, 100, 404, 110, 414, kPourColour);
+  draw_text(image, 114, 404, "pouring (labels: trials per bar)", 1, kPourColour);
+  return image;
+}
+
+}  // namespace cutpour

@@ -89,6 +89,26 @@ TEST(Campaign, SummaryCountsWhatTheRecordsSay) {
   EXPECT_NE(summary_table(s).find("2 of 4 trials succeeded"), std::string::npos);
 }
 
+TEST(Campaign, ThePlotShowsTheSuccessRateAsBars) {
+  const auto record = [](const std::string& kind, double yaw, bool ok) {
+    return nlohmann::json{
+        {"kind", kind}, {"success", ok}, {"factors", {{"yaw_deg", yaw}, {"work_along_m", 0.0}}}};
+  };
+  // Cutting always succeeds at 10 degrees; pouring never at 100.
+  const Image plot = campaign_plot({record("cut-bread", 10, true), record("cut-bread", 20, true),
+                                    record("pour-cup", 100, false)});
+  ASSERT_EQ(plot.width, 960);
+  int cut_bar = 0, pour_bar = 0, pour_line = 0;
+  for (int y = 40; y < 360; ++y)
+    for (int x = 20; x < 460; ++x) {  // the yaw panel, bars only (labels lie below)
+      cut_bar += plot.at(x, y) == Rgb8{230, 140, 40};
+      (y < 358 ? pour_bar : pour_line) += plot.at(x, y) == Rgb8{70, 150, 230};
+    }
+  EXPECT_GT(cut_bar, 10 * 300);  // a full-height bar in the 0 to 30 degree bin
+  EXPECT_EQ(pour_bar, 0);        // no success at all: no bar ...
+  EXPECT_GT(pour_line, 0);       // ... but a line that says it was tried
+}
+
 TEST(Campaign, ATrialRecordIsTheSameWhenRunAgain) {
   const WorldModelPtr model = WorldModel::load(default_model_files());
   // The first pour of seed 1 (a cutting trial would be as good; pours exercise the liquid).

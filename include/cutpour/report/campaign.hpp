@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cutpour/plans/faults.hpp"
+#include "cutpour/render/image.hpp"
 #include "cutpour/world/world_model.hpp"
 
 namespace cutpour {
@@ -52,5 +53,10 @@ nlohmann::json campaign_summary(const std::vector<nlohmann::json>& records, doub
 
 /// The summary as a text table (success by factor, failures by name).
 std::string summary_table(const nlohmann::json& summary);
+
+/// The success rate of cutting and of pouring trials as bars against the food's or containers'
+/// yaw (12 bins of 30 degrees) and against the work's place along the counter (6 bins of 5 cm),
+/// each bar labelled with its trials; a bin tried without success shows a thin line.
+Image campaign_plot(const std::vector<nlohmann::json>& records);
 
 }  // namespace cutpour
