@@ -109,6 +109,17 @@ TEST(Faults, PlansRetryInjectedIkFailuresAndTheLogIsTheSameEveryTime) {
   EXPECT_NE(run("cut-bread-sink", kCut, faults, other).lines, a.lines);
 }
 
+TEST(Faults, APourWithFaultsAndNoisySensingIsTheSameEveryTime) {
+  const std::string pour =
+      "(an action (type pouring) (source (an object (name cup-1))) (object (an object (name "
+      "cup-2))))";
+  const std::string faults = "ik_failure: 0.1\nflow_noise: 0.5\nseed: 3\n";
+  const FaultyRun a = run("pour-sink", pour, faults), b = run("pour-sink", pour, faults);
+  EXPECT_TRUE(a.outcome.success) << a.outcome.failure << ": " << a.outcome.detail;
+  EXPECT_GT(a.of_kind("fault", "fault", "ik-failure"), 0);
+  EXPECT_EQ(a.lines, b.lines);
+}
+
 TEST(Faults, AlwaysMissingPerceptionFailsByNameAfterItsRetries) {
   const FaultyRun r = run("cut-bread-sink", kCut, "perception_miss: 1\n");
   EXPECT_FALSE(r.outcome.success);

@@ -18,9 +18,10 @@ Task task_of(const std::string& steps, const std::string& scene = "cut-bread-sin
   return read_task("scene: " + scene + "\nsteps:\n" + steps, "task.yaml", kScenes);
 }
 
-TaskResult run(const Task& task, EpisodeLog& log) {
+TaskResult run(const Task& task, EpisodeLog& log, const FaultSettings& faults = {}) {
   World world = load_world(WorldModel::load(default_model_files()), task.scene);
   SimulatedRobot robot(world, log);
+  if (faults.any()) robot.inject_faults(faults, 0);
   return run_task(task, robot, log);
 }
 
@@ -74,6 +75,20 @@ TEST(Task, StopsAtTheFirstFailureUnlessTheStepMayContinue) {
     EXPECT_EQ(j["steps"][0]["designator"], missing);
     EXPECT_EQ(j["skipped"], go_on ? 0 : 1);
   }
+}
+
+TEST(Task, WithFaultsTheLogIsTheSameEveryTime) {
+  // One fault stream for every step of the task: the same settings give the same episode.
+  const FaultSettings faults =
+      FaultSettings::from_yaml_string("ik_failure: 0.5\nseed: 4\n", "faults.yaml");
+  const Task task = task_of(
+      "  - (an action (type picking-up) (object (an object (name big-knife-1))))\n"
+      "  - (an action (type parking))\n");
+  EpisodeLog a, b;
+  const TaskResult ra = run(task, a, faults), rb = run(task, b, faults);
+  EXPECT_EQ(a.records(), b.records());
+  EXPECT_FALSE(a.of_kind("fault").empty());
+  EXPECT_EQ(ra.to_json().dump(), rb.to_json().dump());
 }
 
 TEST(Task, CutsTheBreadThenTheWeisswurstOnAnotherBoardInOneWorld) {
