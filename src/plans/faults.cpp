@@ -1,7 +1,6 @@
 #include "cutpour/plans/faults.hpp"
 
 #include <cmath>
-#include <numbers>
 #include <string>
 
 #include <fmt/format.h>
@@ -60,13 +59,6 @@ FaultSettings read(const YamlInput& in) {
   return s;
 }
 
-std::uint64_t splitmix(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
-
 }  // namespace
 
 FaultSettings FaultSettings::from_yaml_string(const std::string& text, const std::string& source) {
@@ -83,22 +75,10 @@ std::uint64_t seed_of(std::string_view name) {
   return h;
 }
 
+// (The state is one step ahead: the stream the measured results of docs/faults.md came from.)
 FaultInjector::FaultInjector(const FaultSettings& settings, std::uint64_t episode_seed)
-    : settings_(settings), state_(splitmix(settings.seed) ^ splitmix(~episode_seed)) {}
-
-std::uint64_t FaultInjector::next() {
-  state_ += 0x9e3779b97f4a7c15ULL;
-  return splitmix(state_);
-}
-
-double FaultInjector::uniform() {
-  return static_cast<double>(next() >> 11) * 0x1.0p-53;
-}
-
-double FaultInjector::normal() {
-  const double u = std::max(uniform(), 1e-300), v = uniform();
-  return std::sqrt(-2 * std::log(u)) * std::cos(2 * std::numbers::pi * v);
-}
+    : settings_(settings),
+      stream_((splitmix64(settings.seed) ^ splitmix64(~episode_seed)) + 0x9E3779B97F4A7C15ull) {}
 
 bool FaultInjector::happens(Fault fault) {
   const double p = settings_.of(fault);

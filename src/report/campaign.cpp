@@ -10,6 +10,7 @@
 #include "cutpour/designators/parse.hpp"
 #include "cutpour/errors.hpp"
 #include "cutpour/plans/plans.hpp"
+#include "cutpour/random.hpp"
 #include "cutpour/world/scene.hpp"
 
 namespace cutpour {
@@ -17,25 +18,12 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-/// splitmix64: a small generator whose stream is the same on every platform.
-class Draw {
+/// The draws of one trial: its own splitmix64 stream of the campaign's seed and its index.
+class Draw : public SplitMix64 {
  public:
   Draw(std::uint64_t seed, int index)
-      : state_(seed * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(index) + 1) {}
-  double uniform(double lo, double hi) {
-    return lo + (hi - lo) * static_cast<double>(next() >> 11) * 0x1.0p-53;
-  }
-  int pick(int n) { return static_cast<int>(next() % static_cast<std::uint64_t>(n)); }
-  bool chance(double p) { return uniform(0, 1) < p; }
-
- private:
-  std::uint64_t next() {
-    std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  }
-  std::uint64_t state_;
+      : SplitMix64(seed * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(index) + 1) {}
+  bool chance(double p) { return uniform() < p; }
 };
 
 double round_to(double v, double per) {

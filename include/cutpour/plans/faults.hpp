@@ -7,6 +7,8 @@
 #include <string>
 #include <string_view>
 
+#include "cutpour/random.hpp"
+
 namespace cutpour {
 
 enum class Fault {
@@ -49,15 +51,14 @@ class FaultInjector {
 
   /// Whether `fault` happens at this call (one draw whenever its probability is above 0).
   bool happens(Fault fault);
-  double uniform();  ///< in [0, 1)
-  double normal();   ///< standard normal
+  double uniform() { return stream_.uniform(); }  ///< in [0, 1)
+  double normal() { return stream_.normal(); }    ///< standard normal
   const FaultSettings& settings() const { return settings_; }
   int injected(Fault fault) const { return injected_[static_cast<size_t>(fault)]; }
 
  private:
-  std::uint64_t next();
   FaultSettings settings_;
-  std::uint64_t state_ = 0;
+  SplitMix64 stream_;
   std::array<int, kFaults.size()> injected_{};
 };
 
