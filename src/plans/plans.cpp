@@ -1052,14 +1052,9 @@ void try_alternatives(const Designator& d, SimulatedRobot& robot, EpisodeLog& lo
                  {{"recovery", "next designator solution"}, {"index", attempt}});
     }
     tried.insert(alternative_key(*next));
-    if (next->type == ActionType::Cutting) {
-      ctx.slices_before_last = 0;
-      for (const ObjectState& o : robot.world().objects())
-        ctx.slices_before_last +=
-            o.name.starts_with(next->object + "-slice-") &&
-            std::none_of(out.world_start.begin(), out.world_start.end(),
-                         [&](const ObjectState& s) { return s.name == o.name; });
-    }
+    if (next->type == ActionType::Cutting)
+      ctx.slices_before_last =
+          measure_cut(out.world_start, robot.world().objects(), next->object, 0, 0).slices_made;
     out.action = *next;
     ++out.alternatives_tried;
     log.record("action", robot.time(),

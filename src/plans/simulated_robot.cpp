@@ -469,9 +469,8 @@ void SimulatedRobot::move_arm(Arm arm, const std::vector<Pose>& map_T_tools,
   std::vector<Pose> targets;
   for (const Pose& p : map_T_tools) targets.push_back(base_inv * p);
   const double start = time();
-  const nlohmann::json during = {{"during", request.label}, {"arm", arm_name(arm)}};
   try {
-    if (fault(Fault::IkFailure, during))
+    if (fault(Fault::IkFailure, request.label, arm_name(arm)))
       throw Failure(
           FailureKind::ManipulationPoseUnreachable,
           fmt::format("{} ({} arm): no IK solution (injected)", request.label, arm_name(arm)));
@@ -492,7 +491,7 @@ void SimulatedRobot::move_arm(Arm arm, const std::vector<Pose>& map_T_tools,
                     fmt::format("{} slipped out of the {} gripper during {}", object, arm_name(arm),
                                 request.label));
     }
-    if (path.size() > 1 && fault(Fault::MotionShort, during))
+    if (path.size() > 1 && fault(Fault::MotionShort, request.label, arm_name(arm)))
       path.resize(
           std::max<size_t>(1, static_cast<size_t>(path.size() * (0.3 + 0.6 * faults_.uniform()))));
     follow(path, {arm}, request.collision, request.label, allowed, request.pace);
@@ -519,7 +518,7 @@ void SimulatedRobot::move_arms(const std::vector<Pose>& left, const std::vector<
     return;
   }
   check_watchdog(request.label);
-  if (fault(Fault::IkFailure, {{"during", request.label}, {"arm", "both"}}))
+  if (fault(Fault::IkFailure, request.label, "both"))
     throw Failure(FailureKind::ManipulationPoseUnreachable,
                   fmt::format("{} (both arms): no IK solution (injected)", request.label));
   const Pose base_inv = base().inverse();
@@ -669,8 +668,7 @@ std::string SimulatedRobot::close_gripper(Arm arm, double effort) {
     world_.set_joint(gripper_joint(world_, arm), width);
     advance((opening - width) / kGripperSpeed);
     world_.attach(o.name, tool_frame(world_, arm));
-    if (fault(Fault::GraspSlip, {{"object", o.name}, {"arm", arm_name(arm)}}))
-      slipping_[arm] = o.name;
+    if (fault(Fault::GraspSlip, "close-gripper", arm_name(arm), o.name)) slipping_[arm] = o.name;
     log_.record("motion", time(),
                 {{"motion", "close-gripper"},
                  {"arm", arm_name(arm)},
@@ -777,7 +775,7 @@ void SimulatedRobot::move_base(const Pose& map_T_base) {
 std::vector<Detection> SimulatedRobot::detect(const PerceptionQuery& query) {
   check_watchdog("detect");
   std::vector<Detection> found = world_.detect(query);
-  if (fault(Fault::PerceptionMiss, {{"during", "detect"}})) {
+  if (fault(Fault::PerceptionMiss, "detect")) {
     log_.record("event", time(), {{"event", "detected"}, {"objects", nlohmann::json::array()}});
     throw Failure(FailureKind::PerceptionObjectNotFound,
                   fmt::format("{} object(s) in view, none seen (injected)", found.size()));
@@ -792,9 +790,12 @@ void SimulatedRobot::inject_faults(const FaultSettings& settings, std::uint64_t 
   faults_ = FaultInjector(settings, episode_seed);
 }
 
-bool SimulatedRobot::fault(Fault f, nlohmann::json fields) {
-  if (!faults_.happens(f)) return false;
-  fields["fault"] = fault_name(f);
+bool SimulatedRobot::fault(Fault f, std::string_view during, std::string_view arm,
+                           std::string_view object) {
+  if (!faults_.happens(f)) return false;  // the record is built only when a fault happens
+  nlohmann::json fields = {{"fault", fault_name(f)}, {"during", during}};
+  if (!arm.empty()) fields["arm"] = arm;
+  if (!object.empty()) fields["object"] = object;
   log_.record("fault", time(), fields);
   return true;
 }

@@ -130,8 +130,10 @@ class SimulatedRobot : public RobotInterface {
   void record_sample();
   /// @throws Failure episode-timeout once the episode has run longer than the watchdog allows.
   void check_watchdog(const std::string& label) const;
-  /// Whether an injected `fault` happens now; if so it is logged with `fields`.
-  bool fault(Fault fault, nlohmann::json fields);
+  /// Whether an injected `fault` happens now; if so it is logged with what it happened during,
+  /// the arm ("" for none, "both") and the object ("" for none).
+  bool fault(Fault fault, std::string_view during, std::string_view arm = "",
+             std::string_view object = "");
 
   World& world_;
   EpisodeLog& log_;
