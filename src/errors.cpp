@@ -1,41 +1,34 @@
 #include "cutpour/errors.hpp"
 
+#include "cutpour/enum_names.hpp"
+
 namespace cutpour {
 
+namespace {
+
+constexpr auto kFailureNames = enum_names<FailureKind::EpisodeTimeout>({
+    {FailureKind::PerceptionObjectNotFound, "perception-object-not-found"},
+    {FailureKind::ObjectNowhereToBeFound, "object-nowhere-to-be-found"},
+    {FailureKind::ManipulationPoseUnreachable, "manipulation-pose-unreachable"},
+    {FailureKind::ManipulationLowLevelFailure, "manipulation-low-level-failure"},
+    {FailureKind::ManipulationGoalNotReached, "manipulation-goal-not-reached"},
+    {FailureKind::GripperClosedCompletely, "gripper-closed-completely"},
+    {FailureKind::NavigationPoseUnreachable, "navigation-pose-unreachable"},
+    {FailureKind::TorsoGoalNotReached, "torso-goal-not-reached"},
+    {FailureKind::ObjectUnreachable, "object-unreachable"},
+    {FailureKind::NoFreeHand, "no-free-hand"},
+    {FailureKind::NoSuitableTool, "no-suitable-tool"},
+    {FailureKind::DesignatorUnresolvable, "designator-unresolvable"},
+    {FailureKind::WorldDisturbed, "world-disturbed"},
+    {FailureKind::OutcomeNotMet, "outcome-not-met"},
+    {FailureKind::EpisodeTimeout, "episode-timeout"},
+});
+static_assert(kFailureNames.complete());
+
+}  // namespace
+
 std::string_view failure_name(FailureKind kind) {
-  switch (kind) {
-    case FailureKind::PerceptionObjectNotFound:
-      return "perception-object-not-found";
-    case FailureKind::ObjectNowhereToBeFound:
-      return "object-nowhere-to-be-found";
-    case FailureKind::ManipulationPoseUnreachable:
-      return "manipulation-pose-unreachable";
-    case FailureKind::ManipulationLowLevelFailure:
-      return "manipulation-low-level-failure";
-    case FailureKind::ManipulationGoalNotReached:
-      return "manipulation-goal-not-reached";
-    case FailureKind::GripperClosedCompletely:
-      return "gripper-closed-completely";
-    case FailureKind::NavigationPoseUnreachable:
-      return "navigation-pose-unreachable";
-    case FailureKind::TorsoGoalNotReached:
-      return "torso-goal-not-reached";
-    case FailureKind::ObjectUnreachable:
-      return "object-unreachable";
-    case FailureKind::NoFreeHand:
-      return "no-free-hand";
-    case FailureKind::NoSuitableTool:
-      return "no-suitable-tool";
-    case FailureKind::WorldDisturbed:
-      return "world-disturbed";
-    case FailureKind::OutcomeNotMet:
-      return "outcome-not-met";
-    case FailureKind::DesignatorUnresolvable:
-      return "designator-unresolvable";
-    case FailureKind::EpisodeTimeout:
-      return "episode-timeout";
-  }
-  return "unknown-failure";
+  return kFailureNames.name(kind);
 }
 
 }  // namespace cutpour

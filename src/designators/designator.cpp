@@ -6,18 +6,20 @@
 #include <fmt/format.h>
 
 #include "cutpour/designators/text.hpp"
+#include "cutpour/enum_names.hpp"
 #include "cutpour/errors.hpp"
 
 namespace cutpour {
 
 namespace {
 
-constexpr std::array<std::pair<Kind, std::string_view>, 4> kKindNames{{
+constexpr auto kKindNames = enum_names<Kind::Motion>({
     {Kind::Object, "object"},
     {Kind::Action, "action"},
     {Kind::Location, "location"},
     {Kind::Motion, "motion"},
-}};
+});
+static_assert(kKindNames.complete());
 
 bool is_symbol_char(char c) {
   return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-' || c == '_' || c == '.';
@@ -26,18 +28,11 @@ bool is_symbol_char(char c) {
 }  // namespace
 
 std::string_view kind_name(Kind kind) {
-  for (const auto& [k, name] : kKindNames) {
-    if (k == kind) return name;
-  }
-  CUTPOUR_ASSERT(false);
-  return {};
+  return kKindNames.name(kind);
 }
 
 std::optional<Kind> kind_from_name(std::string_view name) {
-  for (const auto& [k, n] : kKindNames) {
-    if (n == name) return k;
-  }
-  return std::nullopt;
+  return kKindNames.value(name);
 }
 
 std::string_view article(Kind kind) {

@@ -19,10 +19,8 @@ constexpr double kMaxSize = 5.0;
 
 ShapeKind read_shape(const YamlInput& in, const YAML::Node& node) {
   const std::string s = in.string(node, "shape");
-  if (s == "box") return ShapeKind::Box;
-  if (s == "cylinder") return ShapeKind::Cylinder;
-  if (s == "container") return ShapeKind::Container;
-  in.fail(node, fmt::format("unknown shape '{}' (box, cylinder or container)", s));
+  if (const auto shape = kShapeNames.value(s)) return *shape;
+  in.fail(node, fmt::format("unknown shape '{}' ({})", s, kShapeNames.list()));
 }
 
 /// Reads one type entry; fields it omits are inherited from `parent` when given.
@@ -59,18 +57,6 @@ ObjectType read_type(const YamlInput& in, const std::string& name, const YAML::N
 }
 
 }  // namespace
-
-std::string_view shape_name(ShapeKind kind) {
-  switch (kind) {
-    case ShapeKind::Box:
-      return "box";
-    case ShapeKind::Cylinder:
-      return "cylinder";
-    case ShapeKind::Container:
-      return "container";
-  }
-  return "box";
-}
 
 std::string shape_size_problem(ShapeKind shape, const Vec3& size) {
   if (shape != ShapeKind::Cylinder || std::abs(size.x() - size.y()) <= 1e-3) return "";

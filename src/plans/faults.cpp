@@ -5,22 +5,21 @@
 
 #include <fmt/format.h>
 
+#include "cutpour/enum_names.hpp"
 #include "cutpour/yaml/yaml_input.hpp"
 
 namespace cutpour {
 
+constexpr auto kFaultNames = enum_names<Fault::MotionShort>({
+    {Fault::PerceptionMiss, "perception-miss"},
+    {Fault::IkFailure, "ik-failure"},
+    {Fault::GraspSlip, "grasp-slip"},
+    {Fault::MotionShort, "motion-short"},
+});
+static_assert(kFaultNames.complete());
+
 std::string_view fault_name(Fault fault) {
-  switch (fault) {
-    case Fault::PerceptionMiss:
-      return "perception-miss";
-    case Fault::IkFailure:
-      return "ik-failure";
-    case Fault::GraspSlip:
-      return "grasp-slip";
-    case Fault::MotionShort:
-      return "motion-short";
-  }
-  return "perception-miss";
+  return kFaultNames.name(fault);
 }
 
 bool FaultSettings::any() const {

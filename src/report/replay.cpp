@@ -69,9 +69,8 @@ class Reader {
 
 ShapeKind shape_of(const Reader& in, std::size_t i, const json& v) {
   const std::string s = in.string(i, v, "shape");
-  for (ShapeKind k : {ShapeKind::Box, ShapeKind::Cylinder, ShapeKind::Container})
-    if (s == shape_name(k)) return k;
-  in.fail(i, fmt::format("unknown shape '{}' (box, cylinder or container)", s));
+  if (const auto shape = kShapeNames.value(s)) return *shape;
+  in.fail(i, fmt::format("unknown shape '{}' ({})", s, kShapeNames.list()));
 }
 
 /// The objects of a bodies record (their poses come with the samples).

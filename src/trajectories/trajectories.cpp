@@ -22,42 +22,28 @@ Pose turned_about(const Pose& pose, const Vec3& point, const Vec3& axis, double 
 
 }  // namespace
 
+constexpr auto kPhaseNames = enum_names<Phase::Atomic>({
+    {Phase::PreGrasp, "pre-grasp"},
+    {Phase::Grasp, "grasp"},
+    {Phase::Lift, "lift"},
+    {Phase::PreHold, "pre-hold"},
+    {Phase::Hold, "hold"},
+    {Phase::Release, "release"},
+    {Phase::SliceUp, "slice-up"},
+    {Phase::SliceDown, "slice-down"},
+    {Phase::Approach, "approach"},
+    {Phase::Tilt, "tilt"},
+    {Phase::TiltBack, "tilt-back"},
+    {Phase::Retract, "retract"},
+    {Phase::PrePlace, "pre-place"},
+    {Phase::Place, "place"},
+    {Phase::Retreat, "retreat"},
+    {Phase::Atomic, "atomic"},
+});
+static_assert(kPhaseNames.complete());
+
 std::string_view phase_name(Phase phase) {
-  switch (phase) {
-    case Phase::PreGrasp:
-      return "pre-grasp";
-    case Phase::Grasp:
-      return "grasp";
-    case Phase::Lift:
-      return "lift";
-    case Phase::PreHold:
-      return "pre-hold";
-    case Phase::Hold:
-      return "hold";
-    case Phase::Release:
-      return "release";
-    case Phase::SliceUp:
-      return "slice-up";
-    case Phase::SliceDown:
-      return "slice-down";
-    case Phase::Approach:
-      return "approach";
-    case Phase::Tilt:
-      return "tilt";
-    case Phase::TiltBack:
-      return "tilt-back";
-    case Phase::Retract:
-      return "retract";
-    case Phase::PrePlace:
-      return "pre-place";
-    case Phase::Place:
-      return "place";
-    case Phase::Retreat:
-      return "retreat";
-    case Phase::Atomic:
-      return "atomic";
-  }
-  return "atomic";
+  return kPhaseNames.name(phase);
 }
 
 bool is_elongated(const Vec3& size) {
@@ -139,24 +125,9 @@ std::vector<TrajectorySegment> slicing_trajectory(const SliceGeometry& g, const 
   return {up, down};
 }
 
-std::string_view pour_side_name(PourSide side) {
-  switch (side) {
-    case PourSide::Left:
-      return "left";
-    case PourSide::Right:
-      return "right";
-    case PourSide::Front:
-      return "front";
-    case PourSide::Back:
-      return "back";
-  }
-  return "left";
-}
-
 PourSide parse_pour_side(std::string_view name) {
-  for (PourSide s : {PourSide::Left, PourSide::Right, PourSide::Front, PourSide::Back})
-    if (pour_side_name(s) == name) return s;
-  throw InputError(fmt::format("unknown side '{}' (left, right, front or back)", name));
+  if (const auto side = kPourSideNames.value(name)) return *side;
+  throw InputError(fmt::format("unknown side '{}' ({})", name, kPourSideNames.list()));
 }
 
 Vec3 side_direction(PourSide side) {

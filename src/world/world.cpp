@@ -139,28 +139,10 @@ void teleport(btRigidBody& body, const Pose& pose) {
   body.setInterpolationAngularVelocity(btVector3(0, 0, 0));
 }
 
-std::string_view collision_mode_name(CollisionMode mode) {
-  switch (mode) {
-    case CollisionMode::AvoidAll:
-      return "avoid-all";
-    case CollisionMode::AllowHand:
-      return "allow-hand";
-    case CollisionMode::AllowAttached:
-      return "allow-attached";
-    case CollisionMode::AllowAll:
-      return "allow-all";
-  }
-  return "avoid-all";
-}
-
 CollisionMode parse_collision_mode(std::string_view text) {
-  for (CollisionMode m : {CollisionMode::AvoidAll, CollisionMode::AllowHand,
-                          CollisionMode::AllowAttached, CollisionMode::AllowAll})
-    if (collision_mode_name(m) == text) return m;
+  if (const auto mode = kCollisionModeNames.value(text)) return *mode;
   throw InputError(
-      fmt::format("unknown collision mode '{}' (avoid-all, allow-hand, "
-                  "allow-attached, allow-all)",
-                  text));
+      fmt::format("unknown collision mode '{}' ({})", text, kCollisionModeNames.list()));
 }
 
 std::string CollisionReport::first() const {

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "cutpour/enum_names.hpp"
 #include "cutpour/geometry/pose.hpp"
 #include "cutpour/knowledge/manipulation.hpp"
 
@@ -23,8 +24,15 @@ enum class ShapeKind {
   Container  ///< open at the top: a bottom and four walls of `wall_thickness` inside the size
 };
 
-/// "box", "cylinder" or "container".
-std::string_view shape_name(ShapeKind kind);
+inline constexpr auto kShapeNames = enum_names<ShapeKind::Container>({
+    {ShapeKind::Box, "box"},
+    {ShapeKind::Cylinder, "cylinder"},
+    {ShapeKind::Container, "container"},
+});
+static_assert(kShapeNames.complete());
+inline std::string_view shape_name(ShapeKind value) {
+  return kShapeNames.name(value);
+}
 
 struct ObjectType {
   std::string name;

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "cutpour/enum_names.hpp"
 #include "cutpour/geometry/pose.hpp"
 #include "cutpour/robot/arm_ik.hpp"
 
@@ -113,7 +114,16 @@ Pose edge_target(const SliceGeometry& g, double y, double z);
 
 /// Pouring: where the lip of the held source goes and how it turns.
 enum class PourSide { Left, Right, Front, Back };
-std::string_view pour_side_name(PourSide side);
+inline constexpr auto kPourSideNames = enum_names<PourSide::Back>({
+    {PourSide::Left, "left"},
+    {PourSide::Right, "right"},
+    {PourSide::Front, "front"},
+    {PourSide::Back, "back"},
+});
+static_assert(kPourSideNames.complete());
+inline std::string_view pour_side_name(PourSide value) {
+  return kPourSideNames.name(value);
+}
 /// @throws InputError for an unknown name.
 PourSide parse_pour_side(std::string_view name);
 /// Unit vector in the work frame from the target's centre toward the side ("left" = +y, "front" =

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "cutpour/enum_names.hpp"
 #include "cutpour/geometry/transform_tree.hpp"
 #include "cutpour/knowledge/knowledge.hpp"
 #include "cutpour/robot/arm_ik.hpp"
@@ -145,7 +146,16 @@ enum class CollisionMode {
   AllowAttached,  ///< objects attached to the given arm's hand may touch anything
   AllowAll        ///< nothing is checked
 };
-std::string_view collision_mode_name(CollisionMode mode);
+inline constexpr auto kCollisionModeNames = enum_names<CollisionMode::AllowAll>({
+    {CollisionMode::AvoidAll, "avoid-all"},
+    {CollisionMode::AllowHand, "allow-hand"},
+    {CollisionMode::AllowAttached, "allow-attached"},
+    {CollisionMode::AllowAll, "allow-all"},
+});
+static_assert(kCollisionModeNames.complete());
+inline std::string_view collision_mode_name(CollisionMode value) {
+  return kCollisionModeNames.name(value);
+}
 /// @throws InputError naming the text for an unknown mode ("avoid-all", "allow-hand", ...).
 CollisionMode parse_collision_mode(std::string_view text);
 
