@@ -1,7 +1,7 @@
-// libFuzzer target for the YAML file parsers (scene, knowledge, kitchen, faults, task): any input
-// is either accepted or refused with an InputError, never a crash. The first byte picks the
-// parser ('0' scene, '1' knowledge, '2' kitchen, '3' faults, '4' task: its distance from '0'
-// modulo 5). A scene that parses is also
+// libFuzzer target for the YAML file parsers (scene, knowledge, kitchen, faults, task, plans): any
+// input is either accepted or refused with an InputError, never a crash. The first byte picks the
+// parser ('0' scene, '1' knowledge, '2' kitchen, '3' faults, '4' task, '5' plans: its distance
+// from '0' modulo 6). A scene that parses is also
 // turned into a world state of the shipped model (types, sizes, surfaces, the robot's place),
 // a knowledge file is also read as an extension of the shipped knowledge.
 #include <cstddef>
@@ -13,6 +13,7 @@
 #include "cutpour/knowledge/knowledge.hpp"
 #include "cutpour/paths.hpp"
 #include "cutpour/plans/faults.hpp"
+#include "cutpour/plans/plans.hpp"
 #include "cutpour/report/task.hpp"
 #include "cutpour/world/kitchen.hpp"
 #include "cutpour/world/scene.hpp"
@@ -41,7 +42,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string text(reinterpret_cast<const char*>(data) + 1, size - 1);
   const cutpour::WorldModel& model = shipped_model();
   try {
-    switch ((data[0] - '0' + 256) % 5) {
+    switch ((data[0] - '0' + 256) % 6) {
       case 0:
         cutpour::state_from_scene(model, cutpour::Scene::from_yaml_string(text, "fuzz.yaml"));
         break;
@@ -58,8 +59,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       case 3:
         cutpour::FaultSettings::from_yaml_string(text, "fuzz.yaml");
         break;
-      default:  // scene paths relative to the shipped tasks' directory
+      case 4:  // scene paths relative to the shipped tasks' directory
         cutpour::read_task(text, "fuzz.yaml", cutpour::data_dir() + "/tasks");
+        break;
+      default:
+        cutpour::PerformOptions::from_yaml_string(text, "fuzz.yaml");
         break;
     }
   } catch (const cutpour::InputError&) {

@@ -1,4 +1,5 @@
-// `cutpour campaign --trials N --seed S [--jobs J] [--shard I/K] [--out DIR] [--json] [--faults F]`
+// `cutpour campaign --trials N --seed S [--jobs J] [--shard I/K] [--out DIR] [--json] [--faults F]
+// [--plans F]`
 // and `cutpour campaign merge DIR... --out DIR [--json]`: randomized trials in worker processes,
 // DIR/trials.jsonl and DIR/summary.json (docs/campaigns.md).
 #include <sys/wait.h>
@@ -65,7 +66,8 @@ int finish(std::vector<nlohmann::json> records, const std::string& dir, double w
 /// with a progress bar, and returns all records.
 std::vector<nlohmann::json> run_workers(const std::vector<int>& indices, std::uint64_t seed,
                                         int jobs, const std::string& dir,
-                                        const WorldModelPtr& model, const FaultSettings& faults) {
+                                        const WorldModelPtr& model, const FaultSettings& faults,
+                                        const PerformOptions& options) {
   std::vector<pid_t> workers;
   std::vector<std::string> parts;
   for (int w = 0; w < jobs; ++w) {
@@ -78,7 +80,7 @@ std::vector<nlohmann::json> run_workers(const std::vector<int>& indices, std::ui
       try {
         std::ofstream out(parts.back());
         for (size_t k = w; k < indices.size(); k += jobs)
-          out << run_trial(draw_trial(seed, indices[k]), model, faults).dump() << "\n"
+          out << run_trial(draw_trial(seed, indices[k]), model, faults, options).dump() << "\n"
               << std::flush;
       } catch (const std::exception& e) {
         std::fprintf(stderr, "cutpour: campaign worker %d: %s\n", w, e.what());
@@ -145,6 +147,7 @@ const bool registered = register_command([](CLI::App& app, CLI::App*& sub) -> Ru
   sub->add_flag("--json", *json, "print the summary as JSON");
   add_model_options(sub, *model_files);
   auto faults_path = add_faults_option(sub);
+  auto plans_path = add_plans_option(sub);
   CLI::App* merge = sub->add_subcommand("merge", "one summary of the shards' directories");
   auto merge_dirs = std::make_shared<std::vector<std::string>>();
   auto merge_out = std::make_shared<std::string>();
@@ -175,13 +178,14 @@ const bool registered = register_command([](CLI::App& app, CLI::App*& sub) -> Ru
       throw InputError(fmt::format("--shard {}: must be I/K, e.g. 2/8", *shard));
     const std::vector<int> indices = shard_indices(*trials, i, k);
     const FaultSettings faults = read_faults(*faults_path);
+    const PerformOptions options = read_plans(*plans_path);
     ModelFiles files = *model_files;
     files.robot = g.robot_path;
     const WorldModelPtr model = WorldModel::load(files);
     const std::string dir = make_directory(*out_dir, "--out ");
     std::vector<nlohmann::json> records =
         run_workers(indices, *seed, std::max(1, std::min(*jobs, static_cast<int>(indices.size()))),
-                    dir, model, faults);
+                    dir, model, faults, options);
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return finish(std::move(records), dir, wall, *json);

@@ -24,7 +24,7 @@ namespace {
 
 struct DemoOptions {
   std::string setups = data_dir() + "/demo/setups.yaml";
-  std::string out_dir, render_dir, faults;
+  std::string out_dir, render_dir, faults, plans;
   std::vector<std::string> only;
   bool json = false;
 };
@@ -67,6 +67,7 @@ void write_report(const std::string& out_dir, const nlohmann::json& report) {
 int run_demo(const Globals& g, const DemoOptions& o) {
   const std::vector<DemoSetup> setups = select_demo_setups(load_demo_setups(o.setups), o.only);
   const FaultSettings faults = read_faults(o.faults);
+  const PerformOptions options = read_plans(o.plans);
   if (!o.json)
     std::cout << fmt::format("{:28} {:7} {:32} {:5} {:5} {:>6} {:>7} {:>8} {:>7}\n", "setup",
                              "success", "failure", "arm", "side", "slices", "retries", "sim s",
@@ -81,7 +82,7 @@ int run_demo(const Globals& g, const DemoOptions& o) {
   Progress progress("demo", static_cast<long>(setups.size()));
   for (const DemoSetup& s : setups) {
     progress.update(static_cast<long>(results.size()), s.name);
-    results.push_back(run_setup(s, o.out_dir, model, faults));
+    results.push_back(run_setup(s, o.out_dir, model, faults, options));
     if (!o.render_dir.empty()) {
       const auto start = std::chrono::steady_clock::now();
       if (!renderer) renderer.emplace();
@@ -129,8 +130,10 @@ const bool registered = register_command([](CLI::App& app, CLI::App*& sub) -> Ru
   sub->add_option("--setups", o->setups, "setups file (YAML)")->capture_default_str();
   sub->add_flag("--json", o->json, "print the report as JSON");
   auto faults = add_faults_option(sub);
-  return [o, faults](const Globals& g) {
+  auto plans = add_plans_option(sub);
+  return [o, faults, plans](const Globals& g) {
     o->faults = *faults;
+    o->plans = *plans;
     return run_demo(g, *o);
   };
 });

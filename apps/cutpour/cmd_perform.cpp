@@ -23,26 +23,28 @@ const bool registered = register_command([](CLI::App& app, CLI::App*& sub) -> Ru
   auto text = std::make_shared<std::string>();
   auto out_dir = std::make_shared<std::string>();
   auto json = std::make_shared<bool>(false);
-  auto options = std::make_shared<PerformOptions>();
+  auto seed = std::make_shared<std::uint64_t>(0);
   auto render_dir = std::make_shared<std::string>();
   auto export_path = std::make_shared<std::string>();
   auto faults_path = add_faults_option(sub);
+  auto plans_path = add_plans_option(sub);
   sub->add_option("designator", *text, "action designator, S-expression or JSON")->required();
   sub->add_option("--out", *out_dir, "directory for episode.jsonl");
-  sub->add_option("--seed", options->seed, "random seed")->check(kSeed)->capture_default_str();
+  sub->add_option("--seed", *seed, "random seed")->check(kSeed)->capture_default_str();
   sub->add_flag("--json", *json, "print JSON");
   sub->add_option("--render", *render_dir, "write key frames and a contact sheet to DIR/perform");
   sub->add_option("--export", *export_path, "write the episode as an animated glTF binary (.glb)");
   return [=](const Globals& g) {
     const Designator d = parse_designator(*text);
     const FaultSettings faults = read_faults(*faults_path);
+    const PerformOptions options = read_plans(*plans_path, *seed);
     files->model.robot = g.robot_path;
     const auto start = std::chrono::steady_clock::now();
     World world = load_world(*files);
     EpisodeLog log(episode_sink(*out_dir));
     SimulatedRobot robot(world, log);
-    if (faults.any()) robot.inject_faults(faults, options->seed);
-    const Outcome outcome = perform(d, robot, log, *options);
+    if (faults.any()) robot.inject_faults(faults, options.seed);
+    const Outcome outcome = perform(d, robot, log, options);
     std::vector<std::string> written;  // pictures of the episode, from its log
     if (!render_dir->empty() || !export_path->empty()) {
       const Episode episode = episode_from_records(

@@ -19,24 +19,26 @@ const bool registered = register_command([](CLI::App& app, CLI::App*& sub) -> Ru
   auto model = std::make_shared<ModelFiles>(default_model_files());
   auto out_dir = std::make_shared<std::string>();
   auto json = std::make_shared<bool>(false);
-  auto options = std::make_shared<PerformOptions>();
+  auto seed = std::make_shared<std::uint64_t>(0);
   sub->add_option("task", *task_path, "task file (YAML): {scene: FILE, steps: [...]}")->required();
   add_model_options(sub, *model);
   sub->add_option("--out", *out_dir, "directory for episode.jsonl (all steps in one log)");
-  sub->add_option("--seed", options->seed, "random seed")->check(kSeed)->capture_default_str();
+  sub->add_option("--seed", *seed, "random seed")->check(kSeed)->capture_default_str();
   sub->add_flag("--json", *json, "print JSON");
   auto faults_path = add_faults_option(sub);
+  auto plans_path = add_plans_option(sub);
   return [=](const Globals& g) {
     const auto start = std::chrono::steady_clock::now();
     const Task task = load_task(*task_path);
     const FaultSettings faults = read_faults(*faults_path);
+    const PerformOptions options = read_plans(*plans_path, *seed);
     ModelFiles files = *model;
     files.robot = g.robot_path;
     World world = load_world(WorldModel::load(files), task.scene);
     EpisodeLog log(episode_sink(*out_dir));
     SimulatedRobot robot(world, log);
-    if (faults.any()) robot.inject_faults(faults, options->seed);  // one stream for every step
-    const TaskResult r = run_task(task, robot, log, *options);
+    if (faults.any()) robot.inject_faults(faults, options.seed);  // one stream for every step
+    const TaskResult r = run_task(task, robot, log, options);
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (*json) {

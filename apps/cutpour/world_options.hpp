@@ -1,12 +1,13 @@
 #pragma once
 // The options every world-using command shares: --scene, --knowledge, --kitchen, the episode
-// log of --out and the injected faults of --faults.
+// log of --out, the injected faults of --faults and the tuning of --plans.
 #include <memory>
 
 #include "command.hpp"
 #include "cutpour/errors.hpp"
 #include "cutpour/log/episode_log.hpp"
 #include "cutpour/plans/faults.hpp"
+#include "cutpour/plans/plans.hpp"
 #include "cutpour/text_file.hpp"
 #include "cutpour/world/world_files.hpp"
 
@@ -36,18 +37,39 @@ inline EpisodeLog::Sink episode_sink(const std::string& out_dir) {
   return file_sink(make_directory(out_dir, "--out ") + "/episode.jsonl");
 }
 
-/// Adds --faults FILE (docs/faults.md) to `sub`; the settings are read when the command runs.
-inline std::shared_ptr<std::string> add_faults_option(CLI::App* sub) {
+/// Adds an option naming a file (`flag` FILE) to `sub`; the file is read when the command runs.
+inline std::shared_ptr<std::string> add_file_option(CLI::App* sub, const std::string& flag,
+                                                    const std::string& help) {
   auto path = std::make_shared<std::string>();
-  sub->add_option("--faults", *path,
-                  "inject faults: YAML map of probabilities (perception_miss, ik_failure, "
-                  "grasp_slip, motion_short), flow_noise and seed");
+  sub->add_option(flag, *path, help);
   return path;
+}
+
+/// Adds --faults FILE (docs/faults.md) to `sub`.
+inline std::shared_ptr<std::string> add_faults_option(CLI::App* sub) {
+  return add_file_option(sub, "--faults",
+                         "inject faults: YAML map of probabilities (perception_miss, ik_failure, "
+                         "grasp_slip, motion_short), flow_noise and seed");
 }
 
 /// The settings of a --faults file; none injected for "". @throws InputError naming the file.
 inline FaultSettings read_faults(const std::string& path) {
   return path.empty() ? FaultSettings{} : FaultSettings::from_yaml_file(path);
+}
+
+/// Adds --plans FILE (docs/formats.md, "Plans files") to `sub`.
+inline std::shared_ptr<std::string> add_plans_option(CLI::App* sub) {
+  return add_file_option(sub, "--plans",
+                         "plans file: YAML map of the plans' tuning (retries, watchdog, pour "
+                         "pacing, verdict tolerances); unset keys keep their defaults");
+}
+
+/// The options of a --plans file with the given seed; the defaults for "".
+/// @throws InputError naming the file.
+inline PerformOptions read_plans(const std::string& path, std::uint64_t seed = 0) {
+  PerformOptions o = path.empty() ? PerformOptions{} : PerformOptions::from_yaml_file(path);
+  o.seed = seed;
+  return o;
 }
 
 }  // namespace cutpour::cli

@@ -50,10 +50,7 @@ FaultSettings read(const YamlInput& in) {
   if (const YAML::Node v = root["flow_noise"]; v.IsDefined())
     s.flow_noise = in.number(v, "flow_noise", 0, 1000);
   if (const YAML::Node v = root["seed"]; v.IsDefined()) {
-    const double seed = in.number(v, "seed", 0, 4294967295.0);
-    if (seed != std::floor(seed))
-      in.fail(v, fmt::format("seed must be a whole number, got {}", seed));
-    s.seed = static_cast<std::uint64_t>(seed);
+    s.seed = static_cast<std::uint64_t>(in.whole_number(v, "seed", 0, 4294967295.0));
   }
   return s;
 }

@@ -18,16 +18,7 @@
 namespace cutpour {
 namespace {
 
-constexpr double kDeg = 3.14159265358979323846 / 180;
-constexpr double kNearby = 0.05;        // m: an atomic action starts straight this near
-constexpr double kPlaceDrop = 0.005;    // m: objects are let go this far above their place
-constexpr double kPourStep = 1.0 / 30;  // s between the pour's flow measurements
-constexpr double kSlowBeforeOnset = 5 * std::numbers::pi / 180;  // rad
-constexpr int kMaxPourSteps = 30 * 60;                           // a minute of pouring at most
-constexpr int kMotionRetries = 2;  // an arm motion short of its goal is tried 3 times in all
-constexpr int kTiltTries = 5;      // control steps in a row whose tilt fails: the tilt is limited
-constexpr double kDripTime = 0.5;  // s upright over the target after tilting back
-constexpr double kFullFraction = 0.9;  // a target is full at this share of its cavity
+constexpr double kDeg = std::numbers::pi / 180;
 
 /// What one perform() call carries between its steps and alternatives.
 struct Context {
@@ -127,8 +118,8 @@ ArmMoveRequest request_for(const World& w, const TrajectorySegment& s) {
 
 /// Runs one arm motion; when it ends short of its goal (no IK solution found, the goal not
 /// reached: what an IK service or a controller does now and then) it is tried again from where
-/// the arm is, at most kMotionRetries times (the thesis' per-step retries), each retry logged.
-/// A motion that fails the same way every time costs only its planning again.
+/// the arm is, at most PlanParams::motion_retries times (the thesis' per-step retries), each retry
+/// logged. A motion that fails the same way every time costs only its planning again.
 void with_retries(SimulatedRobot& robot, Context& ctx, const std::string& label,
                   const std::function<void()>& motion) {
   for (int attempt = 1;; ++attempt) {
@@ -138,7 +129,7 @@ void with_retries(SimulatedRobot& robot, Context& ctx, const std::string& label,
     } catch (const Failure& f) {
       const bool short_of_goal = f.kind() == FailureKind::ManipulationPoseUnreachable ||
                                  f.kind() == FailureKind::ManipulationGoalNotReached;
-      if (!short_of_goal || attempt > kMotionRetries) throw;
+      if (!short_of_goal || attempt > ctx.options.plan.motion_retries) throw;
       ++ctx.retries;
       ctx.log.record("recovery", robot.time(),
                      {{"recovery", "retry the motion"},
@@ -296,8 +287,7 @@ namespace {
 /// robot moves along a counter to work out of reach (the second board of a task, a place to put
 /// something down). None when the action does not resolve.
 std::vector<Pose> bases_facing_the_work(const Designator& d, const WorldView& view,
-                                        const Pose& here) {
-  constexpr double kReachAhead = 0.57;  // m from the base to the food ahead (FACTS.md 3)
+                                        const Pose& here, double reach_ahead) {
   std::vector<ResolvedAction> alternatives;
   try {
     ResolveOptions ro;
@@ -315,7 +305,7 @@ std::vector<Pose> bases_facing_the_work(const Designator& d, const WorldView& vi
   const Vec3 at = here.inverse() * (sum / count);
   std::vector<Pose> out;
   for (const double side : {0.0, 0.1, -0.1, 0.2, -0.2}) {
-    const Vec3 shift(at.x() - kReachAhead, at.y() - side, 0);
+    const Vec3 shift(at.x() - reach_ahead, at.y() - side, 0);
     if (std::max(std::abs(shift.x()), std::abs(shift.y())) > 0.2 + 1e-9)
       out.push_back(here * make_pose(shift));
   }
@@ -333,16 +323,18 @@ Placement choose_placement(const Designator& d, SimulatedRobot& robot, EpisodeLo
   const Pose here = robot.base();
   std::vector<Pose> bases{here};
   if (options.choose_base) {
-    for (double r : {0.1, 0.2})
+    const double step = options.plan.base_search_step;
+    for (double r : {step, 2 * step})
       for (double dx : {0.0, r, -r})
         for (double dy : {0.0, r, -r})
           if (std::max(std::abs(dx), std::abs(dy)) == r)
             bases.push_back(here * make_pose(Vec3(dx, dy, 0)));
-    for (const Pose& b : bases_facing_the_work(d, view, here)) bases.push_back(b);
+    for (const Pose& b : bases_facing_the_work(d, view, here, options.plan.reach_ahead))
+      bases.push_back(b);
   }
   const Joint& torso = world.robot_model().actuated_joint(robot.ik().torso_index());
   std::vector<double> torsos{now.robot.joints[robot.ik().torso_index()]};
-  for (double t = torso.upper; t >= torso.lower - 1e-9; t -= 0.05)
+  for (double t = torso.upper; t >= torso.lower - 1e-9; t -= options.plan.torso_step)
     torsos.push_back(std::max(t, torso.lower));
   std::optional<Failure> first_failure;
   int probed = 0;
@@ -443,7 +435,8 @@ bool put_back(SimulatedRobot& robot, Context& ctx, const std::string& object, Ar
   const Pose gripper_T_object = w.link_pose(tool_frame(w, arm)).inverse() * w.object_pose(object);
   const Pose back_in_place = from->second * gripper_T_object.inverse();
   Pose place = back_in_place, above = back_in_place, retreat = back_in_place;
-  place.translation().z() += kPlaceDrop;  // let it drop the last millimetres onto the surface
+  place.translation().z() +=
+      ctx.options.plan.place_drop;  // let it drop the last millimetres onto the surface
   above.translation().z() += m.lift;
   retreat.translation() -= back_in_place.linear().col(0) * m.pregrasp;  // as resolved
   run_segment(robot, ctx, {"pre-place " + object, arm, {above}, Phase::PrePlace, object});
@@ -471,7 +464,7 @@ void hold_food(SimulatedRobot& robot, Context& ctx, const ResolvedAction& a, Arm
 /// move-arms-in-sequence, the one plan behind every atomic action (thesis 5.6): each arm with
 /// poses goes through them, both arms together pose by pose when both have poses. An arm's first
 /// pose is reached by a free move (if `free_first`, or by default unless the hand is within
-/// kNearby of it), the rest in straight lines, in the designator's collision mode.
+/// PlanParams::nearby of it), the rest in straight lines, in the designator's collision mode.
 void move_arms_in_sequence(SimulatedRobot& robot, Context& ctx, const ResolvedAction& atomic,
                            std::optional<bool> free_first = std::nullopt,
                            const std::vector<std::string>& may_touch = {}) {
@@ -481,7 +474,7 @@ void move_arms_in_sequence(SimulatedRobot& robot, Context& ctx, const ResolvedAc
   for (const TrajectorySegment& s : atomic.segments) {
     if (s.poses.empty()) continue;
     const Pose now = robot.world().link_pose(tool_frame(robot.world(), s.arm));
-    const bool near = translation_distance(now, s.poses.front()) < kNearby &&
+    const bool near = translation_distance(now, s.poses.front()) < ctx.options.plan.nearby &&
                       rotation_distance(now, s.poses.front()) < 0.3;
     std::vector<Pose>& poses = rest[static_cast<int>(s.arm)];
     poses = s.poses;
@@ -535,11 +528,10 @@ std::optional<Failure> try_park(SimulatedRobot& robot, EpisodeLog& log, const st
   }
 }
 
-/// A hand that holds nothing backs away from where it is: open, then kBackOff back along its
+/// A hand that holds nothing backs away from where it is: open, then `back_off` back along its
 /// approach (its tool frame's x) and up, its fingers free to brush what they are at (an object
 /// that slipped out of them). Whether it could is logged.
-void back_off_empty_hands(SimulatedRobot& robot, EpisodeLog& log) {
-  constexpr double kBackOff = 0.06;  // m
+void back_off_empty_hands(SimulatedRobot& robot, EpisodeLog& log, double back_off) {
   World& w = robot.world();
   for (Arm arm : {Arm::Left, Arm::Right}) {
     bool holds = false;
@@ -549,7 +541,7 @@ void back_off_empty_hands(SimulatedRobot& robot, EpisodeLog& log) {
     robot.open_gripper(arm, 0.05);
     // Back and up, else straight up, else straight back.
     for (const Vec3& away :
-         {Vec3(-kBackOff, 0, kBackOff), Vec3(0, 0, kBackOff), Vec3(-kBackOff, 0, 0)}) {
+         {Vec3(-back_off, 0, back_off), Vec3(0, 0, back_off), Vec3(-back_off, 0, 0)}) {
       Pose to = at;
       to.translation() += at.linear().col(0) * away.x() + Vec3::UnitZ() * away.z();
       try {
@@ -570,7 +562,7 @@ void back_off_empty_hands(SimulatedRobot& robot, EpisodeLog& log) {
 void put_everything_back(SimulatedRobot& robot, EpisodeLog& log, Context& ctx) {
   World& w = robot.world();
   if (try_park(robot, log, "recovery")) {
-    back_off_empty_hands(robot, log);
+    back_off_empty_hands(robot, log, ctx.options.plan.back_off);
     try_park(robot, log, "recovery");
   }
   for (const ObjectState& held : w.objects()) {
@@ -593,8 +585,6 @@ struct Stroke {
   double uncovered = 0;         ///< m of the piece's width the edge does not span
   Vec3 point = Vec3::Zero(), normal = Vec3::UnitX();  ///< the blade's plane (map)
 };
-
-constexpr double kCutThrough = 0.001;  // m: an edge this near the bottom has cut through
 
 /// The blade of `knife` against the pieces of `food` (the food and the slices cut from it).
 Stroke measure_stroke(const World& w, const std::string& knife, const std::string& food) {
@@ -675,7 +665,7 @@ Checks cut(SimulatedRobot& robot, EpisodeLog& log, Context& ctx, const ResolvedA
     const Stroke s = measure_stroke(w, a.tool, a.object);
     const bool knife_in_hand = held_in(w, a.tool, arm);
     const bool through_food = knife_in_hand && !s.piece.empty() && s.uncovered < 1e-3 &&
-                              s.edge_over_bottom <= kCutThrough;
+                              s.edge_over_bottom <= ctx.options.plan.cut_through;
     nlohmann::json event = {{"event", "slice"},
                             {"stroke", k + 1},
                             {"knife_in_hand", knife_in_hand},
@@ -710,10 +700,10 @@ Checks cut(SimulatedRobot& robot, EpisodeLog& log, Context& ctx, const ResolvedA
 
 /// What a pour should achieve: the designator's amount, else until the source is empty or,
 /// when the target cannot take all the source holds, until the target is full.
-fluid::PourGoal pour_goal(const World& w, const ResolvedAction& a) {
+fluid::PourGoal pour_goal(const World& w, const ResolvedAction& a, double full_fraction) {
   if (a.pour().amount_ml) return fluid::PourGoal::amount(*a.pour().amount_ml);
   const ObjectState source = w.object(a.tool), target = w.object(a.object);
-  const double capacity = kFullFraction * inner_volume_ml(w.model(), target);
+  const double capacity = full_fraction * inner_volume_ml(w.model(), target);
   if (capacity - target.liquid_ml < source.liquid_ml)
     return fluid::PourGoal::until_full(capacity, target.liquid_ml);
   return fluid::PourGoal::until_empty();
@@ -749,14 +739,16 @@ Checks pour(SimulatedRobot& robot, EpisodeLog& log, Context& ctx, const Resolved
     pick_up(robot, ctx, a, a.tool, "source-", arm);
   }
   perform_atomic(robot, ctx, "approaching", segment(a, "approach"), true);
-  const fluid::PourGoal goal = pour_goal(w, a);
+  const PlanParams& plan = ctx.options.plan;
+  const fluid::PourGoal goal = pour_goal(w, a, plan.full_fraction);
   fluid::FlowControllerParams params;
   params.max_tilt = pd.tilt_angle_deg * kDeg;
   const double pre_tilt =
       std::min(manipulation_of(w, a.tool).pour->pre_tilt_deg * kDeg, params.max_tilt);
   params.min_tilt = pre_tilt < params.max_tilt ? pre_tilt : 0;
   // Fast to a little before the ideal liquid would flow, then slowly until it does.
-  params.slow_from = std::clamp(ideal_onset(w, a) - kSlowBeforeOnset, pre_tilt, params.max_tilt);
+  params.slow_from =
+      std::clamp(ideal_onset(w, a) - plan.slow_before_onset_deg * kDeg, pre_tilt, params.max_tilt);
   fluid::FlowController control(goal, params);
   fluid::FlowMeter meter;
   const double start_ml = w.object(a.tool).liquid_ml;
@@ -765,12 +757,13 @@ Checks pour(SimulatedRobot& robot, EpisodeLog& log, Context& ctx, const Resolved
   std::optional<double> onset;
   const TrajectorySegment& tilt_segment = segment(a, "tilt");
   ArmMoveRequest request = request_for(w, tilt_segment);
-  request.pace = kPourStep;  // the tilt goes on at the controller's rate, step after step
-  for (int k = 0; !control.done() && k < kMaxPourSteps; ++k) {
+  request.pace = plan.pour_step;  // the tilt goes on at the controller's rate, step after step
+  for (int k = 0; !control.done() && k * plan.pour_step < plan.max_pour_time; ++k) {
     // What the robot senses of the liquid (noisy when faults say so), once per control step.
     const double source_ml = robot.sensed_liquid_ml(a.tool), poured = start_ml - source_ml;
-    const double rate = control.tilt_rate({tilt, flow, poured, source_ml}, kPourStep);
-    const double next = std::clamp(tilt + rate * kPourStep, params.min_tilt, control.max_tilt());
+    const double rate = control.tilt_rate({tilt, flow, poured, source_ml}, plan.pour_step);
+    const double next =
+        std::clamp(tilt + rate * plan.pour_step, params.min_tilt, control.max_tilt());
     const double t0 = robot.time();
     try {
       move_arm(robot, ctx, arm, {pd.pivot.tilted(next)}, request);
@@ -778,9 +771,9 @@ Checks pour(SimulatedRobot& robot, EpisodeLog& log, Context& ctx, const Resolved
       failed_steps = 0;
     } catch (const Failure& f) {
       // The step's tilt is out of reach or collides: the pour holds the tilt it has for this
-      // step. After kTiltTries such steps in a row, tilting further is limited to it for good,
-      // and tilting back that cannot be done ends the pour.
-      if (++failed_steps >= kTiltTries) {
+      // step. After PlanParams::tilt_tries such steps in a row, tilting further is limited to it
+      // for good, and tilting back that cannot be done ends the pour.
+      if (++failed_steps >= plan.tilt_tries) {
         if (next <= tilt) throw;
         control.limit_tilt(tilt);
         log.record("event", robot.time(),
@@ -790,7 +783,7 @@ Checks pour(SimulatedRobot& robot, EpisodeLog& log, Context& ctx, const Resolved
       }
     }
     most = std::max(most, tilt);
-    robot.wait(std::max(0.0, kPourStep - (robot.time() - t0)));
+    robot.wait(std::max(0.0, plan.pour_step - (robot.time() - t0)));
     const double sensed = robot.sensed_liquid_ml(a.tool);
     flow = meter.update(robot.time(), start_ml - sensed);
     if (!onset && start_ml - sensed >= params.flow_start_ml) onset = tilt;
@@ -806,7 +799,7 @@ Checks pour(SimulatedRobot& robot, EpisodeLog& log, Context& ctx, const Resolved
               {"left_source_ml", std::round((start_ml - w.object(a.tool).liquid_ml) * 10) / 10}});
   perform_atomic(robot, ctx, "tilting-back",
                  {"tilt-back", arm, {pd.pivot.tilted(pre_tilt)}, Phase::TiltBack, a.object});
-  robot.wait(kDripTime);
+  robot.wait(plan.drip_time);
   perform_atomic(robot, ctx, "retracting", segment(a, "retract"));
   put_back(robot, ctx, a.tool, arm, manipulation_of(w, a.tool));
   robot.park_arms();

@@ -161,7 +161,7 @@ CampaignTrial draw_trial(std::uint64_t seed, int index) {
 }
 
 nlohmann::json run_trial(const CampaignTrial& t, const WorldModelPtr& model,
-                         const FaultSettings& faults) {
+                         const FaultSettings& faults, const PerformOptions& options) {
   nlohmann::json r = {{"trial", t.index},           {"kind", t.kind},
                       {"location", t.location},     {"factors", t.factors},
                       {"designator", t.designator}, {"scene", t.scene}};
@@ -172,7 +172,7 @@ nlohmann::json run_trial(const CampaignTrial& t, const WorldModelPtr& model,
     EpisodeLog log;
     SimulatedRobot robot(world, log);
     if (faults.any()) robot.inject_faults(faults, static_cast<std::uint64_t>(t.index));
-    const Outcome o = perform(parse_designator(t.designator), robot, log);
+    const Outcome o = perform(parse_designator(t.designator), robot, log, options);
     r["success"] = o.success;
     r["failure"] = o.failure;
     r["detail"] = o.detail;

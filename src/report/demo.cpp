@@ -96,7 +96,7 @@ nlohmann::json DemoResult::to_json() const {
 }
 
 DemoResult run_setup(const DemoSetup& setup, const std::string& out_dir, const WorldModelPtr& model,
-                     const FaultSettings& faults) {
+                     const FaultSettings& faults, const PerformOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   EpisodeLog::Sink sink;
   if (!out_dir.empty())
@@ -105,7 +105,7 @@ DemoResult run_setup(const DemoSetup& setup, const std::string& out_dir, const W
   World world = load_world(model, setup.scene);
   SimulatedRobot simulated(world, log);
   if (faults.any()) simulated.inject_faults(faults, seed_of(setup.name));
-  DemoResult r{setup, perform(setup.designator, simulated, log), 0, {}};
+  DemoResult r{setup, perform(setup.designator, simulated, log, options), 0, {}};
   r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   r.episode = episode_from_records(log.records(), setup.name + "/episode.jsonl");
   return r;

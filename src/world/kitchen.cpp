@@ -25,7 +25,7 @@ PhysicsParams read_physics(const YamlInput& in, const YAML::Node& node) {
   set("time-step", p.time_step, 1e-4, 0.05);
   if (node["solver-iterations"])
     p.solver_iterations =
-        static_cast<int>(in.number(node["solver-iterations"], "solver-iterations", 1, 1000));
+        static_cast<int>(in.whole_number(node["solver-iterations"], "solver-iterations", 1, 1000));
   set("gravity", p.gravity, 0, 100);
   set("friction", p.friction, 0, 10);
   set("rolling-friction", p.rolling_friction, 0, 1);

@@ -88,6 +88,13 @@ double YamlInput::number(const YAML::Node& node, std::string_view what, double l
   return v;
 }
 
+double YamlInput::whole_number(const YAML::Node& node, std::string_view what, double lo,
+                               double hi) const {
+  const double v = number(node, what, lo, hi);
+  if (v != std::floor(v)) fail(node, fmt::format("{} must be a whole number, got {}", what, v));
+  return v;
+}
+
 bool YamlInput::boolean(const YAML::Node& node, std::string_view what) const {
   bool v = false;
   if (!node.IsDefined() || !node.IsScalar() || !YAML::convert<bool>::decode(node, v))

@@ -276,6 +276,27 @@ TEST(BadInputs, FaultsFiles) {
   });
 }
 
+TEST(BadInputs, PlansFiles) {
+  const std::vector<Bad> cases = {
+      {"tilt-tries: 3\ncolour: red\n", ":2:", "'colour'"},
+      {"motion-retries: 2.5\n", ":1:", "2.5"},
+      {"max-alternatives: 0\n", ":1:", "max-alternatives"},
+      {"max-wall-time: .nan\n", ":1:", ".nan"},
+      {"pour-step: -0.1\n", ":1:", "-0.1"},
+      {"choose-base: maybe\n", ":1:", "choose-base"},
+      {"verdict:\n  move-tolerance: .inf\n", ":2:", ".inf"},
+      {"verdict:\n  speed: 1\n", ":2:", "'speed'"},
+      {"verdict: 0.01\n", ":1:", "verdict"},
+      {"nearby: 0.1\nnearby: 0.2\n", ":2:", "duplicate"},
+      {"[1, 2]\n", ":1:", "plans file"},
+  };
+  const std::string scene = shipped_scene("cut-bread-sink");
+  expect_file_refused("plans.yaml", cases, [&](const std::string& path) {
+    return "perform --scene " + shell_quote(scene) + " --plans " + shell_quote(path) +
+           " '(an action (type cutting) (object (an object (type bread))))'";
+  });
+}
+
 TEST(BadInputs, Designators) {
   const std::string cut = "(an action (type cutting) (object (an object (type bread)))";
   const std::string pour = "(an action (type pouring) (object (an object (type cup)))";

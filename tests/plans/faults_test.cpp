@@ -107,6 +107,11 @@ TEST(Faults, PlansRetryInjectedIkFailuresAndTheLogIsTheSameEveryTime) {
   PerformOptions other;
   other.seed = 5;
   EXPECT_NE(run("cut-bread-sink", kCut, faults, other).lines, a.lines);
+  // The plans' tuning decides: with no motion retries the same faults are not retried.
+  const PerformOptions no_retries = PerformOptions::from_yaml_string("motion-retries: 0\n", "p");
+  EXPECT_EQ(run("cut-bread-sink", kCut, faults, no_retries)
+                .of_kind("recovery", "recovery", "retry the motion"),
+            0);
 }
 
 TEST(Faults, APourWithFaultsAndNoisySensingIsTheSameEveryTime) {

@@ -17,16 +17,41 @@
 
 namespace cutpour {
 
+/// The plans' tuning below the choice of alternatives: retries of single motions, the pour's
+/// pacing, distances and tolerances. The defaults here are the values cutpour is measured with.
+struct PlanParams {
+  int motion_retries = 2;            ///< an arm motion ending short of its goal is tried again
+  int tilt_tries = 5;                ///< pour steps in a row whose tilt fails: the tilt is limited
+  double back_off = 0.06;            ///< m an empty hand backs away when it cannot park
+  double nearby = 0.05;              ///< m: an atomic action this near its first pose goes straight
+  double place_drop = 0.005;         ///< m above its place an object is let go
+  double pour_step = 1.0 / 30;       ///< s between the pour's flow measurements
+  double slow_before_onset_deg = 5;  ///< the tilt slows this far before the ideal onset
+  double max_pour_time = 60;         ///< s of pouring at most
+  double drip_time = 0.5;            ///< s upright over the target after tilting back
+  double full_fraction = 0.9;        ///< a target is full at this share of its cavity
+  double cut_through = 0.001;        ///< m: an edge this near the bottom has cut through
+  double reach_ahead = 0.57;         ///< m from the base to the food ahead (FACTS.md 3)
+  double base_search_step = 0.1;     ///< m between the base poses tried around the start (2 rings)
+  double torso_step = 0.05;          ///< m between the torso heights tried
+};
+
 struct PerformOptions {
   int max_alternatives = 6;  ///< alternatives tried before giving up
   int detect_attempts = 5;   ///< as the thesis' demo
   bool choose_base = true;   ///< navigate to a base pose from which the poses are reachable
   double settle_time = 1.0;  ///< s the world settles after the last motion, before the verdict
   VerdictRules rules;
+  PlanParams plan;
   std::uint64_t seed = 0;  ///< recorded in the log; with injected faults it seeds their stream
   /// The watchdog: an episode longer than this (simulated or wall-clock seconds) ends with
   /// episode-timeout at its next motion.
   double max_sim_time = 900, max_wall_time = 900;
+
+  /// The options a plans file sets (docs/formats.md: kebab-case keys, any subset, `verdict:` for
+  /// the rules), the others as here. @throws InputError "source:line: ..." naming the key or value.
+  static PerformOptions from_yaml_string(const std::string& text, const std::string& source);
+  static PerformOptions from_yaml_file(const std::string& path);
 };
 
 /// What the action's own criteria measured, besides the whole-world verdict (docs/plans.md).

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cutpour/plans/faults.hpp"
+#include "cutpour/plans/plans.hpp"
 #include "cutpour/render/image.hpp"
 #include "cutpour/world/world_model.hpp"
 
@@ -35,9 +36,9 @@ CampaignTrial draw_trial(std::uint64_t seed, int index);
 /// "success", "failure", "detail", "result": the perform record (Outcome::to_json(), with the
 /// world's start and end)}. No wall time: the record is the same for the same trial. A scene the
 /// world refuses is a failure named "scene-refused". `faults` are injected (their stream seeded
-/// by the trial's index too).
+/// by the trial's index too), and it is performed with `options`.
 nlohmann::json run_trial(const CampaignTrial& trial, const WorldModelPtr& model,
-                         const FaultSettings& faults = {});
+                         const FaultSettings& faults = {}, const PerformOptions& options = {});
 
 /// The trial indices of shard `shard` (1-based) of `shards`: i with i % shards == shard - 1.
 /// @throws InputError unless 1 <= shard <= shards and trials >= 0.

@@ -49,11 +49,12 @@ struct DemoResult {
 };
 
 /// Performs `setup` in a fresh world of `model` (loaded once for every setup) with the setup's
-/// scene, injecting `faults` (their stream seeded by the setup's name too). With a non-empty
-/// `out_dir` the episode log goes to out_dir/<name>/episode.jsonl (directories created).
+/// scene, injecting `faults` (their stream seeded by the setup's name too), performed with
+/// `options`. With a non-empty `out_dir` the episode log goes to out_dir/<name>/episode.jsonl
+/// (directories created).
 /// @throws InputError for a malformed scene or an unwritable `out_dir`.
 DemoResult run_setup(const DemoSetup& setup, const std::string& out_dir, const WorldModelPtr& model,
-                     const FaultSettings& faults = {});
+                     const FaultSettings& faults = {}, const PerformOptions& options = {});
 
 /// {"setups": [DemoResult::to_json()...], "summary": {"setups", "succeeded", "failed": [names],
 /// "wall_time_s", "sim_time_s", "real_time_factor"}}

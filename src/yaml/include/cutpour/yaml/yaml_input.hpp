@@ -45,6 +45,8 @@ class YamlInput {
   std::string string(const YAML::Node& node, std::string_view what) const;
   /// A finite number within [lo, hi]. @throws InputError naming the value otherwise.
   double number(const YAML::Node& node, std::string_view what, double lo, double hi) const;
+  /// A whole number within [lo, hi]. @throws InputError naming the value otherwise.
+  double whole_number(const YAML::Node& node, std::string_view what, double lo, double hi) const;
   bool boolean(const YAML::Node& node, std::string_view what) const;
   /// A sequence of exactly `n` numbers, each within [lo, hi].
   Eigen::VectorXd numbers(const YAML::Node& node, std::string_view what, int n, double lo,
