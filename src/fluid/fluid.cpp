@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #include <fmt/format.h>
 
@@ -13,7 +14,7 @@
 namespace cutpour::fluid {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = std::numbers::pi;
 constexpr double kSkin = 1e-6;  // m a projected particle is kept off a collider's face
 constexpr double kInf = std::numeric_limits<double>::infinity();
 

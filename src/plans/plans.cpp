@@ -281,11 +281,13 @@ bool Projection::base_fits(const Pose& map_T_base) {
 
 namespace {
 
-/// Base poses farther away than the search around `here`, with here's heading, from which the
-/// action's work (the centre of the first alternative's gripper poses) is straight ahead, or 0.1
-/// or 0.2 m to a side, at the distance the robot stands from the food in the thesis' setups: the
-/// robot moves along a counter to work out of reach (the second board of a task, a place to put
-/// something down). None when the action does not resolve.
+/// Base poses farther away than the search around `here` from which the action's work (the
+/// centre of the first alternative's gripper poses) is straight ahead, or 0.1 or 0.2 m to a
+/// side, at the distance the robot stands from the food in the thesis' setups: first with
+/// here's heading (the robot moves along a counter: the second board of a task, a place to put
+/// something down), then facing the work along each of the kitchen's axes (the robot comes from
+/// anywhere; the counters are axis-aligned, so one of these faces the counter's free side).
+/// None when the action does not resolve.
 std::vector<Pose> bases_facing_the_work(const Designator& d, const WorldView& view,
                                         const Pose& here, double reach_ahead) {
   std::vector<ResolvedAction> alternatives;
@@ -302,12 +304,22 @@ std::vector<Pose> bases_facing_the_work(const Designator& d, const WorldView& vi
     for (const TrajectorySegment& s : alternatives.front().segments)
       for (const Pose& p : s.poses) sum += p.translation(), ++count;
   if (count == 0) return {};
-  const Vec3 at = here.inverse() * (sum / count);
+  const Vec3 work = sum / count;
+  const double here_yaw = yaw_of(here);
   std::vector<Pose> out;
-  for (const double side : {0.0, 0.1, -0.1, 0.2, -0.2}) {
-    const Vec3 shift(at.x() - reach_ahead, at.y() - side, 0);
-    if (std::max(std::abs(shift.x()), std::abs(shift.y())) > 0.2 + 1e-9)
-      out.push_back(here * make_pose(shift));
+  for (const double yaw :
+       {here_yaw, 0.0, std::numbers::pi / 2, std::numbers::pi, -std::numbers::pi / 2}) {
+    if (yaw != here_yaw && std::abs(wrap_angle(yaw - here_yaw)) < 1e-6) continue;
+    const Pose heading = planar_pose(here.translation().x(), here.translation().y(), yaw);
+    const Vec3 at = heading.inverse() * work;
+    // From another heading the first alternative's poses (its arms chosen for `here`) may lie
+    // farther in: stand back a little more when the nearest place collides.
+    for (const double back : yaw == here_yaw ? std::vector{0.0} : std::vector{0.0, 0.1, 0.2})
+      for (const double side : {0.0, 0.1, -0.1, 0.2, -0.2}) {
+        const Vec3 shift(at.x() - reach_ahead - back, at.y() - side, 0);
+        if (yaw != here_yaw || std::max(std::abs(shift.x()), std::abs(shift.y())) > 0.2 + 1e-9)
+          out.push_back(heading * make_pose(shift));
+      }
   }
   return out;
 }
@@ -332,6 +344,9 @@ Placement choose_placement(const Designator& d, SimulatedRobot& robot, EpisodeLo
     for (const Pose& b : bases_facing_the_work(d, view, here, options.plan.reach_ahead))
       bases.push_back(b);
   }
+  // Each as the world will have it once the base is there (a planar pose from x, y and yaw), so
+  // that what is projected here is what is resolved and checked again there.
+  for (Pose& b : bases) b = planar_pose(b.translation().x(), b.translation().y(), yaw_of(b));
   const Joint& torso = world.robot_model().actuated_joint(robot.ik().torso_index());
   std::vector<double> torsos{now.robot.joints[robot.ik().torso_index()]};
   for (double t = torso.upper; t >= torso.lower - 1e-9; t -= options.plan.torso_step)
@@ -1024,6 +1039,18 @@ const ResolvedAction* next_alternative(const std::vector<ResolvedAction>& altern
   return nullptr;
 }
 
+/// Drives to the placement's base pose (when it is elsewhere) and torso height.
+void go_to_placement(const Designator& d, SimulatedRobot& robot, EpisodeLog& log,
+                     const PerformOptions& options) {
+  const Placement p = choose_placement(d, robot, log, options);
+  if (!p.base.isApprox(robot.base())) {
+    robot.move_base(p.base);
+    log.record("recovery", robot.time(),
+               {{"recovery", "navigated to a base pose that reaches every pose"}});
+  }
+  robot.move_torso(p.torso);
+}
+
 /// Carries out the designator's alternatives until one has been carried out (its checks then
 /// say whether it did what it should) or none is left; after a failure the hands put back what
 /// they took up and the designator is resolved again.
@@ -1033,6 +1060,17 @@ void try_alternatives(const Designator& d, SimulatedRobot& robot, EpisodeLog& lo
   std::set<std::string> tried;
   for (int attempt = 0; attempt < ctx.options.max_alternatives; ++attempt) {
     const ResolvedAction* next = next_alternative(alternatives, tried, robot);
+    if (!next && attempt == 0 && !alternatives.empty() &&
+        plan_of(alternatives.front().type).needs_placement && ctx.options.choose_base) {
+      // What was reachable where the robot chose its place is not, now that it stands there:
+      // the world moved a little on the way (settling by fractions of a millimetre) and a
+      // marginal pose went out of reach. Choose once more, from here.
+      log.record("recovery", robot.time(), {{"recovery", "choose the place again on arrival"}});
+      ++ctx.retries;
+      go_to_placement(d, robot, log, ctx.options);
+      alternatives = resolve(d, robot.world());
+      next = next_alternative(alternatives, tried, robot);
+    }
     if (!next) {
       if (attempt > 0)
         log.record("event", robot.time(),
@@ -1084,18 +1122,6 @@ void try_alternatives(const Designator& d, SimulatedRobot& robot, EpisodeLog& lo
     out.failure = std::string(failure_name(FailureKind::ObjectUnreachable));
     out.detail = "no alternative is reachable from here";
   }
-}
-
-/// Drives to the placement's base pose (when it is elsewhere) and torso height.
-void go_to_placement(const Designator& d, SimulatedRobot& robot, EpisodeLog& log,
-                     const PerformOptions& options) {
-  const Placement p = choose_placement(d, robot, log, options);
-  if (!p.base.isApprox(robot.base())) {
-    robot.move_base(p.base);
-    log.record("recovery", robot.time(),
-               {{"recovery", "navigated to a base pose that reaches every pose"}});
-  }
-  robot.move_torso(p.torso);
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 
 #include "cutpour/errors.hpp"
 #include "cutpour/planning/arm_planner.hpp"
+#include "cutpour/planning/base_planner.hpp"
 
 namespace cutpour {
 namespace {
@@ -151,7 +152,7 @@ void SimulatedRobot::end_motion(const std::string& label) {
     const auto start = episode_start_.find(o.name);
     if (start == episode_start_.end() || disturbed_.count(o.name)) continue;
     const double moved = translation_distance(start->second, o.pose);
-    const double turned = rotation_distance(start->second, o.pose) * 180 / M_PI;
+    const double turned = rotation_distance(start->second, o.pose) * 180 / std::numbers::pi;
     if (moved <= recording_.disturb_distance && turned <= recording_.disturb_angle_deg) continue;
     const auto parts = touched.find(o.name);
     disturbed_[o.name] = fmt::format(
@@ -723,52 +724,93 @@ void SimulatedRobot::look_at(const Vec3& point) {
 
 void SimulatedRobot::move_base(const Pose& map_T_base) {
   check_watchdog("move-base");
-  const RobotState before = world_.robot_state();
+  const BasePose from = world_.robot_state().base;
   const BasePose target{map_T_base.translation().x(), map_T_base.translation().y(),
                         yaw_of(map_T_base)};
   if (!on_floor(world_.kitchen(), target.x, target.y))
     throw Failure(FailureKind::NavigationPoseUnreachable,
                   fmt::format("no floor under ({:.2f}, {:.2f}): the base cannot go there", target.x,
                               target.y));
-  // The goal must be free (else nothing moves); then straight there in small steps, each
-  // checked: the robot and what it holds touch nothing.
+  // The robot and what it holds touch nothing there (self-collision is not the base's).
   auto base_collision = [&](const BasePose& at) -> std::optional<CollisionPair> {
     world_.set_base(at);
     for (const CollisionPair& p :
          world_.check_collisions(CollisionMode::AvoidAll, Arm::Right).pairs)
-      if (!world_.robot_model().find_link(p.b)) return p;  // self-collision is not the base's
+      if (!world_.robot_model().find_link(p.b)) return p;
     return std::nullopt;
   };
+  // The goal must be free, else nothing moves.
   if (const auto hit = base_collision(target)) {
-    world_.set_base(before.base);
+    world_.set_base(from);
     throw Failure(FailureKind::NavigationPoseUnreachable,
                   fmt::format("base at ({:.2f}, {:.2f}, {:.2f}) collides: {} vs {}", target.x,
                               target.y, target.yaw, hit->a, hit->b));
   }
-  world_.set_base(before.base);
-  const double distance = std::hypot(target.x - before.base.x, target.y - before.base.y);
-  const double turn = wrap_angle(target.yaw - before.base.yaw);
-  const int steps =
-      std::max(1, static_cast<int>(std::ceil(std::max(distance / 0.02, std::abs(turn) / 0.05))));
-  for (int s = 1; s <= steps; ++s) {
-    const double f = double(s) / steps;
-    const BasePose at{before.base.x + f * (target.x - before.base.x),
-                      before.base.y + f * (target.y - before.base.y),
-                      wrap_angle(before.base.yaw + f * turn)};
-    const BasePose last = world_.robot_state().base;
-    if (const auto hit = base_collision(at)) {
-      world_.set_base(last);
-      end_motion("move-base");
-      throw Failure(FailureKind::NavigationPoseUnreachable,
-                    fmt::format("base on the way to ({:.2f}, {:.2f}, {:.2f}) collides at ({:.2f}, "
-                                "{:.2f}): {} vs {}",
-                                target.x, target.y, target.yaw, at.x, at.y, hit->a, hit->b));
+  // Straight there when that is free, else around the furniture on a path planned with OMPL
+  // over the floor (docs/planning.md); the same world and seed give the same path.
+  Eigen::Vector2d lower(INFINITY, INFINITY), upper(-INFINITY, -INFINITY);
+  for (const KitchenBody& b : world_.kitchen().bodies)
+    if (std::abs(b.box.max.z()) < 1e-3) {
+      lower = lower.cwiseMin(b.box.min.head<2>());
+      upper = upper.cwiseMax(b.box.max.head<2>());
     }
-    advance(std::hypot(at.x - last.x, at.y - last.y) / kBaseSpeed +
-            std::abs(wrap_angle(at.yaw - last.yaw)) / kBaseTurnSpeed);
+  const BasePlanner planner(lower, upper, [&](double x, double y, double yaw) {
+    return on_floor(world_.kitchen(), x, y) && !base_collision({x, y, yaw});
+  });
+  const Se2 start{from.x, from.y, from.yaw}, goal{target.x, target.y, target.yaw};
+  std::vector<BasePose> route{target};
+  bool planned = false;
+  if (!planner.straight_line_valid(start, goal)) {
+    const PlanResult<Se2> r = planner.plan(start, goal);
+    if (!r) {
+      world_.set_base(from);
+      throw Failure(FailureKind::NavigationPoseUnreachable,
+                    fmt::format("no collision-free way for the base from ({:.2f}, {:.2f}) to "
+                                "({:.2f}, {:.2f}, {:.2f}): {}",
+                                from.x, from.y, target.x, target.y, target.yaw, r.reason));
+    }
+    route.clear();
+    for (const Se2& c : r.path->corners) route.push_back({c.x, c.y, c.yaw});
+    route.erase(route.begin());  // the start
+    planned = true;
   }
-  log_.record("motion", time(),
-              {{"motion", "move-base"}, {"x", target.x}, {"y", target.y}, {"yaw", target.yaw}});
+  world_.set_base(from);
+  // Along the route in small steps, each checked (the execution's own monitor).
+  for (const BasePose& to : route) {
+    const BasePose leg_start = world_.robot_state().base;
+    const double distance = std::hypot(to.x - leg_start.x, to.y - leg_start.y);
+    const double turn = wrap_angle(to.yaw - leg_start.yaw);
+    const int steps =
+        std::max(1, static_cast<int>(std::ceil(std::max(distance / 0.02, std::abs(turn) / 0.05))));
+    for (int s = 1; s <= steps; ++s) {
+      const double f = double(s) / steps;
+      const BasePose at = s == steps ? to  // exactly, as the placement projected it
+                                     : BasePose{leg_start.x + f * (to.x - leg_start.x),
+                                                leg_start.y + f * (to.y - leg_start.y),
+                                                wrap_angle(leg_start.yaw + f * turn)};
+      const BasePose last = world_.robot_state().base;
+      if (const auto hit = base_collision(at)) {
+        world_.set_base(last);
+        end_motion("move-base");
+        throw Failure(
+            FailureKind::NavigationPoseUnreachable,
+            fmt::format("base on the way to ({:.2f}, {:.2f}, {:.2f}) collides at ({:.2f}, "
+                        "{:.2f}): {} vs {}",
+                        target.x, target.y, target.yaw, at.x, at.y, hit->a, hit->b));
+      }
+      advance(std::hypot(at.x - last.x, at.y - last.y) / kBaseSpeed +
+              std::abs(wrap_angle(at.yaw - last.yaw)) / kBaseTurnSpeed);
+    }
+  }
+  nlohmann::json record = {
+      {"motion", "move-base"}, {"x", target.x}, {"y", target.y}, {"yaw", target.yaw}};
+  if (planned) {
+    nlohmann::json corners = nlohmann::json::array();
+    for (const BasePose& c : route)
+      corners.push_back({std::round(c.x * 1e3) / 1e3, std::round(c.y * 1e3) / 1e3});
+    record["route"] = corners;  // the planned corners after the start, the goal last
+  }
+  log_.record("motion", time(), record);
   end_motion("move-base");
 }
 

@@ -1,5 +1,6 @@
 #include "cutpour/world/scene.hpp"
 
+#include <numbers>
 #include <set>
 
 #include <fmt/format.h>
@@ -11,7 +12,7 @@ namespace {
 
 constexpr double kMaxCoordinate = 100.0;  // m
 constexpr double kMaxSize = 5.0;          // m
-constexpr double kMaxAngle = 2 * M_PI + 1e-9;
+constexpr double kMaxAngle = 2 * std::numbers::pi + 1e-9;
 
 Scene read_scene(const YamlInput& in) {
   Scene s;

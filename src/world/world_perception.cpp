@@ -2,6 +2,7 @@
 // and the head pointing helper.
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include <fmt/format.h>
 
@@ -53,8 +54,8 @@ double World::visible_fraction(const std::string& object, const PerceptionOption
   const Pose map_T_cam = link_pose(options.camera_frame);
   const Pose cam_T_map = map_T_cam.inverse();
   const Pose map_T_obj = from_bt(e.body->body->getWorldTransform());
-  const double tan_x = std::tan(options.fov_x_deg * M_PI / 360);
-  const double tan_y = std::tan(options.fov_y_deg * M_PI / 360);
+  const double tan_x = std::tan(options.fov_x_deg * std::numbers::pi / 360);
+  const double tan_y = std::tan(options.fov_y_deg * std::numbers::pi / 360);
   const int n = options.samples_per_axis;
   const btVector3 from = to_bt(Vec3(map_T_cam.translation()));
   const double beyond = e.size.norm();

@@ -1,5 +1,8 @@
 #include "cutpour/plans/plans.hpp"
 
+#include <tuple>
+
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "cutpour/designators/sexpr.hpp"
@@ -154,6 +157,71 @@ TEST(Plans, TheBaseGoesOnlyWhereThereIsFloorAndRoom) {
   const Episode e = run(w, "(an action (type navigating) (pose (0.3 0.6 0)))");
   EXPECT_TRUE(e.outcome.success) << e.outcome.detail;
   EXPECT_NEAR(w.robot_state().base.x, 0.3, 1e-12);
+}
+
+/// The shipped scene `name` with the robot starting at (x, y, yaw).
+World with_robot_at(const std::string& name, double x, double y, double yaw) {
+  std::string text = test::scene_text(name);
+  const size_t from = text.find("base: {"), to = text.find('}', from);
+  text.replace(from, to - from + 1, fmt::format("base: {{x: {}, y: {}, yaw: {}}}", x, y, yaw));
+  World w = test::scene_from_text(text);
+  w.settle();
+  return w;
+}
+
+TEST(Plans, TheBaseGoesAroundTheIslandFromTheFarSideOfTheKitchen) {
+  World w = with_robot_at("cut-bread-sink", -2.0, 1.7, 0.0);  // the island between it and the sink
+  const Episode e = run(w, "(an action (type navigating) (pose (0.73 0.6 0)))");
+  ASSERT_TRUE(e.outcome.success) << e.outcome.detail;
+  EXPECT_NEAR(w.robot_state().base.x, 0.73, 1e-12);
+  EXPECT_NEAR(w.robot_state().base.y, 0.6, 1e-12);
+  // A planned route: the straight line runs through the island, so the route goes around it.
+  AABB island;
+  for (const KitchenBody& b : w.kitchen().bodies)
+    if (b.name == "kitchen-island") island = b.box;
+  bool routed = false;
+  for (const std::string& l : e.lines) {
+    const nlohmann::json r = nlohmann::json::parse(l);
+    if (r.value("motion", "") != "move-base" || !r.contains("route")) continue;
+    routed = true;
+    for (const auto& c : r["route"])
+      EXPECT_FALSE(island.contains(Vec3(c[0], c[1], 0.4), 0.25)) << c.dump();  // half the base
+  }
+  EXPECT_TRUE(routed);
+}
+
+TEST(Plans, ABaseThatCannotGetThereIsNamed) {
+  // The floor split by a wall from one side of the kitchen to the other.
+  const Kitchen k = Kitchen::from_yaml_string(
+      "name: split\nbodies:\n"
+      "  - {name: floor, type: floor, min: [-4.0, -3.0, -0.05], max: [4.0, 5.0, 0.0]}\n"
+      "  - {name: wall, type: wall, min: [-0.05, -3.0, 0.0], max: [0.05, 5.0, 2.0]}\n",
+      "split.yaml");
+  const auto m =
+      std::make_shared<const WorldModel>(test::pr2(), test::model()->config(), test::objects(), k);
+  World w = test::scene_from_text("robot: {base: {x: -1.0, y: 0.0, yaw: 0.0}}\nobjects: []\n", m);
+  const Episode e = run(w, "(an action (type navigating) (pose (1.0 0.0 0)))");
+  EXPECT_EQ(e.outcome.failure, "navigation-pose-unreachable");
+  EXPECT_NE(e.outcome.detail.find("no collision-free way"), std::string::npos) << e.outcome.detail;
+  EXPECT_NEAR(w.robot_state().base.x, -1.0, 1e-12);  // nothing moved
+}
+
+TEST(Plans, CuttingAndPouringFromAnywhereInTheKitchen) {
+  // Starts far from the work, facing away or sideways: the base pose comes from where the
+  // action's poses are reachable, and the base drives there around the furniture.
+  for (const auto& [scene, x, y, yaw] :
+       {std::tuple{"cut-bread-sink", -2.0, 1.7, 3.14}, std::tuple{"pour-island", 2.5, 3.0, 3.14},
+        std::tuple{"cut-weisswurst-island", 0.0, -2.0, 0.5}}) {
+    World w = with_robot_at(scene, x, y, yaw);
+    const std::string d =
+        std::string(scene).starts_with("pour")
+            ? "(an action (type pouring) (object (an object (type cup) (name cup-2))))"
+            : fmt::format(
+                  "(an action (type cutting) (object (an object (type {}))))",
+                  std::string(scene).find("bread") != std::string::npos ? "bread" : "weisswurst");
+    const Episode e = run(w, d);
+    EXPECT_TRUE(e.outcome.success) << scene << ": " << e.outcome.failure << " " << e.outcome.detail;
+  }
 }
 
 TEST(Plans, ClosingOnNothingIsGripperClosedCompletely) {
