@@ -80,7 +80,9 @@ std::vector<nlohmann::json> run_workers(const std::vector<int>& indices, std::ui
       try {
         std::ofstream out(parts.back());
         for (size_t k = w; k < indices.size(); k += jobs)
-          out << run_trial(draw_trial(seed, indices[k]), model, faults, options).dump() << "\n"
+          out << run_trial(draw_trial(seed, indices[k], model->kitchen()), model, faults, options)
+                     .dump()
+              << "\n"
               << std::flush;
       } catch (const std::exception& e) {
         std::fprintf(stderr, "cutpour: campaign worker %d: %s\n", w, e.what());

@@ -66,7 +66,42 @@ std::string optional_property(Draw& d, const std::string& key,
 
 }  // namespace
 
-CampaignTrial draw_trial(std::uint64_t seed, int index) {
+namespace {
+
+/// A base pose anywhere on `kitchen`'s floor, at least kStartClearance from every other body's
+/// footprint and the floor's edge, at any heading: {x, y, yaw}.
+constexpr double kStartClearance =
+    0.7;  // m: the PR2's parked elbows reach 0.63 m out, and a margin
+
+std::array<double, 3> free_start(Draw& d, const Kitchen& kitchen) {
+  AABB floor;
+  bool any_floor = false;
+  for (const KitchenBody& b : kitchen.bodies)
+    if (b.type == "floor") {
+      floor = any_floor ? floor.merged(b.box) : b.box;
+      any_floor = true;
+    }
+  if (!any_floor) throw InputError("campaign: the kitchen has no floor to start on");
+  const auto clear = [&](double x, double y) {
+    for (const KitchenBody& b : kitchen.bodies) {
+      if (b.type == "floor") continue;
+      const double dx = std::max({b.box.min.x() - x, 0.0, x - b.box.max.x()});
+      const double dy = std::max({b.box.min.y() - y, 0.0, y - b.box.max.y()});
+      if (std::hypot(dx, dy) < kStartClearance) return false;
+    }
+    return true;
+  };
+  for (int tries = 0; tries < 1000; ++tries) {
+    const double x = d.uniform(floor.min.x() + kStartClearance, floor.max.x() - kStartClearance);
+    const double y = d.uniform(floor.min.y() + kStartClearance, floor.max.y() - kStartClearance);
+    if (clear(x, y)) return {x, y, d.uniform(-kPi, kPi)};
+  }
+  throw InputError("campaign: no free place to start on the kitchen's floor");
+}
+
+}  // namespace
+
+CampaignTrial draw_trial(std::uint64_t seed, int index, const Kitchen& kitchen) {
   if (index < 0) throw InputError(fmt::format("campaign: trial index {} is negative", index));
   Draw d(seed, index);
   CampaignTrial t;
@@ -148,13 +183,21 @@ CampaignTrial draw_trial(std::uint64_t seed, int index) {
     f["cup_scale"] = round_to(scale, 1e3);
     f["third_container"] = third;
   }
-  // The robot's base: `back` away from the counter, `along` to its side.
+  // The robot's base: `back` away from the counter, `along` to its side; or, in half the
+  // trials, anywhere free in the kitchen (drawn last: the other factors are as without it).
   const double c = std::cos(p.base_yaw), s = std::sin(p.base_yaw);
-  const double bx = p.base_x - start_back * c - start_along * s;
-  const double by = p.base_y - start_back * s + start_along * c;
+  std::array<double, 3> base = {p.base_x - start_back * c - start_along * s,
+                                p.base_y - start_back * s + start_along * c,
+                                p.base_yaw + start_turn};
+  const bool anywhere = d.chance(0.5);
+  f["start"] = anywhere ? "anywhere" : "near";
+  if (anywhere) {
+    base = free_start(d, kitchen);
+    f["start_pose"] = {round_to(base[0], 1e4), round_to(base[1], 1e4), round_to(base[2], 1e4)};
+  }
   t.scene = fmt::format(
-      "robot:\n  base: {{x: {:.4f}, y: {:.4f}, yaw: {:.4f}}}\n  torso: 0.3\nobjects:\n{}", bx, by,
-      p.base_yaw + start_turn, objects);
+      "robot:\n  base: {{x: {:.4f}, y: {:.4f}, yaw: {:.4f}}}\n  torso: 0.3\nobjects:\n{}", base[0],
+      base[1], base[2], objects);
   t.designator = designator;
   t.factors = f;
   return t;
@@ -220,7 +263,10 @@ nlohmann::json campaign_summary(const std::vector<nlohmann::json>& records, doub
         {"kind", r.at("kind")},
         {"location", r.at("location")},
         {"yaw", bin(f.at("yaw_deg").get<double>(), 45, "deg")},
-        {"start", bin(f.at("start_along_m").get<double>(), 0.1, "m along")}};
+        {"start", f.value("start", "near")},
+        {"start along", f.value("start", "near") == "near"
+                            ? bin(f.at("start_along_m").get<double>(), 0.1, "m along")
+                            : "anywhere"}};
     for (const auto& [factor, value] : bins) {
       auto& cell = by[factor][value];
       ++cell[0];

@@ -9,29 +9,32 @@
 #include "cutpour/errors.hpp"
 #include "cutpour/world/scene.hpp"
 #include "cutpour/world/world.hpp"
+#include "world/world_fixture.hpp"
 
 namespace cutpour {
 namespace {
 
 TEST(Campaign, TrialsAreTheSameForASeedAndDifferAcrossSeedsAndIndices) {
-  const CampaignTrial a = draw_trial(7, 3), b = draw_trial(7, 3);
+  const CampaignTrial a = draw_trial(7, 3, test::kitchen()), b = draw_trial(7, 3, test::kitchen());
   EXPECT_EQ(a.scene, b.scene);
   EXPECT_EQ(a.designator, b.designator);
   EXPECT_EQ(a.factors, b.factors);
-  EXPECT_NE(draw_trial(8, 3).scene, a.scene);
-  EXPECT_NE(draw_trial(7, 4).scene, a.scene);
-  EXPECT_THROW(draw_trial(7, -1), InputError);
+  EXPECT_NE(draw_trial(8, 3, test::kitchen()).scene, a.scene);
+  EXPECT_NE(draw_trial(7, 4, test::kitchen()).scene, a.scene);
+  EXPECT_THROW(draw_trial(7, -1, test::kitchen()), InputError);
 }
 
 TEST(Campaign, EveryKindAndPlaceIsDrawnAndEverySceneLoads) {
-  // 40 trials of one seed: all four kinds and both counters occur, and the world accepts every
-  // drawn scene (nothing inside a counter or another object, everything on a surface).
-  std::set<std::string> kinds, places;
+  // 100 trials of one seed: all four kinds, both counters and both starts occur, and the world
+  // accepts every drawn scene (the robot and everything else inside nothing, everything on a
+  // surface).
+  std::set<std::string> kinds, places, starts;
   const WorldModelPtr model = WorldModel::load(default_model_files());
-  for (int i = 0; i < 40; ++i) {
-    const CampaignTrial t = draw_trial(1, i);
+  for (int i = 0; i < 100; ++i) {
+    const CampaignTrial t = draw_trial(1, i, test::kitchen());
     kinds.insert(t.kind);
     places.insert(t.location);
+    starts.insert(t.factors["start"]);
     EXPECT_NO_THROW(World::from_scene(model, Scene::from_yaml_string(t.scene, "trial")))
         << i << "\n"
         << t.scene;
@@ -40,6 +43,7 @@ TEST(Campaign, EveryKindAndPlaceIsDrawnAndEverySceneLoads) {
   }
   EXPECT_EQ(kinds.size(), 4u);
   EXPECT_EQ(places.size(), 2u);
+  EXPECT_EQ(starts, (std::set<std::string>{"anywhere", "near"}));
 }
 
 TEST(Campaign, ShardsAreDisjointAndCoverTheCampaign) {
@@ -84,7 +88,8 @@ TEST(Campaign, SummaryCountsWhatTheRecordsSay) {
   EXPECT_EQ(s["success_rate"], 0.5);
   EXPECT_EQ(s["failures"]["object-unreachable"], 2);
   EXPECT_EQ(s["by"]["yaw"]["45-90 deg"]["trials"], 1);
-  EXPECT_EQ(s["by"]["start"]["0.1-0.2 m along"]["succeeded"], 2);
+  EXPECT_EQ(s["by"]["start along"]["0.1-0.2 m along"]["succeeded"], 2);
+  EXPECT_EQ(s["by"]["start"]["near"]["trials"], 4);  // records without a start are near
   EXPECT_EQ(s["wall_time_s"], 12.5);
   EXPECT_NE(summary_table(s).find("2 of 4 trials succeeded"), std::string::npos);
 }
@@ -113,8 +118,8 @@ TEST(Campaign, ATrialRecordIsTheSameWhenRunAgain) {
   const WorldModelPtr model = WorldModel::load(default_model_files());
   // The first pour of seed 1 (a cutting trial would be as good; pours exercise the liquid).
   int i = 0;
-  while (draw_trial(1, i).kind != "pour-cup") ++i;
-  const CampaignTrial t = draw_trial(1, i);
+  while (draw_trial(1, i, test::kitchen()).kind != "pour-cup") ++i;
+  const CampaignTrial t = draw_trial(1, i, test::kitchen());
   const nlohmann::json a = run_trial(t, model), b = run_trial(t, model);
   EXPECT_EQ(a.dump(), b.dump());
   EXPECT_EQ(a["trial"], i);
@@ -124,8 +129,8 @@ TEST(Campaign, ATrialRecordIsTheSameWhenRunAgain) {
 TEST(Campaign, ATrialWithFaultsIsTheSameWhenRunAgain) {
   const WorldModelPtr model = WorldModel::load(default_model_files());
   int i = 0;
-  while (draw_trial(1, i).kind != "cut-weisswurst") ++i;
-  const CampaignTrial t = draw_trial(1, i);
+  while (draw_trial(1, i, test::kitchen()).kind != "cut-weisswurst") ++i;
+  const CampaignTrial t = draw_trial(1, i, test::kitchen());
   const FaultSettings faults = FaultSettings::from_yaml_string(
       "perception_miss: 0.2\nik_failure: 0.2\ngrasp_slip: 0.05\nseed: 4\n", "faults.yaml");
   const nlohmann::json a = run_trial(t, model, faults), b = run_trial(t, model, faults);

@@ -27,9 +27,10 @@ struct CampaignTrial {
   std::string designator;  ///< S-expression
 };
 
-/// The trial `index` of the campaign `seed`: the same arguments give the same trial on every
-/// machine (its own generator, splitmix64 of seed and index; no std distributions).
-CampaignTrial draw_trial(std::uint64_t seed, int index);
+/// The trial `index` of the campaign `seed` in `kitchen` (where the robot may start): the same
+/// arguments give the same trial on every machine (its own generator, splitmix64 of seed and
+/// index; no std distributions).
+CampaignTrial draw_trial(std::uint64_t seed, int index, const Kitchen& kitchen);
 
 /// Performs the trial in a fresh world of `model` and returns its record: {"trial", "kind",
 /// "location", "factors", "designator", "scene" (the YAML text, to rerun it with `perform`),
