@@ -21,10 +21,11 @@ const std::string& gripper_joint(const World& w, Arm arm) {
   return w.model().config().arm(arm).gripper_joint;
 }
 
-constexpr double kBaseSpeed = 0.5;      // m/s
-constexpr double kBaseTurnSpeed = 1.0;  // rad/s
-constexpr double kGripperSpeed = 0.05;  // m/s
-constexpr double kCarryTilt = 0.35;     // rad (20 deg): liquid in a held container stays in
+constexpr double kBaseSpeed = 0.5;           // m/s
+constexpr double kBaseTurnSpeed = 1.0;       // rad/s
+constexpr double kBaseCarryTick = 1.0 / 60;  // s between the base's steps while carrying liquid
+constexpr double kGripperSpeed = 0.05;       // m/s
+constexpr double kCarryTilt = 0.35;          // rad (20 deg): liquid in a held container stays in
 // A held container with liquid moves gently: a liquid's surface tilts by atan(a / g) under an
 // acceleration a (8.7 deg at 1.5 m/s^2), and a container stopped dead at speed v throws its
 // liquid v^2 / 2g high (8 cm at 1.25 m/s, more than a cup's headroom).
@@ -775,19 +776,54 @@ void SimulatedRobot::move_base(const Pose& map_T_base) {
     planned = true;
   }
   world_.set_base(from);
-  // Along the route in small steps, each checked (the execution's own monitor).
+  // Along the route in small steps, each checked (the execution's own monitor). Carrying
+  // liquid, each leg goes from rest to rest within the carried containers' speed and
+  // acceleration limits (as an arm's motion does), so that the liquid stays in.
+  const std::vector<std::string> carried = carried_liquid({Arm::Left, Arm::Right});
+  double lever = 0;  // m: the farthest carried container from the base's centre
+  for (const std::string& name : carried)
+    lever = std::max(
+        lever, (world_.object_pose(name).translation().head<2>() - Eigen::Vector2d(from.x, from.y))
+                   .norm());
   for (const BasePose& to : route) {
     const BasePose leg_start = world_.robot_state().base;
     const double distance = std::hypot(to.x - leg_start.x, to.y - leg_start.y);
     const double turn = wrap_angle(to.yaw - leg_start.yaw);
-    const int steps =
-        std::max(1, static_cast<int>(std::ceil(std::max(distance / 0.02, std::abs(turn) / 0.05))));
-    for (int s = 1; s <= steps; ++s) {
-      const double f = double(s) / steps;
-      const BasePose at = s == steps ? to  // exactly, as the placement projected it
-                                     : BasePose{leg_start.x + f * (to.x - leg_start.x),
-                                                leg_start.y + f * (to.y - leg_start.y),
-                                                wrap_angle(leg_start.yaw + f * turn)};
+    // Progress f in (0, 1] of each step along the leg, and the step's seconds.
+    std::vector<std::pair<double, double>> steps;
+    if (carried.empty()) {
+      const int n = std::max(
+          1, static_cast<int>(std::ceil(std::max(distance / 0.02, std::abs(turn) / 0.05))));
+      for (int k = 1; k <= n; ++k)
+        steps.push_back(
+            {double(k) / n, (distance / kBaseSpeed + std::abs(turn) / kBaseTurnSpeed) / n});
+    } else if (distance > 0 || turn != 0) {
+      // A trapezoid in f: the containers move at most `moved` m and turn `turned` rad.
+      const double moved = distance + std::abs(turn) * lever, turned = std::abs(turn);
+      const double inf = std::numeric_limits<double>::infinity();
+      const double v = std::min({moved > 0 ? kCarrySpeed / moved : inf,
+                                 turned > 0 ? kCarryTurnSpeed / turned : inf,
+                                 distance > 0 ? kBaseSpeed / distance : inf});
+      const double acc = std::min(moved > 0 ? kCarryAccel / moved : inf,
+                                  turned > 0 ? kCarryTurnAccel / turned : inf);
+      const double ramp = std::min(v / acc, std::sqrt(1 / acc));  // s to full speed
+      const double top = acc * ramp, total = 2 * ramp + (1 - acc * ramp * ramp) / top;
+      const auto progress = [&](double t) {
+        if (t < ramp) return 0.5 * acc * t * t;
+        if (t > total - ramp) return 1 - 0.5 * acc * (total - t) * (total - t);
+        return 0.5 * acc * ramp * ramp + top * (t - ramp);
+      };
+      const int n = std::max(1, static_cast<int>(std::ceil(total / kBaseCarryTick)));
+      for (int k = 1; k <= n; ++k)
+        steps.push_back({k == n ? 1.0 : progress(total * k / n), total / n});
+    } else {
+      steps.push_back({1.0, 0.0});  // a leg of no length
+    }
+    for (const auto& [f, seconds] : steps) {
+      const BasePose at = f >= 1 ? to  // exactly, as the placement projected it
+                                 : BasePose{leg_start.x + f * (to.x - leg_start.x),
+                                            leg_start.y + f * (to.y - leg_start.y),
+                                            wrap_angle(leg_start.yaw + f * turn)};
       const BasePose last = world_.robot_state().base;
       if (const auto hit = base_collision(at)) {
         world_.set_base(last);
@@ -798,8 +834,7 @@ void SimulatedRobot::move_base(const Pose& map_T_base) {
                         "{:.2f}): {} vs {}",
                         target.x, target.y, target.yaw, at.x, at.y, hit->a, hit->b));
       }
-      advance(std::hypot(at.x - last.x, at.y - last.y) / kBaseSpeed +
-              std::abs(wrap_angle(at.yaw - last.yaw)) / kBaseTurnSpeed);
+      advance(seconds);
     }
   }
   nlohmann::json record = {

@@ -131,5 +131,23 @@ TEST(Task, PicksUpBothContainersThenPoursFromEachAsTheThesisDemo) {
   EXPECT_EQ(find(r.world_end, "bottle-1")->held_by, Arm::Right);
 }
 
+TEST(Task, TakesTheCupFromTheSinkAndPoursItIntoTheCupOnTheIsland) {
+  // The cup is carried 2.3 m across the kitchen; the base eases in and out of each leg so that
+  // the water stays in, and the pour then fills the cup on the island.
+  EpisodeLog log;
+  const TaskResult r = run(load_task(data_dir() + "/tasks/pour-across-the-kitchen.yaml"), log);
+  ASSERT_EQ(r.steps.size(), 2u);
+  for (const StepResult& s : r.steps)
+    EXPECT_TRUE(s.outcome.success)
+        << s.step << ": " << s.outcome.failure << " " << s.outcome.detail;
+  const PourOutcome& pour = *r.steps[1].outcome.checks.pour_outcome;
+  EXPECT_GE(pour.poured_ml, 0.95 * (pour.liquid_ml - pour.remaining_ml));
+  EXPECT_LE(pour.spilled_ml, 0.02 * pour.liquid_ml);
+  EXPECT_GT(find(r.world_end, "cup-2")->liquid_ml, 200.0);
+  const ObjectState* source = find(r.world_end, "cup-1");
+  EXPECT_TRUE(source->held_by.has_value());        // taken up by the task: still in hand
+  EXPECT_LT(source->pose.translation().x(), 0.0);  // at the island, not the sink
+}
+
 }  // namespace
 }  // namespace cutpour
