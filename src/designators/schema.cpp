@@ -167,6 +167,23 @@ std::vector<PropertySpec> make_property_specs() {
        {},
        "Locations: on top of this object or kitchen body (a counter-top, the island, a plate), "
        "resting on it or on something that rests on it."},
+      {"near",
+       ValueType::ObjectDesignator,
+       "",
+       0,
+       0,
+       false,
+       {},
+       "Locations: within `distance` of this object or kitchen body (its centre from the other's "
+       "footprint, seen from above), the nearest first."},
+      {"distance",
+       ValueType::Number,
+       "m",
+       0,
+       10,
+       false,
+       {},
+       "Locations with `near`: how near; 0.3 m when not given."},
       {"name",
        ValueType::Name,
        "",
@@ -323,7 +340,7 @@ const std::vector<PropertyUse>& object_properties() {
 }
 
 const std::vector<PropertyUse>& location_properties() {
-  static const std::vector<PropertyUse> uses{{"pose"}, {"on"}};
+  static const std::vector<PropertyUse> uses{{"pose"}, {"on"}, {"near"}, {"distance"}};
   return uses;
 }
 

@@ -1,5 +1,7 @@
 // Matching object designators against the world.
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <set>
 
 #include "cutpour/knowledge/colours.hpp"
@@ -18,6 +20,7 @@ std::optional<std::string> held_object(const WorldView& world, Arm arm) {
 namespace {
 
 constexpr double kPoseTolerance = 0.05;  // m: an object is at a pose within its box grown so much
+constexpr double kNearDistance = 0.3;    // m: near, when a location gives no distance
 
 /// True when `point` lies in the object's box grown by kPoseTolerance.
 bool at_point(const ObjectState& o, const Vec3& point) {
@@ -38,6 +41,22 @@ std::set<std::string> matching_names(const Designator& d, const WorldView& w) {
   }
   for (const ObjectState& o : matching_objects(d, w)) names.insert(o.name);
   return names;
+}
+
+/// How far `point` lies from the footprint (the box seen from above) of the kitchen body or
+/// object `name`, m; 0 inside it.
+double footprint_distance(const WorldView& w, const std::string& name, const Vec3& point) {
+  AABB box;
+  if (w.has_object(name)) {
+    const ObjectState& o = w.object(name);
+    box = AABB{-o.size / 2, o.size / 2}.transformed(o.pose);
+  } else {
+    for (const KitchenBody& b : w.kitchen().bodies)
+      if (b.name == name) box = b.box;
+  }
+  const double dx = std::max({box.min.x() - point.x(), 0.0, point.x() - box.max.x()});
+  const double dy = std::max({box.min.y() - point.y(), 0.0, point.y() - box.max.y()});
+  return std::hypot(dx, dy);
 }
 
 /// True when `o` rests on one of `supports`, directly or on something resting on it.
@@ -66,11 +85,26 @@ std::vector<ObjectState> matching_objects(const Designator& object, const WorldV
   const std::optional<std::string> name = designated_name(object);
   std::optional<Vec3> point;
   if (const Value* p = object.find("pose")) point = pose_of(*p).translation();
-  std::optional<std::set<std::string>> supports;
+  std::optional<std::set<std::string>> supports, near;
+  double within = kNearDistance;
   if (auto loc = object.find_designator("location")) {
     if (const Value* p = loc->find("pose")) point = pose_of(*p).translation();
     if (auto on = loc->find_designator("on")) supports = matching_names(*on, world);
+    if (auto n = loc->find_designator("near")) near = matching_names(*n, world);
+    if (const Value* d = loc->find("distance")) {
+      if (!near)
+        throw InputError(fmt::format("{}a location's distance needs near: near what?",
+                                     error_prefix(loc->pos())));
+      within = d->as_number();
+    }
   }
+  // How far an object is from the nearest of what it is to be near (itself aside).
+  const auto nearness = [&](const ObjectState& o) {
+    double best = std::numeric_limits<double>::infinity();
+    for (const std::string& n : *near)
+      if (n != o.name) best = std::min(best, footprint_distance(world, n, o.pose.translation()));
+    return best;
+  };
   const std::optional<std::string_view> colour = object.find_symbol("colour");
   std::vector<ObjectState> out;
   for (const ObjectState& o : world.objects()) {
@@ -78,6 +112,7 @@ std::vector<ObjectState> matching_objects(const Designator& object, const WorldV
     if (name && o.name != *name) continue;
     if (point && !at_point(o, *point)) continue;
     if (supports && !rests_on(world, o, *supports)) continue;
+    if (near && !(nearness(o) <= within)) continue;
     if (colour) {
       const auto& rgba = world.knowledge().type(o.type).colour;
       if (!rgba || colour_name(*rgba) != *colour) continue;
@@ -90,6 +125,10 @@ std::vector<ObjectState> matching_objects(const Designator& object, const WorldV
         pb(b.pose.translation().x(), b.pose.translation().y(), 0);
     return (pa - base).norm() < (pb - base).norm();
   });
+  if (near)  // the nearest to what they are near first
+    std::stable_sort(out.begin(), out.end(), [&](const ObjectState& a, const ObjectState& b) {
+      return nearness(a) < nearness(b);
+    });
   return out;
 }
 

@@ -85,6 +85,32 @@ objects:
                   .empty());
 }
 
+TEST(DesignatorMeaning, NearIsWithinTheDistanceOfTheOthersFootprintNearestFirst) {
+  // pour-sink: cup-1 at y 0.40, cup-2 at 0.60, bottle-1 at 0.80, all at x 1.40.
+  SceneState w = test::scene_state("pour-sink");
+  const auto near = [&](const std::string& what, const std::string& rest) {
+    return names_matching(w, "(an object (type " + what +
+                                 ") (location (a location (near (an object " + rest + ")))))");
+  };
+  EXPECT_EQ(near("cup", "(name bottle-1)"), Names{"cup-2"});  // 0.2 m apart, within 0.3
+  EXPECT_EQ(names_matching(w,
+                           "(an object (type cup) (location (a location (near (an object (name "
+                           "bottle-1))) (distance 0.5))))"),
+            (Names{"cup-2", "cup-1"}));  // nearest first
+  EXPECT_TRUE(names_matching(w,
+                             "(an object (type cup) (location (a location (near (an object (name "
+                             "bottle-1))) (distance 0.05))))")
+                  .empty());
+  // Never near itself: the other cup only.
+  EXPECT_EQ(near("cup", "(name cup-2)"), Names{"cup-1"});
+  // Near a kitchen body: every container at the sink counter, none at the island.
+  EXPECT_EQ(near("container", "(name sink-counter)").size(), 3u);
+  EXPECT_TRUE(near("container", "(name kitchen-island)").empty());
+  // A distance without near says so.
+  EXPECT_THROW(names_matching(w, "(an object (type cup) (location (a location (distance 0.2))))"),
+               InputError);
+}
+
 TEST(DesignatorMeaning, AThingThatIsNotThereIsNowhereToBeFound) {
   SceneState w = test::scene_state("cut-bread-sink");
   EXPECT_NE(failure_text(w,
