@@ -183,7 +183,8 @@ std::vector<PropertySpec> make_property_specs() {
        10,
        false,
        {},
-       "Locations with `near`: how near; 0.3 m when not given."},
+       "Locations with `near`: how near. Objects: the centre from the other's footprint, 0.3 m "
+       "when not given; navigating: the base's centre from it, 0.55 m."},
       {"name",
        ValueType::Name,
        "",

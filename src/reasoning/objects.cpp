@@ -28,32 +28,9 @@ bool at_point(const ObjectState& o, const Vec3& point) {
   return ((local.cwiseAbs() - o.size / 2).array() <= kPoseTolerance).all();
 }
 
-/// The kitchen bodies and objects that `d` describes (by type, name and, for objects, the
-/// rest of what matching_objects() checks).
-std::set<std::string> matching_names(const Designator& d, const WorldView& w) {
-  std::set<std::string> names;
-  const std::string type(d.type());
-  const std::optional<std::string> name = designated_name(d);
-  if (!d.has("pose") && !d.has("location") && !d.has("colour")) {
-    for (const KitchenBody& b : w.kitchen().bodies)
-      if ((type.empty() || w.knowledge().is_a(b.type, type)) && (!name || b.name == *name))
-        names.insert(b.name);
-  }
-  for (const ObjectState& o : matching_objects(d, w)) names.insert(o.name);
-  return names;
-}
-
-/// How far `point` lies from the footprint (the box seen from above) of the kitchen body or
-/// object `name`, m; 0 inside it.
+/// How far `point` lies from the footprint of `name`, m; 0 inside it.
 double footprint_distance(const WorldView& w, const std::string& name, const Vec3& point) {
-  AABB box;
-  if (w.has_object(name)) {
-    const ObjectState& o = w.object(name);
-    box = AABB{-o.size / 2, o.size / 2}.transformed(o.pose);
-  } else {
-    for (const KitchenBody& b : w.kitchen().bodies)
-      if (b.name == name) box = b.box;
-  }
+  const AABB box = footprint(w, name);
   const double dx = std::max({box.min.x() - point.x(), 0.0, point.x() - box.max.x()});
   const double dy = std::max({box.min.y() - point.y(), 0.0, point.y() - box.max.y()});
   return std::hypot(dx, dy);
@@ -72,6 +49,29 @@ bool rests_on(const WorldView& w, const ObjectState& o, const std::set<std::stri
 
 }  // namespace
 
+std::set<std::string> matching_places(const Designator& d, const WorldView& w) {
+  std::set<std::string> names;
+  const std::string type(d.type());
+  const std::optional<std::string> name = designated_name(d);
+  if (!d.has("pose") && !d.has("location") && !d.has("colour")) {
+    for (const KitchenBody& b : w.kitchen().bodies)
+      if ((type.empty() || w.knowledge().is_a(b.type, type)) && (!name || b.name == *name))
+        names.insert(b.name);
+  }
+  for (const ObjectState& o : matching_objects(d, w)) names.insert(o.name);
+  return names;
+}
+
+AABB footprint(const WorldView& w, const std::string& name) {
+  if (w.has_object(name)) {
+    const ObjectState& o = w.object(name);
+    return AABB{-o.size / 2, o.size / 2}.transformed(o.pose);
+  }
+  for (const KitchenBody& b : w.kitchen().bodies)
+    if (b.name == name) return b.box;
+  throw InputError(fmt::format("no kitchen body or object named '{}'", name));
+}
+
 std::optional<std::string> designated_name(const Designator& d) {
   const Value* v = d.find("name");
   if (!v) return std::nullopt;
@@ -89,8 +89,8 @@ std::vector<ObjectState> matching_objects(const Designator& object, const WorldV
   double within = kNearDistance;
   if (auto loc = object.find_designator("location")) {
     if (const Value* p = loc->find("pose")) point = pose_of(*p).translation();
-    if (auto on = loc->find_designator("on")) supports = matching_names(*on, world);
-    if (auto n = loc->find_designator("near")) near = matching_names(*n, world);
+    if (auto on = loc->find_designator("on")) supports = matching_places(*on, world);
+    if (auto n = loc->find_designator("near")) near = matching_places(*n, world);
     if (const Value* d = loc->find("distance")) {
       if (!near)
         throw InputError(fmt::format("{}a location's distance needs near: near what?",

@@ -22,6 +22,9 @@ Vec3 point_of(const Designator& d, const WorldView& w, std::string* why) {
   return pose_of(*p).translation();
 }
 
+constexpr double kNavigateGap = 0.55;  // m from a footprint: the thesis' robot from the counter
+constexpr double kBaseHalf = 0.35;     // m: half the PR2's base (0.668 m square) and a margin
+
 ResolvedAction action_of(const Designator& d, const Pose& base) {
   ResolvedAction a;
   a.type = parse_action_type(d.type());
@@ -50,8 +53,73 @@ void resolve_looking(const Designator& d, const WorldView& w, const Pose& base, 
   out.push_back(std::move(a));
 }
 
-void resolve_navigating(const Designator& d, const WorldView&, const Pose& base, Why&,
+/// Navigating near something: base poses facing it from each of its four sides, `gap` from
+/// its footprint (the designator's distance, else kNavigateGap), where the base's own
+/// footprint stands on the floor clear of every kitchen body; nearest the robot first.
+void resolve_navigating_near(const Designator& d, const Designator& location, const WorldView& w,
+                             const Pose& base, std::vector<ResolvedAction>& out) {
+  const Designator& near = location.designator("near");
+  const std::set<std::string> places = matching_places(near, w);
+  if (places.empty())
+    throw Failure(FailureKind::ObjectNowhereToBeFound,
+                  fmt::format("nothing in the world is {}", describe(near)));
+  const Value* given = location.find("distance");
+  const double gap = given ? given->as_number() : kNavigateGap;
+  const auto free_at = [&](double x, double y) {
+    const AABB robot =
+        AABB::from_center_size(Vec3(x, y, 1.0), Vec3(2 * kBaseHalf, 2 * kBaseHalf, 1.98));
+    bool on_floor = false;
+    for (const KitchenBody& b : w.kitchen().bodies) {
+      if (b.type == "floor") {
+        on_floor = on_floor || b.box.contains(Vec3(x, y, b.box.max.z()));
+      } else if (robot.intersects(b.box)) {
+        return false;
+      }
+    }
+    return on_floor;
+  };
+  struct Candidate {
+    ResolvedAction action;
+    double travel;
+  };
+  std::vector<Candidate> found;
+  for (const std::string& place : places) {
+    const AABB box = footprint(w, place);
+    const Vec3 c = box.center(), half = box.size() / 2;
+    const struct {
+      Vec3 toward;  // from the base to the place
+      const char* side;
+    } sides[] = {{Vec3::UnitX(), "-x"},
+                 {-Vec3::UnitX(), "+x"},
+                 {Vec3::UnitY(), "-y"},
+                 {-Vec3::UnitY(), "+y"}};
+    for (const auto& s : sides) {
+      const double reach = std::abs(s.toward.dot(half)) + gap;
+      const double x = c.x() - s.toward.x() * reach, y = c.y() - s.toward.y() * reach;
+      if (!free_at(x, y)) continue;
+      ResolvedAction a = action_of(d, base);
+      a.details = NavigateDetails{planar_pose(x, y, std::atan2(s.toward.y(), s.toward.x()))};
+      a.explanations["target"] = fmt::format(
+          "facing {} from its {} side, {:.2f} m from its footprint ({}), where the "
+          "base is clear of the kitchen's bodies",
+          place, s.side, gap, given ? "given" : "the default");
+      found.push_back(
+          {std::move(a), std::hypot(x - base.translation().x(), y - base.translation().y())});
+    }
+  }
+  if (found.empty())
+    throw Failure(
+        FailureKind::NavigationPoseUnreachable,
+        fmt::format("no place for the base {:.2f} m from {} on any side", gap, describe(near)));
+  std::stable_sort(found.begin(), found.end(),
+                   [](const Candidate& a, const Candidate& b) { return a.travel < b.travel; });
+  for (Candidate& c : found) out.push_back(std::move(c.action));
+}
+
+void resolve_navigating(const Designator& d, const WorldView& w, const Pose& base, Why&,
                         std::vector<ResolvedAction>& out) {
+  if (auto loc = d.find_designator("location"); loc && loc->find_designator("near"))
+    return resolve_navigating_near(d, *loc, w, base, out);
   ResolvedAction a = action_of(d, base);
   const Value* p = d.find("pose");
   if (!p && d.find_designator("location")) p = d.find_designator("location")->find("pose");

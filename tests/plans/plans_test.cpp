@@ -190,6 +190,17 @@ TEST(Plans, TheBaseGoesAroundTheIslandFromTheFarSideOfTheKitchen) {
   EXPECT_TRUE(routed);
 }
 
+TEST(Plans, NavigatingNearTheCupOnTheIslandFromTheSink) {
+  World far = with_robot_at("pour-island", 0.73, 0.6, 0.0);  // at the sink, 1.6 m away
+  const Episode e = run(far,
+                        "(an action (type navigating) (location (a location (near (an object (name "
+                        "cup-2))))))");
+  ASSERT_TRUE(e.outcome.success) << e.outcome.detail;
+  const BasePose at = far.robot_state().base;
+  EXPECT_NEAR(at.x, -0.85 + 0.04 + 0.55, 0.01);  // 0.55 m from the cup's edge, on its +x side
+  EXPECT_NEAR(at.y, 0.9, 0.01);
+}
+
 TEST(Plans, ABaseThatCannotGetThereIsNamed) {
   // The floor split by a wall from one side of the kitchen to the other.
   const Kitchen k = Kitchen::from_yaml_string(

@@ -1,6 +1,9 @@
 // Issue 8: every property of a designator means what it says, numbers are bounded, the
 // thesis' examples and rules resolve as in the thesis, and what cannot be grasped is refused
 // before any motion.
+#include <cmath>
+#include <numbers>
+
 #include <gtest/gtest.h>
 
 #include "cutpour/designators/sexpr.hpp"
@@ -109,6 +112,32 @@ TEST(DesignatorMeaning, NearIsWithinTheDistanceOfTheOthersFootprintNearestFirst)
   // A distance without near says so.
   EXPECT_THROW(names_matching(w, "(an object (type cup) (location (a location (distance 0.2))))"),
                InputError);
+}
+
+TEST(DesignatorMeaning, NavigatingNearSomethingFacesItFromAFreeSideNearestFirst) {
+  SceneState w = test::scene_state("pour-sink");  // the robot at the sink, (0.73, 0.60)
+  const std::vector<ResolvedAction> island = resolve(
+      parse_sexpr("(an action (type navigating) (location (a location (near (an object (name "
+                  "kitchen-island))))))"),
+      w);
+  ASSERT_EQ(island.size(), 4u);  // all four sides of the island are free
+  // The nearest: its +x side, 0.55 m from its edge at x -0.67, facing -x.
+  const Pose& first = island.front().navigate().target;
+  EXPECT_NEAR(first.translation().x(), -0.67 + 0.55, 1e-9);
+  EXPECT_NEAR(std::abs(yaw_of(first)), std::numbers::pi, 1e-9);
+  // Near an object on the sink counter: only from the counter's free side, in front of it.
+  const std::vector<ResolvedAction> cup = resolve(
+      parse_sexpr("(an action (type navigating) (location (a location (near (an object (name "
+                  "cup-2))))))"),
+      w);
+  ASSERT_EQ(cup.size(), 1u);
+  EXPECT_NEAR(cup.front().navigate().target.translation().x(), 1.40 - 0.04 - 0.55, 1e-3);
+  // No room on any side: refused by name before anything moves.
+  EXPECT_NE(failure_text(w,
+                         "(an action (type navigating) (location (a location (near (an object "
+                         "(name sink-wall))) (distance 0))))")
+                .find("navigation-pose-unreachable"),
+            std::string::npos);
 }
 
 TEST(DesignatorMeaning, AThingThatIsNotThereIsNowhereToBeFound) {

@@ -5,12 +5,14 @@
 /// no physics.
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "cutpour/designators/designator.hpp"
+#include "cutpour/geometry/aabb.hpp"
 #include "cutpour/reasoning/action.hpp"
 #include "cutpour/trajectories/trajectories.hpp"
 #include "cutpour/world/world.hpp"
@@ -40,6 +42,14 @@ std::vector<ResolvedAction> resolve(const Designator& action, const World& world
 /// directly or on something resting on it) and colour (the nearest colour name).
 /// @throws InputError for an unknown type.
 std::vector<ObjectState> matching_objects(const Designator& object, const WorldView& world);
+
+/// The names of the kitchen bodies and objects an object designator describes (kitchen bodies
+/// only when it gives no pose, location or colour). @throws InputError for an unknown type.
+std::set<std::string> matching_places(const Designator& d, const WorldView& world);
+
+/// The footprint of the kitchen body or object `name`: its box in the map frame (an object's
+/// turned box bounded).
+AABB footprint(const WorldView& world, const std::string& name);
 
 /// The `name` of a designator, given as a symbol or a string.
 std::optional<std::string> designated_name(const Designator& d);
