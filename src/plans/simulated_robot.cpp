@@ -39,11 +39,6 @@ constexpr double kReachTolerance =
     1e-3;  // metres / radians between commanded and reached tool pose
 
 /// A floor (a kitchen body whose top is at height 0) under the point.
-bool on_floor(const Kitchen& kitchen, double x, double y) {
-  for (const KitchenBody& b : kitchen.bodies)
-    if (std::abs(b.box.max.z()) < 1e-3 && b.box.contains(Vec3(x, y, 0), 1e-9)) return true;
-  return false;
-}
 
 }  // namespace
 
@@ -728,7 +723,7 @@ void SimulatedRobot::move_base(const Pose& map_T_base) {
   const BasePose from = world_.robot_state().base;
   const BasePose target{map_T_base.translation().x(), map_T_base.translation().y(),
                         yaw_of(map_T_base)};
-  if (!on_floor(world_.kitchen(), target.x, target.y))
+  if (!world_.kitchen().on_floor(target.x, target.y))
     throw Failure(FailureKind::NavigationPoseUnreachable,
                   fmt::format("no floor under ({:.2f}, {:.2f}): the base cannot go there", target.x,
                               target.y));
@@ -749,15 +744,11 @@ void SimulatedRobot::move_base(const Pose& map_T_base) {
   }
   // Straight there when that is free, else around the furniture on a path planned with OMPL
   // over the floor (docs/planning.md); the same world and seed give the same path.
-  Eigen::Vector2d lower(INFINITY, INFINITY), upper(-INFINITY, -INFINITY);
-  for (const KitchenBody& b : world_.kitchen().bodies)
-    if (std::abs(b.box.max.z()) < 1e-3) {
-      lower = lower.cwiseMin(b.box.min.head<2>());
-      upper = upper.cwiseMax(b.box.max.head<2>());
-    }
-  const BasePlanner planner(lower, upper, [&](double x, double y, double yaw) {
-    return on_floor(world_.kitchen(), x, y) && !base_collision({x, y, yaw});
-  });
+  const AABB floor = world_.kitchen().floor_bounds();
+  const BasePlanner planner(
+      floor.min.head<2>(), floor.max.head<2>(), [&](double x, double y, double yaw) {
+        return world_.kitchen().on_floor(x, y) && !base_collision({x, y, yaw});
+      });
   const Se2 start{from.x, from.y, from.yaw}, goal{target.x, target.y, target.yaw};
   std::vector<BasePose> route{target};
   bool planned = false;

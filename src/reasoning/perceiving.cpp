@@ -68,15 +68,9 @@ void resolve_navigating_near(const Designator& d, const Designator& location, co
   const auto free_at = [&](double x, double y) {
     const AABB robot =
         AABB::from_center_size(Vec3(x, y, 1.0), Vec3(2 * kBaseHalf, 2 * kBaseHalf, 1.98));
-    bool on_floor = false;
-    for (const KitchenBody& b : w.kitchen().bodies) {
-      if (b.type == "floor") {
-        on_floor = on_floor || b.box.contains(Vec3(x, y, b.box.max.z()));
-      } else if (robot.intersects(b.box)) {
-        return false;
-      }
-    }
-    return on_floor;
+    for (const KitchenBody& b : w.kitchen().bodies)
+      if (b.type != "floor" && robot.intersects(b.box)) return false;
+    return w.kitchen().on_floor(x, y);
   };
   struct Candidate {
     ResolvedAction action;

@@ -74,14 +74,9 @@ constexpr double kStartClearance =
     0.7;  // m: the PR2's parked elbows reach 0.63 m out, and a margin
 
 std::array<double, 3> free_start(Draw& d, const Kitchen& kitchen) {
-  AABB floor;
-  bool any_floor = false;
-  for (const KitchenBody& b : kitchen.bodies)
-    if (b.type == "floor") {
-      floor = any_floor ? floor.merged(b.box) : b.box;
-      any_floor = true;
-    }
-  if (!any_floor) throw InputError("campaign: the kitchen has no floor to start on");
+  const AABB floor = kitchen.floor_bounds();
+  if (!(floor.min.x() < floor.max.x()))
+    throw InputError("campaign: the kitchen has no floor to start on");
   const auto clear = [&](double x, double y) {
     for (const KitchenBody& b : kitchen.bodies) {
       if (b.type == "floor") continue;
@@ -94,7 +89,7 @@ std::array<double, 3> free_start(Draw& d, const Kitchen& kitchen) {
   for (int tries = 0; tries < 1000; ++tries) {
     const double x = d.uniform(floor.min.x() + kStartClearance, floor.max.x() - kStartClearance);
     const double y = d.uniform(floor.min.y() + kStartClearance, floor.max.y() - kStartClearance);
-    if (clear(x, y)) return {x, y, d.uniform(-kPi, kPi)};
+    if (kitchen.on_floor(x, y) && clear(x, y)) return {x, y, d.uniform(-kPi, kPi)};
   }
   throw InputError("campaign: no free place to start on the kitchen's floor");
 }

@@ -1,5 +1,6 @@
 #include "cutpour/world/kitchen.hpp"
 
+#include <cmath>
 #include <set>
 
 #include <fmt/format.h>
@@ -102,6 +103,25 @@ Kitchen Kitchen::from_yaml_string(const std::string& text, const std::string& so
 
 Kitchen Kitchen::from_yaml_file(const std::string& path) {
   return read_kitchen(YamlInput::from_file(path));
+}
+
+namespace {
+bool is_floor(const KitchenBody& b) {
+  return std::abs(b.box.max.z()) < 1e-3;
+}
+}  // namespace
+
+bool Kitchen::on_floor(double x, double y) const {
+  for (const KitchenBody& b : bodies)
+    if (is_floor(b) && b.box.contains(Vec3(x, y, 0), 1e-9)) return true;
+  return false;
+}
+
+AABB Kitchen::floor_bounds() const {
+  AABB box{Vec3::Constant(INFINITY), Vec3::Constant(-INFINITY)};
+  for (const KitchenBody& b : bodies)
+    if (is_floor(b)) box = box.merged(b.box);
+  return box;
 }
 
 std::vector<Surface> Kitchen::surfaces() const {

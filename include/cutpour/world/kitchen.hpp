@@ -67,6 +67,10 @@ struct Kitchen {
   static Kitchen from_yaml_file(const std::string& path);
 
   std::vector<Surface> surfaces() const;
+  /// The floor: the bodies whose top is at z = 0. `on_floor`: (x, y) lies on one of them;
+  /// `floor_bounds`: the box around them all (empty, min > max, without a floor).
+  bool on_floor(double x, double y) const;
+  AABB floor_bounds() const;
 };
 
 /// data/kitchens/iai_kitchen.yaml in the data directory.
