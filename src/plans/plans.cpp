@@ -286,7 +286,8 @@ namespace {
 /// side, at the distance the robot stands from the food in the thesis' setups: first with
 /// here's heading (the robot moves along a counter: the second board of a task, a place to put
 /// something down), then facing the work along each of the kitchen's axes (the robot comes from
-/// anywhere; the counters are axis-aligned, so one of these faces the counter's free side).
+/// anywhere; the counters are axis-aligned, so one of these faces the counter's free side), and
+/// for a cut also across the food's length.
 /// None when the action does not resolve.
 std::vector<Pose> bases_facing_the_work(const Designator& d, const WorldView& view,
                                         const Pose& here, double reach_ahead) {
@@ -306,10 +307,26 @@ std::vector<Pose> bases_facing_the_work(const Designator& d, const WorldView& vi
   if (count == 0) return {};
   const Vec3 work = sum / count;
   const double here_yaw = yaw_of(here);
+  std::vector<double> yaws{here_yaw, 0.0, std::numbers::pi / 2, std::numbers::pi,
+                           -std::numbers::pi / 2};
+  // Long food is cut and held along its length, one hand at each end: facing it across its
+  // length keeps both ends within reach, where facing it along its length puts one end far.
+  const ResolvedAction& first = alternatives.front();
+  if (first.type == ActionType::Cutting && view.has_object(first.object)) {
+    const ObjectState& food = view.object(first.object);
+    const Vec3 along = food.pose.linear().col(0);
+    if (is_elongated(food.size) && std::hypot(along.x(), along.y()) > 1e-9) {
+      const double across = std::atan2(along.y(), along.x()) + std::numbers::pi / 2;
+      yaws.push_back(wrap_angle(across));
+      yaws.push_back(wrap_angle(across + std::numbers::pi));
+    }
+  }
   std::vector<Pose> out;
-  for (const double yaw :
-       {here_yaw, 0.0, std::numbers::pi / 2, std::numbers::pi, -std::numbers::pi / 2}) {
-    if (yaw != here_yaw && std::abs(wrap_angle(yaw - here_yaw)) < 1e-6) continue;
+  for (size_t k = 0; k < yaws.size(); ++k) {
+    const double yaw = yaws[k];
+    bool seen = false;
+    for (size_t j = 0; j < k; ++j) seen = seen || std::abs(wrap_angle(yaw - yaws[j])) < 1e-6;
+    if (seen) continue;
     const Pose heading = planar_pose(here.translation().x(), here.translation().y(), yaw);
     const Vec3 at = heading.inverse() * work;
     // From another heading the first alternative's poses (its arms chosen for `here`) may lie
@@ -679,7 +696,10 @@ Checks cut(SimulatedRobot& robot, EpisodeLog& log, Context& ctx, const ResolvedA
     perform_atomic(robot, ctx, "slicing", through);
     const Stroke s = measure_stroke(w, a.tool, a.object);
     const bool knife_in_hand = held_in(w, a.tool, arm);
-    const bool through_food = knife_in_hand && !s.piece.empty() && s.uncovered < 1e-3 &&
+    // A piece that has turned (a slice rolled over) is not cut across its length: no slice.
+    const bool across =
+        !s.piece.empty() && std::abs(s.normal.dot(w.object_pose(s.piece).linear().col(0))) >= 0.1;
+    const bool through_food = knife_in_hand && across && s.uncovered < 1e-3 &&
                               s.edge_over_bottom <= ctx.options.plan.cut_through;
     nlohmann::json event = {{"event", "slice"},
                             {"stroke", k + 1},
@@ -919,18 +939,18 @@ ObjectRoles roles_of(const std::optional<ResolvedAction>& a,
   for (const ObjectState& o : start)
     if (o.held_by) r.held[o.name] = *o.held_by;
   if (!a) return r;
-  auto taken_up = [&](const std::string& name, bool already_held) {
-    if (already_held) return;  // it stays in the hand (held at the start)
-    r.held.erase(name);
-    r.returned.push_back(name);
+  // A tool held at the start stays in the hand; one taken up during the episode (before the
+  // action, or by it) is laid down again.
+  auto taken_up = [&](const std::string& name) {
+    if (!r.held.count(name)) r.returned.push_back(name);
   };
   switch (a->type) {
     case ActionType::Cutting:
       r.food = a->object;
-      taken_up(a->tool, a->tool_held);
+      taken_up(a->tool);
       break;
     case ActionType::Pouring:
-      taken_up(a->tool, a->tool_held);
+      taken_up(a->tool);
       break;
     case ActionType::PickingUp:
       r.held[a->object] = *a->arm;
@@ -1124,6 +1144,58 @@ void try_alternatives(const Designator& d, SimulatedRobot& robot, EpisodeLog& lo
   }
 }
 
+/// The knife where it lies can be out of reach from every place that reaches the food (its
+/// handle toward the robot, say: the hand would start its approach inside the robot's body).
+/// Then the robot takes it up first, from a place of its own, cuts with it in hand, and lays it
+/// back where it lay from that same place, the pick-up reversed. False (nothing done) when the
+/// knife is already in a hand.
+bool cut_with_the_knife_fetched(const Designator& d, SimulatedRobot& robot, EpisodeLog& log,
+                                Context& ctx, Outcome& out) {
+  const std::vector<ResolvedAction> alternatives = resolve(d, robot.world());
+  if (alternatives.empty() || alternatives.front().tool_held) return false;
+  const std::string knife = alternatives.front().tool;
+  log.record("recovery", robot.time(),
+             {{"recovery", "take up the knife first"}, {"object", knife}});
+  ++ctx.retries;
+  // Either hand: the one on the knife's side takes it, and the other holds the food.
+  const Designator pick = validate(parse_sexpr(
+      fmt::format("(an action (type picking-up) (object (an object (name {}))))", knife)));
+  go_to_placement(pick, robot, log, ctx.options);
+  const Pose pick_base = robot.base();
+  const double pick_torso = robot.world().robot_state().joints[robot.ik().torso_index()];
+  Outcome picked;
+  try_alternatives(pick, robot, log, ctx, picked);
+  if (!picked.success) {
+    out.failure = picked.failure;
+    out.detail = fmt::format("taking up {} first: {}", knife, picked.detail);
+    return true;
+  }
+  // Where it lay is out of reach from where the robot cuts: the cut keeps it in hand, and
+  // this puts it back from the place it was taken up from.
+  auto lay = ctx.picked_from.extract(knife);
+  try {
+    robot.park_arms();  // the knife in hand, clear of the counter while the robot moves
+    go_to_placement(d, robot, log, ctx.options);
+    try_alternatives(d, robot, log, ctx, out);
+  } catch (const Failure& f) {
+    record_failure(out, f, log, robot.time());
+  }
+  if (lay) ctx.picked_from.insert(std::move(lay));
+  const std::optional<Arm> hand = robot.world().object(knife).held_by;
+  if (!hand) return true;
+  try {
+    robot.park_arms();
+    robot.move_base(pick_base);
+    robot.move_torso(pick_torso);
+    put_back(robot, ctx, knife, *hand, manipulation_of(robot.world(), knife));
+    log.record("recovery", robot.time(), {{"recovery", "put back"}, {"object", knife}});
+  } catch (const Failure& f) {
+    out.success = false;
+    record_failure(out, f, log, robot.time());
+  }
+  return true;
+}
+
 }  // namespace
 
 Outcome perform(const Designator& action, SimulatedRobot& robot, EpisodeLog& log,
@@ -1140,8 +1212,20 @@ Outcome perform(const Designator& action, SimulatedRobot& robot, EpisodeLog& log
   try {
     const Designator d = validate(action);
     type = parse_action_type(d.type());
-    if (plan_of(*type).needs_placement) go_to_placement(d, robot, log, options);
-    try_alternatives(d, robot, log, ctx, out);
+    bool done = false;
+    if (plan_of(*type).needs_placement) {
+      try {
+        go_to_placement(d, robot, log, options);
+      } catch (const Failure& f) {
+        if (f.kind() != FailureKind::ObjectUnreachable || *type != ActionType::Cutting ||
+            !options.choose_base)
+          throw;
+        log.record("failure", robot.time(), {{"failure", f.name()}, {"detail", f.what()}});
+        done = cut_with_the_knife_fetched(d, robot, log, ctx, out);
+        if (!done) throw;
+      }
+    }
+    if (!done) try_alternatives(d, robot, log, ctx, out);
   } catch (const Failure& f) {
     record_failure(out, f, log, robot.time());
   }

@@ -235,6 +235,34 @@ TEST(Plans, CuttingAndPouringFromAnywhereInTheKitchen) {
   }
 }
 
+TEST(Plans, AKnifeOutOfReachFromTheCutIsTakenUpFirstAndPutBack) {
+  // The knife lies with its handle toward the robot at the island's edge: from any place that
+  // reaches the sausage, the hand would start its approach inside the robot. It is taken up
+  // first from a place of its own, the sausage is cut with it in hand, and it goes back where
+  // it lay from where it was taken up (a campaign trial, seed 1, trial 5).
+  World w = test::scene_from_text(R"(robot:
+  base: {x: -0.2249, y: 1.1367, yaw: 3.2387}
+  torso: 0.3
+objects:
+  - {name: board-1, type: cutting-board, position: [-0.8700, 0.8078], yaw: 1.5708}
+  - {name: weisswurst-1, type: weisswurst, position: [-0.8938, 0.7878, 0.8940], yaw: -0.8301, size: [0.1280, 0.0374, 0.0320]}
+  - {name: knife-1, type: knife, position: [-0.7600, 0.9278, 0.8790], yaw: 3.1416}
+)");
+  w.settle();
+  const Pose knife_at_start = w.object_pose("knife-1");
+  const Episode e = run(w, "(an action (type cutting) (object (an object (type weisswurst))))");
+  EXPECT_TRUE(e.outcome.success) << e.outcome.failure << " " << e.outcome.detail;
+  int fetched = 0;
+  for (const std::string& l : e.lines)
+    fetched += nlohmann::json::parse(l).value("recovery", "") == "take up the knife first";
+  EXPECT_EQ(fetched, 1);
+  ASSERT_TRUE(e.outcome.checks.cut_outcome.has_value());
+  EXPECT_GE(e.outcome.checks.cut_outcome->slices_made, 2);
+  const ObjectState knife = w.object("knife-1");
+  EXPECT_FALSE(knife.held_by.has_value());
+  EXPECT_LT(translation_distance(knife.pose, knife_at_start), 0.02);
+}
+
 TEST(Plans, ClosingOnNothingIsGripperClosedCompletely) {
   World w = load_scene("pour-sink");
   w.settle();
