@@ -1157,9 +1157,15 @@ bool cut_with_the_knife_fetched(const Designator& d, SimulatedRobot& robot, Epis
   log.record("recovery", robot.time(),
              {{"recovery", "take up the knife first"}, {"object", knife}});
   ++ctx.retries;
-  // Either hand: the one on the knife's side takes it, and the other holds the food.
+  // The hand the designator gives the knife (or not the holding one), else the one on the
+  // knife's side takes it and the other holds the food.
+  std::string arm;
+  if (const auto given = d.find_symbol("arm"))
+    arm = fmt::format(" (arm {})", *given);
+  else if (const auto holder = d.find_symbol("holding-arm"))
+    arm = *holder == "left" ? " (arm right)" : " (arm left)";
   const Designator pick = validate(parse_sexpr(
-      fmt::format("(an action (type picking-up) (object (an object (name {}))))", knife)));
+      fmt::format("(an action (type picking-up) (object (an object (name {}))){})", knife, arm)));
   go_to_placement(pick, robot, log, ctx.options);
   const Pose pick_base = robot.base();
   const double pick_torso = robot.world().robot_state().joints[robot.ik().torso_index()];
