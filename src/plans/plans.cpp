@@ -322,11 +322,11 @@ std::vector<Pose> bases_facing_the_work(const Designator& d, const WorldView& vi
     }
   }
   std::vector<Pose> out;
-  for (size_t k = 0; k < yaws.size(); ++k) {
-    const double yaw = yaws[k];
-    bool seen = false;
-    for (size_t j = 0; j < k; ++j) seen = seen || std::abs(wrap_angle(yaw - yaws[j])) < 1e-6;
-    if (seen) continue;
+  for (auto it = yaws.begin(); it != yaws.end(); ++it) {
+    const double yaw = *it;
+    if (std::any_of(yaws.begin(), it,
+                    [&](double seen) { return std::abs(wrap_angle(yaw - seen)) < 1e-6; }))
+      continue;
     const Pose heading = planar_pose(here.translation().x(), here.translation().y(), yaw);
     const Vec3 at = heading.inverse() * work;
     // From another heading the first alternative's poses (its arms chosen for `here`) may lie
@@ -697,8 +697,7 @@ Checks cut(SimulatedRobot& robot, EpisodeLog& log, Context& ctx, const ResolvedA
     const Stroke s = measure_stroke(w, a.tool, a.object);
     const bool knife_in_hand = held_in(w, a.tool, arm);
     // A piece that has turned (a slice rolled over) is not cut across its length: no slice.
-    const bool across =
-        !s.piece.empty() && std::abs(s.normal.dot(w.object_pose(s.piece).linear().col(0))) >= 0.1;
+    const bool across = !s.piece.empty() && cuts_across(w.object_pose(s.piece), s.normal);
     const bool through_food = knife_in_hand && across && s.uncovered < 1e-3 &&
                               s.edge_over_bottom <= ctx.options.plan.cut_through;
     nlohmann::json event = {{"event", "slice"},

@@ -444,7 +444,7 @@ void World::split_object(const std::string& name, const Vec3& point, const Vec3&
   const Pose pose = from_bt(body.getWorldTransform());
   const Vec3 axis = pose.linear().col(0), centre = pose.translation();
   const double along = normal.normalized().dot(axis);
-  if (std::abs(along) < 0.1)
+  if (!cuts_across(pose, normal))
     throw InputError(fmt::format("the cut through '{}' does not cross its long axis", name));
   // The plane meets the x axis at x = cut (object frame); the piece is the part beyond it.
   const double half = e.size.x() / 2, cut = normal.normalized().dot(point - centre) / along;

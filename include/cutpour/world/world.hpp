@@ -9,6 +9,7 @@
 /// from state(), or a WorldView of it, never of the live world. A World is an independent
 /// value: no global state, so separate worlds can run in separate threads. One World is not
 /// thread-safe. It is movable, not copyable.
+#include <cmath>
 #include <compare>
 #include <functional>
 #include <memory>
@@ -95,6 +96,12 @@ WorldState state_from_scene(const WorldModel& model, const Scene& scene);
 /// A scene that state_from_scene() turns back into `state` (poses with full orientations,
 /// joints, attachments; velocities and time are not part of a scene).
 Scene to_scene(const WorldState& state, const WorldModel& model);
+
+/// Whether a plane with `normal` crosses an object posed `map_T_object` across its length (its
+/// x axis) rather than running along it: only such a plane can split it (World::split_object).
+inline bool cuts_across(const Pose& map_T_object, const Vec3& normal) {
+  return std::abs(normal.normalized().dot(map_T_object.linear().col(0))) >= 0.1;
+}
 
 /// Read-only questions about a state, answered from the model and the state alone (no physics):
 /// what reasoning needs. Link poses are computed once, by forward kinematics.
