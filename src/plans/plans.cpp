@@ -145,24 +145,6 @@ void move_arm(SimulatedRobot& robot, Context& ctx, Arm arm, const std::vector<Po
   with_retries(robot, ctx, r.label, [&] { robot.move_arm(arm, poses, r); });
 }
 
-/// Carries out a segment: a free move into its first pose (free phases), straight lines for
-/// the rest.
-void run_segment(SimulatedRobot& robot, Context& ctx, const TrajectorySegment& s) {
-  ArmMoveRequest r = request_for(robot.world(), s);
-  if (r.straight || s.poses.size() == 1) {
-    move_arm(robot, ctx, s.arm, s.poses, r);
-    return;
-  }
-  move_arm(robot, ctx, s.arm, {s.poses.front()}, r);
-  r.straight = true;
-  move_arm(robot, ctx, s.arm, std::vector<Pose>(s.poses.begin() + 1, s.poses.end()), r);
-}
-
-void run_segment(SimulatedRobot& robot, Context& ctx, const ResolvedAction& a,
-                 const std::string& label) {
-  run_segment(robot, ctx, segment(a, label));
-}
-
 /// One arm motion as the plan makes it: the first pose reached by a free move or straight from
 /// where the arm is, the rest in straight lines.
 struct Move {
@@ -192,6 +174,51 @@ std::vector<Move> planned_moves(const World& w, const ResolvedAction& a) {
     moves.push_back({s.arm, s.phase, r, s.poses, s.object});
   }
   return moves;
+}
+
+/// The poses the arm of moves[i] goes on to in straight legs after it, up to its next free move.
+std::vector<Pose> straight_legs_after(const std::vector<Move>& moves, size_t i) {
+  std::vector<Pose> legs;
+  for (size_t j = i + 1; j < moves.size(); ++j) {
+    if (moves[j].arm != moves[i].arm) continue;
+    if (!moves[j].request.straight) break;
+    legs.insert(legs.end(), moves[j].poses.begin(), moves[j].poses.end());
+  }
+  return legs;
+}
+
+/// Carries out a segment: a free move into its first pose (free phases), straight lines for
+/// the rest. A free move ends where the segment's straight legs and `then` (the straight legs
+/// that follow it) can be followed.
+void run_segment(SimulatedRobot& robot, Context& ctx, const TrajectorySegment& s,
+                 const std::vector<Pose>& then = {}) {
+  ArmMoveRequest r = request_for(robot.world(), s);
+  if (r.straight) {
+    move_arm(robot, ctx, s.arm, s.poses, r);
+    return;
+  }
+  r.then.assign(s.poses.begin() + 1, s.poses.end());
+  r.then.insert(r.then.end(), then.begin(), then.end());
+  move_arm(robot, ctx, s.arm, {s.poses.front()}, r);
+  if (s.poses.size() == 1) return;
+  r.straight = true;
+  r.then.clear();
+  move_arm(robot, ctx, s.arm, std::vector<Pose>(s.poses.begin() + 1, s.poses.end()), r);
+}
+
+void run_segment(SimulatedRobot& robot, Context& ctx, const ResolvedAction& a,
+                 const std::string& label) {
+  const TrajectorySegment& s = segment(a, label);
+  std::vector<Pose> then;
+  if (!request_for(robot.world(), s).straight) {
+    const std::vector<Move> moves = planned_moves(robot.world(), a);
+    for (size_t i = 0; i < moves.size(); ++i)
+      if (moves[i].request.label == label) {
+        then = straight_legs_after(moves, i);
+        break;
+      }
+  }
+  run_segment(robot, ctx, s, then);
 }
 
 }  // namespace
@@ -471,7 +498,8 @@ bool put_back(SimulatedRobot& robot, Context& ctx, const std::string& object, Ar
       ctx.options.plan.place_drop;  // let it drop the last millimetres onto the surface
   above.translation().z() += m.lift;
   retreat.translation() -= back_in_place.linear().col(0) * m.pregrasp;  // as resolved
-  run_segment(robot, ctx, {"pre-place " + object, arm, {above}, Phase::PrePlace, object});
+  run_segment(robot, ctx, {"pre-place " + object, arm, {above}, Phase::PrePlace, object},
+              {place, retreat});
   run_segment(robot, ctx, {"place " + object, arm, {place}, Phase::Place, object});
   robot.open_gripper(arm, std::min(m.opening, max_opening(w, arm)));
   run_segment(robot, ctx, {"retreat from " + object, arm, {retreat}, Phase::Retreat, object});

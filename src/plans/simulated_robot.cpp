@@ -201,6 +201,31 @@ std::function<bool(const JointPositions&)> collision_free(World& world, Arm arm,
   };
 }
 
+ArmMotionOptions look_ahead_options(World& world, Arm arm) {
+  ArmMotionOptions o = plan_motion_options();
+  o.ik.accept = [&world, arm](const JointPositions& q) {
+    const JointPositions before = world.robot_state().joints;
+    world.set_joints(q);
+    std::vector<std::string> held;
+    for (const Attachment& a : world.attachments()) held.push_back(a.object);
+    const auto is_held = [&](const std::string& n) {
+      return std::find(held.begin(), held.end(), n) != held.end();
+    };
+    const std::string prefix = std::string(arm_prefix(arm)) + "_";
+    bool clear = true;
+    for (const CollisionPair& p : world.check_collisions(CollisionMode::AllowHand, arm, {}).pairs) {
+      if (is_held(p.a) || is_held(p.b)) continue;
+      if (p.a.starts_with(prefix) || p.b.starts_with(prefix)) {
+        clear = false;
+        break;
+      }
+    }
+    world.set_joints(before);
+    return clear;
+  };
+  return o;
+}
+
 std::optional<CollisionPair> SimulatedRobot::first_collision(
     const std::vector<JointPositions>& path, Arm arm, CollisionMode mode,
     const CollisionOptions& options) {
@@ -344,20 +369,20 @@ std::vector<JointPositions> SimulatedRobot::plan_route(Arm arm,
     }
   }
   // Free-space move: a collision-free joint-space path to an IK solution of the first pose
-  // (solutions near the current, the parked and the mid-limit postures), then straight legs.
-  const JointPositions park = world_.model().with_posture(world_.robot_state().joints, "park");
-  std::vector<JointPositions> goals;
+  // (solutions near the current, the parked and the mid-limit postures) from which this move's
+  // straight legs and the request's `then` can be followed, then straight legs.
+  std::vector<JointPositions> seeds;
+  const JointPositions park = world_.model().with_posture(start, "park");
   for (const JointPositions& model : {start, park, world_.robot_model().mid_limit_positions()}) {
-    JointPositions seed = start;
-    ik_.arm(arm).insert(ik_.arm(arm).extract(model), &seed);
-    const std::optional<JointPositions> goal =
-        ik_.solve(arm, root_T_tips.front(), seed, straight_legs.ik);
-    if (!goal) continue;
-    const bool known = std::any_of(goals.begin(), goals.end(), [&](const JointPositions& g) {
-      return (g - *goal).cwiseAbs().maxCoeff() < 1e-6;
-    });
-    if (!known) goals.push_back(*goal);
+    seeds.push_back(start);
+    ik_.arm(arm).insert(ik_.arm(arm).extract(model), &seeds.back());
   }
+  const Pose base_inv = base().inverse();
+  std::vector<Pose> legs(root_T_tips.begin() + 1, root_T_tips.end());
+  for (const Pose& p : request.then) legs.push_back(base_inv * p);
+  const std::vector<JointPositions> goals =
+      free_move_goals(ik_, arm, seeds, root_T_tips.front(), legs, straight_legs.ik,
+                      look_ahead_options(world_, arm));
   if (goals.empty())
     throw Failure(FailureKind::ManipulationPoseUnreachable,
                   fmt::format("{} ({} arm): no collision-free IK solution for {}", request.label,

@@ -1,5 +1,6 @@
 #include "cutpour/robot/arm_motion.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -70,6 +71,49 @@ ArmMotion plan_arm_motion(const BodyIk& ik, Arm arm, const JointPositions& start
     from = to;
   }
   return motion;
+}
+
+std::vector<JointPositions> free_move_goals(const BodyIk& ik, Arm arm,
+                                            const std::vector<JointPositions>& seeds,
+                                            const Pose& root_T_tip,
+                                            const std::vector<Pose>& root_T_then,
+                                            const BodyIkOptions& goal_ik,
+                                            const ArmMotionOptions& legs) {
+  std::vector<JointPositions> goals, followable;
+  ArmMotionOptions straight = legs;
+  straight.first_leg_straight = true;
+  const auto consider = [&](const JointPositions& seed) {
+    const std::optional<JointPositions> goal = ik.solve(arm, root_T_tip, seed, goal_ik);
+    if (!goal || std::any_of(goals.begin(), goals.end(), [&](const JointPositions& g) {
+          return (g - *goal).cwiseAbs().maxCoeff() < 1e-6;
+        }))
+      return;
+    goals.push_back(*goal);
+    if (root_T_then.empty()) return;
+    try {
+      plan_arm_motion(ik, arm, *goal, root_T_then, straight);
+      followable.push_back(*goal);
+    } catch (const Failure&) {
+    }
+  };
+  for (const JointPositions& seed : seeds) consider(seed);
+  if (root_T_then.empty()) return goals;
+  if (followable.empty() && !seeds.empty()) {
+    // The arm's other postures at the same pose: the redundancy (shoulder pan) and the upper
+    // arm's roll across their ranges.
+    const ArmIk& a = ik.arm(arm);
+    const ArmJoints lo = a.lower(), hi = a.upper();
+    for (int i = 0; i < 8 && followable.empty(); ++i)
+      for (const double roll : {0.25, 0.75}) {
+        ArmJoints q = a.extract(seeds.front());
+        q[0] = lo[0] + (hi[0] - lo[0]) * (i + 0.5) / 8;
+        q[2] = lo[2] + (hi[2] - lo[2]) * roll;
+        JointPositions seed = seeds.front();
+        a.insert(q, &seed);
+        consider(seed);
+      }
+  }
+  return followable.empty() ? goals : followable;
 }
 
 }  // namespace cutpour

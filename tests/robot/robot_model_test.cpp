@@ -254,5 +254,44 @@ TEST(ArmMotion, UnreachableWaypointIsANamedFailure) {
   }
 }
 
+TEST(ArmMotion, AFreeMoveEndsWhereTheLegsAfterItCanBeFollowed) {
+  const BodyIk ik(pr2(), "l_gripper_tool_frame", "r_gripper_tool_frame");
+  const ArmIk& arm = ik.arm(Arm::Right);
+  JointPositions start = pr2().neutral_positions();
+  start[ik.torso_index()] = 0.2;
+  const Pose above = make_pose(Vec3(0.6, -0.1, 1.0), Vec3(0, M_PI / 2, 0));
+  const Pose lower = make_pose(Vec3(0.6, -0.1, 0.9), Vec3(0, M_PI / 2, 0));
+  // Two seeds that end on different postures of the same pose: a turn of the (continuous)
+  // wrist roll apart.
+  const int joint = 6;
+  std::vector<JointPositions> seeds(2, start);
+  for (int k = 0; k < 2; ++k) {
+    ArmJoints q = arm.extract(start);
+    q[joint] = k * 2 * M_PI;
+    arm.insert(q, &seeds[k]);
+  }
+  // No wall-clock budget, so that a busy machine cannot cut a search short.
+  BodyIkOptions goal_ik;
+  goal_ik.arm.timeout_s = 60;
+  ArmMotionOptions legs;
+  legs.ik = goal_ik;
+  const std::vector<JointPositions> any =
+      free_move_goals(ik, Arm::Right, seeds, above, {}, goal_ik, legs);
+  ASSERT_EQ(any.size(), 2u);
+  // The leg down is possible only on the second posture's side of that joint (as an obstacle
+  // would allow it): from the first the joints would jump, so only the second is kept.
+  const double between = (arm.extract(any[0])[joint] + arm.extract(any[1])[joint]) / 2;
+  ArmMotionOptions blocked = legs;
+  blocked.ik.accept = [&](const JointPositions& q) { return arm.extract(q)[joint] > between; };
+  const std::vector<JointPositions> kept =
+      free_move_goals(ik, Arm::Right, seeds, above, {lower}, goal_ik, blocked);
+  ASSERT_EQ(kept.size(), 1u);
+  EXPECT_LE((kept[0] - any[1]).cwiseAbs().maxCoeff(), 1e-9);
+  // When no posture can follow the legs every solution is returned (the legs fail by name).
+  ArmMotionOptions nowhere = legs;
+  nowhere.ik.accept = [](const JointPositions&) { return false; };
+  EXPECT_GE(free_move_goals(ik, Arm::Right, seeds, above, {lower}, goal_ik, nowhere).size(), 2u);
+}
+
 }  // namespace
 }  // namespace cutpour

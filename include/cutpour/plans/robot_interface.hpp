@@ -24,6 +24,9 @@ struct ArmMoveRequest {
   /// (a caller that moves on at once, as the pour's flow control does); 0: at the robot's own
   /// limits, from rest to rest.
   double pace = 0;
+  /// Map poses the tool goes on to in straight legs after a free move (its grasp and lift, its
+  /// placing and retreat): the free move ends on an IK solution from which they can be followed.
+  std::vector<Pose> then{};
 };
 
 class RobotInterface {

@@ -36,6 +36,12 @@ std::optional<CollisionPair> arm_collision(World& world, Arm arm, CollisionMode 
 std::function<bool(const JointPositions&)> collision_free(World& world, Arm arm, CollisionMode mode,
                                                           const CollisionOptions& options = {});
 
+/// How the straight legs after a free move are looked ahead at (free_move_goals): plan motion
+/// options whose IK accepts only positions at which the arm's links above the hand touch
+/// nothing. The hand and what it holds meet the work in those legs by design, and what they may
+/// touch there is checked when the legs are made.
+ArmMotionOptions look_ahead_options(World& world, Arm arm);
+
 struct RecordingOptions {
   double sample_rate_hz = 30.0;    ///< replay samples per simulated second; 0: motion ends only
   double disturb_distance = 0.01;  ///< m an object moves before its disturbance is attributed

@@ -35,6 +35,20 @@ ArmMotion plan_arm_motion(const BodyIk& ik, Arm arm, const JointPositions& start
                           const std::vector<Pose>& root_T_tips,
                           const ArmMotionOptions& options = {});
 
+/// Where a free move of `arm` into `root_T_tip` may end: the IK solution nearest each seed
+/// (duplicates dropped, in seed order, each seed's other joints kept), keeping only those from
+/// which the tool can go on in straight legs through `root_T_then` (the legs that follow the
+/// free move: a grasp and a lift, a placing and a retreat) without a joint jump or a pose out of
+/// reach, as `legs` solves them (its accept test says which positions count). When no solution
+/// can follow them all solutions are returned, and the legs then fail by name. Empty when no seed
+/// gives a solution accepted by `goal_ik`.
+std::vector<JointPositions> free_move_goals(const BodyIk& ik, Arm arm,
+                                            const std::vector<JointPositions>& seeds,
+                                            const Pose& root_T_tip,
+                                            const std::vector<Pose>& root_T_then,
+                                            const BodyIkOptions& goal_ik,
+                                            const ArmMotionOptions& legs);
+
 /// Interpolated pose a fraction t in [0, 1] of the way from a to b (lerp + slerp).
 Pose interpolate(const Pose& a, const Pose& b, double t);
 
