@@ -527,7 +527,8 @@ void hold_food(SimulatedRobot& robot, Context& ctx, const ResolvedAction& a, Arm
 /// PlanParams::nearby of it), the rest in straight lines, in the designator's collision mode.
 void move_arms_in_sequence(SimulatedRobot& robot, Context& ctx, const ResolvedAction& atomic,
                            std::optional<bool> free_first = std::nullopt,
-                           const std::vector<std::string>& may_touch = {}) {
+                           const std::vector<std::string>& may_touch = {},
+                           const std::vector<Pose>& then = {}) {
   const CollisionMode mode = atomic.atomic().collision;
   const std::string label(action_type_name(atomic.type));
   std::vector<Pose> rest[2];
@@ -539,7 +540,10 @@ void move_arms_in_sequence(SimulatedRobot& robot, Context& ctx, const ResolvedAc
     std::vector<Pose>& poses = rest[static_cast<int>(s.arm)];
     poses = s.poses;
     if (free_first.value_or(!near)) {
-      move_arm(robot, ctx, s.arm, {poses.front()}, {label, mode, false, may_touch});
+      ArmMoveRequest free{label, mode, false, may_touch};
+      free.then.assign(poses.begin() + 1, poses.end());
+      free.then.insert(free.then.end(), then.begin(), then.end());
+      move_arm(robot, ctx, s.arm, {poses.front()}, free);
       poses.erase(poses.begin());
     }
   }
@@ -554,7 +558,8 @@ void move_arms_in_sequence(SimulatedRobot& robot, Context& ctx, const ResolvedAc
 /// MODE))` for a phase's poses, resolves it like any designator and carries it out with the
 /// phase's collision rule (request_for()).
 void perform_atomic(SimulatedRobot& robot, Context& ctx, const std::string& type,
-                    const TrajectorySegment& phase, bool free_first = false) {
+                    const TrajectorySegment& phase, bool free_first = false,
+                    const std::vector<Pose>& then = {}) {
   const ArmMoveRequest rule = request_for(robot.world(), phase);
   ValueList list;
   for (const Pose& p : phase.poses) {
@@ -568,7 +573,8 @@ void perform_atomic(SimulatedRobot& robot, Context& ctx, const std::string& type
           .set(std::string(arm_name(phase.arm)) + "-poses", Value(std::move(list)))
           .set("collision-mode", Value::symbol(std::string(collision_mode_name(rule.collision))))
           .build();
-  move_arms_in_sequence(robot, ctx, resolve(d, robot.world()).front(), free_first, rule.may_touch);
+  move_arms_in_sequence(robot, ctx, resolve(d, robot.world()).front(), free_first, rule.may_touch,
+                        then);
 }
 
 const Manipulation& manipulation_of(const World& w, const std::string& object) {
@@ -711,11 +717,19 @@ Checks cut(SimulatedRobot& robot, EpisodeLog& log, Context& ctx, const ResolvedA
   hold_food(robot, ctx, a, holder, cd.hold, cd.hold_opening);
   Checks checks;
   checks.cut = Checks::Cut{static_cast<int>(up.poses.size()), 0};
+  // What the knife does after its first approach (down, up, over to the next cut), for that
+  // free move to end where all of it can be followed.
+  std::vector<Pose> strokes;
+  for (size_t k = 0; k < up.poses.size(); ++k) {
+    if (k > 0) strokes.push_back(up.poses[k]);
+    strokes.push_back(down.poses[k]);
+    strokes.push_back(up.poses[k]);
+  }
   for (size_t k = 0; k < up.poses.size(); ++k) {
     TrajectorySegment over = up, through = down;
     over.poses = {up.poses[k]};
     through.poses = {down.poses[k]};
-    perform_atomic(robot, ctx, "approaching", over, k == 0);
+    perform_atomic(robot, ctx, "approaching", over, k == 0, k == 0 ? strokes : std::vector<Pose>{});
     // The blade passes through the piece it cuts (the food is not deformed); it touches the
     // slices already cut and everything else.
     const Stroke before = measure_stroke(w, a.tool, a.object);
