@@ -39,6 +39,11 @@ types:
     manipulation:
       hold: {offset: 0.04, mode: grasp, depth: 0.012}
       cut: {tools: [knife, big-knife], thickness: 0.02, above: 0.03, stop: 0.0005, clearance: 0.035}
+      # Taken up from above, the fingers closing across it (FACTS.md: top grasp), to lay it down
+      # turned when it points at the robot (docs/plans.md, "Turning the food").
+      grasps:
+        top: {position: [0, 0, 0], approach: [0, 0, -1], up: [0, 1, 0]}
+      pregrasp: 0.18
 
   # A board to cut on: the knife goes down to it and no deeper.
   cutting-board:

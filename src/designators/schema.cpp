@@ -242,7 +242,8 @@ std::vector<ActionSpec> make_action_specs() {
        {}},
       {"placing",
        false,
-       "Put the held object down at the location.",
+       "Put the held object down at the location, turned as its pose says when that has an "
+       "orientation.",
        {{"object", true}, {"arm"}, {"location"}},
        {},
        {},

@@ -34,12 +34,12 @@ VerdictRules read_rules(const YamlInput& in, const YAML::Node& node) {
 PerformOptions read(const YamlInput& in) {
   const YAML::Node& root = in.root();
   in.require_map(root, "plans file",
-                 {"max-alternatives", "detect-attempts",   "choose-base",   "settle-time",
-                  "max-sim-time",     "max-wall-time",     "verdict",       "motion-retries",
-                  "tilt-tries",       "back-off",          "nearby",        "place-drop",
-                  "pour-step",        "slow-before-onset", "max-pour-time", "drip-time",
-                  "full-fraction",    "cut-through",       "reach-ahead",   "base-search-step",
-                  "torso-step"});
+                 {"max-alternatives", "detect-attempts",   "choose-base",    "settle-time",
+                  "max-sim-time",     "max-wall-time",     "verdict",        "motion-retries",
+                  "tilt-tries",       "back-off",          "nearby",         "place-drop",
+                  "pour-step",        "slow-before-onset", "tilt-back-step", "max-pour-time",
+                  "drip-time",        "full-fraction",     "cut-through",    "reach-ahead",
+                  "base-search-step", "torso-step"});
   PerformOptions o;
   const Setter set{in, root};
   set("max-alternatives", o.max_alternatives, 1, 100);
@@ -57,6 +57,7 @@ PerformOptions read(const YamlInput& in) {
   set("place-drop", p.place_drop, 0, 0.05);
   set("pour-step", p.pour_step, 0.005, 1);
   set("slow-before-onset", p.slow_before_onset_deg, 0, 90);
+  set("tilt-back-step", p.tilt_back_step_deg, 0.5, 90);
   set("max-pour-time", p.max_pour_time, 1, 600);
   set("drip-time", p.drip_time, 0, 10);
   set("full-fraction", p.full_fraction, 0.1, 1);

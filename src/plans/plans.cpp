@@ -29,6 +29,7 @@ struct Context {
   /// Slices this episode made before its last cutting alternative began (an earlier one
   /// failed partway): the verdict expects them too.
   int slices_before_last = 0;
+  std::optional<Pose> food_laid;  ///< where the plan laid the food down, turned, to cut it
 };
 
 const TrajectorySegment& segment(const ResolvedAction& a, const std::string& label) {
@@ -71,8 +72,8 @@ std::string support_of(const World& w, const std::string& object) {
 /// How a phase's motion is made and what it may touch, the same when projected and when
 /// executed: free moves into a pre-pose or a pour's approach touch nothing; a grasp and a lift
 /// may touch the object and what it rests on, a hold and the knife's strokes the food and its
-/// support, a placing and the retreat from it the object and the surface below, the pour's
-/// tilt and retract the target. Everything else is avoided (CollisionMode::AvoidAll).
+/// support, a placing and the retreat from it the object, the surface and any object below, the
+/// pour's tilt and retract the target. Everything else is avoided (CollisionMode::AvoidAll).
 ArmMoveRequest request_for(const World& w, const TrajectorySegment& s) {
   ArmMoveRequest r{s.label, CollisionMode::AvoidAll, true, {}};
   const std::string& o = s.object;
@@ -104,6 +105,9 @@ ArmMoveRequest request_for(const World& w, const TrajectorySegment& s) {
     case Phase::Place:
     case Phase::Retreat:
       r.may_touch = {o, surface_below(s.poses.back())};
+      if (const std::optional<ObjectState> board =
+              object_below(w.objects(), s.poses.back().translation(), o))
+        r.may_touch.push_back(board->name);
       break;
     case Phase::Tilt:
     case Phase::TiltBack:
@@ -271,6 +275,11 @@ bool Projection::reachable(const ResolvedAction& a, double torso) {
       for (Arm arm : {Arm::Left, Arm::Right})
         if (arm == m.arm || !holding) ik_.arm(arm).insert(ik_.arm(arm).extract(park), &q);
     }
+    // The hand opens as the plan opens it before a grasp (a knife's lower finger goes just
+    // under the handle: opened wider it would be in the counter).
+    if (m.phase == Phase::PreGrasp)
+      q[scratch.robot_model().position_index(scratch.model().config().arm(m.arm).gripper_joint)] =
+          a.gripper_opening;
     CollisionOptions allowed;
     allowed.may_touch = m.request.may_touch;
     ArmMotionOptions options = plan_motion_options();
@@ -718,13 +727,18 @@ Checks cut(SimulatedRobot& robot, EpisodeLog& log, Context& ctx, const ResolvedA
   Checks checks;
   checks.cut = Checks::Cut{static_cast<int>(up.poses.size()), 0};
   // What the knife does after its first approach (down, up, over to the next cut), for that
-  // free move to end where all of it can be followed.
-  std::vector<Pose> strokes;
-  for (size_t k = 0; k < up.poses.size(); ++k) {
-    if (k > 0) strokes.push_back(up.poses[k]);
-    strokes.push_back(down.poses[k]);
-    strokes.push_back(up.poses[k]);
-  }
+  // free move to end where all of it can be followed: the plan's moves with the corrected strokes.
+  ResolvedAction corrected = a;
+  for (TrajectorySegment& s : corrected.segments)
+    if (s.phase == Phase::SliceUp)
+      s.poses = up.poses;
+    else if (s.phase == Phase::SliceDown)
+      s.poses = down.poses;
+  const std::vector<Move> moves = planned_moves(w, corrected);
+  const auto first_stroke = std::find_if(moves.begin(), moves.end(),
+                                         [](const Move& m) { return m.phase == Phase::SliceUp; });
+  const std::vector<Pose> strokes =
+      straight_legs_after(moves, static_cast<size_t>(first_stroke - moves.begin()));
   for (size_t k = 0; k < up.poses.size(); ++k) {
     TrajectorySegment over = up, through = down;
     over.poses = {up.poses[k]};
@@ -873,8 +887,14 @@ Checks pour(SimulatedRobot& robot, EpisodeLog& log, Context& ctx, const Resolved
               {"onset_deg",
                onset ? nlohmann::json(std::round(*onset / kDeg * 10) / 10) : nlohmann::json()},
               {"left_source_ml", std::round((start_ml - w.object(a.tool).liquid_ml) * 10) / 10}});
-  perform_atomic(robot, ctx, "tilting-back",
-                 {"tilt-back", arm, {pd.pivot.tilted(pre_tilt)}, Phase::TiltBack, a.object});
+  // Back the way it tilted, about the lip in small steps: in one straight line from the most
+  // tilted pose the wrist can pass a posture where the arm's joints would jump.
+  std::vector<Pose> back;
+  for (double angle = tilt - plan.tilt_back_step_deg * kDeg; angle > pre_tilt;
+       angle -= plan.tilt_back_step_deg * kDeg)
+    back.push_back(pd.pivot.tilted(angle));
+  back.push_back(pd.pivot.tilted(pre_tilt));
+  perform_atomic(robot, ctx, "tilting-back", {"tilt-back", arm, back, Phase::TiltBack, a.object});
   robot.wait(plan.drip_time);
   perform_atomic(robot, ctx, "retracting", segment(a, "retract"));
   put_back(robot, ctx, a.tool, arm, manipulation_of(w, a.tool));
@@ -1042,9 +1062,10 @@ void end_episode(SimulatedRobot& robot, EpisodeLog& log, Outcome& out, const Con
   robot.wait(options.settle_time);
   World& w = robot.world();
   out.world_end = w.objects();
+  ObjectRoles roles = roles_of(out.action, out.world_start);
+  if (roles.food) roles.food_laid = ctx.food_laid;
   out.violations =
-      judge_world(out.world_start, out.world_end, roles_of(out.action, out.world_start),
-                  robot.disturbances(), options.rules);
+      judge_world(out.world_start, out.world_end, roles, robot.disturbances(), options.rules);
   nlohmann::json broken = nlohmann::json::array();
   for (const Violation& v : out.violations) broken.push_back(v.detail);
   std::string shortfall;
@@ -1185,15 +1206,93 @@ void try_alternatives(const Designator& d, SimulatedRobot& robot, EpisodeLog& lo
   }
 }
 
+/// What a recovery did: nothing (it does not apply), failed (`out` says why), done, or found
+/// that it is the food that no place reaches (the knife in hand; `out` says so, the knife is
+/// back where it lay).
+enum class Recovery { NotTried, Failed, Done, FoodOutOfReach };
+
+/// Long food that points at the robot puts one end out of reach of the hand that must hold it
+/// or cut there, wherever the robot stands at the counter. Food that the hand can take up (the
+/// weisswurst; the bread is wider than the gripper opens) is taken up and laid down where it lay,
+/// turned across the robot's view, before it is cut. The verdict then judges the held food from
+/// where it was laid.
+Recovery turn_the_food(const Designator& d, SimulatedRobot& robot, EpisodeLog& log, Context& ctx,
+                       Outcome& out) {
+  std::string food;
+  try {
+    const std::vector<ResolvedAction> alternatives = resolve(d, robot.world());
+    if (alternatives.empty()) return Recovery::NotTried;
+    food = alternatives.front().object;
+  } catch (const Failure&) {
+    return Recovery::NotTried;
+  }
+  const ObjectState o = robot.world().object(food);
+  if (o.held_by || !is_elongated(o.size)) return Recovery::NotTried;
+  const Designator pick = validate(parse_sexpr(
+      fmt::format("(an action (type picking-up) (object (an object (name {}))))", food)));
+  try {
+    if (resolve(pick, robot.world()).empty()) return Recovery::NotTried;
+  } catch (const Failure&) {
+    return Recovery::NotTried;  // no grasp for it, or it does not fit the gripper
+  }
+  try {
+    go_to_placement(pick, robot, log, ctx.options);
+  } catch (const Failure&) {
+    return Recovery::NotTried;  // no place to take it up from
+  }
+  // Its long axis across the heading of the robot that takes it up: the nearer of the two
+  // headings. Food that lies across already (within 30 degrees) is left as it is.
+  const double across = yaw_of(robot.base()) + std::numbers::pi / 2;
+  const double off = wrap_angle(across - yaw_of(o.pose));
+  if (std::abs(std::abs(off) - std::numbers::pi / 2) > std::numbers::pi / 3)
+    return Recovery::NotTried;
+  const double yaw = std::abs(off) <= std::numbers::pi / 2 ? across : across + std::numbers::pi;
+  log.record("recovery", robot.time(), {{"recovery", "turn the food first"}, {"object", food}});
+  ++ctx.retries;
+  auto failed = [&](const std::string& step, const Outcome& step_outcome) {
+    out.failure = step_outcome.failure;
+    out.detail = fmt::format("{} {} to turn it: {}", step, food, step_outcome.detail);
+    return Recovery::Failed;
+  };
+  Outcome picked;
+  try {
+    try_alternatives(pick, robot, log, ctx, picked);
+  } catch (const Failure& f) {
+    record_failure(picked, f, log, robot.time());
+  }
+  if (!picked.success) return failed("taking up", picked);
+  // Laid down where it lay.
+  const auto from = ctx.picked_from.extract(food);
+  const Vec3 at = (from ? from.mapped() : o.pose).translation();
+  const Quat turned(Eigen::AngleAxisd(wrap_angle(yaw), Vec3::UnitZ()));
+  const Designator place = validate(parse_sexpr(fmt::format(
+      "(an action (type placing) (object (an object (name {}))) (location (a location (pose ({} "
+      "{} {} {} {} {} {})))))",
+      food, at.x(), at.y(), at.z(), turned.x(), turned.y(), turned.z(), turned.w())));
+  Outcome placed;
+  try {
+    go_to_placement(place, robot, log, ctx.options);
+    try_alternatives(place, robot, log, ctx, placed);
+    robot.park_arms();
+  } catch (const Failure& f) {
+    record_failure(placed, f, log, robot.time());
+  }
+  if (!placed.success) return failed("laying down", placed);
+  ctx.food_laid = robot.world().object_pose(food);
+  log.record("recovery", robot.time(),
+             {{"recovery", "food turned"}, {"object", food}, {"pose", to_array(*ctx.food_laid)}});
+  return Recovery::Done;
+}
+
 /// The knife where it lies can be out of reach from every place that reaches the food (its
 /// handle toward the robot, say: the hand would start its approach inside the robot's body).
 /// Then the robot takes it up first, from a place of its own, cuts with it in hand, and lays it
 /// back where it lay from that same place, the pick-up reversed. False (nothing done) when the
 /// knife is already in a hand.
-bool cut_with_the_knife_fetched(const Designator& d, SimulatedRobot& robot, EpisodeLog& log,
-                                Context& ctx, Outcome& out) {
+Recovery cut_with_the_knife_fetched(const Designator& d, SimulatedRobot& robot, EpisodeLog& log,
+                                    Context& ctx, Outcome& out) {
   const std::vector<ResolvedAction> alternatives = resolve(d, robot.world());
-  if (alternatives.empty() || alternatives.front().tool_held) return false;
+  if (alternatives.empty() || alternatives.front().tool_held) return Recovery::NotTried;
   const std::string knife = alternatives.front().tool;
   log.record("recovery", robot.time(),
              {{"recovery", "take up the knife first"}, {"object", knife}});
@@ -1207,7 +1306,13 @@ bool cut_with_the_knife_fetched(const Designator& d, SimulatedRobot& robot, Epis
     arm = *holder == "left" ? " (arm right)" : " (arm left)";
   const Designator pick = validate(parse_sexpr(
       fmt::format("(an action (type picking-up) (object (an object (name {}))){})", knife, arm)));
-  go_to_placement(pick, robot, log, ctx.options);
+  try {
+    go_to_placement(pick, robot, log, ctx.options);
+  } catch (const Failure& f) {
+    if (f.kind() != FailureKind::ObjectUnreachable) throw;
+    log.record("failure", robot.time(), {{"failure", f.name()}, {"detail", f.what()}});
+    return Recovery::NotTried;  // no place to take it up from either
+  }
   const Pose pick_base = robot.base();
   const double pick_torso = robot.world().robot_state().joints[robot.ik().torso_index()];
   Outcome picked;
@@ -1215,7 +1320,7 @@ bool cut_with_the_knife_fetched(const Designator& d, SimulatedRobot& robot, Epis
   if (!picked.success) {
     out.failure = picked.failure;
     out.detail = fmt::format("taking up {} first: {}", knife, picked.detail);
-    return true;
+    return Recovery::Failed;
   }
   // Where it lay is out of reach from where the robot cuts: the cut keeps it in hand, and
   // this puts it back from the place it was taken up from.
@@ -1227,9 +1332,11 @@ bool cut_with_the_knife_fetched(const Designator& d, SimulatedRobot& robot, Epis
   } catch (const Failure& f) {
     record_failure(out, f, log, robot.time());
   }
+  const bool food_out_of_reach =
+      !out.success && out.failure == failure_name(FailureKind::ObjectUnreachable);
   if (lay) ctx.picked_from.insert(std::move(lay));
   const std::optional<Arm> hand = robot.world().object(knife).held_by;
-  if (!hand) return true;
+  if (!hand) return Recovery::Done;
   try {
     robot.park_arms();
     robot.move_base(pick_base);
@@ -1239,8 +1346,9 @@ bool cut_with_the_knife_fetched(const Designator& d, SimulatedRobot& robot, Epis
   } catch (const Failure& f) {
     out.success = false;
     record_failure(out, f, log, robot.time());
+    return Recovery::Failed;
   }
-  return true;
+  return food_out_of_reach ? Recovery::FoodOutOfReach : Recovery::Done;
 }
 
 }  // namespace
@@ -1248,7 +1356,7 @@ bool cut_with_the_knife_fetched(const Designator& d, SimulatedRobot& robot, Epis
 Outcome perform(const Designator& action, SimulatedRobot& robot, EpisodeLog& log,
                 const PerformOptions& options) {
   Outcome out;
-  Context ctx{options, log, 0, {}};
+  Context ctx{options, log, 0, {}, 0, {}};
   const double start = robot.time();
   log.record("action", start,
              {{"event", "start"}, {"designator", to_sexpr(action)}, {"seed", options.seed}});
@@ -1260,17 +1368,39 @@ Outcome perform(const Designator& action, SimulatedRobot& robot, EpisodeLog& log
     const Designator d = validate(action);
     type = parse_action_type(d.type());
     bool done = false;
-    if (plan_of(*type).needs_placement) {
+    // False when no place reaches a cut (logged): the cut's recoveries follow.
+    std::optional<Failure> unreachable;
+    auto placed = [&] {
       try {
         go_to_placement(d, robot, log, options);
+        return true;
       } catch (const Failure& f) {
         if (f.kind() != FailureKind::ObjectUnreachable || *type != ActionType::Cutting ||
             !options.choose_base)
           throw;
         log.record("failure", robot.time(), {{"failure", f.name()}, {"detail", f.what()}});
-        done = cut_with_the_knife_fetched(d, robot, log, ctx, out);
-        if (!done) throw;
+        unreachable = f;
+        return false;
       }
+    };
+    if (plan_of(*type).needs_placement && !placed()) {
+      // The knife taken up first (it may lie where no place that reaches the food reaches it
+      // too); when it is the food that no place reaches, the food turned across the robot's
+      // view, and the place chosen again (the knife taken up first again if need be).
+      Recovery r = cut_with_the_knife_fetched(d, robot, log, ctx, out);
+      bool reached = false;  // a place reaches the cut now: it is carried out as usual
+      if (r == Recovery::NotTried || r == Recovery::FoodOutOfReach) {
+        const Recovery turned = turn_the_food(d, robot, log, ctx, out);
+        if (turned == Recovery::Done) {
+          out.failure.clear(), out.detail.clear();
+          reached = placed();
+          if (!reached) r = cut_with_the_knife_fetched(d, robot, log, ctx, out);
+        } else if (turned == Recovery::Failed) {
+          r = Recovery::Failed;
+        }
+      }
+      if (!reached && r == Recovery::NotTried) throw *unreachable;
+      done = !reached;
     }
     if (!done) try_alternatives(d, robot, log, ctx, out);
   } catch (const Failure& f) {

@@ -95,7 +95,10 @@ std::vector<Violation> judge_world(const std::vector<ObjectState>& start,
       continue;
     }
     if (roles.food == name) {
-      if (held_end_moved(before, *after) > rules.food_tolerance ||
+      // Judged from where the plan laid it down to cut it, when it did.
+      ObjectState laid = before;
+      if (roles.food_laid) laid.pose = *roles.food_laid;
+      if (held_end_moved(laid, *after) > rules.food_tolerance ||
           after->supported_by != before.supported_by)
         violate("food-moved", fmt::format("left where it was held on {}", before.supported_by));
       continue;

@@ -45,6 +45,31 @@ std::optional<Arm> slice_position_arm(const Designator& d) {
   return std::nullopt;
 }
 
+/// How far inside the footprint (seen from above) of what the food rests on `p` lies, negative
+/// beyond its edge; infinite when the food rests on no object (a counter top has room).
+double inside_support(const WorldView& w, const ObjectState& food, const Vec3& p) {
+  if (food.supported_by.empty() || !w.has_object(food.supported_by)) return INFINITY;
+  const ObjectState& s = w.object(food.supported_by);
+  const Vec3 local = s.pose.inverse() * p;
+  return std::min(s.size.x() / 2 - std::abs(local.x()), s.size.y() / 2 - std::abs(local.y()));
+}
+
+/// Food that points at the robot (its length within 30 degrees of the robot's heading) has no
+/// left or right end for the hands: its free end, where the slices are cut, is then the one
+/// farther inside the board (by a millimetre at least) when the other lies within a slice of its
+/// edge, so that the slices do not fall off it. The work frame turned half about z when that is the
+/// other end.
+Pose work_frame_for_slices(const CutChoice& c, const WorldView& w, const Pose& base,
+                           double thickness) {
+  const Vec3 base_left = base.linear().col(1);
+  if (std::abs(c.map_T_work.linear().col(1).dot(base_left)) >= 0.5) return c.map_T_work;
+  const double s = side_sign(c.holder), half = c.work_size.y() / 2;
+  const double free_end = inside_support(w, c.food, c.map_T_work * Vec3(0, -s * half, 0));
+  const double held_end = inside_support(w, c.food, c.map_T_work * Vec3(0, s * half, 0));
+  if (free_end >= thickness || free_end >= held_end - 1e-3) return c.map_T_work;
+  return c.map_T_work * make_pose(Vec3::Zero(), Quat(Eigen::AngleAxisd(kPi, Vec3::UnitZ())));
+}
+
 }  // namespace
 
 std::vector<CutChoice> cut_choices(const Designator& d, const WorldView& w, const Pose& base,
@@ -75,7 +100,8 @@ std::vector<CutChoice> cut_choices(const Designator& d, const WorldView& w, cons
                                                         food.name, food.type, c.tool_why));
       continue;
     }
-    c.map_T_work = work_frame(food.pose, food.size, base);
+    const Pose map_T_work = work_frame(food.pose, food.size, base);
+    c.map_T_work = map_T_work;
     c.work_size = work_size(food.pose, food.size, c.map_T_work);
     c.hold_offset = hold_offset(*fm.hold, w.knowledge().type(food.type), c.work_size.y());
     const std::optional<double> count = d.find_number("slice-count");
@@ -110,6 +136,8 @@ std::vector<CutChoice> cut_choices(const Designator& d, const WorldView& w, cons
         CutRequest request;
         request.length = c.work_size.y();
         request.thickness = d.find_number("slice-thickness").value_or(cut.thickness);
+        c.map_T_work = map_T_work;
+        c.map_T_work = work_frame_for_slices(c, w, base, request.thickness);
         if (count) request.count = static_cast<int>(*count);
         request.hold_offset = c.hold_offset;
         request.clearance = cut.clearance;
@@ -290,6 +318,12 @@ void explain_cut(const CutChoice& c, const Designator& d, const WorldView& w, Re
   e["tip"] = fmt::format("knife tip {} the robot{}", c.tip_away ? "away from" : "toward",
                          natural ? ": the hand's arm then comes from its own side" : "");
   e["frame"] = "sides from the food's pose relative to the robot (work frame), so any yaw works";
+  const Pose usual = work_frame(c.food.pose, c.food.size, a.map_T_base);
+  if (usual.linear().col(1).dot(c.map_T_work.linear().col(1)) < 0)
+    e["frame"] += fmt::format(
+        "; the food points at the robot and its other end lies at the edge of {}: the slices "
+        "are cut from the end farther inside it",
+        c.food.supported_by);
   if (const auto g = d.find_symbol("grasp"); g == "left-top" || g == "right-top")
     e["slice_position"] = fmt::format(
         "{} (given): the thesis' slicing position at +x of its object frame, the robot's {}: "

@@ -63,8 +63,10 @@ void resolve_placing(const Designator& d, const WorldView& w, const Pose& base, 
                               : fmt::format("{} is in neither hand", o.name));
         continue;
       }
-      // Where: the location's pose, else straight below where it is now, on the surface.
+      // Where: the location's pose (turned as it says when it has an orientation), else
+      // straight below where it is now, on the surface, turned as it is.
       Vec3 spot = o.pose.translation();
+      Mat3 turn = o.pose.linear();
       std::string where = "straight below, on the surface under it";
       if (auto loc = d.find_designator("location")) {
         const Value* p = loc->find("pose");
@@ -73,6 +75,7 @@ void resolve_placing(const Designator& d, const WorldView& w, const Pose& base, 
               FailureKind::DesignatorUnresolvable,
               fmt::format("cannot ground {}: a placing location needs a pose", describe(*loc)));
         spot = pose_of(*p).translation();
+        if (p->as_list().size() == 7) turn = pose_of(*p).linear();
         where = "the location's pose";
       }
       const std::optional<Surface> surface = w.surface_below(spot);
@@ -81,8 +84,15 @@ void resolve_placing(const Designator& d, const WorldView& w, const Pose& base, 
                  fmt::format("no surface below ({:.2f}, {:.2f})", spot.x(), spot.y()));
         continue;
       }
+      // On the surface, or on an object on it (a cutting board).
+      double top = surface->top;
+      std::string on = surface->name;
+      if (const std::optional<ObjectState> below = object_below(w.objects(), spot, o.name))
+        if (const double t = below->pose.translation().z() + below->size.z() / 2; t > top)
+          top = t, on = below->name;
       Pose map_T_object = o.pose;
-      map_T_object.translation() = Vec3(spot.x(), spot.y(), surface->top + o.size.z() / 2 + 0.002);
+      map_T_object.linear() = turn;
+      map_T_object.translation() = Vec3(spot.x(), spot.y(), top + o.size.z() / 2 + 0.002);
       const Pose place = map_T_object * gripper_T_object->inverse();
       const Manipulation& m = manipulation_of(w, o.type);
       Pose retreat = place;
@@ -97,7 +107,7 @@ void resolve_placing(const Designator& d, const WorldView& w, const Pose& base, 
                     {"retreat", arm, {retreat}, Phase::Retreat, o.name}};
       a.gripper_opening = std::min(m.opening, max_opening(w));
       a.explanations["arm"] = fmt::format("{}: the hand holding {}", arm_name(arm), o.name);
-      a.explanations["location"] = fmt::format("{} ({})", where, surface->name);
+      a.explanations["location"] = fmt::format("{} (on {})", where, on);
       out.push_back(std::move(a));
     }
   }

@@ -678,4 +678,18 @@ std::vector<Attachment> World::attachments() const {
   return out;
 }
 
+std::optional<ObjectState> object_below(const std::vector<ObjectState>& objects, const Vec3& p,
+                                        const std::string& except) {
+  const ObjectState* best = nullptr;
+  for (const ObjectState& o : objects) {
+    if (o.name == except || o.held_by) continue;
+    const Vec3 local = o.pose.inverse() * p;
+    const double top = o.pose.translation().z() + o.size.z() / 2;
+    if (std::abs(local.x()) <= o.size.x() / 2 && std::abs(local.y()) <= o.size.y() / 2 &&
+        top <= p.z() && (!best || top > best->pose.translation().z() + best->size.z() / 2))
+      best = &o;
+  }
+  return best ? std::optional(*best) : std::nullopt;
+}
+
 }  // namespace cutpour

@@ -263,6 +263,38 @@ objects:
   EXPECT_LT(translation_distance(knife.pose, knife_at_start), 0.02);
 }
 
+TEST(Plans, ASausagePointingAtTheRobotIsTurnedAcrossBeforeItIsCut) {
+  // Toward the back of the sink counter, pointing at the robot: no place reaches both of its
+  // ends, one to hold and one to cut (a campaign trial, seed 1, trial 163). The sausage is taken
+  // up and laid down where it lay, across the robot's view, then cut; the verdict judges the
+  // held end from where it was laid.
+  World w = test::scene_from_text(R"(robot:
+  base: {x: 0.6405, y: 0.7888, yaw: -0.1068}
+  torso: 0.3
+objects:
+  - {name: board-1, type: cutting-board, position: [1.5000, 0.5025], yaw: 1.5708}
+  - {name: weisswurst-1, type: weisswurst, position: [1.5121, 0.5225, 0.8905], yaw: -2.4101, size: [0.1312, 0.0455, 0.0270]}
+  - {name: knife-1, type: knife, position: [1.3900, 0.3825, 0.8780], yaw: 0.0000}
+)");
+  w.settle();
+  const Vec3 lay = w.object_pose("weisswurst-1").translation();
+  const Episode e =
+      run(w, "(an action (type cutting) (object (an object (type weisswurst))) (arm right))");
+  EXPECT_TRUE(e.outcome.success) << e.outcome.failure << " " << e.outcome.detail;
+  std::optional<Pose> turned;
+  for (const std::string& l : e.lines)
+    if (const auto j = nlohmann::json::parse(l); j.value("recovery", "") == "food turned")
+      turned = make_pose(Vec3(j["pose"][0], j["pose"][1], j["pose"][2]),
+                         Quat(j["pose"][6], j["pose"][3], j["pose"][4], j["pose"][5]));
+  ASSERT_TRUE(turned.has_value());
+  EXPECT_LT((turned->translation() - lay).head<2>().norm(), 0.03);  // where it lay
+  // Across the view of a robot at the sink counter (facing +x, give or take its search's
+  // headings): along y.
+  EXPECT_GT(std::abs(turned->linear().col(0).y()), 0.9);
+  ASSERT_TRUE(e.outcome.checks.cut_outcome.has_value());
+  EXPECT_GE(e.outcome.checks.cut_outcome->slices_made, 2);
+}
+
 TEST(Plans, ClosingOnNothingIsGripperClosedCompletely) {
   World w = load_scene("pour-sink");
   w.settle();

@@ -41,7 +41,7 @@ TEST(Verdict, EachRuleIsItsOwnViolation) {
       object("food", {1, 4, 0.9}, "counter"),   object("gone", {1, 5, 0.9}, "counter"),
       object("cup", {1, 6, 0.9}, "counter")};
   std::vector<ObjectState> end = start;
-  end[0].pose.translation().x() += 0.011;                              // 1.1 cm
+  end[0].pose.translation().x() += 0.011;  // 1.1 cm
   end[1].pose = make_pose(Vec3(1.5, 1, 0.05)), end[1].supported_by = "floor";
   end[2].pose.linear() = Eigen::AngleAxisd(6 * M_PI / 180, Vec3::UnitZ()).toRotationMatrix();
   end[3].pose.linear() = Eigen::AngleAxisd(10 * M_PI / 180, Vec3::UnitX()).toRotationMatrix();
@@ -52,9 +52,9 @@ TEST(Verdict, EachRuleIsItsOwnViolation) {
   roles.returned = {"knife"};
   roles.food = "food";
   const auto v = judge_world(start, end, roles, {{"pushed", "during park-arms, touched by x"}});
-  EXPECT_EQ(rules_broken(v), (Rules{"pushed:moved", "fallen:on-floor", "turned:moved",
-                                    "knife:not-upright", "food:food-moved", "gone:vanished",
-                                    "cup:still-held"}));
+  EXPECT_EQ(rules_broken(v),
+            (Rules{"pushed:moved", "fallen:on-floor", "turned:moved", "knife:not-upright",
+                   "food:food-moved", "gone:vanished", "cup:still-held"}));
   EXPECT_NE(v[0].detail.find("moved 0.011 m"), std::string::npos) << v[0].detail;
   EXPECT_NE(v[0].detail.find("during park-arms, touched by x"), std::string::npos);
   EXPECT_NEAR(v[2].turned_deg, 6.0, 1e-6);
@@ -69,6 +69,19 @@ TEST(Verdict, WhatMustBeHeldMustBeInThatHand) {
   EXPECT_EQ(rules_broken(judge_world(start, end, roles)), Rules{"cup:not-held"});
   roles.held = {{"cup", Arm::Right}};
   EXPECT_TRUE(judge_world(start, end, roles).empty());
+}
+
+TEST(Verdict, FoodTheRobotLaidDownTurnedIsJudgedFromWhereItWasLaid) {
+  const std::vector<ObjectState> start{object("food", {1, 0, 0.9}, "board")};
+  std::vector<ObjectState> end = start;
+  end[0].pose.linear() = Eigen::AngleAxisd(M_PI / 2, Vec3::UnitZ()).toRotationMatrix();
+  ObjectRoles roles;
+  roles.food = "food";
+  EXPECT_EQ(rules_broken(judge_world(start, end, roles)), Rules{"food:food-moved"});
+  roles.food_laid = end[0].pose;
+  EXPECT_TRUE(judge_world(start, end, roles).empty());
+  end[0].pose.translation().y() += 0.02;  // it slid from there while it was cut
+  EXPECT_EQ(rules_broken(judge_world(start, end, roles)), Rules{"food:food-moved"});
 }
 
 TEST(Verdict, ARealWorldBrokenOnPurposeFailsIt) {

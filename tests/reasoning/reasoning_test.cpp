@@ -119,6 +119,31 @@ TEST(Reasoning, ARotatedLoafIsCutAcrossAndHeldAtTheRightEnd) {
   }
 }
 
+TEST(Reasoning, ALoafPointingAtTheRobotIsCutFromItsEndOverTheBoard) {
+  // The board is 0.28 m deep; the 0.262 m loaf points at the robot with one end over the
+  // board's near or far edge. The first slice is cut at the other end, so that it does not fall.
+  for (const double shift : {0.02, -0.02}) {
+    const std::string scene = fmt::format(
+        "robot: {{base: {{x: 0.73, y: 0.6, yaw: 0.0}}, torso: 0.3}}\n"
+        "objects:\n"
+        "  - {{name: board-1, type: cutting-board, position: [1.50, 0.60], yaw: 1.5707963}}\n"
+        "  - {{name: bread-1, type: bread, position: [{}, 0.60, 0.909], yaw: 0.05}}\n"
+        "  - {{name: big-knife-1, type: big-knife, position: [1.46, 0.45, 0.877], yaw: 0.0}}\n",
+        1.5 + shift);
+    SceneState w = test::scene_state_from_text(scene);
+    for (const ResolvedAction& a : resolve_in(w, kCutBread)) {
+      const std::vector<Pose>& up = a.segment("slice-up")->poses;
+      ASSERT_GE(up.size(), 2u);
+      // Shifted away from the robot, the far end is over the edge: the cuts go from near to far.
+      const double first = up.front().translation().x(), last = up.back().translation().x();
+      if (shift > 0)
+        EXPECT_LT(first, last) << shift;
+      else
+        EXPECT_GT(first, last) << shift;
+    }
+  }
+}
+
 TEST(Reasoning, PouringPicksASourceSideAndAngle) {
   SceneState w = test::scene_state("pour-sink");
   const auto alternatives =
@@ -192,6 +217,21 @@ TEST(Reasoning, EveryActionTypeResolvesInTheThesisScenes) {
       resolve_in(cut, "(an action (type placing) (object (an object (type knife))))").front();
   EXPECT_EQ(place.arm, Arm::Right);
   EXPECT_NE(place.segment("place"), nullptr);
+  // Laid on its cutting board, turned as the location's pose says: on the board's top.
+  SceneState food = test::scene_state("cut-weisswurst-sink");
+  food.hold("weisswurst-1", Arm::Left);
+  const ResolvedAction lay =
+      resolve_in(food,
+                 "(an action (type placing) (object (an object (name weisswurst-1))) (location (a "
+                 "location (pose (1.5 0.6 0.95 0 0 0.7071068 0.7071068)))))")
+          .front();
+  Pose gripper_T_food = Pose::Identity();
+  for (const ObjectState& o : food.state.objects)
+    if (o.name == "weisswurst-1") gripper_T_food = o.link_T_object;
+  const Pose laid = lay.segment("place")->poses.front() * gripper_T_food;
+  EXPECT_NEAR(laid.translation().z(), 0.875 + 0.016 + 0.002, 1e-3);  // board top, half of it
+  EXPECT_NEAR(yaw_of(laid), std::numbers::pi / 2, 1e-6);
+  EXPECT_NE(lay.explanations.at("location").find("on board-1"), std::string::npos);
 }
 
 TEST(Reasoning, NamedFailuresWhenTheWorldHasNoSolution) {

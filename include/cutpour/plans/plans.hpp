@@ -27,6 +27,7 @@ struct PlanParams {
   double place_drop = 0.005;         ///< m above its place an object is let go
   double pour_step = 1.0 / 30;       ///< s between the pour's flow measurements
   double slow_before_onset_deg = 5;  ///< the tilt slows this far before the ideal onset
+  double tilt_back_step_deg = 2;     ///< the tilt back goes about the lip in steps this large
   double max_pour_time = 60;         ///< s of pouring at most
   double drip_time = 0.5;            ///< s upright over the target after tilting back
   double full_fraction = 0.9;        ///< a target is full at this share of its cavity

@@ -19,6 +19,7 @@ namespace cutpour {
 /// How the action treated each object; every object not named here must not move.
 struct ObjectRoles {
   std::optional<std::string> food;    ///< stays on its surface, within food_tolerance
+  std::optional<Pose> food_laid;      ///< where the plan laid the food before cutting (turned)
   std::vector<std::string> returned;  ///< taken up and put back: on a surface, upright, free
   std::map<std::string, Arm> held;    ///< must end in this hand
   std::vector<std::string> placed;    ///< put down: on a surface, upright, free

@@ -103,6 +103,12 @@ inline bool cuts_across(const Pose& map_T_object, const Vec3& normal) {
   return std::abs(normal.normalized().dot(map_T_object.linear().col(0))) >= 0.1;
 }
 
+/// What something put down at `p` comes to rest on when not the work surface: the highest of
+/// `objects` (not `except`, not held) whose box top is below `p` and under it seen from above, a
+/// cutting board say; none when there is none.
+std::optional<ObjectState> object_below(const std::vector<ObjectState>& objects, const Vec3& p,
+                                        const std::string& except);
+
 /// Read-only questions about a state, answered from the model and the state alone (no physics):
 /// what reasoning needs. Link poses are computed once, by forward kinematics.
 class WorldView {
