@@ -49,9 +49,7 @@ std::optional<Arm> slice_position_arm(const Designator& d) {
 /// beyond its edge; infinite when the food rests on no object (a counter top has room).
 double inside_support(const WorldView& w, const ObjectState& food, const Vec3& p) {
   if (food.supported_by.empty() || !w.has_object(food.supported_by)) return INFINITY;
-  const ObjectState& s = w.object(food.supported_by);
-  const Vec3 local = s.pose.inverse() * p;
-  return std::min(s.size.x() / 2 - std::abs(local.x()), s.size.y() / 2 - std::abs(local.y()));
+  return footprint_margin(w.object(food.supported_by), p);
 }
 
 /// Food that points at the robot (its length within 30 degrees of the robot's heading) has no
@@ -59,15 +57,15 @@ double inside_support(const WorldView& w, const ObjectState& food, const Vec3& p
 /// farther inside the board (by a millimetre at least) when the other lies within a slice of its
 /// edge, so that the slices do not fall off it. The work frame turned half about z when that is the
 /// other end.
-Pose work_frame_for_slices(const CutChoice& c, const WorldView& w, const Pose& base,
-                           double thickness) {
+Pose work_frame_for_slices(const Pose& map_T_work, const CutChoice& c, const WorldView& w,
+                           const Pose& base, double thickness) {
   const Vec3 base_left = base.linear().col(1);
-  if (std::abs(c.map_T_work.linear().col(1).dot(base_left)) >= 0.5) return c.map_T_work;
+  if (std::abs(map_T_work.linear().col(1).dot(base_left)) >= 0.5) return map_T_work;
   const double s = side_sign(c.holder), half = c.work_size.y() / 2;
-  const double free_end = inside_support(w, c.food, c.map_T_work * Vec3(0, -s * half, 0));
-  const double held_end = inside_support(w, c.food, c.map_T_work * Vec3(0, s * half, 0));
-  if (free_end >= thickness || free_end >= held_end - 1e-3) return c.map_T_work;
-  return c.map_T_work * make_pose(Vec3::Zero(), Quat(Eigen::AngleAxisd(kPi, Vec3::UnitZ())));
+  const double free_end = inside_support(w, c.food, map_T_work * Vec3(0, -s * half, 0));
+  const double held_end = inside_support(w, c.food, map_T_work * Vec3(0, s * half, 0));
+  if (free_end >= thickness || free_end >= held_end - 1e-3) return map_T_work;
+  return map_T_work * make_pose(Vec3::Zero(), Quat(Eigen::AngleAxisd(kPi, Vec3::UnitZ())));
 }
 
 }  // namespace
@@ -101,8 +99,7 @@ std::vector<CutChoice> cut_choices(const Designator& d, const WorldView& w, cons
       continue;
     }
     const Pose map_T_work = work_frame(food.pose, food.size, base);
-    c.map_T_work = map_T_work;
-    c.work_size = work_size(food.pose, food.size, c.map_T_work);
+    c.work_size = work_size(food.pose, food.size, map_T_work);
     c.hold_offset = hold_offset(*fm.hold, w.knowledge().type(food.type), c.work_size.y());
     const std::optional<double> count = d.find_number("slice-count");
     for (const ObjectState& tool : tools) {
@@ -136,8 +133,7 @@ std::vector<CutChoice> cut_choices(const Designator& d, const WorldView& w, cons
         CutRequest request;
         request.length = c.work_size.y();
         request.thickness = d.find_number("slice-thickness").value_or(cut.thickness);
-        c.map_T_work = map_T_work;
-        c.map_T_work = work_frame_for_slices(c, w, base, request.thickness);
+        c.map_T_work = work_frame_for_slices(map_T_work, c, w, base, request.thickness);
         if (count) request.count = static_cast<int>(*count);
         request.hold_offset = c.hold_offset;
         request.clearance = cut.clearance;

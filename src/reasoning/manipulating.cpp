@@ -88,8 +88,7 @@ void resolve_placing(const Designator& d, const WorldView& w, const Pose& base, 
       double top = surface->top;
       std::string on = surface->name;
       if (const std::optional<ObjectState> below = object_below(w.objects(), spot, o.name))
-        if (const double t = below->pose.translation().z() + below->size.z() / 2; t > top)
-          top = t, on = below->name;
+        if (top_of(*below) > top) top = top_of(*below), on = below->name;
       Pose map_T_object = o.pose;
       map_T_object.linear() = turn;
       map_T_object.translation() = Vec3(spot.x(), spot.y(), top + o.size.z() / 2 + 0.002);

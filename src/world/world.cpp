@@ -683,10 +683,7 @@ std::optional<ObjectState> object_below(const std::vector<ObjectState>& objects,
   const ObjectState* best = nullptr;
   for (const ObjectState& o : objects) {
     if (o.name == except || o.held_by) continue;
-    const Vec3 local = o.pose.inverse() * p;
-    const double top = o.pose.translation().z() + o.size.z() / 2;
-    if (std::abs(local.x()) <= o.size.x() / 2 && std::abs(local.y()) <= o.size.y() / 2 &&
-        top <= p.z() && (!best || top > best->pose.translation().z() + best->size.z() / 2))
+    if (footprint_margin(o, p) >= 0 && top_of(o) <= p.z() && (!best || top_of(o) > top_of(*best)))
       best = &o;
   }
   return best ? std::optional(*best) : std::nullopt;

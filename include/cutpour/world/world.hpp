@@ -9,6 +9,7 @@
 /// from state(), or a WorldView of it, never of the live world. A World is an independent
 /// value: no global state, so separate worlds can run in separate threads. One World is not
 /// thread-safe. It is movable, not copyable.
+#include <algorithm>
 #include <cmath>
 #include <compare>
 #include <functional>
@@ -101,6 +102,17 @@ Scene to_scene(const WorldState& state, const WorldModel& model);
 /// x axis) rather than running along it: only such a plane can split it (World::split_object).
 inline bool cuts_across(const Pose& map_T_object, const Vec3& normal) {
   return std::abs(normal.normalized().dot(map_T_object.linear().col(0))) >= 0.1;
+}
+
+/// The height of the top of an object's box (upright boxes: what rests on it rests there).
+inline double top_of(const ObjectState& o) {
+  return o.pose.translation().z() + o.size.z() / 2;
+}
+
+/// How far inside an object's box `p` lies seen from above, negative beyond its edge.
+inline double footprint_margin(const ObjectState& o, const Vec3& p) {
+  const Vec3 local = o.pose.inverse() * p;
+  return std::min(o.size.x() / 2 - std::abs(local.x()), o.size.y() / 2 - std::abs(local.y()));
 }
 
 /// What something put down at `p` comes to rest on when not the work surface: the highest of
