@@ -89,6 +89,17 @@ std::vector<PropertySpec> make_property_specs() {
        {},
        "Cutting: number of slices N; the thickness is then length / N. Cannot be given "
        "together with slice-thickness: the two determine each other."},
+      {"hold-offset",
+       ValueType::Number,
+       "m",
+       0,
+       0.5,
+       false,
+       {},
+       "Cutting, holding: how far from the object's centre, along its length, the holding hand "
+       "presses or grasps (bread 0.1 m from its knowledge, scaled to the loaf's length; kept so "
+       "that the hand stays on the food). A cut that no place reaches is tried again held at "
+       "the middle (docs/plans.md)."},
       {"tilt-angle",
        ValueType::Number,
        "deg",
@@ -214,7 +225,8 @@ std::vector<ActionSpec> make_action_specs() {
         {"holding-arm"},
         {"grasp"},
         {"slice-thickness", false, "0.02"},
-        {"slice-count"}},
+        {"slice-count"},
+        {"hold-offset"}},
        {},
        {{"slice-thickness", "slice-count"}},
        {}},
@@ -251,7 +263,7 @@ std::vector<ActionSpec> make_action_specs() {
       {"holding",
        false,
        "Hold the object still (at its edge) while the other arm works.",
-       {{"object", true}, {"arm"}, {"grasp"}},
+       {{"object", true}, {"arm"}, {"grasp"}, {"hold-offset"}},
        {},
        {},
        {}},

@@ -1126,6 +1126,7 @@ void go_to_placement(const Designator& d, SimulatedRobot& robot, EpisodeLog& log
                      const PerformOptions& options) {
   const Placement p = choose_placement(d, robot, log, options);
   if (!p.base.isApprox(robot.base())) {
+    robot.park_arms();  // a hand left over the counter (something just put back) moves with it
     robot.move_base(p.base);
     log.record("recovery", robot.time(),
                {{"recovery", "navigated to a base pose that reaches every pose"}});
@@ -1365,7 +1366,7 @@ Outcome perform(const Designator& action, SimulatedRobot& robot, EpisodeLog& log
   out.world_start = robot.world().objects();
   std::optional<ActionType> type;
   try {
-    const Designator d = validate(action);
+    Designator d = validate(action);
     type = parse_action_type(d.type());
     bool done = false;
     // False when no place reaches a cut (logged): the cut's recoveries follow.
@@ -1386,7 +1387,8 @@ Outcome perform(const Designator& action, SimulatedRobot& robot, EpisodeLog& log
     if (plan_of(*type).needs_placement && !placed()) {
       // The knife taken up first (it may lie where no place that reaches the food reaches it
       // too); when it is the food that no place reaches, the food turned across the robot's
-      // view, and the place chosen again (the knife taken up first again if need be).
+      // view, and the place chosen again (the knife taken up first again if need be); then the
+      // food held at its middle.
       Recovery r = cut_with_the_knife_fetched(d, robot, log, ctx, out);
       bool reached = false;  // a place reaches the cut now: it is carried out as usual
       if (r == Recovery::NotTried || r == Recovery::FoodOutOfReach) {
@@ -1398,6 +1400,19 @@ Outcome perform(const Designator& action, SimulatedRobot& robot, EpisodeLog& log
         } else if (turned == Recovery::Failed) {
           r = Recovery::Failed;
         }
+      }
+      // Held at its middle instead of near its end, the food's far end need not be reached (a
+      // loaf too wide to turn that points at the robot): fewer slices, and the place chosen
+      // again, the knife taken up first again if need be.
+      if (!reached && (r == Recovery::NotTried || r == Recovery::FoodOutOfReach) &&
+          !d.has("hold-offset")) {
+        log.record("recovery", robot.time(),
+                   {{"recovery", "hold the food at its middle"}, {"hold_offset", 0.0}});
+        ++ctx.retries;
+        d = d.with("hold-offset", Value(0.0));
+        out.failure.clear(), out.detail.clear();
+        reached = placed();
+        if (!reached) r = cut_with_the_knife_fetched(d, robot, log, ctx, out);
       }
       if (!reached && r == Recovery::NotTried) throw *unreachable;
       done = !reached;

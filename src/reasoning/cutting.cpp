@@ -100,7 +100,8 @@ std::vector<CutChoice> cut_choices(const Designator& d, const WorldView& w, cons
     }
     const Pose map_T_work = work_frame(food.pose, food.size, base);
     c.work_size = work_size(food.pose, food.size, map_T_work);
-    c.hold_offset = hold_offset(*fm.hold, w.knowledge().type(food.type), c.work_size.y());
+    c.hold_offset = hold_offset(*fm.hold, w.knowledge().type(food.type), c.work_size.y(),
+                                d.find_number("hold-offset"));
     const std::optional<double> count = d.find_number("slice-count");
     for (const ObjectState& tool : tools) {
       c.tool = tool;
@@ -286,11 +287,17 @@ void explain_cut(const CutChoice& c, const Designator& d, const WorldView& w, Re
                                        c.food.type, fmt_m(c.work_size.x()), fmt_m(max_opening(w)))
                          : fmt::format("grasp across {} ({}) {} below its top", c.food.type,
                                        fmt_m(c.work_size.x()), fmt_m(hold.depth));
-  e["hold_position"] = fmt::format(
-      "{} from the centre toward the {} end: {} knowledge says {} for its own length, scaled to "
-      "this one's {}, the pads kept on the food",
-      fmt_m(c.hold_offset), arm_name(c.holder), c.food.type, fmt_m(hold.offset),
-      fmt_m(c.work_size.y()));
+  e["hold_position"] =
+      d.has("hold-offset")
+          ? fmt::format(
+                "{} from the centre toward the {} end: the designator gives {}, the pads "
+                "kept on the food",
+                fmt_m(c.hold_offset), arm_name(c.holder), fmt_m(d.number("hold-offset")))
+          : fmt::format(
+                "{} from the centre toward the {} end: {} knowledge says {} for its own "
+                "length, scaled to this one's {}, the pads kept on the food",
+                fmt_m(c.hold_offset), arm_name(c.holder), c.food.type, fmt_m(hold.offset),
+                fmt_m(c.work_size.y()));
   e["slice_thickness"] =
       fmt::format("{}: L = length / N with N = round({} / {}) = {} (thesis 5.5.1), d from {}",
                   fmt_m(c.plan.thickness), fmt_m(c.work_size.y()),

@@ -129,11 +129,12 @@ std::vector<ObjectState> ground(const Designator& object, const WorldView& w) {
   return found;
 }
 
-double hold_offset(const HoldSpec& hold, const ObjectType& type, double length) {
-  // The knowledge's offset is made for the type's own length: scaled to this food's, and kept
-  // so that the pads lie on the food.
+double hold_offset(const HoldSpec& hold, const ObjectType& type, double length,
+                   std::optional<double> given) {
+  // The knowledge's offset is made for the type's own length: scaled to this food's. Given or
+  // not, it is kept so that the pads lie on the food.
   const double nominal = type.size ? std::max(type.size->x(), type.size->y()) : length;
-  return std::clamp(hold.offset * length / nominal, 0.0,
+  return std::clamp(given.value_or(hold.offset * length / nominal), 0.0,
                     std::max(0.0, length / 2 - kPadHalfLength));
 }
 

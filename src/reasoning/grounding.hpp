@@ -21,6 +21,7 @@ inline constexpr double kPadLength = 0.03;       // how far the pads reach back 
 inline constexpr int kMaxCuts = 100;             // cuts one cutting plan may make (docs)
 inline constexpr double kApproachHeight = 0.10;  // pre-hold / pre-place height over the target
 inline constexpr double kRimClearance = 0.01;    // an upright source's bottom over the rim (m)
+inline constexpr double kHighLip = 0.02;  // a lip raised more than this pours toward the middle
 
 /// A failure remembered while searching, reported when no alternative is left.
 struct Why {
@@ -84,8 +85,10 @@ std::vector<Arm> arms_to_try(const Designator& d, std::string_view key, std::vec
 bool hand_free_for(const WorldView& w, Arm arm, const std::string& object);
 /// The objects `object` describes; none is object-nowhere-to-be-found.
 std::vector<ObjectState> ground(const Designator& object, const WorldView& w);
-/// Where along the food's long axis the holding hand goes (|y| in the work frame).
-double hold_offset(const HoldSpec& hold, const ObjectType& type, double length);
+/// Where along the food's long axis the holding hand goes (|y| in the work frame): `given`
+/// (the designator's hold-offset) or the knowledge's offset scaled to the food's length.
+double hold_offset(const HoldSpec& hold, const ObjectType& type, double length,
+                   std::optional<double> given = std::nullopt);
 /// The holding hand's tool pose at `offset` toward the hand's own end of the food.
 Pose hold_pose(const Pose& map_T_work, const Vec3& work_size, const HoldSpec& hold, double offset,
                Arm arm);

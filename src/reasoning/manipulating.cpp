@@ -129,7 +129,9 @@ void resolve_holding(const Designator& d, const WorldView& w, const Pose& base, 
         continue;
       }
       const Pose map_T_hold = hold_pose(
-          fw, size, *m.hold, hold_offset(*m.hold, w.knowledge().type(o.type), size.y()), arm);
+          fw, size, *m.hold,
+          hold_offset(*m.hold, w.knowledge().type(o.type), size.y(), d.find_number("hold-offset")),
+          arm);
       ResolvedAction a;
       a.type = ActionType::Holding;
       a.object = o.name, a.object_type = o.type;

@@ -235,7 +235,16 @@ ResolvedAction pour_action(const PourChoice& c, const Designator& d, const World
   g.source_size = c.source.size;
   g.tilt_angle = details.tilt_angle_deg * kPi / 180;
   g.pre_tilt = std::min(sm.pour->pre_tilt_deg * kPi / 180, g.tilt_angle);
-  g.lip_offset.z() += lip_rise(g, c.side, c, w);
+  details.lip_rise = lip_rise(g, c.side, c, w);
+  g.lip_offset.z() += details.lip_rise;
+  if (details.lip_rise > kHighLip) {
+    // Raised over what stands by the target, the stream falls farther and from the lip near
+    // the wall it splashes onto the rim (campaign pours beside the bottle, docs/results.md):
+    // halfway to the opening's middle it lands clear of it. The rise is checked from there.
+    const Vec3 side = side_direction(c.side);
+    g.lip_offset -= side * side.dot(g.lip_offset) / 2;
+    g.lip_offset.z() += lip_rise(g, c.side, c, w);
+  }
   details.pivot = pour_pivot(g, c.side);
   details.amount_ml = d.find_number("amount");
   a.details = details;
@@ -291,8 +300,13 @@ void explain_pour(const PourChoice& c, const Designator& d, const WorldView& /*w
                                       a.pour().tilt_angle_deg, c.source.type);
   e["lip"] = fmt::format(
       "the source's lip goes to ({:.3f}, {:.3f}, {:.3f}) in {}'s work frame ({} knowledge, {} "
-      "side; raised until the source and the fingers holding it clear the rim and the surface)",
-      lip.x(), lip.y(), lip.z(), c.target.name, c.target.type, pour_side_name(c.side));
+      "side; raised until the source and the fingers holding it clear the rim and the surface{})",
+      lip.x(), lip.y(), lip.z(), c.target.name, c.target.type, pour_side_name(c.side),
+      a.pour().lip_rise > kHighLip
+          ? fmt::format(", {} over what stands around it, and so moved halfway to the opening's "
+                        "middle",
+                        fmt_m(a.pour().lip_rise))
+          : "");
 }
 
 namespace grounding {

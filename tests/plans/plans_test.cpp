@@ -295,6 +295,34 @@ objects:
   EXPECT_GE(e.outcome.checks.cut_outcome->slices_made, 2);
 }
 
+TEST(Plans, ALoafPointingAtTheRobotIsHeldAtItsMiddleWhenItsEndIsOutOfReach) {
+  // At the back of the sink counter, pointing at the robot (a campaign trial, seed 1, trial
+  // 579): no place reaches the loaf's far end, and it is too wide to take up and turn. Held at
+  // its middle, it is cut, with fewer slices.
+  World w = test::scene_from_text(R"(robot:
+  base: {x: 0.6501, y: 0.8487, yaw: 0.1049}
+  torso: 0.3
+objects:
+  - {name: board-1, type: cutting-board, position: [1.5000, 0.4786], yaw: 1.5708}
+  - {name: bread-1, type: bread, position: [1.4746, 0.5186, 0.9129], yaw: -2.1096, size: [0.2650, 0.0806, 0.0718]}
+  - {name: big-knife-1, type: big-knife, position: [1.4600, 0.3286, 0.8770], yaw: 0.0000}
+)");
+  w.settle();
+  const Pose loaf = w.object_pose("bread-1");
+  const Episode e = run(w, "(an action (type cutting) (object (an object (type bread))))");
+  EXPECT_TRUE(e.outcome.success) << e.outcome.failure << " " << e.outcome.detail;
+  bool held_at_middle = false;
+  for (const std::string& l : e.lines)
+    held_at_middle = held_at_middle || nlohmann::json::parse(l).value("recovery", "") ==
+                                           "hold the food at its middle";
+  EXPECT_TRUE(held_at_middle);
+  ASSERT_TRUE(e.outcome.action.has_value());
+  const Vec3 hold = loaf.inverse() * e.outcome.action->segment("hold")->poses.front().translation();
+  EXPECT_LT(std::abs(hold.x()), 0.01);  // the middle of the loaf as it lay
+  ASSERT_TRUE(e.outcome.checks.cut_outcome.has_value());
+  EXPECT_GE(e.outcome.checks.cut_outcome->slices_made, 2);
+}
+
 TEST(Plans, ClosingOnNothingIsGripperClosedCompletely) {
   World w = load_scene("pour-sink");
   w.settle();

@@ -258,6 +258,34 @@ objects:
   EXPECT_GT(a.front().cut().slice_count, 0);
 }
 
+TEST(DesignatorMeaning, AGivenHoldOffsetPutsTheHandThereAndLeavesFewerSlices) {
+  SceneState w = test::scene_state_from_text(R"(
+objects:
+  - {name: board-1, type: cutting-board, position: [1.50, 0.60], yaw: 1.5707963}
+  - {name: bread-1, type: bread, position: [1.50, 0.64, 0.909], yaw: -1.5707963}
+  - {name: big-knife-1, type: big-knife, position: [1.46, 0.45, 0.877], yaw: 0.0}
+)");  // cut-bread-sink
+  const std::string cut = "(an action (type cutting) (object (an object (type bread)))";
+  const auto usual = resolve(parse_sexpr(cut + ")"), w);
+  const auto middle = resolve(parse_sexpr(cut + " (hold-offset 0))"), w);
+  const auto beyond = resolve(parse_sexpr(cut + " (hold-offset 0.5))"), w);
+  ASSERT_FALSE(usual.empty() || middle.empty() || beyond.empty());
+  const auto hold_along = [&](const ResolvedAction& a) {
+    return std::abs(
+        (w.view().object_pose("bread-1").inverse() * a.segment("hold")->poses.front().translation())
+            .x());
+  };
+  EXPECT_NEAR(hold_along(usual.front()), 0.10, 1e-6);
+  EXPECT_NEAR(hold_along(middle.front()), 0.0, 1e-6);
+  // Beyond the loaf's end it is kept on the loaf: its 0.131 m half less the pads' 0.012 m.
+  EXPECT_NEAR(hold_along(beyond.front()), 0.262 / 2 - 0.012, 1e-6);
+  // Held at the middle, the slices stop short of it: fewer, and none under the hand.
+  EXPECT_GT(middle.front().cut().slice_count, 0);
+  EXPECT_LT(middle.front().cut().slice_count, usual.front().cut().slice_count);
+  EXPECT_NE(middle.front().explanations.at("hold_position").find("the designator gives"),
+            std::string::npos);
+}
+
 TEST(DesignatorMeaning, TheThesisCutRuleReproducesTheThesisCounts) {
   const Knowledge k = test::objects().extended(R"(
 types:

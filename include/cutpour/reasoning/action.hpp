@@ -57,6 +57,7 @@ struct PourDetails {
   double duration = 0;              ///< seconds held tilted (the thesis' open-loop pour)
   std::optional<double> amount_ml;  ///< (amount ml); else until the source is empty
   PourPivot pivot;                  ///< what the source turns about
+  double lip_rise = 0;  ///< m the lip is raised above the knowledge's to clear what is around
 };
 struct HoldDetails {
   HoldMode hold = HoldMode::Press;

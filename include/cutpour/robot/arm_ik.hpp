@@ -33,7 +33,10 @@ Arm other_arm(Arm arm);
 using ArmJoints = Eigen::Matrix<double, 7, 1>;
 
 struct IkOptions {
-  double timeout_s = 0.005;  ///< wall-clock budget of one solve
+  /// Wall-clock budget of one solve. The default is a bound never reached (the pan samples
+  /// bound the search), so that what is solved does not depend on the machine's speed or load;
+  /// `cutpour bench ik` gives both solvers 5 ms, as TRAC-IK's comparison does.
+  double timeout_s = 60;
   /// Optional extra test a solution must pass (e.g. collision-free); the search goes on past
   /// solutions it rejects.
   std::function<bool(const ArmJoints&)> accept;
