@@ -144,8 +144,10 @@ class Moments {
   void record(std::size_t i, const json& r, double t) {
     const std::string kind = Reader::kind(r);
     const std::string event = text(r, "event");
+    // An action without a tool (a picking-up, in a recovery) logs its tool as null.
     if (kind == "action" && event == "alternative" && r.contains("resolved") &&
-        r["resolved"].is_object() && r["resolved"].contains("tool"))
+        r["resolved"].is_object() && r["resolved"].contains("tool") &&
+        !r["resolved"]["tool"].is_null())
       tool_ = in_.string(i, r["resolved"]["tool"], "resolved.tool");
     if (kind == "motion" && text(r, "motion") == "close-gripper" && r.contains("object")) {
       const std::string object = in_.string(i, r["object"], "object");

@@ -139,6 +139,25 @@ TEST(Replay, MiniLogReadsBack) {
   EXPECT_EQ(e.moments[1].frame, 1u);
 }
 
+TEST(Replay, AnActionWithoutAToolReadsBack) {
+  // The knife taken up first (a recovery): the picking-up logs its tool as null, as
+  // ResolvedAction::to_json writes it; `perform --render` failed on such a log.
+  const std::vector<std::string> log = {
+      kMiniLog[0],
+      kMiniLog[1],
+      R"({"event":"alternative","index":0,"kind":"action","resolved":{"tool":null,"type":"picking-up"},"seq":2,"t":0.0})",
+      R"({"base":[0.7,0.6,0.0],"kind":"sample","poses":[[1.4,0.6,0.9,0.0,0.0,0.0,1.0]],"q":[0.0,0.1],"seq":3,"t":0.0})",
+      R"({"base":[0.7,0.6,0.0],"kind":"sample","poses":[[1.4,0.6,0.9,0.0,0.0,0.0,1.0]],"q":[0.0,0.2],"seq":4,"t":0.1})",
+      R"({"event":"end","failure":"","kind":"action","seq":5,"success":true,"t":0.1})"};
+  EXPECT_EQ(parse_episode(join(log), "x.jsonl").frames.size(), 2u);
+  std::vector<std::string> bad = log;
+  bad[2] =
+      R"({"event":"alternative","index":0,"kind":"action","resolved":{"tool":3,"type":"cutting"},"seq":2,"t":0.0})";
+  EXPECT_NE(replay_error(bad).find("x.jsonl:3: resolved.tool is not a non-empty string: 3"),
+            std::string::npos)
+      << replay_error(bad);
+}
+
 TEST(Replay, MalformedLogsNameTheFileAndLine) {
   struct Case {
     int line;  // 1-based line to replace (0: drop lines 2..4)
