@@ -1403,13 +1403,22 @@ Outcome perform(const Designator& action, SimulatedRobot& robot, EpisodeLog& log
       }
       // Held at its middle instead of near its end, the food's far end need not be reached (a
       // loaf too wide to turn that points at the robot): fewer slices, and the place chosen
-      // again, the knife taken up first again if need be.
+      // again, the knife taken up first again if need be. Not when no slice fits beside the
+      // hand there (a short sausage): the food stays out of reach.
+      const Designator middle = d.with("hold-offset", Value(0.0));
+      const auto resolves = [&](const Designator& x) {
+        try {
+          return !resolve(x, robot.world()).empty();
+        } catch (const Failure&) {
+          return false;
+        }
+      };
       if (!reached && (r == Recovery::NotTried || r == Recovery::FoodOutOfReach) &&
-          !d.has("hold-offset")) {
+          !d.has("hold-offset") && resolves(middle)) {
         log.record("recovery", robot.time(),
                    {{"recovery", "hold the food at its middle"}, {"hold_offset", 0.0}});
         ++ctx.retries;
-        d = d.with("hold-offset", Value(0.0));
+        d = middle;
         out.failure.clear(), out.detail.clear();
         reached = placed();
         if (!reached) r = cut_with_the_knife_fetched(d, robot, log, ctx, out);

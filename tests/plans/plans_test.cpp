@@ -323,6 +323,26 @@ objects:
   EXPECT_GE(e.outcome.checks.cut_outcome->slices_made, 2);
 }
 
+TEST(Plans, FoodTooShortToHoldAtItsMiddleStaysOutOfReach) {
+  // A short sausage that no place reaches (campaign seed 1, trial 454): held at its middle, no
+  // slice would fit beside the hand, so that is not tried and the failure keeps its name.
+  World w = test::scene_from_text(R"(robot:
+  base: {x: 2.3186, y: 2.7278, yaw: -0.4390}
+  torso: 0.3
+objects:
+  - {name: board-1, type: cutting-board, position: [1.5000, 0.5705], yaw: 1.5708}
+  - {name: weisswurst-1, type: weisswurst, position: [1.5056, 0.5905, 0.8927], yaw: -2.5142, size: [0.0899, 0.0394, 0.0314]}
+  - {name: knife-1, type: knife, position: [1.3900, 0.4505, 0.8780], yaw: 0.0000}
+)");
+  w.settle();
+  const Episode e =
+      run(w, "(an action (type cutting) (object (an object (type weisswurst))) (arm right))");
+  EXPECT_FALSE(e.outcome.success);
+  EXPECT_EQ(e.outcome.failure, "object-unreachable") << e.outcome.detail;
+  for (const std::string& l : e.lines)
+    EXPECT_NE(nlohmann::json::parse(l).value("recovery", ""), "hold the food at its middle");
+}
+
 TEST(Plans, ClosingOnNothingIsGripperClosedCompletely) {
   World w = load_scene("pour-sink");
   w.settle();
