@@ -305,6 +305,23 @@ bool Projection::reachable(const ResolvedAction& a, double torso) {
   return true;
 }
 
+bool Projection::sees(const ResolvedAction& a, double torso) {
+  World& scratch = scratch_;
+  scratch.set_robot_state(start_);
+  scratch.set_base(
+      {a.map_T_base.translation().x(), a.map_T_base.translation().y(), yaw_of(a.map_T_base)});
+  JointPositions q = scratch.model().with_posture(start_.joints, "park");
+  q[ik_.torso_index()] = torso;
+  scratch.set_joints(q);
+  const PerceptionOptions seen;
+  for (const std::string& name : {a.object, a.tool_held ? std::string() : a.tool}) {
+    if (name.empty() || !scratch.has_object(name) || scratch.object(name).held_by) continue;
+    scratch.point_head_at(scratch.object_pose(name).translation());
+    if (scratch.visible_fraction(name, seen) + 1e-12 < seen.min_visible) return false;
+  }
+  return true;
+}
+
 bool Projection::base_fits(const Pose& map_T_base) {
   scratch_.set_robot_state(start_);
   scratch_.set_base(
@@ -406,6 +423,23 @@ Placement choose_placement(const Designator& d, SimulatedRobot& robot, EpisodeLo
     torsos.push_back(std::max(t, torso.lower));
   std::optional<Failure> first_failure;
   int probed = 0;
+  // The first place that reaches everything but from which the camera would not see what the
+  // plan detects: taken when none of the next kSeeingSearch probes does both (the detection's
+  // retries may still see it from there).
+  constexpr int kSeeingSearch = 100;
+  std::optional<Placement> unseen;
+  size_t unseen_index = 0;
+  int unseen_probed = 0;
+  const auto chosen = [&](Placement p, size_t i, bool seen) {
+    log.record("event", robot.time(),
+               {{"event", "placement"},
+                {"base", to_array(p.base)},
+                {"torso", p.torso},
+                {"alternative", static_cast<int>(i)},
+                {"probed", probed},
+                {"sees", seen}});
+    return p;
+  };
   for (const Pose& base : bases) {
     ResolveOptions ro;
     ro.base = base;
@@ -420,19 +454,21 @@ Placement choose_placement(const Designator& d, SimulatedRobot& robot, EpisodeLo
     for (size_t i = 0; i < alternatives.size() && static_cast<int>(i) < options.max_alternatives;
          ++i) {
       for (double t : torsos) {
+        if (unseen && probed - unseen_probed >= kSeeingSearch)
+          return chosen(*unseen, unseen_index, false);
         ++probed;
         if (!projection.reachable(alternatives[i], t)) continue;
-        std::rotate(alternatives.begin(), alternatives.begin() + i, alternatives.begin() + i + 1);
-        log.record("event", robot.time(),
-                   {{"event", "placement"},
-                    {"base", to_array(base)},
-                    {"torso", t},
-                    {"alternative", static_cast<int>(i)},
-                    {"probed", probed}});
-        return {base, t, alternatives};
+        const bool seen = projection.sees(alternatives[i], t);
+        if (!seen && unseen) continue;
+        std::vector<ResolvedAction> first = alternatives;
+        std::rotate(first.begin(), first.begin() + i, first.begin() + i + 1);
+        if (seen) return chosen({base, t, first}, i, true);
+        unseen = Placement{base, t, first};
+        unseen_index = i, unseen_probed = probed;
       }
     }
   }
+  if (unseen) return chosen(*unseen, unseen_index, false);
   if (first_failure && probed == 0) throw *first_failure;
   throw Failure(
       FailureKind::ObjectUnreachable,

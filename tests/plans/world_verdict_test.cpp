@@ -1,8 +1,11 @@
 // Issue 8 end to end: verdicts taken from the settled world after the last motion, episodes
 // that can be replayed, and motions that do what the log says.
+#include <numbers>
+
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "cutpour/designators/schema.hpp"
 #include "cutpour/designators/sexpr.hpp"
 #include "cutpour/plans/plans.hpp"
 #include "cutpour/report/demo.hpp"
@@ -265,6 +268,45 @@ TEST(Projection, TriesMotionsInACopyAndLeavesTheWorldAsItWas) {
   EXPECT_FALSE(p.reachable(far, 0.3));
   EXPECT_FALSE(p.base_fits(planar_pose(1.4, 0.6, 0.0)));  // inside the counter
   EXPECT_TRUE(w.state() == before);                       // bit for bit
+}
+
+TEST(Projection, ThePlaceChosenSeesWhatThePlanDetects) {
+  // A campaign trial (seed 1, trial 648): the bottle, cup-2 and cup-1 in a row along the
+  // island. From the island's end, where every pose of the pour is reachable, the bottle hides
+  // cup-2 from the camera, and the detection failed at every torso height.
+  World w = test::scene_from_text(R"(robot:
+  base: {x: -2.3763, y: -0.2708, yaw: 2.3238}
+  torso: 0.3
+objects:
+  - {name: bottle-1, type: bottle, position: [-0.8532, 0.7779], yaw: -1.8949}
+  - {name: cup-2, type: cup, position: [-0.8598, 0.9969], yaw: -2.0178, size: [0.0802, 0.0812, 0.0882], fill: 0}
+  - {name: cup-1, type: cup, position: [-0.8559, 1.2381], yaw: -1.9703}
+)");
+  w.settle();
+  const WorldState before = w.state();
+  const Designator pour = validate(parse_sexpr(
+      "(an action (type pouring) (source (an object (name bottle-1))) (object (an object (name "
+      "cup-2))) (side right))"));
+  ResolveOptions at_the_end;
+  at_the_end.base = planar_pose(-0.797, 0.133, std::numbers::pi / 2);
+  const auto hidden = resolve(pour, w, at_the_end);
+  ASSERT_FALSE(hidden.empty());
+  Projection p(w);
+  EXPECT_TRUE(p.reachable(hidden.front(), 0.3));
+  EXPECT_FALSE(p.sees(hidden.front(), 0.3));
+  EXPECT_TRUE(w.state() == before);
+  EpisodeLog log([](const std::string&) {});
+  SimulatedRobot robot(w, log);
+  const Placement chosen = choose_placement(pour, robot, log, PerformOptions{});
+  ASSERT_FALSE(chosen.alternatives.empty());
+  EXPECT_TRUE(p.sees(chosen.alternatives.front(), chosen.torso));
+  // And the live world agrees once the robot stands there, looking at cup-2.
+  w.set_base({chosen.base.translation().x(), chosen.base.translation().y(), yaw_of(chosen.base)});
+  JointPositions q = w.model().with_posture(w.robot_state().joints, "park");
+  q[robot.ik().torso_index()] = chosen.torso;
+  w.set_joints(q);
+  w.point_head_at(w.object_pose("cup-2").translation());
+  EXPECT_EQ(w.detect({std::nullopt, std::string("cup-2")}).size(), 1u);
 }
 
 }  // namespace

@@ -103,6 +103,9 @@ class Projection {
   bool reachable(const ResolvedAction& a, double torso);
   /// The robot's base and torso collide with nothing at this base pose.
   bool base_fits(const Pose& map_T_base);
+  /// The head camera, pointed at each, sees the alternative's object and its tool (unless
+  /// held) as detection must (World::detect), from its base at this torso height, arms parked.
+  bool sees(const ResolvedAction& a, double torso);
 
  private:
   RobotState start_;
@@ -120,7 +123,9 @@ struct Placement {
 
 /// The placement for `action` (validated) in the robot's world as it is: the current base, the
 /// poses 0.1 and 0.2 m around it and those facing the action's work, each torso height, tried
-/// in a projection; the robot does not move. Logs the chosen one (event "placement").
+/// in a projection; the robot does not move. Of the places that reach every pose, the first from
+/// which the camera sees what the plan detects (Projection::sees) is taken, else the first
+/// (within 100 more probes). Logs the chosen one (event "placement", with "sees").
 /// @throws Failure object-unreachable (or the resolution's failure when nothing resolves).
 Placement choose_placement(const Designator& action, SimulatedRobot& robot, EpisodeLog& log,
                            const PerformOptions& options = {});
