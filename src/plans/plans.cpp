@@ -234,10 +234,7 @@ Projection::Projection(const World& live)
           live.model().config().right.tool_frame) {}
 
 bool Projection::reachable(const ResolvedAction& a, double torso) {
-  World& scratch = scratch_;
-  scratch.set_robot_state(start_);
-  scratch.set_base(
-      {a.map_T_base.translation().x(), a.map_T_base.translation().y(), yaw_of(a.map_T_base)});
+  World& scratch = stand_at(a.map_T_base);
   JointPositions q = start_.joints;
   q[ik_.torso_index()] = torso;
   const Pose base_inv = a.map_T_base.inverse();
@@ -306,10 +303,7 @@ bool Projection::reachable(const ResolvedAction& a, double torso) {
 }
 
 bool Projection::sees(const ResolvedAction& a, double torso) {
-  World& scratch = scratch_;
-  scratch.set_robot_state(start_);
-  scratch.set_base(
-      {a.map_T_base.translation().x(), a.map_T_base.translation().y(), yaw_of(a.map_T_base)});
+  World& scratch = stand_at(a.map_T_base);
   JointPositions q = scratch.model().with_posture(start_.joints, "park");
   q[ik_.torso_index()] = torso;
   scratch.set_joints(q);
@@ -322,12 +316,16 @@ bool Projection::sees(const ResolvedAction& a, double torso) {
   return true;
 }
 
-bool Projection::base_fits(const Pose& map_T_base) {
+World& Projection::stand_at(const Pose& map_T_base) {
   scratch_.set_robot_state(start_);
   scratch_.set_base(
       {map_T_base.translation().x(), map_T_base.translation().y(), yaw_of(map_T_base)});
+  return scratch_;
+}
+
+bool Projection::base_fits(const Pose& map_T_base) {
   for (const CollisionPair& p :
-       scratch_.check_collisions(CollisionMode::AvoidAll, Arm::Right).pairs)
+       stand_at(map_T_base).check_collisions(CollisionMode::AvoidAll, Arm::Right).pairs)
     if (p.a == "base_link" || p.a == "torso_lift_link") return false;
   return true;
 }

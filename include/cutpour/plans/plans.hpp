@@ -108,6 +108,8 @@ class Projection {
   bool sees(const ResolvedAction& a, double torso);
 
  private:
+  /// The scratch world with the robot as it started, its base at `map_T_base`.
+  World& stand_at(const Pose& map_T_base);
   RobotState start_;
   World scratch_;
   BodyIk ik_;
