@@ -2,6 +2,9 @@
 # which joints and frames make up each arm, the torso and head joints, named postures and the
 # start state. Joint limits and the grippers' widest opening come from the URDF itself.
 urdf: pr2.urdf
+# Which tool orientations each arm's IK reaches where (docs/robot.md); regenerate it with
+# `cutpour reachability --out data/robots/pr2-reachability.txt` when the arms change.
+reachability: pr2-reachability.txt
 torso-joint: torso_lift_joint
 head:
   pan-joint: head_pan_joint

@@ -23,7 +23,8 @@ std::vector<PropertySpec> make_property_specs() {
        0,
        false,
        {},
-       "The object acted on. For pouring: the container poured into (the target)."},
+       "The object acted on. For pouring: the container poured into (the target). Locations "
+       "with `reachable-for` or `visible-for`: what must be reached or seen from there."},
       {"target",
        ValueType::ObjectDesignator,
        "",
@@ -196,6 +197,26 @@ std::vector<PropertySpec> make_property_specs() {
        {},
        "Locations with `near`: how near. Objects: the centre from the other's footprint, 0.3 m "
        "when not given; navigating: the base's centre from it, 0.55 m."},
+      {"reachable-for",
+       ValueType::Symbol,
+       "",
+       0,
+       0,
+       false,
+       {},
+       "Locations: where the robot (its name, `pr2`) or one arm (`left`, `right`) reaches the "
+       "location's `object` (navigating: a place for the base, ranked by the reachability map; "
+       "objects: within reach from where the robot stands)."},
+      {"visible-for",
+       ValueType::Symbol,
+       "",
+       0,
+       0,
+       false,
+       {},
+       "Locations: where the robot's head camera (the robot's name, `pr2`) sees the location's "
+       "`object` (navigating: a place for the base from which the camera, pointed at it, would "
+       "see it unhidden)."},
       {"name",
        ValueType::Name,
        "",
@@ -354,7 +375,8 @@ const std::vector<PropertyUse>& object_properties() {
 }
 
 const std::vector<PropertyUse>& location_properties() {
-  static const std::vector<PropertyUse> uses{{"pose"}, {"on"}, {"near"}, {"distance"}};
+  static const std::vector<PropertyUse> uses{
+      {"pose"}, {"on"}, {"near"}, {"distance"}, {"object"}, {"reachable-for"}, {"visible-for"}};
   return uses;
 }
 

@@ -303,12 +303,17 @@ bool Projection::reachable(const ResolvedAction& a, double torso) {
 }
 
 bool Projection::sees(const ResolvedAction& a, double torso) {
-  World& scratch = stand_at(a.map_T_base);
+  return sees(a.map_T_base, torso, {a.object, a.tool_held ? std::string() : a.tool});
+}
+
+bool Projection::sees(const Pose& map_T_base, double torso,
+                      const std::vector<std::string>& objects) {
+  World& scratch = stand_at(map_T_base);
   JointPositions q = scratch.model().with_posture(start_.joints, "park");
   q[ik_.torso_index()] = torso;
   scratch.set_joints(q);
   const PerceptionOptions seen;
-  for (const std::string& name : {a.object, a.tool_held ? std::string() : a.tool}) {
+  for (const std::string& name : objects) {
     if (name.empty() || !scratch.has_object(name) || scratch.object(name).held_by) continue;
     scratch.point_head_at(scratch.object_pose(name).translation());
     if (scratch.visible_fraction(name, seen) + 1e-12 < seen.min_visible) return false;
@@ -977,9 +982,22 @@ Checks look(SimulatedRobot& robot, EpisodeLog&, Context&, const ResolvedAction& 
   return ok_if(true);
 }
 
+/// Drives the base to the target (and sets the torso height it names). The world then shows the
+/// base there, the torso at its height and, for visible-for, the camera seeing what it must
+/// (pointed at each, as detection must see it).
 Checks navigate(SimulatedRobot& robot, EpisodeLog&, Context&, const ResolvedAction& a) {
-  robot.move_base(a.navigate().target);
-  return ok_if(translation_distance(robot.base(), a.navigate().target) < 1e-6);
+  const NavigateDetails& n = a.navigate();
+  robot.move_base(n.target);
+  if (n.torso) robot.move_torso(*n.torso);
+  const double torso = robot.world().robot_state().joints[robot.ik().torso_index()];
+  bool there = translation_distance(robot.base(), n.target) < 1e-6 &&
+               (!n.torso || std::abs(torso - *n.torso) < 1e-6);
+  const PerceptionOptions seen;
+  for (const std::string& name : n.sees) {
+    robot.look_at(robot.world().object_pose(name).translation());
+    there = there && robot.world().visible_fraction(name, seen) + 1e-12 >= seen.min_visible;
+  }
+  return ok_if(there);
 }
 
 Checks park(SimulatedRobot& robot, EpisodeLog&, Context&, const ResolvedAction& a) {
@@ -1150,6 +1168,11 @@ const ResolvedAction* next_alternative(const std::vector<ResolvedAction>& altern
       if (!projection) projection.emplace(robot.world());
       if (!projection->reachable(a, torso)) continue;
     }
+    if (a.type == ActionType::Navigating && !a.navigate().sees.empty()) {
+      if (!projection) projection.emplace(robot.world());
+      const NavigateDetails& n = a.navigate();
+      if (!projection->sees(n.target, n.torso.value_or(torso), n.sees)) continue;
+    }
     return &a;
   }
   return nullptr;
@@ -1235,7 +1258,11 @@ void try_alternatives(const Designator& d, SimulatedRobot& robot, EpisodeLog& lo
       }
     }
   }
-  if (!out.action) {
+  if (!out.action && !alternatives.empty() && alternatives.front().type == ActionType::Navigating) {
+    out.failure = std::string(failure_name(FailureKind::NavigationPoseUnreachable));
+    out.detail = fmt::format("from none of the {} places would the head camera see {}",
+                             alternatives.size(), alternatives.front().object);
+  } else if (!out.action) {
     out.failure = std::string(failure_name(FailureKind::ObjectUnreachable));
     out.detail = "no alternative is reachable from here";
   }

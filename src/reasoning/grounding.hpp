@@ -10,6 +10,7 @@
 #include "cutpour/designators/sexpr.hpp"
 #include "cutpour/errors.hpp"
 #include "cutpour/reasoning/reasoning.hpp"
+#include "cutpour/robot/reachability.hpp"
 
 namespace cutpour::grounding {
 
@@ -94,6 +95,29 @@ Pose hold_pose(const Pose& map_T_work, const Vec3& work_size, const HoldSpec& ho
                Arm arm);
 /// The pose value (x y z) or (x y z qx qy qz qw) of a validated designator.
 Pose pose_of(const Value& v);
+
+// ---- Reach, by the robot's reachability map (reach.cpp) ----
+inline constexpr double kTorsoStep = 0.03;  // m between the torso heights a reach is looked up at
+inline constexpr int kMinReach = 4;  // of the map's orientations: well inside the arm's workspace
+
+/// How well an arm reaches a point from a base pose: the most of the map's sampled tool
+/// orientations (ReachabilityMap::orientations) any torso height gives, with that arm and height.
+struct Reach {
+  int orientations = 0;
+  Arm arm = Arm::Right;
+  double torso = 0;
+};
+/// The robot's reachability map. @throws InputError naming the location when it has none.
+const ReachabilityMaps& reachability_of(const WorldView& w, const Designator& location);
+/// The arm a location's `reachable-for` names, or nullopt for the robot (either arm).
+/// @throws InputError naming the value when it is neither the robot's name nor an arm.
+std::optional<Arm> reaching_arm(const WorldView& w, const Designator& location);
+/// @throws InputError when the location's `key` (e.g. visible-for) is not the robot's name.
+void require_robot(const WorldView& w, const Designator& location, const std::string& key);
+/// The best reach of `point` (map) from a base at map_T_base: right arm first, torso from the
+/// top down; only `arm` when given.
+Reach best_reach(const WorldView& w, const Pose& map_T_base, const Vec3& point,
+                 std::optional<Arm> arm, const ReachabilityMaps& maps);
 
 // One resolver per action type (registry in reasoning.cpp).
 void resolve_cutting(const Designator&, const WorldView&, const Pose&, Why&,

@@ -87,7 +87,20 @@ std::vector<ObjectState> matching_objects(const Designator& object, const WorldV
   if (const Value* p = object.find("pose")) point = pose_of(*p).translation();
   std::optional<std::set<std::string>> supports, near;
   double within = kNearDistance;
+  // reachable-for: within reach from where the robot stands, by the reachability map.
+  const ReachabilityMaps* maps = nullptr;
+  std::optional<Arm> reaching;
   if (auto loc = object.find_designator("location")) {
+    for (const char* key : {"visible-for", "object"})
+      if (loc->has(key))
+        throw InputError(fmt::format(
+            "{}an object's location cannot take {}: it is for navigating (where the robot "
+            "is to stand); detecting finds what the camera sees",
+            error_prefix(loc->pos()), key));
+    if (loc->has("reachable-for")) {
+      maps = &grounding::reachability_of(world, *loc);
+      reaching = grounding::reaching_arm(world, *loc);
+    }
     if (const Value* p = loc->find("pose")) point = pose_of(*p).translation();
     if (auto on = loc->find_designator("on")) supports = matching_places(*on, world);
     if (auto n = loc->find_designator("near")) near = matching_places(*n, world);
@@ -113,6 +126,10 @@ std::vector<ObjectState> matching_objects(const Designator& object, const WorldV
     if (point && !at_point(o, *point)) continue;
     if (supports && !rests_on(world, o, *supports)) continue;
     if (near && !(nearness(o) <= within)) continue;
+    if (maps && grounding::best_reach(world, grounding::base_pose(world), o.pose.translation(),
+                                      reaching, *maps)
+                        .orientations < grounding::kMinReach)
+      continue;
     if (colour) {
       const auto& rgba = world.knowledge().type(o.type).colour;
       if (!rgba || colour_name(*rgba) != *colour) continue;

@@ -25,6 +25,32 @@ Vec3 point_of(const Designator& d, const WorldView& w, std::string* why) {
 constexpr double kNavigateGap = 0.55;  // m from a footprint: the thesis' robot from the counter
 constexpr double kBaseHalf = 0.35;     // m: half the PR2's base (0.668 m square) and a margin
 
+constexpr double kForDistances[] = {0.45, 0.55, 0.65, 0.75, 0.85};  // m, base from the object
+constexpr int kForBearings = 24;                                    // directions around the object
+constexpr double kForTurn = 0.35;     // rad the base may turn from facing the object
+constexpr double kReachWeight = 0.5;  // m of driving worth all orientations reached
+
+/// The base's footprint at (x, y) stands on the floor clear of every kitchen body.
+bool base_clear(const WorldView& w, double x, double y) {
+  const AABB robot =
+      AABB::from_center_size(Vec3(x, y, 1.0), Vec3(2 * kBaseHalf, 2 * kBaseHalf, 1.98));
+  for (const KitchenBody& b : w.kitchen().bodies)
+    if (b.type != "floor" && robot.intersects(b.box)) return false;
+  return w.kitchen().on_floor(x, y);
+}
+
+/// A navigation target and what choosing it costs (the drive, m, and more).
+struct Candidate {
+  ResolvedAction action;
+  double cost;
+};
+
+void push_cheapest_first(std::vector<Candidate>& found, std::vector<ResolvedAction>& out) {
+  std::stable_sort(found.begin(), found.end(),
+                   [](const Candidate& a, const Candidate& b) { return a.cost < b.cost; });
+  for (Candidate& c : found) out.push_back(std::move(c.action));
+}
+
 ResolvedAction action_of(const Designator& d, const Pose& base) {
   ResolvedAction a;
   a.type = parse_action_type(d.type());
@@ -65,17 +91,6 @@ void resolve_navigating_near(const Designator& d, const Designator& location, co
                   fmt::format("nothing in the world is {}", describe(near)));
   const Value* given = location.find("distance");
   const double gap = given ? given->as_number() : kNavigateGap;
-  const auto free_at = [&](double x, double y) {
-    const AABB robot =
-        AABB::from_center_size(Vec3(x, y, 1.0), Vec3(2 * kBaseHalf, 2 * kBaseHalf, 1.98));
-    for (const KitchenBody& b : w.kitchen().bodies)
-      if (b.type != "floor" && robot.intersects(b.box)) return false;
-    return w.kitchen().on_floor(x, y);
-  };
-  struct Candidate {
-    ResolvedAction action;
-    double travel;
-  };
   std::vector<Candidate> found;
   for (const std::string& place : places) {
     const AABB box = footprint(w, place);
@@ -90,9 +105,10 @@ void resolve_navigating_near(const Designator& d, const Designator& location, co
     for (const auto& s : sides) {
       const double reach = std::abs(s.toward.dot(half)) + gap;
       const double x = c.x() - s.toward.x() * reach, y = c.y() - s.toward.y() * reach;
-      if (!free_at(x, y)) continue;
+      if (!base_clear(w, x, y)) continue;
       ResolvedAction a = action_of(d, base);
-      a.details = NavigateDetails{planar_pose(x, y, std::atan2(s.toward.y(), s.toward.x()))};
+      a.details =
+          NavigateDetails{planar_pose(x, y, std::atan2(s.toward.y(), s.toward.x())), {}, {}};
       a.explanations["target"] = fmt::format(
           "facing {} from its {} side, {:.2f} m from its footprint ({}), where the "
           "base is clear of the kitchen's bodies",
@@ -105,13 +121,87 @@ void resolve_navigating_near(const Designator& d, const Designator& location, co
     throw Failure(
         FailureKind::NavigationPoseUnreachable,
         fmt::format("no place for the base {:.2f} m from {} on any side", gap, describe(near)));
-  std::stable_sort(found.begin(), found.end(),
-                   [](const Candidate& a, const Candidate& b) { return a.travel < b.travel; });
-  for (Candidate& c : found) out.push_back(std::move(c.action));
+  push_cheapest_first(found, out);
+}
+
+/// Navigating to where the robot reaches (reachable-for) or sees (visible-for) the location's
+/// object: base poses around it, kForDistances from its centre at every kForBearings-th of a
+/// turn, facing it or turned kForTurn toward one arm, where the base is clear of the kitchen's
+/// bodies. reachable-for keeps those from which the reachability map reaches the object's centre
+/// in at least kMinReach of its orientations (at the torso height that reaches best, which the
+/// robot takes there); visible-for leaves the camera's view to the plan, which skips a place
+/// that a projection does not see the object from. Cheapest first: the drive, plus kReachWeight
+/// for each share of the orientations not reached.
+void resolve_navigating_for(const Designator& d, const Designator& location, const WorldView& w,
+                            const Pose& base, std::vector<ResolvedAction>& out) {
+  const bool reach = location.has("reachable-for"), see = location.has("visible-for");
+  for (const char* other : {"pose", "on", "near", "distance"})
+    if (location.has(other))
+      throw InputError(
+          fmt::format("{}a location reachable-for or visible-for is around its "
+                      "object; it cannot also have {}",
+                      error_prefix(location.pos()), other));
+  const auto target = location.find_designator("object");
+  if (!target)
+    throw InputError(
+        fmt::format("{}a location reachable-for or visible-for needs (object ...): "
+                    "reachable or visible for what?",
+                    error_prefix(location.pos())));
+  if (see) require_robot(w, location, "visible-for");
+  const std::optional<Arm> arm = reach ? reaching_arm(w, location) : std::nullopt;
+  const ReachabilityMaps* maps = reach ? &reachability_of(w, location) : nullptr;
+  const ObjectState o = ground(*target, w).front();
+  const Vec3 p = o.pose.translation();
+  const int all = static_cast<int>(ReachabilityMap::orientations().size());
+  std::vector<Candidate> found;
+  for (double distance : kForDistances)
+    for (int k = 0; k < kForBearings; ++k) {
+      const double bearing = 2 * kPi * k / kForBearings;  // from the object to the base
+      const double x = p.x() + distance * std::cos(bearing),
+                   y = p.y() + distance * std::sin(bearing);
+      if (!base_clear(w, x, y)) continue;
+      for (double turn : reach ? std::vector{0.0, kForTurn, -kForTurn} : std::vector{0.0}) {
+        const Pose at = planar_pose(x, y, wrap_angle(bearing + kPi + turn));
+        Reach r;
+        if (reach) {
+          r = best_reach(w, at, p, arm, *maps);
+          if (r.orientations < kMinReach) continue;
+        }
+        ResolvedAction a = action_of(d, base);
+        a.object = o.name, a.object_type = o.type;
+        a.details = NavigateDetails{at, reach ? std::optional(r.torso) : std::nullopt,
+                                    see ? std::vector{o.name} : std::vector<std::string>{}};
+        std::string why = fmt::format(
+            "{:.2f} m from {}'s centre, facing it{}, where the base is "
+            "clear of the kitchen's bodies",
+            distance, o.name,
+            turn == 0  ? ""
+            : turn > 0 ? " turned so that it lies to the right"
+                       : " turned so that it lies to the left");
+        if (reach)
+          why += fmt::format(
+              "; the {} arm reaches the centre in {} of the reachability map's {} "
+              "orientations at torso {:.2f} m",
+              arm_name(r.arm), r.orientations, all, r.torso);
+        if (see) why += "; the head camera is to see it from there (the plan checks)";
+        a.explanations["target"] = why;
+        const double travel = std::hypot(x - base.translation().x(), y - base.translation().y());
+        found.push_back(
+            {std::move(a), travel + (reach ? kReachWeight * (all - r.orientations) / all : 0.0)});
+      }
+    }
+  if (found.empty())
+    throw Failure(FailureKind::NavigationPoseUnreachable,
+                  fmt::format("no place for the base around {} from which the robot {}", o.name,
+                              reach ? "reaches it" : "could see it"));
+  push_cheapest_first(found, out);
 }
 
 void resolve_navigating(const Designator& d, const WorldView& w, const Pose& base, Why&,
                         std::vector<ResolvedAction>& out) {
+  if (auto loc = d.find_designator("location");
+      loc && (loc->has("reachable-for") || loc->has("visible-for")))
+    return resolve_navigating_for(d, *loc, w, base, out);
   if (auto loc = d.find_designator("location"); loc && loc->find_designator("near"))
     return resolve_navigating_near(d, *loc, w, base, out);
   ResolvedAction a = action_of(d, base);
@@ -122,7 +212,7 @@ void resolve_navigating(const Designator& d, const WorldView& w, const Pose& bas
                   fmt::format("cannot ground {}: no target pose", describe(d)));
   const Pose target = pose_of(*p);
   a.details = NavigateDetails{
-      planar_pose(target.translation().x(), target.translation().y(), yaw_of(target))};
+      planar_pose(target.translation().x(), target.translation().y(), yaw_of(target)), {}, {}};
   a.explanations["target"] = "the given pose, on the floor";
   out.push_back(std::move(a));
 }

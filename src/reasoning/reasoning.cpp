@@ -161,6 +161,8 @@ nlohmann::json ResolvedAction::to_json(bool with_poses) const {
           j["look_point"] = {d.look_point.x(), d.look_point.y(), d.look_point.z()};
         } else if constexpr (std::is_same_v<D, NavigateDetails>) {
           j["target_pose"] = pose_json(d.target);
+          if (d.torso) j["torso"] = std::round(*d.torso * 1e6) / 1e6;
+          if (!d.sees.empty()) j["sees"] = d.sees;
         } else if constexpr (std::is_same_v<D, AtomicDetails>) {
           j["collision_mode"] = collision_mode_name(d.collision);
         }

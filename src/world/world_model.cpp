@@ -6,6 +6,7 @@
 
 #include "cutpour/errors.hpp"
 #include "cutpour/paths.hpp"
+#include "cutpour/robot/reachability.hpp"
 #include "cutpour/yaml/yaml_input.hpp"
 
 namespace cutpour {
@@ -20,7 +21,8 @@ ArmConfig read_arm(const YamlInput& in, const YAML::Node& node, const char* what
 
 RobotConfig read_robot(const YamlInput& in) {
   const YAML::Node& root = in.root();
-  in.require_map(root, "robot file", {"urdf", "torso-joint", "head", "arms", "postures", "start"});
+  in.require_map(root, "robot file",
+                 {"urdf", "reachability", "torso-joint", "head", "arms", "postures", "start"});
   RobotConfig c;
   c.urdf = in.string(in.required(root, "urdf", "robot file"), "urdf");
   if (root["torso-joint"]) c.torso_joint = in.string(root["torso-joint"], "torso-joint");
@@ -57,9 +59,10 @@ RobotConfig read_robot(const YamlInput& in) {
   if (!c.postures.count(c.start_posture))
     in.fail(root["start"],
             fmt::format("start posture '{}' is not among the postures", c.start_posture));
-  const std::filesystem::path urdf(c.urdf);
-  if (urdf.is_relative())
-    c.urdf = (std::filesystem::path(in.source()).parent_path() / urdf).string();
+  if (root["reachability"]) c.reachability = in.string(root["reachability"], "reachability");
+  for (std::string* path : {&c.urdf, &c.reachability})
+    if (!path->empty() && std::filesystem::path(*path).is_relative())
+      *path = (std::filesystem::path(in.source()).parent_path() / *path).string();
   return c;
 }
 
@@ -82,7 +85,10 @@ WorldModel::WorldModel(RobotModel robot, RobotConfig config, Knowledge knowledge
       config_(std::move(config)),
       knowledge_(std::move(knowledge)),
       kitchen_(std::move(kitchen)),
-      surfaces_(kitchen_.surfaces()) {
+      surfaces_(kitchen_.surfaces()),
+      reachability_(config_.reachability.empty()
+                        ? nullptr
+                        : ReachabilityMaps::shared_from_file(config_.reachability)) {
   auto need_joint = [&](const std::string& joint, const std::string& what) {
     try {
       robot_.position_index(joint);

@@ -168,9 +168,9 @@ TEST(Schema, ErrorsPointAtTheOffendingValue) {
        "designator:1:29: an object's pose is matched by its position: give (x y z)"},
       {"(an action (type navigating) (pose (1000 0 0)))",
        "designator:1:36: pose: coordinate 1000 must be within +-100 m of the map origin"},
-      {"(an action (type navigating) (location (a location (visible-for pr2))))",
-       "designator:1:52: location designators take type, pose, on, near, distance, not "
-       "'visible-for'"},
+      {"(an action (type navigating) (location (a location (in-front-of pr2))))",
+       "designator:1:52: location designators take type, pose, on, near, distance, object, "
+       "reachable-for, visible-for, not 'in-front-of'"},
       {R"({"an": "action", "type": "cutting", "object": {"an": "object", "type": "bread"},)"
        R"( "arm": 3})",
        "designator: $.arm: arm must be one of left, right, got the number 3"},

@@ -106,6 +106,8 @@ class Projection {
   /// The head camera, pointed at each, sees the alternative's object and its tool (unless
   /// held) as detection must (World::detect), from its base at this torso height, arms parked.
   bool sees(const ResolvedAction& a, double torso);
+  /// The same for `objects` (names; empty ones and held objects are skipped) from `map_T_base`.
+  bool sees(const Pose& map_T_base, double torso, const std::vector<std::string>& objects);
 
  private:
   /// The scratch world with the robot as it started, its base at `map_T_base`.

@@ -68,6 +68,10 @@ struct LookDetails {
 };
 struct NavigateDetails {
   Pose target = Pose::Identity();  ///< map, planar
+  std::optional<double> torso;     ///< the torso height to take there (reachable-for)
+  /// Objects the head camera must see from there (visible-for): the plan skips a target from
+  /// which a projection does not see them, and checks that it sees them on arrival.
+  std::vector<std::string> sees;
 };
 struct AtomicDetails {
   CollisionMode collision = CollisionMode::AllowAll;

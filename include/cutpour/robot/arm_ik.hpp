@@ -68,6 +68,12 @@ class ArmIk {
   const std::string& tip_link() const { return tip_link_; }
   const ArmJoints& lower() const { return lower_; }
   const ArmJoints& upper() const { return upper_; }
+  /// The shoulder pan axis' origin in torso_lift_link.
+  const Vec3& shoulder() const { return shoulder_; }
+  /// The farthest the tip can be from the shoulder (the links stretched out), m.
+  double reach() const {
+    return lift_offset_ + upper_arm_ + forearm_ + wrist_T_tip_.translation().norm();
+  }
 
  private:
   struct Candidate;

@@ -16,6 +16,8 @@
 
 namespace cutpour {
 
+struct ReachabilityMaps;  // cutpour/robot/reachability.hpp
+
 /// One arm's frames and joints (data/robots/pr2.yaml).
 struct ArmConfig {
   std::string tool_frame, gripper_joint, palm_link;
@@ -26,6 +28,8 @@ struct ArmConfig {
 /// (data/robots/pr2.yaml, docs/formats.md "Robot files").
 struct RobotConfig {
   std::string urdf;  ///< path of the URDF (relative paths are relative to the robot file)
+  /// path of the arms' reachability map (relative to the robot file); empty: none
+  std::string reachability;
   std::string torso_joint = "torso_lift_joint";
   std::string head_pan_joint = "head_pan_joint", head_tilt_joint = "head_tilt_joint";
   std::string camera_frame = "head_camera_optical_frame";
@@ -68,6 +72,8 @@ class WorldModel {
   const Kitchen& kitchen() const { return kitchen_; }
   const PhysicsParams& physics() const { return kitchen_.physics; }
   const std::vector<Surface>& surfaces() const { return surfaces_; }
+  /// The arms' reachability map the robot file names, or nullptr when it names none.
+  const ReachabilityMaps* reachability() const { return reachability_.get(); }
 
   /// A named posture applied to `q` (joints it does not name keep their values).
   /// @throws InputError for an unknown posture.
@@ -85,6 +91,7 @@ class WorldModel {
   Knowledge knowledge_;
   Kitchen kitchen_;
   std::vector<Surface> surfaces_;
+  std::shared_ptr<const ReachabilityMaps> reachability_;
 };
 
 using WorldModelPtr = std::shared_ptr<const WorldModel>;

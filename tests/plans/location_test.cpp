@@ -1,0 +1,137 @@
+// The location designators reachable-for and visible-for (issue 12): navigating to where the
+// robot reaches or sees an object, and objects within reach from where it stands.
+#include <numbers>
+
+#include <gtest/gtest.h>
+
+#include "cutpour/designators/schema.hpp"
+#include "cutpour/designators/sexpr.hpp"
+#include "cutpour/errors.hpp"
+#include "cutpour/plans/plans.hpp"
+#include "cutpour/reasoning/reasoning.hpp"
+#include "world/world_fixture.hpp"
+
+namespace cutpour {
+namespace {
+
+Outcome run(World& w, const std::string& designator) {
+  EpisodeLog log([](const std::string&) {});
+  SimulatedRobot robot(w, log);
+  return perform(parse_sexpr(designator), robot, log);
+}
+
+std::vector<std::string> names_of(const World& w, const std::string& object) {
+  const WorldState s = w.state();
+  std::vector<std::string> out;
+  for (const ObjectState& o : matching_objects(parse_sexpr(object), WorldView(w.model(), s)))
+    out.push_back(o.name);
+  return out;
+}
+
+TEST(Locations, NavigatingReachableForStandsWhereThePickingUpNeedsNoOtherPlace) {
+  // From the sink to the cup on the island, 2.3 m away.
+  World w = test::load_scene("across-the-kitchen");
+  w.settle();
+  const Outcome o = run(w,
+                        "(an action (type navigating) (location (a location (reachable-for pr2) "
+                        "(object (an object (name cup-2))))))");
+  ASSERT_TRUE(o.success) << o.failure << ": " << o.detail;
+  ASSERT_TRUE(o.action->navigate().torso);
+  EXPECT_NE(o.action->explanations.at("target").find("reachability map"), std::string::npos);
+  const BasePose& at = w.robot_state().base;
+  EXPECT_LT(translation_distance(planar_pose(at.x, at.y, at.yaw), o.action->navigate().target),
+            1e-6);
+  // The picking-up, chosen from there, needs no other place.
+  EpisodeLog log([](const std::string&) {});
+  SimulatedRobot robot(w, log);
+  const Placement p = choose_placement(
+      validate(parse_sexpr("(an action (type picking-up) (object (an object (name cup-2))))")),
+      robot, log);
+  EXPECT_TRUE(p.base.isApprox(robot.base(), 1e-9));
+}
+
+TEST(Locations, ReachableForAnArmUsesThatArm) {
+  World w = test::load_scene("across-the-kitchen");
+  const WorldState s = w.state();
+  const auto alternatives =
+      resolve(validate(parse_sexpr("(an action (type navigating) (location (a location "
+                                   "(reachable-for left) (object (an object (name cup-2))))))")),
+              WorldView(w.model(), s));
+  ASSERT_FALSE(alternatives.empty());
+  for (const ResolvedAction& a : alternatives)
+    EXPECT_NE(a.explanations.at("target").find("the left arm reaches"), std::string::npos);
+}
+
+TEST(Locations, NavigatingVisibleForSkipsThePlacesFromWhichTheCupIsHidden) {
+  // The bottle, cup-2 and cup-1 in a row along the island (campaign trial 648); the robot at
+  // the island's end, where the bottle hides cup-2.
+  World w = test::scene_from_text(R"(robot:
+  base: {x: -0.797, y: 0.0, yaw: 1.5707963}
+  torso: 0.3
+objects:
+  - {name: bottle-1, type: bottle, position: [-0.8532, 0.7779], yaw: -1.8949}
+  - {name: cup-2, type: cup, position: [-0.8598, 0.9969], yaw: -2.0178, fill: 0}
+  - {name: cup-1, type: cup, position: [-0.8559, 1.2381], yaw: -1.9703}
+)");
+  w.settle();
+  const std::string go =
+      "(an action (type navigating) (location (a location (visible-for pr2) "
+      "(object (an object (name cup-2))))))";
+  const WorldState s = w.state();
+  const auto alternatives = resolve(validate(parse_sexpr(go)), WorldView(w.model(), s));
+  ASSERT_FALSE(alternatives.empty());
+  Projection p(w);
+  const NavigateDetails& cheapest = alternatives.front().navigate();
+  EXPECT_FALSE(p.sees(cheapest.target, 0.3, {"cup-2"}));  // the premise: hidden from the nearest
+  const Outcome o = run(w, go);
+  ASSERT_TRUE(o.success) << o.failure << ": " << o.detail;
+  EXPECT_FALSE(o.action->navigate().target.isApprox(cheapest.target, 1e-6));
+  // The live world sees it from there.
+  w.point_head_at(w.object_pose("cup-2").translation());
+  EXPECT_EQ(w.detect({std::nullopt, std::string("cup-2")}).size(), 1u);
+}
+
+TEST(Locations, ObjectsWithinReachAreThoseTheMapReachesFromWhereTheRobotStands) {
+  World w = test::load_scene("across-the-kitchen");  // cup-1 at the sink, cup-2 on the island
+  const std::string reachable =
+      "(an object (type cup) (location (a location (reachable-for pr2))))";
+  EXPECT_EQ(names_of(w, reachable), std::vector<std::string>{"cup-1"});
+  w.set_base({-0.3, 0.9, std::numbers::pi});  // at the island, facing cup-2
+  EXPECT_EQ(names_of(w, reachable), std::vector<std::string>{"cup-2"});
+  const Outcome o = run(w,
+                        "(an action (type picking-up) (object (an object (type cup) (location "
+                        "(a location (reachable-for right))))))");
+  EXPECT_TRUE(o.success) << o.failure << ": " << o.detail;
+  EXPECT_EQ(o.action->object, "cup-2");
+}
+
+TEST(Locations, BadReachableAndVisibleForAreRefusedByName) {
+  World w = test::load_scene("across-the-kitchen");
+  const WorldState s = w.state();
+  const auto error = [&](const std::string& d) -> std::string {
+    try {
+      resolve(validate(parse_sexpr(d)), WorldView(w.model(), s));
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_EQ(error("(an action (type navigating) (location (a location (reachable-for pr3) "
+                  "(object (an object (name cup-2))))))"),
+            "designator:1:67: reachable-for names the robot (pr2) or an arm (left, right), not "
+            "'pr3'");
+  EXPECT_EQ(error("(an action (type navigating) (location (a location (visible-for pr2))))"),
+            "designator:1:40: a location reachable-for or visible-for needs (object ...): "
+            "reachable or visible for what?");
+  EXPECT_EQ(error("(an action (type navigating) (location (a location (visible-for pr2) (near "
+                  "(an object (name cup-1))) (object (an object (name cup-2))))))"),
+            "designator:1:40: a location reachable-for or visible-for is around its object; it "
+            "cannot also have near");
+  EXPECT_EQ(error("(an action (type detecting) (object (an object (type cup) (location (a "
+                  "location (visible-for pr2))))))"),
+            "designator:1:69: an object's location cannot take visible-for: it is for navigating "
+            "(where the robot is to stand); detecting finds what the camera sees");
+}
+
+}  // namespace
+}  // namespace cutpour
