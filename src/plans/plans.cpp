@@ -1168,10 +1168,14 @@ const ResolvedAction* next_alternative(const std::vector<ResolvedAction>& altern
       if (!projection) projection.emplace(robot.world());
       if (!projection->reachable(a, torso)) continue;
     }
-    if (a.type == ActionType::Navigating && !a.navigate().sees.empty()) {
+    // A place around an object (reachable-for, visible-for) that the base does not fit
+    // (a turned base's corner in a counter), or from which the camera would not see what it
+    // must, is passed over for the next.
+    if (a.type == ActionType::Navigating && !a.object.empty()) {
       if (!projection) projection.emplace(robot.world());
       const NavigateDetails& n = a.navigate();
-      if (!projection->sees(n.target, n.torso.value_or(torso), n.sees)) continue;
+      if (!projection->base_fits(n.target)) continue;
+      if (!n.sees.empty() && !projection->sees(n.target, n.torso.value_or(torso), n.sees)) continue;
     }
     return &a;
   }
@@ -1260,8 +1264,10 @@ void try_alternatives(const Designator& d, SimulatedRobot& robot, EpisodeLog& lo
   }
   if (!out.action && !alternatives.empty() && alternatives.front().type == ActionType::Navigating) {
     out.failure = std::string(failure_name(FailureKind::NavigationPoseUnreachable));
-    out.detail = fmt::format("from none of the {} places would the head camera see {}",
-                             alternatives.size(), alternatives.front().object);
+    out.detail = fmt::format(
+        "none of the {} places around {} fits the base{}", alternatives.size(),
+        alternatives.front().object,
+        alternatives.front().navigate().sees.empty() ? "" : " and lets the head camera see it");
   } else if (!out.action) {
     out.failure = std::string(failure_name(FailureKind::ObjectUnreachable));
     out.detail = "no alternative is reachable from here";

@@ -30,13 +30,33 @@ constexpr int kForBearings = 24;                                    // direction
 constexpr double kForTurn = 0.35;     // rad the base may turn from facing the object
 constexpr double kReachWeight = 0.5;  // m of driving worth all orientations reached
 
-/// The base's footprint at (x, y) stands on the floor clear of every kitchen body.
-bool base_clear(const WorldView& w, double x, double y) {
-  const AABB robot =
-      AABB::from_center_size(Vec3(x, y, 1.0), Vec3(2 * kBaseHalf, 2 * kBaseHalf, 1.98));
+constexpr double kRobotHeight = 2.0;  // m: what the base and the mast may run into
+
+/// The base's footprint, a square kBaseHalf from its centre turned with the base, stands on the
+/// floor at `at` and overlaps no kitchen body below kRobotHeight (separating axes, seen from
+/// above: the bodies' axes and the square's).
+bool base_clear(const WorldView& w, const Pose& at) {
+  const Eigen::Vector2d c = at.translation().head<2>();
+  const Eigen::Vector2d u = at.linear().col(0).head<2>(), v = at.linear().col(1).head<2>();
+  for (const KitchenBody& b : w.kitchen().bodies) {
+    if (b.type == "floor" || b.box.min.z() > kRobotHeight) continue;
+    const Eigen::Vector2d d = c - b.box.center().head<2>(), h = b.box.half_extents().head<2>();
+    const bool apart =
+        std::abs(d.x()) > h.x() + kBaseHalf * (std::abs(u.x()) + std::abs(v.x())) ||
+        std::abs(d.y()) > h.y() + kBaseHalf * (std::abs(u.y()) + std::abs(v.y())) ||
+        std::abs(d.dot(u)) > kBaseHalf + h.x() * std::abs(u.x()) + h.y() * std::abs(u.y()) ||
+        std::abs(d.dot(v)) > kBaseHalf + h.x() * std::abs(v.x()) + h.y() * std::abs(v.y());
+    if (!apart) return false;
+  }
+  return w.kitchen().on_floor(c.x(), c.y());
+}
+
+/// Nothing of the kitchen stands between a base at (x, y) and `point`, on the level line to it
+/// at its height (a wall between a counter and the floor behind it).
+bool nothing_between(const WorldView& w, double x, double y, const Vec3& point) {
   for (const KitchenBody& b : w.kitchen().bodies)
-    if (b.type != "floor" && robot.intersects(b.box)) return false;
-  return w.kitchen().on_floor(x, y);
+    if (b.type != "floor" && b.box.intersects_segment(Vec3(x, y, point.z()), point)) return false;
+  return true;
 }
 
 /// A navigation target and what choosing it costs (the drive, m, and more).
@@ -105,10 +125,10 @@ void resolve_navigating_near(const Designator& d, const Designator& location, co
     for (const auto& s : sides) {
       const double reach = std::abs(s.toward.dot(half)) + gap;
       const double x = c.x() - s.toward.x() * reach, y = c.y() - s.toward.y() * reach;
-      if (!base_clear(w, x, y)) continue;
+      const Pose at = planar_pose(x, y, std::atan2(s.toward.y(), s.toward.x()));
+      if (!base_clear(w, at)) continue;
       ResolvedAction a = action_of(d, base);
-      a.details =
-          NavigateDetails{planar_pose(x, y, std::atan2(s.toward.y(), s.toward.x())), {}, {}};
+      a.details = NavigateDetails{at, {}, {}};
       a.explanations["target"] = fmt::format(
           "facing {} from its {} side, {:.2f} m from its footprint ({}), where the "
           "base is clear of the kitchen's bodies",
@@ -159,9 +179,10 @@ void resolve_navigating_for(const Designator& d, const Designator& location, con
       const double bearing = 2 * kPi * k / kForBearings;  // from the object to the base
       const double x = p.x() + distance * std::cos(bearing),
                    y = p.y() + distance * std::sin(bearing);
-      if (!base_clear(w, x, y)) continue;
+      if (!nothing_between(w, x, y, p)) continue;
       for (double turn : reach ? std::vector{0.0, kForTurn, -kForTurn} : std::vector{0.0}) {
         const Pose at = planar_pose(x, y, wrap_angle(bearing + kPi + turn));
+        if (!base_clear(w, at)) continue;
         Reach r;
         if (reach) {
           r = best_reach(w, at, p, arm, *maps);

@@ -50,6 +50,32 @@ TEST(Locations, NavigatingReachableForStandsWhereThePickingUpNeedsNoOtherPlace) 
   EXPECT_TRUE(p.base.isApprox(robot.base(), 1e-9));
 }
 
+TEST(Locations, EveryPlaceAroundTheObjectFitsTheBaseTurnedAsItStands) {
+  // A campaign scene (seed 1, trial 102): the robot comes from the far side of the island to
+  // the bottle at its corner. The places turned toward one arm were tested as if the base
+  // were not turned, and the first ones put its corner into the island.
+  World w = test::scene_from_text(R"(robot:
+  base: {x: -2.2895, y: 4.1245, yaw: -3.0727}
+  torso: 0.3
+objects:
+  - {name: bottle-1, type: bottle, position: [-0.8507, 0.6219], yaw: -0.1190}
+  - {name: cup-2, type: cup, position: [-0.8774, 0.8448], yaw: 1.4044, fill: 0}
+)");
+  const WorldState s = w.state();
+  const auto alternatives =
+      resolve(validate(parse_sexpr("(an action (type navigating) (location (a location "
+                                   "(reachable-for pr2) (object (an object (name bottle-1))))))")),
+              WorldView(w.model(), s));
+  ASSERT_GE(alternatives.size(), 10u);
+  Projection p(w);
+  int turned = 0;
+  for (const ResolvedAction& a : alternatives) {
+    EXPECT_TRUE(p.base_fits(a.navigate().target)) << a.explanations.at("target");
+    turned += a.explanations.at("target").find("turned") != std::string::npos;
+  }
+  EXPECT_GT(turned, 0);
+}
+
 TEST(Locations, ReachableForAnArmUsesThatArm) {
   World w = test::load_scene("across-the-kitchen");
   const WorldState s = w.state();
