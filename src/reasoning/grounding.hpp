@@ -93,12 +93,16 @@ double hold_offset(const HoldSpec& hold, const ObjectType& type, double length,
 /// The holding hand's tool pose at `offset` toward the hand's own end of the food.
 Pose hold_pose(const Pose& map_T_work, const Vec3& work_size, const HoldSpec& hold, double offset,
                Arm arm);
+inline constexpr double kNearDistance = 0.3;  // m: near, when a location gives no distance
+/// How far `point` lies from the footprint of `name` (an object or kitchen body), m; 0 inside.
+double footprint_distance(const WorldView& w, const std::string& name, const Vec3& point);
 /// The pose value (x y z) or (x y z qx qy qz qw) of a validated designator.
 Pose pose_of(const Value& v);
 
 // ---- Reach, by the robot's reachability map (reach.cpp) ----
 inline constexpr double kTorsoStep = 0.03;  // m between the torso heights a reach is looked up at
 inline constexpr int kMinReach = 4;  // of the map's orientations: well inside the arm's workspace
+inline constexpr double kReachWeight = 0.5;  // m of driving worth all orientations reached
 
 /// How well an arm reaches a point from a base pose: the most of the map's sampled tool
 /// orientations (ReachabilityMap::orientations) any torso height gives, with that arm and height.

@@ -20,20 +20,13 @@ std::optional<std::string> held_object(const WorldView& world, Arm arm) {
 namespace {
 
 constexpr double kPoseTolerance = 0.05;  // m: an object is at a pose within its box grown so much
-constexpr double kNearDistance = 0.3;    // m: near, when a location gives no distance
+using grounding::footprint_distance;
+using grounding::kNearDistance;
 
 /// True when `point` lies in the object's box grown by kPoseTolerance.
 bool at_point(const ObjectState& o, const Vec3& point) {
   const Vec3 local = o.pose.inverse() * point;
   return ((local.cwiseAbs() - o.size / 2).array() <= kPoseTolerance).all();
-}
-
-/// How far `point` lies from the footprint of `name`, m; 0 inside it.
-double footprint_distance(const WorldView& w, const std::string& name, const Vec3& point) {
-  const AABB box = footprint(w, name);
-  const double dx = std::max({box.min.x() - point.x(), 0.0, point.x() - box.max.x()});
-  const double dy = std::max({box.min.y() - point.y(), 0.0, point.y() - box.max.y()});
-  return std::hypot(dx, dy);
 }
 
 /// True when `o` rests on one of `supports`, directly or on something resting on it.
@@ -48,6 +41,17 @@ bool rests_on(const WorldView& w, const ObjectState& o, const std::set<std::stri
 }
 
 }  // namespace
+
+namespace grounding {
+
+double footprint_distance(const WorldView& w, const std::string& name, const Vec3& point) {
+  const AABB box = footprint(w, name);
+  const double dx = std::max({box.min.x() - point.x(), 0.0, point.x() - box.max.x()});
+  const double dy = std::max({box.min.y() - point.y(), 0.0, point.y() - box.max.y()});
+  return std::hypot(dx, dy);
+}
+
+}  // namespace grounding
 
 std::set<std::string> matching_places(const Designator& d, const WorldView& w) {
   std::set<std::string> names;

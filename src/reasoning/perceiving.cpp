@@ -27,8 +27,7 @@ constexpr double kBaseHalf = 0.35;     // m: half the PR2's base (0.668 m square
 
 constexpr double kForDistances[] = {0.45, 0.55, 0.65, 0.75, 0.85};  // m, base from the object
 constexpr int kForBearings = 24;                                    // directions around the object
-constexpr double kForTurn = 0.35;     // rad the base may turn from facing the object
-constexpr double kReachWeight = 0.5;  // m of driving worth all orientations reached
+constexpr double kForTurn = 0.35;  // rad the base may turn from facing the object
 
 constexpr double kRobotHeight = 2.0;  // m: what the base and the mast may run into
 

@@ -131,6 +131,73 @@ TEST(Locations, ObjectsWithinReachAreThoseTheMapReachesFromWhereTheRobotStands) 
   EXPECT_EQ(o.action->object, "cup-2");
 }
 
+/// Picks `object` up and then places it at `location`, in one world.
+Outcome pick_and_place(World& w, const std::string& object, const std::string& location) {
+  EpisodeLog log([](const std::string&) {});
+  SimulatedRobot robot(w, log);
+  const std::string it = "(an object (name " + object + "))";
+  const Outcome picked =
+      perform(parse_sexpr("(an action (type picking-up) (object " + it + "))"), robot, log);
+  EXPECT_TRUE(picked.success) << picked.failure << ": " << picked.detail;
+  return perform(
+      parse_sexpr("(an action (type placing) (object " + it + ") (location " + location + "))"),
+      robot, log);
+}
+
+AABB footprint_of(const ObjectState& o) {
+  AABB f = AABB{-o.size / 2, o.size / 2}.transformed(o.pose);
+  f.min.z() = f.max.z() = 0;
+  return f;
+}
+
+bool upright(const ObjectState& o) {
+  return o.pose.linear().col(2).z() > std::cos(2 * std::numbers::pi / 180);
+}
+
+TEST(Locations, PlacingOnACounterPutsTheCupUprightInAFreePlace) {
+  World w = test::load_scene("pour-sink");  // cup-1, cup-2 and the bottle on the sink counter
+  const double water = w.object("cup-1").liquid_ml;
+  const Outcome o = pick_and_place(w, "cup-1", "(a location (on (an object (type counter-top))))");
+  ASSERT_TRUE(o.success) << o.failure << ": " << o.detail;
+  const ObjectState cup = w.object("cup-1");
+  EXPECT_TRUE(upright(cup));  // the parked hand held it 20 degrees tilted
+  EXPECT_EQ(cup.supported_by, "sink-counter");
+  EXPECT_NEAR(cup.liquid_ml, water, 1e-9);
+  for (const char* other : {"cup-2", "bottle-1"}) {
+    const AABB a = footprint_of(cup), b = footprint_of(w.object(other));
+    EXPECT_FALSE(a.intersects(b)) << other;
+  }
+}
+
+TEST(Locations, PlacingNearACupAcrossTheKitchen) {
+  // From the sink counter to beside the cup on the island: the robot drives around.
+  World w = test::load_scene("across-the-kitchen");
+  const double water = w.object("cup-1").liquid_ml;
+  const Outcome o = pick_and_place(w, "cup-1",
+                                   "(a location (on (an object (name kitchen-island))) (near (an "
+                                   "object (name cup-2))))");
+  ASSERT_TRUE(o.success) << o.failure << ": " << o.detail;
+  const ObjectState cup = w.object("cup-1");
+  EXPECT_EQ(cup.supported_by, "kitchen-island");
+  EXPECT_TRUE(upright(cup));
+  EXPECT_NEAR(cup.liquid_ml, water, 1e-9);
+  const Vec3 c2 = w.object("cup-2").pose.translation();
+  const double apart =
+      std::hypot(cup.pose.translation().x() - c2.x(), cup.pose.translation().y() - c2.y());
+  EXPECT_LT(apart, 0.3 + 0.08);   // within the default 0.3 m of cup-2's footprint
+  EXPECT_GT(apart, 0.08 + 0.02);  // and not on it
+}
+
+TEST(Locations, NoFreePlaceNearWhatIsElsewhereFailsByName) {
+  World w = test::load_scene("across-the-kitchen");
+  const Outcome o = pick_and_place(w, "cup-2",
+                                   "(a location (on (an object (name kitchen-island))) (near (an "
+                                   "object (name cup-1))))");  // cup-1 is at the sink
+  EXPECT_FALSE(o.success);
+  EXPECT_EQ(o.failure, "designator-unresolvable");
+  EXPECT_NE(o.detail.find("no free place for cup-2"), std::string::npos) << o.detail;
+}
+
 TEST(Locations, BadReachableAndVisibleForAreRefusedByName) {
   World w = test::load_scene("across-the-kitchen");
   const WorldState s = w.state();
