@@ -217,7 +217,7 @@ Episode episode_from_records(const std::vector<json>& records, const std::string
   const Reader in(source);
   Episode e;
   std::vector<ReplayObject> bodies;
-  bool have_bodies = false;
+  bool have_bodies = false, restarted = false;  // restarted: a bodies record after samples
   double last_t = 0;
   Moments moments(in);
   for (std::size_t i = 0; i < records.size(); ++i) {
@@ -233,11 +233,17 @@ Episode episode_from_records(const std::vector<json>& records, const std::string
     if (kind == "bodies") {
       bodies = read_bodies(in, i, r, e.joints);
       have_bodies = true;
+      restarted = !e.frames.empty();
     } else if (kind == "sample") {
       if (!have_bodies) in.fail(i, "a sample before any bodies record");
-      if (!e.frames.empty() && t <= e.frames.back().t)
+      // The next step of a task starts where the last one ended: its first sample, after its
+      // bodies record, is the same instant, and takes the last one's place.
+      const bool same_instant = restarted && t == e.frames.back().t;
+      if (!e.frames.empty() && t <= e.frames.back().t && !same_instant)
         in.fail(i, fmt::format("a sample at t = {} is not after the previous one", t));
+      if (same_instant) e.frames.pop_back();
       e.frames.push_back(read_sample(in, i, r, t, e.joints, bodies));
+      restarted = false;
     } else {
       moments.record(i, r, t);
     }

@@ -7,6 +7,7 @@
 
 #include "cutpour/errors.hpp"
 #include "cutpour/paths.hpp"
+#include "cutpour/report/replay.hpp"
 #include "cutpour/world/world_files.hpp"
 
 namespace cutpour {
@@ -47,7 +48,8 @@ TEST(Task, ReadsPlainAndMappedSteps) {
 
 TEST(Task, ShippedTasksRead) {
   for (const char* name :
-       {"cut-bread-then-weisswurst", "pour-cup-then-bottle-island", "pour-from-both-island"})
+       {"cut-bread-then-weisswurst", "pour-cup-then-bottle-island", "pour-from-both-island",
+        "pour-across-the-kitchen", "move-cup-to-the-island"})
     EXPECT_NO_THROW(load_task(data_dir() + "/tasks/" + name + ".yaml")) << name;
 }
 
@@ -147,6 +149,27 @@ TEST(Task, TakesTheCupFromTheSinkAndPoursItIntoTheCupOnTheIsland) {
   const ObjectState* source = find(r.world_end, "cup-1");
   EXPECT_TRUE(source->held_by.has_value());        // taken up by the task: still in hand
   EXPECT_LT(source->pose.translation().x(), 0.0);  // at the island, not the sink
+}
+
+TEST(Task, GoesWhereItReachesTheCupAndPutsItDownBesideTheOtherAcrossTheKitchen) {
+  // Every location designator in one world: reachable-for, on and near, visible-for, and
+  // objects within reach. The log of the whole task replays (each step's first sample is the
+  // instant the step before ended).
+  std::string lines;
+  EpisodeLog log([&](const std::string& line) { lines += line + "\n"; });
+  const TaskResult r = run(load_task(data_dir() + "/tasks/move-cup-to-the-island.yaml"), log);
+  ASSERT_EQ(r.steps.size(), 5u);
+  for (const StepResult& s : r.steps)
+    EXPECT_TRUE(s.outcome.success)
+        << s.step << ": " << s.outcome.failure << " " << s.outcome.detail;
+  const ObjectState* cup = find(r.world_end, "cup-1");
+  EXPECT_EQ(cup->supported_by, "kitchen-island");
+  EXPECT_FALSE(cup->held_by.has_value());
+  EXPECT_NEAR(cup->liquid_ml, find(r.world_start, "cup-1")->liquid_ml, 1e-9);
+  const Vec3 other = find(r.world_end, "cup-2")->pose.translation();
+  EXPECT_LT((cup->pose.translation() - other).head<2>().norm(), 0.3 + 0.08);
+  EXPECT_EQ(r.steps[4].outcome.action->object, "cup-1");  // the cup within reach, seen
+  EXPECT_GT(parse_episode(lines, "task.jsonl").frames.size(), 10u);
 }
 
 }  // namespace
