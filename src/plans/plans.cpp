@@ -1084,6 +1084,28 @@ ObjectRoles roles_of(const std::optional<ResolvedAction>& a,
   return r;
 }
 
+/// Parks `arm` at the end of an episode. A hand that holds what it took up may swing it into
+/// where it lay on the way to the park posture (a bottle into the counter, next to a cup): the
+/// base then backs straight away by kParkBackOff, and the arm parks from there.
+std::optional<Failure> park_at_the_end(SimulatedRobot& robot, EpisodeLog& log, Arm arm) {
+  constexpr double kParkBackOff = 0.25;  // m
+  const std::optional<Failure> f = try_park(robot, log, "the end of the episode", arm);
+  const std::vector<ObjectState> objects = robot.world().objects();
+  if (!f || std::none_of(objects.begin(), objects.end(),
+                         [&](const ObjectState& o) { return o.held_by == arm; }))
+    return f;
+  try {
+    robot.move_base(robot.base() * make_pose(Vec3(-kParkBackOff, 0, 0)));
+  } catch (const Failure& g) {
+    log.record("failure", robot.time(),
+               {{"failure", g.name()}, {"detail", g.what()}, {"during", "backing away to park"}});
+    return f;
+  }
+  log.record("recovery", robot.time(),
+             {{"recovery", "backed the base away to park"}, {"arm", arm_name(arm)}});
+  return try_park(robot, log, "the end of the episode", arm);
+}
+
 /// The arms the end of an episode parks.
 std::vector<Arm> arms_to_park(ActionType type, const std::optional<ResolvedAction>& a) {
   switch (plan_of(type).end_park) {
@@ -1104,7 +1126,7 @@ void end_episode(SimulatedRobot& robot, EpisodeLog& log, Outcome& out, const Con
                  std::optional<ActionType> type) {
   const PerformOptions& options = ctx.options;
   for (Arm arm : type ? arms_to_park(*type, out.action) : std::vector<Arm>{}) {
-    const std::optional<Failure> f = try_park(robot, log, "the end of the episode", arm);
+    const std::optional<Failure> f = park_at_the_end(robot, log, arm);
     if (f && out.success) {
       out.success = false;
       out.failure = std::string(f->name());

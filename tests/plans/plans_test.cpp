@@ -112,6 +112,29 @@ TEST(Plans, SameSceneSameLog) {
   }
 }
 
+TEST(Plans, AHandThatCannotParkWhatItTookUpBacksTheBaseAwayFirst) {
+  // A campaign scene (seed 1, trial 34): cup-1 taken up from the sink counter, next to cup-2.
+  // Its park posture from the place chosen puts the cup into the counter; the base backs away
+  // and the arm parks from there, the cup in hand.
+  World w = test::scene_from_text(R"(robot:
+  base: {x: 2.7166, y: 2.2023, yaw: 0.3701}
+  torso: 0.3
+objects:
+  - {name: cup-1, type: cup, position: [1.3820, 0.3656], yaw: 2.1005, size: [0.0819, 0.0829, 0.0900]}
+  - {name: cup-2, type: cup, position: [1.3874, 0.5924], yaw: 0.9050, size: [0.0819, 0.0829, 0.0900], fill: 0}
+  - {name: bottle-1, type: bottle, position: [1.3676, 0.7826], yaw: 0.0246}
+)");
+  const Episode e = run(w, "(an action (type picking-up) (object (an object (name cup-1))))");
+  EXPECT_TRUE(e.outcome.success) << e.outcome.failure << ": " << e.outcome.detail;
+  bool backed = false;
+  for (const std::string& l : e.lines)
+    backed =
+        backed || nlohmann::json::parse(l).value("recovery", "") == "backed the base away to park";
+  EXPECT_TRUE(backed);
+  EXPECT_TRUE(w.object("cup-1").held_by.has_value());
+  EXPECT_GT(w.object("cup-1").liquid_ml, 240.0);
+}
+
 TEST(Plans, AMissingKnifeFailsByNameAndTheLogKeepsIt) {
   World w = load_scene("cut-bread-sink");
   w.remove_object("big-knife-1");
