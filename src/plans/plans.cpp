@@ -46,6 +46,12 @@ bool held_in(const World& w, const std::string& object, Arm arm) {
   return w.has_object(object) && w.object(object).held_by == arm;
 }
 
+bool holds_something(const World& w, Arm arm) {
+  const std::vector<ObjectState> objects = w.objects();
+  return std::any_of(objects.begin(), objects.end(),
+                     [&](const ObjectState& o) { return o.held_by == arm; });
+}
+
 /// A key telling alternatives apart, so that none is tried twice.
 std::string alternative_key(const ResolvedAction& a) {
   const CutDetails* cut = std::get_if<CutDetails>(&a.details);
@@ -648,9 +654,7 @@ std::optional<Failure> try_park(SimulatedRobot& robot, EpisodeLog& log, const st
 void back_off_empty_hands(SimulatedRobot& robot, EpisodeLog& log, double back_off) {
   World& w = robot.world();
   for (Arm arm : {Arm::Left, Arm::Right}) {
-    bool holds = false;
-    for (const ObjectState& o : w.objects()) holds = holds || o.held_by == arm;
-    if (holds) continue;
+    if (holds_something(w, arm)) continue;
     const Pose at = w.link_pose(tool_frame(w, arm));
     robot.open_gripper(arm, 0.05);
     // Back and up, else straight up, else straight back.
@@ -1090,10 +1094,7 @@ ObjectRoles roles_of(const std::optional<ResolvedAction>& a,
 std::optional<Failure> park_at_the_end(SimulatedRobot& robot, EpisodeLog& log, Arm arm) {
   constexpr double kParkBackOff = 0.25;  // m
   const std::optional<Failure> f = try_park(robot, log, "the end of the episode", arm);
-  const std::vector<ObjectState> objects = robot.world().objects();
-  if (!f || std::none_of(objects.begin(), objects.end(),
-                         [&](const ObjectState& o) { return o.held_by == arm; }))
-    return f;
+  if (!f || !holds_something(robot.world(), arm)) return f;
   try {
     robot.move_base(robot.base() * make_pose(Vec3(-kParkBackOff, 0, 0)));
   } catch (const Failure& g) {

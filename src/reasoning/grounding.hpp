@@ -2,6 +2,7 @@
 // What the grounding rules of every action type share (src/reasoning/*.cpp).
 #include <numbers>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -111,6 +112,19 @@ struct Reach {
   Arm arm = Arm::Right;
   double torso = 0;
 };
+/// What a reach costs in a ranking: kReachWeight for the share of the map's orientations
+/// not reached.
+inline double reach_penalty(const Reach& r) {
+  const double all = static_cast<double>(ReachabilityMap::orientations().size());
+  return kReachWeight * (all - r.orientations) / all;
+}
+/// The places a location is `near` and how near (its `distance`, else kNearDistance); none
+/// without `near`. @throws InputError for a distance without near.
+struct Nearness {
+  std::set<std::string> places;
+  double within = kNearDistance;
+};
+std::optional<Nearness> nearness_of(const Designator& location, const WorldView& w);
 /// The robot's reachability map. @throws InputError naming the location when it has none.
 const ReachabilityMaps& reachability_of(const WorldView& w, const Designator& location);
 /// The arm a location's `reachable-for` names, or nullopt for the robot (either arm).

@@ -64,7 +64,7 @@ constexpr double kNearSideWeight = 0.5;  // near: m of nearness worth 1 m toward
 /// A free place to put an object down: the point on the support's top under its centre.
 struct Spot {
   Vec3 at;
-  std::string on, why;
+  std::string why;
   double rank;
 };
 
@@ -96,12 +96,7 @@ std::vector<Spot> spots_for(const Designator& loc, const WorldView& w, const Obj
   } else {
     for (const Surface& s : w.model().surfaces()) supports.insert(s.name);
   }
-  std::optional<std::set<std::string>> near;
-  if (auto n = loc.find_designator("near")) near = matching_places(*n, w);
-  if (loc.has("distance") && !near)
-    throw InputError(
-        fmt::format("{}a location's distance needs near: near what?", error_prefix(loc.pos())));
-  const double within = loc.has("distance") ? loc.find("distance")->as_number() : kNearDistance;
+  const std::optional<Nearness> near = nearness_of(loc, w);
   // reachable-for keeps the places the map reaches from here; without it the map (when the
   // robot has one) ranks them for the holding hand.
   const bool reachable_for = loc.has("reachable-for");
@@ -116,8 +111,9 @@ std::vector<Spot> spots_for(const Designator& loc, const WorldView& w, const Obj
     corners.push_back(turn * Vec3((i & 1 ? 0.5 : -0.5) * o.size.x(),
                                   (i & 2 ? 0.5 : -0.5) * o.size.y(),
                                   (i & 4 ? 0.5 : -0.5) * o.size.z()));
-  AABB extent{Vec3::Zero(), Vec3::Zero()};
-  for (const Vec3& c : corners) extent = extent.merged({c, c});
+  Pose turned = Pose::Identity();
+  turned.linear() = turn;
+  const AABB extent = AABB{-o.size / 2, o.size / 2}.transformed(turned);
   std::vector<Spot> found;
   for (const std::string& support : supports) {
     if (support == o.name) continue;
@@ -148,10 +144,12 @@ std::vector<Spot> spots_for(const Designator& loc, const WorldView& w, const Obj
         if (near) {
           double gap = std::numeric_limits<double>::infinity();
           std::string nearest;
-          for (const std::string& n : *near)
-            if (n != o.name && n != support && footprint_distance(w, n, at) < gap)
-              gap = footprint_distance(w, n, at), nearest = n;
-          if (!(gap <= within)) continue;
+          for (const std::string& n : near->places) {
+            if (n == o.name || n == support) continue;
+            const double d = footprint_distance(w, n, at);
+            if (d < gap) gap = d, nearest = n;
+          }
+          if (!(gap <= near->within)) continue;
           // Nearest Y, and of those the side toward the robot (behind Y, the arm would reach
           // over it, and the far side of a counter is out of reach).
           rank = gap + kNearSideWeight * rank;
@@ -161,13 +159,13 @@ std::vector<Spot> spots_for(const Designator& loc, const WorldView& w, const Obj
           const Reach r = best_reach(w, base, centre, arm, *maps);
           if (reachable_for && r.orientations < kMinReach) continue;
           const int all = static_cast<int>(ReachabilityMap::orientations().size());
-          rank += kReachWeight * (all - r.orientations) / all;
+          rank += reach_penalty(r);
           why += fmt::format(
               ", the {} arm reaches it from here in {} of the reachability map's "
               "{} orientations",
               arm_name(r.arm), r.orientations, all);
         }
-        found.push_back({at, support, why, rank});
+        found.push_back({at, why, rank});
       }
   }
   std::stable_sort(found.begin(), found.end(),

@@ -21,7 +21,6 @@ namespace {
 
 constexpr double kPoseTolerance = 0.05;  // m: an object is at a pose within its box grown so much
 using grounding::footprint_distance;
-using grounding::kNearDistance;
 
 /// True when `point` lies in the object's box grown by kPoseTolerance.
 bool at_point(const ObjectState& o, const Vec3& point) {
@@ -49,6 +48,16 @@ double footprint_distance(const WorldView& w, const std::string& name, const Vec
   const double dx = std::max({box.min.x() - point.x(), 0.0, point.x() - box.max.x()});
   const double dy = std::max({box.min.y() - point.y(), 0.0, point.y() - box.max.y()});
   return std::hypot(dx, dy);
+}
+
+std::optional<Nearness> nearness_of(const Designator& location, const WorldView& w) {
+  const auto near = location.find_designator("near");
+  const Value* distance = location.find("distance");
+  if (distance && !near)
+    throw InputError(fmt::format("{}a location's distance needs near: near what?",
+                                 error_prefix(location.pos())));
+  if (!near) return std::nullopt;
+  return Nearness{matching_places(*near, w), distance ? distance->as_number() : kNearDistance};
 }
 
 }  // namespace grounding
@@ -90,7 +99,7 @@ std::vector<ObjectState> matching_objects(const Designator& object, const WorldV
   std::optional<Vec3> point;
   if (const Value* p = object.find("pose")) point = pose_of(*p).translation();
   std::optional<std::set<std::string>> supports, near;
-  double within = kNearDistance;
+  double within = grounding::kNearDistance;
   // reachable-for: within reach from where the robot stands, by the reachability map.
   const ReachabilityMaps* maps = nullptr;
   std::optional<Arm> reaching;
@@ -107,13 +116,7 @@ std::vector<ObjectState> matching_objects(const Designator& object, const WorldV
     }
     if (const Value* p = loc->find("pose")) point = pose_of(*p).translation();
     if (auto on = loc->find_designator("on")) supports = matching_places(*on, world);
-    if (auto n = loc->find_designator("near")) near = matching_places(*n, world);
-    if (const Value* d = loc->find("distance")) {
-      if (!near)
-        throw InputError(fmt::format("{}a location's distance needs near: near what?",
-                                     error_prefix(loc->pos())));
-      within = d->as_number();
-    }
+    if (const auto n = grounding::nearness_of(*loc, world)) near = n->places, within = n->within;
   }
   // How far an object is from the nearest of what it is to be near (itself aside).
   const auto nearness = [&](const ObjectState& o) {

@@ -206,8 +206,7 @@ void resolve_navigating_for(const Designator& d, const Designator& location, con
         if (see) why += "; the head camera is to see it from there (the plan checks)";
         a.explanations["target"] = why;
         const double travel = std::hypot(x - base.translation().x(), y - base.translation().y());
-        found.push_back(
-            {std::move(a), travel + (reach ? kReachWeight * (all - r.orientations) / all : 0.0)});
+        found.push_back({std::move(a), travel + (reach ? reach_penalty(r) : 0.0)});
       }
     }
   if (found.empty())
