@@ -176,17 +176,11 @@ double SimulatedRobot::duration(const JointPositions& from, const JointPositions
 std::optional<CollisionPair> arm_collision(World& world, Arm arm, CollisionMode mode,
                                            const CollisionOptions& options) {
   if (mode == CollisionMode::AllowAll) return std::nullopt;
-  const std::string prefix = std::string(arm_prefix(arm)) + "_";
-  std::vector<std::string> held;
-  for (const Attachment& a : world.attachments())
-    if (world.robot_model().find_link(a.link) && a.link.rfind(prefix, 0) == 0)
-      held.push_back(a.object);
-  auto mine = [&](const std::string& name) {
-    return name.rfind(prefix, 0) == 0 || std::find(held.begin(), held.end(), name) != held.end();
-  };
-  for (const CollisionPair& p : world.check_collisions(mode, arm, options).pairs)
-    if (mine(p.a) || mine(p.b)) return p;
-  return std::nullopt;
+  CollisionOptions only_this_arm = options;
+  only_this_arm.only_arm = true;
+  const CollisionReport report = world.check_collisions(mode, arm, only_this_arm);
+  if (report.pairs.empty()) return std::nullopt;
+  return report.pairs.front();
 }
 
 std::function<bool(const JointPositions&)> collision_free(World& world, Arm arm, CollisionMode mode,
@@ -211,15 +205,15 @@ ArmMotionOptions look_ahead_options(World& world, Arm arm) {
     const auto is_held = [&](const std::string& n) {
       return std::find(held.begin(), held.end(), n) != held.end();
     };
-    const std::string prefix = std::string(arm_prefix(arm)) + "_";
+    CollisionOptions only_this_arm;
+    only_this_arm.only_arm = true;
     bool clear = true;
-    for (const CollisionPair& p : world.check_collisions(CollisionMode::AllowHand, arm, {}).pairs) {
-      if (is_held(p.a) || is_held(p.b)) continue;
-      if (p.a.starts_with(prefix) || p.b.starts_with(prefix)) {
+    for (const CollisionPair& p :
+         world.check_collisions(CollisionMode::AllowHand, arm, only_this_arm).pairs)
+      if (!is_held(p.a) && !is_held(p.b)) {
         clear = false;
         break;
       }
-    }
     world.set_joints(before);
     return clear;
   };

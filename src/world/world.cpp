@@ -216,22 +216,32 @@ void World::Impl::update_robot() {
   const Pose map_T_base = planar_pose(state.base.x, state.base.y, state.base.yaw);
   map_T_link.resize(fk.size());
   for (size_t i = 0; i < fk.size(); ++i) map_T_link[i] = map_T_base * fk[i];
-  for (auto& b : link_bodies) {
-    teleport(*b->body, map_T_link[b->link] * b->link_T_shape);
-    world.updateSingleAabb(b->body.get());
-  }
+  for (auto& b : link_bodies) teleport(*b->body, map_T_link[b->link] * b->link_T_shape);
   for (ObjectEntry& e : objects)
     if (e.attachment) {
       const Pose pose =
           map_T_link[model.link_index(e.attachment->link)] * e.attachment->link_T_object;
       teleport(*e.body->body, pose);
-      world.updateSingleAabb(e.body->body.get());
     }
+  // The broadphase learns the new places lazily: a projection moves the robot thousands of times
+  // and only tests pairs directly (contact_distance), which needs no broadphase.
+  robot_aabbs_stale = true;
   wake_all();
+}
+
+void World::Impl::sync_robot_aabbs() const {
+  if (!robot_aabbs_stale) return;
+  // Only the broadphase's copy of the robot's boxes changes: the world seen from outside does not.
+  auto& w = const_cast<btDiscreteDynamicsWorld&>(world);
+  for (const auto& b : link_bodies) w.updateSingleAabb(b->body.get());
+  for (const ObjectEntry& e : objects)
+    if (e.attachment) w.updateSingleAabb(e.body->body.get());
+  robot_aabbs_stale = false;
 }
 
 void World::Impl::step_once() {
   world.stepSimulation(physics.time_step, 0, physics.time_step);
+  robot_aabbs_stale = false;  // a step updates every body's box (Bullet's forceUpdateAllAabbs)
   time += physics.time_step;
   const int n = dispatcher.getNumManifolds();
   for (int i = 0; i < n; ++i) {
@@ -279,7 +289,17 @@ ObjectState World::Impl::state_of(const ObjectEntry& e) const {
   return s;
 }
 
-std::optional<double> World::Impl::contact_distance(btCollisionObject* a, btCollisionObject* b,
+BodyBox box_of(const Body& b) {
+  BodyBox x{&b, {}, {}};
+  b.body->getCollisionShape()->getAabb(b.body->getWorldTransform(), x.lo, x.hi);
+  return x;
+}
+
+std::optional<double> World::Impl::contact_distance(const Body& a, const Body& b, double margin) {
+  return contact_distance(box_of(a), box_of(b), margin);
+}
+
+std::optional<double> World::Impl::contact_distance(const BodyBox& a, const BodyBox& b,
                                                     double margin) {
   struct Closest : btCollisionWorld::ContactResultCallback {
     std::optional<double> distance;
@@ -291,12 +311,9 @@ std::optional<double> World::Impl::contact_distance(btCollisionObject* a, btColl
     }
   } cb;
   cb.m_closestDistanceThreshold = margin;
-  btVector3 amin, amax, bmin, bmax;
-  a->getCollisionShape()->getAabb(a->getWorldTransform(), amin, amax);
-  b->getCollisionShape()->getAabb(b->getWorldTransform(), bmin, bmax);
   const btVector3 m(margin, margin, margin);
-  if (!TestAabbAgainstAabb2(amin - m, amax + m, bmin, bmax)) return std::nullopt;
-  world.contactPairTest(a, b, cb);
+  if (!TestAabbAgainstAabb2(a.lo - m, a.hi + m, b.lo, b.hi)) return std::nullopt;
+  world.contactPairTest(a.body->body.get(), b.body->body.get(), cb);
   if (cb.distance && *cb.distance < margin) return cb.distance;
   return std::nullopt;
 }
@@ -392,10 +409,8 @@ void World::add_object(const ObjectSpec& spec) {
     throw InputError(fmt::format("container '{}' is too small for its walls", spec.name));
   e.body = m.make_body(BodyKind::Object, e.name, m.object_shapes(e.shape, e.size, t.wall_thickness),
                        e.mass, spec.pose);
-  btRigidBody* body = e.body->body.get();
   auto check = [&](const Body& other) {
-    if (auto d = m.contact_distance(body, other.body.get(), 0.0);
-        d && *d < -m.physics.overlap_tolerance)
+    if (auto d = m.contact_distance(*e.body, other, 0.0); d && *d < -m.physics.overlap_tolerance)
       throw InputError(fmt::format("'{}' overlaps '{}' by {:.4f} m", e.name, other.name, -*d));
   };
   if (spec.check_overlaps) {

@@ -15,48 +15,62 @@ CollisionReport World::check_collisions(CollisionMode mode, Arm arm,
   if (mode == CollisionMode::AllowAll) return report;
   Impl& m = *impl_;
   const int a = static_cast<int>(arm);
-  const std::string hand_prefix = std::string(arm_prefix(arm)) + "_";
   auto held_by_arm = [&](const ObjectEntry& e) {
     const auto li = m.model.find_link(e.attachment->link);
     return li && m.arm_of_link[*li] == a;
   };
+  // Each body's box once: every part is tested against every other body.
+  std::vector<BodyBox> kitchen, links, objects;
+  for (const auto& k : m.kitchen_bodies) kitchen.push_back(box_of(*k));
+  for (const auto& l : m.link_bodies) links.push_back(box_of(*l));
+  for (const ObjectEntry& o : m.objects) objects.push_back(box_of(*o.body));
   // may_touch is for the hands and what they hold; the arms touch nothing they may touch.
-  auto test = [&](const Body& robot_part, const std::string& name, const Body& other) {
+  auto test = [&](const BodyBox& part, const BodyBox& other) {
+    const Body& robot_part = *part.body;
+    const std::string& name = robot_part.name;
     const bool hand_or_held = robot_part.kind == BodyKind::Object ||
                               m.hand_link[0][robot_part.link] || m.hand_link[1][robot_part.link];
-    if (hand_or_held && std::find(options.may_touch.begin(), options.may_touch.end(), other.name) !=
-                            options.may_touch.end())
+    if (hand_or_held && std::find(options.may_touch.begin(), options.may_touch.end(),
+                                  other.body->name) != options.may_touch.end())
       return;
     // Objects set to pass through each other (set_contacts_enabled) do here as well.
-    if (robot_part.kind == BodyKind::Object && m.contacts_off.count(std::minmax(name, other.name)))
+    if (robot_part.kind == BodyKind::Object &&
+        m.contacts_off.count(std::minmax(name, other.body->name)))
       return;
-    if (auto d = m.contact_distance(robot_part.body.get(), other.body.get(), options.margin))
-      report.pairs.push_back({name, other.name, *d});
+    if (auto d = m.contact_distance(part, other, options.margin))
+      report.pairs.push_back({name, other.body->name, *d});
   };
 
-  for (const auto& link : m.link_bodies) {
-    if (mode == CollisionMode::AllowHand && m.hand_link[a][link->link]) continue;
-    for (const auto& k : m.kitchen_bodies) test(*link, link->name, *k);
-    for (const ObjectEntry& o : m.objects)
-      if (!o.attachment) test(*link, link->name, *o.body);
-    // Self-collision: only between the two arms (never adjacent in the tree).
-    if (m.arm_of_link[link->link] == 0)
-      for (const auto& other : m.link_bodies)
-        if (m.arm_of_link[other->link] == 1) test(*link, link->name, *other);
+  const auto in_arm = [&](int link) { return !options.only_arm || m.arm_of_link[link] == a; };
+  const auto test_free_bodies = [&](const BodyBox& part) {
+    for (const BodyBox& k : kitchen) test(part, k);
+    for (size_t o = 0; o < m.objects.size(); ++o)
+      if (!m.objects[o].attachment && objects[o].body != part.body) test(part, objects[o]);
+  };
+  for (size_t l = 0; l < links.size(); ++l) {
+    const int link = m.link_bodies[l]->link;
+    if (mode == CollisionMode::AllowHand && m.hand_link[a][link]) continue;
+    if (in_arm(link)) test_free_bodies(links[l]);
+    // Self-collision: only between the two arms (never adjacent in the tree). Every such pair
+    // involves either arm, so only_arm keeps them all.
+    if (m.arm_of_link[link] == 0)
+      for (size_t other = 0; other < links.size(); ++other)
+        if (m.arm_of_link[m.link_bodies[other]->link] == 1) test(links[l], links[other]);
   }
-  for (const ObjectEntry& held : m.objects) {
+  for (size_t h = 0; h < m.objects.size(); ++h) {
+    const ObjectEntry& held = m.objects[h];
     if (!held.attachment) continue;
     if (mode == CollisionMode::AllowAttached && held_by_arm(held)) continue;
-    const int holder = m.model.link_index(held.attachment->link);
-    for (const auto& k : m.kitchen_bodies) test(*held.body, held.name, *k);
-    for (const ObjectEntry& o : m.objects)
-      if (&o != &held && !o.attachment) test(*held.body, held.name, *o.body);
+    const bool mine = !options.only_arm || held_by_arm(held);
+    if (mine) test_free_bodies(objects[h]);
     // The holding hand touches its object by design; every other link counts.
+    const int holder = m.model.link_index(held.attachment->link);
     const int holder_arm = m.arm_of_link[holder];
-    for (const auto& link : m.link_bodies) {
-      const bool own_hand = holder_arm >= 0 && m.hand_link[holder_arm][link->link];
-      if (!own_hand && link->link != holder && !options.held_may_touch_robot)
-        test(*held.body, held.name, *link);
+    for (size_t l = 0; l < links.size(); ++l) {
+      const int link = m.link_bodies[l]->link;
+      const bool own_hand = holder_arm >= 0 && m.hand_link[holder_arm][link];
+      if (!own_hand && link != holder && !options.held_may_touch_robot && (mine || in_arm(link)))
+        test(objects[h], links[l]);
     }
   }
   std::stable_sort(

@@ -36,6 +36,13 @@ struct Body {
   std::unique_ptr<btRigidBody> body;
 };
 
+/// A body with its axis-aligned box where it is now.
+struct BodyBox {
+  const Body* body;
+  btVector3 lo, hi;
+};
+BodyBox box_of(const Body& b);
+
 struct ObjectEntry {
   std::string name, type;
   Vec3 size = Vec3::Zero();
@@ -74,7 +81,7 @@ struct World::Impl {
   std::function<void(const World&)> observer;
   const World* owner = nullptr;
 
-  LiquidState liquid;  ///< its particles (spacing 0: none)
+  LiquidState liquid;                        ///< its particles (spacing 0: none)
   double liquid_time = 0;                    ///< sim time of the liquid's last step
   std::map<std::string, Pose> liquid_poses;  ///< the objects' poses at that step
 
@@ -97,6 +104,9 @@ struct World::Impl {
                                                                double wall) const;
   /// Moves robot bodies and attached objects to `state` (teleport: no velocity imparted).
   void update_robot();
+  /// Brings the broadphase's boxes of the robot's bodies up to date (before a step or a ray).
+  void sync_robot_aabbs() const;
+  mutable bool robot_aabbs_stale = true;
   void wake_all();
   /// One physics step; robot contacts go to the journal.
   void step_once();
@@ -109,7 +119,9 @@ struct World::Impl {
   /// The entry's state, without supported_by (fill_supports does that for all at once).
   ObjectState state_of(const ObjectEntry& e) const;
   /// Signed distance of the closest contact between two bodies, if within `margin`.
-  std::optional<double> contact_distance(btCollisionObject* a, btCollisionObject* b, double margin);
+  std::optional<double> contact_distance(const Body& a, const Body& b, double margin);
+  /// The same with the bodies' boxes computed beforehand (a query tests each body many times).
+  std::optional<double> contact_distance(const BodyBox& a, const BodyBox& b, double margin);
 };
 
 /// Places `body` at `pose` and zeroes its velocities; the next step sees no motion.

@@ -58,6 +58,7 @@ double World::visible_fraction(const std::string& object, const PerceptionOption
   const double tan_y = std::tan(options.fov_y_deg * std::numbers::pi / 360);
   const int n = options.samples_per_axis;
   const btVector3 from = to_bt(Vec3(map_T_cam.translation()));
+  m.sync_robot_aabbs();  // the rays find bodies through the broadphase
   const double beyond = e.size.norm();
   int visible = 0;
   for (int i = 0; i < n; ++i)

@@ -205,6 +205,9 @@ struct CollisionOptions {
   /// Bodies (objects or kitchen bodies) that the hands and what they hold may touch: the object
   /// a hand grasps, the surface a held object is set down on. The arms touch none of them.
   std::vector<std::string> may_touch;
+  /// Only what involves the query's arm: its links, what it holds, and what touches them (the
+  /// other arm included). The same pairs as filtering the whole report, without testing the rest.
+  bool only_arm = false;
 };
 
 struct Attachment {
