@@ -372,7 +372,16 @@ void Fluid::collide(const std::vector<Prepared>& colliders, bool density) {
     wall_grad_.assign(n, Vec3::Zero());
   }
   const double keep = 1 - params_.friction;
+  // A collider away from every particle's start and prediction touches none of them.
+  Box cloud{Vec3::Constant(kInf), Vec3::Constant(-kInf)};
+  for (size_t i = 0; i < n; ++i) {
+    cloud.lo = cloud.lo.cwiseMin(x_[i]).cwiseMin(p_[i]);
+    cloud.hi = cloud.hi.cwiseMax(x_[i]).cwiseMax(p_[i]);
+  }
   for (const Prepared& c : colliders) {
+    if ((cloud.hi.array() < c.world.lo.array()).any() ||
+        (cloud.lo.array() > c.world.hi.array()).any())
+      continue;
     for (size_t i = 0; i < n; ++i) {
       if (!inside(c.world, p_[i]) && !inside(c.world, x_[i]) &&
           entry(c.world, x_[i], p_[i]).axis < 0)
@@ -552,17 +561,22 @@ void Fluid::apply_viscosity_and_vorticity(double dt) {
 std::vector<std::vector<int>> islands(const std::vector<Vec3>& positions, double gap) {
   require(std::isfinite(gap) && gap > 0, fmt::format("fluid islands: gap {} m", gap));
   // Cells of size `gap`: particles closer than the gap lie in the same or neighbouring cells.
-  // Union-find over the occupied cells, which are visited in key order (deterministic).
-  std::vector<std::pair<std::array<int64_t, 3>, int>> cell_of;  // (cell, particle)
+  // Union-find over the occupied cells; the islands come out in the order of their first
+  // particle, whatever the cells' order.
+  constexpr int64_t kOffset = int64_t{1} << 20;  // 21 bits per axis, as in find_pairs
+  const auto coord = [&](double v) {
+    return std::clamp(static_cast<int64_t>(std::floor(std::clamp(v / gap, -1e7, 1e7))) + kOffset,
+                      int64_t{1}, 2 * kOffset - 2);
+  };
+  const auto key = [](int64_t x, int64_t y, int64_t z) { return (z << 42) | (y << 21) | x; };
+  std::vector<std::pair<int64_t, int>> cell_of;  // (cell, particle)
   cell_of.reserve(positions.size());
   for (size_t i = 0; i < positions.size(); ++i) {
-    const Vec3 c = (positions[i] / gap).array().floor();
-    cell_of.push_back(
-        {{static_cast<int64_t>(c.x()), static_cast<int64_t>(c.y()), static_cast<int64_t>(c.z())},
-         static_cast<int>(i)});
+    const Vec3& q = positions[i];
+    cell_of.push_back({key(coord(q.x()), coord(q.y()), coord(q.z())), static_cast<int>(i)});
   }
   std::sort(cell_of.begin(), cell_of.end());
-  std::vector<std::array<int64_t, 3>> cells;
+  std::vector<int64_t> cells;
   std::vector<int> cell_index(positions.size());
   for (const auto& [cell, i] : cell_of) {
     if (cells.empty() || cells.back() != cell) cells.push_back(cell);
@@ -574,11 +588,13 @@ std::vector<std::vector<int>> islands(const std::vector<Vec3>& positions, double
     while (parent[c] != c) c = parent[c] = parent[parent[c]];
     return c;
   };
+  const int64_t mask = (int64_t{1} << 21) - 1;
   for (size_t c = 0; c < cells.size(); ++c)
     for (int64_t dx = -1; dx <= 1; ++dx)
       for (int64_t dy = -1; dy <= 1; ++dy)
         for (int64_t dz = -1; dz <= 1; ++dz) {
-          const std::array<int64_t, 3> n{cells[c][0] + dx, cells[c][1] + dy, cells[c][2] + dz};
+          const int64_t k = cells[c];
+          const int64_t n = key((k & mask) + dx, ((k >> 21) & mask) + dy, (k >> 42) + dz);
           const auto it = std::lower_bound(cells.begin(), cells.end(), n);
           if (it == cells.end() || *it != n) continue;
           const int a = root(static_cast<int>(c)), b = root(static_cast<int>(it - cells.begin()));

@@ -186,10 +186,13 @@ std::optional<CollisionPair> arm_collision(World& world, Arm arm, CollisionMode 
 std::function<bool(const JointPositions&)> collision_free(World& world, Arm arm, CollisionMode mode,
                                                           const CollisionOptions& options) {
   if (mode == CollisionMode::AllowAll) return {};
-  return [&world, arm, mode, options](const JointPositions& q) {
+  CollisionOptions any_pair = options;
+  any_pair.only_arm = true;
+  any_pair.first_only = true;
+  return [&world, arm, mode, any_pair](const JointPositions& q) {
     const JointPositions before = world.robot_state().joints;
     world.set_joints(q);
-    const bool free = !arm_collision(world, arm, mode, options);
+    const bool free = world.check_collisions(mode, arm, any_pair).pairs.empty();
     world.set_joints(before);
     return free;
   };

@@ -24,8 +24,10 @@ CollisionReport World::check_collisions(CollisionMode mode, Arm arm,
   for (const auto& k : m.kitchen_bodies) kitchen.push_back(box_of(*k));
   for (const auto& l : m.link_bodies) links.push_back(box_of(*l));
   for (const ObjectEntry& o : m.objects) objects.push_back(box_of(*o.body));
+  const auto done = [&] { return options.first_only && !report.pairs.empty(); };
   // may_touch is for the hands and what they hold; the arms touch nothing they may touch.
   auto test = [&](const BodyBox& part, const BodyBox& other) {
+    if (done()) return;
     const Body& robot_part = *part.body;
     const std::string& name = robot_part.name;
     const bool hand_or_held = robot_part.kind == BodyKind::Object ||
@@ -47,7 +49,7 @@ CollisionReport World::check_collisions(CollisionMode mode, Arm arm,
     for (size_t o = 0; o < m.objects.size(); ++o)
       if (!m.objects[o].attachment && objects[o].body != part.body) test(part, objects[o]);
   };
-  for (size_t l = 0; l < links.size(); ++l) {
+  for (size_t l = 0; l < links.size() && !done(); ++l) {
     const int link = m.link_bodies[l]->link;
     if (mode == CollisionMode::AllowHand && m.hand_link[a][link]) continue;
     if (in_arm(link)) test_free_bodies(links[l]);
@@ -57,7 +59,7 @@ CollisionReport World::check_collisions(CollisionMode mode, Arm arm,
       for (size_t other = 0; other < links.size(); ++other)
         if (m.arm_of_link[m.link_bodies[other]->link] == 1) test(links[l], links[other]);
   }
-  for (size_t h = 0; h < m.objects.size(); ++h) {
+  for (size_t h = 0; h < m.objects.size() && !done(); ++h) {
     const ObjectEntry& held = m.objects[h];
     if (!held.attachment) continue;
     if (mode == CollisionMode::AllowAttached && held_by_arm(held)) continue;

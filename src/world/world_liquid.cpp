@@ -12,10 +12,10 @@
 namespace cutpour {
 namespace {
 
-constexpr double kReach = 0.15;      // m around the liquid within which bodies collide with it
+constexpr double kReach = 0.15;  // m around the liquid within which bodies collide with it
 // An island of liquid in containers is at rest, and sleeps while nothing near it moves, when its
-// particles are slower than this on average and none is faster than the second (none falls: one step of
-// free fall is 0.16 m/s). A column at rest keeps a jitter of a few cm/s (a tall bottle's
+// particles are slower than this on average and none is faster than the second (none falls: one
+// step of free fall is 0.16 m/s). A column at rest keeps a jitter of a few cm/s (a tall bottle's
 // 0.015 to 0.025 m/s on average, 0.07 to 0.13 m/s at most).
 constexpr double kRestMeanSpeed = 0.03;  // m/s
 constexpr double kRestMaxSpeed = 0.2;    // m/s
@@ -23,7 +23,7 @@ constexpr double kRestMaxSpeed = 0.2;    // m/s
 // counts: a slow creep wakes the liquid too).
 constexpr double kStillDistance = 5e-5;  // m
 constexpr double kStillAngle = 5e-4;     // rad
-constexpr double kFillSettle = 1.0;  // s a new filling settles in its container
+constexpr double kFillSettle = 1.0;      // s a new filling settles in its container
 // m between liquid islands that step on their own: a kernel radius (1.8 spacings, 17 mm) and
 // more than a step's travel at any pouring speed (1/60 s at 1 m/s: 17 mm).
 constexpr double kIslandGap = 0.04;
@@ -116,13 +116,15 @@ void World::Impl::step_liquid() {
     }
     // Liquid outside every cavity (on a rim, on the counter) keeps moving: frozen on a rim it
     // would stay there, spilled, where a drop rolls off or into the cup.
-    const bool in_cavities = std::all_of(island.begin(), island.end(), [&](int i) {
-      return std::any_of(cavities.begin(), cavities.end(), [&](const fluid::PlacedContainer& c) {
-        return fluid::in_cavity(c.shape, c.pose, liquid.positions[i]);
+    const auto in_cavities = [&] {
+      return std::all_of(island.begin(), island.end(), [&](int i) {
+        return std::any_of(cavities.begin(), cavities.end(), [&](const fluid::PlacedContainer& c) {
+          return fluid::in_cavity(c.shape, c.pose, liquid.positions[i]);
+        });
       });
-    });
+    };
     const bool at_rest = speed_sum < kRestMeanSpeed * static_cast<double>(island.size()) &&
-                         speed_max < kRestMaxSpeed && in_cavities;
+                         speed_max < kRestMaxSpeed && in_cavities();
     region = {region.min - Vec3::Constant(kReach), region.max + Vec3::Constant(kReach)};
     std::vector<size_t> near;
     bool moved = false;

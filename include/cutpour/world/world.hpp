@@ -208,6 +208,8 @@ struct CollisionOptions {
   /// Only what involves the query's arm: its links, what it holds, and what touches them (the
   /// other arm included). The same pairs as filtering the whole report, without testing the rest.
   bool only_arm = false;
+  /// Stop at the first pair found (a yes/no question; the report is not the closest pair).
+  bool first_only = false;
 };
 
 struct Attachment {
