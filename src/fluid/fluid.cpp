@@ -39,8 +39,9 @@ struct Box {
   Vec3 lo, hi;
 };
 
-bool inside(const Box& b, const Vec3& q) {
-  return (q.array() > b.lo.array()).all() && (q.array() < b.hi.array()).all();
+inline bool inside(const Box& b, const Vec3& q) {
+  return q.x() > b.lo.x() && q.y() > b.lo.y() && q.z() > b.lo.z() && q.x() < b.hi.x() &&
+         q.y() < b.hi.y() && q.z() < b.hi.z();
 }
 
 Box grown(const Box& b, double by) {
@@ -167,6 +168,7 @@ struct Fluid::Prepared {
   Pose inv_start, inv_end, end;  // collider_T_map at the substep's start and end; map_T_collider
   std::array<Box, 5> solids;     // the solid parts (walls standing on the bottom)
   std::array<Box, 5> grown;      // the same grown by the particle radius, overlapping
+  std::array<Box, 5> near;       // the same grown by the kernel radius: wall density within
   int count = 0;
   Box bound;  // the outer box grown by the particle radius
   Box reach;  // the outer box grown by the kernel radius
@@ -328,6 +330,7 @@ void Fluid::step(double dt, const std::vector<Collider>& colliders) {
       p.count = 1;
       p.solids[0] = part(Vec3::Zero(), h);
       p.grown[0] = p.bound;
+      p.near[0] = p.reach;
       continue;
     }
     const double w = c.wall, wall_half = (c.size.z() - w) / 2, wall_z = w / 2;
@@ -337,7 +340,10 @@ void Fluid::step(double dt, const std::vector<Collider>& colliders) {
                 part(Vec3(h.x() - w / 2, 0, wall_z), Vec3(w / 2, h.y(), wall_half)),
                 part(Vec3(0, -h.y() + w / 2, wall_z), Vec3(h.x() - w, w / 2, wall_half)),
                 part(Vec3(0, h.y() - w / 2, wall_z), Vec3(h.x() - w, w / 2, wall_half))};
-    for (int b = 0; b < 5; ++b) p.grown[b] = grown(p.solids[b], radius_);
+    for (int b = 0; b < 5; ++b) {
+      p.grown[b] = grown(p.solids[b], radius_);
+      p.near[b] = grown(p.solids[b], h_);
+    }
     const Vec3 in = h - Vec3(w, w, 0);
     const Box cavity{Vec3(-in.x(), -in.y(), -h.z() + w), Vec3(in.x(), in.y(), kInf)};
     p.free_cavity = grown(cavity, -radius_);
@@ -426,7 +432,7 @@ void Fluid::collide(const std::vector<Prepared>& colliders, bool density) {
       Vec3 grad = Vec3::Zero();
       for (int k = 0; k < c.count; ++k) {
         const Box& s = c.solids[k];
-        if (!inside(grown(s, h_), b)) continue;
+        if (!inside(c.near[k], b)) continue;
         double f[3], g[3];
         for (int a = 0; a < 3; ++a) {
           const double hi = (s.hi[a] - b[a]) / h_, lo = (s.lo[a] - b[a]) / h_;

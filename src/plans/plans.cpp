@@ -286,7 +286,8 @@ bool Projection::reachable(const ResolvedAction& a, double torso) {
     CollisionOptions allowed;
     allowed.may_touch = m.request.may_touch;
     ArmMotionOptions options = plan_motion_options();
-    options.ik.accept = collision_free(scratch, m.arm, m.request.collision, allowed);
+    options.ik.accept =
+        collision_free(scratch, m.arm, m.request.collision, allowed, AfterTest::LeaveThere);
     std::vector<Pose> straight_poses;
     for (const Pose& p : m.poses) straight_poses.push_back(base_inv * p);
     if (!m.request.straight) {
@@ -427,9 +428,15 @@ Placement choose_placement(const Designator& d, SimulatedRobot& robot, EpisodeLo
   // that what is projected here is what is resolved and checked again there.
   for (Pose& b : bases) b = planar_pose(b.translation().x(), b.translation().y(), yaw_of(b));
   const Joint& torso = world.robot_model().actuated_joint(robot.ik().torso_index());
-  std::vector<double> torsos{now.robot.joints[robot.ik().torso_index()]};
+  // The torso is the slowest joint (13 mm/s): the heights nearest the current one first.
+  const double torso_now = now.robot.joints[robot.ik().torso_index()];
+  std::vector<double> torsos;
   for (double t = torso.upper; t >= torso.lower - 1e-9; t -= options.plan.torso_step)
     torsos.push_back(std::max(t, torso.lower));
+  std::stable_sort(torsos.begin(), torsos.end(), [&](double a, double b) {
+    return std::abs(a - torso_now) < std::abs(b - torso_now);
+  });
+  torsos.insert(torsos.begin(), torso_now);
   std::optional<Failure> first_failure;
   int probed = 0;
   // The first place that reaches everything but from which the camera would not see what the

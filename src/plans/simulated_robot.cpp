@@ -184,15 +184,20 @@ std::optional<CollisionPair> arm_collision(World& world, Arm arm, CollisionMode 
 }
 
 std::function<bool(const JointPositions&)> collision_free(World& world, Arm arm, CollisionMode mode,
-                                                          const CollisionOptions& options) {
+                                                          const CollisionOptions& options,
+                                                          AfterTest after) {
   if (mode == CollisionMode::AllowAll) return {};
   CollisionOptions any_pair = options;
   any_pair.only_arm = true;
   any_pair.first_only = true;
-  return [&world, arm, mode, any_pair](const JointPositions& q) {
-    const JointPositions before = world.robot_state().joints;
+  const auto free_at = [&world, arm, mode, any_pair](const JointPositions& q) {
     world.set_joints(q);
-    const bool free = world.check_collisions(mode, arm, any_pair).pairs.empty();
+    return world.check_collisions(mode, arm, any_pair).pairs.empty();
+  };
+  if (after == AfterTest::LeaveThere) return free_at;
+  return [&world, free_at](const JointPositions& q) {
+    const JointPositions before = world.robot_state().joints;
+    const bool free = free_at(q);
     world.set_joints(before);
     return free;
   };

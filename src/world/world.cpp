@@ -212,11 +212,34 @@ const ObjectEntry& World::Impl::entry(const std::string& name) const {
 }
 
 void World::Impl::update_robot() {
-  const std::vector<Pose> fk = model.forward_kinematics(state.joints);
+  // Only the links below a joint that moved are computed again, by the same products as
+  // forward_kinematics, so the poses are the same to the bit: an arm's IK candidate moves one
+  // arm's dozen links of the 36.
+  const std::vector<Link>& links = model.links();
+  const bool base_moved = fk_joints.size() != state.joints.size() || state.base.x != fk_base.x ||
+                          state.base.y != fk_base.y || state.base.yaw != fk_base.yaw;
+  const bool all = fk_joints.size() != state.joints.size();
+  link_moved.assign(links.size(), all);
+  if (all) {
+    fk = model.forward_kinematics(state.joints);
+  } else {
+    for (size_t i = 1; i < links.size(); ++i) {
+      const Joint& j = model.joints()[links[i].parent_joint];
+      const double value = model.joint_value(j, state.joints);
+      if (!link_moved[j.parent_link] && value == model.joint_value(j, fk_joints)) continue;
+      fk[i] = fk[j.parent_link] * j.transform(value);
+      link_moved[i] = true;
+    }
+  }
+  fk_joints = state.joints;
+  fk_base = state.base;
   const Pose map_T_base = planar_pose(state.base.x, state.base.y, state.base.yaw);
   map_T_link.resize(fk.size());
-  for (size_t i = 0; i < fk.size(); ++i) map_T_link[i] = map_T_base * fk[i];
-  for (auto& b : link_bodies) teleport(*b->body, map_T_link[b->link] * b->link_T_shape);
+  for (size_t i = 0; i < fk.size(); ++i)
+    if (base_moved || link_moved[i]) map_T_link[i] = map_T_base * fk[i];
+  for (auto& b : link_bodies)
+    if (base_moved || link_moved[b->link])
+      teleport(*b->body, map_T_link[b->link] * b->link_T_shape);
   for (ObjectEntry& e : objects)
     if (e.attachment) {
       const Pose pose =
@@ -226,7 +249,6 @@ void World::Impl::update_robot() {
   // The broadphase learns the new places lazily: a projection moves the robot thousands of times
   // and only tests pairs directly (contact_distance), which needs no broadphase.
   robot_aabbs_stale = true;
-  wake_all();
 }
 
 void World::Impl::sync_robot_aabbs() const {

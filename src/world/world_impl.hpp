@@ -81,12 +81,17 @@ struct World::Impl {
   std::function<void(const World&)> observer;
   const World* owner = nullptr;
 
-  LiquidState liquid;                        ///< its particles (spacing 0: none)
-  double liquid_time = 0;                    ///< sim time of the liquid's last step
-  std::map<std::string, Pose> liquid_poses;  ///< the objects' poses at that step
+  LiquidState liquid;                           ///< its particles (spacing 0: none)
+  std::unique_ptr<fluid::Fluid> liquid_solver;  ///< steps them (kept for its buffers)
+  double liquid_time = 0;                       ///< sim time of the liquid's last step
+  std::map<std::string, Pose> liquid_poses;     ///< the objects' poses at that step
 
   RobotState state;
   std::vector<Pose> map_T_link;
+  std::vector<Pose> fk;          ///< root_T_link of every link for fk_joints
+  JointPositions fk_joints;      ///< the joints fk and map_T_link are of (empty: none yet)
+  BasePose fk_base;              ///< the base map_T_link is of
+  std::vector<bool> link_moved;  ///< scratch of update_robot()
   double time = 0.0, carry = 0.0;
 
   ObjectEntry& entry(const std::string& name);

@@ -166,12 +166,15 @@ void World::Impl::step_liquid() {
     x.push_back(liquid.positions[i]);
     v.push_back(liquid.velocities[i]);
   }
-  fluid::Fluid part(liquid.spacing);
-  part.add_particles(x, v);
-  part.step(dt, colliders);
+  // One solver for the world's life: its buffers are reused from step to step.
+  if (!liquid_solver || liquid_solver->spacing() != liquid.spacing)
+    liquid_solver = std::make_unique<fluid::Fluid>(liquid.spacing);
+  liquid_solver->clear_particles();
+  liquid_solver->add_particles(x, v);
+  liquid_solver->step(dt, colliders);
   for (size_t k = 0; k < active.size(); ++k) {
-    liquid.positions[active[k]] = part.positions()[k];
-    liquid.velocities[active[k]] = part.velocities()[k];
+    liquid.positions[active[k]] = liquid_solver->positions()[k];
+    liquid.velocities[active[k]] = liquid_solver->velocities()[k];
   }
 }
 

@@ -62,6 +62,44 @@ TEST(Collision, AllowAttachedIgnoresWhatThatArmHolds) {
   EXPECT_TRUE(w.check_collisions(CollisionMode::AllowHand, Arm::Right).colliding());
 }
 
+TEST(Collision, OnlyArmAndFirstOnlyNarrowTheQueryNotTheAnswer) {
+  // A free cube between the right fingers; a cube held by the left hand overlapping a third,
+  // free one: each arm's narrow report is the whole report's pairs that involve that arm, in the
+  // same order.
+  World w = cube_in_right_hand();
+  w.add_object({"cube-2", "weisswurst", make_pose({1.6, 0.3, 0.9}), Vec3(0.03, 0.03, 0.03)});
+  w.set_object_pose("cube-2", w.link_pose("l_gripper_tool_frame"));
+  w.attach("cube-2", "l_gripper_tool_frame");
+  w.add_object({"cube-3", "weisswurst", make_pose({1.6, -0.3, 0.9}), Vec3(0.03, 0.03, 0.03)});
+  w.set_object_pose("cube-3", w.link_pose("l_gripper_tool_frame") * make_pose({0.028, 0, 0}));
+  for (Arm arm : {Arm::Left, Arm::Right}) {
+    const std::string prefix = std::string(arm_prefix(arm)) + "_";
+    const auto mine = [&](const std::string& name) {
+      return name.starts_with(prefix) || (arm == Arm::Left && name == "cube-2");
+    };
+    std::vector<CollisionPair> expected;
+    for (const CollisionPair& p : w.check_collisions(CollisionMode::AvoidAll, arm).pairs)
+      if (mine(p.a) || mine(p.b)) expected.push_back(p);
+    CollisionOptions narrow;
+    narrow.only_arm = true;
+    const CollisionReport r = w.check_collisions(CollisionMode::AvoidAll, arm, narrow);
+    ASSERT_EQ(r.pairs.size(), expected.size()) << arm_name(arm);
+    ASSERT_FALSE(expected.empty()) << arm_name(arm);
+    for (size_t i = 0; i < expected.size(); ++i) {
+      EXPECT_EQ(r.pairs[i].a, expected[i].a);
+      EXPECT_EQ(r.pairs[i].b, expected[i].b);
+      EXPECT_EQ(r.pairs[i].distance, expected[i].distance);
+    }
+    narrow.first_only = true;
+    EXPECT_EQ(w.check_collisions(CollisionMode::AvoidAll, arm, narrow).pairs.size(), 1u);
+  }
+  CollisionOptions first;
+  first.first_only = true;
+  EXPECT_TRUE(World(test::model())
+                  .check_collisions(CollisionMode::AvoidAll, Arm::Left, first)
+                  .pairs.empty());
+}
+
 TEST(Collision, BaseDrivenIntoTheCounter) {
   World w(test::model());
   w.set_base({1.2, 0.6, 0.0});

@@ -155,6 +155,23 @@ TEST(World, AddAndRemoveObjects) {
   EXPECT_THROW(w.remove_object("cup-9"), InputError);
 }
 
+TEST(World, ASleepingObjectIsWokenByTheRobotTouchingIt) {
+  // A cup on the floor beside the base, left alone until it sleeps; then the base is set over
+  // it. Moving the robot no longer wakes every object: the contact must.
+  World w(test::model());
+  const double height = test::objects().type("cup").size->z();
+  w.add_object({"cup-9", "cup", make_pose({0.73, 0.2, height / 2 + 0.001}), std::nullopt});
+  w.step(3.0);
+  const Pose rested = w.object_pose("cup-9");
+  w.step(0.5);
+  EXPECT_EQ(w.object_pose("cup-9").matrix(), rested.matrix()) << "asleep: not moved at all";
+  w.set_base({0.73, 0.48, 0.0});
+  ASSERT_TRUE(w.check_collisions(CollisionMode::AvoidAll, Arm::Right).colliding());
+  w.step(0.5);
+  EXPECT_GT(translation_distance(w.object_pose("cup-9"), rested), 0.01)
+      << "the base pushed the cup";
+}
+
 TEST(World, LiquidStandingBySleepsWhileAnotherContainerMoves) {
   // The bottle's liquid is 40 cm from cup-1's: lifting cup-1 steps its liquid only.
   World w = load_scene("pour-sink");

@@ -85,6 +85,11 @@ class Fluid {
   void add_particles(const std::vector<Vec3>& positions, const Vec3& velocity = Vec3::Zero());
   /// Adds particles each with its own velocity. @throws InputError for NaN or unequal sizes.
   void add_particles(const std::vector<Vec3>& positions, const std::vector<Vec3>& velocities);
+  /// Removes every particle; the solver's buffers stay allocated for the next ones.
+  void clear_particles() {
+    x_.clear();
+    v_.clear();
+  }
 
   /// Advances dt seconds in equal substeps (dt / max_substep, more when particles are fast),
   /// the colliders moving from their start to their end pose. Give each collider's previous

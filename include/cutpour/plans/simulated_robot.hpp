@@ -31,10 +31,14 @@ ArmMotionOptions plan_motion_options();
 /// motion's. Not const: the query runs through the world's collision engine.
 std::optional<CollisionPair> arm_collision(World& world, Arm arm, CollisionMode mode,
                                            const CollisionOptions& options = {});
+/// Whether `world`'s joints are put back after each test of collision_free.
+enum class AfterTest { PutBack, LeaveThere };
 /// An IK acceptance test: the whole-robot positions leave the arm free of collisions that `mode`
-/// and `options` forbid (tried in `world`, whose joints are put back). Empty for allow-all.
+/// and `options` forbid, tried in `world`, whose joints are put back unless a scratch world need
+/// not be (a projection sets all joints for each test). Empty for allow-all.
 std::function<bool(const JointPositions&)> collision_free(World& world, Arm arm, CollisionMode mode,
-                                                          const CollisionOptions& options = {});
+                                                          const CollisionOptions& options = {},
+                                                          AfterTest after = AfterTest::PutBack);
 
 /// How the straight legs after a free move are looked ahead at (free_move_goals): plan motion
 /// options whose IK accepts only positions at which the arm's links above the hand touch
