@@ -849,11 +849,55 @@ fluid::PourGoal pour_goal(const World& w, const ResolvedAction& a, double full_f
   return fluid::PourGoal::until_empty();
 }
 
+/// A container's cavity as the liquid sees it.
+fluid::Container cavity_of(const World& w, const ObjectState& container) {
+  return {container.size, w.knowledge().type(container.type).wall_thickness};
+}
+
+/// The pour's onset from the world's liquid, not from what the robot senses: each particle of
+/// the source's liquid has the tilt at which its centre last left the cavity (across the rim
+/// plane, no tolerance) while the pour tilted; one back in the source later has none. The onset
+/// is fluid::pour_onset of those tilts, as the pour benchmark of docs/fluid.md measures it.
+class Departures {
+ public:
+  Departures(const World& w, const std::string& source) : source_(source) {
+    const ObjectState s = w.object(source);
+    const std::vector<Vec3> x = w.liquid().positions;
+    for (size_t i = 0; i < x.size(); ++i)
+      if (fluid::in_cavity(cavity_of(w, s), s.pose, x[i], 0)) left_.push_back({i, -1});
+  }
+  /// Where the source's particles are now; those that have just left it take `tilt` (radians)
+  /// when the pour is tilting (set), else none.
+  void update(const World& w, std::optional<double> tilt) {
+    const ObjectState s = w.object(source_);
+    const fluid::Container cavity = cavity_of(w, s);
+    const std::vector<Vec3> x = w.liquid().positions;
+    for (auto& [i, at] : left_)
+      if (fluid::in_cavity(cavity, s.pose, x[i], 0))
+        at = -1;
+      else if (at < 0 && tilt)
+        at = *tilt;
+  }
+  /// The first departure that 1 % of the particles follow within 5 degrees (not a stray).
+  std::optional<double> onset() const {
+    std::vector<double> tilts;
+    for (const auto& [i, at] : left_)
+      if (at >= 0) tilts.push_back(at);
+    const int follow = std::max(1, static_cast<int>(std::lround(0.01 * left_.size())));
+    const double a = fluid::pour_onset(tilts, follow, 5 * kDeg);
+    return a >= 0 ? std::optional(a) : std::nullopt;
+  }
+
+ private:
+  std::string source_;
+  std::vector<std::pair<size_t, double>> left_;  // particle, tilt at which it left (-1: inside)
+};
+
 /// The tilt at which an ideal liquid starts to leave the source as it is now (its fill of its
 /// cavity, the cavity's extent along the pour; fluid::ideal_onset_angle).
 double ideal_onset(const World& w, const ResolvedAction& a) {
   const ObjectState source = w.object(a.tool);
-  const fluid::Container cavity{source.size, w.knowledge().type(source.type).wall_thickness};
+  const fluid::Container cavity = cavity_of(w, source);
   const Vec3 inner = cavity.inner_size();
   const Vec3 toward = a.pour().pivot.axis.cross(Vec3::UnitZ());
   const Vec3 along = (source.pose.linear().transpose() * toward).cwiseAbs();
@@ -893,8 +937,9 @@ Checks pour(SimulatedRobot& robot, EpisodeLog& log, Context& ctx, const Resolved
   fluid::FlowMeter meter;
   const double start_ml = w.object(a.tool).liquid_ml;
   double tilt = pre_tilt, flow = 0, max_tilt_since = -1, most = tilt;
-  int failed_steps = 0;  // control steps in a row whose tilt could not be reached
-  std::optional<double> onset;
+  int failed_steps = 0;              // control steps in a row whose tilt could not be reached
+  std::optional<double> flow_start;  // the tilt at which the robot sensed the flow start
+  Departures departures(w, a.tool);
   const TrajectorySegment& tilt_segment = segment(a, "tilt");
   ArmMoveRequest request = request_for(w, tilt_segment);
   request.pace = plan.pour_step;  // the tilt goes on at the controller's rate, step after step
@@ -926,16 +971,19 @@ Checks pour(SimulatedRobot& robot, EpisodeLog& log, Context& ctx, const Resolved
     robot.wait(std::max(0.0, plan.pour_step - (robot.time() - t0)));
     const double sensed = robot.sensed_liquid_ml(a.tool);
     flow = meter.update(robot.time(), start_ml - sensed);
-    if (!onset && start_ml - sensed >= params.flow_start_ml) onset = tilt;
+    if (!flow_start && start_ml - sensed >= params.flow_start_ml) flow_start = tilt;
+    departures.update(w, tilt);
     // The thesis' wait: at the most tilted angle for `duration`, then back however it flows.
     if (tilt >= control.max_tilt() - 1e-9 && max_tilt_since < 0) max_tilt_since = robot.time();
     if (max_tilt_since >= 0 && robot.time() - max_tilt_since >= pd.duration) break;
   }
+  const auto degrees = [](std::optional<double> angle) {
+    return angle ? nlohmann::json(std::round(*angle / kDeg * 10) / 10) : nlohmann::json();
+  };
   log.record("event", robot.time(),
              {{"event", "poured"},
               {"most_tilt_deg", std::round(most / kDeg * 10) / 10},
-              {"onset_deg",
-               onset ? nlohmann::json(std::round(*onset / kDeg * 10) / 10) : nlohmann::json()},
+              {"flow_start_deg", degrees(flow_start)},
               {"left_source_ml", std::round((start_ml - w.object(a.tool).liquid_ml) * 10) / 10}});
   // Back the way it tilted, about the lip in small steps: in one straight line from the most
   // tilted pose the wrist can pass a posture where the arm's joints would jump.
@@ -946,6 +994,9 @@ Checks pour(SimulatedRobot& robot, EpisodeLog& log, Context& ctx, const Resolved
   back.push_back(pd.pivot.tilted(pre_tilt));
   perform_atomic(robot, ctx, "tilting-back", {"tilt-back", arm, back, Phase::TiltBack, a.object});
   robot.wait(plan.drip_time);
+  departures.update(w, std::nullopt);  // what ran back into the source did not leave it
+  const std::optional<double> onset = departures.onset();
+  log.record("event", robot.time(), {{"event", "pour-onset"}, {"onset_deg", degrees(onset)}});
   perform_atomic(robot, ctx, "retracting", segment(a, "retract"));
   put_back(robot, ctx, a.tool, arm, manipulation_of(w, a.tool));
   robot.park_arms();

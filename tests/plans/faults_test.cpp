@@ -2,6 +2,8 @@
 // recoveries and failures by name with faults on.
 #include "cutpour/plans/faults.hpp"
 
+#include <optional>
+
 #include <gtest/gtest.h>
 
 #include "cutpour/designators/sexpr.hpp"
@@ -123,6 +125,29 @@ TEST(Faults, APourWithFaultsAndNoisySensingIsTheSameEveryTime) {
   EXPECT_TRUE(a.outcome.success) << a.outcome.failure << ": " << a.outcome.detail;
   EXPECT_GT(a.of_kind("fault", "fault", "ik-failure"), 0);
   EXPECT_EQ(a.lines, b.lines);
+}
+
+TEST(Faults, ThePourOnsetIsWhatTheLiquidDidNotWhatTheRobotSensed) {
+  // Noisy sensing (3 ml per measurement) makes the robot sense a flow start at once, long
+  // before the liquid can reach the lip (the ideal onset is 43.5 degrees for this fill); the
+  // onset reported is measured from the world's particles.
+  const FaultyRun r = run("pour-sink",
+                          "(an action (type pouring) (source (an object (name cup-1))) (object (an "
+                          "object (name cup-2))))",
+                          "flow_noise: 3\nseed: 5\n");
+  std::optional<double> flow_start, onset;
+  for (const std::string& l : r.lines) {
+    const nlohmann::json j = nlohmann::json::parse(l);
+    if (j.value("event", "") == "poured" && j["flow_start_deg"].is_number())
+      flow_start = j["flow_start_deg"].get<double>();
+    if (j.value("event", "") == "pour-onset" && j["onset_deg"].is_number())
+      onset = j["onset_deg"].get<double>();
+  }
+  ASSERT_TRUE(flow_start && onset);
+  EXPECT_LT(*flow_start, 40);
+  EXPECT_GT(*onset, 45);
+  ASSERT_TRUE(r.outcome.checks.pour && r.outcome.checks.pour->onset_deg);
+  EXPECT_NEAR(*r.outcome.checks.pour->onset_deg, *onset, 0.05);
 }
 
 TEST(Faults, AlwaysMissingPerceptionFailsByNameAfterItsRetries) {
