@@ -861,19 +861,16 @@ fluid::Container cavity_of(const World& w, const ObjectState& container) {
 class Departures {
  public:
   Departures(const World& w, const std::string& source) : source_(source) {
-    const ObjectState s = w.object(source);
-    const std::vector<Vec3> x = w.liquid().positions;
-    for (size_t i = 0; i < x.size(); ++i)
-      if (fluid::in_cavity(cavity_of(w, s), s.pose, x[i], 0)) left_.push_back({i, -1});
+    const std::vector<bool> in = in_source(w);
+    for (size_t i = 0; i < in.size(); ++i)
+      if (in[i]) left_.push_back({i, -1});
   }
   /// Where the source's particles are now; those that have just left it take `tilt` (radians)
   /// when the pour is tilting (set), else none.
   void update(const World& w, std::optional<double> tilt) {
-    const ObjectState s = w.object(source_);
-    const fluid::Container cavity = cavity_of(w, s);
-    const std::vector<Vec3> x = w.liquid().positions;
+    const std::vector<bool> in = in_source(w);
     for (auto& [i, at] : left_)
-      if (fluid::in_cavity(cavity, s.pose, x[i], 0))
+      if (in[i])
         at = -1;
       else if (at < 0 && tilt)
         at = *tilt;
@@ -889,6 +886,17 @@ class Departures {
   }
 
  private:
+  /// Which of the world's particles are in the source's cavity (no tolerance).
+  std::vector<bool> in_source(const World& w) const {
+    const ObjectState s = w.object(source_);
+    const fluid::Container cavity = cavity_of(w, s);
+    const Pose source_T_map = s.pose.inverse();
+    std::vector<bool> in;
+    for (const Vec3& x : w.liquid().positions)
+      in.push_back(fluid::in_cavity(cavity, Pose::Identity(), source_T_map * x, 0));
+    return in;
+  }
+
   std::string source_;
   std::vector<std::pair<size_t, double>> left_;  // particle, tilt at which it left (-1: inside)
 };

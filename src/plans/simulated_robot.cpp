@@ -205,11 +205,11 @@ std::function<bool(const JointPositions&)> collision_free(World& world, Arm arm,
 
 ArmMotionOptions look_ahead_options(World& world, Arm arm) {
   ArmMotionOptions o = plan_motion_options();
-  o.ik.accept = [&world, arm](const JointPositions& q) {
+  std::vector<std::string> held;  // what the hands hold does not change while the IK searches
+  for (const Attachment& a : world.attachments()) held.push_back(a.object);
+  o.ik.accept = [&world, arm, held](const JointPositions& q) {
     const JointPositions before = world.robot_state().joints;
     world.set_joints(q);
-    std::vector<std::string> held;
-    for (const Attachment& a : world.attachments()) held.push_back(a.object);
     const auto is_held = [&](const std::string& n) {
       return std::find(held.begin(), held.end(), n) != held.end();
     };

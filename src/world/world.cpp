@@ -216,9 +216,9 @@ void World::Impl::update_robot() {
   // forward_kinematics, so the poses are the same to the bit: an arm's IK candidate moves one
   // arm's dozen links of the 36.
   const std::vector<Link>& links = model.links();
-  const bool base_moved = fk_joints.size() != state.joints.size() || state.base.x != fk_base.x ||
-                          state.base.y != fk_base.y || state.base.yaw != fk_base.yaw;
   const bool all = fk_joints.size() != state.joints.size();
+  const bool base_moved = all || state.base.x != fk_base.x || state.base.y != fk_base.y ||
+                          state.base.yaw != fk_base.yaw;
   link_moved.assign(links.size(), all);
   if (all) {
     fk = model.forward_kinematics(state.joints);
