@@ -223,6 +223,7 @@ WorldView::WorldView(const WorldModel& model, const WorldState& state)
   const Pose base = map_T_base(state.robot.base);
   for (const Pose& p : fk) map_T_link_.push_back(base * p);
   fill_supports(model, objects_);
+  count_liquid(model, state.liquid, objects_);
 }
 
 bool WorldView::has_object(const std::string& name) const {

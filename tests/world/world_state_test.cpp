@@ -71,6 +71,12 @@ TEST(WorldState, AViewAnswersFromTheStateAlone) {
   EXPECT_EQ(v.object("cup-1").supported_by, "sink-counter");
   EXPECT_NEAR(v.link_pose("base_footprint").translation().x(), 0.73, 1e-12);
   EXPECT_THROW(v.object("nothing"), InputError);
+  // The liquid in a cavity is counted as World::objects() counts it.
+  EXPECT_EQ(v.object("cup-1").liquid_ml, 0);
+  fill_container(s.liquid, m, cup, 0.5);
+  const WorldView filled(m, s);
+  EXPECT_NEAR(filled.object("cup-1").liquid_ml,
+              0.5 * inner_volume_ml(m, cup), s.liquid.ml_per_particle());
 }
 
 }  // namespace

@@ -50,7 +50,8 @@ struct ObjectState {
   double mass = 0;
   Vec3 linear_velocity = Vec3::Zero();   ///< map, m/s (zero while held)
   Vec3 angular_velocity = Vec3::Zero();  ///< map, rad/s
-  /// Derived, not state: ml of the world's liquid in its cavity (containers), else 0.
+  /// Derived, not state: ml of the world's liquid in its cavity (containers), else 0 (filled in
+  /// by World::objects() and WorldView).
   double liquid_ml = 0;
   std::string attached_to;                ///< robot link holding it, "" if none
   Pose link_T_object = Pose::Identity();  ///< how it is held (when attached)
