@@ -935,8 +935,7 @@ Checks pour(SimulatedRobot& robot, EpisodeLog& log, Context& ctx, const Resolved
   const fluid::PourGoal goal = pour_goal(w, a, plan.full_fraction);
   fluid::FlowControllerParams params;
   params.max_tilt = pd.tilt_angle_deg * kDeg;
-  const double pre_tilt =
-      std::min(manipulation_of(w, a.tool).pour->pre_tilt_deg * kDeg, params.max_tilt);
+  const double pre_tilt = std::min(pd.pre_tilt_deg * kDeg, params.max_tilt);
   params.min_tilt = pre_tilt < params.max_tilt ? pre_tilt : 0;
   // Fast to a little before the ideal liquid would flow, then slowly until it does.
   params.slow_from =

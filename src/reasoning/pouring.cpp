@@ -1,7 +1,9 @@
 // Grounding pouring: which target, source, arm, side and grasp; the lip's place and the tilt.
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
+#include "cutpour/fluid/fluid.hpp"
 #include "cutpour/reasoning/choices.hpp"
 #include "grounding.hpp"
 
@@ -102,6 +104,29 @@ std::vector<PourChoice> pour_choices(const Designator& d, const WorldView& w, co
 
 namespace {
 
+constexpr double kPreTiltMargin = 5 * kPi / 180;  // below the ideal liquid's onset
+constexpr double kLeastPreTilt = 5 * kPi / 180;   // the knowledge's least pre-tilt
+constexpr double kWallClearance = 0.0024;         // m from the source's wall to the rim's edge
+
+/// The tilt (radians) at which an ideal liquid of the source's content starts to leave it,
+/// tilted along the longer side of its cavity (the earlier); none while it is empty.
+std::optional<double> ideal_onset_of(const WorldView& w, const ObjectState& source) {
+  if (source.liquid_ml <= 0) return std::nullopt;
+  const fluid::Container cavity{source.size, w.knowledge().type(source.type).wall_thickness};
+  const Vec3 inner = cavity.inner_size();
+  return fluid::ideal_onset_angle(std::max(inner.x(), inner.y()), inner.z(),
+                                  std::min(1.0, source.liquid_ml / cavity.inner_volume_ml()));
+}
+
+/// The source's tilt as it comes over the target (radians): the knowledge's pre-tilt, but
+/// kPreTiltMargin below the ideal onset of its content, so that nothing flows before the lip is
+/// over the target; at least kLeastPreTilt (a nearly full source spills at any tilt).
+double pour_pre_tilt(const WorldView& w, const ObjectState& source) {
+  const double knowledge = manipulation_of(w, source.type).pour->pre_tilt_deg * kPi / 180;
+  const std::optional<double> onset = ideal_onset_of(w, source);
+  return onset ? std::clamp(*onset - kPreTiltMargin, kLeastPreTilt, knowledge) : knowledge;
+}
+
 /// Where the source's lip goes in the target's work frame: the knowledge's offset for the
 /// side (inside the opening, low over the rim), raised where needed so that the source, which
 /// comes in tilted by its pre-tilt, clears the rim with the wall below its lip.
@@ -110,8 +135,12 @@ Vec3 lip_offset(const PourChoice& c, const WorldView& w, const Pose& map_T_targe
   const Vec3 extent = work_size(c.target.pose, c.target.size, map_T_target_work);
   const Vec3 side = side_direction(c.side);
   const double to_rim = side.cwiseAbs().dot(extent / 2) - side.dot(lip);
-  const double pre_tilt = manipulation_of(w, c.source.type).pour->pre_tilt_deg * kPi / 180;
-  lip.z() = std::max(lip.z(), extent.z() / 2 + to_rim / std::tan(pre_tilt) + kRimClearance / 2);
+  const double pre_tilt = pour_pre_tilt(w, c.source);
+  // The wall below the lip leans away by the pre-tilt and passes over the rim's edge
+  // kRimClearance / 2 above it, and higher at a small pre-tilt, where that vertical gap leaves
+  // less than kWallClearance between the wall and the edge (the collision checks' margin is 2 mm).
+  const double over_edge = std::max(kRimClearance / 2, kWallClearance / std::sin(pre_tilt));
+  lip.z() = std::max(lip.z(), extent.z() / 2 + to_rim / std::tan(pre_tilt) + over_edge);
   return lip;
 }
 
@@ -234,7 +263,8 @@ ResolvedAction pour_action(const PourChoice& c, const Designator& d, const World
   g.work_R_gripper = map_R_work.transpose() * uprighting * c.map_T_grasp.linear();
   g.source_size = c.source.size;
   g.tilt_angle = details.tilt_angle_deg * kPi / 180;
-  g.pre_tilt = std::min(sm.pour->pre_tilt_deg * kPi / 180, g.tilt_angle);
+  g.pre_tilt = std::min(pour_pre_tilt(w, c.source), g.tilt_angle);
+  details.pre_tilt_deg = g.pre_tilt * 180 / kPi;
   details.lip_rise = lip_rise(g, c.side, c, w);
   g.lip_offset.z() += details.lip_rise;
   if (details.lip_rise > kHighLip) {
@@ -266,8 +296,7 @@ ResolvedAction pour_action(const PourChoice& c, const Designator& d, const World
   return a;
 }
 
-void explain_pour(const PourChoice& c, const Designator& d, const WorldView& /*w*/,
-                  ResolvedAction& a) {
+void explain_pour(const PourChoice& c, const Designator& d, const WorldView& w, ResolvedAction& a) {
   const bool held = c.gripper_T_source.has_value();
   const std::string own(arm_name(c.arm));
   const bool lateral = c.side == PourSide::Left || c.side == PourSide::Right;
@@ -298,6 +327,15 @@ void explain_pour(const PourChoice& c, const Designator& d, const WorldView& /*w
                         ? "given"
                         : fmt::format("{} degrees: {} knowledge (thesis default 100)",
                                       a.pour().tilt_angle_deg, c.source.type);
+  const double knowledge_pre_tilt = manipulation_of(w, c.source.type).pour->pre_tilt_deg;
+  e["pre_tilt"] =
+      a.pour().pre_tilt_deg < std::min(knowledge_pre_tilt, a.pour().tilt_angle_deg) - 1e-9
+          ? fmt::format(
+                "{:.1f} degrees: {} knowledge says {}, but its {:.1f} ml would start to "
+                "flow at {:.1f} (an ideal liquid)",
+                a.pour().pre_tilt_deg, c.source.type, knowledge_pre_tilt, c.source.liquid_ml,
+                ideal_onset_of(w, c.source).value_or(0) * 180 / kPi)
+          : fmt::format("{:.1f} degrees: {} knowledge", a.pour().pre_tilt_deg, c.source.type);
   e["lip"] = fmt::format(
       "the source's lip goes to ({:.3f}, {:.3f}, {:.3f}) in {}'s work frame ({} knowledge, {} "
       "side; raised until the source and the fingers holding it clear the rim and the surface{})",

@@ -1,5 +1,6 @@
 #include "cutpour/reasoning/reasoning.hpp"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "cutpour/designators/sexpr.hpp"
@@ -171,6 +172,32 @@ TEST(Reasoning, PouringPicksASourceSideAndAngle) {
     EXPECT_EQ(g.arm, Arm::Right);
     EXPECT_DOUBLE_EQ(g.pour().tilt_angle_deg, 80);
   }
+}
+
+TEST(Reasoning, AFullerSourceComesInLessTiltedThanItsLiquidWouldFlow) {
+  // The cup's knowledge pre-tilt is 30 degrees; filled to 80 % an ideal liquid leaves it at
+  // atan(2 (1 - 0.8) 0.083 / 0.071) = 25.1 degrees, so it comes in 5 degrees below that.
+  const auto pre_tilt = [](double fill) {
+    const SceneState w = test::scene_state_from_text(fmt::format(R"(robot:
+  base: {{x: 0.73, y: 0.60, yaw: 0.0}}
+  torso: 0.3
+objects:
+  - {{name: cup-1, type: cup, position: [1.40, 0.40], fill: {}}}
+  - {{name: cup-2, type: cup, position: [1.40, 0.60], yaw: 1.5707963, fill: 0}}
+)",
+                                                                 fill));
+    const ResolvedAction a = resolve_in(w,
+                                        "(an action (type pouring) (source (an object (name "
+                                        "cup-1))) (object (an object (name cup-2))))")
+                                 .front();
+    EXPECT_NE(a.explanations.at("pre_tilt").find(fill > 0.7 ? "would start to flow" : "knowledge"),
+              std::string::npos)
+        << a.explanations.at("pre_tilt");
+    return a.pour().pre_tilt_deg;
+  };
+  EXPECT_DOUBLE_EQ(pre_tilt(0.6), 30);
+  EXPECT_NEAR(pre_tilt(0.8), 20.1, 0.1);
+  EXPECT_NEAR(pre_tilt(0.85), 14.3, 0.1);
 }
 
 TEST(Reasoning, EveryActionTypeResolvesInTheThesisScenes) {

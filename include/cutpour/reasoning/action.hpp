@@ -58,6 +58,9 @@ struct PourDetails {
   std::optional<double> amount_ml;  ///< (amount ml); else until the source is empty
   PourPivot pivot;                  ///< what the source turns about
   double lip_rise = 0;  ///< m the lip is raised above the knowledge's to clear what is around
+  /// The source's tilt as it comes over the target (deg): the knowledge's, or lower when its
+  /// liquid would flow at that tilt.
+  double pre_tilt_deg = 0;
 };
 struct HoldDetails {
   HoldMode hold = HoldMode::Press;
