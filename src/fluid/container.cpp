@@ -25,17 +25,24 @@ Fluid fill(const Container& c, const Pose& pose, int count, double fraction,
     throw InputError(fmt::format("fill: settle time {} s is not in [0, 600]", settle_time));
   Fluid fluid(d, params);
   // A lattice of nx * ny columns filling the cavity's floor, its layer height chosen so that
-  // every particle has the volume d^3: the filled lattice has the nominal height.
+  // every particle has the volume d^3: the filled lattice has the nominal height. A nearly full
+  // cavity may not hold the last, partial layer under its rim: then one column more each way
+  // (fewer, taller layers; the settling evens them out).
   const Vec3 inner = c.inner_size();
   const double r = fluid.particle_radius();
-  const int nx = std::max(1, static_cast<int>(std::floor(inner.x() / d)));
-  const int ny = std::max(1, static_cast<int>(std::floor(inner.y() / d)));
-  const double dx = inner.x() / nx, dy = inner.y() / ny, dz = d * d * d / (dx * dy);
-  const int layer = nx * ny;
-  const int layers = (count + layer - 1) / layer;
-  const double z0 = -c.size.z() / 2 + c.wall + std::max(r, dz / 2);
-  if (z0 + (layers - 1) * dz > c.size.z() / 2 - r)
-    throw InputError(fmt::format("fill: {} particles of {} m do not fit the cavity", count, d));
+  int nx = 0, ny = 0, layer = 0, layers = 0;
+  double dx = 0, dy = 0, dz = 0, z0 = 0;
+  for (int more = 0;; ++more) {
+    nx = std::max(1, static_cast<int>(std::floor(inner.x() / d))) + more;
+    ny = std::max(1, static_cast<int>(std::floor(inner.y() / d))) + more;
+    dx = inner.x() / nx, dy = inner.y() / ny, dz = d * d * d / (dx * dy);
+    layer = nx * ny;
+    layers = (count + layer - 1) / layer;
+    z0 = -c.size.z() / 2 + c.wall + std::max(r, dz / 2);
+    if (z0 + (layers - 1) * dz <= c.size.z() / 2 - r) break;
+    if (more == 1)
+      throw InputError(fmt::format("fill: {} particles of {} m do not fit the cavity", count, d));
+  }
   std::vector<Vec3> points;
   points.reserve(count);
   uint32_t seed = 12345;

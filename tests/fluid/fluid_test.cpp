@@ -100,6 +100,21 @@ TEST(Fluid, RejectsBadInput) {
   EXPECT_THROW(f.step(-1, {}), InputError);
 }
 
+TEST(Fluid, ANearlyFullCupIsFilledAndKeepsItsLiquid) {
+  // At 90 % the lattice of 7 x 7 columns of 300-particle spacing would put its last, partial
+  // layer above the rim; 8 x 8 columns hold it. Nothing leaves the cavity while it settles, and
+  // the level is the nominal one within a particle diameter.
+  const Container cup;
+  const Pose pose = cup_pose(cup);
+  const int n = static_cast<int>(std::lround(0.9 * 300 / 0.6));
+  const Fluid f = fill(cup, pose, n, 0.9);
+  EXPECT_EQ(count(f, {{cup, pose}}).in[0], n);
+  double mean = 0;
+  for (const Vec3& x : f.positions()) mean += (pose.inverse() * x).z() / n;
+  const double bottom = -cup.size.z() / 2 + cup.wall;
+  EXPECT_NEAR(2 * (mean - bottom), 0.9 * cup.inner_size().z(), f.spacing());
+}
+
 TEST(Fluid, FilledCupSettlesToRestDensity) {
   const Container cup;
   const Pose pose = cup_pose(cup);
