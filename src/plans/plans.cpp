@@ -989,7 +989,7 @@ Checks pour(SimulatedRobot& robot, EpisodeLog& log, Context& ctx, const Resolved
   };
   log.record("event", robot.time(),
              {{"event", "poured"},
-              {"most_tilt_deg", std::round(most / kDeg * 10) / 10},
+              {"most_tilt_deg", degrees(most)},
               {"flow_start_deg", degrees(flow_start)},
               {"left_source_ml", std::round((start_ml - w.object(a.tool).liquid_ml) * 10) / 10}});
   // Back the way it tilted, about the lip in small steps: in one straight line from the most

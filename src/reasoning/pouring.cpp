@@ -129,13 +129,13 @@ double pour_pre_tilt(const WorldView& w, const ObjectState& source) {
 
 /// Where the source's lip goes in the target's work frame: the knowledge's offset for the
 /// side (inside the opening, low over the rim), raised where needed so that the source, which
-/// comes in tilted by its pre-tilt, clears the rim with the wall below its lip.
-Vec3 lip_offset(const PourChoice& c, const WorldView& w, const Pose& map_T_target_work) {
+/// comes in tilted by `pre_tilt` (radians), clears the rim with the wall below its lip.
+Vec3 lip_offset(const PourChoice& c, const WorldView& w, const Pose& map_T_target_work,
+                double pre_tilt) {
   Vec3 lip = manipulation_of(w, c.target.type).pour->lip.at(std::string(pour_side_name(c.side)));
   const Vec3 extent = work_size(c.target.pose, c.target.size, map_T_target_work);
   const Vec3 side = side_direction(c.side);
   const double to_rim = side.cwiseAbs().dot(extent / 2) - side.dot(lip);
-  const double pre_tilt = pour_pre_tilt(w, c.source);
   // The wall below the lip leans away by the pre-tilt and passes over the rim's edge
   // kRimClearance / 2 above it, and higher at a small pre-tilt, where that vertical gap leaves
   // less than kWallClearance between the wall and the edge (the collision checks' margin is 2 mm).
@@ -245,7 +245,8 @@ ResolvedAction pour_action(const PourChoice& c, const Designator& d, const World
     }
   PourGeometry g;
   g.map_T_target_work = work_frame(c.target.pose, c.target.size, base);
-  g.lip_offset = lip_offset(c, w, g.map_T_target_work);
+  const double pre_tilt = pour_pre_tilt(w, c.source);
+  g.lip_offset = lip_offset(c, w, g.map_T_target_work, pre_tilt);
   g.gripper_T_source = held ? *c.gripper_T_source : c.map_T_grasp.inverse() * c.source.pose;
   // The hand holds the source as its grasp does relative to the source's work frame. A held
   // source may hang tilted in the hand (a parked cup leans 25 deg) and stand beside the robot:
@@ -263,7 +264,7 @@ ResolvedAction pour_action(const PourChoice& c, const Designator& d, const World
   g.work_R_gripper = map_R_work.transpose() * uprighting * c.map_T_grasp.linear();
   g.source_size = c.source.size;
   g.tilt_angle = details.tilt_angle_deg * kPi / 180;
-  g.pre_tilt = std::min(pour_pre_tilt(w, c.source), g.tilt_angle);
+  g.pre_tilt = std::min(pre_tilt, g.tilt_angle);
   details.pre_tilt_deg = g.pre_tilt * 180 / kPi;
   details.lip_rise = lip_rise(g, c.side, c, w);
   g.lip_offset.z() += details.lip_rise;
