@@ -110,8 +110,8 @@ types:
     colour: [0.2, 0.4, 0.8, 1.0]
     manipulation:
       # Where the source's lip goes, per side: 1 cm inside the cup's rim on that side, low over
-      # it (resolving raises it until the pre-tilted source's wall clears the rim: 2.2 cm for
-      # a 30 degree pre-tilt). The original put the lip 10 cm over a cup (its 0.085 m lateral
+      # it (resolving raises it until the pre-tilted source's wall clears the rim: 4 cm over it
+      # at a 30 degree pre-tilt, coming down to 1.9 cm as the source leans to 55). The original put the lip 10 cm over a cup (its 0.085 m lateral
       # offsets put the gripper, not the lip, there, and its "front" entry was declared as left).
       pour:
         lip:

@@ -127,21 +127,20 @@ double pour_pre_tilt(const WorldView& w, const ObjectState& source) {
   return onset ? std::clamp(*onset - kPreTiltMargin, kLeastPreTilt, knowledge) : knowledge;
 }
 
-/// Where the source's lip goes in the target's work frame: the knowledge's offset for the
-/// side (inside the opening, low over the rim), raised where needed so that the source, which
-/// comes in tilted by `pre_tilt` (radians), clears the rim with the wall below its lip.
-Vec3 lip_offset(const PourChoice& c, const WorldView& w, const Pose& map_T_target_work,
-                double pre_tilt) {
-  Vec3 lip = manipulation_of(w, c.target.type).pour->lip.at(std::string(pour_side_name(c.side)));
-  const Vec3 extent = work_size(c.target.pose, c.target.size, map_T_target_work);
-  const Vec3 side = side_direction(c.side);
-  const double to_rim = side.cwiseAbs().dot(extent / 2) - side.dot(lip);
-  // The wall below the lip leans away by the pre-tilt and passes over the rim's edge
-  // kRimClearance / 2 above it, and higher at a small pre-tilt, where that vertical gap leaves
-  // less than kWallClearance between the wall and the edge (the collision checks' margin is 2 mm).
-  const double over_edge = std::max(kRimClearance / 2, kWallClearance / std::sin(pre_tilt));
-  lip.z() = std::max(lip.z(), extent.z() / 2 + to_rim / std::tan(pre_tilt) + over_edge);
-  return lip;
+/// How low the source's lip may come over the target's rim on the pouring side: the wall below
+/// the lip leans away by the tilt and passes over the rim's edge kRimClearance / 2 above it, and
+/// kWallClearance from it at a small tilt, where that vertical gap leaves less (the collision
+/// checks' margin is 2 mm); never below `lip`, the knowledge's place (inside the opening, low
+/// over the rim).
+LipClearance lip_clearance(const Vec3& lip, PourSide side, const Vec3& target_extent) {
+  const Vec3 toward_side = side_direction(side);
+  LipClearance c;
+  c.rim_z = target_extent.z() / 2;
+  c.to_rim = toward_side.cwiseAbs().dot(target_extent / 2) - toward_side.dot(lip);
+  c.above_edge = kRimClearance / 2;
+  c.from_wall = kWallClearance;
+  c.least_z = lip.z();
+  return c;
 }
 
 /// How far the lip must rise so that, at every tilt from the pre-tilt to the most, the hand
@@ -153,7 +152,7 @@ double lip_rise(const PourGeometry& g, PourSide side, const PourChoice& c, const
   struct Obstacle {
     Pose inverse;          // map to the obstacle's frame
     Vec3 half;             // its half size there
-    bool source_may_pass;  // the source over it: the target (its wall is cleared by lip_offset)
+    bool source_may_pass;  // the source over it: the target (lip_clearance keeps its rim clear)
   };
   std::vector<Obstacle> obstacles;
   for (const ObjectState& o : w.objects())
@@ -246,7 +245,12 @@ ResolvedAction pour_action(const PourChoice& c, const Designator& d, const World
   PourGeometry g;
   g.map_T_target_work = work_frame(c.target.pose, c.target.size, base);
   const double pre_tilt = pour_pre_tilt(w, c.source);
-  g.lip_offset = lip_offset(c, w, g.map_T_target_work, pre_tilt);
+  const Vec3 target_extent = work_size(c.target.pose, c.target.size, g.map_T_target_work);
+  // The source comes in at the knowledge's lip place, raised until its wall clears the rim.
+  g.lip_offset =
+      manipulation_of(w, c.target.type).pour->lip.at(std::string(pour_side_name(c.side)));
+  g.clearance = lip_clearance(g.lip_offset, c.side, target_extent);
+  g.lip_offset.z() = g.clearance.lip_z(pre_tilt);
   g.gripper_T_source = held ? *c.gripper_T_source : c.map_T_grasp.inverse() * c.source.pose;
   // The hand holds the source as its grasp does relative to the source's work frame. A held
   // source may hang tilted in the hand (a parked cup leans 25 deg) and stand beside the robot:
@@ -274,6 +278,10 @@ ResolvedAction pour_action(const PourChoice& c, const Designator& d, const World
     // halfway to the opening's middle it lands clear of it. The rise is checked from there.
     const Vec3 side = side_direction(c.side);
     g.lip_offset -= side * side.dot(g.lip_offset) / 2;
+    Vec3 knowledge_height = g.lip_offset;
+    knowledge_height.z() = g.clearance.least_z;
+    g.clearance = lip_clearance(knowledge_height, c.side, target_extent);
+    g.lip_offset.z() = std::max(g.lip_offset.z(), g.clearance.lip_z(pre_tilt));
     g.lip_offset.z() += lip_rise(g, c.side, c, w);
   }
   details.pivot = pour_pivot(g, c.side);
@@ -339,13 +347,15 @@ void explain_pour(const PourChoice& c, const Designator& d, const WorldView& w, 
           : fmt::format("{:.1f} degrees: {} knowledge", a.pour().pre_tilt_deg, c.source.type);
   e["lip"] = fmt::format(
       "the source's lip goes to ({:.3f}, {:.3f}, {:.3f}) in {}'s work frame ({} knowledge, {} "
-      "side; raised until the source and the fingers holding it clear the rim and the surface{})",
+      "side; raised until the source and the fingers holding it clear the rim and the surface{}); "
+      "it comes down {} as the source leans to {} degrees, its wall still clear of the rim",
       lip.x(), lip.y(), lip.z(), c.target.name, c.target.type, pour_side_name(c.side),
       a.pour().lip_rise > kHighLip
           ? fmt::format(", {} over what stands around it, and so moved halfway to the opening's "
                         "middle",
                         fmt_m(a.pour().lip_rise))
-          : "");
+          : "",
+      fmt_m(a.pour().pivot.descent(a.pour().tilt_angle_deg * kPi / 180)), a.pour().tilt_angle_deg);
 }
 
 namespace grounding {

@@ -1,6 +1,8 @@
 #include "cutpour/trajectories/trajectories.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include <fmt/format.h>
 
@@ -164,11 +166,32 @@ PourPivot pour_pivot(const PourGeometry& g, PourSide side) {
   p.approach.translation() = p.lip - lip_at_origin;
   // Tilt about the horizontal axis through the lip that turns the source's top toward `toward`.
   p.axis = Vec3::UnitZ().cross(toward).normalized();
+  p.pre_tilt = g.pre_tilt;
+  p.clearance = g.clearance;
   return p;
 }
 
+double LipClearance::lip_z(double tilt) const {
+  const double lean = std::clamp(tilt, 1e-3, std::numbers::pi / 2);  // no division by 0
+  const double wall = to_rim / std::tan(lean) + std::max(above_edge, from_wall / std::sin(lean));
+  return std::max(least_z, rim_z + wall);
+}
+
+double PourPivot::descent(double angle) const {
+  if (angle <= pre_tilt) return 0;
+  // At most kMostDescentPerRad: a source coming in at a small pre-tilt would otherwise drop by
+  // more than a metre per radian at first; at the flow control's 5 deg/s it now comes down at
+  // most 4.4 cm/s, which one 1/30 s control step reaches at 1.3 m/s^2 (the carrying pace
+  // accelerates at 1.5).
+  constexpr double kMostDescentPerRad = 0.5;
+  return std::max(0.0, std::min(clearance.lip_z(pre_tilt) - clearance.lip_z(angle),
+                                kMostDescentPerRad * (angle - pre_tilt)));
+}
+
 Pose PourPivot::tilted(double angle) const {
-  return turned_about(approach, lip, axis, angle);
+  Pose p = turned_about(approach, lip, axis, angle);
+  p.translation().z() -= descent(angle);
+  return p;
 }
 
 std::vector<TrajectorySegment> pouring_trajectory(const PourGeometry& g, PourSide side, Arm arm) {

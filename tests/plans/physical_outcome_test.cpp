@@ -146,6 +146,28 @@ TEST(PhysicalPour, AHalfAmountIsMet) {
   expect_liquid_conserved(w);
 }
 
+TEST(PhysicalPour, ANearlyFullCupComesInHighAndPoursWithItsLipLow) {
+  // Filled to 90 %, an ideal liquid would flow at 13.2 degrees: the cup comes in at 8.2, its
+  // lip 15 cm or more over the rim so that its wall clears it, and comes down as it leans (it
+  // stayed up there and spilled 2 % before).
+  std::string scene = test::scene_text("pour-sink");
+  scene.replace(scene.find("position: [1.40, 0.40]}"), 23, "position: [1.40, 0.40], fill: 0.9}");
+  World w = test::scene_from_text(scene);
+  w.settle();
+  const Outcome o =
+      run(w,
+          "(an action (type pouring) (object (an object (name cup-2))) (source (an object "
+          "(name cup-1))))");
+  ASSERT_TRUE(o.success) << o.detail;
+  const PourOutcome& p = *o.checks.pour_outcome;
+  EXPECT_NEAR(p.liquid_ml, 371.3, 1.0);
+  ASSERT_TRUE(o.checks.pour && o.checks.pour->onset_deg);
+  EXPECT_LT(*o.checks.pour->onset_deg, 35);
+  EXPECT_GE(p.poured_ml, 0.95 * (p.liquid_ml - p.remaining_ml));
+  EXPECT_LE(p.spilled_ml, 0.01 * p.liquid_ml);
+  expect_liquid_conserved(w);
+}
+
 TEST(PhysicalPour, ALipMisplacedOffTheTargetSpillsAndFails) {
   // A target whose knowledge puts the lip 12 cm from its centre, 8 cm outside its rim.
   const Knowledge k = test::objects().extended(

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "cutpour/errors.hpp"
 
 namespace cutpour {
@@ -129,6 +131,62 @@ TEST(Pouring, TheLipStaysOverTheTargetWhileTilting) {
     // Tilting back ends at the approach pose.
     EXPECT_TRUE(segs[2].poses.back().isApprox(approach, 1e-12));
   }
+}
+
+TEST(Pouring, TheLipComesDownAsTheSourceLeansButItsWallStaysClearOfTheRim) {
+  PourGeometry g;
+  g.map_T_target_work = make_pose(Vec3(1.4, 0.6, 0.894), Vec3(0, 0, 0.3));
+  g.gripper_T_source = make_pose(Vec3(0.02, 0, -0.01));
+  g.source_size = Vec3(0.08, 0.081, 0.088);
+  g.tilt_angle = 100 * M_PI / 180;
+  g.pre_tilt = 10 * M_PI / 180;  // a nearly full source comes in high
+  const Vec3 target_half(0.04, 0.0405, 0.044);
+  const PourSide side = PourSide::Front;
+  g.clearance = {.rim_z = target_half.z(),
+                 .to_rim = 0.02,
+                 .above_edge = 0.005,
+                 .from_wall = 0.0024,
+                 .least_z = 0.05};
+  g.lip_offset = 0.02 * side_direction(side);
+  g.lip_offset.z() = g.clearance.lip_z(g.pre_tilt) + 0.01;  // 1 cm raised over something
+  const PourPivot pivot = pour_pivot(g, side);
+  const Pose work_T_map = g.map_T_target_work.inverse();
+  double previous = std::numeric_limits<double>::infinity();
+  for (double deg = 10; deg <= 100; deg += 5) {
+    const double a = deg * M_PI / 180;
+    const Pose gripper = pivot.tilted(a);
+    const Pose source = gripper * g.gripper_T_source;
+    // The lip point of the source: at the same horizontal place, coming down at most 0.5 m per
+    // radian, and from 30 degrees on as low as the clearance lets it, plus the 1 cm it was
+    // raised.
+    const Pose upright = pivot.approach * g.gripper_T_source;
+    const Vec3 lip = work_T_map * (source * (upright.inverse() * pivot.lip));
+    EXPECT_NEAR(lip.x(), g.lip_offset.x(), 1e-9) << deg;
+    EXPECT_NEAR(lip.y(), g.lip_offset.y(), 1e-9) << deg;
+    EXPECT_GE(lip.z(), g.clearance.lip_z(a) + 0.01 - 1e-9) << deg;
+    if (deg >= 30) {
+      EXPECT_NEAR(lip.z(), g.clearance.lip_z(a) + 0.01, 1e-9) << deg;
+    }
+    EXPECT_LE(lip.z(), previous + 1e-12) << deg;
+    EXPECT_LE(pivot.descent(a), 0.5 * (a - g.pre_tilt) + 1e-12) << deg;
+    previous = lip.z();
+    // No point of the source over the target comes within 1.5 cm of its rim's height (5 mm of
+    // clearance and the 1 cm raise).
+    for (double u : {-0.5, 0.0, 0.5}) {
+      for (double v : {-0.5, 0.0, 0.5}) {
+        for (double w = -0.5; w <= 0.5; w += 0.05) {
+          const Vec3 p = work_T_map * (source * Vec3(u * g.source_size.x(), v * g.source_size.y(),
+                                                     w * g.source_size.z()));
+          if (std::abs(p.x()) <= target_half.x() && std::abs(p.y()) <= target_half.y()) {
+            EXPECT_GE(p.z(), target_half.z() + 0.015 - 1e-9) << deg << " " << u << v << w;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_NEAR(previous, 0.05 + 0.01, 1e-9);  // past upright, at the knowledge's height
+  EXPECT_DOUBLE_EQ(pivot.descent(g.pre_tilt), 0);
+  EXPECT_DOUBLE_EQ(pivot.descent(0), 0);
 }
 
 TEST(Grasp, PreGraspIsBackAlongTheApproach) {

@@ -8,6 +8,7 @@
 /// axis (+-x or +-y) nearest the direction from the robot to the object, so that a hand meets a
 /// face. So "left end", "front side" etc. mean what they mean from the robot, whatever the
 /// object's yaw: the thesis' offsets worked for one orientation only.
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -130,10 +131,28 @@ PourSide parse_pour_side(std::string_view name);
 /// -x: the side facing the robot).
 Vec3 side_direction(PourSide side);
 
+/// How low the source's lip may be over the target at a tilt (heights in the target's work
+/// frame): the source's wall, leaning away from the target by the tilt below the lip, passes over
+/// the rim's edge `to_rim` (horizontally) from the lip at least `above_edge` above it and
+/// `from_wall` from it, and the lip is never below `least_z`. The default never binds.
+struct LipClearance {
+  double rim_z = 0;       ///< the rim's top
+  double to_rim = 0;      ///< metres from the lip to the rim's edge below the source's wall
+  double above_edge = 0;  ///< metres, vertically
+  double from_wall = 0;   ///< metres, square to the wall
+  double least_z = -std::numeric_limits<double>::infinity();
+  /// The lowest lip height at `tilt` radians (past upright the wall no longer leans below the
+  /// lip).
+  double lip_z(double tilt) const;
+};
+
 struct PourGeometry {
   Pose map_T_target_work;  ///< the target container's work frame
   Vec3 lip_offset;         ///< where the source's lip goes, in the target's work frame (knowledge)
-  Pose gripper_T_source;   ///< the held source in the gripper's frame (from the grasp)
+  /// how far the lip may come down as the source tilts past the pre-tilt (it keeps the height
+  /// it has at the pre-tilt above `clearance.lip_z`)
+  LipClearance clearance;
+  Pose gripper_T_source;  ///< the held source in the gripper's frame (from the grasp)
   Mat3 work_R_gripper = Mat3::Identity();  ///< gripper orientation in the target's work frame
                                            ///< at approach (the grasp's, relative to the robot)
   Vec3 source_size;       ///< the source's intrinsic size (its lip is on the rim of its top)
@@ -144,10 +163,18 @@ struct PourGeometry {
 };
 
 /// What the source turns about while pouring: the gripper pose at the approach (source
-/// upright), the lip's place in map and the horizontal tilt axis through it (map).
+/// upright), the lip's place in map at the pre-tilt and the horizontal tilt axis through it
+/// (map). Past the pre-tilt the lip comes down as far as its clearance over the rim allows: the
+/// more the source leans, the lower its wall passes over the rim, and the shorter the stream
+/// falls.
 struct PourPivot {
   Pose approach = Pose::Identity();
   Vec3 lip = Vec3::Zero(), axis = Vec3::UnitY();
+  double pre_tilt = 0;  ///< radians
+  LipClearance clearance;
+  /// How far (m) the lip is below `lip` at `angle` radians of tilt (never faster than 0.5 m per
+  /// radian).
+  double descent(double angle) const;
   /// The gripper pose with the source tilted `angle` radians from upright.
   Pose tilted(double angle) const;
 };
