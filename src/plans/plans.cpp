@@ -123,6 +123,8 @@ ArmMoveRequest request_for(const World& w, const TrajectorySegment& s) {
     case Phase::Atomic:
       break;
   }
+  // Away from the work the straight line itself does not matter.
+  r.free_if_jump = s.phase == Phase::Retract || s.phase == Phase::Retreat;
   return r;
 }
 
@@ -589,7 +591,7 @@ void hold_food(SimulatedRobot& robot, Context& ctx, const ResolvedAction& a, Arm
 void move_arms_in_sequence(SimulatedRobot& robot, Context& ctx, const ResolvedAction& atomic,
                            std::optional<bool> free_first = std::nullopt,
                            const std::vector<std::string>& may_touch = {},
-                           const std::vector<Pose>& then = {}) {
+                           const std::vector<Pose>& then = {}, bool free_if_jump = false) {
   const CollisionMode mode = atomic.atomic().collision;
   const std::string label(action_type_name(atomic.type));
   std::vector<Pose> rest[2];
@@ -610,7 +612,9 @@ void move_arms_in_sequence(SimulatedRobot& robot, Context& ctx, const ResolvedAc
   }
   if (!rest[0].empty() || !rest[1].empty())
     with_retries(robot, ctx, label, [&] {
-      robot.move_arms(rest[0], rest[1], {label, mode, true, may_touch});
+      ArmMoveRequest straight{label, mode, true, may_touch};
+      straight.free_if_jump = free_if_jump;
+      robot.move_arms(rest[0], rest[1], straight);
     });
   ctx.log.record("motion", robot.time(), {{"motion", "move-arms-in-sequence"}, {"action", label}});
 }
@@ -635,7 +639,7 @@ void perform_atomic(SimulatedRobot& robot, Context& ctx, const std::string& type
           .set("collision-mode", Value::symbol(std::string(collision_mode_name(rule.collision))))
           .build();
   move_arms_in_sequence(robot, ctx, resolve(d, robot.world()).front(), free_first, rule.may_touch,
-                        then);
+                        then, rule.free_if_jump);
 }
 
 const Manipulation& manipulation_of(const World& w, const std::string& object) {

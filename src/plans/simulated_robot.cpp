@@ -355,19 +355,25 @@ std::vector<JointPositions> SimulatedRobot::plan_route(Arm arm,
     try {
       return plan_arm_motion(ik_, arm, start, root_T_tips, straight_legs).path;
     } catch (const Failure& f) {
-      // Say what blocks it when the pose is reachable but only through a collision.
-      ArmMotionOptions plain;
-      std::optional<CollisionPair> hit;
-      try {
-        hit = first_collision(plan_arm_motion(ik_, arm, start, root_T_tips, plain).path, arm,
-                              request.collision, allowed);
-      } catch (const Failure&) {
+      if (!request.free_if_jump || !dynamic_cast<const JointJump*>(&f)) {
+        // Say what blocks it when the pose is reachable but only through a collision.
+        ArmMotionOptions plain;
+        std::optional<CollisionPair> hit;
+        try {
+          hit = first_collision(plan_arm_motion(ik_, arm, start, root_T_tips, plain).path, arm,
+                                request.collision, allowed);
+        } catch (const Failure&) {
+        }
+        if (!hit) throw;
+        throw Failure(f.kind(),
+                      fmt::format("{} ({} arm): {}; the way there collides: {} vs {} ({} mode)",
+                                  request.label, arm_name(arm), f.what(), hit->a, hit->b,
+                                  collision_mode_name(request.collision)));
       }
-      if (!hit) throw;
-      throw Failure(f.kind(),
-                    fmt::format("{} ({} arm): {}; the way there collides: {} vs {} ({} mode)",
-                                request.label, arm_name(arm), f.what(), hit->a, hit->b,
-                                collision_mode_name(request.collision)));
+      log_.record("recovery", time(),
+                  {{"recovery", "a free move instead of the straight line"},
+                   {"motion", request.label},
+                   {"after", f.what()}});
     }
   }
   // Free-space move: a collision-free joint-space path to an IK solution of the first pose

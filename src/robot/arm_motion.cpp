@@ -60,9 +60,9 @@ ArmMotion plan_arm_motion(const BodyIk& ik, Arm arm, const JointPositions& start
       }
       const double jump = (arm_ik.extract(*q) - arm_ik.extract(current)).cwiseAbs().maxCoeff();
       if (jump > options.max_joint_jump) {
-        throw Failure(FailureKind::ManipulationGoalNotReached,
-                      fmt::format("{} arm joints would jump {:.2f} rad on the way to waypoint {}",
-                                  arm_name(arm), jump, w));
+        throw JointJump(FailureKind::ManipulationGoalNotReached,
+                        fmt::format("{} arm joints would jump {:.2f} rad on the way to waypoint {}",
+                                    arm_name(arm), jump, w));
       }
       current = *q;
       motion.path.push_back(current);

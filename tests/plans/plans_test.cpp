@@ -135,6 +135,36 @@ objects:
   EXPECT_GT(w.object("cup-1").liquid_ml, 240.0);
 }
 
+TEST(Plans, ARetractWhoseJointsWouldJumpIsMadeAFreeMove) {
+  // A campaign scene (seed 1, trial 238): after the pour, tilted back, the straight line up to
+  // the retract pose would make the left arm's joints jump 2.37 rad. The pour had succeeded;
+  // the retract, away from the work, goes there by a free move instead.
+  World w = test::scene_from_text(R"(robot:
+  base: {x: -0.1835, y: 0.7569, yaw: 3.2431}
+  torso: 0.3
+objects:
+  - {name: cup-1, type: cup, position: [-0.8255, 0.7176], yaw: -2.2702, size: [0.0750, 0.0760, 0.0825]}
+  - {name: cup-2, type: cup, position: [-0.8306, 0.9603], yaw: 0.3093, size: [0.0750, 0.0760, 0.0825], fill: 0}
+  - {name: bottle-1, type: bottle, position: [-0.8147, 1.1307], yaw: -0.4225}
+)");
+  w.settle();
+  const Episode e = run(w,
+                        "(an action (type pouring) (source (an object (name cup-1))) (object (an "
+                        "object (name cup-2))) (side right))");
+  EXPECT_TRUE(e.outcome.success) << e.outcome.failure << ": " << e.outcome.detail;
+  int free_moves = 0;
+  for (const std::string& l : e.lines) {
+    const nlohmann::json j = nlohmann::json::parse(l);
+    if (j.value("recovery", "") == "a free move instead of the straight line") {
+      ++free_moves;
+      EXPECT_EQ(j["motion"], "retracting");
+      EXPECT_NE(j["after"].get<std::string>().find("would jump"), std::string::npos);
+    }
+  }
+  EXPECT_EQ(free_moves, 1);
+  EXPECT_GT(w.object("cup-2").liquid_ml, 190.0);
+}
+
 TEST(Plans, AMissingKnifeFailsByNameAndTheLogKeepsIt) {
   World w = load_scene("cut-bread-sink");
   w.remove_object("big-knife-1");

@@ -27,6 +27,9 @@ struct ArmMoveRequest {
   /// Map poses the tool goes on to in straight legs after a free move (its grasp and lift, its
   /// placing and retreat): the free move ends on an IK solution from which they can be followed.
   std::vector<Pose> then{};
+  /// A straight motion whose joints would jump on the way is made a free move instead (motions
+  /// away from the work, the retract and the retreat, where the line itself does not matter).
+  bool free_if_jump = false;
 };
 
 class RobotInterface {

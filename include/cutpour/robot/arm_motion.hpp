@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "cutpour/errors.hpp"
 #include "cutpour/robot/body_ik.hpp"
 
 namespace cutpour {
@@ -21,6 +22,13 @@ struct ArmMotionOptions {
   BodyIkOptions ik;              ///< per step; ik.use_torso lets the motion move the torso
 };
 
+/// manipulation-goal-not-reached because the joints would have to jump between two steps of a
+/// straight line (the IK's nearest solution is on another branch there).
+class JointJump : public Failure {
+ public:
+  using Failure::Failure;
+};
+
 struct ArmMotion {
   std::vector<JointPositions> path;    ///< whole-robot positions, one per step (start excluded)
   std::vector<size_t> waypoint_steps;  ///< index into path where each given pose is reached
@@ -29,8 +37,9 @@ struct ArmMotion {
 /// Plans the motion of `arm` from `start` through `root_T_tips` (tool poses in the root frame);
 /// legs after the first are always straight lines.
 /// @throws Failure manipulation-pose-unreachable naming the waypoint (or the step between two
-/// waypoints) that has no IK solution, and manipulation-goal-not-reached when the joints would
-/// have to jump (more than max_joint_jump) between two steps. InputError for non-finite input.
+/// waypoints) that has no IK solution, and JointJump (manipulation-goal-not-reached) when the
+/// joints would have to jump (more than max_joint_jump) between two steps. InputError for
+/// non-finite input.
 ArmMotion plan_arm_motion(const BodyIk& ik, Arm arm, const JointPositions& start,
                           const std::vector<Pose>& root_T_tips,
                           const ArmMotionOptions& options = {});
