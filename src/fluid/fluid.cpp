@@ -148,6 +148,7 @@ void FluidParams::validate() const {
   in(iterations, 1, 100, "iterations");
   in(max_substep, 1e-5, 0.1, "max_substep");
   in(max_substeps, 1, 1000, "max_substeps");
+  in(max_column_sag, 0.01, 100, "max_column_sag");
   in(cfl, 0.01, 10, "cfl");
   in(relaxation, 1e-6, 100, "relaxation");
   in(omega, 0.05, 2, "omega");
@@ -301,6 +302,25 @@ void Fluid::find_pairs(const std::vector<Vec3>& points, double radius, Grid& gri
   }
 }
 
+double Fluid::column_layers(const std::vector<Collider>& colliders) const {
+  const double g = params_.gravity.norm();
+  if (g == 0) return 0;
+  const Vec3 up = -params_.gravity / g;
+  double most = 0;
+  for (const Collider& c : colliders) {
+    if (c.kind != Collider::Kind::Container) continue;
+    const Container shape{c.size, c.wall};
+    double lo = kInf, hi = -kInf;
+    for (const Vec3& x : x_) {
+      if (!in_cavity(shape, c.start, x, 0)) continue;
+      lo = std::min(lo, up.dot(x));
+      hi = std::max(hi, up.dot(x));
+    }
+    if (hi >= lo) most = std::max(most, (hi - lo) / spacing_ + 1);
+  }
+  return most;
+}
+
 void Fluid::step(double dt, const std::vector<Collider>& colliders) {
   require(std::isfinite(dt) && dt > 0 && dt <= 1, fmt::format("fluid: step dt {} s", dt));
   for (const Collider& c : colliders) {
@@ -312,8 +332,13 @@ void Fluid::step(double dt, const std::vector<Collider>& colliders) {
   for (const Vec3& v : v_) vmax = std::max(vmax, v.norm());
   const double by_time = std::ceil(dt / params_.max_substep - 1e-9);
   const double by_speed = std::ceil(vmax * dt / (params_.cfl * spacing_));
-  const int n = static_cast<int>(
-      std::clamp(std::max(by_time, by_speed), 1.0, static_cast<double>(params_.max_substeps)));
+  // Each substep gravity sinks every layer by g dt^2 and the iterations must push the column
+  // back up: substeps such that layers * g dt^2 / spacing <= max_column_sag.
+  const double layers = column_layers(colliders);
+  const double by_column = std::ceil(
+      dt * std::sqrt(layers * params_.gravity.norm() / (params_.max_column_sag * spacing_)) - 1e-9);
+  const int n = static_cast<int>(std::clamp(std::max({by_time, by_speed, by_column}), 1.0,
+                                            static_cast<double>(params_.max_substeps)));
   last_substeps_ = n;
 
   std::vector<Prepared> prepared(colliders.size());

@@ -115,6 +115,24 @@ TEST(Fluid, ANearlyFullCupIsFilledAndKeepsItsLiquid) {
   EXPECT_NEAR(2 * (mean - bottom), 0.9 * cup.inner_size().z(), f.spacing());
 }
 
+TEST(Fluid, ADeepColumnStandsStillAtItsLevel) {
+  // 24 layers in a 5 x 5 x 40 cm jar. At two substeps per 1/60 s the 4 iterations could not
+  // hold the column up: it boiled at 0.3 to 0.5 m/s and stood 2 cm low (a deeper one erupted).
+  // The column's depth now sets the substeps.
+  const Container jar{Vec3(0.05, 0.05, 0.40), 0.005};
+  const Pose pose = cup_pose(jar);
+  Fluid f = fill(jar, pose, 300, 0.6);
+  const std::vector<Collider> colliders{Collider::container(jar, pose)};
+  for (int k = 0; k < 120; ++k) f.step(1.0 / 60, colliders);
+  EXPECT_EQ(f.last_substeps(), 3);
+  EXPECT_EQ(count(f, {{jar, pose}}).in[0], 300);
+  double top = -1, fastest = 0;
+  for (const Vec3& x : f.positions()) top = std::max(top, x.z());
+  for (const Vec3& v : f.velocities()) fastest = std::max(fastest, v.norm());
+  EXPECT_LT(fastest, 0.1);
+  EXPECT_NEAR(top + f.spacing() / 2, jar.wall + 0.6 * jar.inner_size().z(), f.spacing());
+}
+
 TEST(Fluid, FilledCupSettlesToRestDensity) {
   const Container cup;
   const Pose pose = cup_pose(cup);

@@ -55,7 +55,10 @@ struct FluidParams {
   double max_substep = 1.0 / 120;  ///< seconds
   int max_substeps = 8;            ///< per step()
   double cfl = 1.0;                ///< a substep moves the fastest particle at most cfl spacings
-  double relaxation = 0.05;        ///< lambda's epsilon, relative to a rest particle's gradient sum
+  /// at most this much gravity sag per substep over the deepest liquid column: layers * g dt^2 /
+  /// spacing (the Jacobi iterations cannot hold a deeper column up: it erupts, docs/fluid.md)
+  double max_column_sag = 1.0;
+  double relaxation = 0.05;  ///< lambda's epsilon, relative to a rest particle's gradient sum
   /// share of a density deficit corrected (0 unilateral, 1 bilateral), counting only the deficit
   /// below surface_density(): a flat free surface is not pulled in, stream edges and drops are
   double cohesion = 0.03;
@@ -131,6 +134,8 @@ class Fluid {
   /// Projects the predicted positions out of the colliders and, when `density`, sums the
   /// colliders' wall density and its gradient.
   void collide(const std::vector<Prepared>& colliders, bool density);
+  /// Layers of the deepest liquid column standing in a container (along gravity), 0 if none.
+  double column_layers(const std::vector<Collider>& colliders) const;
   void apply_viscosity_and_vorticity(double dt);
 
   FluidParams params_;
