@@ -917,6 +917,30 @@ double ideal_onset(const World& w, const ResolvedAction& a) {
   return fluid::ideal_onset_angle(along.x() * inner.x() + along.y() * inner.y(), inner.z(), fill);
 }
 
+/// Puts the source back once the pour is done. From where the pour ended the way down can
+/// collide (the elbow against the counter) or be out of reach; then the arm parks, still holding
+/// the source, and puts it back from there, as the recovery between alternatives would, rather
+/// than give up a pour that is done. What failed first is logged.
+void put_source_back(SimulatedRobot& robot, EpisodeLog& log, Context& ctx,
+                     const std::string& source, Arm arm) {
+  const Manipulation m = manipulation_of(robot.world(), source);
+  try {
+    put_back(robot, ctx, source, arm, m);
+    return;
+  } catch (const Failure& f) {
+    if (f.kind() == FailureKind::EpisodeTimeout || robot.world().object(source).held_by != arm)
+      throw;
+    log.record(
+        "failure", robot.time(),
+        {{"failure", f.name()}, {"detail", f.what()}, {"during", "putting the source back"}});
+  }
+  ++ctx.retries;
+  robot.park_arms(arm);
+  put_back(robot, ctx, source, arm, m);
+  log.record("recovery", robot.time(),
+             {{"recovery", "put back from the parked arm"}, {"object", source}});
+}
+
 /// Carries out a pouring alternative: the source's lip over the target, then the flow control
 /// of Yamaguchi and Atkeson turns the source about its lip by the measured outflow (docs/plans.md,
 /// "Pouring"), tilts it back and puts it back. What the liquid did is counted at the end
@@ -1009,7 +1033,7 @@ Checks pour(SimulatedRobot& robot, EpisodeLog& log, Context& ctx, const Resolved
   const std::optional<double> onset = departures.onset();
   log.record("event", robot.time(), {{"event", "pour-onset"}, {"onset_deg", degrees(onset)}});
   perform_atomic(robot, ctx, "retracting", segment(a, "retract"));
-  put_back(robot, ctx, a.tool, arm, manipulation_of(w, a.tool));
+  put_source_back(robot, log, ctx, a.tool, arm);
   robot.park_arms();
   Checks checks;
   checks.pour = Checks::Pour{std::round(most / kDeg * 1e3) / 1e3,

@@ -165,6 +165,40 @@ objects:
   EXPECT_GT(w.object("cup-2").liquid_ml, 190.0);
 }
 
+TEST(Plans, ASourceWhoseWayBackCollidesIsPutBackFromTheParkedArm) {
+  // A campaign scene (seed 1, trial 116): the pour is done, and lowering the cup onto its place
+  // from where the pour ended brings the left elbow against the island. Before, that failed the
+  // episode (manipulation-low-level-failure) with the liquid in cup-2; now the arm parks with
+  // the cup and puts it back from there.
+  World w = test::scene_from_text(R"(robot:
+  base: {x: -0.0881, y: 3.5007, yaw: -1.8848}
+  torso: 0.3
+objects:
+  - {name: cup-1, type: cup, position: [-0.8408, 0.6399], yaw: 0.6234, size: [0.0819, 0.0829, 0.0901]}
+  - {name: cup-2, type: cup, position: [-0.8228, 0.8946], yaw: 2.2632, size: [0.0819, 0.0829, 0.0901], fill: 0}
+)");
+  w.settle();
+  const Pose cup_at = w.object_pose("cup-1");
+  const Episode e = run(w,
+                        "(an action (type pouring) (source (an object (name cup-1))) (object (an "
+                        "object (name cup-2))) (side back))");
+  EXPECT_TRUE(e.outcome.success) << e.outcome.failure << ": " << e.outcome.detail;
+  int first_tries = 0, put_back = 0;
+  for (const std::string& l : e.lines) {
+    const nlohmann::json j = nlohmann::json::parse(l);
+    if (j.value("during", "") == "putting the source back") {
+      ++first_tries;
+      EXPECT_NE(j["detail"].get<std::string>().find("collision"), std::string::npos);
+    }
+    if (j.value("recovery", "") == "put back from the parked arm") ++put_back;
+  }
+  EXPECT_EQ(first_tries, 1);
+  EXPECT_EQ(put_back, 1);
+  EXPECT_FALSE(w.object("cup-1").held_by.has_value());
+  EXPECT_LT((w.object_pose("cup-1").translation() - cup_at.translation()).norm(), 0.01);
+  EXPECT_GT(w.object("cup-2").liquid_ml, 250.0);
+}
+
 TEST(Plans, AMissingKnifeFailsByNameAndTheLogKeepsIt) {
   World w = load_scene("cut-bread-sink");
   w.remove_object("big-knife-1");
