@@ -797,7 +797,12 @@ Checks cut(SimulatedRobot& robot, EpisodeLog& log, Context& ctx, const ResolvedA
     TrajectorySegment over = up, through = down;
     over.poses = {up.poses[k]};
     through.poses = {down.poses[k]};
-    perform_atomic(robot, ctx, "approaching", over, k == 0, k == 0 ? strokes : std::vector<Pose>{});
+    // The way to the pose over the cut touches nothing: the knife, let touch the food there,
+    // could sweep through the loaf's end and push it along (campaign trial 850: 4.3 cm).
+    TrajectorySegment to_over = over;
+    to_over.phase = Phase::Approach;
+    perform_atomic(robot, ctx, "approaching", to_over, k == 0,
+                   k == 0 ? strokes : std::vector<Pose>{});
     // The blade passes through the piece it cuts (the food is not deformed); it touches the
     // slices already cut and everything else.
     const Stroke before = measure_stroke(w, a.tool, a.object);

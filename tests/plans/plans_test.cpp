@@ -199,6 +199,31 @@ objects:
   EXPECT_GT(w.object("cup-2").liquid_ml, 250.0);
 }
 
+TEST(Plans, TheKnifeGoesOverTheCutWithoutTouchingTheFood) {
+  // A campaign scene (seed 1, trial 850): the knife, taken up first, came to its first pose
+  // over the cut allowed to touch the loaf, swept through its end and pushed it 4.3 cm along;
+  // the first slice came out 63 mm thick instead of 20.4.
+  World w = test::scene_from_text(R"(robot:
+  base: {x: 1.5658, y: 4.0156, yaw: -2.7230}
+  torso: 0.3
+objects:
+  - {name: board-1, type: cutting-board, position: [1.5000, 0.5724], yaw: 1.5708}
+  - {name: bread-1, type: bread, position: [1.5235, 0.6124, 0.9134], yaw: -2.6717, size: [0.3059, 0.1015, 0.0727]}
+  - {name: big-knife-1, type: big-knife, position: [1.4600, 0.4224, 0.8770], yaw: 0.0000}
+)");
+  w.settle();
+  const Episode e =
+      run(w, "(an action (type cutting) (object (an object (type bread))) (arm left))");
+  EXPECT_TRUE(e.outcome.success) << e.outcome.failure << ": " << e.outcome.detail;
+  ASSERT_TRUE(e.outcome.checks.cut_outcome.has_value());
+  EXPECT_LT(e.outcome.checks.cut_outcome->slice_thickness_max_error, 1e-3);
+  for (const std::string& l : e.lines) {
+    const nlohmann::json j = nlohmann::json::parse(l);
+    if (j.value("kind", "") == "contact" && j.value("motion", "") == "approaching")
+      EXPECT_NE(j.value("part", ""), "big-knife-1") << l;
+  }
+}
+
 TEST(Plans, AMissingKnifeFailsByNameAndTheLogKeepsIt) {
   World w = load_scene("cut-bread-sink");
   w.remove_object("big-knife-1");
