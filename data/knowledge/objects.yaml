@@ -32,6 +32,12 @@ types:
       # on its end from above, 0.1 m from the centre (FACTS.md left-hold / right-hold).
       hold: {offset: 0.10, mode: press}
       cut: {tools: [big-knife], thickness: 0.02, above: 0.03, stop: 0.0005, clearance: 0.05}
+      # A narrower loaf (under the gripper's 0.09 m) is taken up from above, the fingers
+      # closing across it, to lay it down turned when it points at the robot (docs/plans.md,
+      # "Turning the food"); the resolver refuses the grasp for a loaf wider than that.
+      grasps:
+        top: {position: [0, 0, 0], approach: [0, 0, -1], up: [0, 1, 0]}
+      pregrasp: 0.18
   weisswurst:
     is-a: food
     size: [0.110, 0.044, 0.032]

@@ -1402,7 +1402,7 @@ enum class Recovery { NotTried, Failed, Done, FoodOutOfReach };
 
 /// Long food that points at the robot puts one end out of reach of the hand that must hold it
 /// or cut there, wherever the robot stands at the counter. Food that the hand can take up (the
-/// weisswurst; the bread is wider than the gripper opens) is taken up and laid down where it lay,
+/// weisswurst, a loaf narrower than the gripper opens) is taken up and laid down where it lay,
 /// turned across the robot's view, before it is cut. The verdict then judges the held food from
 /// where it was laid.
 Recovery turn_the_food(const Designator& d, SimulatedRobot& robot, EpisodeLog& log, Context& ctx,

@@ -407,16 +407,46 @@ objects:
   EXPECT_GE(e.outcome.checks.cut_outcome->slices_made, 2);
 }
 
+TEST(Plans, ANarrowLoafPointingAtTheRobotIsTurnedAcrossBeforeItIsCut) {
+  // At the sink, pointing at the robot and the right hand named to cut (campaign seed 1, trial
+  // 14): no place reaches the cut and the hold, not even held at its middle. The loaf is 84 mm
+  // wide, narrower than the gripper opens, so it is taken up from above and laid down across the
+  // view, then cut.
+  World w = test::scene_from_text(R"(robot:
+  base: {x: -2.2076, y: 1.0069, yaw: 0.3839}
+  torso: 0.3
+objects:
+  - {name: board-1, type: cutting-board, position: [1.5000, 0.6864], yaw: 1.5708}
+  - {name: bread-1, type: bread, position: [1.5214, 0.7264, 0.9107], yaw: -2.5326, size: [0.2626, 0.0844, 0.0675]}
+  - {name: big-knife-1, type: big-knife, position: [1.4600, 0.5364, 0.8770], yaw: 0.0000}
+)");
+  w.settle();
+  const Vec3 lay = w.object_pose("bread-1").translation();
+  const Episode e =
+      run(w, "(an action (type cutting) (object (an object (type bread))) (arm right))");
+  EXPECT_TRUE(e.outcome.success) << e.outcome.failure << " " << e.outcome.detail;
+  std::optional<Pose> turned;
+  for (const std::string& l : e.lines)
+    if (const auto j = nlohmann::json::parse(l); j.value("recovery", "") == "food turned")
+      turned = make_pose(Vec3(j["pose"][0], j["pose"][1], j["pose"][2]),
+                         Quat(j["pose"][6], j["pose"][3], j["pose"][4], j["pose"][5]));
+  ASSERT_TRUE(turned.has_value());
+  EXPECT_LT((turned->translation() - lay).head<2>().norm(), 0.03);
+  EXPECT_GT(std::abs(turned->linear().col(0).y()), 0.9);
+  ASSERT_TRUE(e.outcome.checks.cut_outcome.has_value());
+  EXPECT_GE(e.outcome.checks.cut_outcome->slices_made, 2);
+}
+
 TEST(Plans, ALoafPointingAtTheRobotIsHeldAtItsMiddleWhenItsEndIsOutOfReach) {
   // At the back of the sink counter, pointing at the robot (a campaign trial, seed 1, trial
-  // 579): no place reaches the loaf's far end, and it is too wide to take up and turn. Held at
-  // its middle, it is cut, with fewer slices.
+  // 579, the loaf 96 mm wide instead of 80.6): no place reaches the loaf's far end, and it is
+  // too wide to take up and turn. Held at its middle, it is cut, with fewer slices.
   World w = test::scene_from_text(R"(robot:
   base: {x: 0.6501, y: 0.8487, yaw: 0.1049}
   torso: 0.3
 objects:
   - {name: board-1, type: cutting-board, position: [1.5000, 0.4786], yaw: 1.5708}
-  - {name: bread-1, type: bread, position: [1.4746, 0.5186, 0.9129], yaw: -2.1096, size: [0.2650, 0.0806, 0.0718]}
+  - {name: bread-1, type: bread, position: [1.4746, 0.5186, 0.9129], yaw: -2.1096, size: [0.2650, 0.0960, 0.0718]}
   - {name: big-knife-1, type: big-knife, position: [1.4600, 0.3286, 0.8770], yaw: 0.0000}
 )");
   w.settle();
