@@ -310,9 +310,10 @@ double Fluid::column_layers(const std::vector<Collider>& colliders) const {
   for (const Collider& c : colliders) {
     if (c.kind != Collider::Kind::Container) continue;
     const Container shape{c.size, c.wall};
+    const Pose collider_T_map = c.start.inverse();
     double lo = kInf, hi = -kInf;
     for (const Vec3& x : x_) {
-      if (!in_cavity(shape, c.start, x, 0)) continue;
+      if (!in_cavity(shape, Pose::Identity(), collider_T_map * x, 0)) continue;
       lo = std::min(lo, up.dot(x));
       hi = std::max(hi, up.dot(x));
     }

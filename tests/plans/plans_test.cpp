@@ -27,6 +27,22 @@ Episode run(World& w, const std::string& designator) {
   return e;
 }
 
+/// The food was turned (taken up and laid down) where it lay, its long axis across the view of
+/// a robot at the sink counter (facing +x, give or take its search's headings: along y), and
+/// then cut.
+void expect_turned_across_where_it_lay(const Episode& e, const Vec3& lay) {
+  std::optional<Pose> turned;
+  for (const std::string& l : e.lines)
+    if (const auto j = nlohmann::json::parse(l); j.value("recovery", "") == "food turned")
+      turned = make_pose(Vec3(j["pose"][0], j["pose"][1], j["pose"][2]),
+                         Quat(j["pose"][6], j["pose"][3], j["pose"][4], j["pose"][5]));
+  ASSERT_TRUE(turned.has_value());
+  EXPECT_LT((turned->translation() - lay).head<2>().norm(), 0.03);
+  EXPECT_GT(std::abs(turned->linear().col(0).y()), 0.9);
+  ASSERT_TRUE(e.outcome.checks.cut_outcome.has_value());
+  EXPECT_GE(e.outcome.checks.cut_outcome->slices_made, 2);
+}
+
 int count_events(const Episode& e, const std::string& event) {
   int n = 0;
   for (const std::string& l : e.lines) n += nlohmann::json::parse(l).value("event", "") == event;
@@ -393,18 +409,7 @@ objects:
   const Episode e =
       run(w, "(an action (type cutting) (object (an object (type weisswurst))) (arm right))");
   EXPECT_TRUE(e.outcome.success) << e.outcome.failure << " " << e.outcome.detail;
-  std::optional<Pose> turned;
-  for (const std::string& l : e.lines)
-    if (const auto j = nlohmann::json::parse(l); j.value("recovery", "") == "food turned")
-      turned = make_pose(Vec3(j["pose"][0], j["pose"][1], j["pose"][2]),
-                         Quat(j["pose"][6], j["pose"][3], j["pose"][4], j["pose"][5]));
-  ASSERT_TRUE(turned.has_value());
-  EXPECT_LT((turned->translation() - lay).head<2>().norm(), 0.03);  // where it lay
-  // Across the view of a robot at the sink counter (facing +x, give or take its search's
-  // headings): along y.
-  EXPECT_GT(std::abs(turned->linear().col(0).y()), 0.9);
-  ASSERT_TRUE(e.outcome.checks.cut_outcome.has_value());
-  EXPECT_GE(e.outcome.checks.cut_outcome->slices_made, 2);
+  expect_turned_across_where_it_lay(e, lay);
 }
 
 TEST(Plans, ANarrowLoafPointingAtTheRobotIsTurnedAcrossBeforeItIsCut) {
@@ -425,16 +430,7 @@ objects:
   const Episode e =
       run(w, "(an action (type cutting) (object (an object (type bread))) (arm right))");
   EXPECT_TRUE(e.outcome.success) << e.outcome.failure << " " << e.outcome.detail;
-  std::optional<Pose> turned;
-  for (const std::string& l : e.lines)
-    if (const auto j = nlohmann::json::parse(l); j.value("recovery", "") == "food turned")
-      turned = make_pose(Vec3(j["pose"][0], j["pose"][1], j["pose"][2]),
-                         Quat(j["pose"][6], j["pose"][3], j["pose"][4], j["pose"][5]));
-  ASSERT_TRUE(turned.has_value());
-  EXPECT_LT((turned->translation() - lay).head<2>().norm(), 0.03);
-  EXPECT_GT(std::abs(turned->linear().col(0).y()), 0.9);
-  ASSERT_TRUE(e.outcome.checks.cut_outcome.has_value());
-  EXPECT_GE(e.outcome.checks.cut_outcome->slices_made, 2);
+  expect_turned_across_where_it_lay(e, lay);
 }
 
 TEST(Plans, ALoafPointingAtTheRobotIsHeldAtItsMiddleWhenItsEndIsOutOfReach) {
