@@ -382,6 +382,35 @@ TEST(FlowController, ClampsAtMaxTiltAndStopsWhenDry) {
   EXPECT_DOUBLE_EQ(PourGoal::until_full(130, 150).ml, 0);
 }
 
+TEST(FlowController, RegulatesAWideMouthedSourceWithoutSurges) {
+  // The neckless bottle measured in the kitchen (1000-per-cup spacing): the outflow grows by
+  // about 1000 ml/s per radian of tilt past the onset (0 at 72 degrees, 150 ml/s at 81) and
+  // follows the tilt about 0.15 s late. With twice and a half this gain the loop surged between
+  // 4 and 160 ml/s every 0.9 s and the surges shot over the target's far rim.
+  constexpr double kOnset = 72 * kDeg, kSensitivity = 1000, kLag = 0.15, kStep = 1.0 / 30;
+  FlowControllerParams p;
+  p.min_tilt = 55 * kDeg;
+  FlowController control(PourGoal::amount(2000), p);  // more than it can pour in the run
+  FlowMeter meter;
+  std::vector<double> tilts;  // one per control step: the lag is a whole number of steps
+  const int lag_steps = static_cast<int>(std::lround(kLag / kStep));
+  double tilt = p.min_tilt, flow = 0, poured = 0, low = 1e9, high = 0;
+  for (int k = 0; k < 240; ++k) {
+    tilt += control.tilt_rate({tilt, flow, poured, 2000 - poured}, kStep) * kStep;
+    tilts.push_back(tilt);
+    const double lagged = tilts[std::max(0, static_cast<int>(tilts.size()) - 1 - lag_steps)];
+    poured += kSensitivity * std::max(0.0, lagged - kOnset) * kStep;
+    flow = meter.update((k + 1) * kStep, poured);
+    if (k * kStep >= 4) {  // the last 4 s, well after the flow started
+      low = std::min(low, flow);
+      high = std::max(high, flow);
+    }
+  }
+  EXPECT_EQ(control.phase(), FlowController::Phase::Regulate);
+  EXPECT_GT(low, 0.8 * p.target_flow);
+  EXPECT_LT(high, 1.2 * p.target_flow);
+}
+
 TEST(FlowMeter, SlopeOverTheWindow) {
   FlowMeter m(0.1);
   double flow = 0;

@@ -249,8 +249,11 @@ struct FlowControllerParams {
   double slow_from = 2.356194490192345;
   /// rad/s (5 degrees/s) from slow_from until the flow starts
   double slow_rate = 0.0872664625997165;
-  double target_flow = 60;              ///< ml/s
-  double gain = 0.01;                   ///< (rad/s) per (ml/s) of flow error
+  double target_flow = 60;  ///< ml/s
+  /// (rad/s) per (ml/s) of flow error. The loop gain is this times the source's outflow per
+  /// radian (about 1000 ml/s per rad for the neckless bottle), and the outflow follows the tilt
+  /// about 0.15 s late: 0.01 surged (docs/fluid.md, "Flow controller").
+  double gain = 0.004;
   double max_rate = 0.6;                ///< rad/s while regulating (both directions)
   double back_rate = 1.5;               ///< rad/s when tilting back
   double flow_start_ml = 2;             ///< poured ml at which the flow counts as started
