@@ -426,9 +426,14 @@ Placement choose_placement(const Designator& d, SimulatedRobot& robot, EpisodeLo
     for (const Pose& b : bases_facing_the_work(d, view, here, options.plan.reach_ahead))
       bases.push_back(b);
   }
-  // Each as the world will have it once the base is there (a planar pose from x, y and yaw), so
-  // that what is projected here is what is resolved and checked again there.
-  for (Pose& b : bases) b = planar_pose(b.translation().x(), b.translation().y(), yaw_of(b));
+  // Each is projected as the world will have it once the base is there, to the last bit: the
+  // robot keeps x, y and yaw_of(base) and rebuilds its pose from them, and where it stands already
+  // it keeps `here`. (A yaw one rounding apart, from planarising twice, turned a marginal pose's
+  // IK from reachable in the projection to unreachable on arrival: campaign trial 937.)
+  const auto as_reached = [&](const Pose& b) {
+    return &b == &bases.front() ? here
+                                : planar_pose(b.translation().x(), b.translation().y(), yaw_of(b));
+  };
   const Joint& torso = world.robot_model().actuated_joint(robot.ik().torso_index());
   // The torso is the slowest joint (13 mm/s): the heights nearest the current one first.
   const double torso_now = now.robot.joints[robot.ik().torso_index()];
@@ -460,7 +465,7 @@ Placement choose_placement(const Designator& d, SimulatedRobot& robot, EpisodeLo
   };
   for (const Pose& base : bases) {
     ResolveOptions ro;
-    ro.base = base;
+    ro.base = as_reached(base);
     std::vector<ResolvedAction> alternatives;
     try {
       alternatives = resolve(d, view, ro);
@@ -468,7 +473,7 @@ Placement choose_placement(const Designator& d, SimulatedRobot& robot, EpisodeLo
       if (!first_failure) first_failure = f;
       continue;
     }
-    if (!base.isApprox(here) && !projection.base_fits(base)) continue;
+    if (!base.isApprox(here) && !projection.base_fits(*ro.base)) continue;
     for (size_t i = 0; i < alternatives.size() && static_cast<int>(i) < options.max_alternatives;
          ++i) {
       for (double t : torsos) {

@@ -181,6 +181,33 @@ objects:
   EXPECT_GT(w.object("cup-2").liquid_ml, 190.0);
 }
 
+TEST(Plans, WhatThePlacementProjectsIsWhatIsCheckedOnArrival) {
+  // A campaign scene (seed 1, trial 937): the placement found a base 0.2 m ahead from which the
+  // projection reached every pose of the cut, but it projected the base's pose rebuilt from its
+  // yaw once more than the robot rebuilds it on arrival: a yaw one rounding apart, and the
+  // marginal pose's IK went out of reach there (twice: "choose the place again on arrival", then
+  // object-unreachable). Projected as the robot will stand, it is reached on arrival.
+  World w = test::scene_from_text(R"(robot:
+  base: {x: 0.6177, y: 0.4001, yaw: 0.1113}
+  torso: 0.3
+objects:
+  - {name: board-1, type: cutting-board, position: [1.5000, 0.5450], yaw: 1.5708}
+  - {name: weisswurst-1, type: weisswurst, position: [1.5142, 0.5650, 0.8904], yaw: -1.3865, size: [0.0886, 0.0509, 0.0268]}
+  - {name: knife-1, type: knife, position: [1.3900, 0.4250, 0.8780], yaw: 0.0000}
+)");
+  w.settle();
+  const Episode e =
+      run(w, "(an action (type cutting) (object (an object (type weisswurst))) (arm right))");
+  EXPECT_TRUE(e.outcome.success) << e.outcome.failure << ": " << e.outcome.detail;
+  int placements = 0;
+  for (const std::string& l : e.lines) {
+    const nlohmann::json j = nlohmann::json::parse(l);
+    placements += j.value("event", "") == "placement";
+    EXPECT_NE(j.value("recovery", ""), "choose the place again on arrival");
+  }
+  EXPECT_EQ(placements, 1);
+}
+
 TEST(Plans, ASourceWhoseWayBackCollidesIsPutBackFromTheParkedArm) {
   // A campaign scene (seed 1, trial 116): the pour is done, and lowering the cup onto its place
   // from where the pour ended brings the left elbow against the island. Before, that failed the
