@@ -122,7 +122,8 @@ class Projection {
 struct Placement {
   Pose base;
   double torso = 0;
-  std::vector<ResolvedAction> alternatives;  ///< resolved from `base`, the reachable one first
+  /// resolved as the robot will stand once it has moved to `base`, the reachable one first
+  std::vector<ResolvedAction> alternatives;
 };
 
 /// The placement for `action` (validated) in the robot's world as it is: the current base, the
