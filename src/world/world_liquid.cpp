@@ -13,6 +13,9 @@ namespace cutpour {
 namespace {
 
 constexpr double kReach = 0.15;  // m around the liquid within which bodies collide with it
+// m around an island at rest within which a body that moves wakes it: its container, or a body
+// that could touch the liquid within a step (a carried cup passing by does not).
+constexpr double kWakeReach = 0.02;
 // An island of liquid in containers is at rest, and sleeps while nothing near it moves, when its
 // particles are slower than this on average and none is faster than the second (none falls: one
 // step of free fall is 0.16 m/s). A column at rest keeps a jitter of a few cm/s (a tall bottle's
@@ -125,14 +128,17 @@ void World::Impl::step_liquid() {
     };
     const bool at_rest = speed_sum < kRestMeanSpeed * static_cast<double>(island.size()) &&
                          speed_max < kRestMaxSpeed && in_cavities();
+    const AABB wake{region.min - Vec3::Constant(kWakeReach),
+                    region.max + Vec3::Constant(kWakeReach)};
     region = {region.min - Vec3::Constant(kReach), region.max + Vec3::Constant(kReach)};
     std::vector<size_t> near;
     bool moved = false;
-    for (size_t k = 0; k < objects.size(); ++k)
-      if (region.intersects(box_around(objects[k].size, end[k]))) {
-        near.push_back(k);
-        moved = moved || body_moved[k];
-      }
+    for (size_t k = 0; k < objects.size(); ++k) {
+      const AABB box = box_around(objects[k].size, end[k]);
+      if (!region.intersects(box)) continue;
+      near.push_back(k);
+      moved = moved || (body_moved[k] && wake.intersects(box));
+    }
     if (!moved && at_rest) continue;
     active.insert(active.end(), island.begin(), island.end());
     for (const size_t k : near) collides[k] = true;

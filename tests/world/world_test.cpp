@@ -202,5 +202,42 @@ TEST(World, LiquidStandingBySleepsWhileAnotherContainerMoves) {
   EXPECT_EQ(w.object("cup-1").liquid_ml, cup_ml);  // carried along, nothing lost
 }
 
+TEST(World, LiquidStandingBySleepsWhileACarriedContainerPassesClose) {
+  // cup-1 is lifted 10 cm and carried until its side is 12 cm from the bottle: near enough to
+  // be one of the bottle liquid's colliders, too far to touch the liquid within a step, and its
+  // liquid too far to join the bottle's island (islands may join up to 14 cm apart). The bottle's
+  // liquid sleeps through it (it did not when any moving body within 15 cm woke it).
+  World w = load_scene("pour-sink");
+  w.settle(2.0);
+  w.step(1.0);
+  std::vector<size_t> bottle;
+  const LiquidState before = w.liquid();
+  for (size_t i = 0; i < before.positions.size(); ++i)
+    if (translation_distance(w.object("bottle-1").pose, make_pose(before.positions[i])) < 0.1)
+      bottle.push_back(i);
+  ASSERT_FALSE(bottle.empty());
+  // Set along a path from where it stood (it falls a little within each step: never more).
+  const Pose start = w.object_pose("cup-1");
+  Vec3 at = Vec3::Zero();
+  const auto carry = [&](const Vec3& by, int steps) {
+    for (int k = 0; k < steps; ++k) {
+      at += by / steps;
+      w.set_object_pose("cup-1", make_pose(at) * start);
+      w.step(1.0 / 60);
+    }
+  };
+  carry(Vec3(0, 0, 0.12), 60);
+  const double side_gap = 0.12, cup_half = w.object("cup-1").size.y() / 2;
+  const double bottle_side =
+      w.object("bottle-1").pose.translation().y() - w.object("bottle-1").size.y() / 2;
+  carry(Vec3(0, bottle_side - side_gap - cup_half - start.translation().y(), 0), 135);
+  const LiquidState after = w.liquid();
+  for (const size_t i : bottle) EXPECT_EQ(after.positions[i], before.positions[i]) << i;
+  EXPECT_NEAR(
+      w.object("cup-1").liquid_ml,
+      before.ml_per_particle() * static_cast<double>(before.positions.size() - bottle.size()), 1e-6)
+      << "cup-1's liquid carried along, nothing spilled";
+}
+
 }  // namespace
 }  // namespace cutpour
