@@ -2,24 +2,19 @@
 // [--plans F]`
 // and `cutpour campaign merge DIR... --out DIR [--json]`: randomized trials in worker processes,
 // DIR/trials.jsonl and DIR/summary.json (docs/campaigns.md).
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <thread>
 
 #include <fmt/format.h>
 
 #include "command.hpp"
 #include "cutpour/errors.hpp"
-#include "cutpour/progress.hpp"
 #include "cutpour/report/campaign.hpp"
 #include "cutpour/text_file.hpp"
+#include "workers.hpp"
 #include "world_options.hpp"
 
 namespace cutpour::cli {
@@ -60,70 +55,6 @@ int finish(std::vector<nlohmann::json> records, const std::string& dir, double w
   if (!trials) throw InputError(fmt::format("{}/trials.jsonl: cannot be written", dir));
   std::cout << (json ? summary.dump(2) + "\n" : summary_table(summary));
   return 0;
-}
-
-/// Runs `indices` in `jobs` forked workers (each writes its records to DIR/.worker-<w>.jsonl)
-/// with a progress bar, and returns all records.
-std::vector<nlohmann::json> run_workers(const std::vector<int>& indices, std::uint64_t seed,
-                                        int jobs, const std::string& dir,
-                                        const WorldModelPtr& model, const FaultSettings& faults,
-                                        const PerformOptions& options) {
-  std::vector<pid_t> workers;
-  std::vector<std::string> parts;
-  for (int w = 0; w < jobs; ++w) {
-    parts.push_back(fmt::format("{}/.worker-{}.jsonl", dir, w));
-    std::fflush(nullptr);
-    const pid_t pid = fork();
-    if (pid < 0) throw std::runtime_error("campaign: fork failed");
-    if (pid == 0) {
-      int code = 0;
-      try {
-        std::ofstream out(parts.back());
-        for (size_t k = w; k < indices.size(); k += jobs)
-          out << run_trial(draw_trial(seed, indices[k], model->kitchen()), model, faults, options)
-                     .dump()
-              << "\n"
-              << std::flush;
-      } catch (const std::exception& e) {
-        std::fprintf(stderr, "cutpour: campaign worker %d: %s\n", w, e.what());
-        code = 3;
-      }
-      std::_Exit(code);
-    }
-    workers.push_back(pid);
-  }
-  Progress progress("campaign", static_cast<long>(indices.size()));
-  const auto lines_done = [&] {
-    long n = 0;
-    for (const std::string& p : parts) {
-      std::ifstream in(p);
-      n += std::count(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>(), '\n');
-    }
-    return n;
-  };
-  size_t running = workers.size();
-  bool failed = false;
-  while (running > 0) {
-    for (pid_t& pid : workers) {
-      if (pid == 0) continue;
-      int status = 0;
-      if (waitpid(pid, &status, WNOHANG) == pid) {
-        failed = failed || !WIFEXITED(status) || WEXITSTATUS(status) != 0;
-        pid = 0;
-        --running;
-      }
-    }
-    progress.update(lines_done());
-    if (running > 0) std::this_thread::sleep_for(std::chrono::milliseconds(200));
-  }
-  progress.clear();
-  if (failed) throw std::runtime_error("campaign: a worker failed (its message is above)");
-  std::vector<nlohmann::json> records;
-  for (const std::string& p : parts) {
-    for (nlohmann::json& r : read_records(p)) records.push_back(std::move(r));
-    std::filesystem::remove(p);
-  }
-  return records;
 }
 
 const bool registered = register_command([](CLI::App& app, CLI::App*& sub) -> Runner {
@@ -186,8 +117,9 @@ const bool registered = register_command([](CLI::App& app, CLI::App*& sub) -> Ru
     const WorldModelPtr model = WorldModel::load(files);
     const std::string dir = make_directory(*out_dir, "--out ");
     std::vector<nlohmann::json> records =
-        run_workers(indices, *seed, std::max(1, std::min(*jobs, static_cast<int>(indices.size()))),
-                    dir, model, faults, options);
+        run_in_workers(static_cast<int>(indices.size()), *jobs, "campaign", [&](int t) {
+          return run_trial(draw_trial(*seed, indices[t], model->kitchen()), model, faults, options);
+        });
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return finish(std::move(records), dir, wall, *json);

@@ -111,22 +111,24 @@ DemoResult run_setup(const DemoSetup& setup, const std::string& out_dir, const W
   return r;
 }
 
-nlohmann::json demo_report(const std::vector<DemoResult>& results) {
-  nlohmann::json setups = nlohmann::json::array();
+nlohmann::json demo_report(const std::vector<nlohmann::json>& setups, double wall_time_s,
+                           int jobs) {
   nlohmann::json failed = nlohmann::json::array();
-  double wall = 0, sim = 0;
-  for (const DemoResult& r : results) {
-    setups.push_back(r.to_json());
-    if (!r.outcome.success) failed.push_back(r.setup.name);
-    wall += r.wall_time_s;
-    sim += r.outcome.sim_time;
+  double setups_wall = 0, sim = 0;
+  for (const nlohmann::json& r : setups) {
+    if (!r.at("success").get<bool>()) failed.push_back(r.at("name"));
+    setups_wall += r.at("wall_time_s").get<double>();
+    sim += r.at("sim_time_s").get<double>();
   }
-  const nlohmann::json summary = {{"setups", results.size()},
-                                  {"succeeded", results.size() - failed.size()},
-                                  {"failed", failed},
-                                  {"wall_time_s", round_to(wall, 4)},
-                                  {"sim_time_s", round_to(sim, 3)},
-                                  {"real_time_factor", wall > 0 ? round_to(sim / wall, 1) : 0.0}};
+  const nlohmann::json summary = {
+      {"setups", setups.size()},
+      {"succeeded", setups.size() - failed.size()},
+      {"failed", failed},
+      {"jobs", jobs},
+      {"wall_time_s", round_to(wall_time_s, 4)},
+      {"setups_wall_time_s", round_to(setups_wall, 4)},
+      {"sim_time_s", round_to(sim, 3)},
+      {"real_time_factor", wall_time_s > 0 ? round_to(sim / wall_time_s, 1) : 0.0}};
   return {{"setups", setups}, {"summary", summary}};
 }
 

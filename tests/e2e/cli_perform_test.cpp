@@ -116,6 +116,41 @@ TEST(CliDemo, OneSetupWritesItsReportAndEpisode) {
   EXPECT_EQ(read_text(dir / "cut-bread-sink-right/episode.jsonl").find("wall"), std::string::npos);
 }
 
+TEST(CliDemo, TheRecordsDoNotDependOnHowTheSetupsAreDealtOut) {
+  // Each setup runs in a fresh world in one of the worker processes: one worker or three, the
+  // same records in the setups' order; only the wall times differ.
+  const std::string only =
+      "--only cut-weisswurst-sink-left --only cut-bread-sink-right --only "
+      "cut-weisswurst-island-right";
+  const CliResult one = run_cli("demo --json --jobs 1 " + only);
+  const CliResult three = run_cli("demo --json --jobs 3 " + only);
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  ASSERT_EQ(three.exit_code, 0) << three.err;
+  nlohmann::json a = nlohmann::json::parse(one.out), b = nlohmann::json::parse(three.out);
+  EXPECT_EQ(a["summary"]["jobs"], 1);
+  EXPECT_EQ(b["summary"]["jobs"], 3);
+  ASSERT_EQ(a["setups"].size(), 3u);
+  EXPECT_EQ(a["setups"][0]["name"], "cut-bread-sink-right");  // the file's order
+  for (nlohmann::json* r : {&a, &b})
+    for (nlohmann::json& s : (*r)["setups"]) s.erase("wall_time_s");
+  EXPECT_EQ(a["setups"], b["setups"]);
+}
+
+TEST(CliDemo, ABadSceneInAWorkerIsABadInputError) {
+  const TempDir dir("demo_bad_scene");
+  const std::string scene = dir.write("bad.yaml",
+                                      "robot: {base: {x: 0.73, y: 0.6}}\nobjects:\n"
+                                      "  - {name: x-1, type: anvil, position: [1.4, 0.6]}\n");
+  const std::string setups =
+      dir.write("setups.yaml", "setups:\n  - {name: a, location: sink, scene: " + scene +
+                                   ", designator: \"" + kCutBread + "\"}\n");
+  const CliResult r = run_cli("demo --jobs 2 --setups " + shell_quote(setups));
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(line_count(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("bad.yaml:3"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("anvil"), std::string::npos) << r.err;
+}
+
 TEST(CliBenchResolve, PrintsJson) {
   const CliResult r = run_cli("bench resolve --samples 20 --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;

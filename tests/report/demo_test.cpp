@@ -102,7 +102,7 @@ TEST(DemoReport, SummarisesResults) {
   ok.outcome.sim_time = 10;
   failed.outcome.failure = "no-free-hand";
   failed.outcome.sim_time = 5;
-  const nlohmann::json r = demo_report({ok, failed});
+  const nlohmann::json r = demo_report({ok.to_json(), failed.to_json()}, 0.5, 2);
   ASSERT_EQ(r["setups"].size(), 2u);
   EXPECT_EQ(r["setups"][0]["name"], all[0].name);
   EXPECT_EQ(r["setups"][1]["failure"], "no-free-hand");
@@ -112,9 +112,11 @@ TEST(DemoReport, SummarisesResults) {
   EXPECT_EQ(s["setups"], 2);
   EXPECT_EQ(s["succeeded"], 1);
   EXPECT_EQ(s["failed"], nlohmann::json::array({all[1].name}));
-  EXPECT_DOUBLE_EQ(s["wall_time_s"].get<double>(), 0.75);
+  EXPECT_EQ(s["jobs"], 2);
+  EXPECT_DOUBLE_EQ(s["wall_time_s"].get<double>(), 0.5);  // elapsed, both setups at once
+  EXPECT_DOUBLE_EQ(s["setups_wall_time_s"].get<double>(), 0.75);
   EXPECT_DOUBLE_EQ(s["sim_time_s"].get<double>(), 15.0);
-  EXPECT_DOUBLE_EQ(s["real_time_factor"].get<double>(), 20.0);
+  EXPECT_DOUBLE_EQ(s["real_time_factor"].get<double>(), 30.0);
 }
 
 }  // namespace

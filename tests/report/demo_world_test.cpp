@@ -50,12 +50,11 @@ const nlohmann::json* named(const nlohmann::json& world, const std::string& name
 }
 
 TEST(DemoWorld, EverySuccessLeavesTheWorldAsTheRulesSay) {
-  std::vector<DemoResult> results;
+  std::vector<nlohmann::json> results;
   for (const DemoSetup& s : load_demo_setups(data_dir() + "/demo/setups.yaml"))
-    results.push_back(run_setup(s, "", WorldModel::load()));
-  const nlohmann::json report = demo_report(results);
+    results.push_back(run_setup(s, "", WorldModel::load()).to_json());
   int successes = 0;
-  for (const nlohmann::json& r : report["setups"]) {
+  for (const nlohmann::json& r : results) {
     if (!r["success"].get<bool>()) continue;
     ++successes;
     const std::string name = r["name"];

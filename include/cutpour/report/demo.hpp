@@ -56,9 +56,12 @@ struct DemoResult {
 DemoResult run_setup(const DemoSetup& setup, const std::string& out_dir, const WorldModelPtr& model,
                      const FaultSettings& faults = {}, const PerformOptions& options = {});
 
-/// {"setups": [DemoResult::to_json()...], "summary": {"setups", "succeeded", "failed": [names],
-/// "wall_time_s", "sim_time_s", "real_time_factor"}}
-/// (real_time_factor: simulated seconds per wall second).
-nlohmann::json demo_report(const std::vector<DemoResult>& results);
+/// {"setups": `setups`, "summary": {"setups", "succeeded", "failed": [names], "jobs",
+/// "wall_time_s", "setups_wall_time_s", "sim_time_s", "real_time_factor"}} of the setups'
+/// records (DemoResult::to_json()), run in `jobs` processes in `wall_time_s` (the demo's
+/// elapsed time; setups_wall_time_s sums the setups' own; real_time_factor: simulated seconds
+/// per elapsed second).
+nlohmann::json demo_report(const std::vector<nlohmann::json>& setups, double wall_time_s,
+                           int jobs = 1);
 
 }  // namespace cutpour
