@@ -53,6 +53,7 @@ struct Hit {
   int axis = -1;
   double face = 0;  // the entered face's coordinate on `axis`
   double sign = 0;  // its outward normal along `axis`
+  int solid = -1;   // which of a collider's solids (set by the caller)
 };
 
 // Where the segment a + t (b - a), t in [0, 1], enters the box from outside; t = 2 if it does not.
@@ -397,9 +398,22 @@ void Fluid::step(double dt, const std::vector<Collider>& colliders) {
   time_ += dt;
 }
 
-void Fluid::collide(const std::vector<Prepared>& colliders, bool density) {
+void Fluid::roll_off_rim(const Prepared& c, int wall, double dt, Vec3& b) const {
+  // A rim is round: on a half-cylinder as wide as the wall's top (grown by the radius) the
+  // gravity pressing a particle onto the top would move it sideways by g_n u / R, u its offset
+  // from the wall's middle. On the flat top it would stay (5 of 225 particles did, counted
+  // spilled); this moves it as the round top would, towards the nearer side.
+  const int across = wall <= 2 ? 0 : 1;  // walls 1 and 2 are thick along x, 3 and 4 along y
+  const Box& s = c.solids[wall];
+  const double reach = (s.hi[across] - s.lo[across]) / 2 + radius_;
+  const double u = std::clamp(b[across] - (s.hi[across] + s.lo[across]) / 2, -reach, reach);
+  const double pressing = -(c.inv_end.linear() * params_.gravity).z();
+  if (pressing > 0) b[across] += dt * dt * pressing * u / reach;
+}
+
+void Fluid::collide(const std::vector<Prepared>& colliders, bool prediction, double dt) {
   const size_t n = x_.size();
-  if (density) {
+  if (prediction) {
     wall_rho_.assign(n, 0);
     wall_grad_.assign(n, Vec3::Zero());
   }
@@ -428,14 +442,17 @@ void Fluid::collide(const std::vector<Prepared>& colliders, bool density) {
           for (int k = 0; k < c.count; ++k)
             if (inside(c.grown[k], a)) push_out(c.grown[k], a);
           bool moved = false;
+          int on_wall_top = -1;  // the wall whose top the last contact was on
           for (int pass = 0;; ++pass) {
             Hit first;
             for (int k = 0; k < c.count; ++k) {
               const Hit hit = entry(c.grown[k], a, b);
-              if (hit.t < first.t) first = hit;
+              if (hit.t < first.t) first = hit, first.solid = k;
             }
             if (first.axis < 0) break;
             moved = true;
+            const bool wall = c.count == 5 && first.solid >= 1;
+            on_wall_top = wall && first.axis == 2 && first.sign > 0 ? first.solid : -1;
             if (pass == 4) {  // still entering after four slides: stay at the last contact
               b = a;
               break;
@@ -448,10 +465,11 @@ void Fluid::collide(const std::vector<Prepared>& colliders, bool density) {
             a = contact;
             a[first.axis] = b[first.axis];
           }
+          if (prediction && on_wall_top >= 0) roll_off_rim(c, on_wall_top, dt, b);
           if (moved) p_[i] = c.end * b;
         }
       }
-      if (!density || !inside(c.reach, b) || (c.has_cavity && inside(c.deep_cavity, b))) continue;
+      if (!prediction || !inside(c.reach, b) || (c.has_cavity && inside(c.deep_cavity, b))) continue;
       // Wall density: the kernel mass inside the solids, as if they were liquid at rest
       // density (a product of the kernel's marginals along the box axes).
       double frac = 0;
@@ -484,7 +502,7 @@ void Fluid::substep(double dt, const std::vector<Prepared>& colliders) {
     if (speed > params_.max_speed) v_[i] *= params_.max_speed / speed;
     p_[i] = x_[i] + dt * v_[i];
   }
-  collide(colliders, true);
+  collide(colliders, true, dt);
   find_pairs(p_, h_, grid_, pairs_);
 
   const double h2 = h_ * h_;
@@ -532,7 +550,7 @@ void Fluid::substep(double dt, const std::vector<Prepared>& colliders) {
     }
     // dp_i = sum_j (lambda_i + lambda_j + s_corr) grad W_ij / rho0, plus the wall's share.
     dp_.resize(n);
-    for (size_t i = 0; i < n; ++i) dp_[i] = lambda_[i] * wall_grad_[i];
+    for (size_t i = 0; i < n; ++i) dp_[i] = std::min(0.0, lambda_[i]) * wall_grad_[i];
     for (size_t k = 0; k < np; ++k) {
       const auto [i, j] = pairs_[k];
       if (pair_w_[k] == 0) continue;
@@ -542,7 +560,9 @@ void Fluid::substep(double dt, const std::vector<Prepared>& colliders) {
       dp_[j] -= f;
     }
     for (size_t i = 0; i < n; ++i) p_[i] += params_.omega * dp_[i];
-    collide(colliders, it + 1 < params_.iterations);
+    // The wall density stays as at the prediction: an iteration moves a particle by a small
+    // fraction of the kernel radius, and recomputing it took a tenth of the pour's time.
+    collide(colliders, false, dt);
   }
   for (size_t i = 0; i < n; ++i) v_[i] = (p_[i] - x_[i]) / dt;
   apply_viscosity_and_vorticity(dt);

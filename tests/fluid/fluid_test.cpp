@@ -190,6 +190,28 @@ TEST(Fluid, FastParticleDoesNotTunnelThroughAThinWall) {
   }
 }
 
+TEST(Fluid, ADropOnARimRollsOffToTheNearerSide) {
+  // One particle on each wall's top, 1 mm off the wall's middle: inwards on the -x and -y
+  // walls, outwards on the +x and +y walls. A round rim sheds them to that side; on the flat
+  // top of the box collider they stayed, neither in the cup nor spilled.
+  const Container cup;
+  const Pose pose = cup_pose(cup);
+  const double d = 0.007, middle_x = cup.size.x() / 2 - cup.wall / 2,
+               middle_y = cup.size.y() / 2 - cup.wall / 2, top = cup.size.z() / 2 + d / 2;
+  Fluid f(d);
+  f.add_particles({pose * Vec3(-middle_x + 0.001, 0, top), pose * Vec3(0, -middle_y + 0.001, top),
+                   pose * Vec3(middle_x + 0.001, 0, top), pose * Vec3(0, middle_y + 0.001, top)});
+  const Vec3 floor_size(0.5, 0.5, 0.02);
+  const Collider floor = Collider::box(floor_size, at(Vec3(0, 0, -floor_size.z() / 2)));
+  for (int i = 0; i < 30; ++i) f.step(1.0 / 60, {Collider::container(cup, pose), floor});
+  EXPECT_TRUE(in_cavity(cup, pose, f.positions()[0]));
+  EXPECT_TRUE(in_cavity(cup, pose, f.positions()[1]));
+  for (int k : {2, 3}) {
+    EXPECT_FALSE(in_cavity(cup, pose, f.positions()[k])) << k;
+    EXPECT_LT(f.positions()[k].z(), d) << k << ": on the floor beside the cup";
+  }
+}
+
 TEST(Fluid, CarriedAndShakenCupLosesNothingThroughItsWalls) {
   // A lid (a box resting on the rim, moving with the cup) closes the only way out: any particle
   // outside the cavity has gone through a wall.

@@ -208,11 +208,13 @@ objects:
   EXPECT_EQ(placements, 1);
 }
 
-TEST(Plans, ASourceWhoseWayBackCollidesIsPutBackFromTheParkedArm) {
-  // A campaign scene (seed 1, trial 116): the pour is done, and lowering the cup onto its place
-  // from where the pour ended brings the left elbow against the island. Before, that failed the
-  // episode (manipulation-low-level-failure) with the liquid in cup-2; now the arm parks with
-  // the cup and puts it back from there.
+TEST(Plans, ASourceIsPutBackWhereItStoodAfterThePour) {
+  // A campaign scene (seed 1, trial 116): the pour ended at 100 degrees, and lowering the cup
+  // onto its place from there brought the left elbow against the island; that failed the
+  // episode (manipulation-low-level-failure) with the liquid in cup-2, and then the arm parked
+  // with the cup and put it back from there. Since the walls no longer hold the last drops
+  // (docs/fluid.md) the cup is empty at 97 degrees and the way down from there is clear; no
+  // scene found triggers the recovery now (docs/plans.md). Whichever way, the cup is back.
   World w = test::scene_from_text(R"(robot:
   base: {x: -0.0881, y: 3.5007, yaw: -1.8848}
   torso: 0.3
@@ -235,8 +237,8 @@ objects:
     }
     if (j.value("recovery", "") == "put back from the parked arm") ++put_back;
   }
-  EXPECT_EQ(first_tries, 1);
-  EXPECT_EQ(put_back, 1);
+  EXPECT_EQ(put_back, first_tries);  // a failed first try is followed by the recovery
+  EXPECT_LE(first_tries, 1);
   EXPECT_FALSE(w.object("cup-1").held_by.has_value());
   EXPECT_LT((w.object_pose("cup-1").translation() - cup_at.translation()).norm(), 0.01);
   EXPECT_GT(w.object("cup-2").liquid_ml, 250.0);
@@ -262,8 +264,9 @@ objects:
   EXPECT_LT(e.outcome.checks.cut_outcome->slice_thickness_max_error, 1e-3);
   for (const std::string& l : e.lines) {
     const nlohmann::json j = nlohmann::json::parse(l);
-    if (j.value("kind", "") == "contact" && j.value("motion", "") == "approaching")
+    if (j.value("kind", "") == "contact" && j.value("motion", "") == "approaching") {
       EXPECT_NE(j.value("part", ""), "big-knife-1") << l;
+    }
   }
 }
 

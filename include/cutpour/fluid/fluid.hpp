@@ -54,7 +54,7 @@ struct FluidParams {
   int iterations = 4;              ///< density-constraint iterations per substep
   double max_substep = 1.0 / 120;  ///< seconds
   int max_substeps = 8;            ///< per step()
-  double cfl = 1.0;                ///< a substep moves the fastest particle at most cfl spacings
+  double cfl = 2.0;                ///< a substep moves the fastest particle at most cfl spacings
   /// at most this much gravity sag per substep over the deepest liquid column: layers * g dt^2 /
   /// spacing (the Jacobi iterations cannot hold a deeper column up: it erupts, docs/fluid.md)
   double max_column_sag = 1.0;
@@ -131,9 +131,13 @@ class Fluid {
   static void find_pairs(const std::vector<Vec3>& points, double radius, Grid& grid,
                          std::vector<std::array<int, 2>>& pairs);
   void substep(double dt, const std::vector<Prepared>& colliders);
-  /// Projects the predicted positions out of the colliders and, when `density`, sums the
-  /// colliders' wall density and its gradient.
-  void collide(const std::vector<Prepared>& colliders, bool density);
+  /// Projects the predicted positions out of the colliders; after the `prediction` (once a
+  /// substep of `dt`) also rolls particles off the rims and sums the colliders' wall density
+  /// and its gradient.
+  void collide(const std::vector<Prepared>& colliders, bool prediction, double dt);
+  /// Moves `b` (collider frame), in contact with the top of container `c`'s wall, as a round
+  /// rim would in a substep of `dt`.
+  void roll_off_rim(const Prepared& c, int wall, double dt, Vec3& b) const;
   /// Layers of the deepest liquid column standing in a container (along gravity), 0 if none.
   double column_layers(const std::vector<Collider>& colliders) const;
   void apply_viscosity_and_vorticity(double dt);
