@@ -43,8 +43,9 @@ struct PhysicsParams {
   double touching = 0.0005;          ///< m: bodies this close touch (the contact journal)
   double support_tolerance = 0.01;   ///< m between a bottom and the top it rests on
   double overlap_tolerance = 0.001;  ///< m of penetration tolerated at spawn
-  /// m between the liquid's particles: 0.0094 puts 300 in a cup filled to 60 % (docs/fluid.md)
-  double liquid_spacing = 0.0094;
+  /// m between the liquid's particles: 0.007 puts 720 in a cup filled to 60 %, fine enough for
+  /// the onset within 10 degrees of an ideal liquid's (0.0094: 300, 11 to 12 off; docs/fluid.md)
+  double liquid_spacing = 0.007;
   double liquid_step = 1.0 / 60;  ///< s between the liquid's steps
 };
 
