@@ -447,7 +447,10 @@ void Fluid::collide(const std::vector<Prepared>& colliders, bool prediction, dou
             Hit first;
             for (int k = 0; k < c.count; ++k) {
               const Hit hit = entry(c.grown[k], a, b);
-              if (hit.t < first.t) first = hit, first.solid = k;
+              if (hit.t < first.t) {
+                first = hit;
+                first.solid = k;
+              }
             }
             if (first.axis < 0) break;
             moved = true;
