@@ -9,6 +9,7 @@
 #include "cutpour/plans/plans.hpp"
 #include "cutpour/report/demo.hpp"
 #include "cutpour/world/world_files.hpp"
+#include "cutpour/plans/simulated_robot.hpp"
 #include "stats.hpp"
 
 namespace cutpour::bench {

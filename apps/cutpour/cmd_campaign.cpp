@@ -14,6 +14,7 @@
 #include "cutpour/errors.hpp"
 #include "cutpour/report/campaign.hpp"
 #include "cutpour/text_file.hpp"
+#include "cutpour/plans/faults.hpp"
 #include "workers.hpp"
 #include "world_options.hpp"
 

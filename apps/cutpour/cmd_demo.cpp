@@ -16,6 +16,7 @@
 #include "cutpour/report/pictures.hpp"
 #include "cutpour/report/report_page.hpp"
 #include "cutpour/text_file.hpp"
+#include "cutpour/plans/faults.hpp"
 #include "workers.hpp"
 #include "world_options.hpp"
 

@@ -11,6 +11,7 @@
 #include "cutpour/errors.hpp"
 #include "cutpour/plans/plans.hpp"
 #include "cutpour/report/pictures.hpp"
+#include "cutpour/plans/simulated_robot.hpp"
 #include "world_options.hpp"
 
 namespace cutpour::cli {

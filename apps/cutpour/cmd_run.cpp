@@ -8,6 +8,7 @@
 
 #include "command.hpp"
 #include "cutpour/report/task.hpp"
+#include "cutpour/plans/simulated_robot.hpp"
 #include "world_options.hpp"
 
 namespace cutpour::cli {

@@ -1,5 +1,5 @@
-#include "cutpour/plans/simulated_robot.hpp"
-
+// The simulated robot: recording the episode, timing and following joint paths with every
+// step collision-checked, the arms' motions, grippers, torso, head, perception, faults.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -10,37 +10,12 @@
 #include "cutpour/errors.hpp"
 #include "cutpour/planning/arm_planner.hpp"
 #include "cutpour/planning/base_planner.hpp"
+#include "cutpour/plans/simulated_robot.hpp"
+#include "simulated_motion.hpp"
 
 namespace cutpour {
-namespace {
 
-const std::string& tool_frame(const World& w, Arm arm) {
-  return w.model().config().arm(arm).tool_frame;
-}
-const std::string& gripper_joint(const World& w, Arm arm) {
-  return w.model().config().arm(arm).gripper_joint;
-}
-
-constexpr double kBaseSpeed = 0.5;           // m/s
-constexpr double kBaseTurnSpeed = 1.0;       // rad/s
-constexpr double kBaseCarryTick = 1.0 / 60;  // s between the base's steps while carrying liquid
-constexpr double kGripperSpeed = 0.05;       // m/s
-constexpr double kCarryTilt = 0.35;          // rad (20 deg): liquid in a held container stays in
-// A held container with liquid moves gently: a liquid's surface tilts by atan(a / g) under an
-// acceleration a (8.7 deg at 1.5 m/s^2), and a container stopped dead at speed v throws its
-// liquid v^2 / 2g high (8 cm at 1.25 m/s, more than a cup's headroom).
-constexpr double kCarrySpeed = 0.25;      // m/s
-constexpr double kCarryAccel = 1.5;       // m/s^2
-constexpr double kCarryTurnSpeed = 0.8;   // rad/s
-constexpr double kCarryTurnAccel = 2.5;   // rad/s^2
-constexpr double kCarryStep = 0.002;      // m a fine step moves the container at most
-constexpr double kCarryTurnStep = 0.015;  // rad a fine step turns it at most
-constexpr double kReachTolerance =
-    1e-3;  // metres / radians between commanded and reached tool pose
-
-/// A floor (a kitchen body whose top is at height 0) under the point.
-
-}  // namespace
+using namespace simulated;
 
 ArmMotionOptions plan_motion_options() {
   ArmMotionOptions o;
@@ -53,14 +28,15 @@ SimulatedRobot::SimulatedRobot(World& world, EpisodeLog& log, const RecordingOpt
       log_(log),
       ik_(world.robot_model(), world.model().config().left.tool_frame,
           world.model().config().right.tool_frame),
-      recording_(recording) {
+      recording_(recording),
+      recorder_(world, log, recording.sample_rate_hz) {
   if (!std::isfinite(recording.sample_rate_hz) || recording.sample_rate_hz < 0 ||
       recording.sample_rate_hz > 1000)
     throw InputError(
         fmt::format("sample rate {} Hz is out of range [0, 1000]", recording.sample_rate_hz));
   if (recording_.sample_rate_hz > 0) {
     world_.set_step_observer([this](const World& w) {
-      if (w.sim_time() + 1e-9 >= next_sample_) record_sample();
+      if (w.sim_time() + 1e-9 >= recorder_.next_sample()) recorder_.sample(w.sim_time());
     });
   }
 }
@@ -76,50 +52,7 @@ double rounded(double v) {
   return r == 0 ? 0.0 : r;
 }
 
-nlohmann::json rounded_array(const auto& values) {
-  nlohmann::json out = nlohmann::json::array();
-  for (double v : values) out.push_back(rounded(v));
-  return out;
-}
-
 }  // namespace
-
-void SimulatedRobot::record_bodies() {
-  const RobotModel& m = world_.robot_model();
-  nlohmann::json joints = nlohmann::json::array();
-  for (int i = 0; i < m.dof(); ++i) joints.push_back(m.actuated_joint(i).name);
-  nlohmann::json objects = nlohmann::json::array();
-  recorded_objects_.clear();
-  for (const ObjectState& o : world_.objects()) {
-    recorded_objects_.push_back(o.name);
-    objects.push_back({{"name", o.name},
-                       {"type", o.type},
-                       {"shape", shape_name(o.shape)},
-                       {"size", rounded_array(o.size)}});
-  }
-  log_.record("bodies", time(), {{"joints", joints}, {"objects", objects}});
-}
-
-void SimulatedRobot::record_sample() {
-  const double t = time();
-  if (recording_.sample_rate_hz > 0)
-    next_sample_ =
-        (std::floor(t * recording_.sample_rate_hz + 1e-6) + 1) / recording_.sample_rate_hz;
-  if (t <= last_sample_ + 1e-9) return;
-  last_sample_ = t;
-  const std::vector<ObjectState> objects = world_.state().objects;  // poses only: no supports
-  bool same = objects.size() == recorded_objects_.size();
-  for (size_t i = 0; same && i < objects.size(); ++i)
-    same = objects[i].name == recorded_objects_[i];
-  if (!same) record_bodies();
-  const RobotState& r = world_.robot_state();
-  nlohmann::json poses = nlohmann::json::array();
-  for (const ObjectState& o : objects) poses.push_back(rounded_array(to_array(o.pose)));
-  log_.record("sample", t,
-              {{"base", rounded_array(std::array<double, 3>{r.base.x, r.base.y, r.base.yaw})},
-               {"q", rounded_array(r.joints)},
-               {"poses", poses}});
-}
 
 void SimulatedRobot::begin_episode() {
   episode_t0_ = time();
@@ -128,9 +61,9 @@ void SimulatedRobot::begin_episode() {
   episode_start_.clear();
   disturbed_.clear();
   for (const ObjectState& o : world_.objects()) episode_start_[o.name] = o.pose;
-  record_bodies();
-  last_sample_ = -1;
-  record_sample();
+  recorder_.bodies(time());
+  recorder_.restart();
+  recorder_.sample(time());
 }
 
 void SimulatedRobot::advance(double seconds) {
@@ -138,7 +71,7 @@ void SimulatedRobot::advance(double seconds) {
 }
 
 void SimulatedRobot::end_motion(const std::string& label) {
-  record_sample();
+  recorder_.sample(time());
   std::map<std::string, std::vector<std::string>> touched;  // object -> parts
   for (const RobotContact& c : world_.drain_contacts()) {
     log_.record("contact", time(), {{"motion", label}, {"part", c.part}, {"object", c.object}});
@@ -158,11 +91,6 @@ void SimulatedRobot::end_motion(const std::string& label) {
   }
 }
 
-Pose SimulatedRobot::base() const {
-  const BasePose& b = world_.robot_state().base;
-  return planar_pose(b.x, b.y, b.yaw);
-}
-
 double SimulatedRobot::duration(const JointPositions& from, const JointPositions& to) const {
   const RobotModel& m = world_.robot_model();
   double t = 0;
@@ -171,74 +99,6 @@ double SimulatedRobot::duration(const JointPositions& from, const JointPositions
     if (v > 0) t = std::max(t, std::abs(to[i] - from[i]) / v);
   }
   return t;
-}
-
-std::optional<CollisionPair> arm_collision(World& world, Arm arm, CollisionMode mode,
-                                           const CollisionOptions& options) {
-  if (mode == CollisionMode::AllowAll) return std::nullopt;
-  CollisionOptions only_this_arm = options;
-  only_this_arm.only_arm = true;
-  const CollisionReport report = world.check_collisions(mode, arm, only_this_arm);
-  if (report.pairs.empty()) return std::nullopt;
-  return report.pairs.front();
-}
-
-std::function<bool(const JointPositions&)> collision_free(World& world, Arm arm, CollisionMode mode,
-                                                          const CollisionOptions& options,
-                                                          AfterTest after) {
-  if (mode == CollisionMode::AllowAll) return {};
-  CollisionOptions any_pair = options;
-  any_pair.only_arm = true;
-  any_pair.first_only = true;
-  const auto free_at = [&world, arm, mode, any_pair](const JointPositions& q) {
-    world.set_joints(q);
-    return world.check_collisions(mode, arm, any_pair).pairs.empty();
-  };
-  if (after == AfterTest::LeaveThere) return free_at;
-  return [&world, free_at](const JointPositions& q) {
-    const JointPositions before = world.robot_state().joints;
-    const bool free = free_at(q);
-    world.set_joints(before);
-    return free;
-  };
-}
-
-ArmMotionOptions look_ahead_options(World& world, Arm arm) {
-  ArmMotionOptions o = plan_motion_options();
-  std::vector<std::string> held;  // what the hands hold does not change while the IK searches
-  for (const Attachment& a : world.attachments()) held.push_back(a.object);
-  o.ik.accept = [&world, arm, held](const JointPositions& q) {
-    const JointPositions before = world.robot_state().joints;
-    world.set_joints(q);
-    const auto is_held = [&](const std::string& n) {
-      return std::find(held.begin(), held.end(), n) != held.end();
-    };
-    CollisionOptions only_this_arm;
-    only_this_arm.only_arm = true;
-    bool clear = true;
-    for (const CollisionPair& p :
-         world.check_collisions(CollisionMode::AllowHand, arm, only_this_arm).pairs)
-      if (!is_held(p.a) && !is_held(p.b)) {
-        clear = false;
-        break;
-      }
-    world.set_joints(before);
-    return clear;
-  };
-  return o;
-}
-
-std::optional<CollisionPair> SimulatedRobot::first_collision(
-    const std::vector<JointPositions>& path, Arm arm, CollisionMode mode,
-    const CollisionOptions& options) {
-  const JointPositions before = world_.robot_state().joints;
-  std::optional<CollisionPair> hit;
-  for (const JointPositions& q : path) {
-    world_.set_joints(q);
-    if ((hit = arm_collision(world_, arm, mode, options))) break;
-  }
-  world_.set_joints(before);
-  return hit;
 }
 
 std::vector<std::string> SimulatedRobot::carried_liquid(const std::vector<Arm>& arms) const {
@@ -341,139 +201,6 @@ void SimulatedRobot::follow(const std::vector<JointPositions>& path, const std::
     }
     advance(step.seconds);
   }
-}
-
-std::vector<JointPositions> SimulatedRobot::plan_route(Arm arm,
-                                                       const std::vector<Pose>& root_T_tips,
-                                                       const ArmMoveRequest& request) {
-  const JointPositions start = world_.robot_state().joints;
-  CollisionOptions allowed;
-  allowed.may_touch = request.may_touch;
-  ArmMotionOptions straight_legs = plan_motion_options();
-  straight_legs.ik.accept = collision_free(world_, arm, request.collision, allowed);
-  if (request.straight) {
-    try {
-      return plan_arm_motion(ik_, arm, start, root_T_tips, straight_legs).path;
-    } catch (const Failure& f) {
-      if (!request.free_if_jump || !dynamic_cast<const JointJump*>(&f)) {
-        // Say what blocks it when the pose is reachable but only through a collision.
-        ArmMotionOptions plain;
-        std::optional<CollisionPair> hit;
-        try {
-          hit = first_collision(plan_arm_motion(ik_, arm, start, root_T_tips, plain).path, arm,
-                                request.collision, allowed);
-        } catch (const Failure&) {
-        }
-        if (!hit) throw;
-        throw Failure(f.kind(),
-                      fmt::format("{} ({} arm): {}; the way there collides: {} vs {} ({} mode)",
-                                  request.label, arm_name(arm), f.what(), hit->a, hit->b,
-                                  collision_mode_name(request.collision)));
-      }
-      log_.record("recovery", time(),
-                  {{"recovery", "a free move instead of the straight line"},
-                   {"motion", request.label},
-                   {"after", f.what()}});
-    }
-  }
-  // Free-space move: a collision-free joint-space path to an IK solution of the first pose
-  // (solutions near the current, the parked and the mid-limit postures) from which this move's
-  // straight legs and the request's `then` can be followed, then straight legs.
-  std::vector<JointPositions> seeds;
-  const JointPositions park = world_.model().with_posture(start, "park");
-  for (const JointPositions& model : {start, park, world_.robot_model().mid_limit_positions()}) {
-    seeds.push_back(start);
-    ik_.arm(arm).insert(ik_.arm(arm).extract(model), &seeds.back());
-  }
-  const Pose base_inv = base().inverse();
-  std::vector<Pose> legs(root_T_tips.begin() + 1, root_T_tips.end());
-  for (const Pose& p : request.then) legs.push_back(base_inv * p);
-  const std::vector<JointPositions> goals =
-      free_move_goals(ik_, arm, seeds, root_T_tips.front(), legs, straight_legs.ik,
-                      look_ahead_options(world_, arm));
-  if (goals.empty())
-    throw Failure(FailureKind::ManipulationPoseUnreachable,
-                  fmt::format("{} ({} arm): no collision-free IK solution for {}", request.label,
-                              arm_name(arm), to_string(root_T_tips.front())));
-  std::vector<JointPositions> path =
-      joint_path(arm, goals, request.collision, allowed, request.label);
-  if (root_T_tips.size() > 1) {
-    const std::vector<Pose> rest(root_T_tips.begin() + 1, root_T_tips.end());
-    for (const JointPositions& q : plan_arm_motion(ik_, arm, path.back(), rest, straight_legs).path)
-      path.push_back(q);
-  }
-  return path;
-}
-
-std::vector<JointPositions> SimulatedRobot::joint_path(Arm arm,
-                                                       const std::vector<JointPositions>& goals,
-                                                       CollisionMode mode,
-                                                       const CollisionOptions& options,
-                                                       const std::string& label) {
-  const ArmIk& arm_ik = ik_.arm(arm);
-  const JointPositions start = world_.robot_state().joints;
-  // Containers with liquid in this hand stay upright enough not to spill on the way: no more
-  // tilted than kCarryTilt, or than they are at the start or at a goal.
-  std::vector<std::string> carried;
-  double max_tilt = kCarryTilt;
-  auto tilt_of = [&](const std::string& name) {
-    return std::acos(std::clamp(world_.object_pose(name).linear()(2, 2), -1.0, 1.0));
-  };
-  for (const ObjectState& held : world_.objects())
-    if (held.held_by == arm && held.liquid_ml > 0) carried.push_back(held.name);
-  for (const std::string& name : carried) {
-    max_tilt = std::max(max_tilt, tilt_of(name));
-    for (const JointPositions& g : goals) {
-      world_.set_joints(g);
-      max_tilt = std::max(max_tilt, tilt_of(name));
-    }
-  }
-  world_.set_joints(start);
-  ArmPlannerOptions o;
-  o.step = 0.05;
-  o.budget.max_iterations = 3000;
-  o.budget.max_checks = 30000;
-  const ArmPlanner planner(
-      joint_bounds(arm_ik.lower(), arm_ik.upper()),
-      [&](const Eigen::VectorXd& arm_q) {
-        JointPositions q = start;
-        arm_ik.insert(arm_q, &q);
-        world_.set_joints(q);
-        for (const std::string& name : carried)
-          if (tilt_of(name) > max_tilt + 1e-6) return false;
-        return !arm_collision(world_, arm, mode, options);
-      },
-      o);
-  std::vector<Eigen::VectorXd> arm_goals;
-  for (const JointPositions& g : goals) arm_goals.push_back(arm_ik.extract(g));
-  const PlanResult<Eigen::VectorXd> r = planner.plan_to_any(arm_ik.extract(start), arm_goals);
-  if (!r) {
-    // Name what blocks the start or the first goal itself: a route cannot begin or end there.
-    std::string blocked;
-    for (const auto& [where, q] : {std::pair{"start", start}, std::pair{"goal", goals.front()}}) {
-      world_.set_joints(q);
-      if (const std::optional<CollisionPair> hit = arm_collision(world_, arm, mode, options))
-        blocked += fmt::format("; at the {} {} touches {} ({:.1f} mm)", where, hit->a, hit->b,
-                               hit->distance * 1000);
-      for (const std::string& name : carried)
-        if (tilt_of(name) > max_tilt + 1e-6)
-          blocked += fmt::format("; at the {} {} tilts {:.0f} deg", where, name,
-                                 tilt_of(name) * 180 / std::numbers::pi);
-    }
-    world_.set_joints(start);
-    throw Failure(FailureKind::ManipulationLowLevelFailure,
-                  fmt::format("{} ({} arm): no collision-free route ({} mode): {}{}", label,
-                              arm_name(arm), collision_mode_name(mode), r.reason, blocked));
-  }
-  world_.set_joints(start);
-  std::vector<JointPositions> path;
-  for (size_t i = 1; i < r.path->waypoints.size(); ++i) {
-    JointPositions q = goals[r.goal];
-    arm_ik.insert(r.path->waypoints[i], &q);
-    path.push_back(q);
-  }
-  if (path.empty()) path.push_back(start);
-  return path;
 }
 
 namespace {
@@ -603,57 +330,6 @@ void SimulatedRobot::move_arms(const std::vector<Pose>& left, const std::vector<
   end_motion(request.label);
 }
 
-std::vector<JointPositions> SimulatedRobot::park_route(Arm arm, const JointPositions& park) {
-  CollisionOptions tucked;
-  tucked.held_may_touch_robot = true;
-  const JointPositions start = world_.robot_state().joints;
-  JointPositions goal = start;
-  ik_.arm(arm).insert(ik_.arm(arm).extract(park), &goal);
-  try {
-    return joint_path(arm, {goal}, CollisionMode::AvoidAll, tucked, "park-arms");
-  } catch (const Failure& search_failed) {
-    // A joint-space search rarely samples the thin set of postures that keep a carried liquid
-    // upright; a straight line of the tool frame to its parked pose stays within the tilt of
-    // its two ends (a lifted bottle parks this way).
-    if (carried_liquid({arm}).empty()) throw;
-    ArmMotionOptions straight = plan_motion_options();
-    straight.ik.accept = collision_free(world_, arm, CollisionMode::AvoidAll, tucked);
-    const Pose root_T_parked =
-        world_.robot_model().link_pose(goal, world_.model().config().arm(arm).tool_frame);
-    try {
-      return plan_arm_motion(ik_, arm, start, {root_T_parked}, straight).path;
-    } catch (const Failure&) {
-      throw search_failed;
-    }
-  }
-}
-
-void SimulatedRobot::park_arms(std::optional<Arm> only) {
-  check_watchdog("park-arms");
-  const JointPositions park = world_.model().with_posture(world_.robot_state().joints, "park");
-  CollisionOptions tucked;
-  tucked.held_may_touch_robot = true;
-  int steps = 0;
-  try {
-    for (Arm arm : {Arm::Right, Arm::Left}) {
-      if (only && *only != arm) continue;
-      const JointPositions now = world_.robot_state().joints;
-      if ((ik_.arm(arm).extract(now) - ik_.arm(arm).extract(park)).cwiseAbs().maxCoeff() < 1e-9)
-        continue;
-      const std::vector<JointPositions> path = park_route(arm, park);
-      follow(path, {arm}, CollisionMode::AvoidAll, "park-arms", tucked);
-      steps += static_cast<int>(path.size());
-    }
-  } catch (const Failure&) {
-    end_motion("park-arms");
-    throw;
-  }
-  log_.record(
-      "motion", time(),
-      {{"motion", "park-arms"}, {"arm", only ? arm_name(*only) : "both"}, {"steps", steps}});
-  end_motion("park-arms");
-}
-
 void SimulatedRobot::open_gripper(Arm arm, double opening) {
   slipping_.erase(arm);  // what would have slipped is let go of anyway
   const std::string joint = gripper_joint(world_, arm);
@@ -672,14 +348,15 @@ void SimulatedRobot::open_gripper(Arm arm, double opening) {
   end_motion("open-gripper");
 }
 
-std::string SimulatedRobot::close_gripper(Arm arm, double effort) {
-  const Pose tool = world_.link_pose(tool_frame(world_, arm));
+Grip grip_of(const World& world, Arm arm) {
+  const Pose tool = world.link_pose(tool_frame(world, arm));
   const Vec3 across = tool.linear().col(1);  // the fingers close along the tool frame's y
   const double opening =
-      world_.robot_state().joints[world_.robot_model().position_index(gripper_joint(world_, arm))];
-  std::string nearest = "nothing near";
+      world.robot_state().joints[world.robot_model().position_index(gripper_joint(world, arm))];
+  Grip grip;
+  grip.nearest = "nothing near";
   double nearest_distance = INFINITY;
-  for (const ObjectState& o : world_.objects()) {
+  for (const ObjectState& o : world.objects()) {
     if (!o.attached_to.empty()) continue;
     // How far the object's box is from the line between the finger pads (0: it crosses it), and
     // its width across the fingers, which must fit the current opening.
@@ -691,29 +368,42 @@ std::string SimulatedRobot::close_gripper(Arm arm, double effort) {
     const double width = (o.pose.linear().transpose() * across).cwiseAbs().dot(o.size);
     if (outside < nearest_distance) {
       nearest_distance = outside;
-      nearest = fmt::format("{} is {:.3f} m away, {:.3f} m across", o.name, std::max(outside, 0.0),
-                            width);
+      grip.nearest = fmt::format("{} is {:.3f} m away, {:.3f} m across", o.name,
+                                 std::max(outside, 0.0), width);
     }
     if (outside > 0.005 || width > opening + 1e-6) continue;
-    world_.set_joint(gripper_joint(world_, arm), width);
-    advance((opening - width) / kGripperSpeed);
-    world_.attach(o.name, tool_frame(world_, arm));
-    if (fault(Fault::GraspSlip, "close-gripper", arm_name(arm), o.name)) slipping_[arm] = o.name;
+    grip.object = o.name;
+    grip.width = width;
+    return grip;
+  }
+  return grip;
+}
+
+std::string SimulatedRobot::close_gripper(Arm arm, double effort) {
+  const double opening =
+      world_.robot_state().joints[world_.robot_model().position_index(gripper_joint(world_, arm))];
+  const Grip grip = grip_of(world_, arm);
+  if (!grip.object.empty()) {
+    world_.set_joint(gripper_joint(world_, arm), grip.width);
+    advance((opening - grip.width) / kGripperSpeed);
+    world_.attach(grip.object, tool_frame(world_, arm));
+    if (fault(Fault::GraspSlip, "close-gripper", arm_name(arm), grip.object))
+      slipping_[arm] = grip.object;
     log_.record("motion", time(),
                 {{"motion", "close-gripper"},
                  {"arm", arm_name(arm)},
-                 {"object", o.name},
-                 {"opening", rounded(width)},
+                 {"object", grip.object},
+                 {"opening", rounded(grip.width)},
                  {"effort", effort}});
     end_motion("close-gripper");
-    return o.name;
+    return grip.object;
   }
   world_.set_joint(gripper_joint(world_, arm), 0.0);
   advance(opening / kGripperSpeed);
   end_motion("close-gripper");
   throw Failure(FailureKind::GripperClosedCompletely,
                 fmt::format("the {} gripper (open {:.3f} m) closed on nothing: {}", arm_name(arm),
-                            opening, nearest));
+                            opening, grip.nearest));
 }
 
 void SimulatedRobot::move_torso(double height) {
@@ -749,128 +439,6 @@ void SimulatedRobot::look_at(const Vec3& point) {
                {"point", {point.x(), point.y(), point.z()}},
                {"within_limits", head.within_limits}});
   end_motion("look-at");
-}
-
-void SimulatedRobot::move_base(const Pose& map_T_base) {
-  check_watchdog("move-base");
-  const BasePose from = world_.robot_state().base;
-  const BasePose target{map_T_base.translation().x(), map_T_base.translation().y(),
-                        yaw_of(map_T_base)};
-  if (!world_.kitchen().on_floor(target.x, target.y))
-    throw Failure(FailureKind::NavigationPoseUnreachable,
-                  fmt::format("no floor under ({:.2f}, {:.2f}): the base cannot go there", target.x,
-                              target.y));
-  // The robot and what it holds touch nothing there (self-collision is not the base's).
-  auto base_collision = [&](const BasePose& at) -> std::optional<CollisionPair> {
-    world_.set_base(at);
-    for (const CollisionPair& p :
-         world_.check_collisions(CollisionMode::AvoidAll, Arm::Right).pairs)
-      if (!world_.robot_model().find_link(p.b)) return p;
-    return std::nullopt;
-  };
-  // The goal must be free, else nothing moves.
-  if (const auto hit = base_collision(target)) {
-    world_.set_base(from);
-    throw Failure(FailureKind::NavigationPoseUnreachable,
-                  fmt::format("base at ({:.2f}, {:.2f}, {:.2f}) collides: {} vs {}", target.x,
-                              target.y, target.yaw, hit->a, hit->b));
-  }
-  // Straight there when that is free, else around the furniture on a path planned with OMPL
-  // over the floor (docs/planning.md); the same world and seed give the same path.
-  const AABB floor = world_.kitchen().floor_bounds();
-  const BasePlanner planner(
-      floor.min.head<2>(), floor.max.head<2>(), [&](double x, double y, double yaw) {
-        return world_.kitchen().on_floor(x, y) && !base_collision({x, y, yaw});
-      });
-  const Se2 start{from.x, from.y, from.yaw}, goal{target.x, target.y, target.yaw};
-  std::vector<BasePose> route{target};
-  bool planned = false;
-  if (!planner.straight_line_valid(start, goal)) {
-    const PlanResult<Se2> r = planner.plan(start, goal);
-    if (!r) {
-      world_.set_base(from);
-      throw Failure(FailureKind::NavigationPoseUnreachable,
-                    fmt::format("no collision-free way for the base from ({:.2f}, {:.2f}) to "
-                                "({:.2f}, {:.2f}, {:.2f}): {}",
-                                from.x, from.y, target.x, target.y, target.yaw, r.reason));
-    }
-    route.clear();
-    for (const Se2& c : r.path->corners) route.push_back({c.x, c.y, c.yaw});
-    route.erase(route.begin());  // the start
-    planned = true;
-  }
-  world_.set_base(from);
-  // Along the route in small steps, each checked (the execution's own monitor). Carrying
-  // liquid, each leg goes from rest to rest within the carried containers' speed and
-  // acceleration limits (as an arm's motion does), so that the liquid stays in.
-  const std::vector<std::string> carried = carried_liquid({Arm::Left, Arm::Right});
-  double lever = 0;  // m: the farthest carried container from the base's centre
-  for (const std::string& name : carried)
-    lever = std::max(
-        lever, (world_.object_pose(name).translation().head<2>() - Eigen::Vector2d(from.x, from.y))
-                   .norm());
-  for (const BasePose& to : route) {
-    const BasePose leg_start = world_.robot_state().base;
-    const double distance = std::hypot(to.x - leg_start.x, to.y - leg_start.y);
-    const double turn = wrap_angle(to.yaw - leg_start.yaw);
-    // Progress f in (0, 1] of each step along the leg, and the step's seconds.
-    std::vector<std::pair<double, double>> steps;
-    if (carried.empty()) {
-      const int n = std::max(
-          1, static_cast<int>(std::ceil(std::max(distance / 0.02, std::abs(turn) / 0.05))));
-      for (int k = 1; k <= n; ++k)
-        steps.push_back(
-            {double(k) / n, (distance / kBaseSpeed + std::abs(turn) / kBaseTurnSpeed) / n});
-    } else if (distance > 0 || turn != 0) {
-      // A trapezoid in f: the containers move at most `moved` m and turn `turned` rad.
-      const double moved = distance + std::abs(turn) * lever, turned = std::abs(turn);
-      const double inf = std::numeric_limits<double>::infinity();
-      const double v = std::min({moved > 0 ? kCarrySpeed / moved : inf,
-                                 turned > 0 ? kCarryTurnSpeed / turned : inf,
-                                 distance > 0 ? kBaseSpeed / distance : inf});
-      const double acc = std::min(moved > 0 ? kCarryAccel / moved : inf,
-                                  turned > 0 ? kCarryTurnAccel / turned : inf);
-      const double ramp = std::min(v / acc, std::sqrt(1 / acc));  // s to full speed
-      const double top = acc * ramp, total = 2 * ramp + (1 - acc * ramp * ramp) / top;
-      const auto progress = [&](double t) {
-        if (t < ramp) return 0.5 * acc * t * t;
-        if (t > total - ramp) return 1 - 0.5 * acc * (total - t) * (total - t);
-        return 0.5 * acc * ramp * ramp + top * (t - ramp);
-      };
-      const int n = std::max(1, static_cast<int>(std::ceil(total / kBaseCarryTick)));
-      for (int k = 1; k <= n; ++k)
-        steps.push_back({k == n ? 1.0 : progress(total * k / n), total / n});
-    } else {
-      steps.push_back({1.0, 0.0});  // a leg of no length
-    }
-    for (const auto& [f, seconds] : steps) {
-      const BasePose at = f >= 1 ? to  // exactly, as the placement projected it
-                                 : BasePose{leg_start.x + f * (to.x - leg_start.x),
-                                            leg_start.y + f * (to.y - leg_start.y),
-                                            wrap_angle(leg_start.yaw + f * turn)};
-      const BasePose last = world_.robot_state().base;
-      if (const auto hit = base_collision(at)) {
-        world_.set_base(last);
-        end_motion("move-base");
-        throw Failure(
-            FailureKind::NavigationPoseUnreachable,
-            fmt::format("base on the way to ({:.2f}, {:.2f}, {:.2f}) collides at ({:.2f}, "
-                        "{:.2f}): {} vs {}",
-                        target.x, target.y, target.yaw, at.x, at.y, hit->a, hit->b));
-      }
-      advance(seconds);
-    }
-  }
-  nlohmann::json record = {
-      {"motion", "move-base"}, {"x", target.x}, {"y", target.y}, {"yaw", target.yaw}};
-  if (planned) {
-    nlohmann::json corners = nlohmann::json::array();
-    for (const BasePose& c : route)
-      corners.push_back({std::round(c.x * 1e3) / 1e3, std::round(c.y * 1e3) / 1e3});
-    record["route"] = corners;  // the planned corners after the start, the goal last
-  }
-  log_.record("motion", time(), record);
-  end_motion("move-base");
 }
 
 std::vector<Detection> SimulatedRobot::detect(const PerceptionQuery& query) {
@@ -930,6 +498,19 @@ void SimulatedRobot::check_watchdog(const std::string& label) const {
 void SimulatedRobot::wait(double seconds) {
   advance(seconds);
   end_motion("wait");
+}
+
+void SimulatedRobot::begin_stroke(const std::string& knife, const std::string& food) {
+  begin_stroke_in(world_, knife, food);
+}
+
+StrokeResult SimulatedRobot::end_stroke(Arm arm, const std::string& knife, const std::string& food,
+                                        Arm holder, double cut_through) {
+  return end_stroke_in(world_, arm, knife, food, holder, cut_through);
+}
+
+void SimulatedRobot::end_strokes(const std::string& knife, const std::string& food) {
+  end_strokes_in(world_, knife, food);
 }
 
 }  // namespace cutpour

@@ -8,6 +8,8 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "cutpour/fluid/fluid.hpp"
+
 namespace cutpour {
 namespace {
 
@@ -211,6 +213,41 @@ nlohmann::json PourOutcome::to_json() const {
           {"remaining_ml", round_to(remaining_ml, 0.1)},
           {"requested_ml",
            requested_ml ? nlohmann::json(round_to(*requested_ml, 0.1)) : nlohmann::json()}};
+}
+
+OnsetMeter::OnsetMeter(const World& world, const std::string& source)
+    : world_(world), source_(source) {
+  const std::vector<bool> in = in_source();
+  for (size_t i = 0; i < in.size(); ++i)
+    if (in[i]) left_.push_back({i, -1});
+}
+
+void OnsetMeter::update(std::optional<double> tilt) {
+  const std::vector<bool> in = in_source();
+  for (auto& [i, at] : left_)
+    if (in[i])
+      at = -1;
+    else if (at < 0 && tilt)
+      at = *tilt;
+}
+
+std::optional<double> OnsetMeter::onset() const {
+  std::vector<double> tilts;
+  for (const auto& [i, at] : left_)
+    if (at >= 0) tilts.push_back(at);
+  const int follow = std::max(1, static_cast<int>(std::lround(0.01 * left_.size())));
+  const double a = fluid::pour_onset(tilts, follow, 5 * std::numbers::pi / 180);
+  return a >= 0 ? std::optional(a) : std::nullopt;
+}
+
+std::vector<bool> OnsetMeter::in_source() const {
+  const ObjectState s = world_.object(source_);
+  const fluid::Container cavity{s.size, world_.knowledge().type(s.type).wall_thickness};
+  const Pose source_T_map = s.pose.inverse();
+  std::vector<bool> in;
+  for (const Vec3& x : world_.liquid().positions)
+    in.push_back(fluid::in_cavity(cavity, Pose::Identity(), source_T_map * x, 0));
+  return in;
 }
 
 }  // namespace cutpour

@@ -12,6 +12,7 @@
 #include "cutpour/plans/plans.hpp"
 #include "cutpour/random.hpp"
 #include "cutpour/world/scene.hpp"
+#include "cutpour/plans/simulated_robot.hpp"
 
 namespace cutpour {
 namespace {

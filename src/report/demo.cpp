@@ -14,6 +14,7 @@
 #include "cutpour/text_file.hpp"
 #include "cutpour/world/world_files.hpp"
 #include "cutpour/yaml/yaml_input.hpp"
+#include "cutpour/plans/simulated_robot.hpp"
 
 namespace cutpour {
 namespace {

@@ -11,6 +11,7 @@
 #include "cutpour/text_file.hpp"
 #include "cutpour/world/world_entries.hpp"
 #include "cutpour/yaml/yaml_input.hpp"
+#include "cutpour/plans/simulated_robot.hpp"
 
 namespace cutpour {
 namespace {

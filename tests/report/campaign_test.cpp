@@ -9,6 +9,7 @@
 #include "cutpour/errors.hpp"
 #include "cutpour/world/scene.hpp"
 #include "cutpour/world/world.hpp"
+#include "cutpour/plans/faults.hpp"
 #include "world/world_fixture.hpp"
 
 namespace cutpour {

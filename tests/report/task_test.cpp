@@ -9,6 +9,7 @@
 #include "cutpour/paths.hpp"
 #include "cutpour/report/replay.hpp"
 #include "cutpour/world/world_files.hpp"
+#include "cutpour/plans/simulated_robot.hpp"
 
 namespace cutpour {
 namespace {

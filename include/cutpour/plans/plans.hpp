@@ -1,8 +1,9 @@
 #pragma once
 /// Plans: a designator is resolved, a base pose and torso height are chosen from which every
 /// pose of an alternative is reachable, and the alternative is carried out through the robot
-/// interface; on a failure the next alternative is tried (bounded). Success is judged from the
-/// world afterwards, never from the plan having run (docs/plans.md).
+/// interface; a failure is answered by the recovery table (recovery.hpp), the next alternative
+/// among others (bounded). Success is judged from the world afterwards, never from the plan
+/// having run (docs/plans.md).
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -11,7 +12,7 @@
 
 #include "cutpour/designators/designator.hpp"
 #include "cutpour/log/episode_log.hpp"
-#include "cutpour/plans/simulated_robot.hpp"
+#include "cutpour/plans/robot_interface.hpp"
 #include "cutpour/plans/verdict.hpp"
 #include "cutpour/reasoning/reasoning.hpp"
 
@@ -87,8 +88,12 @@ struct Outcome {
   double sim_time = 0;  ///< simulated seconds from start to end
   std::vector<ObjectState> world_start, world_end;  ///< every object before and after
   std::vector<Violation> violations;                ///< whole-world rules the end breaks
+  /// False after a dry run: the world at the end is not physical, so the verdict was not taken
+  /// (success then says only that every step was carried out).
+  bool judged = true;
   /// {"action", "object", "tool", "arm", "side", "success", "failure", "slices_planned", ...,
-  /// "violations": [...], "world": {"start": [...], "end": [...]}} (docs/formats.md)
+  /// "violations": [...], "world": {"start": [...], "end": [...]}} (docs/formats.md); with
+  /// "judged": false after a dry run.
   nlohmann::json to_json() const;
 };
 
@@ -132,12 +137,12 @@ struct Placement {
 /// which the camera sees what the plan detects (Projection::sees) is taken, else the first
 /// (within 100 more probes). Logs the chosen one (event "placement", with "sees").
 /// @throws Failure object-unreachable (or the resolution's failure when nothing resolves).
-Placement choose_placement(const Designator& action, SimulatedRobot& robot, EpisodeLog& log,
+Placement choose_placement(const Designator& action, RobotInterface& robot, EpisodeLog& log,
                            const PerformOptions& options = {});
 
-/// Resolves and executes `action` with the simulated robot. Never throws Failure: failures
-/// end in the outcome (and the log). @throws InputError for an invalid designator.
-Outcome perform(const Designator& action, SimulatedRobot& robot, EpisodeLog& log,
+/// Resolves and executes `action` with the robot. Never throws Failure: failures end in the
+/// outcome (and the log). @throws InputError for an invalid designator.
+Outcome perform(const Designator& action, RobotInterface& robot, EpisodeLog& log,
                 const PerformOptions& options = {});
 
 }  // namespace cutpour

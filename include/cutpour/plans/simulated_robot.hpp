@@ -3,7 +3,9 @@
 /// joints set directly and collisions checked at every step, grippers that take hold of what
 /// is between their fingers (attachments), torso, head, base and perception. Simulated time
 /// advances by how long each motion takes at the joints' velocity limits, and the physics
-/// steps along with it.
+/// steps along with it. The World is both the robot's belief and the truth (a perfect belief:
+/// what is perceived is where it is), and the food splits under the blade as it does in the
+/// world (knife_work.cpp).
 ///
 /// It also records the episode for replay and for the verdict (docs/formats.md, "Episode
 /// logs"): a `bodies` record naming the joints and objects, a `sample` of the robot's base and
@@ -15,6 +17,7 @@
 #include <map>
 
 #include "cutpour/log/episode_log.hpp"
+#include "cutpour/plans/episode_recorder.hpp"
 #include "cutpour/plans/faults.hpp"
 #include "cutpour/plans/robot_interface.hpp"
 #include "cutpour/robot/arm_motion.hpp"
@@ -46,6 +49,25 @@ std::function<bool(const JointPositions&)> collision_free(World& world, Arm arm,
 /// touch there is checked when the legs are made.
 ArmMotionOptions look_ahead_options(World& world, Arm arm);
 
+/// The knife's work on a World (knife_work.cpp), as SimulatedRobot and DryRunRobot do it: the
+/// blade passes through the piece it is over; a stroke whose edge reached through the piece,
+/// across its length and its whole width, splits it at the blade's plane; afterwards the blade
+/// touches every piece again (RobotInterface::begin_stroke, end_stroke, end_strokes).
+void begin_stroke_in(World& world, const std::string& knife, const std::string& food);
+StrokeResult end_stroke_in(World& world, Arm arm, const std::string& knife,
+                           const std::string& food, Arm holder, double cut_through);
+void end_strokes_in(World& world, const std::string& knife, const std::string& food);
+
+/// What the fingers of `arm` close on: the first free object whose box the line between the
+/// finger pads crosses (within 5 mm) and that fits the gripper's opening, with its width across
+/// the fingers; none (object "") when nothing does, `nearest` then saying what is nearest.
+struct Grip {
+  std::string object;
+  double width = 0;
+  std::string nearest;
+};
+Grip grip_of(const World& world, Arm arm);
+
 struct RecordingOptions {
   double sample_rate_hz = 30.0;    ///< replay samples per simulated second; 0: motion ends only
   double disturb_distance = 0.01;  ///< m an object moves before its disturbance is attributed
@@ -72,27 +94,28 @@ class SimulatedRobot : public RobotInterface {
   void move_base(const Pose& map_T_base) override;
   std::vector<Detection> detect(const PerceptionQuery& query) override;
   void wait(double seconds) override;
+  void begin_stroke(const std::string& knife, const std::string& food) override;
+  StrokeResult end_stroke(Arm arm, const std::string& knife, const std::string& food, Arm holder,
+                          double cut_through) override;
+  void end_strokes(const std::string& knife, const std::string& food) override;
+  const World& belief() const override { return world_; }
+  const BodyIk& ik() const override { return ik_; }
+  /// The world's, with the noise of the injected faults.
+  double sensed_liquid_ml(const std::string& container) override;
   double time() const override { return world_.sim_time(); }
 
   /// Starts an episode: writes the bodies record and a sample, and measures disturbances
   /// against where the objects are now.
-  void begin_episode();
-  /// Object -> "during <motion>, touched by <parts>": the first motion after which the object
-  /// had moved or turned more than the recording thresholds from where the episode started.
-  const std::map<std::string, std::string>& disturbances() const { return disturbed_; }
+  void begin_episode() override;
+  void set_watchdog(double sim_seconds, double wall_seconds) override;
+  const World& truth() const override { return world_; }
+  bool physical() const override { return true; }
+  const std::map<std::string, std::string>& disturbances() const override { return disturbed_; }
 
   /// Injects faults from now on (docs/faults.md), drawn from the settings' seed and
   /// `episode_seed`; each one is logged as a `fault` record.
   void inject_faults(const FaultSettings& settings, std::uint64_t episode_seed);
-  /// The liquid in `container` as the robot senses it (ml): the world's, with the noise of the
-  /// injected faults.
-  double sensed_liquid_ml(const std::string& container);
-  /// Bounds each episode (from begin_episode) to `sim_seconds` of simulated and `wall_seconds`
-  /// of wall-clock time: every motion after that throws Failure episode-timeout.
-  void set_watchdog(double sim_seconds, double wall_seconds);
-
-  const BodyIk& ik() const { return ik_; }
-  Pose base() const;
+  /// The simulated world itself, for whoever owns the robot (a task's steps, the demo).
   World& world() { return world_; }
 
  private:
@@ -136,8 +159,6 @@ class SimulatedRobot : public RobotInterface {
   void advance(double seconds);
   /// The end of a motion: a sample, its contacts and the disturbances it caused.
   void end_motion(const std::string& label);
-  void record_bodies();
-  void record_sample();
   /// @throws Failure episode-timeout once the episode has run longer than the watchdog allows.
   void check_watchdog(const std::string& label) const;
   /// Whether an injected `fault` happens now; if so it is logged with what it happened during,
@@ -149,8 +170,7 @@ class SimulatedRobot : public RobotInterface {
   EpisodeLog& log_;
   BodyIk ik_;
   RecordingOptions recording_;
-  double next_sample_ = 0, last_sample_ = -1;
-  std::vector<std::string> recorded_objects_;  ///< the objects of the last bodies record
+  EpisodeRecorder recorder_;
   std::map<std::string, Pose> episode_start_;
   std::map<std::string, std::string> disturbed_;
   FaultInjector faults_;

@@ -82,6 +82,28 @@ PourOutcome measure_pour(const std::vector<ObjectState>& start, const std::vecto
                          const std::string& source, const std::string& target,
                          std::optional<double> requested_ml);
 
+/// The pour's onset measured in the world's liquid, never sensed (docs/fluid.md): each particle
+/// of the source's liquid has the tilt at which its centre last left the cavity (across the rim
+/// plane, no tolerance) while the pour tilted; one back in the source later has none. The onset
+/// is fluid::pour_onset of those tilts, as the pour benchmark measures it. A measurement for the
+/// checks: the plans never decide by it.
+class OnsetMeter {
+ public:
+  /// The source's particles in `world` now; `world` must outlive the meter.
+  OnsetMeter(const World& world, const std::string& source);
+  /// Where the source's particles are now; those that have just left it take `tilt` (radians)
+  /// when the pour is tilting (set), else none.
+  void update(std::optional<double> tilt);
+  /// The first departure that 1 % of the particles follow within 5 degrees (not a stray), rad.
+  std::optional<double> onset() const;
+
+ private:
+  std::vector<bool> in_source() const;
+  const World& world_;
+  std::string source_;
+  std::vector<std::pair<size_t, double>> left_;  // particle, tilt at which it left (-1: inside)
+};
+
 CutOutcome measure_cut(const std::vector<ObjectState>& start, const std::vector<ObjectState>& end,
                        const std::string& food, int slices_planned, double thickness);
 

@@ -10,6 +10,7 @@
 #include "cutpour/paths.hpp"
 #include "cutpour/plans/plans.hpp"
 #include "cutpour/report/replay.hpp"
+#include "cutpour/plans/faults.hpp"
 
 namespace cutpour {
 

@@ -9,6 +9,7 @@
 
 #include "cutpour/designators/designator.hpp"
 #include "cutpour/plans/plans.hpp"
+#include "cutpour/plans/simulated_robot.hpp"
 
 namespace cutpour {
 

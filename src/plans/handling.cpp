@@ -1,0 +1,92 @@
+// Handling objects, the steps several plans share: detecting with retries, taking up, putting
+// back where it lay, holding the food.
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "steps.hpp"
+
+namespace cutpour::steps {
+
+std::vector<Detection> detect_with_retries(RobotInterface& robot, Context& ctx,
+                                           const PerceptionQuery& q, const Vec3& look) {
+  const int torso = robot.ik().torso_index();
+  const Joint& joint = robot.belief().robot_model().actuated_joint(torso);
+  const double height = robot.torso();
+  const double views[] = {height, height + 0.1, height - 0.1, joint.upper, joint.lower};
+  const auto restore = [&] {
+    if (std::abs(height - robot.torso()) > 1e-9) robot.move_torso(height);
+  };
+  for (int i = 1;; ++i) {
+    const double h = std::clamp(views[std::min(i - 1, 4)], joint.lower, joint.upper);
+    if (std::abs(h - robot.torso()) > 1e-9) robot.move_torso(h);
+    robot.look_at(look);
+    try {
+      std::vector<Detection> found = robot.detect(q);
+      restore();
+      return found;
+    } catch (const Failure& f) {
+      ctx.log.record("failure", robot.time(),
+                     {{"failure", f.name()}, {"detail", f.what()}, {"attempt", i}});
+      const RecoveryRule* rule = recovery_for(RecoveryStage::Detection, std::nullopt, f.kind());
+      if (!rule || i >= ctx.options.detect_attempts) {
+        restore();
+        throw;
+      }
+      ++ctx.retries;
+      ctx.log.record("recovery", robot.time(), {{"recovery", rule->name}, {"attempt", i + 1}});
+    }
+  }
+}
+
+void pick_up(RobotInterface& robot, Context& ctx, const ResolvedAction& a,
+             const std::string& object, const std::string& prefix, Arm arm) {
+  ctx.picked_from[object] = robot.belief().object_pose(object);
+  robot.open_gripper(arm, a.gripper_opening);
+  run_segment(robot, ctx, a, prefix + "pre-grasp");
+  run_segment(robot, ctx, a, prefix + "grasp");
+  const std::string got = robot.close_gripper(arm, a.effort);
+  if (got != object)
+    throw Failure(FailureKind::ManipulationLowLevelFailure,
+                  fmt::format("the {} hand took {} instead of {}", arm_name(arm), got, object));
+  run_segment(robot, ctx, a, prefix + "lift");
+}
+
+/// Holding it as it is held now.
+bool put_back(RobotInterface& robot, Context& ctx, const std::string& object, Arm arm,
+              const Manipulation& m) {
+  const auto from = ctx.picked_from.find(object);
+  if (from == ctx.picked_from.end()) return false;
+  const World& w = robot.belief();
+  const Pose gripper_T_object = w.link_pose(tool_frame(w, arm)).inverse() * w.object_pose(object);
+  const Pose back_in_place = from->second * gripper_T_object.inverse();
+  Pose place = back_in_place, above = back_in_place, retreat = back_in_place;
+  place.translation().z() +=
+      ctx.options.plan.place_drop;  // let it drop the last millimetres onto the surface
+  above.translation().z() += m.lift;
+  retreat.translation() -= back_in_place.linear().col(0) * m.pregrasp;  // as resolved
+  run_segment(robot, ctx, {"pre-place " + object, arm, {above}, Phase::PrePlace, object},
+              {place, retreat});
+  run_segment(robot, ctx, {"place " + object, arm, {place}, Phase::Place, object});
+  robot.open_gripper(arm, std::min(m.opening, w.model().max_gripper_opening(arm)));
+  run_segment(robot, ctx, {"retreat from " + object, arm, {retreat}, Phase::Retreat, object});
+  return true;
+}
+
+void hold_food(RobotInterface& robot, Context& ctx, const ResolvedAction& a, Arm holder,
+               HoldMode mode, double opening) {
+  robot.open_gripper(holder, mode == HoldMode::Press ? 0.0 : opening);
+  run_segment(robot, ctx, a, "pre-hold");
+  run_segment(robot, ctx, a, "hold");
+  if (mode == HoldMode::Grasp) {
+    ctx.picked_from[a.object] = robot.belief().object_pose(a.object);
+    const std::string got = robot.close_gripper(holder, a.effort);
+    if (got != a.object)
+      throw Failure(
+          FailureKind::ManipulationLowLevelFailure,
+          fmt::format("the {} hand held {} instead of {}", arm_name(holder), got, a.object));
+  }
+}
+
+}  // namespace cutpour::steps

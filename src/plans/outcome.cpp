@@ -1,0 +1,182 @@
+// The end of an episode: the free arms park, the world settles, and the verdict is taken from
+// the world as it really is then (docs/plans.md, "Verdict"); the outcome's JSON.
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "cutpour/world/world_entries.hpp"
+#include "steps.hpp"
+
+namespace cutpour::steps {
+namespace {
+
+/// How the action treated each object, for the verdict: objects held at the start stay held
+/// unless the action puts them down.
+ObjectRoles roles_of(const std::optional<ResolvedAction>& a,
+                     const std::vector<ObjectState>& start) {
+  ObjectRoles r;
+  for (const ObjectState& o : start)
+    if (o.held_by) r.held[o.name] = *o.held_by;
+  if (!a) return r;
+  // A tool held at the start stays in the hand; one taken up during the episode (before the
+  // action, or by it) is laid down again.
+  auto taken_up = [&](const std::string& name) {
+    if (!r.held.count(name)) r.returned.push_back(name);
+  };
+  switch (a->type) {
+    case ActionType::Cutting:
+      r.food = a->object;
+      taken_up(a->tool);
+      break;
+    case ActionType::Pouring:
+      taken_up(a->tool);
+      break;
+    case ActionType::PickingUp:
+      r.held[a->object] = *a->arm;
+      break;
+    case ActionType::Placing:
+      r.held.erase(a->object);
+      r.placed.push_back(a->object);
+      break;
+    case ActionType::Holding:
+      if (a->holding().hold == HoldMode::Press)
+        r.food = a->object;
+      else
+        r.held[a->object] = *a->arm;
+      break;
+    default:
+      break;
+  }
+  return r;
+}
+
+/// Parks `arm` at the end of an episode. A hand that holds what it took up may swing it into
+
+/// The arms the end of an episode parks.
+std::vector<Arm> arms_to_park(ActionType type, const std::optional<ResolvedAction>& a) {
+  switch (plan_of(type).end_park) {
+    case EndPark::All:
+      return {Arm::Right, Arm::Left};
+    case EndPark::AllButActing:
+      if (a && a->arm) return {other_arm(*a->arm)};
+      return {Arm::Right, Arm::Left};
+    case EndPark::None:
+      return {};
+  }
+  return {};
+}
+
+/// The end of every episode: the free arms park (touching nothing), the world settles, and
+/// The verdict of the world as it is at the end, against how it started: the whole-world rules
+/// and the action's own outcome (the slices, the liquid). A dry run's world is not physical:
+/// nothing fell, poured or settled in it, so nothing is judged.
+void judge(RobotInterface& robot, Outcome& out, const Context& ctx) {
+  out.world_end = robot.truth().objects();
+  if (!robot.physical()) {
+    out.judged = false;
+    ctx.log.record("event", robot.time(), {{"event", "verdict"}, {"judged", false}});
+    return;
+  }
+  ObjectRoles roles = roles_of(out.action, out.world_start);
+  if (roles.food) roles.food_laid = ctx.food_laid;
+  out.violations = judge_world(out.world_start, out.world_end, roles, robot.disturbances(),
+                               ctx.options.rules);
+  nlohmann::json broken = nlohmann::json::array();
+  for (const Violation& v : out.violations) broken.push_back(v.detail);
+  std::string shortfall;
+  if (out.action && out.action->type == ActionType::Cutting) {
+    const CutDetails& cd = out.action->cut();
+    out.checks.cut_outcome =
+        measure_cut(out.world_start, out.world_end, out.action->object,
+                    ctx.slices_before_last + cd.slice_count, cd.slice_thickness);
+    shortfall = out.checks.cut_outcome->shortfall();
+  }
+  if (out.action && out.action->type == ActionType::Pouring) {
+    out.checks.pour_outcome = measure_pour(out.world_start, out.world_end, out.action->tool,
+                                           out.action->object, out.action->pour().amount_ml);
+    shortfall = out.checks.pour_outcome->shortfall();
+  }
+  ctx.log.record("event", robot.time(),
+                 {{"event", "verdict"}, {"violations", broken}, {"outcome_shortfall", shortfall}});
+  if (out.success && !shortfall.empty()) {
+    out.success = false;
+    out.failure = std::string(failure_name(FailureKind::OutcomeNotMet));
+    out.detail = shortfall;
+  }
+  if (out.success && !out.violations.empty()) {
+    out.success = false;
+    out.failure = std::string(failure_name(FailureKind::WorldDisturbed));
+    std::vector<std::string> details;
+    for (const Violation& v : out.violations) details.push_back(v.detail);
+    out.detail = fmt::format("{}", fmt::join(details, "; "));
+  }
+}
+
+}  // namespace
+
+void end_episode(RobotInterface& robot, Outcome& out, const Context& ctx,
+                 std::optional<ActionType> type) {
+  for (Arm arm : type ? arms_to_park(*type, out.action) : std::vector<Arm>{}) {
+    const std::optional<Failure> f = park_at_the_end(robot, ctx.log, arm);
+    if (f && out.success) {
+      out.success = false;
+      out.failure = std::string(f->name());
+      out.detail = f->what();
+    }
+  }
+  robot.wait(ctx.options.settle_time);
+  judge(robot, out, ctx);
+}
+
+}  // namespace cutpour::steps
+
+namespace cutpour {
+
+nlohmann::json Checks::to_json() const {
+  nlohmann::json j = {{"ok", ok}};
+  if (cut) {
+    j["slices_planned"] = cut->slices_planned;
+    j["strokes_through"] = cut->strokes_through;
+  }
+  if (cut_outcome) j.update(cut_outcome->to_json());
+  if (pour_outcome) j.update(pour_outcome->to_json());
+  if (pour) {
+    j["tilt_reached_deg"] = pour->tilt_reached_deg;
+    j["onset_angle_deg"] =
+        pour->onset_deg ? nlohmann::json(std::round(*pour->onset_deg * 10) / 10) : nlohmann::json();
+  }
+  if (!detected.empty()) j["detected"] = detected;
+  return j;
+}
+
+nlohmann::json Outcome::to_json() const {
+  nlohmann::json j;
+  j["action"] = action ? nlohmann::json(action_type_name(action->type)) : nlohmann::json();
+  j["object"] = action ? nlohmann::json(action->object) : nlohmann::json();
+  j["tool"] = action && !action->tool.empty() ? nlohmann::json(action->tool) : nlohmann::json();
+  j["arm"] = action && action->arm ? nlohmann::json(arm_name(*action->arm)) : nlohmann::json();
+  const PourDetails* pour = action ? std::get_if<PourDetails>(&action->details) : nullptr;
+  const CutDetails* cut = action ? std::get_if<CutDetails>(&action->details) : nullptr;
+  j["side"] = pour ? nlohmann::json(pour_side_name(pour->side)) : nlohmann::json();
+  j["success"] = success;
+  j["failure"] = failure.empty() ? nlohmann::json() : nlohmann::json(failure);
+  j["detail"] = detail.empty() ? nlohmann::json() : nlohmann::json(detail);
+  j["slices_planned"] = cut ? nlohmann::json(cut->slice_count) : nlohmann::json();
+  j["alternatives_tried"] = alternatives_tried;
+  j["retries"] = retries;
+  j["checks"] = checks.to_json();
+  j["sim_time_s"] = std::round(sim_time * 1e3) / 1e3;
+  nlohmann::json broken = nlohmann::json::array();
+  for (const Violation& v : violations)
+    broken.push_back({{"object", v.object},
+                      {"rule", v.rule},
+                      {"moved_m", std::round(v.moved_m * 1e4) / 1e4},
+                      {"turned_deg", std::round(v.turned_deg * 10) / 10},
+                      {"detail", v.detail}});
+  j["violations"] = broken;
+  j["world"] = {{"start", world_entries(world_start)}, {"end", world_entries(world_end)}};
+  if (!judged) j["judged"] = false;
+  return j;
+}
+
+}  // namespace cutpour

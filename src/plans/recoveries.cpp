@@ -1,0 +1,350 @@
+// The recoveries (docs/plans.md, "Recovery"): the recovery table, and what each of its
+// recoveries does that is not a retry in place (those are where they happen: motions.cpp,
+// handling.cpp, pour.cpp, perform.cpp).
+#include <cmath>
+#include <numbers>
+
+#include <fmt/format.h>
+
+#include "cutpour/designators/schema.hpp"
+#include "cutpour/designators/sexpr.hpp"
+#include "steps.hpp"
+
+namespace cutpour {
+
+const std::vector<RecoveryRule>& recovery_table() {
+  using A = RecoveryAction;
+  using F = FailureKind;
+  using S = RecoveryStage;
+  static const std::vector<RecoveryRule> table{
+      {S::Motion, {}, {F::ManipulationPoseUnreachable, F::ManipulationGoalNotReached}, {},
+       A::RetryMotion, "retry the motion"},
+      {S::Detection, {}, {}, {}, A::DetectFromAnotherHeight,
+       "detect again from another torso height"},
+      {S::Placement, ActionType::Cutting, {F::ObjectUnreachable}, {}, A::FetchKnifeFirst,
+       "take up the knife first"},
+      {S::Placement, ActionType::Cutting, {F::ObjectUnreachable}, {}, A::TurnFoodFirst,
+       "turn the food first"},
+      {S::Placement, ActionType::Cutting, {F::ObjectUnreachable}, {}, A::HoldAtMiddle,
+       "hold the food at its middle"},
+      {S::Arrival, {}, {F::ObjectUnreachable}, {}, A::ChoosePlaceAgain,
+       "choose the place again on arrival"},
+      {S::Alternative, {}, {F::GripperClosedCompletely}, {}, A::SameAlternativeAgain,
+       "next designator solution"},
+      {S::Alternative, {}, {}, {F::EpisodeTimeout}, A::NextAlternative,
+       "next designator solution"},
+      {S::PutSourceBack, ActionType::Pouring, {}, {F::EpisodeTimeout}, A::PutBackFromParkedArm,
+       "put back from the parked arm"},
+      {S::ParkBetween, {}, {}, {}, A::BackOffEmptyHands, "backed off"},
+      {S::ParkAtTheEnd, {}, {}, {}, A::BackBaseAwayToPark, "backed the base away to park"},
+  };
+  return table;
+}
+
+std::vector<const RecoveryRule*> recoveries_for(RecoveryStage stage,
+                                                std::optional<ActionType> type,
+                                                FailureKind failure) {
+  const auto has = [](const std::vector<FailureKind>& kinds, FailureKind k) {
+    return std::find(kinds.begin(), kinds.end(), k) != kinds.end();
+  };
+  std::vector<const RecoveryRule*> out;
+  for (const RecoveryRule& r : recovery_table())
+    if (r.stage == stage && (!r.action || r.action == type) &&
+        (r.on.empty() || has(r.on, failure)) && !has(r.except, failure))
+      out.push_back(&r);
+  return out;
+}
+
+const RecoveryRule* recovery_for(RecoveryStage stage, std::optional<ActionType> type,
+                                 FailureKind failure) {
+  const std::vector<const RecoveryRule*> rules = recoveries_for(stage, type, failure);
+  return rules.empty() ? nullptr : rules.front();
+}
+
+const RecoveryRule& recovery_rule(RecoveryStage stage, RecoveryAction does) {
+  for (const RecoveryRule& r : recovery_table())
+    if (r.stage == stage && r.does == does) return r;
+  CUTPOUR_ASSERT(false);
+}
+
+namespace steps {
+
+namespace {
+
+/// A hand that holds nothing backs away from where it is: open, then `back_off` back along its
+/// approach (its tool frame's x) and up, its fingers free to brush what they are at (an object
+/// that slipped out of them). Whether it could is logged.
+void back_off_empty_hands(RobotInterface& robot, EpisodeLog& log, double back_off) {
+  const World& w = robot.belief();
+  for (Arm arm : {Arm::Left, Arm::Right}) {
+    if (holds_something(w, arm)) continue;
+    const Pose at = w.link_pose(tool_frame(w, arm));
+    robot.open_gripper(arm, 0.05);
+    // Back and up, else straight up, else straight back.
+    for (const Vec3& away :
+         {Vec3(-back_off, 0, back_off), Vec3(0, 0, back_off), Vec3(-back_off, 0, 0)}) {
+      Pose to = at;
+      to.translation() += at.linear().col(0) * away.x() + Vec3::UnitZ() * away.z();
+      try {
+        robot.move_arm(arm, {to}, {"back off", CollisionMode::AllowHand, true, {}});
+        log.record("recovery", robot.time(), {{"recovery", recovery_rule(RecoveryStage::ParkBetween, RecoveryAction::BackOffEmptyHands).name}, {"arm", arm_name(arm)}});
+        break;
+      } catch (const Failure& f) {
+        log.record("failure", robot.time(),
+                   {{"failure", f.name()}, {"detail", f.what()}, {"during", "backing off"}});
+      }
+    }
+  }
+}
+
+
+/// What a recovery did: nothing (it does not apply), failed (`out` says why), done, or found
+/// that it is the food that no place reaches (the knife in hand; `out` says so, the knife is
+/// back where it lay).
+enum class Recovery { NotTried, Failed, Done, FoodOutOfReach };
+
+/// Long food that points at the robot puts one end out of reach of the hand that must hold it
+/// or cut there, wherever the robot stands at the counter. Food that the hand can take up (the
+/// weisswurst, a loaf narrower than the gripper opens) is taken up and laid down where it lay,
+/// turned across the robot's view, before it is cut. The verdict then judges the held food from
+/// where it was laid.
+Recovery turn_the_food(const Designator& d, RobotInterface& robot, Context& ctx, Outcome& out) {
+  std::string food;
+  try {
+    const std::vector<ResolvedAction> alternatives = resolve(d, robot.belief());
+    if (alternatives.empty()) return Recovery::NotTried;
+    food = alternatives.front().object;
+  } catch (const Failure&) {
+    return Recovery::NotTried;
+  }
+  const ObjectState o = robot.belief().object(food);
+  if (o.held_by || !is_elongated(o.size)) return Recovery::NotTried;
+  const Designator pick = validate(parse_sexpr(
+      fmt::format("(an action (type picking-up) (object (an object (name {}))))", food)));
+  try {
+    if (resolve(pick, robot.belief()).empty()) return Recovery::NotTried;
+  } catch (const Failure&) {
+    return Recovery::NotTried;  // no grasp for it, or it does not fit the gripper
+  }
+  try {
+    go_to_placement(pick, robot, ctx.log, ctx.options);
+  } catch (const Failure&) {
+    return Recovery::NotTried;  // no place to take it up from
+  }
+  // Its long axis across the heading of the robot that takes it up: the nearer of the two
+  // headings. Food that lies across already (within 30 degrees) is left as it is.
+  const double across = yaw_of(robot.base()) + std::numbers::pi / 2;
+  const double off = wrap_angle(across - yaw_of(o.pose));
+  if (std::abs(std::abs(off) - std::numbers::pi / 2) > std::numbers::pi / 3)
+    return Recovery::NotTried;
+  const double yaw = std::abs(off) <= std::numbers::pi / 2 ? across : across + std::numbers::pi;
+  ctx.log.record("recovery", robot.time(), {{"recovery", recovery_rule(RecoveryStage::Placement, RecoveryAction::TurnFoodFirst).name}, {"object", food}});
+  ++ctx.retries;
+  auto failed = [&](const std::string& step, const Outcome& step_outcome) {
+    out.failure = step_outcome.failure;
+    out.detail = fmt::format("{} {} to turn it: {}", step, food, step_outcome.detail);
+    return Recovery::Failed;
+  };
+  Outcome picked;
+  try {
+    try_alternatives(pick, robot, ctx, picked);
+  } catch (const Failure& f) {
+    record_failure(picked, f, ctx.log, robot.time());
+  }
+  if (!picked.success) return failed("taking up", picked);
+  // Laid down where it lay.
+  const auto from = ctx.picked_from.extract(food);
+  const Vec3 at = (from ? from.mapped() : o.pose).translation();
+  const Quat turned(Eigen::AngleAxisd(wrap_angle(yaw), Vec3::UnitZ()));
+  const Designator place = validate(parse_sexpr(fmt::format(
+      "(an action (type placing) (object (an object (name {}))) (location (a location (pose ({} "
+      "{} {} {} {} {} {})))))",
+      food, at.x(), at.y(), at.z(), turned.x(), turned.y(), turned.z(), turned.w())));
+  Outcome placed;
+  try {
+    go_to_placement(place, robot, ctx.log, ctx.options);
+    try_alternatives(place, robot, ctx, placed);
+    robot.park_arms();
+  } catch (const Failure& f) {
+    record_failure(placed, f, ctx.log, robot.time());
+  }
+  if (!placed.success) return failed("laying down", placed);
+  ctx.food_laid = robot.belief().object_pose(food);
+  ctx.log.record("recovery", robot.time(),
+             {{"recovery", "food turned"}, {"object", food}, {"pose", to_array(*ctx.food_laid)}});
+  return Recovery::Done;
+}
+
+/// The knife where it lies can be out of reach from every place that reaches the food (its
+/// handle toward the robot, say: the hand would start its approach inside the robot's body).
+/// Then the robot takes it up first, from a place of its own, cuts with it in hand, and lays it
+/// back where it lay from that same place, the pick-up reversed. False (nothing done) when the
+/// knife is already in a hand.
+Recovery cut_with_the_knife_fetched(const Designator& d, RobotInterface& robot, Context& ctx,
+                                    Outcome& out) {
+  const std::vector<ResolvedAction> alternatives = resolve(d, robot.belief());
+  if (alternatives.empty() || alternatives.front().tool_held) return Recovery::NotTried;
+  const std::string knife = alternatives.front().tool;
+  ctx.log.record("recovery", robot.time(),
+             {{"recovery", recovery_rule(RecoveryStage::Placement, RecoveryAction::FetchKnifeFirst).name}, {"object", knife}});
+  ++ctx.retries;
+  // The hand the designator gives the knife (or not the holding one), else the one on the
+  // knife's side takes it and the other holds the food.
+  std::string arm;
+  if (const auto given = d.find_symbol("arm"))
+    arm = fmt::format(" (arm {})", *given);
+  else if (const auto holder = d.find_symbol("holding-arm"))
+    arm = *holder == "left" ? " (arm right)" : " (arm left)";
+  const Designator pick = validate(parse_sexpr(
+      fmt::format("(an action (type picking-up) (object (an object (name {}))){})", knife, arm)));
+  try {
+    go_to_placement(pick, robot, ctx.log, ctx.options);
+  } catch (const Failure& f) {
+    if (f.kind() != FailureKind::ObjectUnreachable) throw;
+    ctx.log.record("failure", robot.time(), {{"failure", f.name()}, {"detail", f.what()}});
+    return Recovery::NotTried;  // no place to take it up from either
+  }
+  const Pose pick_base = robot.base();
+  const double pick_torso = robot.torso();
+  Outcome picked;
+  try_alternatives(pick, robot, ctx, picked);
+  if (!picked.success) {
+    out.failure = picked.failure;
+    out.detail = fmt::format("taking up {} first: {}", knife, picked.detail);
+    return Recovery::Failed;
+  }
+  // Where it lay is out of reach from where the robot cuts: the cut keeps it in hand, and
+  // this puts it back from the place it was taken up from.
+  auto lay = ctx.picked_from.extract(knife);
+  try {
+    robot.park_arms();  // the knife in hand, clear of the counter while the robot moves
+    go_to_placement(d, robot, ctx.log, ctx.options);
+    try_alternatives(d, robot, ctx, out);
+  } catch (const Failure& f) {
+    record_failure(out, f, ctx.log, robot.time());
+  }
+  const bool food_out_of_reach =
+      !out.success && out.failure == failure_name(FailureKind::ObjectUnreachable);
+  if (lay) ctx.picked_from.insert(std::move(lay));
+  const std::optional<Arm> hand = robot.belief().object(knife).held_by;
+  if (!hand) return Recovery::Done;
+  try {
+    robot.park_arms();
+    robot.move_base(pick_base);
+    robot.move_torso(pick_torso);
+    put_back(robot, ctx, knife, *hand, manipulation_of(robot.belief(), knife));
+    ctx.log.record("recovery", robot.time(), {{"recovery", "put back"}, {"object", knife}});
+  } catch (const Failure& f) {
+    out.success = false;
+    record_failure(out, f, ctx.log, robot.time());
+    return Recovery::Failed;
+  }
+  return food_out_of_reach ? Recovery::FoodOutOfReach : Recovery::Done;
+}
+
+/// Held at its middle instead of near its end, the food's far end need not be reached (a loaf
+/// too wide to turn that points at the robot): fewer slices. Not when no slice fits beside the
+/// hand there (a short sausage), nor when the designator gives the hold. Returns whether it is.
+bool hold_at_middle(Designator& d, RobotInterface& robot, Context& ctx) {
+  if (d.has("hold-offset")) return false;
+  const Designator middle = d.with("hold-offset", Value(0.0));
+  try {
+    if (resolve(middle, robot.belief()).empty()) return false;
+  } catch (const Failure&) {
+    return false;
+  }
+  ctx.log.record("recovery", robot.time(),
+                 {{"recovery", recovery_rule(RecoveryStage::Placement, RecoveryAction::HoldAtMiddle).name},
+                  {"hold_offset", 0.0}});
+  ++ctx.retries;
+  d = middle;
+  return true;
+}
+
+}  // namespace
+
+/// Recovery before the next alternative: whatever the hands took up in this episode goes back
+/// where it lay, then both arms park (an empty hand that cannot park backs off first). A failure
+/// on the way is logged and the object stays held.
+void put_everything_back(RobotInterface& robot, Context& ctx) {
+  const World& w = robot.belief();
+  if (const std::optional<Failure> f = try_park(robot, ctx.log, "recovery");
+      f && recovery_for(RecoveryStage::ParkBetween, std::nullopt, f->kind())) {
+    back_off_empty_hands(robot, ctx.log, ctx.options.plan.back_off);
+    try_park(robot, ctx.log, "recovery");
+  }
+  for (const ObjectState& held : w.objects()) {
+    if (!held.held_by) continue;
+    try {
+      if (put_back(robot, ctx, held.name, *held.held_by, manipulation_of(w, held.name)))
+        ctx.log.record("recovery", robot.time(), {{"recovery", "put back"}, {"object", held.name}});
+    } catch (const Failure& f) {
+      ctx.log.record("failure", robot.time(),
+                 {{"failure", f.name()}, {"detail", f.what()}, {"during", "recovery"}});
+    }
+    try_park(robot, ctx.log, "recovery");
+  }
+}
+
+/// Parks `arm` at the end of an episode. A hand that holds what it took up may swing it into
+/// where it lay on the way to the park posture (a bottle into the counter, next to a cup): the
+/// base then backs straight away by kParkBackOff, and the arm parks from there.
+std::optional<Failure> park_at_the_end(RobotInterface& robot, EpisodeLog& log, Arm arm) {
+  constexpr double kParkBackOff = 0.25;  // m
+  const std::optional<Failure> f = try_park(robot, log, "the end of the episode", arm);
+  if (!f || !holds_something(robot.belief(), arm)) return f;
+  const RecoveryRule* rule = recovery_for(RecoveryStage::ParkAtTheEnd, std::nullopt, f->kind());
+  if (!rule) return f;
+  try {
+    robot.move_base(robot.base() * make_pose(Vec3(-kParkBackOff, 0, 0)));
+  } catch (const Failure& g) {
+    log.record("failure", robot.time(),
+               {{"failure", g.name()}, {"detail", g.what()}, {"during", "backing away to park"}});
+    return f;
+  }
+  log.record("recovery", robot.time(),
+             {{"recovery", rule->name}, {"arm", arm_name(arm)}});
+  return try_park(robot, log, "the end of the episode", arm);
+}
+
+
+/// The rules in the table's order, each while no place reaches the cut and none has failed: the
+/// knife taken up first (it may lie where no place that reaches the food reaches it too); when
+/// it is the food that no place reaches, the food turned across the robot's view; then the food
+/// held at its middle. After a recovery that moves the food or its hold, the place is chosen
+/// again, and the knife taken up first again if need be.
+bool recover_unreachable_cut(Designator& d, RobotInterface& robot, Context& ctx, Outcome& out,
+                             const Failure& unreachable, const std::function<bool()>& placed) {
+  Recovery r = Recovery::NotTried;
+  bool reached = false;
+  const auto choose_again = [&] {
+    out.failure.clear(), out.detail.clear();
+    reached = placed();
+    if (!reached) r = cut_with_the_knife_fetched(d, robot, ctx, out);
+  };
+  for (const RecoveryRule* rule :
+       recoveries_for(RecoveryStage::Placement, ActionType::Cutting, unreachable.kind())) {
+    if (reached || (r != Recovery::NotTried && r != Recovery::FoodOutOfReach)) break;
+    switch (rule->does) {
+      case RecoveryAction::FetchKnifeFirst:
+        r = cut_with_the_knife_fetched(d, robot, ctx, out);
+        break;
+      case RecoveryAction::TurnFoodFirst:
+        if (const Recovery turned = turn_the_food(d, robot, ctx, out); turned == Recovery::Done)
+          choose_again();
+        else if (turned == Recovery::Failed)
+          r = Recovery::Failed;
+        break;
+      case RecoveryAction::HoldAtMiddle:
+        if (hold_at_middle(d, robot, ctx)) choose_again();
+        break;
+      default:
+        break;
+    }
+  }
+  if (!reached && r == Recovery::NotTried) throw unreachable;
+  return reached;
+}
+
+}  // namespace steps
+}  // namespace cutpour

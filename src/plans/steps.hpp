@@ -1,0 +1,158 @@
+#pragma once
+/// The plans' shared steps (src/plans/ only): what one perform() call carries, the motions every
+/// plan is made of, the per-type plans and the recoveries, each in its own file:
+///   motions.cpp     arm motions of a phase, retries, atomic motions, parking
+///   handling.cpp    detecting, taking up, putting back, holding
+///   placement.cpp   where to stand (Projection in projection.cpp)
+///   cut.cpp, pour.cpp, actions.cpp   the plans per action type, and their table
+///   recoveries.cpp  the recovery table and what each recovery does
+///   outcome.cpp     the end of an episode and the verdict; perform.cpp the alternatives
+#include <functional>
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "cutpour/plans/plans.hpp"
+#include "cutpour/plans/recovery.hpp"
+
+namespace cutpour::steps {
+
+inline constexpr double kDeg = 3.14159265358979323846 / 180;
+
+/// What one perform() call carries between its steps and alternatives.
+struct Context {
+  const PerformOptions& options;
+  EpisodeLog& log;
+  int retries = 0;
+  std::map<std::string, Pose> picked_from;  ///< where each object the robot took up lay
+  /// Slices this episode made before its last cutting alternative began (an earlier one
+  /// failed partway): the verdict expects them too.
+  int slices_before_last = 0;
+  std::optional<Pose> food_laid;  ///< where the plan laid the food down, turned, to cut it
+};
+
+// ---- What the robot believes (motions.cpp) ---------------------------------------------------
+const TrajectorySegment& segment(const ResolvedAction& a, const std::string& label);
+const std::string& tool_frame(const World& w, Arm arm);
+bool held_in(const World& w, const std::string& object, Arm arm);
+bool holds_something(const World& w, Arm arm);
+/// What `object` rests on, held or not (a grasped weisswurst still lies on its board).
+std::string support_of(const World& w, const std::string& object);
+const Manipulation& manipulation_of(const World& w, const std::string& object);
+
+// ---- Motions (motions.cpp) -------------------------------------------------------------------
+/// How a phase's motion is made and what it may touch, the same when projected and executed.
+ArmMoveRequest request_for(const World& w, const TrajectorySegment& s);
+/// Runs `motion`, tried again from where the arm is when it ends short of its goal.
+void with_retries(RobotInterface& robot, Context& ctx, const std::string& label,
+                  const std::function<void()>& motion);
+/// One arm motion as the plan makes it.
+struct Move {
+  Arm arm;
+  Phase phase;
+  ArmMoveRequest request;
+  std::vector<Pose> poses;
+  std::string object;  ///< what the segment acts on (grasped, placed, ...)
+};
+/// The motions the plan makes for an alternative, in order: slices interleaved (up, down, up).
+std::vector<Move> planned_moves(const World& w, const ResolvedAction& a);
+/// The poses the arm of moves[i] goes on to in straight legs after it, up to its next free move.
+std::vector<Pose> straight_legs_after(const std::vector<Move>& moves, size_t i);
+/// Carries out a segment: a free move into its first pose (free phases), straight lines for the
+/// rest, the free move ending where the segment's legs and `then` can be followed.
+void run_segment(RobotInterface& robot, Context& ctx, const TrajectorySegment& s,
+                 const std::vector<Pose>& then = {});
+/// The alternative's segment `label`, looked ahead at as the plan's moves make it.
+void run_segment(RobotInterface& robot, Context& ctx, const ResolvedAction& a,
+                 const std::string& label);
+
+/// An atomic action of the language (thesis 5.6), called typed: each arm's poses, in order,
+/// and the collision mode. The poses are those the language carries (position and unit
+/// quaternion), so that a typed call moves exactly as its designator form.
+struct AtomicMotion {
+  ActionType type = ActionType::Approaching;
+  std::vector<Pose> left, right;
+  CollisionMode collision = CollisionMode::AllowAll;
+  /// Of a resolved atomic designator.
+  static AtomicMotion of(const ResolvedAction& atomic);
+};
+/// How an atomic motion is made beyond its designator: whether the first pose is reached by a
+/// free move (by default unless the hand is within PlanParams::nearby of it), what it may touch,
+/// the straight legs after it, and a jump made a free move.
+struct AtomicRule {
+  std::optional<bool> free_first;
+  std::vector<std::string> may_touch;
+  std::vector<Pose> then;
+  bool free_if_jump = false;
+};
+/// move-arms-in-sequence, the one plan behind every atomic action.
+void move_arms_in_sequence(RobotInterface& robot, Context& ctx, const AtomicMotion& motion,
+                           const AtomicRule& rule = {});
+/// The atomic action `type` through a phase's poses, with the phase's collision rule.
+void atomic_motion(RobotInterface& robot, Context& ctx, ActionType type,
+                   const TrajectorySegment& phase, bool free_first = false,
+                   const std::vector<Pose>& then = {});
+/// Parks (one arm or both); a failure is logged and returned instead of thrown.
+std::optional<Failure> try_park(RobotInterface& robot, EpisodeLog& log, const std::string& during,
+                                std::optional<Arm> only = std::nullopt);
+
+// ---- Handling objects (handling.cpp) ---------------------------------------------------------
+/// Detects `q` looking at `look`, each retry from another torso height (restored after).
+std::vector<Detection> detect_with_retries(RobotInterface& robot, Context& ctx,
+                                           const PerceptionQuery& q, const Vec3& look);
+/// Takes `object` up with the segments `prefix`pre-grasp, grasp and lift.
+void pick_up(RobotInterface& robot, Context& ctx, const ResolvedAction& a,
+             const std::string& object, const std::string& prefix, Arm arm);
+/// Puts a held object back where the robot took it up; false when it never took it up.
+bool put_back(RobotInterface& robot, Context& ctx, const std::string& object, Arm arm,
+              const Manipulation& m);
+void hold_food(RobotInterface& robot, Context& ctx, const ResolvedAction& a, Arm holder,
+               HoldMode mode, double opening);
+
+// ---- The plans per action type (cut.cpp, pour.cpp, actions.cpp) ------------------------------
+Checks cut(RobotInterface& robot, Context& ctx, const ResolvedAction& a);
+Checks pour(RobotInterface& robot, Context& ctx, const ResolvedAction& a);
+/// Which arms the end of an episode parks: all (what a hand holds stays in it), all but the
+/// acting one (it goes on holding), or none (motions and perception leave the arms as they are).
+enum class EndPark { All, AllButActing, None };
+/// How each action type is carried out, and what the verdict must know of it.
+struct Plan {
+  ActionType type;
+  Checks (*carry_out)(RobotInterface&, Context&, const ResolvedAction&);
+  bool needs_placement;  ///< choose a base pose and torso height from which it is reachable
+  EndPark end_park;
+};
+const Plan& plan_of(ActionType type);
+
+// ---- Where to stand (placement.cpp) ----------------------------------------------------------
+/// Drives to the placement's base pose (when it is elsewhere) and torso height.
+void go_to_placement(const Designator& d, RobotInterface& robot, EpisodeLog& log,
+                     const PerformOptions& options);
+
+// ---- Alternatives and the episode (perform.cpp, outcome.cpp) ---------------------------------
+/// A key telling alternatives apart, so that none is tried twice.
+std::string alternative_key(const ResolvedAction& a);
+/// Carries out the designator's alternatives until one has been carried out or none is left.
+void try_alternatives(const Designator& d, RobotInterface& robot, Context& ctx, Outcome& out);
+/// The failure `f` ends the outcome, and is logged.
+void record_failure(Outcome& out, const Failure& f, EpisodeLog& log, double t);
+/// The end of every episode: the free arms park, the world settles, the verdict is taken.
+void end_episode(RobotInterface& robot, Outcome& out, const Context& ctx,
+                 std::optional<ActionType> type);
+
+// ---- Recoveries (recoveries.cpp) -------------------------------------------------------------
+/// Before the next alternative: what the hands took up goes back, both arms park.
+void put_everything_back(RobotInterface& robot, Context& ctx);
+/// Parks `arm` at the end of an episode, backing the base away when what it holds is in the way.
+std::optional<Failure> park_at_the_end(RobotInterface& robot, EpisodeLog& log, Arm arm);
+/// The cut's recoveries when no place reaches it (the recovery table's object-unreachable row for
+/// cutting): returns whether a place now reaches the cut (it is then carried out as usual); false
+/// when a recovery ended the episode (`out` says how). @throws Failure `unreachable` when no
+/// recovery applies. `d` may be changed (the food held at its middle).
+bool recover_unreachable_cut(Designator& d, RobotInterface& robot, Context& ctx, Outcome& out,
+                             const Failure& unreachable,
+                             const std::function<bool()>& placed);
+
+}  // namespace cutpour::steps
