@@ -88,7 +88,7 @@ bool WorldState::operator==(const WorldState& other) const {
   if (robot.base.x != other.robot.base.x || robot.base.y != other.robot.base.y ||
       robot.base.yaw != other.robot.base.yaw || robot.joints.size() != other.robot.joints.size() ||
       robot.joints != other.robot.joints || time != other.time ||
-      objects.size() != other.objects.size())
+      objects.size() != other.objects.size() || !(liquid == other.liquid))
     return false;
   for (size_t i = 0; i < objects.size(); ++i)
     if (!same_object(objects[i], other.objects[i])) return false;

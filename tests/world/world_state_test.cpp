@@ -27,6 +27,29 @@ TEST(WorldState, AWorldBuiltFromAStateGivesItBackBitForBit) {
   EXPECT_TRUE(b.state() == s);
 }
 
+TEST(WorldState, TwoStatesDifferingInOneParticleDiffer) {
+  World a = load_scene("pour-sink");
+  a.step(0.05);
+  const WorldState s = a.state();
+  ASSERT_GT(s.liquid.positions.size(), 1u);
+  ASSERT_EQ(s.liquid.velocities.size(), s.liquid.positions.size());
+  EXPECT_TRUE(WorldState(s) == s);
+  const size_t last = s.liquid.positions.size() - 1;
+  WorldState moved = s;  // one particle a picometre off
+  moved.liquid.positions[last].z() += 1e-12;
+  EXPECT_FALSE(moved == s);
+  WorldState faster = s;  // one particle's velocity
+  faster.liquid.velocities[0].x() += 1e-12;
+  EXPECT_FALSE(faster == s);
+  WorldState fewer = s;  // one particle less
+  fewer.liquid.positions.pop_back();
+  fewer.liquid.velocities.pop_back();
+  EXPECT_FALSE(fewer == s);
+  WorldState spaced = s;
+  spaced.liquid.spacing *= 1 + 1e-12;
+  EXPECT_FALSE(spaced == s);
+}
+
 TEST(WorldState, RoundTripsThroughTheSceneFormat) {
   World a = load_scene("cut-bread-island");
   a.settle();
