@@ -19,11 +19,8 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
-# Debian's OMPL config defines variables, no targets. Its OMPL_LIBRARIES also lists boost's
-# development symlinks (libboost_serialization.so, ...), which libompl-dev does not install;
-# libompl.so names its own dependencies, so it is linked alone.
+# Debian's OMPL config defines variables, no targets (cmake/cutpourThirdParty.cmake makes one).
 find_package(ompl REQUIRED)
-find_library(CUTPOUR_OMPL_LIBRARY NAMES ompl PATHS ${OMPL_LIBRARY_DIRS} NO_DEFAULT_PATH REQUIRED)
 # Bullet in double precision (the Debian package ships both builds).
 find_package(Bullet REQUIRED CONFIG CONFIGS BulletConfig-float64.cmake)
 
@@ -34,9 +31,14 @@ if(CUTPOUR_SANITIZE)
 endif()
 
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(OSMESA REQUIRED osmesa)
 find_package(PNG REQUIRED)
 find_package(TinyGLTF REQUIRED)
+# Imported targets for OMPL, Bullet and OSMesa, whose packages define none: the installed
+# package finds them the same way (cutpourConfig.cmake), never by this machine's paths.
+include(cmake/cutpourThirdParty.cmake)
+if(CUTPOUR_THIRD_PARTY_ERROR)
+  message(FATAL_ERROR "not found:${CUTPOUR_THIRD_PARTY_ERROR}")
+endif()
 
 # One static library per module, cutpour_<module>, linking the modules below it as
 # cmake/CutpourLayers.cmake lists them (the `layering` test checks the includes against the same
@@ -75,19 +77,15 @@ target_compile_definitions(cutpour_core PRIVATE
   CUTPOUR_INSTALL_DATA_DIR="${CMAKE_INSTALL_PREFIX}/share/cutpour/data"
   CUTPOUR_DATA_FROM_BIN="../share/cutpour/data")
 target_link_libraries(cutpour_yaml PUBLIC yaml-cpp)  # private module: yaml-cpp stays inside
-# Debian's OMPL config defines variables, no targets.
-target_include_directories(cutpour_planning SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
-target_link_libraries(cutpour_planning PRIVATE ${CUTPOUR_OMPL_LIBRARY})
+target_link_libraries(cutpour_planning PRIVATE cutpour_third_party::OMPL)
 # Rendering (docs/render.md): offscreen OpenGL through OSMesa (llvmpipe), PNG through libpng,
 # .glb through Debian's tinygltf library.
-target_include_directories(cutpour_render SYSTEM PRIVATE /usr/include/stb ${OSMESA_INCLUDE_DIRS})
-target_link_libraries(cutpour_render PRIVATE ${OSMESA_LINK_LIBRARIES} PNG::PNG TinyGLTF::TinyGLTF)
-target_include_directories(cutpour_robot SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
-target_link_libraries(cutpour_robot PRIVATE ${urdfdom_LIBRARIES})
-target_include_directories(cutpour_world SYSTEM PRIVATE /usr/include/bullet)
-target_compile_definitions(cutpour_world PRIVATE BT_USE_DOUBLE_PRECISION)
-target_link_libraries(cutpour_world PRIVATE
-  LinearMath-float64 BulletCollision-float64 BulletDynamics-float64)
+target_include_directories(cutpour_render SYSTEM PRIVATE /usr/include/stb)
+target_link_libraries(cutpour_render PRIVATE PkgConfig::CUTPOUR_OSMESA PNG::PNG
+  TinyGLTF::TinyGLTF)
+# urdfdom's parser and console_bridge (its messages), each by its package's target.
+target_link_libraries(cutpour_robot PRIVATE urdfdom::urdfdom_model console_bridge::console_bridge)
+target_link_libraries(cutpour_world PRIVATE cutpour_third_party::Bullet)
 
 # The library, cutpour::cutpour: every public module (the private ones come with their users).
 add_library(cutpour_lib INTERFACE)
@@ -151,6 +149,7 @@ install(TARGETS cutpour)
 install(DIRECTORY include/ DESTINATION include)
 install(DIRECTORY data/ DESTINATION share/cutpour/data)
 install(EXPORT cutpourTargets NAMESPACE cutpour:: DESTINATION lib/cmake/cutpour)
+install(FILES cmake/cutpourThirdParty.cmake DESTINATION lib/cmake/cutpour)
 include(CMakePackageConfigHelpers)
 configure_package_config_file(cmake/cutpourConfig.cmake.in
   ${PROJECT_BINARY_DIR}/cutpourConfig.cmake INSTALL_DESTINATION lib/cmake/cutpour)
@@ -207,9 +206,11 @@ if(CUTPOUR_BUILD_TESTS)
     -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
   # The micro benchmarks run (briefly), so that they keep building and working.
   add_test(NAME micro_bench COMMAND cutpour_micro_bench --benchmark_min_time=0.01)
-  # The package: install, build a downstream program against it, run it (tests/package/). Not
-  # in the sanitizer build: its instrumented libraries need the downstream program built with
-  # the sanitizers too, and what the test checks (packaging) is the same in the plain build.
+  # The package: install, check that the exported targets name no path of this machine, copy
+  # the prefix elsewhere and remove it, build a downstream program against the copy, run it
+  # (tests/package/). Not in the sanitizer build: its instrumented libraries need the
+  # downstream program built with the sanitizers too, and what the test checks (packaging) is
+  # the same in the plain build.
   if(NOT CUTPOUR_SANITIZE AND NOT CUTPOUR_BUILD_FUZZERS)
     add_test(NAME package COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR}
       -DSOURCE=${PROJECT_SOURCE_DIR} -DWORK=${PROJECT_BINARY_DIR}/package-test
