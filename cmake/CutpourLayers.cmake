@@ -5,8 +5,10 @@
 #
 # A module's sources are src/<module>/*.cpp, its public headers include/cutpour/<module>/*.hpp;
 # `core` is the top-level src/*.cpp and include/cutpour/*.hpp. A module may include the
-# headers of the modules it depends on, directly or through them, and no others; each
-# dependency must come before it in CUTPOUR_MODULES, so there are no cycles. Private modules
+# headers of the modules it depends on (CUTPOUR_DEPS_<module> and
+# CUTPOUR_PRIVATE_DEPS_<module>) and of their public dependencies, down the table, and no
+# others: what a module uses privately is not its users' to include. Each dependency must come
+# before it in CUTPOUR_MODULES, so there are no cycles. Private modules
 # (CUTPOUR_PRIVATE_MODULES) keep their headers in src/<module>/include/ (not installed) and may
 # be used by the sources of a module only (CUTPOUR_PRIVATE_DEPS_<module>), never by a public
 # header.
@@ -46,8 +48,8 @@ set(CUTPOUR_DEPS_designators core knowledge)
 set(CUTPOUR_DEPS_trajectories core geometry robot)
 set(CUTPOUR_DEPS_reasoning core designators knowledge trajectories world)
 set(CUTPOUR_PRIVATE_DEPS_reasoning fluid)
-set(CUTPOUR_DEPS_plans core designators fluid geometry log planning reasoning robot world)
-set(CUTPOUR_PRIVATE_DEPS_plans yaml)
+set(CUTPOUR_DEPS_plans core designators geometry log reasoning robot world)
+set(CUTPOUR_PRIVATE_DEPS_plans yaml fluid planning)
 set(CUTPOUR_DEPS_report core designators knowledge log plans render robot world)
 set(CUTPOUR_PRIVATE_DEPS_report yaml)
 
@@ -55,6 +57,29 @@ set(CUTPOUR_PRIVATE_DEPS_report yaml)
 # the package. Everything else (yaml-cpp, Bullet, OMPL, urdfdom, OSMesa, libpng, tinygltf, KDL)
 # stays in sources or private headers.
 set(CUTPOUR_PUBLIC_THIRD_PARTY_PREFIXES "Eigen/" "fmt/" "nlohmann/")
+
+# The modules whose headers `module` may include, into `out`: its dependencies (public and
+# private) and, through each, that one's public dependencies, down the table.
+function(cutpour_layer_visible module out)
+  set(visible)
+  foreach(dep IN LISTS CUTPOUR_DEPS_${module} CUTPOUR_PRIVATE_DEPS_${module})
+    cutpour_layer_public_closure(${dep} below)
+    list(APPEND visible ${dep} ${below})
+  endforeach()
+  list(REMOVE_DUPLICATES visible)
+  set(${out} ${visible} PARENT_SCOPE)
+endfunction()
+
+# The modules that `module` uses through its public dependencies, directly or down the table.
+function(cutpour_layer_public_closure module out)
+  set(closure)
+  foreach(dep IN LISTS CUTPOUR_DEPS_${module})
+    cutpour_layer_public_closure(${dep} below)
+    list(APPEND closure ${dep} ${below})
+  endforeach()
+  list(REMOVE_DUPLICATES closure)
+  set(${out} ${closure} PARENT_SCOPE)
+endfunction()
 
 # The modules that `module` uses, directly or through others (public and private edges),
 # into `out`. Fails on a module not in the table or a dependency that does not come first.

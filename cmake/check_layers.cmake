@@ -3,8 +3,9 @@
 #   cmake -DROOT=<source tree> -P cmake/check_layers.cmake
 #
 # Fails (and names every offending file and include) when
-#  - a module includes `cutpour/<other>/...` of a module it does not use (directly or through
-#    the modules it uses), or a public header includes a private module's header;
+#  - a module includes `cutpour/<other>/...` of a module it does not use (directly, or through
+#    the public dependencies of the modules it uses), or a public header includes a private
+#    module's header;
 #  - a public header (include/) includes a third-party header other than the public
 #    dependencies' (CUTPOUR_PUBLIC_THIRD_PARTY_PREFIXES);
 #  - a folder of src/ or include/cutpour/ is not a module of the table.
@@ -18,7 +19,8 @@ endif()
 include(${CMAKE_CURRENT_LIST_DIR}/CutpourLayers.cmake)
 
 foreach(module IN LISTS CUTPOUR_MODULES)
-  cutpour_layer_closure(${module} CLOSURE_${module})
+  cutpour_layer_closure(${module} unused)  # fails on a cycle or an unknown module
+  cutpour_layer_visible(${module} VISIBLE_${module})
 endforeach()
 
 set(errors)
@@ -80,8 +82,8 @@ foreach(file IN LISTS files)
       endif()
       if(NOT used IN_LIST CUTPOUR_MODULES)
         layer_error("${file}: ${line}: '${used}' is not a module")
-      elseif(NOT used IN_LIST CLOSURE_${module})
-        string(REPLACE ";" " " uses "${CLOSURE_${module}}")
+      elseif(NOT used IN_LIST VISIBLE_${module})
+        string(REPLACE ";" " " uses "${VISIBLE_${module}}")
         layer_error("${file}: ${line}: ${module} may not use ${used} (it uses: ${uses})")
       elseif(public AND used IN_LIST CUTPOUR_PRIVATE_MODULES)
         layer_error("${file}: ${line}: a public header may not use the private module ${used}")
