@@ -202,7 +202,7 @@ if(CUTPOUR_BUILD_TESTS)
   add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}
     -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
   add_test(NAME layering.rejects_forbidden_includes COMMAND ${CMAKE_COMMAND}
-    -DROOT=${PROJECT_SOURCE_DIR}/tests/layering/forbidden -DEXPECT_ERRORS=7
+    -DROOT=${PROJECT_SOURCE_DIR}/tests/layering/forbidden -DEXPECT_ERRORS=12
     -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
   # The micro benchmarks run (briefly), so that they keep building and working.
   add_test(NAME micro_bench COMMAND cutpour_micro_bench --benchmark_min_time=0.01)

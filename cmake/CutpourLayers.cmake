@@ -1,7 +1,8 @@
 # The layers of cutpour (docs/concepts.md), in one place: the modules, lowest first, and what
 # each one uses. CMakeLists.txt builds one library per module from this table (cutpour_<module>
 # linking cutpour_<dependency> for each entry), and cmake/check_layers.cmake checks every
-# `#include "cutpour/<module>/..."` of src/ and include/ against it (the `layering` test).
+# `#include "cutpour/<module>/..."` of src/, include/, apps/, bench/, fuzz/ and tests/ against
+# it (the `layering` test).
 #
 # A module's sources are src/<module>/*.cpp, its public headers include/cutpour/<module>/*.hpp;
 # `core` is the top-level src/*.cpp and include/cutpour/*.hpp. A module may include the
@@ -52,6 +53,24 @@ set(CUTPOUR_DEPS_plans core designators geometry log reasoning robot world)
 set(CUTPOUR_PRIVATE_DEPS_plans yaml fluid planning)
 set(CUTPOUR_DEPS_report core designators knowledge log plans render robot world)
 set(CUTPOUR_PRIVATE_DEPS_report yaml)
+
+# The rest of the tree is no module but is checked too: what the programs, benchmarks, fuzzers
+# and tests may include of cutpour, as "<path prefix>=<uses>" (the longest prefix that a file's
+# path, relative to the tree, starts with applies). <uses> is `public`, every public module
+# (not the private ones, whose headers are not installed), or modules separated by spaces
+# (with what they use). tests/<module>/ needs no entry: a module's tests may include what the
+# module may, and the module; a test helper of another module's tests ("world/world_fixture.hpp"
+# of tests/world/) only if the module may use that one. No such file includes a module's
+# sources (a path with src/). tests/layering/ (the checker's own bad examples) is not checked.
+set(CUTPOUR_CLIENTS
+  "apps/=public"              # the program (cutpour_lib and the benchmarks)
+  "bench/=public"             # the benchmarks the program runs (cutpour_bench), micro_bench
+  "bench/planning/=planning"  # cutpour_planning_bench: the planning library alone
+  "bench/render/=render"      # cutpour_render_bench: rendering alone
+  "bench/pour_bench=fluid"    # cutpour_pour_bench_lib and its program: the fluid alone
+  "fuzz/=public"              # the fuzz targets (cutpour_lib)
+  "tests/=public"             # end to end (e2e/), the package's downstream program, helpers
+)
 
 # Third-party headers that public headers (include/) may include: the public dependencies of
 # the package. Everything else (yaml-cpp, Bullet, OMPL, urdfdom, OSMesa, libpng, tinygltf, KDL)

@@ -1,4 +1,5 @@
-# Checks the includes of src/ and include/ against the layers of cmake/CutpourLayers.cmake:
+# Checks the includes of src/, include/, apps/, bench/, fuzz/ and tests/ against the layers of
+# cmake/CutpourLayers.cmake:
 #
 #   cmake -DROOT=<source tree> -P cmake/check_layers.cmake
 #
@@ -8,7 +9,11 @@
 #    module's header;
 #  - a public header (include/) includes a third-party header other than the public
 #    dependencies' (CUTPOUR_PUBLIC_THIRD_PARTY_PREFIXES);
-#  - a folder of src/ or include/cutpour/ is not a module of the table.
+#  - a folder of src/ or include/cutpour/ is not a module of the table;
+#  - a program, benchmark, fuzzer or test includes `cutpour/<module>/...` that its entry of
+#    CUTPOUR_CLIENTS does not allow (tests/<module>/: what the module may use, and the module),
+#    a test helper of tests/<module>/ that it may not use, or a module's sources (src/...), or
+#    is covered by no entry.
 # The `layering` test runs it on the tree; `layering.rejects_forbidden_includes` runs it on
 # tests/layering/forbidden/, a small tree that breaks each rule once (-DEXPECT_ERRORS=N: succeed
 # when exactly N errors are found).
@@ -18,6 +23,8 @@ if(NOT ROOT)
 endif()
 include(${CMAKE_CURRENT_LIST_DIR}/CutpourLayers.cmake)
 
+set(PUBLIC_MODULES ${CUTPOUR_MODULES})
+list(REMOVE_ITEM PUBLIC_MODULES ${CUTPOUR_PRIVATE_MODULES})
 foreach(module IN LISTS CUTPOUR_MODULES)
   cutpour_layer_closure(${module} unused)  # fails on a cycle or an unknown module
   cutpour_layer_visible(${module} VISIBLE_${module})
@@ -107,6 +114,87 @@ foreach(file IN LISTS files)
     endif()
   endforeach()
 endforeach()
+
+# Programs, benchmarks, fuzzers and tests (CUTPOUR_CLIENTS).
+file(GLOB_RECURSE client_files RELATIVE ${ROOT}
+  ${ROOT}/apps/*.cpp ${ROOT}/apps/*.hpp ${ROOT}/apps/*.h
+  ${ROOT}/bench/*.cpp ${ROOT}/bench/*.hpp ${ROOT}/bench/*.h
+  ${ROOT}/fuzz/*.cpp ${ROOT}/fuzz/*.hpp ${ROOT}/fuzz/*.h
+  ${ROOT}/tests/*.cpp ${ROOT}/tests/*.hpp ${ROOT}/tests/*.h)
+list(FILTER client_files EXCLUDE REGEX "^tests/layering/")
+list(SORT client_files)
+foreach(file IN LISTS client_files)
+  # What the file may use: the longest matching entry, or a module's tests.
+  set(who)
+  set(allowed)
+  if(file MATCHES "^tests/([^/]+)/" AND CMAKE_MATCH_1 IN_LIST CUTPOUR_MODULES)
+    set(who "tests of ${CMAKE_MATCH_1}")
+    set(allowed ${CMAKE_MATCH_1} ${VISIBLE_${CMAKE_MATCH_1}})
+  else()
+    set(best -1)
+    foreach(entry IN LISTS CUTPOUR_CLIENTS)
+      if(NOT entry MATCHES "^([^=]+)=(.*)$")
+        message(FATAL_ERROR "layers: CUTPOUR_CLIENTS entry '${entry}' is not <prefix>=<uses>")
+      endif()
+      set(prefix ${CMAKE_MATCH_1})
+      set(uses ${CMAKE_MATCH_2})
+      string(LENGTH "${prefix}" length)
+      string(FIND "${file}" "${prefix}" at)
+      if(at EQUAL 0 AND length GREATER best)
+        set(best ${length})
+        set(who "${prefix} (${uses})")
+        set(best_uses ${uses})
+      endif()
+    endforeach()
+    if(best LESS 0)
+      layer_error("${file}: no entry of CUTPOUR_CLIENTS covers it")
+      continue()
+    endif()
+    separate_arguments(best_uses UNIX_COMMAND "${best_uses}")
+    foreach(use IN LISTS best_uses)
+      if(use STREQUAL "public")
+        list(APPEND allowed ${PUBLIC_MODULES})
+      elseif(use IN_LIST CUTPOUR_MODULES)
+        list(APPEND allowed ${use} ${VISIBLE_${use}})
+      else()
+        message(FATAL_ERROR "layers: CUTPOUR_CLIENTS: '${use}' is not a module (${who})")
+      endif()
+    endforeach()
+  endif()
+  list(REMOVE_DUPLICATES allowed)
+
+  file(STRINGS ${ROOT}/${file} includes REGEX "^[ \t]*#[ \t]*include[ \t]*[<\"]")
+  foreach(line IN LISTS includes)
+    string(STRIP "${line}" line)
+    if(NOT line MATCHES "[<\"]([^>\"]+)[>\"]")
+      continue()
+    endif()
+    set(path ${CMAKE_MATCH_1})
+    if(path MATCHES "(^|/)src/")
+      layer_error("${file}: ${line}: ${who} may not include a module's sources")
+    elseif(path MATCHES "^cutpour/")
+      if(path MATCHES "^cutpour/([^/]+)/")
+        set(used ${CMAKE_MATCH_1})
+      else()
+        set(used core)
+      endif()
+      if(NOT used IN_LIST CUTPOUR_MODULES)
+        layer_error("${file}: ${line}: '${used}' is not a module")
+      elseif(NOT used IN_LIST allowed)
+        string(REPLACE ";" " " uses "${allowed}")
+        layer_error("${file}: ${line}: ${who} may not use ${used} (it may use: ${uses})")
+      endif()
+    elseif(file MATCHES "^tests/" AND path MATCHES "^([^/]+)/[^/]+$"
+           AND CMAKE_MATCH_1 IN_LIST CUTPOUR_MODULES AND EXISTS ${ROOT}/tests/${path})
+      # A helper of another module's tests, e.g. "world/world_fixture.hpp".
+      if(NOT CMAKE_MATCH_1 IN_LIST allowed)
+        string(REPLACE ";" " " uses "${allowed}")
+        layer_error("${file}: ${line}: ${who} may not use ${CMAKE_MATCH_1}'s test helpers (it may use: ${uses})")
+      endif()
+    endif()
+  endforeach()
+endforeach()
+list(APPEND files ${client_files})
 
 list(LENGTH files checked)
 list(LENGTH errors count)

@@ -3,8 +3,6 @@
 #include <gtest/gtest.h>
 
 #include "cutpour/errors.hpp"
-#include "cutpour/knowledge/knowledge.hpp"
-#include "cutpour/trajectories/trajectories.hpp"
 
 namespace cutpour {
 namespace {
@@ -41,13 +39,11 @@ TEST(EnumNames, BothWays) {
   EXPECT_EQ(kColours.list(), "red, green or blue");
 }
 
-TEST(EnumNames, TheProjectsTables) {
+// The tables of the modules above core are tested with their modules (Knowledge.TheShapeNames,
+// Trajectories.ThePhaseAndSideNames).
+TEST(EnumNames, TheFailureKinds) {
   EXPECT_EQ(failure_name(FailureKind::EpisodeTimeout), "episode-timeout");
   EXPECT_EQ(failure_name(FailureKind::PerceptionObjectNotFound), "perception-object-not-found");
-  EXPECT_EQ(kShapeNames.list(), "box, cylinder or container");
-  EXPECT_EQ(parse_pour_side("front"), PourSide::Front);
-  EXPECT_THROW(parse_pour_side("up"), InputError);
-  EXPECT_EQ(phase_name(Phase::SliceDown), "slice-down");
 }
 
 }  // namespace

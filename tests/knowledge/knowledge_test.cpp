@@ -21,6 +21,10 @@ std::string error_of(const std::string& text) {
   return "no error";
 }
 
+TEST(Knowledge, TheShapeNames) {
+  EXPECT_EQ(kShapeNames.list(), "box, cylinder or container");
+}
+
 TEST(Knowledge, ThesisObjectsHaveTheirSizesAndShapes) {
   const ObjectType& bread = objects().type("bread");
   ASSERT_TRUE(bread.size);

@@ -8,12 +8,14 @@
 #include "cutpour/designators/schema.hpp"
 #include "cutpour/designators/sexpr.hpp"
 #include "cutpour/plans/plans.hpp"
-#include "cutpour/report/demo.hpp"
+#include "world/cut_checks.hpp"
 #include "world/world_fixture.hpp"
 
 namespace cutpour {
 namespace {
 
+using test::expect_cut_where_it_lay;
+using test::in;
 using test::load_scene;
 using test::scene_from_text;
 
@@ -34,53 +36,6 @@ Episode run(World& w, const std::string& designator, const RecordingOptions& rec
   SimulatedRobot robot(w, log, recording);
   e.outcome = perform(parse_sexpr(designator), robot, log);
   return e;
-}
-
-const ObjectState& in(const std::vector<ObjectState>& world, const std::string& name) {
-  for (const ObjectState& o : world)
-    if (o.name == name) return o;
-  throw std::runtime_error("no " + name);
-}
-
-/// `food` (as it lay at the start) was cut where it lay: its remainder (which keeps its name)
-/// and `slices` slices (`<food>-slice-k`, new) rest on what the food rested on, each centre
-/// within 1 cm of the food's box at the start (along, across and up).
-void expect_cut_where_it_lay(const ObjectState& food, const std::vector<ObjectState>& end,
-                             int slices, const std::string& where) {
-  int found = 0;
-  bool remainder = false;
-  for (const ObjectState& o : end) {
-    if (o.name != food.name && !o.name.starts_with(food.name + "-slice-")) continue;
-    if (o.name == food.name)
-      remainder = true;
-    else
-      ++found;
-    EXPECT_EQ(o.supported_by, food.supported_by) << where << ": " << o.name;
-    EXPECT_FALSE(o.held_by) << where << ": " << o.name;
-    const Vec3 c = food.pose.inverse() * o.pose.translation();
-    for (int i = 0; i < 3; ++i)
-      EXPECT_LE(std::abs(c[i]), food.size[i] / 2 + 0.01) << where << ": " << o.name << " " << i;
-  }
-  EXPECT_TRUE(remainder) << where;
-  EXPECT_EQ(found, slices) << where;
-}
-
-TEST(WorldVerdict, TheLoafStaysOnTheCounterInTheDemoSetupsThatDroppedIt) {
-  // The loaf now lies on the cutting board on the counter: the remainder and the slices stay on
-  // it where the loaf lay (the remainder's centre moves as slices come off).
-  for (const char* name : {"cut-bread-island-right", "cut-bread-sink-right"}) {
-    const DemoSetup setup =
-        select_demo_setups(load_demo_setups(data_dir() + "/demo/setups.yaml"), {name}).front();
-    const DemoResult r = run_setup(setup, "", test::model());
-    ASSERT_TRUE(r.outcome.success) << name << ": " << r.outcome.detail;
-    const ObjectState& before = in(r.outcome.world_start, "bread-1");
-    EXPECT_EQ(before.supported_by, "board-1") << name;
-    expect_cut_where_it_lay(before, r.outcome.world_end, r.outcome.action->cut().slice_count, name);
-    EXPECT_EQ(in(r.outcome.world_end, "board-1").supported_by,
-              in(r.outcome.world_start, "board-1").supported_by)
-        << name;
-    EXPECT_TRUE(r.outcome.violations.empty());
-  }
 }
 
 TEST(WorldVerdict, ABystanderByTheKnifeIsAvoidedOrTheFailureIsNamed) {

@@ -13,6 +13,12 @@ const Vec3 kBread(0.262, 0.097, 0.065);
 const Pose kSinkBase = planar_pose(0.73, 0.60, 0.0);  // facing +x
 const Pose kIslandBase = planar_pose(-0.30, 0.90, M_PI);
 
+TEST(Trajectories, ThePhaseAndSideNames) {
+  EXPECT_EQ(parse_pour_side("front"), PourSide::Front);
+  EXPECT_THROW(parse_pour_side("up"), InputError);
+  EXPECT_EQ(phase_name(Phase::SliceDown), "slice-down");
+}
+
 TEST(WorkFrame, ElongatedFoodRunsAcrossTheRobotWhateverItsYaw) {
   for (double yaw_deg : {0.0, 30.0, 90.0, 180.0, -150.0}) {
     const Pose bread = make_pose(Vec3(1.4, 0.6, 0.88), Vec3(0, 0, yaw_deg * M_PI / 180));

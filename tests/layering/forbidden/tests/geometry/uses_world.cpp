@@ -1,0 +1,3 @@
+// Forbidden: a test of geometry uses the world, which geometry may not.
+#include "cutpour/geometry/pose.hpp"
+#include "cutpour/world/world.hpp"
