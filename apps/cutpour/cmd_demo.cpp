@@ -138,7 +138,8 @@ int run_demo(const Globals& g, const DemoOptions& o) {
 
 const bool registered = register_command([](CLI::App& app, CLI::App*& sub) -> Runner {
   sub = app.add_subcommand("demo",
-                           "the thesis' evaluation (chapter 6): every setup, a table and a report");
+                           "every setup (data/demo/setups.yaml: 24, extending the twelve "
+                           "configurations of the thesis' chapter 6), a table and a report");
   auto o = std::make_shared<DemoOptions>();
   sub->add_option("--out", o->out_dir,
                   "directory for report.json, index.html and <setup>/episode.jsonl");

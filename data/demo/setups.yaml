@@ -1,5 +1,6 @@
-# The thesis' chapter 6 evaluation: 24 setups (docs/results.md). Scenes are relative to the
-# data directory. Cutting names the knife's arm; pouring leaves the arm to the reasoning.
+# The demo's 24 setups, extending the twelve configurations of the thesis' chapter 6
+# (docs/results.md). Scenes are relative to the data directory. Cutting names the knife's
+# arm; pouring leaves the arm to the reasoning.
 setups:
   - name: cut-bread-island-right
     location: island
