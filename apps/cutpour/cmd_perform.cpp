@@ -1,14 +1,17 @@
 // `cutpour perform --scene FILE DESIGNATOR [--out DIR] [--json] [--seed N] [--render DIR]
-// [--export FILE.glb] [--faults FILE]`: resolve and execute; pictures of the episode from its log.
+// [--export FILE.glb] [--faults FILE] [--dry-run]`: resolve and execute; pictures of the episode
+// from its log. A dry run carries the plan out on the kinematic DryRunRobot instead.
 #include <chrono>
 #include <cmath>
 #include <iostream>
+#include <memory>
 
 #include <fmt/format.h>
 
 #include "command.hpp"
 #include "cutpour/designators/parse.hpp"
 #include "cutpour/errors.hpp"
+#include "cutpour/plans/dry_run_robot.hpp"
 #include "cutpour/plans/plans.hpp"
 #include "cutpour/report/pictures.hpp"
 #include "cutpour/plans/simulated_robot.hpp"
@@ -27,12 +30,16 @@ const bool registered = register_command([](CLI::App& app, CLI::App*& sub) -> Ru
   auto seed = std::make_shared<std::uint64_t>(0);
   auto render_dir = std::make_shared<std::string>();
   auto export_path = std::make_shared<std::string>();
+  auto dry_run = std::make_shared<bool>(false);
   auto faults_path = add_faults_option(sub);
   auto plans_path = add_plans_option(sub);
   sub->add_option("designator", *text, "action designator, S-expression or JSON")->required();
   sub->add_option("--out", *out_dir, "directory for episode.jsonl");
   sub->add_option("--seed", *seed, "random seed")->check(kSeed)->capture_default_str();
   sub->add_flag("--json", *json, "print JSON");
+  sub->add_flag("--dry-run", *dry_run,
+                "check the plan kinematically, in milliseconds: no physics, no collisions, "
+                "nothing judged");
   sub->add_option("--render", *render_dir, "write key frames and a contact sheet to DIR/perform");
   sub->add_option("--export", *export_path, "write the episode as an animated glTF binary (.glb)");
   return [=](const Globals& g) {
@@ -42,10 +49,18 @@ const bool registered = register_command([](CLI::App& app, CLI::App*& sub) -> Ru
     files->model.robot = g.robot_path;
     const auto start = std::chrono::steady_clock::now();
     World world = load_world(*files);
+    if (*dry_run && faults.any())
+      throw InputError("--dry-run: a dry run injects no faults; leave out --faults");
     EpisodeLog log(episode_sink(*out_dir));
-    SimulatedRobot robot(world, log);
-    if (faults.any()) robot.inject_faults(faults, options.seed);
-    const Outcome outcome = perform(d, robot, log, options);
+    std::unique_ptr<RobotInterface> robot;
+    if (*dry_run) {
+      robot = std::make_unique<DryRunRobot>(world, log);
+    } else {
+      auto simulated = std::make_unique<SimulatedRobot>(world, log);
+      if (faults.any()) simulated->inject_faults(faults, options.seed);
+      robot = std::move(simulated);
+    }
+    const Outcome outcome = perform(d, *robot, log, options);
     std::vector<std::string> written;  // pictures of the episode, from its log
     if (!render_dir->empty() || !export_path->empty()) {
       const Episode episode = episode_from_records(
@@ -73,10 +88,12 @@ const bool registered = register_command([](CLI::App& app, CLI::App*& sub) -> Ru
           1e4;
       std::cout << j.dump(2) << "\n";
     } else {
+      const std::string succeeded =
+          outcome.judged ? "succeeded" : "every step carried out (dry run: not judged)";
       std::cout << fmt::format("{}: {}{}\n",
                                outcome.action ? std::string(action_type_name(outcome.action->type))
                                               : std::string(d.type()),
-                               outcome.success ? "succeeded" : "failed: " + outcome.failure,
+                               outcome.success ? succeeded : "failed: " + outcome.failure,
                                outcome.success ? "" : " (" + outcome.detail + ")");
       std::cout << fmt::format(
           "  checks {}\n  {} alternative(s) tried, {} retries, {:.1f} s simulated\n",

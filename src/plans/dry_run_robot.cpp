@@ -157,10 +157,13 @@ void DryRunRobot::end_strokes(const std::string& knife, const std::string& food)
 }
 
 double DryRunRobot::sensed_liquid_ml(const std::string& container) {
-  return world_.object(container).liquid_ml;
+  const auto held = liquid_ml_.find(container);
+  return held == liquid_ml_.end() ? world_.object(container).liquid_ml : held->second;
 }
 
 void DryRunRobot::begin_episode() {
+  liquid_ml_.clear();
+  for (const ObjectState& o : world_.objects()) liquid_ml_[o.name] = o.liquid_ml;
   recorder_.bodies(time_);
   recorder_.restart();
   recorder_.sample(time_);

@@ -3,12 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numbers>
 
 #include <fmt/format.h>
 
 #include "cutpour/errors.hpp"
-#include "cutpour/planning/arm_planner.hpp"
 #include "cutpour/planning/base_planner.hpp"
 #include "cutpour/plans/simulated_robot.hpp"
 #include "simulated_motion.hpp"
@@ -16,6 +14,77 @@
 namespace cutpour {
 
 using namespace simulated;
+
+namespace {
+
+/// The steps of one leg of `distance` m and `turn` rad: each step's progress f in (0, 1] along
+/// the leg and its seconds. At the base's speeds when it carries no liquid; else from rest to
+/// rest in a trapezoid in f within the carried containers' speed and acceleration limits, the
+/// farthest of them `lever` m from the base's centre.
+std::vector<std::pair<double, double>> leg_steps(double distance, double turn, bool carrying,
+                                                 double lever) {
+  std::vector<std::pair<double, double>> steps;
+  if (!carrying) {
+    const int n = std::max(
+        1, static_cast<int>(std::ceil(std::max(distance / 0.02, std::abs(turn) / 0.05))));
+    for (int k = 1; k <= n; ++k)
+      steps.push_back(
+          {double(k) / n, (distance / kBaseSpeed + std::abs(turn) / kBaseTurnSpeed) / n});
+    return steps;
+  }
+  if (distance == 0 && turn == 0) return {{1.0, 0.0}};  // a leg of no length
+  // The containers move at most `moved` m and turn `turned` rad.
+  const double moved = distance + std::abs(turn) * lever, turned = std::abs(turn);
+  const double inf = std::numeric_limits<double>::infinity();
+  const double v = std::min({moved > 0 ? kCarrySpeed / moved : inf,
+                             turned > 0 ? kCarryTurnSpeed / turned : inf,
+                             distance > 0 ? kBaseSpeed / distance : inf});
+  const double acc = std::min(moved > 0 ? kCarryAccel / moved : inf,
+                              turned > 0 ? kCarryTurnAccel / turned : inf);
+  const double ramp = std::min(v / acc, std::sqrt(1 / acc));  // s to full speed
+  const double top = acc * ramp, total = 2 * ramp + (1 - acc * ramp * ramp) / top;
+  const auto progress = [&](double t) {
+    if (t < ramp) return 0.5 * acc * t * t;
+    if (t > total - ramp) return 1 - 0.5 * acc * (total - t) * (total - t);
+    return 0.5 * acc * ramp * ramp + top * (t - ramp);
+  };
+  const int n = std::max(1, static_cast<int>(std::ceil(total / kBaseCarryTick)));
+  for (int k = 1; k <= n; ++k) steps.push_back({k == n ? 1.0 : progress(total * k / n), total / n});
+  return steps;
+}
+
+}  // namespace
+
+std::optional<CollisionPair> SimulatedRobot::base_collision(const BasePose& at) {
+  world_.set_base(at);
+  for (const CollisionPair& p : world_.check_collisions(CollisionMode::AvoidAll, Arm::Right).pairs)
+    if (!world_.robot_model().find_link(p.b)) return p;
+  return std::nullopt;
+}
+
+SimulatedRobot::BaseRoute SimulatedRobot::base_route(const BasePose& from, const BasePose& target) {
+  const AABB floor = world_.kitchen().floor_bounds();
+  const BasePlanner planner(
+      floor.min.head<2>(), floor.max.head<2>(), [&](double x, double y, double yaw) {
+        return world_.kitchen().on_floor(x, y) && !base_collision({x, y, yaw});
+      });
+  const Se2 start{from.x, from.y, from.yaw}, goal{target.x, target.y, target.yaw};
+  if (planner.straight_line_valid(start, goal)) {
+    world_.set_base(from);
+    return {{target}, false};
+  }
+  const PlanResult<Se2> r = planner.plan(start, goal);
+  world_.set_base(from);
+  if (!r)
+    throw Failure(FailureKind::NavigationPoseUnreachable,
+                  fmt::format("no collision-free way for the base from ({:.2f}, {:.2f}) to "
+                              "({:.2f}, {:.2f}, {:.2f}): {}",
+                              from.x, from.y, target.x, target.y, target.yaw, r.reason));
+  BaseRoute route{{}, true};
+  for (const Se2& c : r.path->corners) route.corners.push_back({c.x, c.y, c.yaw});
+  route.corners.erase(route.corners.begin());  // the start
+  return route;
+}
 
 void SimulatedRobot::move_base(const Pose& map_T_base) {
   check_watchdog("move-base");
@@ -26,15 +95,8 @@ void SimulatedRobot::move_base(const Pose& map_T_base) {
     throw Failure(FailureKind::NavigationPoseUnreachable,
                   fmt::format("no floor under ({:.2f}, {:.2f}): the base cannot go there", target.x,
                               target.y));
-  // The robot and what it holds touch nothing there (self-collision is not the base's).
-  auto base_collision = [&](const BasePose& at) -> std::optional<CollisionPair> {
-    world_.set_base(at);
-    for (const CollisionPair& p :
-         world_.check_collisions(CollisionMode::AvoidAll, Arm::Right).pairs)
-      if (!world_.robot_model().find_link(p.b)) return p;
-    return std::nullopt;
-  };
-  // The goal must be free, else nothing moves.
+  // The robot and what it holds touch nothing there (self-collision is not the base's); the
+  // goal must be free, else nothing moves.
   if (const auto hit = base_collision(target)) {
     world_.set_base(from);
     throw Failure(FailureKind::NavigationPoseUnreachable,
@@ -43,29 +105,7 @@ void SimulatedRobot::move_base(const Pose& map_T_base) {
   }
   // Straight there when that is free, else around the furniture on a path planned with OMPL
   // over the floor (docs/planning.md); the same world and seed give the same path.
-  const AABB floor = world_.kitchen().floor_bounds();
-  const BasePlanner planner(
-      floor.min.head<2>(), floor.max.head<2>(), [&](double x, double y, double yaw) {
-        return world_.kitchen().on_floor(x, y) && !base_collision({x, y, yaw});
-      });
-  const Se2 start{from.x, from.y, from.yaw}, goal{target.x, target.y, target.yaw};
-  std::vector<BasePose> route{target};
-  bool planned = false;
-  if (!planner.straight_line_valid(start, goal)) {
-    const PlanResult<Se2> r = planner.plan(start, goal);
-    if (!r) {
-      world_.set_base(from);
-      throw Failure(FailureKind::NavigationPoseUnreachable,
-                    fmt::format("no collision-free way for the base from ({:.2f}, {:.2f}) to "
-                                "({:.2f}, {:.2f}, {:.2f}): {}",
-                                from.x, from.y, target.x, target.y, target.yaw, r.reason));
-    }
-    route.clear();
-    for (const Se2& c : r.path->corners) route.push_back({c.x, c.y, c.yaw});
-    route.erase(route.begin());  // the start
-    planned = true;
-  }
-  world_.set_base(from);
+  const BaseRoute route = base_route(from, target);
   // Along the route in small steps, each checked (the execution's own monitor). Carrying
   // liquid, each leg goes from rest to rest within the carried containers' speed and
   // acceleration limits (as an arm's motion does), so that the liquid stays in.
@@ -75,41 +115,11 @@ void SimulatedRobot::move_base(const Pose& map_T_base) {
     lever = std::max(
         lever, (world_.object_pose(name).translation().head<2>() - Eigen::Vector2d(from.x, from.y))
                    .norm());
-  for (const BasePose& to : route) {
+  for (const BasePose& to : route.corners) {
     const BasePose leg_start = world_.robot_state().base;
     const double distance = std::hypot(to.x - leg_start.x, to.y - leg_start.y);
     const double turn = wrap_angle(to.yaw - leg_start.yaw);
-    // Progress f in (0, 1] of each step along the leg, and the step's seconds.
-    std::vector<std::pair<double, double>> steps;
-    if (carried.empty()) {
-      const int n = std::max(
-          1, static_cast<int>(std::ceil(std::max(distance / 0.02, std::abs(turn) / 0.05))));
-      for (int k = 1; k <= n; ++k)
-        steps.push_back(
-            {double(k) / n, (distance / kBaseSpeed + std::abs(turn) / kBaseTurnSpeed) / n});
-    } else if (distance > 0 || turn != 0) {
-      // A trapezoid in f: the containers move at most `moved` m and turn `turned` rad.
-      const double moved = distance + std::abs(turn) * lever, turned = std::abs(turn);
-      const double inf = std::numeric_limits<double>::infinity();
-      const double v = std::min({moved > 0 ? kCarrySpeed / moved : inf,
-                                 turned > 0 ? kCarryTurnSpeed / turned : inf,
-                                 distance > 0 ? kBaseSpeed / distance : inf});
-      const double acc = std::min(moved > 0 ? kCarryAccel / moved : inf,
-                                  turned > 0 ? kCarryTurnAccel / turned : inf);
-      const double ramp = std::min(v / acc, std::sqrt(1 / acc));  // s to full speed
-      const double top = acc * ramp, total = 2 * ramp + (1 - acc * ramp * ramp) / top;
-      const auto progress = [&](double t) {
-        if (t < ramp) return 0.5 * acc * t * t;
-        if (t > total - ramp) return 1 - 0.5 * acc * (total - t) * (total - t);
-        return 0.5 * acc * ramp * ramp + top * (t - ramp);
-      };
-      const int n = std::max(1, static_cast<int>(std::ceil(total / kBaseCarryTick)));
-      for (int k = 1; k <= n; ++k)
-        steps.push_back({k == n ? 1.0 : progress(total * k / n), total / n});
-    } else {
-      steps.push_back({1.0, 0.0});  // a leg of no length
-    }
-    for (const auto& [f, seconds] : steps) {
+    for (const auto& [f, seconds] : leg_steps(distance, turn, !carried.empty(), lever)) {
       const BasePose at = f >= 1 ? to  // exactly, as the placement projected it
                                  : BasePose{leg_start.x + f * (to.x - leg_start.x),
                                             leg_start.y + f * (to.y - leg_start.y),
@@ -129,9 +139,9 @@ void SimulatedRobot::move_base(const Pose& map_T_base) {
   }
   nlohmann::json record = {
       {"motion", "move-base"}, {"x", target.x}, {"y", target.y}, {"yaw", target.yaw}};
-  if (planned) {
+  if (route.planned) {
     nlohmann::json corners = nlohmann::json::array();
-    for (const BasePose& c : route)
+    for (const BasePose& c : route.corners)
       corners.push_back({std::round(c.x * 1e3) / 1e3, std::round(c.y * 1e3) / 1e3});
     record["route"] = corners;  // the planned corners after the start, the goal last
   }

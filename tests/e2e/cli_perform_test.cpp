@@ -1,6 +1,7 @@
 // `cutpour perform` and `cutpour demo` end to end: success judged from the world, the episode
 // log on disk, determinism, and the demo's report.
 #include <cmath>
+#include <filesystem>
 #include <string>
 #include <utility>
 #include <vector>
@@ -42,6 +43,29 @@ TEST(CliPerform, CuttingAtTheSinkSucceedsAndLogsTheEpisode) {
   EXPECT_EQ(last["event"], "end");
   EXPECT_EQ(last["success"], true);
   EXPECT_EQ(last["seq"].get<size_t>(), lines.size() - 1);
+}
+
+// A dry run checks the plan kinematically: every step carried out (exit 0), nothing judged, the
+// episode logged and replayable (the .glb of it has frames); with faults it is bad input.
+TEST(CliPerform, ADryRunCarriesThePlanOutAndJudgesNothing) {
+  const TempDir dir("perform_dry");
+  const std::string glb = dir / "dry.glb";
+  const CliResult r = run_cli("perform --json --dry-run --scene " +
+                              shell_quote(shipped_scene("cut-bread-sink")) + " " +
+                              shell_quote(kCutBreadRight) + " --out " + shell_quote(dir.path()) +
+                              " --export " + shell_quote(glb));
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["success"], true);
+  EXPECT_EQ(j["judged"], false);
+  EXPECT_EQ(j["checks"]["strokes_through"], j["slices_planned"]);
+  EXPECT_FALSE(j["checks"].contains("slices_made"));  // nothing measured in a world not physical
+  EXPECT_GT(std::filesystem::file_size(glb), 1000u);
+  const CliResult with_faults = run_cli(
+      "perform --dry-run --faults " + shell_quote(data_dir() + "/faults/demo.yaml") +
+      " --scene " + shell_quote(shipped_scene("cut-bread-sink")) + " " + shell_quote(kCutBreadRight));
+  EXPECT_EQ(with_faults.exit_code, 2) << with_faults.err;
+  EXPECT_NE(with_faults.err.find("--dry-run"), std::string::npos) << with_faults.err;
 }
 
 // Same scene, designator and seed: the same episode log byte for byte, and the same world at

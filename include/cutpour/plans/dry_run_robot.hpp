@@ -37,7 +37,8 @@ class DryRunRobot : public RobotInterface {
   void end_strokes(const std::string& knife, const std::string& food) override;
   const World& belief() const override { return world_; }
   const BodyIk& ik() const override { return ik_; }
-  /// What the world holds: the liquid does not move in a dry run.
+  /// What the container held when the episode began: the liquid does not move in a dry run (the
+  /// particles stay where they were), so a pour tilts to its most and holds it there.
   double sensed_liquid_ml(const std::string& container) override;
   double time() const override { return time_; }
   void begin_episode() override;
@@ -58,6 +59,7 @@ class DryRunRobot : public RobotInterface {
   EpisodeRecorder recorder_;
   double time_ = 0;
   std::map<std::string, std::string> none_;
+  std::map<std::string, double> liquid_ml_;  ///< each object's liquid at the episode's start
 };
 
 }  // namespace cutpour

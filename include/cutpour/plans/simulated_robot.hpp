@@ -153,6 +153,16 @@ class SimulatedRobot : public RobotInterface {
   /// The collision-free route of one arm to its park posture (what the hand holds may brush
   /// the robot). @throws Failure manipulation-low-level-failure.
   std::vector<JointPositions> park_route(Arm arm, const JointPositions& park);
+  /// The first collision of the base and what the robot holds, standing at `at` (left there).
+  std::optional<CollisionPair> base_collision(const BasePose& at);
+  /// The base's way from `from` to `target`: straight when that is free, else the corners of a
+  /// path planned around the furniture (after the start, the goal last).
+  /// @throws Failure navigation-pose-unreachable when there is none.
+  struct BaseRoute {
+    std::vector<BasePose> corners;
+    bool planned = false;
+  };
+  BaseRoute base_route(const BasePose& from, const BasePose& target);
   /// Seconds a change of joint positions takes at the velocity limits.
   double duration(const JointPositions& from, const JointPositions& to) const;
   /// Physics steps for `seconds` (samples are taken by the step observer).
