@@ -13,15 +13,15 @@ Checks ok_if(bool ok) {
 }
 
 Checks pick(RobotInterface& robot, Context& ctx, const ResolvedAction& a) {
-  pick_up(robot, ctx, a, a.object, "", *a.arm);
+  pick_up(robot, ctx, a, a.object, SegmentRole::Own, *a.arm);
   return ok_if(held_in(robot.belief(), a.object, *a.arm));
 }
 
 Checks place(RobotInterface& robot, Context& ctx, const ResolvedAction& a) {
-  run_segment(robot, ctx, a, "pre-place");
-  run_segment(robot, ctx, a, "place");
+  run_segment(robot, ctx, a, Phase::PrePlace);
+  run_segment(robot, ctx, a, Phase::Place);
   robot.open_gripper(*a.arm, a.gripper_opening);
-  run_segment(robot, ctx, a, "retreat");
+  run_segment(robot, ctx, a, Phase::Retreat);
   return ok_if(!held_in(robot.belief(), a.object, *a.arm));
 }
 

@@ -21,8 +21,8 @@ void take_up_knife(RobotInterface& robot, Context& ctx, const ResolvedAction& a,
   const World& w = robot.belief();
   const Arm arm = *a.arm;
   detect_with_retries(robot, ctx, {std::nullopt, a.tool}, w.object_pose(a.tool).translation());
-  pick_up(robot, ctx, a, a.tool, "tool-", arm);
-  const Pose planned = segment(a, "tool-grasp").poses.back().inverse() * ctx.picked_from[a.tool];
+  pick_up(robot, ctx, a, a.tool, SegmentRole::Tool, arm);
+  const Pose planned = segment(a, Phase::Grasp, SegmentRole::Tool).poses.back().inverse() * ctx.picked_from[a.tool];
   const Pose held = w.link_pose(tool_frame(w, arm)).inverse() * w.object_pose(a.tool);
   const Pose correction = planned * held.inverse();
   for (TrajectorySegment* seg : {&s.up, &s.down})
@@ -84,7 +84,7 @@ Checks cut(RobotInterface& robot, Context& ctx, const ResolvedAction& a) {
   const World& w = robot.belief();
   const CutDetails& cd = a.cut();
   const Arm arm = *a.arm, holder = cd.holding_arm;
-  Strokes s{segment(a, "slice-up"), segment(a, "slice-down")};
+  Strokes s{segment(a, Phase::SliceUp), segment(a, Phase::SliceDown)};
   if (!a.tool_held) take_up_knife(robot, ctx, a, s);
   detect_with_retries(robot, ctx, {std::nullopt, a.object}, w.object_pose(a.object).translation());
   hold_food(robot, ctx, a, holder, cd.hold, cd.hold_opening);
@@ -95,7 +95,7 @@ Checks cut(RobotInterface& robot, Context& ctx, const ResolvedAction& a) {
     if (stroke(robot, ctx, a, s, k, first_legs)) ++checks.cut->strokes_through;
   // Let go of the food first, so that the knife can go back across the table.
   robot.open_gripper(holder, std::max(cd.hold_opening, 0.05));
-  run_segment(robot, ctx, a, "release");
+  run_segment(robot, ctx, a, Phase::Release);
   robot.park_arms(holder);
   robot.park_arms(arm);  // up and away from the food first when the direct way touches it
   put_back(robot, ctx, a.tool, arm, manipulation_of(w, a.tool));

@@ -41,16 +41,16 @@ std::vector<Detection> detect_with_retries(RobotInterface& robot, Context& ctx,
 }
 
 void pick_up(RobotInterface& robot, Context& ctx, const ResolvedAction& a,
-             const std::string& object, const std::string& prefix, Arm arm) {
+             const std::string& object, SegmentRole role, Arm arm) {
   ctx.picked_from[object] = robot.belief().object_pose(object);
   robot.open_gripper(arm, a.gripper_opening);
-  run_segment(robot, ctx, a, prefix + "pre-grasp");
-  run_segment(robot, ctx, a, prefix + "grasp");
+  run_segment(robot, ctx, a, Phase::PreGrasp, role);
+  run_segment(robot, ctx, a, Phase::Grasp, role);
   const std::string got = robot.close_gripper(arm, a.effort);
   if (got != object)
     throw Failure(FailureKind::ManipulationLowLevelFailure,
                   fmt::format("the {} hand took {} instead of {}", arm_name(arm), got, object));
-  run_segment(robot, ctx, a, prefix + "lift");
+  run_segment(robot, ctx, a, Phase::Lift, role);
 }
 
 /// Holding it as it is held now.
@@ -77,8 +77,8 @@ bool put_back(RobotInterface& robot, Context& ctx, const std::string& object, Ar
 void hold_food(RobotInterface& robot, Context& ctx, const ResolvedAction& a, Arm holder,
                HoldMode mode, double opening) {
   robot.open_gripper(holder, mode == HoldMode::Press ? 0.0 : opening);
-  run_segment(robot, ctx, a, "pre-hold");
-  run_segment(robot, ctx, a, "hold");
+  run_segment(robot, ctx, a, Phase::PreHold);
+  run_segment(robot, ctx, a, Phase::Hold);
   if (mode == HoldMode::Grasp) {
     ctx.picked_from[a.object] = robot.belief().object_pose(a.object);
     const std::string got = robot.close_gripper(holder, a.effort);

@@ -9,8 +9,8 @@
 
 namespace cutpour::steps {
 
-const TrajectorySegment& segment(const ResolvedAction& a, const std::string& label) {
-  const TrajectorySegment* s = a.segment(label);
+const TrajectorySegment& segment(const ResolvedAction& a, Phase phase, SegmentRole role) {
+  const TrajectorySegment* s = a.segment(phase, role);
   CUTPOUR_ASSERT(s != nullptr);
   return *s;
 }
@@ -132,20 +132,21 @@ void move_arm(RobotInterface& robot, Context& ctx, Arm arm, const std::vector<Po
 
 std::vector<Move> planned_moves(const World& w, const ResolvedAction& a) {
   std::vector<Move> moves;
-  const TrajectorySegment* down = a.segment("slice-down");
+  const TrajectorySegment* down = a.segment(Phase::SliceDown);
   for (const TrajectorySegment& s : a.segments) {
     if (s.phase == Phase::SliceDown) continue;
     ArmMoveRequest r = request_for(w, s);
     if (s.phase == Phase::SliceUp && down) {
       for (size_t k = 0; k < s.poses.size(); ++k) {
         r.straight = k > 0;
-        moves.push_back({s.arm, Phase::SliceUp, r, {s.poses[k]}, s.object});
+        moves.push_back({s.arm, Phase::SliceUp, r, {s.poses[k]}, s.object, s.role});
         r.straight = true;
-        moves.push_back({s.arm, Phase::SliceDown, r, {down->poses[k], s.poses[k]}, s.object});
+        moves.push_back(
+            {s.arm, Phase::SliceDown, r, {down->poses[k], s.poses[k]}, s.object, s.role});
       }
       continue;
     }
-    moves.push_back({s.arm, s.phase, r, s.poses, s.object});
+    moves.push_back({s.arm, s.phase, r, s.poses, s.object, s.role});
   }
   return moves;
 }
@@ -176,14 +177,14 @@ void run_segment(RobotInterface& robot, Context& ctx, const TrajectorySegment& s
   move_arm(robot, ctx, s.arm, std::vector<Pose>(s.poses.begin() + 1, s.poses.end()), r);
 }
 
-void run_segment(RobotInterface& robot, Context& ctx, const ResolvedAction& a,
-                 const std::string& label) {
-  const TrajectorySegment& s = segment(a, label);
+void run_segment(RobotInterface& robot, Context& ctx, const ResolvedAction& a, Phase phase,
+                 SegmentRole role) {
+  const TrajectorySegment& s = segment(a, phase, role);
   std::vector<Pose> then;
   if (!request_for(robot.belief(), s).straight) {
     const std::vector<Move> moves = planned_moves(robot.belief(), a);
     for (size_t i = 0; i < moves.size(); ++i)
-      if (moves[i].request.label == label) {
+      if (moves[i].phase == phase && moves[i].role == role) {
         then = straight_legs_after(moves, i);
         break;
       }

@@ -67,7 +67,7 @@ Tilting tilt_under_flow_control(RobotInterface& robot, Context& ctx, const Resol
   double tilt = pre_tilt, flow = 0, max_tilt_since = -1, most = tilt;
   int failed_steps = 0;              // control steps in a row whose tilt could not be reached
   std::optional<double> flow_start;  // the tilt at which the robot sensed the flow start
-  ArmMoveRequest request = request_for(w, segment(a, "tilt"));
+  ArmMoveRequest request = request_for(w, segment(a, Phase::Tilt));
   request.pace = plan.pour_step;  // the tilt goes on at the controller's rate, step after step
   for (int k = 0; !control.done() && k * plan.pour_step < plan.max_pour_time; ++k) {
     // What the robot senses of the liquid (noisy when faults say so), once per control step.
@@ -144,9 +144,9 @@ Checks pour(RobotInterface& robot, Context& ctx, const ResolvedAction& a) {
   detect_with_retries(robot, ctx, {std::nullopt, a.object}, w.object_pose(a.object).translation());
   if (!a.tool_held) {
     detect_with_retries(robot, ctx, {std::nullopt, a.tool}, w.object_pose(a.tool).translation());
-    pick_up(robot, ctx, a, a.tool, "source-", arm);
+    pick_up(robot, ctx, a, a.tool, SegmentRole::Source, arm);
   }
-  atomic_motion(robot, ctx, ActionType::Approaching, segment(a, "approach"), true);
+  atomic_motion(robot, ctx, ActionType::Approaching, segment(a, Phase::Approach), true);
   OnsetMeter onset(robot.truth(), a.tool);  // measured in the world, for the checks only
   const Tilting t = tilt_under_flow_control(robot, ctx, a, onset);
   // Back the way it tilted, about the lip in small steps: in one straight line from the most
@@ -164,7 +164,7 @@ Checks pour(RobotInterface& robot, Context& ctx, const ResolvedAction& a) {
   const std::optional<double> onset_angle = onset.onset();
   ctx.log.record("event", robot.time(),
                  {{"event", "pour-onset"}, {"onset_deg", degrees(onset_angle)}});
-  atomic_motion(robot, ctx, ActionType::Retracting, segment(a, "retract"));
+  atomic_motion(robot, ctx, ActionType::Retracting, segment(a, Phase::Retract));
   put_source_back(robot, ctx, a.tool, arm);
   robot.park_arms();
   Checks checks;

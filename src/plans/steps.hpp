@@ -34,7 +34,9 @@ struct Context {
 };
 
 // ---- What the robot believes (motions.cpp) ---------------------------------------------------
-const TrajectorySegment& segment(const ResolvedAction& a, const std::string& label);
+/// The alternative's segment of `phase` and `role` (it has one).
+const TrajectorySegment& segment(const ResolvedAction& a, Phase phase,
+                                 SegmentRole role = SegmentRole::Own);
 const std::string& tool_frame(const World& w, Arm arm);
 bool held_in(const World& w, const std::string& object, Arm arm);
 bool holds_something(const World& w, Arm arm);
@@ -55,6 +57,7 @@ struct Move {
   ArmMoveRequest request;
   std::vector<Pose> poses;
   std::string object;  ///< what the segment acts on (grasped, placed, ...)
+  SegmentRole role = SegmentRole::Own;
 };
 /// The motions the plan makes for an alternative, in order: slices interleaved (up, down, up).
 std::vector<Move> planned_moves(const World& w, const ResolvedAction& a);
@@ -64,9 +67,9 @@ std::vector<Pose> straight_legs_after(const std::vector<Move>& moves, size_t i);
 /// rest, the free move ending where the segment's legs and `then` can be followed.
 void run_segment(RobotInterface& robot, Context& ctx, const TrajectorySegment& s,
                  const std::vector<Pose>& then = {});
-/// The alternative's segment `label`, looked ahead at as the plan's moves make it.
-void run_segment(RobotInterface& robot, Context& ctx, const ResolvedAction& a,
-                 const std::string& label);
+/// The alternative's segment of `phase` and `role`, looked ahead at as the plan's moves make it.
+void run_segment(RobotInterface& robot, Context& ctx, const ResolvedAction& a, Phase phase,
+                 SegmentRole role = SegmentRole::Own);
 
 /// An atomic action of the language (thesis 5.6), called typed: each arm's poses, in order,
 /// and the collision mode. The poses are those the language carries (position and unit
@@ -102,9 +105,9 @@ std::optional<Failure> try_park(RobotInterface& robot, EpisodeLog& log, const st
 /// Detects `q` looking at `look`, each retry from another torso height (restored after).
 std::vector<Detection> detect_with_retries(RobotInterface& robot, Context& ctx,
                                            const PerceptionQuery& q, const Vec3& look);
-/// Takes `object` up with the segments `prefix`pre-grasp, grasp and lift.
+/// Takes `object` up with the pre-grasp, grasp and lift segments of `role`.
 void pick_up(RobotInterface& robot, Context& ctx, const ResolvedAction& a,
-             const std::string& object, const std::string& prefix, Arm arm);
+             const std::string& object, SegmentRole role, Arm arm);
 /// Puts a held object back where the robot took it up; false when it never took it up.
 bool put_back(RobotInterface& robot, Context& ctx, const std::string& object, Arm arm,
               const Manipulation& m);

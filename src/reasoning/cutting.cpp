@@ -221,11 +221,10 @@ ResolvedAction cut_action(const CutChoice& c, const WorldView& w, const Pose& ba
       c.gripper_T_tool ? c.gripper_T_tool->inverse() : grasp_pose(*tm.grasp(c.grasp), c.turned);
   const Pose map_T_tool_grasp = grasp_frame(c.tool, tm, base) * knife_T_tool;
   if (!a.tool_held)
-    for (TrajectorySegment s : grasp_trajectory(map_T_tool_grasp, tm.pregrasp, tm.lift, c.arm)) {
-      s.label = "tool-" + s.label;
-      s.object = c.tool.name;
+    for (const TrajectorySegment& s :
+         in_role(grasp_trajectory(map_T_tool_grasp, tm.pregrasp, tm.lift, c.arm),
+                 SegmentRole::Tool, c.tool.name))
       a.segments.push_back(s);
-    }
   const Pose map_T_hold = hold_pose(c.map_T_work, c.work_size, hold, c.hold_offset, c.holder);
   const Pose above_hold = with_z_offset(map_T_hold, kApproachHeight);
   a.segments.push_back({"pre-hold", c.holder, {above_hold}, Phase::PreHold, c.food.name});
@@ -245,18 +244,12 @@ ResolvedAction cut_action(const CutChoice& c, const WorldView& w, const Pose& ba
   // Letting go of the food, then putting the knife back where it lay (the order the plan
   // follows: the free arms can then cross).
   a.segments.push_back({"release", c.holder, {above_hold}, Phase::Release, c.food.name});
-  if (!a.tool_held) {
-    a.segments.push_back({"tool-pre-place",
-                          c.arm,
-                          {with_z_offset(map_T_tool_grasp, tm.lift)},
-                          Phase::PrePlace,
-                          c.tool.name});
-    a.segments.push_back({"tool-place", c.arm, {map_T_tool_grasp}, Phase::Place, c.tool.name});
-    // Back along the approach, as put_back retreats: the lower finger is under the handle.
-    Pose retreat = map_T_tool_grasp;
-    retreat.translation() -= map_T_tool_grasp.linear().col(0) * tm.pregrasp;
-    a.segments.push_back({"tool-retreat", c.arm, {retreat}, Phase::Retreat, c.tool.name});
-  }
+  // Back along the approach, as put_back retreats: the lower finger is under the handle.
+  if (!a.tool_held)
+    for (const TrajectorySegment& s :
+         in_role(put_back_trajectory(map_T_tool_grasp, tm.pregrasp, tm.lift, c.arm),
+                 SegmentRole::Tool, c.tool.name))
+      a.segments.push_back(s);
   return a;
 }
 

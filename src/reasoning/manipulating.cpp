@@ -195,16 +195,12 @@ void add_placing(const WorldView& w, const ObjectState& o, Arm arm, const Pose& 
   map_T_object.translation() = Vec3(spot.x(), spot.y(), top + o.size.z() / 2 + 0.002);
   const Pose place = map_T_object * gripper_T_object.inverse();
   const Manipulation& m = manipulation_of(w, o.type);
-  Pose retreat = place;
-  retreat.translation() -= place.linear().col(0) * m.pregrasp;
   ResolvedAction a;
   a.type = ActionType::Placing;
   a.object = o.name, a.object_type = o.type;
   a.arm = arm;
   a.map_T_base = base;
-  a.segments = {{"pre-place", arm, {with_z_offset(place, m.lift)}, Phase::PrePlace, o.name},
-                {"place", arm, {place}, Phase::Place, o.name},
-                {"retreat", arm, {retreat}, Phase::Retreat, o.name}};
+  a.segments = in_role(put_back_trajectory(place, m.pregrasp, m.lift, arm), SegmentRole::Own, o.name);
   a.gripper_opening = std::min(m.opening, max_opening(w));
   a.explanations["arm"] = fmt::format("{}: the hand holding {}", arm_name(arm), o.name);
   a.explanations["location"] = fmt::format("{} (on {})", where, on);

@@ -237,11 +237,10 @@ ResolvedAction pour_action(const PourChoice& c, const Designator& d, const World
   details.duration = d.find_number("duration").value_or(sm.pour->duration);
   a.details = details;
   if (!held)
-    for (TrajectorySegment s : grasp_trajectory(c.map_T_grasp, sm.pregrasp, sm.lift, c.arm)) {
-      s.label = "source-" + s.label;
-      s.object = c.source.name;
+    for (const TrajectorySegment& s :
+         in_role(grasp_trajectory(c.map_T_grasp, sm.pregrasp, sm.lift, c.arm),
+                 SegmentRole::Source, c.source.name))
       a.segments.push_back(s);
-    }
   PourGeometry g;
   g.map_T_target_work = work_frame(c.target.pose, c.target.size, base);
   const double pre_tilt = pour_pre_tilt(w, c.source);
@@ -291,17 +290,11 @@ ResolvedAction pour_action(const PourChoice& c, const Designator& d, const World
     s.object = c.target.name;
     a.segments.push_back(s);
   }
-  if (!held) {
-    a.segments.push_back({"source-pre-place",
-                          c.arm,
-                          {with_z_offset(c.map_T_grasp, sm.lift)},
-                          Phase::PrePlace,
-                          c.source.name});
-    a.segments.push_back({"source-place", c.arm, {c.map_T_grasp}, Phase::Place, c.source.name});
-    Pose retreat = c.map_T_grasp;
-    retreat.translation() -= c.map_T_grasp.linear().col(0) * sm.pregrasp;
-    a.segments.push_back({"source-retreat", c.arm, {retreat}, Phase::Retreat, c.source.name});
-  }
+  if (!held)
+    for (const TrajectorySegment& s :
+         in_role(put_back_trajectory(c.map_T_grasp, sm.pregrasp, sm.lift, c.arm),
+                 SegmentRole::Source, c.source.name))
+      a.segments.push_back(s);
   return a;
 }
 

@@ -123,9 +123,9 @@ std::vector<ResolvedAction> resolve(const Designator& action, const WorldView& w
   return out;
 }
 
-const TrajectorySegment* ResolvedAction::segment(const std::string& label) const {
+const TrajectorySegment* ResolvedAction::segment(Phase phase, SegmentRole role) const {
   for (const TrajectorySegment& s : segments)
-    if (s.label == label) return &s;
+    if (s.phase == phase && s.role == role) return &s;
   return nullptr;
 }
 

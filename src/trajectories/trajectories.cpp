@@ -48,6 +48,22 @@ std::string_view phase_name(Phase phase) {
   return kPhaseNames.name(phase);
 }
 
+constexpr auto kSegmentRoleNames = enum_names<SegmentRole::Source>({
+    {SegmentRole::Own, "own"},
+    {SegmentRole::Tool, "tool"},
+    {SegmentRole::Source, "source"},
+});
+static_assert(kSegmentRoleNames.complete());
+
+std::string_view segment_role_name(SegmentRole role) {
+  return kSegmentRoleNames.name(role);
+}
+
+std::string segment_label(SegmentRole role, Phase phase) {
+  if (role == SegmentRole::Own) return std::string(phase_name(phase));
+  return fmt::format("{}-{}", segment_role_name(role), phase_name(phase));
+}
+
 bool is_elongated(const Vec3& size) {
   return size.x() > 1.3 * size.y();
 }
@@ -218,6 +234,28 @@ std::vector<TrajectorySegment> grasp_trajectory(const Pose& map_T_grasp, double 
   return {TrajectorySegment{"pre-grasp", arm, {pre}, Phase::PreGrasp, ""},
           TrajectorySegment{"grasp", arm, {map_T_grasp}, Phase::Grasp, ""},
           TrajectorySegment{"lift", arm, {lift}, Phase::Lift, ""}};
+}
+
+std::vector<TrajectorySegment> put_back_trajectory(const Pose& map_T_grasp,
+                                                   double pregrasp_distance, double lift_height,
+                                                   Arm arm) {
+  Pose above = map_T_grasp;
+  above.translation().z() += lift_height;
+  Pose retreat = map_T_grasp;
+  retreat.translation() -= map_T_grasp.linear().col(0) * pregrasp_distance;
+  return {TrajectorySegment{"pre-place", arm, {above}, Phase::PrePlace, ""},
+          TrajectorySegment{"place", arm, {map_T_grasp}, Phase::Place, ""},
+          TrajectorySegment{"retreat", arm, {retreat}, Phase::Retreat, ""}};
+}
+
+std::vector<TrajectorySegment> in_role(std::vector<TrajectorySegment> segments, SegmentRole role,
+                                       const std::string& object) {
+  for (TrajectorySegment& s : segments) {
+    s.role = role;
+    s.label = segment_label(role, s.phase);
+    s.object = object;
+  }
+  return segments;
 }
 
 Mat3 gripper_orientation(const Vec3& approach_x, const Vec3& up_z) {

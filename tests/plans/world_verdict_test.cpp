@@ -81,7 +81,7 @@ objects:  # as cut-bread-sink, the loaf shorter
   // tool frame along the loaf) lie on the top of the 0.12 m loaf.
   const ObjectState& bread = in(e.outcome.world_start, "bread-1");
   const Vec3 hold =
-      bread.pose.inverse() * e.outcome.action->segment("hold")->poses[0].translation();
+      bread.pose.inverse() * e.outcome.action->segment(Phase::Hold)->poses[0].translation();
   EXPECT_LE(std::abs(hold.x()) + 0.012, 0.06);
   EXPECT_NEAR(hold.z(), 0.065 / 2 + 0.01, 1e-6);  // the pads reach 0.01 m past the tool frame
   EXPECT_EQ(bread.supported_by, "board-1");

@@ -71,7 +71,7 @@ TEST(CutAction, OneChoiceBuildsEverySegmentInThePlansOrder) {
   EXPECT_EQ(labels, (std::vector<std::string>{
                         "tool-pre-grasp", "tool-grasp", "tool-lift", "pre-hold", "hold", "slice-up",
                         "slice-down", "release", "tool-pre-place", "tool-place", "tool-retreat"}));
-  EXPECT_EQ(a.segment("slice-down")->poses.size(), 8u);
+  EXPECT_EQ(a.segment(Phase::SliceDown)->poses.size(), 8u);
   EXPECT_EQ(a.cut().slice_count, 8);
   EXPECT_EQ(a.cut().hold, HoldMode::Press);
   EXPECT_TRUE(a.explanations.empty());  // explaining is its own step
@@ -96,7 +96,7 @@ TEST(PourChoices, SidesInOrderAndTheGraspThatMakesTheTiltAWristRoll) {
   EXPECT_EQ(choices[1].side, PourSide::Front);
   EXPECT_EQ(choices[1].grasp, "left");  // forward or back: from the arm's own side
   const ResolvedAction a = pour_action(choices[0], d, s.view(), base_of(s));
-  EXPECT_EQ(a.segment("tilt")->poses.size(), 10u);
+  EXPECT_EQ(a.segment(Phase::Tilt)->poses.size(), 10u);
   EXPECT_DOUBLE_EQ(a.pour().tilt_angle_deg, 100);
   ResolvedAction explained = a;
   explain_pour(choices[0], d, s.view(), explained);

@@ -250,7 +250,7 @@ objects:
   const auto a =
       resolve(parse_sexpr("(an action (type cutting) (object (an object (type bread))))"), w);
   ASSERT_FALSE(a.empty());
-  const Pose hold = a.front().segment("hold")->poses.front();
+  const Pose hold = a.front().segment(Phase::Hold)->poses.front();
   const Vec3 in_bread = w.view().object_pose("bread-1").inverse() * hold.translation();
   // 0.10 m for the 0.262 m loaf, scaled: 0.046 m; the pads (0.012 m) stay on the 0.06 m half.
   EXPECT_NEAR(std::abs(in_bread.x()), 0.10 * 0.12 / 0.262, 1e-6);
@@ -272,7 +272,7 @@ objects:
   ASSERT_FALSE(usual.empty() || middle.empty() || beyond.empty());
   const auto hold_along = [&](const ResolvedAction& a) {
     return std::abs(
-        (w.view().object_pose("bread-1").inverse() * a.segment("hold")->poses.front().translation())
+        (w.view().object_pose("bread-1").inverse() * a.segment(Phase::Hold)->poses.front().translation())
             .x());
   };
   EXPECT_NEAR(hold_along(usual.front()), 0.10, 1e-6);

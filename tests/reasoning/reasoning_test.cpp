@@ -1,5 +1,7 @@
 #include "cutpour/reasoning/reasoning.hpp"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
@@ -51,8 +53,13 @@ TEST(Reasoning, CuttingBreadAtTheSinkIsFullySpecified) {
   for (const char* label :
        {"tool-pre-grasp", "tool-grasp", "tool-lift", "pre-hold", "hold", "slice-up", "slice-down",
         "release", "tool-pre-place", "tool-place", "tool-retreat"})
-    EXPECT_NE(a.segment(label), nullptr) << label;
-  EXPECT_EQ(a.segment("slice-down")->poses.size(), 8u);
+    EXPECT_TRUE(std::any_of(a.segments.begin(), a.segments.end(),
+                            [&](const TrajectorySegment& s) { return s.label == label; }))
+        << label;
+  EXPECT_EQ(a.segment(Phase::SliceDown)->poses.size(), 8u);
+  ASSERT_NE(a.segment(Phase::Grasp, SegmentRole::Tool), nullptr);
+  EXPECT_EQ(a.segment(Phase::Grasp, SegmentRole::Tool)->label, "tool-grasp");
+  EXPECT_EQ(a.segment(Phase::Grasp), nullptr);  // the food is held, not grasped
   for (const char* why :
        {"object", "tool", "arm", "holding_arm", "grasp", "hold", "slice_thickness", "slice_count"})
     EXPECT_FALSE(a.explanations.at(why).empty()) << why;
@@ -83,7 +90,7 @@ TEST(Reasoning, TheGivenArmAndThicknessWin) {
 
 // The knife edge at each slice-down pose lies on a plane across the loaf, stepping along it.
 void expect_slices_across(const ResolvedAction& a, const Pose& bread, const Vec3& bread_size) {
-  const TrajectorySegment* down = a.segment("slice-down");
+  const TrajectorySegment* down = a.segment(Phase::SliceDown);
   ASSERT_NE(down, nullptr);
   ASSERT_GE(down->poses.size(), 2u);
   std::vector<double> along;
@@ -110,7 +117,7 @@ TEST(Reasoning, ARotatedLoafIsCutAcrossAndHeldAtTheRightEnd) {
     for (const ResolvedAction& a : resolve_in(w, kCutBread)) {
       expect_slices_across(a, bread.pose, bread.size);
       // The holding hand is at the loaf's end on its own side, seen from the robot.
-      const Vec3 hold = base_of(w).inverse() * a.segment("hold")->poses.front().translation();
+      const Vec3 hold = base_of(w).inverse() * a.segment(Phase::Hold)->poses.front().translation();
       const Vec3 centre = base_of(w).inverse() * bread.pose.translation();
       if (a.cut().holding_arm == Arm::Left)
         EXPECT_GT(hold.y(), centre.y()) << yaw_deg;
@@ -133,7 +140,7 @@ TEST(Reasoning, ALoafPointingAtTheRobotIsCutFromItsEndOverTheBoard) {
         1.5 + shift);
     SceneState w = test::scene_state_from_text(scene);
     for (const ResolvedAction& a : resolve_in(w, kCutBread)) {
-      const std::vector<Pose>& up = a.segment("slice-up")->poses;
+      const std::vector<Pose>& up = a.segment(Phase::SliceUp)->poses;
       ASSERT_GE(up.size(), 2u);
       // Shifted away from the robot, the far end is over the edge: the cuts go from near to far.
       const double first = up.front().translation().x(), last = up.back().translation().x();
@@ -156,7 +163,9 @@ TEST(Reasoning, PouringPicksASourceSideAndAngle) {
   ASSERT_TRUE(std::holds_alternative<PourDetails>(a.details));
   for (const char* label : {"source-pre-grasp", "source-grasp", "source-lift", "approach", "tilt",
                             "tilt-back", "retract"})
-    EXPECT_NE(a.segment(label), nullptr) << label;
+    EXPECT_TRUE(std::any_of(a.segments.begin(), a.segments.end(),
+                            [&](const TrajectorySegment& s) { return s.label == label; }))
+        << label;
   // All four sides are among the alternatives, each with its own lip place.
   std::set<std::string> sides;
   for (const ResolvedAction& alt : alternatives)
@@ -243,7 +252,7 @@ TEST(Reasoning, EveryActionTypeResolvesInTheThesisScenes) {
   const ResolvedAction place =
       resolve_in(cut, "(an action (type placing) (object (an object (type knife))))").front();
   EXPECT_EQ(place.arm, Arm::Right);
-  EXPECT_NE(place.segment("place"), nullptr);
+  EXPECT_NE(place.segment(Phase::Place), nullptr);
   // Laid on its cutting board, turned as the location's pose says: on the board's top.
   SceneState food = test::scene_state("cut-weisswurst-sink");
   food.hold("weisswurst-1", Arm::Left);
@@ -255,7 +264,7 @@ TEST(Reasoning, EveryActionTypeResolvesInTheThesisScenes) {
   Pose gripper_T_food = Pose::Identity();
   for (const ObjectState& o : food.state.objects)
     if (o.name == "weisswurst-1") gripper_T_food = o.link_T_object;
-  const Pose laid = lay.segment("place")->poses.front() * gripper_T_food;
+  const Pose laid = lay.segment(Phase::Place)->poses.front() * gripper_T_food;
   EXPECT_NEAR(laid.translation().z(), 0.875 + 0.016 + 0.002, 1e-3);  // board top, half of it
   EXPECT_NEAR(yaw_of(laid), std::numbers::pi / 2, 1e-6);
   EXPECT_NE(lay.explanations.at("location").find("on board-1"), std::string::npos);

@@ -108,7 +108,8 @@ struct ResolvedAction {
   const NavigateDetails& navigate() const;
   const AtomicDetails& atomic() const;
   /// The segment with `label`; nullptr if none.
-  const TrajectorySegment* segment(const std::string& label) const;
+  /// The segment of `phase` and `role`; nullptr if it has none.
+  const TrajectorySegment* segment(Phase phase, SegmentRole role = SegmentRole::Own) const;
   /// {"type", "object", ..., "segments": [{"label", "arm", "poses": [[x y z qx qy qz qw]]}]}
   nlohmann::json to_json(bool with_poses = true) const;
 };

@@ -42,13 +42,24 @@ enum class Phase {
 /// "pre-grasp", "slice-down", ...
 std::string_view phase_name(Phase phase);
 
-/// One labelled list of tool-frame poses in map for one arm, e.g. "slice-down".
+/// Whose segment it is: the action's own (its object's), or the tool's (the knife) or the
+/// source's (a pour's) that the action takes up first and puts back.
+enum class SegmentRole { Own, Tool, Source };
+/// "own", "tool", "source"
+std::string_view segment_role_name(SegmentRole role);
+/// A segment's label: the phase's name, after its role's unless its own ("tool-grasp",
+/// "slice-down").
+std::string segment_label(SegmentRole role, Phase phase);
+
+/// One labelled list of tool-frame poses in map for one arm, e.g. "slice-down". A resolved
+/// action has at most one segment of a phase and role (ResolvedAction::segment).
 struct TrajectorySegment {
-  std::string label;  ///< the phase's name, perhaps with the role of the object ("tool-grasp")
+  std::string label;  ///< segment_label(role, phase), or the name of a motion of its own
   Arm arm = Arm::Right;
   std::vector<Pose> poses;
   Phase phase = Phase::Atomic;
   std::string object;  ///< the object the phase acts on (grasped, held, cut, poured into)
+  SegmentRole role = SegmentRole::Own;
 };
 
 /// True when the object's footprint is markedly longer along its x than its y (1.3 times).
@@ -190,6 +201,15 @@ std::vector<TrajectorySegment> pouring_trajectory(const PourGeometry& g, PourSid
 /// the source's top rim furthest along `toward` (a horizontal unit vector in map).
 Vec3 source_lip(const Pose& map_T_gripper, const Pose& gripper_T_source, const Vec3& source_size,
                 const Vec3& toward);
+
+/// Putting back what a grasp at map_T_grasp took up: "pre-place" (`lift_height` straight above),
+/// "place", "retreat" (back along the approach by `pregrasp_distance`, as the grasp came in).
+std::vector<TrajectorySegment> put_back_trajectory(const Pose& map_T_grasp,
+                                                   double pregrasp_distance, double lift_height,
+                                                   Arm arm);
+/// `segments` as those of `role` acting on `object`: each labelled segment_label(role, phase).
+std::vector<TrajectorySegment> in_role(std::vector<TrajectorySegment> segments, SegmentRole role,
+                                       const std::string& object);
 
 /// Picking up: "pre-grasp" (offset back along the approach), "grasp", "lift" (straight up).
 std::vector<TrajectorySegment> grasp_trajectory(const Pose& map_T_grasp, double pregrasp_distance,
