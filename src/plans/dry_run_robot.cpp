@@ -119,12 +119,7 @@ void DryRunRobot::look_at(const Vec3& point) {
 
 void DryRunRobot::move_base(const Pose& map_T_base) {
   const BasePose from = world_.robot_state().base;
-  const BasePose to{map_T_base.translation().x(), map_T_base.translation().y(),
-                    yaw_of(map_T_base)};
-  if (!world_.kitchen().on_floor(to.x, to.y))
-    throw Failure(FailureKind::NavigationPoseUnreachable,
-                  fmt::format("no floor under ({:.2f}, {:.2f}): the base cannot go there", to.x,
-                              to.y));
+  const BasePose to = base_on_floor(world_, map_T_base);
   world_.set_base(to);
   time_ += std::hypot(to.x - from.x, to.y - from.y) / 0.5 + std::abs(wrap_angle(to.yaw - from.yaw));
   log_.record("motion", time_, {{"motion", "move-base"}, {"x", to.x}, {"y", to.y}, {"yaw", to.yaw}});
@@ -170,10 +165,7 @@ void DryRunRobot::begin_episode() {
 }
 
 void DryRunRobot::set_watchdog(double sim_seconds, double wall_seconds) {
-  if (!(sim_seconds > 0) || !(wall_seconds > 0))
-    throw InputError(fmt::format(
-        "watchdog: limits must be positive, got {} s simulated and {} s wall time", sim_seconds,
-        wall_seconds));
+  check_watchdog_limits(sim_seconds, wall_seconds);
 }
 
 }  // namespace cutpour

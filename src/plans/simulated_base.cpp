@@ -55,6 +55,16 @@ std::vector<std::pair<double, double>> leg_steps(double distance, double turn, b
 
 }  // namespace
 
+BasePose base_on_floor(const World& world, const Pose& map_T_base) {
+  const BasePose at{map_T_base.translation().x(), map_T_base.translation().y(),
+                    yaw_of(map_T_base)};
+  if (!world.kitchen().on_floor(at.x, at.y))
+    throw Failure(
+        FailureKind::NavigationPoseUnreachable,
+        fmt::format("no floor under ({:.2f}, {:.2f}): the base cannot go there", at.x, at.y));
+  return at;
+}
+
 std::optional<CollisionPair> SimulatedRobot::base_collision(const BasePose& at) {
   world_.set_base(at);
   for (const CollisionPair& p : world_.check_collisions(CollisionMode::AvoidAll, Arm::Right).pairs)
@@ -89,12 +99,7 @@ SimulatedRobot::BaseRoute SimulatedRobot::base_route(const BasePose& from, const
 void SimulatedRobot::move_base(const Pose& map_T_base) {
   check_watchdog("move-base");
   const BasePose from = world_.robot_state().base;
-  const BasePose target{map_T_base.translation().x(), map_T_base.translation().y(),
-                        yaw_of(map_T_base)};
-  if (!world_.kitchen().on_floor(target.x, target.y))
-    throw Failure(FailureKind::NavigationPoseUnreachable,
-                  fmt::format("no floor under ({:.2f}, {:.2f}): the base cannot go there", target.x,
-                              target.y));
+  const BasePose target = base_on_floor(world_, map_T_base);
   // The robot and what it holds touch nothing there (self-collision is not the base's); the
   // goal must be free, else nothing moves.
   if (const auto hit = base_collision(target)) {

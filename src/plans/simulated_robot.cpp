@@ -475,12 +475,16 @@ double SimulatedRobot::sensed_liquid_ml(const std::string& container) {
   return noise > 0 ? ml + noise * faults_.normal() : ml;
 }
 
-void SimulatedRobot::set_watchdog(double sim_seconds, double wall_seconds) {
+void check_watchdog_limits(double sim_seconds, double wall_seconds) {
   if (!(sim_seconds > 0) || !(wall_seconds > 0))
     throw InputError(
         fmt::format("watchdog: limits must be positive, got {} s simulated and {} s "
                     "wall time",
                     sim_seconds, wall_seconds));
+}
+
+void SimulatedRobot::set_watchdog(double sim_seconds, double wall_seconds) {
+  check_watchdog_limits(sim_seconds, wall_seconds);
   max_sim_ = sim_seconds, max_wall_ = wall_seconds;
 }
 

@@ -68,6 +68,12 @@ struct Grip {
 };
 Grip grip_of(const World& world, Arm arm);
 
+/// The base pose `map_T_base` stands for, checked to be over the kitchen's floor.
+/// @throws Failure navigation-pose-unreachable when it is not.
+BasePose base_on_floor(const World& world, const Pose& map_T_base);
+/// @throws InputError unless both watchdog limits (s) are positive.
+void check_watchdog_limits(double sim_seconds, double wall_seconds);
+
 struct RecordingOptions {
   double sample_rate_hz = 30.0;    ///< replay samples per simulated second; 0: motion ends only
   double disturb_distance = 0.01;  ///< m an object moves before its disturbance is attributed
