@@ -27,9 +27,8 @@ void take_up_knife(RobotInterface& robot, Context& ctx, const ResolvedAction& a,
   const Pose correction = planned * held.inverse();
   for (TrajectorySegment* seg : {&s.up, &s.down})
     for (Pose& p : seg->poses) p = p * correction;
-  ctx.log.record("event", robot.time(),
-                 {{"event", "knife in hand"},
-                  {"off_plan_m", std::round(translation_distance(planned, held) * 1e5) / 1e5}});
+  events::write(ctx.log, robot.time(),
+                events::KnifeInHand{std::round(translation_distance(planned, held) * 1e5) / 1e5});
   robot.park_arms(arm);
 }
 
@@ -65,14 +64,11 @@ bool stroke(RobotInterface& robot, Context& ctx, const ResolvedAction& a, const 
   atomic_motion(robot, ctx, ActionType::Slicing, through);
   const StrokeResult r =
       robot.end_stroke(*a.arm, a.tool, a.object, a.cut().holding_arm, ctx.options.plan.cut_through);
-  nlohmann::json event = {{"event", "slice"},
-                          {"stroke", k + 1},
-                          {"knife_in_hand", r.knife_in_hand},
-                          {"piece", r.piece},
-                          {"edge_over_bottom_m", std::round(r.edge_over_bottom * 1e5) / 1e5},
-                          {"uncovered_m", std::round(r.uncovered * 1e5) / 1e5}};
-  if (r.through) event["slice"] = r.slice;
-  ctx.log.record("event", robot.time(), event);
+  events::write(ctx.log, robot.time(),
+                events::Slice{static_cast<int>(k + 1), r.knife_in_hand, r.piece,
+                              std::round(r.edge_over_bottom * 1e5) / 1e5,
+                              std::round(r.uncovered * 1e5) / 1e5,
+                              r.through ? std::optional(r.slice) : std::nullopt});
   atomic_motion(robot, ctx, ActionType::Retracting, over);
   robot.end_strokes(a.tool, a.object);
   return r.through;

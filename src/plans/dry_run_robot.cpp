@@ -18,7 +18,8 @@ DryRunRobot::DryRunRobot(World& world, EpisodeLog& log)
       recorder_(world, log, 0),
       time_(world.sim_time()) {}
 
-void DryRunRobot::go_to(const JointPositions& q, const nlohmann::json& record) {
+template <class Motion>
+void DryRunRobot::go_to(const JointPositions& q, const Motion& motion) {
   const JointPositions from = world_.robot_state().joints;
   const RobotModel& m = world_.robot_model();
   double seconds = 0;
@@ -27,7 +28,7 @@ void DryRunRobot::go_to(const JointPositions& q, const nlohmann::json& record) {
       seconds = std::max(seconds, std::abs(q[i] - from[i]) / v);
   world_.set_joints(q);
   time_ += seconds;
-  log_.record("motion", time_, record);
+  events::write(log_, time_, motion);
   recorder_.sample(time_);
 }
 
@@ -49,10 +50,7 @@ void DryRunRobot::move_arm(Arm arm, const std::vector<Pose>& map_T_tools,
     targets.erase(targets.begin());
   }
   if (!targets.empty()) q = plan_arm_motion(ik_, arm, q, targets, options).path.back();
-  go_to(q, {{"motion", "move-arm"},
-            {"label", request.label},
-            {"arm", arm_name(arm)},
-            {"waypoints", map_T_tools.size()}});
+  go_to(q, events::MoveArm{request.label, std::string(arm_name(arm)), map_T_tools.size()});
 }
 
 void DryRunRobot::move_arms(const std::vector<Pose>& left, const std::vector<Pose>& right,
@@ -71,7 +69,7 @@ void DryRunRobot::park_arms(std::optional<Arm> only) {
   JointPositions q = now;
   for (Arm arm : {Arm::Right, Arm::Left})
     if (!only || *only == arm) ik_.arm(arm).insert(ik_.arm(arm).extract(park), &q);
-  go_to(q, {{"motion", "park-arms"}, {"arm", only ? arm_name(*only) : "both"}});
+  go_to(q, events::ParkArms{std::string(only ? arm_name(*only) : "both")});
 }
 
 void DryRunRobot::open_gripper(Arm arm, double opening) {
@@ -79,7 +77,7 @@ void DryRunRobot::open_gripper(Arm arm, double opening) {
     if (o.held_by == arm) world_.detach(o.name);
   JointPositions q = world_.robot_state().joints;
   q[world_.robot_model().position_index(world_.model().config().arm(arm).gripper_joint)] = opening;
-  go_to(q, {{"motion", "open-gripper"}, {"arm", arm_name(arm)}, {"opening", opening}});
+  go_to(q, events::OpenGripper{std::string(arm_name(arm)), opening});
 }
 
 std::string DryRunRobot::close_gripper(Arm arm, double effort) {
@@ -87,10 +85,9 @@ std::string DryRunRobot::close_gripper(Arm arm, double effort) {
   JointPositions q = world_.robot_state().joints;
   q[world_.robot_model().position_index(world_.model().config().arm(arm).gripper_joint)] =
       grip.width;
-  go_to(q, {{"motion", "close-gripper"},
-            {"arm", arm_name(arm)},
-            {"object", grip.object},
-            {"effort", effort}});
+  go_to(q, events::CloseGripper{.arm = std::string(arm_name(arm)),
+                                .object = grip.object,
+                                .effort = effort});
   if (grip.object.empty())
     throw Failure(FailureKind::GripperClosedCompletely,
                   fmt::format("the {} gripper closed on nothing: {}", arm_name(arm), grip.nearest));
@@ -106,7 +103,7 @@ void DryRunRobot::move_torso(double height) {
         fmt::format("torso height {} m is outside [{}, {}]", height, torso.lower, torso.upper));
   JointPositions q = world_.robot_state().joints;
   q[ik_.torso_index()] = height;
-  go_to(q, {{"motion", "move-torso"}, {"height", height}});
+  go_to(q, events::MoveTorso{height});
 }
 
 void DryRunRobot::look_at(const Vec3& point) {
@@ -114,7 +111,7 @@ void DryRunRobot::look_at(const Vec3& point) {
   world_.point_head_at(point);
   const JointPositions q = world_.robot_state().joints;
   world_.set_joints(before);
-  go_to(q, {{"motion", "look-at"}, {"point", {point.x(), point.y(), point.z()}}});
+  go_to(q, events::LookAt{{point.x(), point.y(), point.z()}});
 }
 
 void DryRunRobot::move_base(const Pose& map_T_base) {
@@ -122,15 +119,13 @@ void DryRunRobot::move_base(const Pose& map_T_base) {
   const BasePose to = base_on_floor(world_, map_T_base);
   world_.set_base(to);
   time_ += std::hypot(to.x - from.x, to.y - from.y) / 0.5 + std::abs(wrap_angle(to.yaw - from.yaw));
-  log_.record("motion", time_, {{"motion", "move-base"}, {"x", to.x}, {"y", to.y}, {"yaw", to.yaw}});
+  events::write(log_, time_, events::MoveBase{to.x, to.y, to.yaw});
   recorder_.sample(time_);
 }
 
 std::vector<Detection> DryRunRobot::detect(const PerceptionQuery& query) {
   std::vector<Detection> found = world_.detect(query);
-  nlohmann::json names = nlohmann::json::array();
-  for (const Detection& d : found) names.push_back(d.name);
-  log_.record("event", time_, {{"event", "detected"}, {"objects", names}});
+  events::write(log_, time_, detected(found));
   return found;
 }
 

@@ -27,15 +27,16 @@ std::vector<Detection> detect_with_retries(RobotInterface& robot, Context& ctx,
       restore();
       return found;
     } catch (const Failure& f) {
-      ctx.log.record("failure", robot.time(),
-                     {{"failure", f.name()}, {"detail", f.what()}, {"attempt", i}});
+      log_failure(ctx.log, robot.time(), f, std::nullopt, i);
       const RecoveryRule* rule = recovery_for(RecoveryStage::Detection, std::nullopt, f.kind());
       if (!rule || i >= ctx.options.detect_attempts) {
         restore();
         throw;
       }
       ++ctx.retries;
-      ctx.log.record("recovery", robot.time(), {{"recovery", rule->name}, {"attempt", i + 1}});
+      events::Recovery r{std::string(rule->name)};
+      r.attempt = i + 1;
+      events::write(ctx.log, robot.time(), r);
     }
   }
 }

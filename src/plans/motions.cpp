@@ -112,11 +112,9 @@ void with_retries(RobotInterface& robot, Context& ctx, const std::string& label,
       const RecoveryRule* rule = recovery_for(RecoveryStage::Motion, std::nullopt, f.kind());
       if (!rule || attempt > ctx.options.plan.motion_retries) throw;
       ++ctx.retries;
-      ctx.log.record("recovery", robot.time(),
-                     {{"recovery", rule->name},
-                      {"motion", label},
-                      {"attempt", attempt + 1},
-                      {"after", f.what()}});
+      events::Recovery r{std::string(rule->name)};
+      r.motion = label, r.attempt = attempt + 1, r.after = f.what();
+      events::write(ctx.log, robot.time(), r);
     }
   }
 }
@@ -226,7 +224,7 @@ void move_arms_in_sequence(RobotInterface& robot, Context& ctx, const AtomicMoti
       straight.free_if_jump = rule.free_if_jump;
       robot.move_arms(rest[0], rest[1], straight);
     });
-  ctx.log.record("motion", robot.time(), {{"motion", "move-arms-in-sequence"}, {"action", label}});
+  events::write(ctx.log, robot.time(), events::MoveArmsInSequence{label});
 }
 
 void atomic_motion(RobotInterface& robot, Context& ctx, ActionType type,
@@ -248,8 +246,7 @@ std::optional<Failure> try_park(RobotInterface& robot, EpisodeLog& log, const st
     robot.park_arms(only);
     return std::nullopt;
   } catch (const Failure& f) {
-    log.record("failure", robot.time(),
-               {{"failure", f.name()}, {"detail", f.what()}, {"during", during}});
+    log_failure(log, robot.time(), f, during);
     return f;
   }
 }

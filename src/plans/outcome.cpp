@@ -50,8 +50,6 @@ ObjectRoles roles_of(const std::optional<ResolvedAction>& a,
   return r;
 }
 
-/// Parks `arm` at the end of an episode. A hand that holds what it took up may swing it into
-
 /// The arms the end of an episode parks.
 std::vector<Arm> arms_to_park(ActionType type, const std::optional<ResolvedAction>& a) {
   switch (plan_of(type).end_park) {
@@ -66,7 +64,6 @@ std::vector<Arm> arms_to_park(ActionType type, const std::optional<ResolvedActio
   return {};
 }
 
-/// The end of every episode: the free arms park (touching nothing), the world settles, and
 /// The verdict of the world as it is at the end, against how it started: the whole-world rules
 /// and the action's own outcome (the slices, the liquid). A dry run's world is not physical:
 /// nothing fell, poured or settled in it, so nothing is judged.
@@ -74,14 +71,14 @@ void judge(RobotInterface& robot, Outcome& out, const Context& ctx) {
   out.world_end = robot.truth().objects();
   if (!robot.physical()) {
     out.judged = false;
-    ctx.log.record("event", robot.time(), {{"event", "verdict"}, {"judged", false}});
+    events::write(ctx.log, robot.time(), events::Verdict{.judged = false});
     return;
   }
   ObjectRoles roles = roles_of(out.action, out.world_start);
   if (roles.food) roles.food_laid = ctx.food_laid;
   out.violations = judge_world(out.world_start, out.world_end, roles, robot.disturbances(),
                                ctx.options.rules);
-  nlohmann::json broken = nlohmann::json::array();
+  std::vector<std::string> broken;
   for (const Violation& v : out.violations) broken.push_back(v.detail);
   std::string shortfall;
   if (out.action && out.action->type == ActionType::Cutting) {
@@ -96,8 +93,8 @@ void judge(RobotInterface& robot, Outcome& out, const Context& ctx) {
                                            out.action->object, out.action->pour().amount_ml);
     shortfall = out.checks.pour_outcome->shortfall();
   }
-  ctx.log.record("event", robot.time(),
-                 {{"event", "verdict"}, {"violations", broken}, {"outcome_shortfall", shortfall}});
+  events::write(ctx.log, robot.time(),
+                events::Verdict{.violations = broken, .outcome_shortfall = shortfall});
   if (out.success && !shortfall.empty()) {
     out.success = false;
     out.failure = std::string(failure_name(FailureKind::OutcomeNotMet));

@@ -20,7 +20,7 @@ std::string alternative_key(const ResolvedAction& a) {
 void record_failure(Outcome& out, const Failure& f, EpisodeLog& log, double t) {
   out.failure = std::string(f.name());
   out.detail = f.what();
-  log.record("failure", t, {{"failure", f.name()}, {"detail", f.what()}});
+  log_failure(log, t, f);
 }
 
 namespace {
@@ -65,7 +65,7 @@ const ResolvedAction* next_or_choose_again(const Designator& d, RobotInterface& 
   const RecoveryRule* rule =
       recovery_for(RecoveryStage::Arrival, type, FailureKind::ObjectUnreachable);
   if (!rule) return next;
-  ctx.log.record("recovery", robot.time(), {{"recovery", rule->name}});
+  events::write(ctx.log, robot.time(), events::Recovery{std::string(rule->name)});
   ++ctx.retries;
   go_to_placement(d, robot, ctx.log, ctx.options);
   alternatives = resolve(d, robot.belief());
@@ -94,18 +94,18 @@ void no_alternative(const std::vector<ResolvedAction>& alternatives, Outcome& ou
 void try_alternatives(const Designator& d, RobotInterface& robot, Context& ctx, Outcome& out) {
   std::vector<ResolvedAction> alternatives = resolve(d, robot.belief());
   std::set<std::string> tried;
+  const RecoveryRule* recovering = nullptr;  // the rule that answered the last failure
   for (int attempt = 0; attempt < ctx.options.max_alternatives; ++attempt) {
     const ResolvedAction* next = next_or_choose_again(d, robot, ctx, alternatives, tried, attempt);
     if (!next) {
       if (attempt > 0)
-        ctx.log.record("event", robot.time(),
-                       {{"event", "no further alternative"}, {"tried", attempt}});
+        events::write(ctx.log, robot.time(), events::NoFurtherAlternative{attempt});
       break;
     }
     if (attempt > 0) {
       ++ctx.retries;
-      ctx.log.record("recovery", robot.time(),
-                     {{"recovery", "next designator solution"}, {"index", attempt}});
+      events::write(ctx.log, robot.time(),
+                    events::Recovery{.recovery = std::string(recovering->name), .index = attempt});
     }
     tried.insert(alternative_key(*next));
     if (next->type == ActionType::Cutting)
@@ -113,8 +113,7 @@ void try_alternatives(const Designator& d, RobotInterface& robot, Context& ctx, 
           measure_cut(out.world_start, robot.belief().objects(), next->object, 0, 0).slices_made;
     out.action = *next;
     ++out.alternatives_tried;
-    ctx.log.record("action", robot.time(),
-                   {{"event", "alternative"}, {"index", attempt}, {"resolved", next->to_json(false)}});
+    events::write(ctx.log, robot.time(), events::AlternativeChosen{attempt, next->to_json(false)});
     try {
       out.checks = plan_of(next->type).carry_out(robot, ctx, *next);
       out.success = out.checks.ok;
@@ -126,18 +125,17 @@ void try_alternatives(const Designator& d, RobotInterface& robot, Context& ctx, 
       return;
     } catch (const Failure& f) {
       record_failure(out, f, ctx.log, robot.time());
-      const RecoveryRule* rule = recovery_for(RecoveryStage::Alternative, next->type, f.kind());
-      if (attempt + 1 >= ctx.options.max_alternatives || !rule) return;
-      if (rule->does == RecoveryAction::SameAlternativeAgain) tried.erase(alternative_key(*next));
+      recovering = recovery_for(RecoveryStage::Alternative, next->type, f.kind());
+      if (attempt + 1 >= ctx.options.max_alternatives || !recovering) return;
+      if (recovering->does == RecoveryAction::SameAlternativeAgain)
+        tried.erase(alternative_key(*next));
       put_everything_back(robot, ctx);
       try {
         alternatives = resolve(d, robot.belief());  // the world changed: resolve again
       } catch (const Failure& again) {
         // Nothing is left to try (a cut food may be too short to cut again): the outcome
         // keeps the failure that ended the attempt.
-        ctx.log.record(
-            "failure", robot.time(),
-            {{"failure", again.name()}, {"detail", again.what()}, {"during", "resolving again"}});
+        log_failure(ctx.log, robot.time(), again, "resolving again");
         return;
       }
     }
@@ -152,8 +150,7 @@ Outcome perform(const Designator& action, RobotInterface& robot, EpisodeLog& log
   Outcome out;
   steps::Context ctx{options, log, 0, {}, 0, {}};
   const double start = robot.time();
-  log.record("action", start,
-             {{"event", "start"}, {"designator", to_sexpr(action)}, {"seed", options.seed}});
+  events::write(log, start, events::ActionStart{to_sexpr(action), options.seed});
   robot.set_watchdog(options.max_sim_time, options.max_wall_time);
   robot.begin_episode();
   out.world_start = robot.truth().objects();
@@ -171,7 +168,7 @@ Outcome perform(const Designator& action, RobotInterface& robot, EpisodeLog& log
         if (!options.choose_base ||
             recoveries_for(RecoveryStage::Placement, *type, f.kind()).empty())
           throw;
-        log.record("failure", robot.time(), {{"failure", f.name()}, {"detail", f.what()}});
+        steps::log_failure(log, robot.time(), f);
         unreachable = f;
         return false;
       }
@@ -186,11 +183,8 @@ Outcome perform(const Designator& action, RobotInterface& robot, EpisodeLog& log
   steps::end_episode(robot, out, ctx, type);
   out.retries = ctx.retries;
   out.sim_time = robot.time() - start;
-  log.record("action", robot.time(),
-             {{"event", "end"},
-              {"success", out.success},
-              {"failure", out.failure},
-              {"checks", out.checks.to_json()}});
+  events::write(log, robot.time(),
+                events::ActionEnd{out.success, out.failure, out.checks.to_json()});
   return out;
 }
 

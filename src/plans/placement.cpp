@@ -141,13 +141,10 @@ class PlacementSearch {
 
  private:
   Placement chosen(Placement p, size_t i, bool seen) {
-    log_.record("event", robot_.time(),
-                {{"event", "placement"},
-                 {"base", to_array(p.base)},
-                 {"torso", p.torso},
-                 {"alternative", static_cast<int>(i)},
-                 {"probed", probed_},
-                 {"sees", seen}});
+    const std::array<double, 7> base = to_array(p.base);
+    events::write(log_, robot_.time(),
+                  events::PlacementChosen{{base.begin(), base.end()}, p.torso,
+                                          static_cast<int>(i), probed_, seen});
     return p;
   }
 
@@ -214,8 +211,8 @@ void go_to_placement(const Designator& d, RobotInterface& robot, EpisodeLog& log
   if (!p.base.isApprox(robot.base())) {
     robot.park_arms();  // a hand left over the counter (something just put back) moves with it
     robot.move_base(p.base);
-    log.record("recovery", robot.time(),
-               {{"recovery", "navigated to a base pose that reaches every pose"}});
+    events::write(log, robot.time(),
+                  events::Recovery{"navigated to a base pose that reaches every pose"});
   }
   robot.move_torso(p.torso);
 }

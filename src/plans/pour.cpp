@@ -34,8 +34,9 @@ double ideal_onset(const World& w, const ResolvedAction& a) {
   return fluid::ideal_onset_angle(along.x() * inner.x() + along.y() * inner.y(), inner.z(), fill);
 }
 
-nlohmann::json degrees(std::optional<double> angle) {
-  return angle ? nlohmann::json(std::round(*angle / kDeg * 10) / 10) : nlohmann::json();
+/// An angle (rad) in degrees to a tenth, for the log; none stays none.
+events::Degrees degrees(std::optional<double> angle) {
+  return angle ? events::Degrees(std::round(*angle / kDeg * 10) / 10) : std::nullopt;
 }
 
 /// The tilt under flow control, from the source's lip over the target until the goal is met,
@@ -88,10 +89,8 @@ Tilting tilt_under_flow_control(RobotInterface& robot, Context& ctx, const Resol
       if (++failed_steps >= plan.tilt_tries) {
         if (next <= tilt) throw;
         control.limit_tilt(tilt);
-        ctx.log.record("event", robot.time(),
-                       {{"event", "tilt-limited"},
-                        {"tilt_deg", std::round(tilt / kDeg * 10) / 10},
-                        {"detail", f.what()}});
+        events::write(ctx.log, robot.time(),
+                      events::TiltLimited{std::round(tilt / kDeg * 10) / 10, f.what()});
       }
     }
     most = std::max(most, tilt);
@@ -103,11 +102,9 @@ Tilting tilt_under_flow_control(RobotInterface& robot, Context& ctx, const Resol
     if (tilt >= control.max_tilt() - 1e-9 && max_tilt_since < 0) max_tilt_since = robot.time();
     if (max_tilt_since >= 0 && robot.time() - max_tilt_since >= pd.duration) break;
   }
-  ctx.log.record("event", robot.time(),
-                 {{"event", "poured"},
-                  {"most_tilt_deg", degrees(most)},
-                  {"flow_start_deg", degrees(flow_start)},
-                  {"left_source_ml", std::round((start_ml - w.object(a.tool).liquid_ml) * 10) / 10}});
+  events::write(ctx.log, robot.time(),
+                events::Poured{degrees(most), degrees(flow_start),
+                               std::round((start_ml - w.object(a.tool).liquid_ml) * 10) / 10});
   return {pre_tilt, tilt, most};
 }
 
@@ -124,14 +121,14 @@ void put_source_back(RobotInterface& robot, Context& ctx, const std::string& sou
   } catch (const Failure& f) {
     rule = recovery_for(RecoveryStage::PutSourceBack, ActionType::Pouring, f.kind());
     if (!rule || robot.belief().object(source).held_by != arm) throw;
-    ctx.log.record(
-        "failure", robot.time(),
-        {{"failure", f.name()}, {"detail", f.what()}, {"during", "putting the source back"}});
+    log_failure(ctx.log, robot.time(), f, "putting the source back");
   }
   ++ctx.retries;
   robot.park_arms(arm);
   put_back(robot, ctx, source, arm, m);
-  ctx.log.record("recovery", robot.time(), {{"recovery", rule->name}, {"object", source}});
+  events::Recovery r{std::string(rule->name)};
+  r.object = source;
+  events::write(ctx.log, robot.time(), r);
 }
 
 }  // namespace
@@ -162,8 +159,7 @@ Checks pour(RobotInterface& robot, Context& ctx, const ResolvedAction& a) {
   robot.wait(plan.drip_time);
   onset.update(std::nullopt);  // what ran back into the source did not leave it
   const std::optional<double> onset_angle = onset.onset();
-  ctx.log.record("event", robot.time(),
-                 {{"event", "pour-onset"}, {"onset_deg", degrees(onset_angle)}});
+  events::write(ctx.log, robot.time(), events::PourOnset{degrees(onset_angle)});
   atomic_motion(robot, ctx, ActionType::Retracting, segment(a, Phase::Retract));
   put_source_back(robot, ctx, a.tool, arm);
   robot.park_arms();

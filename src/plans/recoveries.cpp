@@ -68,8 +68,12 @@ const RecoveryRule& recovery_rule(RecoveryStage stage, RecoveryAction does) {
 }
 
 namespace steps {
-
 namespace {
+
+/// The name the recovery table gives a recovery of the cut's placement.
+std::string_view rule_name(RecoveryAction does) {
+  return recovery_rule(RecoveryStage::Placement, does).name;
+}
 
 /// A hand that holds nothing backs away from where it is: open, then `back_off` back along its
 /// approach (its tool frame's x) and up, its fingers free to brush what they are at (an object
@@ -87,11 +91,15 @@ void back_off_empty_hands(RobotInterface& robot, EpisodeLog& log, double back_of
       to.translation() += at.linear().col(0) * away.x() + Vec3::UnitZ() * away.z();
       try {
         robot.move_arm(arm, {to}, {"back off", CollisionMode::AllowHand, true, {}});
-        log.record("recovery", robot.time(), {{"recovery", recovery_rule(RecoveryStage::ParkBetween, RecoveryAction::BackOffEmptyHands).name}, {"arm", arm_name(arm)}});
+        events::write(log, robot.time(),
+                      events::Recovery{.recovery = std::string(
+                                           recovery_rule(RecoveryStage::ParkBetween,
+                                                         RecoveryAction::BackOffEmptyHands)
+                                               .name),
+                                       .arm = std::string(arm_name(arm))});
         break;
       } catch (const Failure& f) {
-        log.record("failure", robot.time(),
-                   {{"failure", f.name()}, {"detail", f.what()}, {"during", "backing off"}});
+        log_failure(log, robot.time(), f, "backing off");
       }
     }
   }
@@ -138,7 +146,9 @@ Recovery turn_the_food(const Designator& d, RobotInterface& robot, Context& ctx,
   if (std::abs(std::abs(off) - std::numbers::pi / 2) > std::numbers::pi / 3)
     return Recovery::NotTried;
   const double yaw = std::abs(off) <= std::numbers::pi / 2 ? across : across + std::numbers::pi;
-  ctx.log.record("recovery", robot.time(), {{"recovery", recovery_rule(RecoveryStage::Placement, RecoveryAction::TurnFoodFirst).name}, {"object", food}});
+  events::write(ctx.log, robot.time(),
+                events::Recovery{.recovery = std::string(rule_name(RecoveryAction::TurnFoodFirst)),
+                                 .object = food});
   ++ctx.retries;
   auto failed = [&](const std::string& step, const Outcome& step_outcome) {
     out.failure = step_outcome.failure;
@@ -170,8 +180,11 @@ Recovery turn_the_food(const Designator& d, RobotInterface& robot, Context& ctx,
   }
   if (!placed.success) return failed("laying down", placed);
   ctx.food_laid = robot.belief().object_pose(food);
-  ctx.log.record("recovery", robot.time(),
-             {{"recovery", "food turned"}, {"object", food}, {"pose", to_array(*ctx.food_laid)}});
+  const std::array<double, 7> laid = to_array(*ctx.food_laid);
+  events::write(ctx.log, robot.time(),
+                events::Recovery{.recovery = "food turned",
+                                 .object = food,
+                                 .pose = std::vector<double>(laid.begin(), laid.end())});
   return Recovery::Done;
 }
 
@@ -185,8 +198,9 @@ Recovery cut_with_the_knife_fetched(const Designator& d, RobotInterface& robot, 
   const std::vector<ResolvedAction> alternatives = resolve(d, robot.belief());
   if (alternatives.empty() || alternatives.front().tool_held) return Recovery::NotTried;
   const std::string knife = alternatives.front().tool;
-  ctx.log.record("recovery", robot.time(),
-             {{"recovery", recovery_rule(RecoveryStage::Placement, RecoveryAction::FetchKnifeFirst).name}, {"object", knife}});
+  events::write(ctx.log, robot.time(),
+                events::Recovery{.recovery = std::string(rule_name(RecoveryAction::FetchKnifeFirst)),
+                                 .object = knife});
   ++ctx.retries;
   // The hand the designator gives the knife (or not the holding one), else the one on the
   // knife's side takes it and the other holds the food.
@@ -201,7 +215,7 @@ Recovery cut_with_the_knife_fetched(const Designator& d, RobotInterface& robot, 
     go_to_placement(pick, robot, ctx.log, ctx.options);
   } catch (const Failure& f) {
     if (f.kind() != FailureKind::ObjectUnreachable) throw;
-    ctx.log.record("failure", robot.time(), {{"failure", f.name()}, {"detail", f.what()}});
+    log_failure(ctx.log, robot.time(), f);
     return Recovery::NotTried;  // no place to take it up from either
   }
   const Pose pick_base = robot.base();
@@ -233,7 +247,7 @@ Recovery cut_with_the_knife_fetched(const Designator& d, RobotInterface& robot, 
     robot.move_base(pick_base);
     robot.move_torso(pick_torso);
     put_back(robot, ctx, knife, *hand, manipulation_of(robot.belief(), knife));
-    ctx.log.record("recovery", robot.time(), {{"recovery", "put back"}, {"object", knife}});
+    events::write(ctx.log, robot.time(), events::Recovery{.recovery = "put back", .object = knife});
   } catch (const Failure& f) {
     out.success = false;
     record_failure(out, f, ctx.log, robot.time());
@@ -253,9 +267,9 @@ bool hold_at_middle(Designator& d, RobotInterface& robot, Context& ctx) {
   } catch (const Failure&) {
     return false;
   }
-  ctx.log.record("recovery", robot.time(),
-                 {{"recovery", recovery_rule(RecoveryStage::Placement, RecoveryAction::HoldAtMiddle).name},
-                  {"hold_offset", 0.0}});
+  events::write(ctx.log, robot.time(),
+                events::Recovery{.recovery = std::string(rule_name(RecoveryAction::HoldAtMiddle)),
+                                 .hold_offset = 0.0});
   ++ctx.retries;
   d = middle;
   return true;
@@ -277,10 +291,10 @@ void put_everything_back(RobotInterface& robot, Context& ctx) {
     if (!held.held_by) continue;
     try {
       if (put_back(robot, ctx, held.name, *held.held_by, manipulation_of(w, held.name)))
-        ctx.log.record("recovery", robot.time(), {{"recovery", "put back"}, {"object", held.name}});
+        events::write(ctx.log, robot.time(),
+                      events::Recovery{.recovery = "put back", .object = held.name});
     } catch (const Failure& f) {
-      ctx.log.record("failure", robot.time(),
-                 {{"failure", f.name()}, {"detail", f.what()}, {"during", "recovery"}});
+      log_failure(ctx.log, robot.time(), f, "recovery");
     }
     try_park(robot, ctx.log, "recovery");
   }
@@ -298,12 +312,11 @@ std::optional<Failure> park_at_the_end(RobotInterface& robot, EpisodeLog& log, A
   try {
     robot.move_base(robot.base() * make_pose(Vec3(-kParkBackOff, 0, 0)));
   } catch (const Failure& g) {
-    log.record("failure", robot.time(),
-               {{"failure", g.name()}, {"detail", g.what()}, {"during", "backing away to park"}});
+    log_failure(log, robot.time(), g, "backing away to park");
     return f;
   }
-  log.record("recovery", robot.time(),
-             {{"recovery", rule->name}, {"arm", arm_name(arm)}});
+  events::write(log, robot.time(),
+                events::Recovery{.recovery = std::string(rule->name), .arm = std::string(arm_name(arm))});
   return try_park(robot, log, "the end of the episode", arm);
 }
 

@@ -142,15 +142,13 @@ void SimulatedRobot::move_base(const Pose& map_T_base) {
       advance(seconds);
     }
   }
-  nlohmann::json record = {
-      {"motion", "move-base"}, {"x", target.x}, {"y", target.y}, {"yaw", target.yaw}};
-  if (route.planned) {
-    nlohmann::json corners = nlohmann::json::array();
+  events::MoveBase record{target.x, target.y, target.yaw};
+  if (route.planned) {  // the planned corners after the start, the goal last
+    record.route.emplace();
     for (const BasePose& c : route.corners)
-      corners.push_back({std::round(c.x * 1e3) / 1e3, std::round(c.y * 1e3) / 1e3});
-    record["route"] = corners;  // the planned corners after the start, the goal last
+      record.route->push_back({std::round(c.x * 1e3) / 1e3, std::round(c.y * 1e3) / 1e3});
   }
-  log_.record("motion", time(), record);
+  events::write(log_, time(), record);
   end_motion("move-base");
 }
 

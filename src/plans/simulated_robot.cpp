@@ -74,7 +74,7 @@ void SimulatedRobot::end_motion(const std::string& label) {
   recorder_.sample(time());
   std::map<std::string, std::vector<std::string>> touched;  // object -> parts
   for (const RobotContact& c : world_.drain_contacts()) {
-    log_.record("contact", time(), {{"motion", label}, {"part", c.part}, {"object", c.object}});
+    events::write(log_, time(), events::Contact{label, c.part, c.object});
     touched[c.object].push_back(c.part);
   }
   for (const ObjectState& o : world_.objects()) {
@@ -253,14 +253,11 @@ void SimulatedRobot::move_arm(Arm arm, const std::vector<Pose>& map_T_tools,
           std::max<size_t>(1, static_cast<size_t>(path.size() * (0.3 + 0.6 * faults_.uniform()))));
     follow(path, {arm}, request.collision, request.label, allowed, request.pace);
     check_reached(world_, arm, map_T_tools.back(), request.label);
-    log_.record("motion", time(),
-                {{"motion", "move-arm"},
-                 {"label", request.label},
-                 {"arm", arm_name(arm)},
-                 {"waypoints", map_T_tools.size()},
-                 {"steps", path.size()},
-                 {"collision_mode", collision_mode_name(request.collision)},
-                 {"duration", rounded(time() - start)}});
+    events::write(log_, time(),
+                  events::MoveArm{request.label, std::string(arm_name(arm)), map_T_tools.size(),
+                                  path.size(),
+                                  std::string(collision_mode_name(request.collision)),
+                                  rounded(time() - start)});
   } catch (const Failure&) {
     end_motion(request.label);
     throw;
@@ -316,13 +313,12 @@ void SimulatedRobot::move_arms(const std::vector<Pose>& left, const std::vector<
       if (k < left.size()) check_reached(world_, Arm::Left, left[k], request.label);
       if (k < right.size()) check_reached(world_, Arm::Right, right[k], request.label);
     }
-    log_.record("motion", time(),
-                {{"motion", "move-arms"},
-                 {"label", request.label},
-                 {"waypoints", {left.size(), right.size()}},
-                 {"steps", steps},
-                 {"collision_mode", collision_mode_name(request.collision)},
-                 {"duration", rounded(time() - start)}});
+    events::write(log_, time(),
+                  events::MoveArms{request.label,
+                                   {left.size(), right.size()},
+                                   steps,
+                                   std::string(collision_mode_name(request.collision)),
+                                   rounded(time() - start)});
   } catch (const Failure&) {
     end_motion(request.label);
     throw;
@@ -337,14 +333,12 @@ void SimulatedRobot::open_gripper(Arm arm, double opening) {
   for (const ObjectState& o : world_.objects()) {
     if (o.held_by == arm) {
       world_.detach(o.name);
-      log_.record("event", time(),
-                  {{"event", "released"}, {"arm", arm_name(arm)}, {"object", o.name}});
+      events::write(log_, time(), events::Released{std::string(arm_name(arm)), o.name});
     }
   }
   world_.set_joint(joint, opening);
   advance(std::abs(opening - before) / kGripperSpeed);
-  log_.record("motion", time(),
-              {{"motion", "open-gripper"}, {"arm", arm_name(arm)}, {"opening", opening}});
+  events::write(log_, time(), events::OpenGripper{std::string(arm_name(arm)), opening});
   end_motion("open-gripper");
 }
 
@@ -389,12 +383,9 @@ std::string SimulatedRobot::close_gripper(Arm arm, double effort) {
     world_.attach(grip.object, tool_frame(world_, arm));
     if (fault(Fault::GraspSlip, "close-gripper", arm_name(arm), grip.object))
       slipping_[arm] = grip.object;
-    log_.record("motion", time(),
-                {{"motion", "close-gripper"},
-                 {"arm", arm_name(arm)},
-                 {"object", grip.object},
-                 {"opening", rounded(grip.width)},
-                 {"effort", effort}});
+    events::write(log_, time(),
+                  events::CloseGripper{std::string(arm_name(arm)), grip.object,
+                                       rounded(grip.width), effort});
     end_motion("close-gripper");
     return grip.object;
   }
@@ -426,7 +417,7 @@ void SimulatedRobot::move_torso(double height) {
     end_motion("move-torso");
     throw Failure(FailureKind::TorsoGoalNotReached, f.what());
   }
-  log_.record("motion", time(), {{"motion", "move-torso"}, {"height", height}});
+  events::write(log_, time(), events::MoveTorso{height});
   end_motion("move-torso");
 }
 
@@ -434,24 +425,26 @@ void SimulatedRobot::look_at(const Vec3& point) {
   const JointPositions before = world_.robot_state().joints;
   const HeadAngles head = world_.point_head_at(point);
   advance(duration(before, world_.robot_state().joints));
-  log_.record("motion", time(),
-              {{"motion", "look-at"},
-               {"point", {point.x(), point.y(), point.z()}},
-               {"within_limits", head.within_limits}});
+  events::write(log_, time(),
+                events::LookAt{{point.x(), point.y(), point.z()}, head.within_limits});
   end_motion("look-at");
+}
+
+events::Detected detected(const std::vector<Detection>& found) {
+  events::Detected d;
+  for (const Detection& f : found) d.objects.push_back(f.name);
+  return d;
 }
 
 std::vector<Detection> SimulatedRobot::detect(const PerceptionQuery& query) {
   check_watchdog("detect");
   std::vector<Detection> found = world_.detect(query);
   if (fault(Fault::PerceptionMiss, "detect")) {
-    log_.record("event", time(), {{"event", "detected"}, {"objects", nlohmann::json::array()}});
+    events::write(log_, time(), events::Detected{});
     throw Failure(FailureKind::PerceptionObjectNotFound,
                   fmt::format("{} object(s) in view, none seen (injected)", found.size()));
   }
-  nlohmann::json names = nlohmann::json::array();
-  for (const Detection& d : found) names.push_back(d.name);
-  log_.record("event", time(), {{"event", "detected"}, {"objects", names}});
+  events::write(log_, time(), detected(found));
   return found;
 }
 
@@ -462,10 +455,12 @@ void SimulatedRobot::inject_faults(const FaultSettings& settings, std::uint64_t 
 bool SimulatedRobot::fault(Fault f, std::string_view during, std::string_view arm,
                            std::string_view object) {
   if (!faults_.happens(f)) return false;  // the record is built only when a fault happens
-  nlohmann::json fields = {{"fault", fault_name(f)}, {"during", during}};
-  if (!arm.empty()) fields["arm"] = arm;
-  if (!object.empty()) fields["object"] = object;
-  log_.record("fault", time(), fields);
+  const auto given = [](std::string_view v) {
+    return v.empty() ? std::nullopt : std::optional<std::string>(v);
+  };
+  events::write(log_, time(),
+                events::FaultRecord{std::string(fault_name(f)), std::string(during), given(arm),
+                                    given(object)});
   return true;
 }
 

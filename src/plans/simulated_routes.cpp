@@ -112,10 +112,10 @@ std::vector<JointPositions> SimulatedRobot::plan_route(Arm arm,
                                   request.label, arm_name(arm), f.what(), hit->a, hit->b,
                                   collision_mode_name(request.collision)));
       }
-      log_.record("recovery", time(),
-                  {{"recovery", "a free move instead of the straight line"},
-                   {"motion", request.label},
-                   {"after", f.what()}});
+      events::write(log_, time(),
+                    events::Recovery{.recovery = "a free move instead of the straight line",
+                                     .motion = request.label,
+                                     .after = f.what()});
     }
   }
   // Free-space move: a collision-free joint-space path to an IK solution of the first pose
@@ -263,9 +263,8 @@ void SimulatedRobot::park_arms(std::optional<Arm> only) {
     end_motion("park-arms");
     throw;
   }
-  log_.record(
-      "motion", time(),
-      {{"motion", "park-arms"}, {"arm", only ? arm_name(*only) : "both"}, {"steps", steps}});
+  events::write(log_, time(),
+                events::ParkArms{std::string(only ? arm_name(*only) : "both"), steps});
   end_motion("park-arms");
 }
 

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "cutpour/log/events.hpp"
 #include "cutpour/plans/plans.hpp"
 #include "cutpour/plans/recovery.hpp"
 
@@ -32,6 +33,13 @@ struct Context {
   int slices_before_last = 0;
   std::optional<Pose> food_laid;  ///< where the plan laid the food down, turned, to cut it
 };
+
+/// A failure record of `f`, what it happened during and at which attempt.
+inline void log_failure(EpisodeLog& log, double t, const Failure& f,
+                        std::optional<std::string> during = std::nullopt,
+                        std::optional<int> attempt = std::nullopt) {
+  events::write(log, t, events::FailureRecord{std::string(f.name()), f.what(), during, attempt});
+}
 
 // ---- What the robot believes (motions.cpp) ---------------------------------------------------
 /// The alternative's segment of `phase` and `role` (it has one).

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "cutpour/errors.hpp"
+#include "cutpour/log/events.hpp"
 #include "cutpour/text_file.hpp"
 
 namespace cutpour {
@@ -130,38 +131,26 @@ ReplayFrame read_sample(const Reader& in, std::size_t i, const json& r, double t
   return f;
 }
 
-/// The string field `key` of a record, "" when it is absent or not a string.
-std::string text(const json& r, const char* key) {
-  const auto it = r.find(key);
-  return it != r.end() && it->is_string() ? it->get<std::string>() : "";
-}
-
-/// The key moments, from the event records (whose fields are checked where they are used).
+/// The key moments, from the events (read as the plans wrote them, events.hpp).
 class Moments {
  public:
   explicit Moments(const Reader& in) : in_(in) {}
 
   void record(std::size_t i, const json& r, double t) {
-    const std::string kind = Reader::kind(r);
-    const std::string event = text(r, "event");
     // An action without a tool (a picking-up, in a recovery) logs its tool as null.
-    if (kind == "action" && event == "alternative" && r.contains("resolved") &&
-        r["resolved"].is_object() && r["resolved"].contains("tool") &&
-        !r["resolved"]["tool"].is_null())
-      tool_ = in_.string(i, r["resolved"]["tool"], "resolved.tool");
-    if (kind == "motion" && text(r, "motion") == "close-gripper" && r.contains("object")) {
-      const std::string object = in_.string(i, r["object"], "object");
-      if (!picked_ && (tool_.empty() || object == tool_)) {
+    if (const auto a = read<events::AlternativeChosen>(i, r);
+        a && a->resolved.is_object() && a->resolved.contains("tool") &&
+        !a->resolved["tool"].is_null())
+      tool_ = in_.string(i, a->resolved["tool"], "resolved.tool");
+    if (const auto g = read<events::CloseGripper>(i, r); g && !g->object.empty()) {
+      if (!picked_ && (tool_.empty() || g->object == tool_)) {
         picked_ = true;
-        add("picked-up", fmt::format("picked up {}", object), t);
+        add("picked-up", fmt::format("picked up {}", g->object), t);
       }
     }
-    if (kind == "event" && event == "slice") {
-      const json& k = r.contains("stroke") ? r["stroke"] : json();
-      if (!k.is_number_integer()) in_.fail(i, "slice event without an integer 'stroke'");
-      const std::string caption = r.contains("slice")
-                                      ? fmt::format("{} cut", in_.string(i, r["slice"], "slice"))
-                                      : fmt::format("stroke {}, no slice", k.get<long>());
+    if (const auto s = read<events::Slice>(i, r)) {
+      const std::string caption = s->slice ? fmt::format("{} cut", *s->slice)
+                                           : fmt::format("stroke {}, no slice", s->stroke);
       if (!sliced_) {
         sliced_ = true;
         add("first-slice", caption, t);
@@ -169,17 +158,25 @@ class Moments {
         last_slice_ = {"last-slice", caption, t, 0};
       }
     }
-    if (kind == "event" && event == "poured" && !tilted_) {
+    if (const auto p = read<events::Poured>(i, r); p && !tilted_) {
       tilted_ = true;
-      const json& a = r.contains("most_tilt_deg") ? r["most_tilt_deg"] : json();
       add("full-tilt",
-          a.is_number() ? fmt::format("tilted {:.0f} deg", in_.number(i, a, "most_tilt_deg"))
-                        : std::string("tilted"),
+          p->most_tilt_deg ? fmt::format("tilted {:.0f} deg", *p->most_tilt_deg)
+                           : std::string("tilted"),
           t);
     }
-    if (kind == "action" && event == "end") {
-      const bool ok = r.contains("success") && r["success"] == true;
-      end_ = {"end", ok ? "end: success" : fmt::format("end: failed {}", text(r, "failure")), t, 0};
+    if (const auto e = read<events::ActionEnd>(i, r))
+      end_ = {"end", e->success ? "end: success" : fmt::format("end: failed {}", e->failure), t,
+              0};
+  }
+
+  /// Record `i` as an `E` (none when it is another), its fields checked.
+  template <class E>
+  std::optional<E> read(std::size_t i, const json& r) const {
+    try {
+      return events::read<E>(r);
+    } catch (const InputError& e) {
+      in_.fail(i, e.what());
     }
   }
 

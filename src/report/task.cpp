@@ -11,6 +11,7 @@
 #include "cutpour/text_file.hpp"
 #include "cutpour/world/world_entries.hpp"
 #include "cutpour/yaml/yaml_input.hpp"
+#include "cutpour/log/events.hpp"
 #include "cutpour/plans/simulated_robot.hpp"
 
 namespace cutpour {
@@ -90,8 +91,7 @@ TaskResult run_task(const Task& task, SimulatedRobot& robot, EpisodeLog& log,
   r.success = true;
   for (size_t i = 0; i < task.steps.size(); ++i) {
     const TaskStep& step = task.steps[i];
-    log.record("event", robot.time(),
-               {{"event", "task-step"}, {"step", i + 1}, {"designator", step.text}});
+    events::write(log, robot.time(), events::TaskStep{static_cast<int>(i + 1), step.text});
     r.steps.push_back(
         {static_cast<int>(i + 1), step.text, perform(step.designator, robot, log, options)});
     const Outcome& o = r.steps.back().outcome;

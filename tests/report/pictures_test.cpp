@@ -110,7 +110,7 @@ const std::vector<std::string> kMiniLog = {
     R"({"joints":["a","b"],"kind":"bodies","objects":[{"name":"cup-1","shape":"container","size":[0.08,0.08,0.1],"type":"cup"}],"seq":1,"t":0.0})",
     R"({"base":[0.7,0.6,0.0],"kind":"sample","poses":[[1.4,0.6,0.9,0.0,0.0,0.0,1.0]],"q":[0.0,0.1],"seq":2,"t":0.0})",
     R"({"base":[0.7,0.6,0.0],"kind":"sample","poses":[[1.4,0.6,0.9,0.0,0.0,0.0,1.0]],"q":[0.0,0.2],"seq":3,"t":0.1})",
-    R"({"event":"end","failure":"","kind":"action","seq":4,"success":true,"t":0.1})"};
+    R"({"checks":{"ok":true},"event":"end","failure":"","kind":"action","seq":4,"success":true,"t":0.1})"};
 
 std::string join(const std::vector<std::string>& lines) {
   std::string text;
@@ -148,7 +148,7 @@ TEST(Replay, AnActionWithoutAToolReadsBack) {
       R"({"event":"alternative","index":0,"kind":"action","resolved":{"tool":null,"type":"picking-up"},"seq":2,"t":0.0})",
       R"({"base":[0.7,0.6,0.0],"kind":"sample","poses":[[1.4,0.6,0.9,0.0,0.0,0.0,1.0]],"q":[0.0,0.1],"seq":3,"t":0.0})",
       R"({"base":[0.7,0.6,0.0],"kind":"sample","poses":[[1.4,0.6,0.9,0.0,0.0,0.0,1.0]],"q":[0.0,0.2],"seq":4,"t":0.1})",
-      R"({"event":"end","failure":"","kind":"action","seq":5,"success":true,"t":0.1})"};
+      R"({"checks":{"ok":true},"event":"end","failure":"","kind":"action","seq":5,"success":true,"t":0.1})"};
   EXPECT_EQ(parse_episode(join(log), "x.jsonl").frames.size(), 2u);
   std::vector<std::string> bad = log;
   bad[2] =

@@ -50,8 +50,9 @@ class DryRunRobot : public RobotInterface {
 
  private:
   /// Sets the joints to `q`, the time advanced by how long the change takes at the joints'
-  /// velocity limits; a motion record and a sample.
-  void go_to(const JointPositions& q, const nlohmann::json& record);
+  /// velocity limits; the motion's record and a sample.
+  template <class Motion>
+  void go_to(const JointPositions& q, const Motion& motion);
 
   World& world_;
   EpisodeLog& log_;

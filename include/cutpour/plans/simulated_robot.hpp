@@ -17,6 +17,7 @@
 #include <map>
 
 #include "cutpour/log/episode_log.hpp"
+#include "cutpour/log/events.hpp"
 #include "cutpour/plans/episode_recorder.hpp"
 #include "cutpour/plans/faults.hpp"
 #include "cutpour/plans/robot_interface.hpp"
@@ -73,6 +74,9 @@ Grip grip_of(const World& world, Arm arm);
 BasePose base_on_floor(const World& world, const Pose& map_T_base);
 /// @throws InputError unless both watchdog limits (s) are positive.
 void check_watchdog_limits(double sim_seconds, double wall_seconds);
+
+/// The detected event of what detection found.
+events::Detected detected(const std::vector<Detection>& found);
 
 struct RecordingOptions {
   double sample_rate_hz = 30.0;    ///< replay samples per simulated second; 0: motion ends only
