@@ -7,9 +7,9 @@
 
 #include "cutpour/errors.hpp"
 #include "cutpour/plans/plans.hpp"
+#include "cutpour/plans/simulated_robot.hpp"
 #include "cutpour/report/demo.hpp"
 #include "cutpour/world/world_files.hpp"
-#include "cutpour/plans/simulated_robot.hpp"
 #include "stats.hpp"
 
 namespace cutpour::bench {

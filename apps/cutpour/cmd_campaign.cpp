@@ -12,9 +12,9 @@
 
 #include "command.hpp"
 #include "cutpour/errors.hpp"
+#include "cutpour/plans/faults.hpp"
 #include "cutpour/report/campaign.hpp"
 #include "cutpour/text_file.hpp"
-#include "cutpour/plans/faults.hpp"
 #include "workers.hpp"
 #include "world_options.hpp"
 

@@ -12,11 +12,11 @@
 
 #include "command.hpp"
 #include "cutpour/errors.hpp"
+#include "cutpour/plans/faults.hpp"
 #include "cutpour/report/demo.hpp"
 #include "cutpour/report/pictures.hpp"
 #include "cutpour/report/report_page.hpp"
 #include "cutpour/text_file.hpp"
-#include "cutpour/plans/faults.hpp"
 #include "workers.hpp"
 #include "world_options.hpp"
 

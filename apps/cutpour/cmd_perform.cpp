@@ -13,12 +13,44 @@
 #include "cutpour/errors.hpp"
 #include "cutpour/plans/dry_run_robot.hpp"
 #include "cutpour/plans/plans.hpp"
-#include "cutpour/report/pictures.hpp"
 #include "cutpour/plans/simulated_robot.hpp"
+#include "cutpour/report/pictures.hpp"
 #include "world_options.hpp"
 
 namespace cutpour::cli {
 namespace {
+
+/// The kinematic robot of a dry run, else the simulated one with the faults injected.
+std::unique_ptr<RobotInterface> make_robot(bool dry_run, World& world, EpisodeLog& log,
+                                           const FaultSettings& faults, std::uint64_t seed) {
+  if (dry_run) return std::make_unique<DryRunRobot>(world, log);
+  auto simulated = std::make_unique<SimulatedRobot>(world, log);
+  if (faults.any()) simulated->inject_faults(faults, seed);
+  return simulated;
+}
+
+/// The key frames (in render_dir/perform) and the .glb (export_path) of the episode, each if
+/// asked for; what was written, one line each.
+std::vector<std::string> pictures(const EpisodeLog& log, const WorldModel& models,
+                                  const std::string& out_dir, const std::string& render_dir,
+                                  const std::string& export_path) {
+  std::vector<std::string> written;
+  if (render_dir.empty() && export_path.empty()) return written;
+  const Episode episode =
+      episode_from_records(log.records(), out_dir.empty() ? "episode" : out_dir + "/episode.jsonl");
+  if (!render_dir.empty()) {
+    Renderer renderer;
+    const std::string dir = render_dir + "/perform";
+    written.push_back(fmt::format("{}: {} key frames and {}", dir,
+                                  write_key_frames(renderer, models, episode, dir).size(),
+                                  kContactSheet));
+  }
+  if (!export_path.empty()) {
+    write_glb(export_path, episode_gltf(models, episode));
+    written.push_back(fmt::format("{}: {} frames", export_path, episode.frames.size()));
+  }
+  return written;
+}
 
 const bool registered = register_command([](CLI::App& app, CLI::App*& sub) -> Runner {
   sub = app.add_subcommand("perform",
@@ -46,38 +78,17 @@ const bool registered = register_command([](CLI::App& app, CLI::App*& sub) -> Ru
     const Designator d = parse_designator(*text);
     const FaultSettings faults = read_faults(*faults_path);
     const PerformOptions options = read_plans(*plans_path, *seed);
+    if (*dry_run && faults.any())
+      throw InputError("--dry-run: a dry run injects no faults; leave out --faults");
     files->model.robot = g.robot_path;
     const auto start = std::chrono::steady_clock::now();
     World world = load_world(*files);
-    if (*dry_run && faults.any())
-      throw InputError("--dry-run: a dry run injects no faults; leave out --faults");
     EpisodeLog log(episode_sink(*out_dir));
-    std::unique_ptr<RobotInterface> robot;
-    if (*dry_run) {
-      robot = std::make_unique<DryRunRobot>(world, log);
-    } else {
-      auto simulated = std::make_unique<SimulatedRobot>(world, log);
-      if (faults.any()) simulated->inject_faults(faults, options.seed);
-      robot = std::move(simulated);
-    }
+    const std::unique_ptr<RobotInterface> robot =
+        make_robot(*dry_run, world, log, faults, options.seed);
     const Outcome outcome = perform(d, *robot, log, options);
-    std::vector<std::string> written;  // pictures of the episode, from its log
-    if (!render_dir->empty() || !export_path->empty()) {
-      const Episode episode = episode_from_records(
-          log.records(), out_dir->empty() ? "episode" : *out_dir + "/episode.jsonl");
-      const WorldModel& models = world.model();
-      if (!render_dir->empty()) {
-        Renderer renderer;
-        const std::string dir = *render_dir + "/perform";
-        written.push_back(fmt::format("{}: {} key frames and {}", dir,
-                                      write_key_frames(renderer, models, episode, dir).size(),
-                                      kContactSheet));
-      }
-      if (!export_path->empty()) {
-        write_glb(*export_path, episode_gltf(models, episode));
-        written.push_back(fmt::format("{}: {} frames", *export_path, episode.frames.size()));
-      }
-    }
+    const std::vector<std::string> written =  // pictures of the episode, from its log
+        pictures(log, world.model(), *out_dir, *render_dir, *export_path);
     if (*json) {
       // The record of one demo setup (docs/results.md), without the setup's name and location.
       nlohmann::json j = outcome.to_json();

@@ -7,8 +7,8 @@
 #include <fmt/format.h>
 
 #include "command.hpp"
-#include "cutpour/report/task.hpp"
 #include "cutpour/plans/simulated_robot.hpp"
+#include "cutpour/report/task.hpp"
 #include "world_options.hpp"
 
 namespace cutpour::cli {

@@ -417,7 +417,6 @@ void Fluid::collide(const std::vector<Prepared>& colliders, bool prediction, dou
     wall_rho_.assign(n, 0);
     wall_grad_.assign(n, Vec3::Zero());
   }
-  const double keep = 1 - params_.friction;
   // A collider away from every particle's start and prediction touches none of them.
   Box cloud{Vec3::Constant(kInf), Vec3::Constant(-kInf)};
   for (size_t i = 0; i < n; ++i) {
@@ -441,58 +440,68 @@ void Fluid::collide(const std::vector<Prepared>& colliders, bool prediction, dou
           // through the nearest face first.
           for (int k = 0; k < c.count; ++k)
             if (inside(c.grown[k], a)) push_out(c.grown[k], a);
-          bool moved = false;
-          int on_wall_top = -1;  // the wall whose top the last contact was on
-          for (int pass = 0;; ++pass) {
-            Hit first;
-            for (int k = 0; k < c.count; ++k) {
-              const Hit hit = entry(c.grown[k], a, b);
-              if (hit.t < first.t) {
-                first = hit;
-                first.solid = k;
-              }
-            }
-            if (first.axis < 0) break;
-            moved = true;
-            const bool wall = c.count == 5 && first.solid >= 1;
-            on_wall_top = wall && first.axis == 2 && first.sign > 0 ? first.solid : -1;
-            if (pass == 4) {  // still entering after four slides: stay at the last contact
-              b = a;
-              break;
-            }
-            const Vec3 contact = a + first.t * (b - a);
-            Vec3 slide = b - contact;
-            slide[first.axis] = 0;
-            b = contact + keep * slide;
-            b[first.axis] = first.face + first.sign * kSkin;
-            a = contact;
-            a[first.axis] = b[first.axis];
-          }
+          int on_wall_top = -1;
+          const bool moved = slide_out(c, a, b, on_wall_top);
           if (prediction && on_wall_top >= 0) roll_off_rim(c, on_wall_top, dt, b);
           if (moved) p_[i] = c.end * b;
         }
       }
-      if (!prediction || !inside(c.reach, b) || (c.has_cavity && inside(c.deep_cavity, b))) continue;
-      // Wall density: the kernel mass inside the solids, as if they were liquid at rest
-      // density (a product of the kernel's marginals along the box axes).
-      double frac = 0;
-      Vec3 grad = Vec3::Zero();
-      for (int k = 0; k < c.count; ++k) {
-        const Box& s = c.solids[k];
-        if (!inside(c.near[k], b)) continue;
-        double f[3], g[3];
-        for (int a = 0; a < 3; ++a) {
-          const double hi = (s.hi[a] - b[a]) / h_, lo = (s.lo[a] - b[a]) / h_;
-          f[a] = poly6_cdf(hi) - poly6_cdf(lo);
-          g[a] = -(poly6_pdf(hi) - poly6_pdf(lo)) / h_;
-        }
-        frac += f[0] * f[1] * f[2];
-        grad += Vec3(g[0] * f[1] * f[2], f[0] * g[1] * f[2], f[0] * f[1] * g[2]);
-      }
-      wall_rho_[i] += params_.wall_density * frac * rest_density_;
-      wall_grad_[i] += params_.wall_density * (c.end.linear() * grad);
+      if (!prediction || !inside(c.reach, b) || (c.has_cavity && inside(c.deep_cavity, b)))
+        continue;
+      add_wall_density(c, i, b);
     }
   }
+}
+
+bool Fluid::slide_out(const Prepared& c, Vec3& a, Vec3& b, int& on_wall_top) const {
+  const double keep = 1 - params_.friction;
+  bool moved = false;
+  for (int pass = 0;; ++pass) {
+    Hit first;
+    for (int k = 0; k < c.count; ++k) {
+      const Hit hit = entry(c.grown[k], a, b);
+      if (hit.t < first.t) {
+        first = hit;
+        first.solid = k;
+      }
+    }
+    if (first.axis < 0) break;
+    moved = true;
+    const bool wall = c.count == 5 && first.solid >= 1;
+    on_wall_top = wall && first.axis == 2 && first.sign > 0 ? first.solid : -1;
+    if (pass == 4) {  // still entering after four slides: stay at the last contact
+      b = a;
+      break;
+    }
+    const Vec3 contact = a + first.t * (b - a);
+    Vec3 slide = b - contact;
+    slide[first.axis] = 0;
+    b = contact + keep * slide;
+    b[first.axis] = first.face + first.sign * kSkin;
+    a = contact;
+    a[first.axis] = b[first.axis];
+  }
+  return moved;
+}
+
+void Fluid::add_wall_density(const Prepared& c, size_t i, const Vec3& b) {
+  // A product of the kernel's marginals along the box axes.
+  double frac = 0;
+  Vec3 grad = Vec3::Zero();
+  for (int k = 0; k < c.count; ++k) {
+    const Box& s = c.solids[k];
+    if (!inside(c.near[k], b)) continue;
+    double f[3], g[3];
+    for (int a = 0; a < 3; ++a) {
+      const double hi = (s.hi[a] - b[a]) / h_, lo = (s.lo[a] - b[a]) / h_;
+      f[a] = poly6_cdf(hi) - poly6_cdf(lo);
+      g[a] = -(poly6_pdf(hi) - poly6_pdf(lo)) / h_;
+    }
+    frac += f[0] * f[1] * f[2];
+    grad += Vec3(g[0] * f[1] * f[2], f[0] * g[1] * f[2], f[0] * f[1] * g[2]);
+  }
+  wall_rho_[i] += params_.wall_density * frac * rest_density_;
+  wall_grad_[i] += params_.wall_density * (c.end.linear() * grad);
 }
 
 void Fluid::substep(double dt, const std::vector<Prepared>& colliders) {

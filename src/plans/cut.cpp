@@ -22,7 +22,8 @@ void take_up_knife(RobotInterface& robot, Context& ctx, const ResolvedAction& a,
   const Arm arm = *a.arm;
   detect_with_retries(robot, ctx, {std::nullopt, a.tool}, w.object_pose(a.tool).translation());
   pick_up(robot, ctx, a, a.tool, SegmentRole::Tool, arm);
-  const Pose planned = segment(a, Phase::Grasp, SegmentRole::Tool).poses.back().inverse() * ctx.picked_from[a.tool];
+  const Pose planned =
+      segment(a, Phase::Grasp, SegmentRole::Tool).poses.back().inverse() * ctx.picked_from[a.tool];
   const Pose held = w.link_pose(tool_frame(w, arm)).inverse() * w.object_pose(a.tool);
   const Pose correction = planned * held.inverse();
   for (TrajectorySegment* seg : {&s.up, &s.down})
@@ -64,11 +65,11 @@ bool stroke(RobotInterface& robot, Context& ctx, const ResolvedAction& a, const 
   atomic_motion(robot, ctx, ActionType::Slicing, through);
   const StrokeResult r =
       robot.end_stroke(*a.arm, a.tool, a.object, a.cut().holding_arm, ctx.options.plan.cut_through);
-  events::write(ctx.log, robot.time(),
-                events::Slice{static_cast<int>(k + 1), r.knife_in_hand, r.piece,
-                              std::round(r.edge_over_bottom * 1e5) / 1e5,
-                              std::round(r.uncovered * 1e5) / 1e5,
-                              r.through ? std::optional(r.slice) : std::nullopt});
+  events::write(
+      ctx.log, robot.time(),
+      events::Slice{static_cast<int>(k + 1), r.knife_in_hand, r.piece,
+                    std::round(r.edge_over_bottom * 1e5) / 1e5, std::round(r.uncovered * 1e5) / 1e5,
+                    r.through ? std::optional(r.slice) : std::nullopt});
   atomic_motion(robot, ctx, ActionType::Retracting, over);
   robot.end_strokes(a.tool, a.object);
   return r.through;

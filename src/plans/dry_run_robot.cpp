@@ -44,8 +44,8 @@ void DryRunRobot::move_arm(Arm arm, const std::vector<Pose>& map_T_tools,
     const std::optional<JointPositions> solved = ik_.solve(arm, targets.front(), q, options.ik);
     if (!solved)
       throw Failure(FailureKind::ManipulationPoseUnreachable,
-                    fmt::format("{} ({} arm): no IK solution for {}", request.label,
-                                arm_name(arm), to_string(targets.front())));
+                    fmt::format("{} ({} arm): no IK solution for {}", request.label, arm_name(arm),
+                                to_string(targets.front())));
     q = *solved;
     targets.erase(targets.begin());
   }
@@ -85,9 +85,8 @@ std::string DryRunRobot::close_gripper(Arm arm, double effort) {
   JointPositions q = world_.robot_state().joints;
   q[world_.robot_model().position_index(world_.model().config().arm(arm).gripper_joint)] =
       grip.width;
-  go_to(q, events::CloseGripper{.arm = std::string(arm_name(arm)),
-                                .object = grip.object,
-                                .effort = effort});
+  go_to(q, events::CloseGripper{
+               .arm = std::string(arm_name(arm)), .object = grip.object, .effort = effort});
   if (grip.object.empty())
     throw Failure(FailureKind::GripperClosedCompletely,
                   fmt::format("the {} gripper closed on nothing: {}", arm_name(arm), grip.nearest));

@@ -65,8 +65,9 @@ void begin_stroke_in(World& w, const std::string& knife, const std::string& food
 StrokeResult end_stroke_in(World& w, Arm arm, const std::string& knife, const std::string& food,
                            Arm holder, double cut_through) {
   const Edge s = measure_edge(w, knife, food);
-  StrokeResult r{s.piece, s.edge_over_bottom, s.uncovered,
-                 w.has_object(knife) && w.object(knife).held_by == arm, false, ""};
+  StrokeResult r{s.piece,     s.edge_over_bottom,
+                 s.uncovered, w.has_object(knife) && w.object(knife).held_by == arm,
+                 false,       ""};
   // A piece that has turned (a slice rolled over) is not cut across its length: no slice.
   const bool across = !s.piece.empty() && cuts_across(w.object_pose(s.piece), s.normal);
   r.through = r.knife_in_hand && across && s.uncovered < 1e-3 && s.edge_over_bottom <= cut_through;

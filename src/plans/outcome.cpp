@@ -76,8 +76,8 @@ void judge(RobotInterface& robot, Outcome& out, const Context& ctx) {
   }
   ObjectRoles roles = roles_of(out.action, out.world_start);
   if (roles.food) roles.food_laid = ctx.food_laid;
-  out.violations = judge_world(out.world_start, out.world_end, roles, robot.disturbances(),
-                               ctx.options.rules);
+  out.violations =
+      judge_world(out.world_start, out.world_end, roles, robot.disturbances(), ctx.options.rules);
   std::vector<std::string> broken;
   for (const Violation& v : out.violations) broken.push_back(v.detail);
   std::string shortfall;

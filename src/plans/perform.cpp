@@ -55,8 +55,8 @@ const ResolvedAction* next_alternative(const std::vector<ResolvedAction>& altern
 /// not be, now that it stands there (the world moved a little on the way, settling by fractions
 /// of a millimetre, and a marginal pose went out of reach): the recovery table's arrival rule
 /// chooses the place once more, from here.
-const ResolvedAction* next_or_choose_again(const Designator& d, RobotInterface& robot,
-                                           Context& ctx, std::vector<ResolvedAction>& alternatives,
+const ResolvedAction* next_or_choose_again(const Designator& d, RobotInterface& robot, Context& ctx,
+                                           std::vector<ResolvedAction>& alternatives,
                                            const std::set<std::string>& tried, int attempt) {
   const ResolvedAction* next = next_alternative(alternatives, tried, robot);
   if (next || attempt > 0 || alternatives.empty() || !ctx.options.choose_base) return next;
@@ -98,8 +98,7 @@ void try_alternatives(const Designator& d, RobotInterface& robot, Context& ctx, 
   for (int attempt = 0; attempt < ctx.options.max_alternatives; ++attempt) {
     const ResolvedAction* next = next_or_choose_again(d, robot, ctx, alternatives, tried, attempt);
     if (!next) {
-      if (attempt > 0)
-        events::write(ctx.log, robot.time(), events::NoFurtherAlternative{attempt});
+      if (attempt > 0) events::write(ctx.log, robot.time(), events::NoFurtherAlternative{attempt});
       break;
     }
     if (attempt > 0) {
@@ -174,7 +173,8 @@ Outcome perform(const Designator& action, RobotInterface& robot, EpisodeLog& log
       }
     };
     bool reached = !steps::plan_of(*type).needs_placement || placed();
-    if (!reached) reached = steps::recover_unreachable_cut(d, robot, ctx, out, *unreachable, placed);
+    if (!reached)
+      reached = steps::recover_unreachable_cut(d, robot, ctx, out, *unreachable, placed);
     if (reached) steps::try_alternatives(d, robot, ctx, out);
   } catch (const Failure& f) {
     steps::record_failure(out, f, log, robot.time());

@@ -73,7 +73,6 @@ std::vector<Pose> bases_facing_the_work(const Designator& d, const WorldView& vi
   return out;
 }
 
-
 /// The base poses the placement tries, in order: the current one, those 0.1 and 0.2 m around it
 /// and those facing the work (none but the current when the base is not to be chosen).
 std::vector<Pose> candidate_bases(const Designator& d, const WorldView& view, const Pose& here,
@@ -143,8 +142,8 @@ class PlacementSearch {
   Placement chosen(Placement p, size_t i, bool seen) {
     const std::array<double, 7> base = to_array(p.base);
     events::write(log_, robot_.time(),
-                  events::PlacementChosen{{base.begin(), base.end()}, p.torso,
-                                          static_cast<int>(i), probed_, seen});
+                  events::PlacementChosen{
+                      {base.begin(), base.end()}, p.torso, static_cast<int>(i), probed_, seen});
     return p;
   }
 
@@ -175,8 +174,8 @@ Placement choose_placement(const Designator& d, RobotInterface& robot, EpisodeLo
                                 : planar_pose(b.translation().x(), b.translation().y(), yaw_of(b));
   };
   const std::vector<double> torsos =
-      candidate_torsos(world.robot_model().actuated_joint(robot.ik().torso_index()),
-                       robot.torso(), options.plan.torso_step);
+      candidate_torsos(world.robot_model().actuated_joint(robot.ik().torso_index()), robot.torso(),
+                       options.plan.torso_step);
   std::optional<Failure> first_failure;
   PlacementSearch search(robot, log);
   for (const Pose& base : bases) {

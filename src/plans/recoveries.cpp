@@ -17,23 +17,54 @@ const std::vector<RecoveryRule>& recovery_table() {
   using F = FailureKind;
   using S = RecoveryStage;
   static const std::vector<RecoveryRule> table{
-      {S::Motion, {}, {F::ManipulationPoseUnreachable, F::ManipulationGoalNotReached}, {},
-       A::RetryMotion, "retry the motion"},
-      {S::Detection, {}, {}, {}, A::DetectFromAnotherHeight,
+      {S::Motion,
+       {},
+       {F::ManipulationPoseUnreachable, F::ManipulationGoalNotReached},
+       {},
+       A::RetryMotion,
+       "retry the motion"},
+      {S::Detection,
+       {},
+       {},
+       {},
+       A::DetectFromAnotherHeight,
        "detect again from another torso height"},
-      {S::Placement, ActionType::Cutting, {F::ObjectUnreachable}, {}, A::FetchKnifeFirst,
+      {S::Placement,
+       ActionType::Cutting,
+       {F::ObjectUnreachable},
+       {},
+       A::FetchKnifeFirst,
        "take up the knife first"},
-      {S::Placement, ActionType::Cutting, {F::ObjectUnreachable}, {}, A::TurnFoodFirst,
+      {S::Placement,
+       ActionType::Cutting,
+       {F::ObjectUnreachable},
+       {},
+       A::TurnFoodFirst,
        "turn the food first"},
-      {S::Placement, ActionType::Cutting, {F::ObjectUnreachable}, {}, A::HoldAtMiddle,
+      {S::Placement,
+       ActionType::Cutting,
+       {F::ObjectUnreachable},
+       {},
+       A::HoldAtMiddle,
        "hold the food at its middle"},
-      {S::Arrival, {}, {F::ObjectUnreachable}, {}, A::ChoosePlaceAgain,
+      {S::Arrival,
+       {},
+       {F::ObjectUnreachable},
+       {},
+       A::ChoosePlaceAgain,
        "choose the place again on arrival"},
-      {S::Alternative, {}, {F::GripperClosedCompletely}, {}, A::SameAlternativeAgain,
+      {S::Alternative,
+       {},
+       {F::GripperClosedCompletely},
+       {},
+       A::SameAlternativeAgain,
        "next designator solution"},
-      {S::Alternative, {}, {}, {F::EpisodeTimeout}, A::NextAlternative,
-       "next designator solution"},
-      {S::PutSourceBack, ActionType::Pouring, {}, {F::EpisodeTimeout}, A::PutBackFromParkedArm,
+      {S::Alternative, {}, {}, {F::EpisodeTimeout}, A::NextAlternative, "next designator solution"},
+      {S::PutSourceBack,
+       ActionType::Pouring,
+       {},
+       {F::EpisodeTimeout},
+       A::PutBackFromParkedArm,
        "put back from the parked arm"},
       {S::ParkBetween, {}, {}, {}, A::BackOffEmptyHands, "backed off"},
       {S::ParkAtTheEnd, {}, {}, {}, A::BackBaseAwayToPark, "backed the base away to park"},
@@ -41,8 +72,7 @@ const std::vector<RecoveryRule>& recovery_table() {
   return table;
 }
 
-std::vector<const RecoveryRule*> recoveries_for(RecoveryStage stage,
-                                                std::optional<ActionType> type,
+std::vector<const RecoveryRule*> recoveries_for(RecoveryStage stage, std::optional<ActionType> type,
                                                 FailureKind failure) {
   const auto has = [](const std::vector<FailureKind>& kinds, FailureKind k) {
     return std::find(kinds.begin(), kinds.end(), k) != kinds.end();
@@ -92,11 +122,11 @@ void back_off_empty_hands(RobotInterface& robot, EpisodeLog& log, double back_of
       try {
         robot.move_arm(arm, {to}, {"back off", CollisionMode::AllowHand, true, {}});
         events::write(log, robot.time(),
-                      events::Recovery{.recovery = std::string(
-                                           recovery_rule(RecoveryStage::ParkBetween,
-                                                         RecoveryAction::BackOffEmptyHands)
-                                               .name),
-                                       .arm = std::string(arm_name(arm))});
+                      events::Recovery{
+                          .recovery = std::string(recovery_rule(RecoveryStage::ParkBetween,
+                                                                RecoveryAction::BackOffEmptyHands)
+                                                      .name),
+                          .arm = std::string(arm_name(arm))});
         break;
       } catch (const Failure& f) {
         log_failure(log, robot.time(), f, "backing off");
@@ -104,7 +134,6 @@ void back_off_empty_hands(RobotInterface& robot, EpisodeLog& log, double back_of
     }
   }
 }
-
 
 /// What a recovery did: nothing (it does not apply), failed (`out` says why), done, or found
 /// that it is the food that no place reaches (the knife in hand; `out` says so, the knife is
@@ -198,9 +227,10 @@ Recovery cut_with_the_knife_fetched(const Designator& d, RobotInterface& robot, 
   const std::vector<ResolvedAction> alternatives = resolve(d, robot.belief());
   if (alternatives.empty() || alternatives.front().tool_held) return Recovery::NotTried;
   const std::string knife = alternatives.front().tool;
-  events::write(ctx.log, robot.time(),
-                events::Recovery{.recovery = std::string(rule_name(RecoveryAction::FetchKnifeFirst)),
-                                 .object = knife});
+  events::write(
+      ctx.log, robot.time(),
+      events::Recovery{.recovery = std::string(rule_name(RecoveryAction::FetchKnifeFirst)),
+                       .object = knife});
   ++ctx.retries;
   // The hand the designator gives the knife (or not the holding one), else the one on the
   // knife's side takes it and the other holds the food.
@@ -315,11 +345,11 @@ std::optional<Failure> park_at_the_end(RobotInterface& robot, EpisodeLog& log, A
     log_failure(log, robot.time(), g, "backing away to park");
     return f;
   }
-  events::write(log, robot.time(),
-                events::Recovery{.recovery = std::string(rule->name), .arm = std::string(arm_name(arm))});
+  events::write(
+      log, robot.time(),
+      events::Recovery{.recovery = std::string(rule->name), .arm = std::string(arm_name(arm))});
   return try_park(robot, log, "the end of the episode", arm);
 }
-
 
 /// The rules in the table's order, each while no place reaches the cut and none has failed: the
 /// knife taken up first (it may lie where no place that reaches the food reaches it too); when

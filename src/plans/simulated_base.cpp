@@ -25,8 +25,8 @@ std::vector<std::pair<double, double>> leg_steps(double distance, double turn, b
                                                  double lever) {
   std::vector<std::pair<double, double>> steps;
   if (!carrying) {
-    const int n = std::max(
-        1, static_cast<int>(std::ceil(std::max(distance / 0.02, std::abs(turn) / 0.05))));
+    const int n =
+        std::max(1, static_cast<int>(std::ceil(std::max(distance / 0.02, std::abs(turn) / 0.05))));
     for (int k = 1; k <= n; ++k)
       steps.push_back(
           {double(k) / n, (distance / kBaseSpeed + std::abs(turn) / kBaseTurnSpeed) / n});
@@ -36,11 +36,11 @@ std::vector<std::pair<double, double>> leg_steps(double distance, double turn, b
   // The containers move at most `moved` m and turn `turned` rad.
   const double moved = distance + std::abs(turn) * lever, turned = std::abs(turn);
   const double inf = std::numeric_limits<double>::infinity();
-  const double v = std::min({moved > 0 ? kCarrySpeed / moved : inf,
-                             turned > 0 ? kCarryTurnSpeed / turned : inf,
-                             distance > 0 ? kBaseSpeed / distance : inf});
-  const double acc = std::min(moved > 0 ? kCarryAccel / moved : inf,
-                              turned > 0 ? kCarryTurnAccel / turned : inf);
+  const double v =
+      std::min({moved > 0 ? kCarrySpeed / moved : inf, turned > 0 ? kCarryTurnSpeed / turned : inf,
+                distance > 0 ? kBaseSpeed / distance : inf});
+  const double acc =
+      std::min(moved > 0 ? kCarryAccel / moved : inf, turned > 0 ? kCarryTurnAccel / turned : inf);
   const double ramp = std::min(v / acc, std::sqrt(1 / acc));  // s to full speed
   const double top = acc * ramp, total = 2 * ramp + (1 - acc * ramp * ramp) / top;
   const auto progress = [&](double t) {
@@ -56,8 +56,7 @@ std::vector<std::pair<double, double>> leg_steps(double distance, double turn, b
 }  // namespace
 
 BasePose base_on_floor(const World& world, const Pose& map_T_base) {
-  const BasePose at{map_T_base.translation().x(), map_T_base.translation().y(),
-                    yaw_of(map_T_base)};
+  const BasePose at{map_T_base.translation().x(), map_T_base.translation().y(), yaw_of(map_T_base)};
   if (!world.kitchen().on_floor(at.x, at.y))
     throw Failure(
         FailureKind::NavigationPoseUnreachable,

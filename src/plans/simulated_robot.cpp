@@ -255,8 +255,7 @@ void SimulatedRobot::move_arm(Arm arm, const std::vector<Pose>& map_T_tools,
     check_reached(world_, arm, map_T_tools.back(), request.label);
     events::write(log_, time(),
                   events::MoveArm{request.label, std::string(arm_name(arm)), map_T_tools.size(),
-                                  path.size(),
-                                  std::string(collision_mode_name(request.collision)),
+                                  path.size(), std::string(collision_mode_name(request.collision)),
                                   rounded(time() - start)});
   } catch (const Failure&) {
     end_motion(request.label);
@@ -383,9 +382,9 @@ std::string SimulatedRobot::close_gripper(Arm arm, double effort) {
     world_.attach(grip.object, tool_frame(world_, arm));
     if (fault(Fault::GraspSlip, "close-gripper", arm_name(arm), grip.object))
       slipping_[arm] = grip.object;
-    events::write(log_, time(),
-                  events::CloseGripper{std::string(arm_name(arm)), grip.object,
-                                       rounded(grip.width), effort});
+    events::write(
+        log_, time(),
+        events::CloseGripper{std::string(arm_name(arm)), grip.object, rounded(grip.width), effort});
     end_motion("close-gripper");
     return grip.object;
   }

@@ -163,7 +163,6 @@ std::optional<Failure> park_at_the_end(RobotInterface& robot, EpisodeLog& log, A
 /// when a recovery ended the episode (`out` says how). @throws Failure `unreachable` when no
 /// recovery applies. `d` may be changed (the food held at its middle).
 bool recover_unreachable_cut(Designator& d, RobotInterface& robot, Context& ctx, Outcome& out,
-                             const Failure& unreachable,
-                             const std::function<bool()>& placed);
+                             const Failure& unreachable, const std::function<bool()>& placed);
 
 }  // namespace cutpour::steps

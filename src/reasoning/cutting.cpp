@@ -222,8 +222,8 @@ ResolvedAction cut_action(const CutChoice& c, const WorldView& w, const Pose& ba
   const Pose map_T_tool_grasp = grasp_frame(c.tool, tm, base) * knife_T_tool;
   if (!a.tool_held)
     for (const TrajectorySegment& s :
-         in_role(grasp_trajectory(map_T_tool_grasp, tm.pregrasp, tm.lift, c.arm),
-                 SegmentRole::Tool, c.tool.name))
+         in_role(grasp_trajectory(map_T_tool_grasp, tm.pregrasp, tm.lift, c.arm), SegmentRole::Tool,
+                 c.tool.name))
       a.segments.push_back(s);
   const Pose map_T_hold = hold_pose(c.map_T_work, c.work_size, hold, c.hold_offset, c.holder);
   const Pose above_hold = with_z_offset(map_T_hold, kApproachHeight);

@@ -200,7 +200,8 @@ void add_placing(const WorldView& w, const ObjectState& o, Arm arm, const Pose& 
   a.object = o.name, a.object_type = o.type;
   a.arm = arm;
   a.map_T_base = base;
-  a.segments = in_role(put_back_trajectory(place, m.pregrasp, m.lift, arm), SegmentRole::Own, o.name);
+  a.segments =
+      in_role(put_back_trajectory(place, m.pregrasp, m.lift, arm), SegmentRole::Own, o.name);
   a.gripper_opening = std::min(m.opening, max_opening(w));
   a.explanations["arm"] = fmt::format("{}: the hand holding {}", arm_name(arm), o.name);
   a.explanations["location"] = fmt::format("{} (on {})", where, on);

@@ -238,8 +238,8 @@ ResolvedAction pour_action(const PourChoice& c, const Designator& d, const World
   a.details = details;
   if (!held)
     for (const TrajectorySegment& s :
-         in_role(grasp_trajectory(c.map_T_grasp, sm.pregrasp, sm.lift, c.arm),
-                 SegmentRole::Source, c.source.name))
+         in_role(grasp_trajectory(c.map_T_grasp, sm.pregrasp, sm.lift, c.arm), SegmentRole::Source,
+                 c.source.name))
       a.segments.push_back(s);
   PourGeometry g;
   g.map_T_target_work = work_frame(c.target.pose, c.target.size, base);

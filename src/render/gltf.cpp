@@ -172,7 +172,11 @@ GltfScene gltf_scene_from_frames(const std::vector<double>& times,
   return scene;
 }
 
-void write_glb(const std::string& path, const GltfScene& scene) {
+namespace {
+
+/// The scene's nodes checked against its times: as many poses and scales as times (or none), all
+/// finite, scales not negative. @throws InputError naming the file and the node.
+void validate_scene(const std::string& path, const GltfScene& scene) {
   require_times(scene.times, path);
   DrawList shapes;
   for (const GltfNode& node : scene.nodes) {
@@ -196,111 +200,126 @@ void write_glb(const std::string& path, const GltfScene& scene) {
                                      node.drawable.name));
   }
   validate(shapes);
+}
 
-  tinygltf::Model model;
-  model.asset.version = "2.0";
-  model.asset.generator = "cutpour render";
-  model.buffers.emplace_back();
-  model.scenes.emplace_back();
-  model.defaultScene = 0;
-  // The root turns map (z up) into glTF's y up: a -90 degree rotation about x.
-  tinygltf::Node root;
-  root.name = "map";
-  root.rotation = {-std::sqrt(0.5), 0, 0, std::sqrt(0.5)};
-  model.nodes.push_back(root);
-  model.scenes[0].nodes.push_back(0);
+/// Builds the glTF model of a scene: geometry and materials shared among nodes of the same shape
+/// and colour, one node per scene node under a root that turns map (z up) into glTF's y up, and
+/// the animation's channels.
+class GlbBuilder {
+ public:
+  explicit GlbBuilder(const GltfScene& scene) : scene_(scene) {
+    model_.asset.version = "2.0";
+    model_.asset.generator = "cutpour render";
+    model_.buffers.emplace_back();
+    model_.scenes.emplace_back();
+    model_.defaultScene = 0;
+    tinygltf::Node root;  // a -90 degree rotation about x
+    root.name = "map";
+    root.rotation = {-std::sqrt(0.5), 0, 0, std::sqrt(0.5)};
+    model_.nodes.push_back(root);
+    model_.scenes[0].nodes.push_back(0);
+    animation_.name = "episode";
+  }
 
-  // Geometry and materials are shared among nodes of the same shape and colour.
+  /// The scene's nodes added and animated: the model.
+  tinygltf::Model& build() {
+    for (const GltfNode& node : scene_.nodes) add_node(node);
+    if (!animation_.channels.empty()) model_.animations.push_back(animation_);
+    return model_;
+  }
+
+ private:
   using GeometryKey = std::tuple<int, double, double, double, double, bool>;
-  std::map<GeometryKey, std::array<int, 3>> geometry;  // position, normal, index accessors
-  std::map<std::array<double, 4>, int> materials;
-  std::map<std::pair<GeometryKey, int>, int> meshes;
-  auto mesh_of = [&](const GltfNode& node) {
+
+  /// The accessors of the node's shape: position, normal, index.
+  std::array<int, 3> geometry_of(const GltfNode& node, const GeometryKey& key) {
+    if (const auto g = geometry_.find(key); g != geometry_.end()) return g->second;
     const Drawable& d = node.drawable;
-    const GeometryKey gkey{static_cast<int>(d.shape),
-                           d.size.x(),
-                           d.size.y(),
-                           d.size.z(),
-                           d.shape == Shape::Container ? d.wall : 0.0,
-                           node.particle};
-    auto g = geometry.find(gkey);
-    if (g == geometry.end()) {
-      const Mesh m = node.particle ? particle_mesh(d.size.maxCoeff() / 2) : make_mesh(d);
-      std::vector<float> positions, normals;
-      for (std::size_t i = 0; i < m.positions.size(); ++i) {
-        positions.insert(positions.end(), m.positions[i].data(), m.positions[i].data() + 3);
-        normals.insert(normals.end(), m.normals[i].data(), m.normals[i].data() + 3);
-      }
-      tinygltf::Accessor idx;
-      idx.bufferView = add_view(model, m.indices.data(), m.indices.size() * sizeof(std::uint32_t),
-                                TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
-      idx.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
-      idx.type = TINYGLTF_TYPE_SCALAR;
-      idx.count = m.indices.size();
-      const int p =
-          add_floats(model, positions, TINYGLTF_TYPE_VEC3, 3, TINYGLTF_TARGET_ARRAY_BUFFER, true);
-      const int nrm =
-          add_floats(model, normals, TINYGLTF_TYPE_VEC3, 3, TINYGLTF_TARGET_ARRAY_BUFFER, false);
-      model.accessors.push_back(idx);
-      g = geometry
-              .emplace(gkey,
-                       std::array<int, 3>{p, nrm, static_cast<int>(model.accessors.size() - 1)})
-              .first;
+    const Mesh m = node.particle ? particle_mesh(d.size.maxCoeff() / 2) : make_mesh(d);
+    std::vector<float> positions, normals;
+    for (std::size_t i = 0; i < m.positions.size(); ++i) {
+      positions.insert(positions.end(), m.positions[i].data(), m.positions[i].data() + 3);
+      normals.insert(normals.end(), m.normals[i].data(), m.normals[i].data() + 3);
     }
-    const std::array<double, 4> rgba{d.colour.r, d.colour.g, d.colour.b, d.colour.a};
-    auto mat = materials.find(rgba);
-    if (mat == materials.end()) {
-      tinygltf::Material m;
-      m.name =
-          fmt::format("rgba({:.3g}, {:.3g}, {:.3g}, {:.3g})", rgba[0], rgba[1], rgba[2], rgba[3]);
-      m.pbrMetallicRoughness.baseColorFactor = {
-          linear_from_srgb(rgba[0]), linear_from_srgb(rgba[1]), linear_from_srgb(rgba[2]),
-          std::clamp(rgba[3], 0.0, 1.0)};
-      m.pbrMetallicRoughness.metallicFactor = 0;
-      m.pbrMetallicRoughness.roughnessFactor = 0.8;
-      if (rgba[3] < 1) m.alphaMode = "BLEND";
-      model.materials.push_back(m);
-      mat = materials.emplace(rgba, static_cast<int>(model.materials.size() - 1)).first;
-    }
-    auto [it, fresh] =
-        meshes.try_emplace({gkey, mat->second}, static_cast<int>(model.meshes.size()));
+    tinygltf::Accessor idx;
+    idx.bufferView = add_view(model_, m.indices.data(), m.indices.size() * sizeof(std::uint32_t),
+                              TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+    idx.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
+    idx.type = TINYGLTF_TYPE_SCALAR;
+    idx.count = m.indices.size();
+    const int p =
+        add_floats(model_, positions, TINYGLTF_TYPE_VEC3, 3, TINYGLTF_TARGET_ARRAY_BUFFER, true);
+    const int nrm =
+        add_floats(model_, normals, TINYGLTF_TYPE_VEC3, 3, TINYGLTF_TARGET_ARRAY_BUFFER, false);
+    model_.accessors.push_back(idx);
+    return geometry_
+        .emplace(key, std::array<int, 3>{p, nrm, static_cast<int>(model_.accessors.size() - 1)})
+        .first->second;
+  }
+
+  /// The material of a colour.
+  int material_of(const Rgba& colour) {
+    const std::array<double, 4> rgba{colour.r, colour.g, colour.b, colour.a};
+    if (const auto mat = materials_.find(rgba); mat != materials_.end()) return mat->second;
+    tinygltf::Material m;
+    m.name =
+        fmt::format("rgba({:.3g}, {:.3g}, {:.3g}, {:.3g})", rgba[0], rgba[1], rgba[2], rgba[3]);
+    m.pbrMetallicRoughness.baseColorFactor = {linear_from_srgb(rgba[0]), linear_from_srgb(rgba[1]),
+                                              linear_from_srgb(rgba[2]),
+                                              std::clamp(rgba[3], 0.0, 1.0)};
+    m.pbrMetallicRoughness.metallicFactor = 0;
+    m.pbrMetallicRoughness.roughnessFactor = 0.8;
+    if (rgba[3] < 1) m.alphaMode = "BLEND";
+    model_.materials.push_back(m);
+    return materials_.emplace(rgba, static_cast<int>(model_.materials.size() - 1)).first->second;
+  }
+
+  /// The mesh of the node's shape and colour.
+  int mesh_of(const GltfNode& node) {
+    const Drawable& d = node.drawable;
+    const GeometryKey key{static_cast<int>(d.shape),
+                          d.size.x(),
+                          d.size.y(),
+                          d.size.z(),
+                          d.shape == Shape::Container ? d.wall : 0.0,
+                          node.particle};
+    const std::array<int, 3> g = geometry_of(node, key);
+    const int material = material_of(d.colour);
+    auto [it, fresh] = meshes_.try_emplace({key, material}, static_cast<int>(model_.meshes.size()));
     if (fresh) {
       tinygltf::Primitive prim;
-      prim.attributes["POSITION"] = g->second[0];
-      prim.attributes["NORMAL"] = g->second[1];
-      prim.indices = g->second[2];
-      prim.material = mat->second;
+      prim.attributes["POSITION"] = g[0];
+      prim.attributes["NORMAL"] = g[1];
+      prim.indices = g[2];
+      prim.material = material;
       prim.mode = TINYGLTF_MODE_TRIANGLES;
       tinygltf::Mesh mesh;
       mesh.name = d.name;
       mesh.primitives.push_back(prim);
-      model.meshes.push_back(mesh);
+      model_.meshes.push_back(mesh);
     }
     return it->second;
-  };
+  }
 
-  tinygltf::Animation animation;
-  animation.name = "episode";
-  int times_accessor = -1;
-  auto add_channel = [&](int node, const char* path_name, std::vector<float> values, int type,
-                         int width, const char* interpolation) {
-    if (times_accessor < 0) {
-      std::vector<float> t(scene.times.begin(), scene.times.end());
-      times_accessor = add_floats(model, t, TINYGLTF_TYPE_SCALAR, 1, 0, true);
+  void add_channel(int node, const char* path_name, std::vector<float> values, int type, int width,
+                   const char* interpolation) {
+    if (times_accessor_ < 0) {
+      std::vector<float> t(scene_.times.begin(), scene_.times.end());
+      times_accessor_ = add_floats(model_, t, TINYGLTF_TYPE_SCALAR, 1, 0, true);
     }
     tinygltf::AnimationSampler sampler;
-    sampler.input = times_accessor;
-    sampler.output = add_floats(model, values, type, width, 0, false);
+    sampler.input = times_accessor_;
+    sampler.output = add_floats(model_, values, type, width, 0, false);
     sampler.interpolation = interpolation;
-    animation.samplers.push_back(sampler);
+    animation_.samplers.push_back(sampler);
     tinygltf::AnimationChannel channel;
-    channel.sampler = static_cast<int>(animation.samplers.size() - 1);
+    channel.sampler = static_cast<int>(animation_.samplers.size() - 1);
     channel.target_node = node;
     channel.target_path = path_name;
-    animation.channels.push_back(channel);
-  };
+    animation_.channels.push_back(channel);
+  }
 
-  for (const GltfNode& node : scene.nodes) {
+  void add_node(const GltfNode& node) {
     const Pose& start = node.poses.empty() ? node.drawable.map_T_shape : node.poses.front();
     tinygltf::Node n;
     n.name = node.drawable.name;
@@ -313,9 +332,9 @@ void write_glb(const std::string& path, const GltfScene& scene) {
       const Vec3& s0 = node.scales.front();
       n.scale = {s0.x(), s0.y(), s0.z()};
     }
-    const int id = static_cast<int>(model.nodes.size());
-    model.nodes.push_back(n);
-    model.nodes[0].children.push_back(id);
+    const int id = static_cast<int>(model_.nodes.size());
+    model_.nodes.push_back(n);
+    model_.nodes[0].children.push_back(id);
     if (!node.poses.empty()) {
       std::vector<float> translations, rotations;
       std::array<float, 4> previous{};
@@ -338,8 +357,22 @@ void write_glb(const std::string& path, const GltfScene& scene) {
       add_channel(id, "scale", std::move(scales), TINYGLTF_TYPE_VEC3, 3, "STEP");
     }
   }
-  if (!animation.channels.empty()) model.animations.push_back(animation);
 
+  const GltfScene& scene_;
+  tinygltf::Model model_;
+  tinygltf::Animation animation_;
+  int times_accessor_ = -1;
+  std::map<GeometryKey, std::array<int, 3>> geometry_;
+  std::map<std::array<double, 4>, int> materials_;
+  std::map<std::pair<GeometryKey, int>, int> meshes_;
+};
+
+}  // namespace
+
+void write_glb(const std::string& path, const GltfScene& scene) {
+  validate_scene(path, scene);
+  GlbBuilder builder(scene);
+  tinygltf::Model& model = builder.build();
   std::ostringstream bytes;
   tinygltf::TinyGLTF writer;
   if (!writer.WriteGltfSceneToStream(&model, bytes, false, true))

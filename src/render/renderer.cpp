@@ -220,6 +220,14 @@ struct Pass {
   Vec3 eye = Vec3::Zero();  // camera position (colour pass: far-to-near sorting)
 };
 
+/// The light's view of the scene for the shadow pass, and how far lookups shift along the normal.
+struct Shadows {
+  bool on = false;
+  Mat4f light = Mat4f::Identity();
+  float normal_offset = 0;
+  float per_metre = 0;  ///< texels per metre (the map's coarser axis)
+};
+
 }  // namespace
 
 struct Renderer::Impl {
@@ -247,6 +255,14 @@ struct Renderer::Impl {
   void ensure_shadow_map(int size);
   void ensure_target(int w, int h, int samples);
   void draw(const DrawList& list, const Pass& pass);
+  /// Depth as the light sees the scene, into the shadow map.
+  void shadow_pass(const DrawList& list, const RenderOptions& o, const Shadows& sh,
+                   std::initializer_list<GLuint> programs);
+  /// The picture, into the colour target.
+  void colour_pass(const DrawList& list, const Camera& camera, const RenderOptions& o,
+                   const Shadows& sh, std::initializer_list<GLuint> programs);
+  /// The colour target's pixels, top row first.
+  Image read_back(int w, int h, int samples);
 };
 
 Renderer::Impl::Impl() {
@@ -483,53 +499,51 @@ void for_programs(std::initializer_list<GLuint> programs, const char* name, F se
 
 }  // namespace
 
-Image Renderer::render(const DrawList& list, const Camera& camera, const RenderOptions& o) {
-  CUTPOUR_ASSERT(impl_);  // not a moved-from Renderer
-  cutpour::validate(list);
-  validate(camera, o);
-  Impl& r = *impl_;
-  r.make_current();
-  const auto programs = {r.mesh_colour, r.mesh_depth, r.sprite_colour, r.sprite_depth};
-  const int w = camera.intrinsics.width, h = camera.intrinsics.height;
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LESS);
-  glFrontFace(GL_CCW);
-  glCullFace(GL_BACK);
+namespace {
 
-  // Shadow pass: depth as the light sees the region (16 bits: the scene's depth in light
-  // space is a few metres, a unit is a fraction of a millimetre).
+Shadows shadows_for(const DrawList& list, const RenderOptions& o) {
+  Shadows sh;
   const Eigen::AlignedBox3d scene = bounds(list);
-  const bool shadows = o.shadows && !scene.isEmpty();
-  Mat4f light = Mat4f::Identity();
-  float normal_offset = 0;
-  if (shadows) {
-    Eigen::AlignedBox3d region = o.shadow_region.value_or(scene);
-    if (region.isEmpty()) region = scene;
-    light = light_view_projection(o.light_from, region, scene);
-    // Texels per metre (the map's coarser axis); lookups shift 1.5 texels along the normal.
-    const float per_metre = static_cast<float>(o.shadow_map_size) / 2 *
-                            std::min(light.row(0).head<3>().norm(), light.row(1).head<3>().norm());
-    normal_offset = 1.5f / per_metre;
-    r.ensure_shadow_map(o.shadow_map_size);
-    glBindFramebuffer(GL_FRAMEBUFFER, r.shadow_fbo);
-    glViewport(0, 0, o.shadow_map_size, o.shadow_map_size);
-    glClear(GL_DEPTH_BUFFER_BIT);
-    for_programs(programs, "view_proj",
-                 [&](GLint loc) { glUniformMatrix4fv(loc, 1, GL_FALSE, light.data()); });
-    for_programs(programs, "point_scale", [&](GLint loc) { glUniform1f(loc, per_metre); });
-    for_programs(programs, "orthographic", [&](GLint loc) { glUniform1i(loc, 1); });
-    glEnable(GL_POLYGON_OFFSET_FILL);
-    glPolygonOffset(1.5f, 2.0f);
-    glEnable(GL_CULL_FACE);  // every mesh is closed: the faces toward the light suffice
-    Pass pass;
-    pass.view_proj = light;
-    r.draw(list, pass);
-    glDisable(GL_POLYGON_OFFSET_FILL);
-  }
+  sh.on = o.shadows && !scene.isEmpty();
+  if (!sh.on) return sh;
+  Eigen::AlignedBox3d region = o.shadow_region.value_or(scene);
+  if (region.isEmpty()) region = scene;
+  sh.light = light_view_projection(o.light_from, region, scene);
+  // Lookups shift 1.5 texels along the normal.
+  sh.per_metre = static_cast<float>(o.shadow_map_size) / 2 *
+                 std::min(sh.light.row(0).head<3>().norm(), sh.light.row(1).head<3>().norm());
+  sh.normal_offset = 1.5f / sh.per_metre;
+  return sh;
+}
 
-  // Colour pass.
-  r.ensure_target(w, h, o.samples);
-  glBindFramebuffer(GL_FRAMEBUFFER, r.target_fbo);
+}  // namespace
+
+void Renderer::Impl::shadow_pass(const DrawList& list, const RenderOptions& o, const Shadows& sh,
+                                 std::initializer_list<GLuint> programs) {
+  // Depth as the light sees the region (16 bits: the scene's depth in light space is a few
+  // metres, a unit is a fraction of a millimetre).
+  ensure_shadow_map(o.shadow_map_size);
+  glBindFramebuffer(GL_FRAMEBUFFER, shadow_fbo);
+  glViewport(0, 0, o.shadow_map_size, o.shadow_map_size);
+  glClear(GL_DEPTH_BUFFER_BIT);
+  for_programs(programs, "view_proj",
+               [&](GLint loc) { glUniformMatrix4fv(loc, 1, GL_FALSE, sh.light.data()); });
+  for_programs(programs, "point_scale", [&](GLint loc) { glUniform1f(loc, sh.per_metre); });
+  for_programs(programs, "orthographic", [&](GLint loc) { glUniform1i(loc, 1); });
+  glEnable(GL_POLYGON_OFFSET_FILL);
+  glPolygonOffset(1.5f, 2.0f);
+  glEnable(GL_CULL_FACE);  // every mesh is closed: the faces toward the light suffice
+  Pass pass;
+  pass.view_proj = sh.light;
+  draw(list, pass);
+  glDisable(GL_POLYGON_OFFSET_FILL);
+}
+
+void Renderer::Impl::colour_pass(const DrawList& list, const Camera& camera, const RenderOptions& o,
+                                 const Shadows& sh, std::initializer_list<GLuint> programs) {
+  const int w = camera.intrinsics.width, h = camera.intrinsics.height;
+  ensure_target(w, h, o.samples);
+  glBindFramebuffer(GL_FRAMEBUFFER, target_fbo);
   glViewport(0, 0, w, h);
   glClearColor(static_cast<float>(o.background.r), static_cast<float>(o.background.g),
                static_cast<float>(o.background.b), 1.0f);
@@ -541,7 +555,7 @@ Image Renderer::render(const DrawList& list, const Camera& camera, const RenderO
   for_programs(programs, "view_proj",
                [&](GLint loc) { glUniformMatrix4fv(loc, 1, GL_FALSE, view_proj.data()); });
   for_programs(programs, "light_view_proj",
-               [&](GLint loc) { glUniformMatrix4fv(loc, 1, GL_FALSE, light.data()); });
+               [&](GLint loc) { glUniformMatrix4fv(loc, 1, GL_FALSE, sh.light.data()); });
   for_programs(programs, "map_R_camera",
                [&](GLint loc) { glUniformMatrix3fv(loc, 1, GL_FALSE, map_R_camera.data()); });
   for_programs(programs, "point_scale", [&](GLint loc) { glUniform1f(loc, focal); });
@@ -551,31 +565,33 @@ Image Renderer::render(const DrawList& list, const Camera& camera, const RenderO
                [&](GLint loc) { glUniform1f(loc, static_cast<float>(o.ambient)); });
   for_programs(programs, "diffuse",
                [&](GLint loc) { glUniform1f(loc, static_cast<float>(o.diffuse)); });
-  for_programs(programs, "use_shadows", [&](GLint loc) { glUniform1i(loc, shadows ? 1 : 0); });
+  for_programs(programs, "use_shadows", [&](GLint loc) { glUniform1i(loc, sh.on ? 1 : 0); });
   for_programs(programs, "texel", [&](GLint loc) {
     glUniform1f(loc, 1.0f / static_cast<float>(std::max(o.shadow_map_size, 1)));
   });
-  for_programs(programs, "normal_offset", [&](GLint loc) { glUniform1f(loc, normal_offset); });
+  for_programs(programs, "normal_offset", [&](GLint loc) { glUniform1f(loc, sh.normal_offset); });
   for_programs(programs, "shadow_map", [&](GLint loc) { glUniform1i(loc, 0); });
   glActiveTexture(GL_TEXTURE0);
-  glBindTexture(GL_TEXTURE_2D, shadows ? r.shadow_texture : 0);
+  glBindTexture(GL_TEXTURE_2D, sh.on ? shadow_texture : 0);
   Pass pass;
   pass.view_proj = view_proj;
   pass.colour = true;
   pass.eye = camera.map_T_camera.translation();
-  r.draw(list, pass);
+  draw(list, pass);
+}
 
-  // Read back (resolving multisamples first); GL rows run bottom to top.
-  GLuint read = r.target_fbo;
-  if (o.samples > 1) {
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, r.target_fbo);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, r.resolve_fbo);
+Image Renderer::Impl::read_back(int w, int h, int samples) {
+  // Multisamples resolved first; GL rows run bottom to top.
+  GLuint read = target_fbo;
+  if (samples > 1) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, target_fbo);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo);
     glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    read = r.resolve_fbo;
+    read = resolve_fbo;
   }
   glBindFramebuffer(GL_READ_FRAMEBUFFER, read);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  std::vector<std::uint8_t>& rgba = r.pixels;
+  std::vector<std::uint8_t>& rgba = pixels;
   rgba.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4);
   glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
   if (GLenum e = glGetError(); e != GL_NO_ERROR)
@@ -591,6 +607,23 @@ Image Renderer::render(const DrawList& list, const Camera& camera, const RenderO
     }
   }
   return image;
+}
+
+Image Renderer::render(const DrawList& list, const Camera& camera, const RenderOptions& o) {
+  CUTPOUR_ASSERT(impl_);  // not a moved-from Renderer
+  cutpour::validate(list);
+  validate(camera, o);
+  Impl& r = *impl_;
+  r.make_current();
+  const auto programs = {r.mesh_colour, r.mesh_depth, r.sprite_colour, r.sprite_depth};
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glFrontFace(GL_CCW);
+  glCullFace(GL_BACK);
+  const Shadows sh = shadows_for(list, o);
+  if (sh.on) r.shadow_pass(list, o, sh, programs);
+  r.colour_pass(list, camera, o, sh, programs);
+  return r.read_back(camera.intrinsics.width, camera.intrinsics.height, o.samples);
 }
 
 Image render(const DrawList& list, const Camera& camera, const RenderOptions& options) {

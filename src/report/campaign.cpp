@@ -10,9 +10,9 @@
 #include "cutpour/designators/parse.hpp"
 #include "cutpour/errors.hpp"
 #include "cutpour/plans/plans.hpp"
+#include "cutpour/plans/simulated_robot.hpp"
 #include "cutpour/random.hpp"
 #include "cutpour/world/scene.hpp"
-#include "cutpour/plans/simulated_robot.hpp"
 
 namespace cutpour {
 namespace {
@@ -97,6 +97,81 @@ std::array<double, 3> free_start(Draw& d, const Kitchen& kitchen) {
 
 }  // namespace
 
+namespace {
+
+/// What a trial draws of its work, and what it puts in the scene and designator.
+struct Work {
+  Place p;
+  double across = 0, wx = 0, wy = 0, yaw = 0;  ///< moved across the counter, the work, its yaw
+  std::string objects, designator;
+};
+
+/// A cut's scene: the food on its board, each side of its size scaled by 0.8 to 1.2; the knife
+/// beside it.
+void draw_cut(Draw& d, bool bread, Work& w, nlohmann::json& f) {
+  const Place& p = w.p;
+  const double wx = w.wx, wy = w.wy, yaw = w.yaw;
+  std::string& objects = w.objects;
+  const std::array<double, 3> base_size =
+      bread ? std::array{0.262, 0.097, 0.065} : std::array{0.110, 0.044, 0.032};
+  std::array<double, 3> size{};
+  for (int k = 0; k < 3; ++k) size[k] = base_size[k] * d.uniform(0.8, 1.2);
+  const double food_z = p.top + 0.025 + size[2] / 2 + 0.002;
+  // Offsets from the board as in the shipped scenes, mirrored by the side the work lies on.
+  const double a = p.away, knife_yaw = a > 0 ? 0.0 : kPi;
+  // The board moves along the counter only, the food on it also across (the knife's handle
+  // lies over the board's front edge: only so can the fingers close around it).
+  objects += entry("board-1", "cutting-board", p.work_x, wy, kPi / 2);
+  objects += fmt::format(
+      "  - {{name: {0}-1, type: {0}, position: [{1:.4f}, {2:.4f}, {3:.4f}], yaw: {4:.4f}{5}}}\n",
+      bread ? "bread" : "weisswurst", wx, wy + (bread ? 0.04 : 0.02) * a, food_z,
+      -a * kPi / 2 + yaw, size_of(size));
+  objects +=
+      fmt::format("  - {{name: {}, type: {}, position: [{:.4f}, {:.4f}, {:.4f}], yaw: {:.4f}}}\n",
+                  bread ? "big-knife-1" : "knife-1", bread ? "big-knife" : "knife",
+                  p.work_x - (bread ? 0.04 : 0.11) * a, wy - (bread ? 0.15 : 0.12) * a,
+                  p.top + (bread ? 0.027 : 0.028), knife_yaw);
+  const std::string arm = optional_property(d, "arm", {"left", "right"}, f["arm"]);
+  w.designator = fmt::format("(an action (type cutting) (object (an object (type {}))){})",
+                             bread ? "bread" : "weisswurst", arm);
+  f["size_scale"] = {round_to(size[0] / base_size[0], 1e3), round_to(size[1] / base_size[1], 1e3),
+                     round_to(size[2] / base_size[2], 1e3)};
+}
+
+/// A pour's scene: three places along the counter, as in the shipped scenes: the source 0.25 m
+/// to one side of the target, the third container (present with probability 0.7) 0.2 m to the
+/// other; each moved by up to 3 cm, at its own yaw.
+void draw_pour(Draw& d, bool from_bottle, Work& w, nlohmann::json& f) {
+  const Place& p = w.p;
+  const double across = w.across, wy = w.wy, yaw = w.yaw;
+  std::string& objects = w.objects;
+  const double lane = p.pour_x + across;
+  const double ys[] = {wy - 0.25, wy, wy + 0.2};
+  const auto jitter = [&] { return d.uniform(-0.03, 0.03); };
+  const double scale = d.uniform(0.9, 1.1);
+  const std::string source = from_bottle ? "bottle-1" : "cup-1";
+  const std::string other = from_bottle ? "cup-1" : "bottle-1";
+  const bool third = d.chance(0.7);
+  const std::array<double, 3> cup{0.080 * scale, 0.081 * scale, 0.088 * scale};
+  objects += entry(source, from_bottle ? "bottle" : "cup", lane + jitter(), ys[0] + jitter(), yaw,
+                   from_bottle ? "" : size_of(cup));
+  objects += entry("cup-2", "cup", lane + jitter(), ys[1] + jitter(), d.uniform(-kPi, kPi),
+                   size_of(cup) + ", fill: 0");
+  if (third)
+    objects += entry(other, from_bottle ? "cup" : "bottle", lane + jitter(), ys[2] + jitter(),
+                     d.uniform(-kPi, kPi));
+  const std::string side =
+      optional_property(d, "side", {"front", "back", "left", "right"}, f["side"]);
+  w.designator = fmt::format(
+      "(an action (type pouring) (source (an object (name {}))) (object (an object (name "
+      "cup-2))){})",
+      source, side);
+  f["cup_scale"] = round_to(scale, 1e3);
+  f["third_container"] = third;
+}
+
+}  // namespace
+
 CampaignTrial draw_trial(std::uint64_t seed, int index, const Kitchen& kitchen) {
   if (index < 0) throw InputError(fmt::format("campaign: trial index {} is negative", index));
   Draw d(seed, index);
@@ -117,68 +192,15 @@ CampaignTrial draw_trial(std::uint64_t seed, int index, const Kitchen& kitchen) 
   const double across = d.uniform(-0.04, 0.04);
   const double yaw = d.uniform(-kPi, kPi);  // of the food or the containers
   const double wx = p.work_x + across, wy = p.work_y + along;
-  std::string objects;
-  std::string designator;
   nlohmann::json f = {
       {"start_along_m", round_to(start_along, 1e4)}, {"start_back_m", round_to(start_back, 1e4)},
       {"start_turn_rad", round_to(start_turn, 1e4)}, {"work_along_m", round_to(along, 1e4)},
       {"work_across_m", round_to(across, 1e4)},      {"yaw_deg", round_to(yaw * 180 / kPi, 10)}};
-  if (t.kind == "cut-bread" || t.kind == "cut-weisswurst") {
-    const bool bread = t.kind == "cut-bread";
-    // The food on its board, each side of its size scaled by 0.8 to 1.2; the knife beside it.
-    const std::array<double, 3> base_size =
-        bread ? std::array{0.262, 0.097, 0.065} : std::array{0.110, 0.044, 0.032};
-    std::array<double, 3> size{};
-    for (int k = 0; k < 3; ++k) size[k] = base_size[k] * d.uniform(0.8, 1.2);
-    const double food_z = p.top + 0.025 + size[2] / 2 + 0.002;
-    // Offsets from the board as in the shipped scenes, mirrored by the side the work lies on.
-    const double a = p.away, knife_yaw = a > 0 ? 0.0 : kPi;
-    // The board moves along the counter only, the food on it also across (the knife's handle
-    // lies over the board's front edge: only so can the fingers close around it).
-    objects += entry("board-1", "cutting-board", p.work_x, wy, kPi / 2);
-    objects += fmt::format(
-        "  - {{name: {0}-1, type: {0}, position: [{1:.4f}, {2:.4f}, {3:.4f}], yaw: {4:.4f}{5}}}\n",
-        bread ? "bread" : "weisswurst", wx, wy + (bread ? 0.04 : 0.02) * a, food_z,
-        -a * kPi / 2 + yaw, size_of(size));
-    objects +=
-        fmt::format("  - {{name: {}, type: {}, position: [{:.4f}, {:.4f}, {:.4f}], yaw: {:.4f}}}\n",
-                    bread ? "big-knife-1" : "knife-1", bread ? "big-knife" : "knife",
-                    p.work_x - (bread ? 0.04 : 0.11) * a, wy - (bread ? 0.15 : 0.12) * a,
-                    p.top + (bread ? 0.027 : 0.028), knife_yaw);
-    const std::string arm = optional_property(d, "arm", {"left", "right"}, f["arm"]);
-    designator = fmt::format("(an action (type cutting) (object (an object (type {}))){})",
-                             bread ? "bread" : "weisswurst", arm);
-    f["size_scale"] = {round_to(size[0] / base_size[0], 1e3), round_to(size[1] / base_size[1], 1e3),
-                       round_to(size[2] / base_size[2], 1e3)};
-  } else {
-    // Three places along the counter, as in the shipped scenes: the source 0.25 m to one side
-    // of the target, the third container (present with probability 0.7) 0.2 m to the other;
-    // each moved by up to 3 cm, at its own yaw.
-    const bool from_bottle = t.kind == "pour-bottle";
-    const double lane = p.pour_x + across;
-    const double ys[] = {wy - 0.25, wy, wy + 0.2};
-    const auto jitter = [&] { return d.uniform(-0.03, 0.03); };
-    const double scale = d.uniform(0.9, 1.1);
-    const std::string source = from_bottle ? "bottle-1" : "cup-1";
-    const std::string other = from_bottle ? "cup-1" : "bottle-1";
-    const bool third = d.chance(0.7);
-    const std::array<double, 3> cup{0.080 * scale, 0.081 * scale, 0.088 * scale};
-    objects += entry(source, from_bottle ? "bottle" : "cup", lane + jitter(), ys[0] + jitter(), yaw,
-                     from_bottle ? "" : size_of(cup));
-    objects += entry("cup-2", "cup", lane + jitter(), ys[1] + jitter(), d.uniform(-kPi, kPi),
-                     size_of(cup) + ", fill: 0");
-    if (third)
-      objects += entry(other, from_bottle ? "cup" : "bottle", lane + jitter(), ys[2] + jitter(),
-                       d.uniform(-kPi, kPi));
-    const std::string side =
-        optional_property(d, "side", {"front", "back", "left", "right"}, f["side"]);
-    designator = fmt::format(
-        "(an action (type pouring) (source (an object (name {}))) (object (an object (name "
-        "cup-2))){})",
-        source, side);
-    f["cup_scale"] = round_to(scale, 1e3);
-    f["third_container"] = third;
-  }
+  Work w{p, across, wx, wy, yaw, "", ""};
+  if (t.kind == "cut-bread" || t.kind == "cut-weisswurst")
+    draw_cut(d, t.kind == "cut-bread", w, f);
+  else
+    draw_pour(d, t.kind == "pour-bottle", w, f);
   // The robot's base: `back` away from the counter, `along` to its side; or, in half the
   // trials, anywhere free in the kitchen (drawn last: the other factors are as without it).
   const double c = std::cos(p.base_yaw), s = std::sin(p.base_yaw);
@@ -193,8 +215,8 @@ CampaignTrial draw_trial(std::uint64_t seed, int index, const Kitchen& kitchen) 
   }
   t.scene = fmt::format(
       "robot:\n  base: {{x: {:.4f}, y: {:.4f}, yaw: {:.4f}}}\n  torso: 0.3\nobjects:\n{}", base[0],
-      base[1], base[2], objects);
-  t.designator = designator;
+      base[1], base[2], w.objects);
+  t.designator = w.designator;
   t.factors = f;
   return t;
 }

@@ -11,10 +11,10 @@
 #include "cutpour/designators/parse.hpp"
 #include "cutpour/designators/schema.hpp"
 #include "cutpour/errors.hpp"
+#include "cutpour/plans/simulated_robot.hpp"
 #include "cutpour/text_file.hpp"
 #include "cutpour/world/world_files.hpp"
 #include "cutpour/yaml/yaml_input.hpp"
-#include "cutpour/plans/simulated_robot.hpp"
 
 namespace cutpour {
 namespace {

@@ -138,9 +138,9 @@ class Moments {
 
   void record(std::size_t i, const json& r, double t) {
     // An action without a tool (a picking-up, in a recovery) logs its tool as null.
-    if (const auto a = read<events::AlternativeChosen>(i, r);
-        a && a->resolved.is_object() && a->resolved.contains("tool") &&
-        !a->resolved["tool"].is_null())
+    if (const auto a = read<events::AlternativeChosen>(i, r); a && a->resolved.is_object() &&
+                                                              a->resolved.contains("tool") &&
+                                                              !a->resolved["tool"].is_null())
       tool_ = in_.string(i, a->resolved["tool"], "resolved.tool");
     if (const auto g = read<events::CloseGripper>(i, r); g && !g->object.empty()) {
       if (!picked_ && (tool_.empty() || g->object == tool_)) {
@@ -166,8 +166,7 @@ class Moments {
           t);
     }
     if (const auto e = read<events::ActionEnd>(i, r))
-      end_ = {"end", e->success ? "end: success" : fmt::format("end: failed {}", e->failure), t,
-              0};
+      end_ = {"end", e->success ? "end: success" : fmt::format("end: failed {}", e->failure), t, 0};
   }
 
   /// Record `i` as an `E` (none when it is another), its fields checked.

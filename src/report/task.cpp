@@ -8,11 +8,11 @@
 #include "cutpour/designators/parse.hpp"
 #include "cutpour/designators/schema.hpp"
 #include "cutpour/errors.hpp"
+#include "cutpour/log/events.hpp"
+#include "cutpour/plans/simulated_robot.hpp"
 #include "cutpour/text_file.hpp"
 #include "cutpour/world/world_entries.hpp"
 #include "cutpour/yaml/yaml_input.hpp"
-#include "cutpour/log/events.hpp"
-#include "cutpour/plans/simulated_robot.hpp"
 
 namespace cutpour {
 namespace {

@@ -135,92 +135,116 @@ std::string ReachabilityMaps::to_text() const {
   return out;
 }
 
-ReachabilityMaps ReachabilityMaps::from_text(const std::string& text, const std::string& source) {
-  std::istringstream in(text);
-  std::string line;
-  int number = 0;
-  const auto fail = [&](const std::string& what) -> InputError {
-    return InputError(fmt::format("{}:{}: {}", source, number, what));
-  };
-  // The next line that is neither empty nor a comment; fails at the end of the text.
-  const auto next = [&](const char* expected) {
-    while (std::getline(in, line)) {
-      ++number;
-      if (!line.empty() && line[0] != '#') return;
+namespace {
+
+/// Reads a map file line by line, each failure naming the file and the line.
+class MapReader {
+ public:
+  MapReader(const std::string& text, const std::string& source) : in_(text), source_(source) {}
+
+  InputError fail(const std::string& what) const {
+    return InputError(fmt::format("{}:{}: {}", source_, number_, what));
+  }
+  /// The next line that is neither empty nor a comment; fails at the end of the text.
+  const std::string& next(const std::string& expected) {
+    while (std::getline(in_, line_)) {
+      ++number_;
+      if (!line_.empty() && line_[0] != '#') return line_;
     }
     throw fail(fmt::format("the file ends where {} was expected", expected));
-  };
-  // A line `KEY v1 v2 ...` with `count` numbers.
-  const auto numbers = [&](const std::string& key, int count) {
-    next(key.c_str());
-    std::istringstream fields(line);
+  }
+  /// The line read last.
+  const std::string& line() const { return line_; }
+  /// A line `KEY v1 v2 ...` with `count` numbers.
+  std::vector<double> numbers(const std::string& key, int count) {
+    next(key);
+    std::istringstream fields(line_);
     std::string k;
     fields >> k;
-    if (k != key) throw fail(fmt::format("expected '{}', found '{}'", key, line));
+    if (k != key) throw fail(fmt::format("expected '{}', found '{}'", key, line_));
     std::vector<double> v(count);
     for (double& x : v)
-      if (!(fields >> x) || !std::isfinite(x)) throw fail(fmt::format("bad number in '{}'", line));
+      if (!(fields >> x) || !std::isfinite(x)) throw fail(fmt::format("bad number in '{}'", line_));
     std::string rest;
-    if (fields >> rest) throw fail(fmt::format("too many values in '{}'", line));
+    if (fields >> rest) throw fail(fmt::format("too many values in '{}'", line_));
     return v;
-  };
-  next("the header");
-  if (line != kMagic) throw fail(fmt::format("not a reachability map: '{}'", line));
-  if (numbers("orientations", 1)[0] != static_cast<double>(ReachabilityMap::orientations().size()))
-    throw fail(fmt::format("'{}': this build samples {} orientations", line,
-                           ReachabilityMap::orientations().size()));
-  ReachabilityMaps maps;
-  for (Arm arm : {Arm::Left, Arm::Right}) {
-    ReachabilityMap& m = arm == Arm::Left ? maps.left : maps.right;
+  }
+  /// One arm's map: its header (arm, cell, origin, dims) and rows up to `end`.
+  void arm(Arm arm, ReachabilityMap& m) {
     m.arm = arm;
-    next("an arm");
-    if (line != fmt::format("arm {}", arm_name(arm)))
-      throw fail(fmt::format("expected 'arm {}', found '{}'", arm_name(arm), line));
+    if (next("an arm") != fmt::format("arm {}", arm_name(arm)))
+      throw fail(fmt::format("expected 'arm {}', found '{}'", arm_name(arm), line_));
     m.cell = numbers("cell", 1)[0];
     if (!(m.cell >= 0.005 && m.cell <= 0.5)) throw fail(fmt::format("cell {} m", m.cell));
     const std::vector<double> o = numbers("origin", 3), d = numbers("dims", 3);
     if (std::any_of(o.begin(), o.end(), [](double x) { return std::abs(x) > 10; }))
-      throw fail(fmt::format("origin '{}' is more than 10 m away", line));
+      throw fail(fmt::format("origin '{}' is more than 10 m away", line_));
     m.origin = Vec3(o[0], o[1], o[2]);
     for (int a = 0; a < 3; ++a) {
       if (d[a] != std::floor(d[a]) || d[a] < 1 || d[a] > kMaxCells)
         throw fail(
-            fmt::format("dims '{}': each must be a whole number in [1, {}]", line, kMaxCells));
+            fmt::format("dims '{}': each must be a whole number in [1, {}]", line_, kMaxCells));
       m.dims[a] = static_cast<int>(d[a]);
     }
     m.masks.assign(m.dims.prod(), 0);
-    const std::uint16_t all =
-        static_cast<std::uint16_t>((1u << ReachabilityMap::orientations().size()) - 1);
-    for (;;) {
-      next("a row or 'end'");
-      if (line == "end") break;
-      std::istringstream fields(line);
-      std::string key, hex, rest;
-      long i = -1, j = -1, k = -1;
-      if (!(fields >> key >> i >> j >> k >> hex) || key != "row" || (fields >> rest))
-        throw fail(fmt::format("expected 'row I J K MASKS', found '{}'", line));
-      if (i < 0 || i >= m.dims.x() || j < 0 || j >= m.dims.y() || k < 0 || hex.size() % 4 != 0 ||
-          k + static_cast<long>(hex.size() / 4) > m.dims.z())
-        throw fail(fmt::format("row '{}' lies outside the grid {} x {} x {}", line.substr(0, 40),
-                               m.dims.x(), m.dims.y(), m.dims.z()));
-      for (size_t c = 0; c < hex.size(); c += 4) {
-        const std::string digits = hex.substr(c, 4);
-        if (digits.find_first_not_of("0123456789abcdef") != std::string::npos)
-          throw fail(fmt::format("mask '{}' is not 4 hexadecimal digits", digits));
-        const auto v = static_cast<std::uint16_t>(std::stoul(digits, nullptr, 16));
-        if (v & ~all)
-          throw fail(fmt::format("mask '{}' names orientations beyond {}", digits,
-                                 ReachabilityMap::orientations().size()));
-        m.masks[(i * m.dims.y() + j) * m.dims.z() + k + c / 4] = v;
-      }
+    while (next("a row or 'end'") != "end") row(m);
+  }
+  /// Nothing but comments after both arms.
+  void end() {
+    std::string rest;
+    while (std::getline(in_, rest)) {
+      ++number_;
+      if (!rest.empty() && rest[0] != '#')
+        throw fail(fmt::format("unexpected '{}' after both arms", rest));
     }
   }
-  std::string rest;
-  while (std::getline(in, rest)) {
-    ++number;
-    if (!rest.empty() && rest[0] != '#')
-      throw fail(fmt::format("unexpected '{}' after both arms", rest));
+
+ private:
+  /// A line `row I J K MASKS`: the masks of cells (I, J, K), (I, J, K + 1), ...
+  void row(ReachabilityMap& m) {
+    const std::uint16_t all =
+        static_cast<std::uint16_t>((1u << ReachabilityMap::orientations().size()) - 1);
+    std::istringstream fields(line_);
+    std::string key, hex, rest;
+    long i = -1, j = -1, k = -1;
+    if (!(fields >> key >> i >> j >> k >> hex) || key != "row" || (fields >> rest))
+      throw fail(fmt::format("expected 'row I J K MASKS', found '{}'", line_));
+    if (i < 0 || i >= m.dims.x() || j < 0 || j >= m.dims.y() || k < 0 || hex.size() % 4 != 0 ||
+        k + static_cast<long>(hex.size() / 4) > m.dims.z())
+      throw fail(fmt::format("row '{}' lies outside the grid {} x {} x {}", line_.substr(0, 40),
+                             m.dims.x(), m.dims.y(), m.dims.z()));
+    for (size_t c = 0; c < hex.size(); c += 4) {
+      const std::string digits = hex.substr(c, 4);
+      if (digits.find_first_not_of("0123456789abcdef") != std::string::npos)
+        throw fail(fmt::format("mask '{}' is not 4 hexadecimal digits", digits));
+      const auto v = static_cast<std::uint16_t>(std::stoul(digits, nullptr, 16));
+      if (v & ~all)
+        throw fail(fmt::format("mask '{}' names orientations beyond {}", digits,
+                               ReachabilityMap::orientations().size()));
+      m.masks[(i * m.dims.y() + j) * m.dims.z() + k + c / 4] = v;
+    }
   }
+
+  std::istringstream in_;
+  const std::string& source_;
+  std::string line_;
+  int number_ = 0;
+};
+
+}  // namespace
+
+ReachabilityMaps ReachabilityMaps::from_text(const std::string& text, const std::string& source) {
+  MapReader in(text, source);
+  if (const std::string& header = in.next("the header"); header != kMagic)
+    throw in.fail(fmt::format("not a reachability map: '{}'", header));
+  if (in.numbers("orientations", 1)[0] !=
+      static_cast<double>(ReachabilityMap::orientations().size()))
+    throw in.fail(fmt::format("'{}': this build samples {} orientations", in.line(),
+                              ReachabilityMap::orientations().size()));
+  ReachabilityMaps maps;
+  in.arm(Arm::Left, maps.left);
+  in.arm(Arm::Right, maps.right);
+  in.end();
   return maps;
 }
 

@@ -67,6 +67,96 @@ RobotModel RobotModel::from_urdf_file(const std::string& path) {
   return from_urdf_string(read_text_file(path, "the robot description"), path);
 }
 
+namespace {
+
+/// A collision primitive of the link named `link`; none for a mesh (cutpour collides with
+/// primitives only, docs/robot.md). @throws InputError for a bad size or origin.
+std::optional<CollisionShape> collision_shape(const urdf::Collision& c, const std::string& link,
+                                              const std::string& source) {
+  CollisionShape shape;
+  shape.origin = to_pose(c.origin);
+  switch (c.geometry->type) {
+    case urdf::Geometry::BOX: {
+      const auto& b = static_cast<const urdf::Box&>(*c.geometry);
+      shape.kind = CollisionShape::Kind::Box;
+      shape.box_size = Vec3(b.dim.x, b.dim.y, b.dim.z);
+      break;
+    }
+    case urdf::Geometry::CYLINDER: {
+      const auto& cy = static_cast<const urdf::Cylinder&>(*c.geometry);
+      shape.kind = CollisionShape::Kind::Cylinder;
+      shape.radius = cy.radius;
+      shape.length = cy.length;
+      break;
+    }
+    case urdf::Geometry::SPHERE:
+      shape.kind = CollisionShape::Kind::Sphere;
+      shape.radius = static_cast<const urdf::Sphere&>(*c.geometry).radius;
+      break;
+    default:
+      return std::nullopt;
+  }
+  if (!shape.origin.matrix().allFinite() || !shape.box_size.allFinite() ||
+      !std::isfinite(shape.radius) || !std::isfinite(shape.length) ||
+      shape.box_size.minCoeff() < 0 || shape.radius < 0 || shape.length < 0) {
+    throw InputError(
+        fmt::format("{}: link '{}' has a collision shape with a bad size or origin", source, link));
+  }
+  return shape;
+}
+
+/// The joint `uj` from the link numbered `parent` to the link numbered `child`.
+/// @throws InputError for an unsupported type, a zero axis, missing or bad limits or origin.
+Joint joint_of(const urdf::Joint& uj, int parent, int child, const std::string& source) {
+  Joint j;
+  j.name = uj.name;
+  j.parent_link = parent;
+  j.child_link = child;
+  j.origin = to_pose(uj.parent_to_joint_origin_transform);
+  j.axis = Vec3(uj.axis.x, uj.axis.y, uj.axis.z);
+  switch (uj.type) {
+    case urdf::Joint::REVOLUTE:
+      j.type = JointType::Revolute;
+      break;
+    case urdf::Joint::CONTINUOUS:
+      j.type = JointType::Continuous;
+      break;
+    case urdf::Joint::PRISMATIC:
+      j.type = JointType::Prismatic;
+      break;
+    case urdf::Joint::FIXED:
+      j.type = JointType::Fixed;
+      break;
+    default:
+      throw InputError(
+          fmt::format("{}: joint '{}' has an unsupported type (floating/planar)", source, uj.name));
+  }
+  if (j.moves()) {
+    if (!(j.axis.norm() > 1e-9) || !j.axis.allFinite())
+      throw InputError(
+          fmt::format("{}: joint '{}' has a zero or non-finite axis", source, uj.name));
+    j.axis.normalize();
+  }
+  if (j.type == JointType::Continuous) {
+    j.lower = -std::numeric_limits<double>::infinity();
+    j.upper = std::numeric_limits<double>::infinity();
+  } else if (j.moves()) {
+    if (!uj.limits) throw InputError(fmt::format("{}: joint '{}' has no limits", source, uj.name));
+    j.lower = uj.limits->lower;
+    j.upper = uj.limits->upper;
+    if (!std::isfinite(j.lower) || !std::isfinite(j.upper) || j.lower > j.upper) {
+      throw InputError(
+          fmt::format("{}: joint '{}' has bad limits [{}, {}]", source, uj.name, j.lower, j.upper));
+    }
+  }
+  if (uj.limits) j.velocity = uj.limits->velocity;
+  if (!j.origin.matrix().allFinite())
+    throw InputError(fmt::format("{}: joint '{}' has a non-finite origin", source, uj.name));
+  return j;
+}
+
+}  // namespace
+
 RobotModel RobotModel::from_urdf_string(const std::string& xml, const std::string& source) {
   std::string error;
   const urdf::ModelInterfaceSharedPtr urdf = parse_with_captured_errors(xml, &error);
@@ -88,84 +178,13 @@ RobotModel RobotModel::from_urdf_string(const std::string& xml, const std::strin
     link.name = ul->name;
     for (const urdf::CollisionSharedPtr& c : ul->collision_array) {
       if (!c || !c->geometry) continue;
-      CollisionShape shape;
-      shape.origin = to_pose(c->origin);
-      switch (c->geometry->type) {
-        case urdf::Geometry::BOX: {
-          const auto& b = static_cast<const urdf::Box&>(*c->geometry);
-          shape.kind = CollisionShape::Kind::Box;
-          shape.box_size = Vec3(b.dim.x, b.dim.y, b.dim.z);
-          break;
-        }
-        case urdf::Geometry::CYLINDER: {
-          const auto& cy = static_cast<const urdf::Cylinder&>(*c->geometry);
-          shape.kind = CollisionShape::Kind::Cylinder;
-          shape.radius = cy.radius;
-          shape.length = cy.length;
-          break;
-        }
-        case urdf::Geometry::SPHERE:
-          shape.kind = CollisionShape::Kind::Sphere;
-          shape.radius = static_cast<const urdf::Sphere&>(*c->geometry).radius;
-          break;
-        default:
-          continue;  // meshes: cutpour collides with primitives only (docs/robot.md)
-      }
-      if (!shape.origin.matrix().allFinite() || !shape.box_size.allFinite() ||
-          !std::isfinite(shape.radius) || !std::isfinite(shape.length) ||
-          shape.box_size.minCoeff() < 0 || shape.radius < 0 || shape.length < 0) {
-        throw InputError(fmt::format(
-            "{}: link '{}' has a collision shape with a bad size or origin", source, ul->name));
-      }
-      link.shapes.push_back(shape);
+      if (const std::optional<CollisionShape> shape = collision_shape(*c, ul->name, source))
+        link.shapes.push_back(*shape);
     }
     if (ul->parent_joint) {
       const urdf::Joint& uj = *ul->parent_joint;
-      Joint j;
-      j.name = uj.name;
-      j.parent_link = link_ids.at(uj.parent_link_name);
-      j.child_link = static_cast<int>(model.links_.size());
-      j.origin = to_pose(uj.parent_to_joint_origin_transform);
-      j.axis = Vec3(uj.axis.x, uj.axis.y, uj.axis.z);
-      switch (uj.type) {
-        case urdf::Joint::REVOLUTE:
-          j.type = JointType::Revolute;
-          break;
-        case urdf::Joint::CONTINUOUS:
-          j.type = JointType::Continuous;
-          break;
-        case urdf::Joint::PRISMATIC:
-          j.type = JointType::Prismatic;
-          break;
-        case urdf::Joint::FIXED:
-          j.type = JointType::Fixed;
-          break;
-        default:
-          throw InputError(fmt::format("{}: joint '{}' has an unsupported type (floating/planar)",
-                                       source, uj.name));
-      }
-      if (j.moves()) {
-        if (!(j.axis.norm() > 1e-9) || !j.axis.allFinite())
-          throw InputError(
-              fmt::format("{}: joint '{}' has a zero or non-finite axis", source, uj.name));
-        j.axis.normalize();
-      }
-      if (j.type == JointType::Continuous) {
-        j.lower = -std::numeric_limits<double>::infinity();
-        j.upper = std::numeric_limits<double>::infinity();
-      } else if (j.moves()) {
-        if (!uj.limits)
-          throw InputError(fmt::format("{}: joint '{}' has no limits", source, uj.name));
-        j.lower = uj.limits->lower;
-        j.upper = uj.limits->upper;
-        if (!std::isfinite(j.lower) || !std::isfinite(j.upper) || j.lower > j.upper) {
-          throw InputError(fmt::format("{}: joint '{}' has bad limits [{}, {}]", source, uj.name,
-                                       j.lower, j.upper));
-        }
-      }
-      if (uj.limits) j.velocity = uj.limits->velocity;
-      if (!j.origin.matrix().allFinite())
-        throw InputError(fmt::format("{}: joint '{}' has a non-finite origin", source, uj.name));
+      const Joint j = joint_of(uj, link_ids.at(uj.parent_link_name),
+                               static_cast<int>(model.links_.size()), source);
       link.parent_joint = static_cast<int>(model.joints_.size());
       model.joints_.push_back(j);
     }

@@ -118,6 +118,21 @@ struct World::Impl {
   /// Steps the liquid when PhysicsParams::liquid_step has passed, the objects and kitchen
   /// bodies near it as colliders moving from their poses at its last step; at rest it sleeps.
   void step_liquid();
+  /// Per object: where it was when the liquid last saw it move, where it is, whether it moved.
+  struct BodyMotion {
+    std::vector<Pose> start, end;
+    std::vector<bool> moved;
+  };
+  BodyMotion liquid_body_motion() const;
+  /// The particles of the islands that step (not at rest, or near a body that moved), and the
+  /// objects and kitchen bodies near them.
+  struct ActiveLiquid {
+    std::vector<int> particles;
+    std::vector<bool> objects, kitchen;
+  };
+  ActiveLiquid active_liquid(const BodyMotion& bodies) const;
+  /// Steps the active particles by `dt`, colliding with the bodies near them.
+  void step_active_liquid(const ActiveLiquid& active, const BodyMotion& bodies, double dt);
   void restore_liquid(const LiquidState& s);
   /// Every container object, where it is now.
   std::vector<fluid::PlacedContainer> containers() const;

@@ -85,29 +85,29 @@ std::vector<fluid::PlacedContainer> World::Impl::containers() const {
   return out;
 }
 
-void World::Impl::step_liquid() {
-  if (liquid.positions.empty() || time - liquid_time < physics.liquid_step - 1e-12) return;
-  const double dt = time - liquid_time;
-  // Per object: where it was when it last moved (liquid_poses), where it is, and whether it has
-  // moved since by more than a resting body's jitter (a woken Bullet body creeps by microns).
-  std::vector<Pose> start, end;
-  std::vector<bool> body_moved;
+World::Impl::BodyMotion World::Impl::liquid_body_motion() const {
+  // Moved since by more than a resting body's jitter (a woken Bullet body creeps by microns).
+  BodyMotion m;
   for (const ObjectEntry& e : objects) {
-    end.push_back(from_bt(e.body->body->getWorldTransform()));
+    m.end.push_back(from_bt(e.body->body->getWorldTransform()));
     const auto before = liquid_poses.find(e.name);
-    start.push_back(before == liquid_poses.end() ? end.back() : before->second);
+    m.start.push_back(before == liquid_poses.end() ? m.end.back() : before->second);
     // A held object moves only with the robot, exactly: any change counts (a slow tilt too).
     const double still_distance = e.attachment ? 1e-12 : kStillDistance;
     const double still_angle = e.attachment ? 1e-12 : kStillAngle;
-    body_moved.push_back(translation_distance(start.back(), end.back()) > still_distance ||
-                         rotation_distance(start.back(), end.back()) > still_angle);
+    m.moved.push_back(translation_distance(m.start.back(), m.end.back()) > still_distance ||
+                      rotation_distance(m.start.back(), m.end.back()) > still_angle);
   }
+  return m;
+}
+
+World::Impl::ActiveLiquid World::Impl::active_liquid(const BodyMotion& bodies) const {
   // Islands farther apart than a kernel radius and a step's travel do not interact. One sleeps
   // while its particles are at rest and the bodies near it do not move (the liquid in a cup
   // standing by while another is poured); the others step together, with the bodies near them.
   const std::vector<fluid::PlacedContainer> cavities = containers();
-  std::vector<int> active;
-  std::vector<bool> collides(objects.size(), false), kitchen_collides(kitchen.bodies.size());
+  ActiveLiquid active{
+      {}, std::vector<bool>(objects.size(), false), std::vector<bool>(kitchen.bodies.size())};
   for (const std::vector<int>& island : fluid::islands(liquid.positions, kIslandGap)) {
     AABB region{liquid.positions[island[0]], liquid.positions[island[0]]};
     double speed_sum = 0, speed_max = 0;
@@ -134,41 +134,42 @@ void World::Impl::step_liquid() {
     std::vector<size_t> near;
     bool moved = false;
     for (size_t k = 0; k < objects.size(); ++k) {
-      const AABB box = box_around(objects[k].size, end[k]);
+      const AABB box = box_around(objects[k].size, bodies.end[k]);
       if (!region.intersects(box)) continue;
       near.push_back(k);
-      moved = moved || (body_moved[k] && wake.intersects(box));
+      moved = moved || (bodies.moved[k] && wake.intersects(box));
     }
     if (!moved && at_rest) continue;
-    active.insert(active.end(), island.begin(), island.end());
-    for (const size_t k : near) collides[k] = true;
+    active.particles.insert(active.particles.end(), island.begin(), island.end());
+    for (const size_t k : near) active.objects[k] = true;
     for (size_t k = 0; k < kitchen.bodies.size(); ++k)
-      if (region.intersects(kitchen.bodies[k].box)) kitchen_collides[k] = true;
+      if (region.intersects(kitchen.bodies[k].box)) active.kitchen[k] = true;
   }
-  liquid_time = time;
-  liquid_poses.clear();
-  for (size_t k = 0; k < objects.size(); ++k)
-    liquid_poses[objects[k].name] = body_moved[k] ? end[k] : start[k];
-  if (active.empty()) return;
+  return active;
+}
+
+void World::Impl::step_active_liquid(const ActiveLiquid& active, const BodyMotion& bodies,
+                                     double dt) {
   std::vector<fluid::Collider> colliders;
   for (size_t k = 0; k < objects.size(); ++k) {
-    if (!collides[k]) continue;
+    if (!active.objects[k]) continue;
     const ObjectEntry& e = objects[k];
     if (e.shape == ShapeKind::Container)
-      colliders.push_back(
-          fluid::Collider::container(container_of(knowledge, e.type, e.size), start[k], end[k]));
+      colliders.push_back(fluid::Collider::container(container_of(knowledge, e.type, e.size),
+                                                     bodies.start[k], bodies.end[k]));
     else
-      colliders.push_back(fluid::Collider::box(e.size, start[k], end[k]));
+      colliders.push_back(fluid::Collider::box(e.size, bodies.start[k], bodies.end[k]));
   }
   for (size_t k = 0; k < kitchen.bodies.size(); ++k)
-    if (kitchen_collides[k]) {
+    if (active.kitchen[k]) {
       Pose p = Pose::Identity();
       p.translation() = kitchen.bodies[k].box.center();
       colliders.push_back(fluid::Collider::box(kitchen.bodies[k].box.size(), p));
     }
-  std::sort(active.begin(), active.end());
+  std::vector<int> stepping = active.particles;
+  std::sort(stepping.begin(), stepping.end());
   std::vector<Vec3> x, v;
-  for (const int i : active) {
+  for (const int i : stepping) {
     x.push_back(liquid.positions[i]);
     v.push_back(liquid.velocities[i]);
   }
@@ -178,10 +179,22 @@ void World::Impl::step_liquid() {
   liquid_solver->clear_particles();
   liquid_solver->add_particles(x, v);
   liquid_solver->step(dt, colliders);
-  for (size_t k = 0; k < active.size(); ++k) {
-    liquid.positions[active[k]] = liquid_solver->positions()[k];
-    liquid.velocities[active[k]] = liquid_solver->velocities()[k];
+  for (size_t k = 0; k < stepping.size(); ++k) {
+    liquid.positions[stepping[k]] = liquid_solver->positions()[k];
+    liquid.velocities[stepping[k]] = liquid_solver->velocities()[k];
   }
+}
+
+void World::Impl::step_liquid() {
+  if (liquid.positions.empty() || time - liquid_time < physics.liquid_step - 1e-12) return;
+  const double dt = time - liquid_time;
+  const BodyMotion bodies = liquid_body_motion();
+  const ActiveLiquid active = active_liquid(bodies);
+  liquid_time = time;
+  liquid_poses.clear();
+  for (size_t k = 0; k < objects.size(); ++k)
+    liquid_poses[objects[k].name] = bodies.moved[k] ? bodies.end[k] : bodies.start[k];
+  if (!active.particles.empty()) step_active_liquid(active, bodies, dt);
 }
 
 void World::add_liquid(const std::string& container, double fraction) {

@@ -50,10 +50,10 @@ TEST(CliPerform, CuttingAtTheSinkSucceedsAndLogsTheEpisode) {
 TEST(CliPerform, ADryRunCarriesThePlanOutAndJudgesNothing) {
   const TempDir dir("perform_dry");
   const std::string glb = dir / "dry.glb";
-  const CliResult r = run_cli("perform --json --dry-run --scene " +
-                              shell_quote(shipped_scene("cut-bread-sink")) + " " +
-                              shell_quote(kCutBreadRight) + " --out " + shell_quote(dir.path()) +
-                              " --export " + shell_quote(glb));
+  const CliResult r =
+      run_cli("perform --json --dry-run --scene " + shell_quote(shipped_scene("cut-bread-sink")) +
+              " " + shell_quote(kCutBreadRight) + " --out " + shell_quote(dir.path()) +
+              " --export " + shell_quote(glb));
   ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["success"], true);
@@ -62,8 +62,8 @@ TEST(CliPerform, ADryRunCarriesThePlanOutAndJudgesNothing) {
   EXPECT_FALSE(j["checks"].contains("slices_made"));  // nothing measured in a world not physical
   EXPECT_GT(std::filesystem::file_size(glb), 1000u);
   const CliResult with_faults = run_cli(
-      "perform --dry-run --faults " + shell_quote(data_dir() + "/faults/demo.yaml") +
-      " --scene " + shell_quote(shipped_scene("cut-bread-sink")) + " " + shell_quote(kCutBreadRight));
+      "perform --dry-run --faults " + shell_quote(data_dir() + "/faults/demo.yaml") + " --scene " +
+      shell_quote(shipped_scene("cut-bread-sink")) + " " + shell_quote(kCutBreadRight));
   EXPECT_EQ(with_faults.exit_code, 2) << with_faults.err;
   EXPECT_NE(with_faults.err.find("--dry-run"), std::string::npos) << with_faults.err;
 }

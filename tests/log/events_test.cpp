@@ -38,8 +38,8 @@ TEST(Events, EveryKindIsWrittenAndReadBack) {
   expect_round_trip(Poured{61.5, std::nullopt, 247.5});
   expect_round_trip(TiltLimited{88.2, "collides"});
   expect_round_trip(PourOnset{52.1});
-  expect_round_trip(Verdict{.violations = std::vector<std::string>{"cup-1 moved"},
-                            .outcome_shortfall = ""});
+  expect_round_trip(
+      Verdict{.violations = std::vector<std::string>{"cup-1 moved"}, .outcome_shortfall = ""});
   expect_round_trip(Verdict{.judged = false});
   expect_round_trip(NoFurtherAlternative{3});
   expect_round_trip(TaskStep{2, "(an action (type parking))"});
@@ -86,7 +86,7 @@ TEST(Events, AMalformedEventNamesTheFieldAndItsType) {
   };
   json r = {{"kind", "event"}, {"event", "slice"}, {"stroke", "two"}};
   EXPECT_EQ(error(r), "slice event without an integer 'stroke'");
-  r = {{"kind", "event"}, {"event", "slice"}, {"stroke", 1}, {"knife_in_hand", true},
+  r = {{"kind", "event"},    {"event", "slice"},        {"stroke", 1},      {"knife_in_hand", true},
        {"piece", "bread-1"}, {"edge_over_bottom_m", 0}, {"uncovered_m", 0}, {"slice", 5}};
   EXPECT_EQ(error(r), "slice event without a string 'slice'");
   r.erase("slice");

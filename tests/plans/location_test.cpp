@@ -8,8 +8,8 @@
 #include "cutpour/designators/sexpr.hpp"
 #include "cutpour/errors.hpp"
 #include "cutpour/plans/plans.hpp"
-#include "cutpour/reasoning/reasoning.hpp"
 #include "cutpour/plans/simulated_robot.hpp"
+#include "cutpour/reasoning/reasoning.hpp"
 #include "world/world_fixture.hpp"
 
 namespace cutpour {

@@ -8,8 +8,8 @@
 
 #include "cutpour/designators/sexpr.hpp"
 #include "cutpour/plans/plans.hpp"
-#include "cutpour/plans/verdict.hpp"
 #include "cutpour/plans/simulated_robot.hpp"
+#include "cutpour/plans/verdict.hpp"
 #include "world/world_fixture.hpp"
 
 namespace cutpour {

@@ -486,7 +486,8 @@ objects:
                                            "hold the food at its middle";
   EXPECT_TRUE(held_at_middle);
   ASSERT_TRUE(e.outcome.action.has_value());
-  const Vec3 hold = loaf.inverse() * e.outcome.action->segment(Phase::Hold)->poses.front().translation();
+  const Vec3 hold =
+      loaf.inverse() * e.outcome.action->segment(Phase::Hold)->poses.front().translation();
   EXPECT_LT(std::abs(hold.x()), 0.01);  // the middle of the loaf as it lay
   ASSERT_TRUE(e.outcome.checks.cut_outcome.has_value());
   EXPECT_GE(e.outcome.checks.cut_outcome->slices_made, 2);

@@ -71,7 +71,8 @@ TEST(Robots, TheSamePourRunsOnTheDryRunAndTheSimulatedRobot) {
 }
 
 TEST(Robots, ADryRunCutsTheFoodKinematicallyAndJudgesNothing) {
-  const Episode r = dry("cut-bread-sink", "(an action (type cutting) (object (an object (type bread))))");
+  const Episode r =
+      dry("cut-bread-sink", "(an action (type cutting) (object (an object (type bread))))");
   ASSERT_TRUE(r.outcome.success) << r.outcome.detail;
   ASSERT_TRUE(r.outcome.checks.cut.has_value());
   EXPECT_EQ(r.outcome.checks.cut->strokes_through, r.outcome.checks.cut->slices_planned);
@@ -83,9 +84,9 @@ TEST(Robots, ADryRunCutsTheFoodKinematicallyAndJudgesNothing) {
 }
 
 TEST(Robots, ADryRunPourTiltsToItsMost) {
-  const Episode r = dry(
-      "pour-sink",
-      "(an action (type pouring) (object (an object (type cup) (name cup-2))) (side back))");
+  const Episode r =
+      dry("pour-sink",
+          "(an action (type pouring) (object (an object (type cup) (name cup-2))) (side back))");
   ASSERT_TRUE(r.outcome.success) << r.outcome.detail;
   ASSERT_TRUE(r.outcome.checks.pour.has_value());
   EXPECT_NEAR(r.outcome.checks.pour->tilt_reached_deg, r.outcome.action->pour().tilt_angle_deg,

@@ -271,9 +271,9 @@ objects:
   const auto beyond = resolve(parse_sexpr(cut + " (hold-offset 0.5))"), w);
   ASSERT_FALSE(usual.empty() || middle.empty() || beyond.empty());
   const auto hold_along = [&](const ResolvedAction& a) {
-    return std::abs(
-        (w.view().object_pose("bread-1").inverse() * a.segment(Phase::Hold)->poses.front().translation())
-            .x());
+    return std::abs((w.view().object_pose("bread-1").inverse() *
+                     a.segment(Phase::Hold)->poses.front().translation())
+                        .x());
   };
   EXPECT_NEAR(hold_along(usual.front()), 0.10, 1e-6);
   EXPECT_NEAR(hold_along(middle.front()), 0.0, 1e-6);

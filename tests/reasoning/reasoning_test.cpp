@@ -53,9 +53,9 @@ TEST(Reasoning, CuttingBreadAtTheSinkIsFullySpecified) {
   for (const char* label :
        {"tool-pre-grasp", "tool-grasp", "tool-lift", "pre-hold", "hold", "slice-up", "slice-down",
         "release", "tool-pre-place", "tool-place", "tool-retreat"})
-    EXPECT_TRUE(std::any_of(a.segments.begin(), a.segments.end(),
-                            [&](const TrajectorySegment& s) { return s.label == label; }))
-        << label;
+    EXPECT_TRUE(std::any_of(a.segments.begin(), a.segments.end(), [&](const TrajectorySegment& s) {
+      return s.label == label;
+    })) << label;
   EXPECT_EQ(a.segment(Phase::SliceDown)->poses.size(), 8u);
   ASSERT_NE(a.segment(Phase::Grasp, SegmentRole::Tool), nullptr);
   EXPECT_EQ(a.segment(Phase::Grasp, SegmentRole::Tool)->label, "tool-grasp");
@@ -163,9 +163,9 @@ TEST(Reasoning, PouringPicksASourceSideAndAngle) {
   ASSERT_TRUE(std::holds_alternative<PourDetails>(a.details));
   for (const char* label : {"source-pre-grasp", "source-grasp", "source-lift", "approach", "tilt",
                             "tilt-back", "retract"})
-    EXPECT_TRUE(std::any_of(a.segments.begin(), a.segments.end(),
-                            [&](const TrajectorySegment& s) { return s.label == label; }))
-        << label;
+    EXPECT_TRUE(std::any_of(a.segments.begin(), a.segments.end(), [&](const TrajectorySegment& s) {
+      return s.label == label;
+    })) << label;
   // All four sides are among the alternatives, each with its own lip place.
   std::set<std::string> sides;
   for (const ResolvedAction& alt : alternatives)

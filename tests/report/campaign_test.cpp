@@ -7,9 +7,9 @@
 #include <gtest/gtest.h>
 
 #include "cutpour/errors.hpp"
+#include "cutpour/plans/faults.hpp"
 #include "cutpour/world/scene.hpp"
 #include "cutpour/world/world.hpp"
-#include "cutpour/plans/faults.hpp"
 #include "world/world_fixture.hpp"
 
 namespace cutpour {

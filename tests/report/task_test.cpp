@@ -7,9 +7,9 @@
 
 #include "cutpour/errors.hpp"
 #include "cutpour/paths.hpp"
+#include "cutpour/plans/simulated_robot.hpp"
 #include "cutpour/report/replay.hpp"
 #include "cutpour/world/world_files.hpp"
-#include "cutpour/plans/simulated_robot.hpp"
 
 namespace cutpour {
 namespace {

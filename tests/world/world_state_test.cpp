@@ -98,8 +98,8 @@ TEST(WorldState, AViewAnswersFromTheStateAlone) {
   EXPECT_EQ(v.object("cup-1").liquid_ml, 0);
   fill_container(s.liquid, m, cup, 0.5);
   const WorldView filled(m, s);
-  EXPECT_NEAR(filled.object("cup-1").liquid_ml,
-              0.5 * inner_volume_ml(m, cup), s.liquid.ml_per_particle());
+  EXPECT_NEAR(filled.object("cup-1").liquid_ml, 0.5 * inner_volume_ml(m, cup),
+              s.liquid.ml_per_particle());
 }
 
 }  // namespace

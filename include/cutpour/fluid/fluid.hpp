@@ -138,6 +138,13 @@ class Fluid {
   /// Moves `b` (collider frame), in contact with the top of container `c`'s wall, as a round
   /// rim would in a substep of `dt`.
   void roll_off_rim(const Prepared& c, int wall, double dt, Vec3& b) const;
+  /// Moves the step from `a` to `b` (collider frame) out of `c`'s solids: slides along the
+  /// first face entered, four times at most. Returns whether it moved; `on_wall_top` is the wall
+  /// whose top the last contact was on (-1: none).
+  bool slide_out(const Prepared& c, Vec3& a, Vec3& b, int& on_wall_top) const;
+  /// Adds the wall density of `c`'s solids at `b` (collider frame) to particle `i`'s: the
+  /// kernel mass inside them, as if they were liquid at rest density.
+  void add_wall_density(const Prepared& c, size_t i, const Vec3& b);
   /// Layers of the deepest liquid column standing in a container (along gravity), 0 if none.
   double column_layers(const std::vector<Collider>& colliders) const;
   void apply_viscosity_and_vorticity(double dt);

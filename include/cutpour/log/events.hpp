@@ -203,7 +203,9 @@ struct LookAt {
   static constexpr std::string_view kind = "motion", key = "motion", name = "look-at";
   std::vector<double> point{};
   std::optional<bool> within_limits{};
-  static void fields(auto& e, auto&& f) { f("point", e.point), f("within_limits", e.within_limits); }
+  static void fields(auto& e, auto&& f) {
+    f("point", e.point), f("within_limits", e.within_limits);
+  }
 };
 struct MoveBase {
   static constexpr std::string_view kind = "motion", key = "motion", name = "move-base";
@@ -236,7 +238,9 @@ struct FaultRecord {
 struct Contact {
   static constexpr std::string_view kind = "contact", key = "", name = "";
   std::string motion{}, part{}, object{};
-  static void fields(auto& e, auto&& f) { f("motion", e.motion), f("part", e.part), f("object", e.object); }
+  static void fields(auto& e, auto&& f) {
+    f("motion", e.motion), f("part", e.part), f("object", e.object);
+  }
 };
 
 // ---- Reading and writing -------------------------------------------------------------------
@@ -249,22 +253,34 @@ struct is_optional<std::optional<T>> : std::true_type {};
 
 template <class T>
 std::string_view type_name() {
-  if constexpr (std::is_same_v<T, bool>) return "a boolean";
-  else if constexpr (std::is_integral_v<T>) return "an integer";
-  else if constexpr (std::is_floating_point_v<T>) return "a number";
-  else if constexpr (std::is_same_v<T, std::string>) return "a string";
-  else if constexpr (std::is_same_v<T, json>) return "a value";
-  else return "a list";
+  if constexpr (std::is_same_v<T, bool>)
+    return "a boolean";
+  else if constexpr (std::is_integral_v<T>)
+    return "an integer";
+  else if constexpr (std::is_floating_point_v<T>)
+    return "a number";
+  else if constexpr (std::is_same_v<T, std::string>)
+    return "a string";
+  else if constexpr (std::is_same_v<T, json>)
+    return "a value";
+  else
+    return "a list";
 }
 
 template <class T>
 bool has_type(const json& v) {
-  if constexpr (std::is_same_v<T, bool>) return v.is_boolean();
-  else if constexpr (std::is_integral_v<T>) return v.is_number_integer();
-  else if constexpr (std::is_floating_point_v<T>) return v.is_number();
-  else if constexpr (std::is_same_v<T, std::string>) return v.is_string();
-  else if constexpr (std::is_same_v<T, json>) return true;
-  else return v.is_array();
+  if constexpr (std::is_same_v<T, bool>)
+    return v.is_boolean();
+  else if constexpr (std::is_integral_v<T>)
+    return v.is_number_integer();
+  else if constexpr (std::is_floating_point_v<T>)
+    return v.is_number();
+  else if constexpr (std::is_same_v<T, std::string>)
+    return v.is_string();
+  else if constexpr (std::is_same_v<T, json>)
+    return true;
+  else
+    return v.is_array();
 }
 
 }  // namespace detail
@@ -277,8 +293,10 @@ json to_json(const E& e) {
   E::fields(e, [&](const char* k, const auto& v, bool null_when_unset = false) {
     using T = std::decay_t<decltype(v)>;
     if constexpr (detail::is_optional<T>::value) {
-      if (v) j[k] = *v;
-      else if (null_when_unset) j[k] = nullptr;
+      if (v)
+        j[k] = *v;
+      else if (null_when_unset)
+        j[k] = nullptr;
     } else {
       j[k] = v;
     }
@@ -313,11 +331,13 @@ std::optional<E> read(const json& record) {
       using V = typename T::value_type;
       if (it == record.end() || it->is_null()) return;
       if (!detail::has_type<V>(*it))
-        throw InputError(fmt::format("{} {} without {} '{}'", what, E::kind, detail::type_name<V>(), k));
+        throw InputError(
+            fmt::format("{} {} without {} '{}'", what, E::kind, detail::type_name<V>(), k));
       v = it->template get<V>();
     } else {
       if (it == record.end() || !detail::has_type<T>(*it))
-        throw InputError(fmt::format("{} {} without {} '{}'", what, E::kind, detail::type_name<T>(), k));
+        throw InputError(
+            fmt::format("{} {} without {} '{}'", what, E::kind, detail::type_name<T>(), k));
       v = it->template get<T>();
     }
   });

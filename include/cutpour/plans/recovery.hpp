@@ -52,8 +52,7 @@ struct RecoveryRule {
 const std::vector<RecoveryRule>& recovery_table();
 /// The rules that answer `failure` at `stage` in an action of `type` (nullopt: of no type), in
 /// order; empty when the failure stands.
-std::vector<const RecoveryRule*> recoveries_for(RecoveryStage stage,
-                                                std::optional<ActionType> type,
+std::vector<const RecoveryRule*> recoveries_for(RecoveryStage stage, std::optional<ActionType> type,
                                                 FailureKind failure);
 /// The first of recoveries_for(), or nullptr.
 const RecoveryRule* recovery_for(RecoveryStage stage, std::optional<ActionType> type,

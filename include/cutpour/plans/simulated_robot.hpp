@@ -55,8 +55,8 @@ ArmMotionOptions look_ahead_options(World& world, Arm arm);
 /// across its length and its whole width, splits it at the blade's plane; afterwards the blade
 /// touches every piece again (RobotInterface::begin_stroke, end_stroke, end_strokes).
 void begin_stroke_in(World& world, const std::string& knife, const std::string& food);
-StrokeResult end_stroke_in(World& world, Arm arm, const std::string& knife,
-                           const std::string& food, Arm holder, double cut_through);
+StrokeResult end_stroke_in(World& world, Arm arm, const std::string& knife, const std::string& food,
+                           Arm holder, double cut_through);
 void end_strokes_in(World& world, const std::string& knife, const std::string& food);
 
 /// What the fingers of `arm` close on: the first free object whose box the line between the

@@ -8,9 +8,9 @@
 
 #include "cutpour/designators/designator.hpp"
 #include "cutpour/paths.hpp"
+#include "cutpour/plans/faults.hpp"
 #include "cutpour/plans/plans.hpp"
 #include "cutpour/report/replay.hpp"
-#include "cutpour/plans/faults.hpp"
 
 namespace cutpour {
 
