@@ -11,26 +11,33 @@
 namespace cutpour::steps {
 namespace {
 
+/// The liquid the robot senses in the source (its weight at the wrist) and the target (its fill
+/// as the camera sees it) before it pours, ml.
+struct Sensed {
+  double source_ml = 0, target_ml = 0;
+};
+
 /// What a pour should achieve: the designator's amount, else until the source is empty or,
 /// when the target cannot take all the source holds, until the target is full.
-fluid::PourGoal pour_goal(const World& w, const ResolvedAction& a, double full_fraction) {
+fluid::PourGoal pour_goal(const World& w, const ResolvedAction& a, double full_fraction,
+                          const Sensed& sensed) {
   if (a.pour().amount_ml) return fluid::PourGoal::amount(*a.pour().amount_ml);
-  const ObjectState source = w.object(a.tool), target = w.object(a.object);
-  const double capacity = full_fraction * inner_volume_ml(w.model(), target);
-  if (capacity - target.liquid_ml < source.liquid_ml)
-    return fluid::PourGoal::until_full(capacity, target.liquid_ml);
+  const double capacity = full_fraction * inner_volume_ml(w.model(), w.object(a.object));
+  if (capacity - sensed.target_ml < sensed.source_ml)
+    return fluid::PourGoal::until_full(capacity, sensed.target_ml);
   return fluid::PourGoal::until_empty();
 }
 
-/// The tilt at which an ideal liquid starts to leave the source as it is now (its fill of its
-/// cavity, the cavity's extent along the pour; fluid::ideal_onset_angle).
-double ideal_onset(const World& w, const ResolvedAction& a) {
+/// The tilt at which an ideal liquid starts to leave the source as it is now, holding
+/// `source_ml` (its fill of its cavity, the cavity's extent along the pour;
+/// fluid::ideal_onset_angle).
+double ideal_onset(const World& w, const ResolvedAction& a, double source_ml) {
   const ObjectState source = w.object(a.tool);
   const fluid::Container cavity{source.size, w.knowledge().type(source.type).wall_thickness};
   const Vec3 inner = cavity.inner_size();
   const Vec3 toward = a.pour().pivot.axis.cross(Vec3::UnitZ());
   const Vec3 along = (source.pose.linear().transpose() * toward).cwiseAbs();
-  const double fill = std::clamp(source.liquid_ml / cavity.inner_volume_ml(), 1e-3, 1.0);
+  const double fill = std::clamp(source_ml / cavity.inner_volume_ml(), 1e-3, 1.0);
   return fluid::ideal_onset_angle(along.x() * inner.x() + along.y() * inner.y(), inner.z(), fill);
 }
 
@@ -54,17 +61,20 @@ Tilting tilt_under_flow_control(RobotInterface& robot, Context& ctx, const Resol
   const Arm arm = *a.arm;
   const PourDetails& pd = a.pour();
   const PlanParams& plan = ctx.options.plan;
-  const fluid::PourGoal goal = pour_goal(w, a, plan.full_fraction);
+  const Sensed before{robot.sensed_liquid_ml(a.tool), robot.sensed_liquid_ml(a.object)};
+  const fluid::PourGoal goal = pour_goal(w, a, plan.full_fraction, before);
   fluid::FlowControllerParams params;
   params.max_tilt = pd.tilt_angle_deg * kDeg;
   const double pre_tilt = std::min(pd.pre_tilt_deg * kDeg, params.max_tilt);
   params.min_tilt = pre_tilt < params.max_tilt ? pre_tilt : 0;
   // Fast to a little before the ideal liquid would flow, then slowly until it does.
   params.slow_from =
-      std::clamp(ideal_onset(w, a) - plan.slow_before_onset_deg * kDeg, pre_tilt, params.max_tilt);
+      std::clamp(ideal_onset(w, a, before.source_ml) - plan.slow_before_onset_deg * kDeg, pre_tilt,
+                 params.max_tilt);
   fluid::FlowController control(goal, params);
   fluid::FlowMeter meter;
-  const double start_ml = w.object(a.tool).liquid_ml;
+  const double start_ml = before.source_ml;
+  double sensed = start_ml;  // the source's liquid as last sensed
   double tilt = pre_tilt, flow = 0, max_tilt_since = -1, most = tilt;
   int failed_steps = 0;              // control steps in a row whose tilt could not be reached
   std::optional<double> flow_start;  // the tilt at which the robot sensed the flow start
@@ -95,7 +105,7 @@ Tilting tilt_under_flow_control(RobotInterface& robot, Context& ctx, const Resol
     }
     most = std::max(most, tilt);
     robot.wait(std::max(0.0, plan.pour_step - (robot.time() - t0)));
-    const double sensed = robot.sensed_liquid_ml(a.tool);
+    sensed = robot.sensed_liquid_ml(a.tool);
     flow = meter.update(robot.time(), start_ml - sensed);
     if (!flow_start && start_ml - sensed >= params.flow_start_ml) flow_start = tilt;
     onset.update(tilt);
@@ -104,7 +114,7 @@ Tilting tilt_under_flow_control(RobotInterface& robot, Context& ctx, const Resol
   }
   events::write(ctx.log, robot.time(),
                 events::Poured{degrees(most), degrees(flow_start),
-                               std::round((start_ml - w.object(a.tool).liquid_ml) * 10) / 10});
+                               std::round((start_ml - sensed) * 10) / 10});
   return {pre_tilt, tilt, most};
 }
 
