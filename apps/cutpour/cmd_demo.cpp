@@ -1,6 +1,7 @@
 // `cutpour demo [--out DIR] [--json] [--only NAME]... [--setups FILE] [--render DIR] [--jobs J]`:
-// the thesis' evaluation (chapter 6), every setup of data/demo/setups.yaml in a fresh world, in J
-// worker processes; a table, report.json and index.html; key frames of every setup with --render.
+// the thesis' twelve configurations (chapter 6) extended to 24 setups: every setup of
+// data/demo/setups.yaml in a fresh world, in J worker processes; a table, report.json and
+// index.html; key frames of every setup with --render.
 #include <chrono>
 #include <filesystem>
 #include <fstream>

@@ -102,7 +102,7 @@ TEST(DemoWorld, EverySuccessLeavesTheWorldAsTheRulesSay) {
       }
     }
   }
-  EXPECT_EQ(successes, 24);  // docs/results.md: all of the thesis' setups, by these rules
+  EXPECT_EQ(successes, 24);  // docs/results.md: all 24 demo setups, by these rules
 }
 
 }  // namespace
