@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "cutpour/log/events.hpp"
+
 namespace cutpour {
 namespace {
 
@@ -10,8 +12,8 @@ double rounded(double v) {
   return r == 0 ? 0.0 : r;
 }
 
-nlohmann::json rounded_array(const auto& values) {
-  nlohmann::json out = nlohmann::json::array();
+std::vector<double> rounded_all(const auto& values) {
+  std::vector<double> out;
   for (double v : values) out.push_back(rounded(v));
   return out;
 }
@@ -23,18 +25,14 @@ EpisodeRecorder::EpisodeRecorder(const World& world, EpisodeLog& log, double sam
 
 void EpisodeRecorder::bodies(double t) {
   const RobotModel& m = world_.robot_model();
-  nlohmann::json joints = nlohmann::json::array();
-  for (int i = 0; i < m.dof(); ++i) joints.push_back(m.actuated_joint(i).name);
-  nlohmann::json objects = nlohmann::json::array();
+  events::Bodies b;
+  for (int i = 0; i < m.dof(); ++i) b.joints.push_back(m.actuated_joint(i).name);
   recorded_objects_.clear();
   for (const ObjectState& o : world_.objects()) {
     recorded_objects_.push_back(o.name);
-    objects.push_back({{"name", o.name},
-                       {"type", o.type},
-                       {"shape", shape_name(o.shape)},
-                       {"size", rounded_array(o.size)}});
+    b.objects.push_back({o.name, o.type, std::string(shape_name(o.shape)), rounded_all(o.size)});
   }
-  log_.record("bodies", t, {{"joints", joints}, {"objects", objects}});
+  events::write(log_, t, b);
 }
 
 void EpisodeRecorder::sample(double t) {
@@ -47,12 +45,10 @@ void EpisodeRecorder::sample(double t) {
     same = objects[i].name == recorded_objects_[i];
   if (!same) bodies(t);
   const RobotState& r = world_.robot_state();
-  nlohmann::json poses = nlohmann::json::array();
-  for (const ObjectState& o : objects) poses.push_back(rounded_array(to_array(o.pose)));
-  log_.record("sample", t,
-              {{"base", rounded_array(std::array<double, 3>{r.base.x, r.base.y, r.base.yaw})},
-               {"q", rounded_array(r.joints)},
-               {"poses", poses}});
+  events::Sample s{rounded_all(std::array<double, 3>{r.base.x, r.base.y, r.base.yaw}),
+                   rounded_all(r.joints), {}};
+  for (const ObjectState& o : objects) s.poses.push_back(rounded_all(to_array(o.pose)));
+  events::write(log_, t, s);
 }
 
 }  // namespace cutpour

@@ -48,16 +48,6 @@ class Reader {
     return v.get<std::string>();
   }
 
-  /// An array of exactly `n` finite numbers.
-  std::vector<double> numbers(std::size_t i, const json& v, std::size_t n,
-                              const std::string& what) const {
-    if (!v.is_array() || v.size() != n)
-      fail(i, fmt::format("{} is not an array of {} numbers: {}", what, n, shorten(v)));
-    std::vector<double> out;
-    for (const json& x : v) out.push_back(number(i, x, what));
-    return out;
-  }
-
   static std::string kind(const json& r) { return r["kind"].get<std::string>(); }
   static std::string shorten(const json& v) {
     const std::string s = v.dump();
@@ -68,60 +58,74 @@ class Reader {
   const std::string& source_;
 };
 
-ShapeKind shape_of(const Reader& in, std::size_t i, const json& v) {
-  const std::string s = in.string(i, v, "shape");
-  if (const auto shape = kShapeNames.value(s)) return *shape;
-  in.fail(i, fmt::format("unknown shape '{}' ({})", s, kShapeNames.list()));
+/// Record `i` as an `E`, its fields' types checked. @throws InputError naming the line.
+template <class E>
+E read_record(const Reader& in, std::size_t i, const json& r) {
+  try {
+    return *events::read<E>(r);
+  } catch (const InputError& e) {
+    in.fail(i, e.what());
+  }
 }
 
 /// The objects of a bodies record (their poses come with the samples).
 std::vector<ReplayObject> read_bodies(const Reader& in, std::size_t i, const json& r,
                                       std::vector<std::string>& joints) {
   in.require_keys(i, r, {"seq", "t", "kind", "joints", "objects"});
-  std::vector<std::string> names;
-  if (!r["joints"].is_array()) in.fail(i, "joints is not an array");
-  for (const json& j : r["joints"]) names.push_back(in.string(i, j, "a joint name"));
-  if (joints.empty() && !names.empty()) joints = names;
-  if (names != joints) in.fail(i, "the joints differ from the first bodies record's");
-  if (!r["objects"].is_array()) in.fail(i, "objects is not an array");
+  const events::Bodies b = read_record<events::Bodies>(in, i, r);
+  if (joints.empty() && !b.joints.empty()) joints = b.joints;
+  if (b.joints != joints) in.fail(i, "the joints differ from the first bodies record's");
   std::vector<ReplayObject> objects;
   std::set<std::string> seen;
-  for (const json& o : r["objects"]) {
-    if (!o.is_object()) in.fail(i, fmt::format("an object is not a JSON object: {}", o.dump()));
-    for (const char* key : {"name", "type", "shape", "size"})
-      if (!o.contains(key)) in.fail(i, fmt::format("an object is missing '{}'", key));
-    if (o.size() != 4) in.fail(i, fmt::format("an object has unknown keys: {}", in.shorten(o)));
+  for (std::size_t k = 0; k < b.objects.size(); ++k) {
+    const events::BodyObject& o = b.objects[k];
+    if (r["objects"][k].size() != 4)
+      in.fail(i, fmt::format("an object has unknown keys: {}", in.shorten(r["objects"][k])));
     ReplayObject obj;
-    obj.name = in.string(i, o["name"], "an object's name");
+    obj.name = o.name;
+    if (obj.name.empty() || o.type.empty()) in.fail(i, "an object's name or type is empty");
     if (!seen.insert(obj.name).second)
       in.fail(i, fmt::format("object '{}' is listed twice", obj.name));
-    obj.type = in.string(i, o["type"], "an object's type");
-    obj.shape = shape_of(in, i, o["shape"]);
-    const std::vector<double> s = in.numbers(i, o["size"], 3, obj.name + " size");
-    obj.size = Vec3(s[0], s[1], s[2]);
-    if (!(obj.size.array() > 0).all())
+    obj.type = o.type;
+    const auto shape = kShapeNames.value(o.shape);
+    if (!shape) in.fail(i, fmt::format("unknown shape '{}' ({})", o.shape, kShapeNames.list()));
+    obj.shape = *shape;
+    if (o.size.size() != 3)
+      in.fail(i, fmt::format("{} size is not an array of 3 numbers", obj.name));
+    obj.size = Vec3(o.size[0], o.size[1], o.size[2]);
+    if (!obj.size.allFinite() || !(obj.size.array() > 0).all())
       in.fail(i, fmt::format("object '{}' has a size that is not positive", obj.name));
     objects.push_back(obj);
   }
   return objects;
 }
 
+/// `v` checked to hold `n` finite numbers.
+const std::vector<double>& finite(const Reader& in, std::size_t i, const std::vector<double>& v,
+                                  std::size_t n, const std::string& what) {
+  if (v.size() != n) in.fail(i, fmt::format("{} is not an array of {} numbers", what, n));
+  for (double x : v)
+    if (!std::isfinite(x)) in.fail(i, fmt::format("{} is not a finite number: {}", what, x));
+  return v;
+}
+
 ReplayFrame read_sample(const Reader& in, std::size_t i, const json& r, double t,
                         const std::vector<std::string>& joints,
                         const std::vector<ReplayObject>& bodies) {
   in.require_keys(i, r, {"seq", "t", "kind", "base", "q", "poses"});
+  const events::Sample s = read_record<events::Sample>(in, i, r);
   ReplayFrame f;
   f.t = t;
-  const std::vector<double> base = in.numbers(i, r["base"], 3, "base");
+  const std::vector<double>& base = finite(in, i, s.base, 3, "base");
   f.base = {base[0], base[1], base[2]};
-  const std::vector<double> q = in.numbers(i, r["q"], joints.size(), "q");
+  const std::vector<double>& q = finite(in, i, s.q, joints.size(), "q");
   f.q = Eigen::Map<const Eigen::VectorXd>(q.data(), static_cast<Eigen::Index>(q.size()));
-  if (!r["poses"].is_array() || r["poses"].size() != bodies.size())
+  if (s.poses.size() != bodies.size())
     in.fail(i, fmt::format("poses does not hold one pose per object of the bodies record ({})",
                            bodies.size()));
   f.objects = bodies;
   for (std::size_t k = 0; k < bodies.size(); ++k) {
-    const std::vector<double> p = in.numbers(i, r["poses"][k], 7, bodies[k].name + " pose");
+    const std::vector<double>& p = finite(in, i, s.poses[k], 7, bodies[k].name + " pose");
     const Quat quat(p[6], p[3], p[4], p[5]);
     if (std::abs(quat.norm() - 1) > 1e-3)
       in.fail(i,

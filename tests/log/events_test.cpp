@@ -57,6 +57,29 @@ TEST(Events, EveryKindIsWrittenAndReadBack) {
   expect_round_trip(Released{"right", "cup-1"});
   expect_round_trip(FaultRecord{"ik-failure", "grasp", "right", std::nullopt});
   expect_round_trip(Contact{"grasp", "r_gripper_palm_link", "cup-1"});
+  expect_round_trip(Bodies{{"torso_lift_joint"}, {{"cup-1", "cup", "container", {0.08, 0.08, 0.1}}}});
+  expect_round_trip(Sample{{0.7, 0.6, 0}, {0.3}, {{1.4, 0.6, 0.9, 0, 0, 0, 1}}});
+}
+
+TEST(Events, AListWithABadElementNamesTheElement) {
+  const json r = {{"kind", "sample"}, {"base", {0.7, "x", 0}}, {"q", json::array()},
+                  {"poses", json::array()}};
+  try {
+    read<Sample>(r);
+    FAIL() << "read";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "base is not a finite number: \"x\"");
+  }
+  const json b = {{"kind", "bodies"}, {"joints", {"a"}}, {"objects", {{{"name", "cup-1"}}}}};
+  try {
+    read<Bodies>(b);
+    FAIL() << "read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("objects has no 'type'"), std::string::npos) << e.what();
+  }
+  const json unsigned_field = {{"kind", "action"}, {"event", "start"}, {"designator", "x"},
+                               {"seed", -1}};
+  EXPECT_THROW(read<ActionStart>(unsigned_field), InputError);  // a seed is not negative
 }
 
 TEST(Events, AnUnsetAngleIsNullAndAnUnsetOptionIsLeftOut) {

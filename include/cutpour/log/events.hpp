@@ -243,6 +243,31 @@ struct Contact {
   }
 };
 
+// ---- What the episode looked like (replayed, docs/render.md) --------------------------------
+/// An object of a bodies record.
+struct BodyObject {
+  std::string name{}, type{}, shape{};
+  std::vector<double> size{};
+  static void fields(auto& e, auto&& f) {
+    f("name", e.name), f("type", e.type), f("shape", e.shape), f("size", e.size);
+  }
+};
+/// The joints (in the order of every sample's `q`) and objects (of every sample's `poses`), at
+/// the start of an episode and whenever the objects change.
+struct Bodies {
+  static constexpr std::string_view kind = "bodies", key = "", name = "";
+  std::vector<std::string> joints{};
+  std::vector<BodyObject> objects{};
+  static void fields(auto& e, auto&& f) { f("joints", e.joints), f("objects", e.objects); }
+};
+/// The robot's base [x, y, yaw] and joints, and every object's pose [x y z qx qy qz qw].
+struct Sample {
+  static constexpr std::string_view kind = "sample", key = "", name = "";
+  std::vector<double> base{}, q{};
+  std::vector<std::vector<double>> poses{};
+  static void fields(auto& e, auto&& f) { f("base", e.base), f("q", e.q), f("poses", e.poses); }
+};
+
 // ---- Reading and writing -------------------------------------------------------------------
 namespace detail {
 
@@ -250,6 +275,15 @@ template <class T>
 struct is_optional : std::false_type {};
 template <class T>
 struct is_optional<std::optional<T>> : std::true_type {};
+template <class T>
+struct is_vector : std::false_type {};
+template <class T>
+struct is_vector<std::vector<T>> : std::true_type {};
+/// A struct of fields inside a record (a bodies record's object).
+template <class T>
+struct is_object : std::false_type {};
+template <>
+struct is_object<BodyObject> : std::true_type {};
 
 template <class T>
 std::string_view type_name() {
@@ -263,24 +297,96 @@ std::string_view type_name() {
     return "a string";
   else if constexpr (std::is_same_v<T, json>)
     return "a value";
+  else if constexpr (is_object<T>::value)
+    return "an object";
   else
     return "a list";
 }
 
 template <class T>
-bool has_type(const json& v) {
-  if constexpr (std::is_same_v<T, bool>)
-    return v.is_boolean();
-  else if constexpr (std::is_integral_v<T>)
-    return v.is_number_integer();
-  else if constexpr (std::is_floating_point_v<T>)
-    return v.is_number();
-  else if constexpr (std::is_same_v<T, std::string>)
-    return v.is_string();
-  else if constexpr (std::is_same_v<T, json>)
-    return true;
-  else
-    return v.is_array();
+json value_json(const T& v);
+
+template <class T>
+void put(json& j, const char* k, const T& v, bool null_when_unset) {
+  if constexpr (is_optional<T>::value) {
+    if (v)
+      j[k] = value_json(*v);
+    else if (null_when_unset)
+      j[k] = nullptr;
+  } else {
+    j[k] = value_json(v);
+  }
+}
+
+template <class T>
+json value_json(const T& v) {
+  if constexpr (is_object<T>::value) {
+    json j = json::object();
+    T::fields(v, [&](const char* k, const auto& f, bool null_when_unset = false) {
+      put(j, k, f, null_when_unset);
+    });
+    return j;
+  } else if constexpr (is_vector<T>::value) {
+    json a = json::array();
+    for (const auto& x : v) a.push_back(value_json(x));
+    return a;
+  } else {
+    return json(v);
+  }
+}
+
+/// `v` read into `out`; what is wrong with it ("is not a finite number: \"x\""), "" if nothing.
+template <class T>
+std::string get(const json& v, T& out) {
+  const auto not_a = [&] { return fmt::format("is not {}: {}", type_name<T>(), v.dump()); };
+  if constexpr (std::is_same_v<T, bool>) {
+    if (!v.is_boolean()) return not_a();
+    out = v.get<bool>();
+  } else if constexpr (std::is_integral_v<T>) {
+    if (!v.is_number_integer() || (std::is_unsigned_v<T> && !v.is_number_unsigned()))
+      return not_a();
+    out = v.get<T>();
+  } else if constexpr (std::is_floating_point_v<T>) {
+    if (!v.is_number()) return fmt::format("is not a finite number: {}", v.dump());
+    out = v.get<T>();
+  } else if constexpr (std::is_same_v<T, std::string>) {
+    if (!v.is_string()) return not_a();
+    out = v.get<std::string>();
+  } else if constexpr (std::is_same_v<T, json>) {
+    out = v;
+  } else if constexpr (is_vector<T>::value) {
+    if (!v.is_array()) return not_a();
+    out.clear();
+    for (const json& x : v) {
+      typename T::value_type element{};
+      if (std::string wrong = get(x, element); !wrong.empty()) return wrong;
+      out.push_back(std::move(element));
+    }
+  } else {
+    static_assert(is_object<T>::value);
+    if (!v.is_object()) return not_a();
+    std::string wrong;
+    T::fields(out, [&](const char* k, auto& f, bool = false) {
+      using F = std::decay_t<decltype(f)>;
+      const auto it = v.find(k);
+      if (!wrong.empty()) return;
+      if (it == v.end()) {
+        if (!is_optional<F>::value) wrong = fmt::format("has no '{}': {}", k, v.dump());
+      } else if (std::string w = get(*it, f); !w.empty()) {
+        wrong = fmt::format("'{}' {}", k, w);
+      }
+    });
+    return wrong;
+  }
+  return "";
+}
+
+template <class T>
+std::string get(const json& v, std::optional<T>& out) {
+  T value{};
+  std::string wrong = get(v, value);
+  if (wrong.empty()) out = std::move(value);
+  return wrong;
 }
 
 }  // namespace detail
@@ -291,15 +397,7 @@ json to_json(const E& e) {
   json j = json::object();
   if (!E::key.empty()) j[std::string(E::key)] = E::name;
   E::fields(e, [&](const char* k, const auto& v, bool null_when_unset = false) {
-    using T = std::decay_t<decltype(v)>;
-    if constexpr (detail::is_optional<T>::value) {
-      if (v)
-        j[k] = *v;
-      else if (null_when_unset)
-        j[k] = nullptr;
-    } else {
-      j[k] = v;
-    }
+    detail::put(j, k, v, null_when_unset);
   });
   return j;
 }
@@ -316,29 +414,27 @@ bool is(const json& record) {
   return E::key.empty() || record.value(std::string(E::key), "") == E::name;
 }
 
-/// `record` as an `E`, or none when it is not one. @throws InputError "<name> event without an
-/// integer 'stroke'" (the field and its type) when it is one but a field is missing or of
-/// another type.
+/// `record` as an `E`, or none when it is not one. @throws InputError when it is one but a field
+/// is missing or of another type: "slice event without an integer 'stroke'" for a single value,
+/// "base is not a finite number: \"x\"" for an element of a list.
 template <class E>
 std::optional<E> read(const json& record) {
   if (!is<E>(record)) return std::nullopt;
   E e;
-  const std::string what(E::name.empty() ? E::kind : E::name);
+  const std::string what = E::name.empty() ? fmt::format("{} record", E::kind)
+                                           : fmt::format("{} {}", E::name, E::kind);
   E::fields(e, [&](const char* k, auto& v, bool = false) {
     using T = std::decay_t<decltype(v)>;
+    using V = typename std::conditional_t<detail::is_optional<T>::value, T,
+                                          std::optional<T>>::value_type;
     const auto it = record.find(k);
-    if constexpr (detail::is_optional<T>::value) {
-      using V = typename T::value_type;
-      if (it == record.end() || it->is_null()) return;
-      if (!detail::has_type<V>(*it))
-        throw InputError(
-            fmt::format("{} {} without {} '{}'", what, E::kind, detail::type_name<V>(), k));
-      v = it->template get<V>();
-    } else {
-      if (it == record.end() || !detail::has_type<T>(*it))
-        throw InputError(
-            fmt::format("{} {} without {} '{}'", what, E::kind, detail::type_name<T>(), k));
-      v = it->template get<T>();
+    if (it == record.end() || it->is_null()) {
+      if (detail::is_optional<T>::value) return;
+      throw InputError(fmt::format("{} without {} '{}'", what, detail::type_name<V>(), k));
+    }
+    if (const std::string wrong = detail::get(*it, v); !wrong.empty()) {
+      if (detail::is_vector<V>::value) throw InputError(fmt::format("{} {}", k, wrong));
+      throw InputError(fmt::format("{} without {} '{}'", what, detail::type_name<V>(), k));
     }
   });
   return e;
