@@ -31,4 +31,8 @@ std::string_view failure_name(FailureKind kind) {
   return kFailureNames.name(kind);
 }
 
+std::optional<FailureKind> failure_kind(std::string_view name) {
+  return kFailureNames.value(name);
+}
+
 }  // namespace cutpour

@@ -5,6 +5,7 @@
 ///  3. expected outcomes of acting (not found, unreachable, ...): Failure, exit code 1.
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -40,6 +41,8 @@ enum class FailureKind {
 
 /// The kebab-case name of a failure kind, e.g. "manipulation-pose-unreachable".
 std::string_view failure_name(FailureKind kind);
+/// The failure kind of a name failure_name() gives; none for another string.
+std::optional<FailureKind> failure_kind(std::string_view name);
 
 /// An expected failure of acting that plans catch and recover from.
 class Failure : public std::runtime_error {

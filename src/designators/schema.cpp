@@ -79,8 +79,9 @@ std::vector<PropertySpec> make_property_specs() {
        0.2,
        false,
        {},
-       "Cutting: thickness d of a slice; the number of slices N = length / d follows from the "
-       "object's length (thesis, 5.5.1). At least 2 mm, about a blade's thickness."},
+       "Cutting: thickness d of each slice; as many slices as fit beside the holding hand, the "
+       "heel what remains (the thesis' rule, `cut.rule: thesis`, divides the length equally "
+       "instead). At least 2 mm, about a blade's thickness."},
       {"slice-count",
        ValueType::Integer,
        "",
@@ -88,8 +89,8 @@ std::vector<PropertySpec> make_property_specs() {
        100,
        false,
        {},
-       "Cutting: number of slices N; the thickness is then length / N. Cannot be given "
-       "together with slice-thickness: the two determine each other."},
+       "Cutting: number of slices N, each of the slice-thickness (given, or the food's "
+       "default); at most as many as fit."},
       {"hold-offset",
        ValueType::Number,
        "m",
@@ -249,7 +250,7 @@ std::vector<ActionSpec> make_action_specs() {
         {"slice-count"},
         {"hold-offset"}},
        {},
-       {{"slice-thickness", "slice-count"}},
+       {},
        {}},
       {"pouring",
        false,

@@ -104,7 +104,7 @@ Manipulation read_manipulation(const YamlInput& in, const YAML::Node& node,
     m.cut = cut;
   }
   if (const YAML::Node e = node["edge"]) {
-    in.require_map(e, "edge", {"position", "along", "spine", "lean", "length"});
+    in.require_map(e, "edge", {"position", "along", "spine", "lean", "length", "grasps"});
     EdgeSpec edge = m.edge.value_or(EdgeSpec{});
     if (e["position"])
       edge.position = in.vec3(e["position"], "edge position", -kMaxOffset, kMaxOffset);
@@ -112,6 +112,16 @@ Manipulation read_manipulation(const YamlInput& in, const YAML::Node& node,
     if (e["spine"]) edge.spine = in.vec3(e["spine"], "edge spine", -1.0, 1.0);
     if (e["lean"]) edge.lean_deg = in.number(e["lean"], "edge lean", 0.0, 60.0);
     if (e["length"]) edge.length = in.number(e["length"], "edge length", 0.005, kMaxOffset);
+    if (const YAML::Node g = e["grasps"]) {
+      edge.grasps.clear();
+      if (!g.IsSequence()) in.fail(g, "edge grasps: a list of grasp names is needed");
+      for (const YAML::Node& name : g) {
+        edge.grasps.push_back(in.string(name, "edge grasp"));
+        if (!m.grasp(edge.grasps.back()))
+          in.fail(name, fmt::format("edge grasp '{}' is not one of the type's grasps",
+                                    edge.grasps.back()));
+      }
+    }
     require_axes(in, e, edge.along, edge.spine);
     m.edge = edge;
   }

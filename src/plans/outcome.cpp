@@ -159,6 +159,12 @@ nlohmann::json Outcome::to_json() const {
   j["failure"] = failure.empty() ? nlohmann::json() : nlohmann::json(failure);
   j["detail"] = detail.empty() ? nlohmann::json() : nlohmann::json(detail);
   j["slices_planned"] = cut ? nlohmann::json(cut->slice_count) : nlohmann::json();
+  // What the food was cut on: a board, or the counter where it lay when there is none.
+  j["cut_on"] = nlohmann::json();
+  for (const std::vector<ObjectState>* world : {&world_end, &world_start})
+    for (const ObjectState& o : *world)
+      if (cut && j["cut_on"].is_null() && o.name == action->object && !o.supported_by.empty())
+        j["cut_on"] = o.supported_by;
   j["alternatives_tried"] = alternatives_tried;
   j["retries"] = retries;
   j["checks"] = checks.to_json();

@@ -172,10 +172,17 @@ Outcome perform(const Designator& action, RobotInterface& robot, EpisodeLog& log
         return false;
       }
     };
-    bool reached = !steps::plan_of(*type).needs_placement || placed();
-    if (!reached)
-      reached = steps::recover_unreachable_cut(d, robot, ctx, out, *unreachable, placed);
-    if (reached) steps::try_alternatives(d, robot, ctx, out);
+    std::optional<steps::KnifeLaid> laid;
+    if (*type == ActionType::Cutting && options.choose_base)
+      laid = steps::lay_the_knife_at_an_edge(d, robot, ctx);
+    try {
+      bool reached = !steps::plan_of(*type).needs_placement || placed();
+      if (!reached) reached = steps::recover_unreachable(d, robot, ctx, out, *unreachable, placed);
+      if (reached) steps::try_alternatives(d, robot, ctx, out);
+    } catch (const Failure& f) {
+      steps::record_failure(out, f, log, robot.time());
+    }
+    if (laid) steps::lay_the_knife_back(*laid, robot, ctx, out);
   } catch (const Failure& f) {
     steps::record_failure(out, f, log, robot.time());
   }

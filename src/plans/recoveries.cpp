@@ -36,6 +36,12 @@ const std::vector<RecoveryRule>& recovery_table() {
        A::FetchKnifeFirst,
        "take up the knife first"},
       {S::Placement,
+       ActionType::Pouring,
+       {F::ObjectUnreachable},
+       {},
+       A::FetchSourceFirst,
+       "take up the source first"},
+      {S::Placement,
        ActionType::Cutting,
        {F::ObjectUnreachable},
        {},
@@ -217,20 +223,18 @@ Recovery turn_the_food(const Designator& d, RobotInterface& robot, Context& ctx,
   return Recovery::Done;
 }
 
-/// The knife where it lies can be out of reach from every place that reaches the food (its
-/// handle toward the robot, say: the hand would start its approach inside the robot's body).
-/// Then the robot takes it up first, from a place of its own, cuts with it in hand, and lays it
-/// back where it lay from that same place, the pick-up reversed. False (nothing done) when the
-/// knife is already in a hand.
-Recovery cut_with_the_knife_fetched(const Designator& d, RobotInterface& robot, Context& ctx,
-                                    Outcome& out) {
+/// The knife (or a pour's source) where it lies can be out of reach from every place that
+/// reaches the food (its handle toward the robot, say: the hand would start its approach inside
+/// the robot's body), or the target (on another counter). Then the robot takes it up first, from
+/// a place of its own, cuts or pours with it in hand, and lays it back where it lay from that
+/// same place, the pick-up reversed. False (nothing done) when it is already in a hand.
+Recovery act_with_the_tool_fetched(const Designator& d, RobotInterface& robot, Context& ctx,
+                                   Outcome& out, RecoveryAction does) {
   const std::vector<ResolvedAction> alternatives = resolve(d, robot.belief());
   if (alternatives.empty() || alternatives.front().tool_held) return Recovery::NotTried;
   const std::string knife = alternatives.front().tool;
-  events::write(
-      ctx.log, robot.time(),
-      events::Recovery{.recovery = std::string(rule_name(RecoveryAction::FetchKnifeFirst)),
-                       .object = knife});
+  events::write(ctx.log, robot.time(),
+                events::Recovery{.recovery = std::string(rule_name(does)), .object = knife});
   ++ctx.retries;
   // The hand the designator gives the knife (or not the holding one), else the one on the
   // knife's side takes it and the other holds the food.
@@ -351,26 +355,30 @@ std::optional<Failure> park_at_the_end(RobotInterface& robot, EpisodeLog& log, A
   return try_park(robot, log, "the end of the episode", arm);
 }
 
-/// The rules in the table's order, each while no place reaches the cut and none has failed: the
-/// knife taken up first (it may lie where no place that reaches the food reaches it too); when
+/// The rules of the action's type in the table's order, each while no place reaches it and none
+/// has failed. A pour: the source taken up first (it may stand on another counter than the
+/// target). A cut: the knife taken up first (it may lie where no place that reaches the food
+/// reaches it too); when
 /// it is the food that no place reaches, the food turned across the robot's view; then the food
 /// held at its middle. After a recovery that moves the food or its hold, the place is chosen
 /// again, and the knife taken up first again if need be.
-bool recover_unreachable_cut(Designator& d, RobotInterface& robot, Context& ctx, Outcome& out,
-                             const Failure& unreachable, const std::function<bool()>& placed) {
+bool recover_unreachable(Designator& d, RobotInterface& robot, Context& ctx, Outcome& out,
+                         const Failure& unreachable, const std::function<bool()>& placed) {
   Recovery r = Recovery::NotTried;
   bool reached = false;
   const auto choose_again = [&] {
     out.failure.clear(), out.detail.clear();
     reached = placed();
-    if (!reached) r = cut_with_the_knife_fetched(d, robot, ctx, out);
+    if (!reached)
+      r = act_with_the_tool_fetched(d, robot, ctx, out, RecoveryAction::FetchKnifeFirst);
   };
   for (const RecoveryRule* rule :
-       recoveries_for(RecoveryStage::Placement, ActionType::Cutting, unreachable.kind())) {
+       recoveries_for(RecoveryStage::Placement, parse_action_type(d.type()), unreachable.kind())) {
     if (reached || (r != Recovery::NotTried && r != Recovery::FoodOutOfReach)) break;
     switch (rule->does) {
       case RecoveryAction::FetchKnifeFirst:
-        r = cut_with_the_knife_fetched(d, robot, ctx, out);
+      case RecoveryAction::FetchSourceFirst:
+        r = act_with_the_tool_fetched(d, robot, ctx, out, rule->does);
         break;
       case RecoveryAction::TurnFoodFirst:
         if (const Recovery turned = turn_the_food(d, robot, ctx, out); turned == Recovery::Done)

@@ -11,6 +11,7 @@
 #include "cutpour/planning/arm_planner.hpp"
 #include "cutpour/planning/base_planner.hpp"
 #include "cutpour/plans/simulated_robot.hpp"
+#include "cutpour/robot/finger_pads.hpp"
 #include "simulated_motion.hpp"
 
 namespace cutpour {
@@ -351,13 +352,16 @@ Grip grip_of(const World& world, Arm arm) {
   double nearest_distance = INFINITY;
   for (const ObjectState& o : world.objects()) {
     if (!o.attached_to.empty()) continue;
-    // How far the object's box is from the line between the finger pads (0: it crosses it), and
-    // its width across the fingers, which must fit the current opening.
+    // How far the object's box is from the lines between the finger pads, from the tool frame
+    // to the fingertips (0: it crosses one), and its width across the fingers, which must fit
+    // the current opening.
     double outside = INFINITY;
-    for (int i = -4; i <= 4; ++i) {
-      const Vec3 local = o.pose.inverse() * (tool.translation() + across * (opening / 2 * i / 4));
-      outside = std::min(outside, (local.cwiseAbs() - o.size / 2).maxCoeff());
-    }
+    for (double reach : {0.0, kPadReach / 2, kPadReach})
+      for (int i = -4; i <= 4; ++i) {
+        const Vec3 local = o.pose.inverse() * (tool.translation() + reach * tool.linear().col(0) +
+                                               across * (opening / 2 * i / 4));
+        outside = std::min(outside, (local.cwiseAbs() - o.size / 2).maxCoeff());
+      }
     const double width = (o.pose.linear().transpose() * across).cwiseAbs().dot(o.size);
     if (outside < nearest_distance) {
       nearest_distance = outside;

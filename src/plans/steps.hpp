@@ -153,16 +153,33 @@ void record_failure(Outcome& out, const Failure& f, EpisodeLog& log, double t);
 void end_episode(RobotInterface& robot, Outcome& out, const Context& ctx,
                  std::optional<ActionType> type);
 
+// ---- Preparations (preparations.cpp) ---------------------------------------------------------
+/// A knife laid at a counter's edge to be cut with: it goes back where it lay, with `grasp`, from
+/// where the robot took it up (base pose, torso height): the taking up reversed.
+struct KnifeLaid {
+  std::string knife{}, grasp{};
+  Pose where = Pose::Identity();
+  std::pair<Pose, double> taken_from{};
+  std::optional<Arm> arm{};  ///< the hand that took it up
+};
+/// Lays the knife a cut would use at a counter's edge when none of the grasps it cuts in can be
+/// made where it lies (knife_laying); nothing when that is not needed or cannot help.
+/// @throws Failure when it was taken up and could not be laid (it is then put back).
+std::optional<KnifeLaid> lay_the_knife_at_an_edge(const Designator& d, RobotInterface& robot,
+                                                  Context& ctx);
+/// Lays the knife back where it lay before it was laid at the edge; a failure fails `out`.
+void lay_the_knife_back(const KnifeLaid& laid, RobotInterface& robot, Context& ctx, Outcome& out);
+
 // ---- Recoveries (recoveries.cpp) -------------------------------------------------------------
 /// Before the next alternative: what the hands took up goes back, both arms park.
 void put_everything_back(RobotInterface& robot, Context& ctx);
 /// Parks `arm` at the end of an episode, backing the base away when what it holds is in the way.
 std::optional<Failure> park_at_the_end(RobotInterface& robot, EpisodeLog& log, Arm arm);
-/// The cut's recoveries when no place reaches it (the recovery table's object-unreachable row for
-/// cutting): returns whether a place now reaches the cut (it is then carried out as usual); false
-/// when a recovery ended the episode (`out` says how). @throws Failure `unreachable` when no
+/// The recoveries when no place reaches a cut or a pour (the recovery table's object-unreachable
+/// rows of its type): returns whether a place now reaches it (it is then carried out as usual);
+/// false when a recovery ended the episode (`out` says how). @throws Failure `unreachable` when no
 /// recovery applies. `d` may be changed (the food held at its middle).
-bool recover_unreachable_cut(Designator& d, RobotInterface& robot, Context& ctx, Outcome& out,
-                             const Failure& unreachable, const std::function<bool()>& placed);
+bool recover_unreachable(Designator& d, RobotInterface& robot, Context& ctx, Outcome& out,
+                         const Failure& unreachable, const std::function<bool()>& placed);
 
 }  // namespace cutpour::steps

@@ -68,7 +68,116 @@ Pose work_frame_for_slices(const Pose& map_T_work, const CutChoice& c, const Wor
   return map_T_work * make_pose(Vec3::Zero(), Quat(Eigen::AngleAxisd(kPi, Vec3::UnitZ())));
 }
 
+bool cuts_in(const EdgeSpec& edge, const GraspSpec& g) {
+  return edge.grasps.empty() ||
+         std::find(edge.grasps.begin(), edge.grasps.end(), g.name) != edge.grasps.end();
+}
+
+/// Whether one of the grasps the knife cuts in can be made with it lying at `pose`.
+bool cutting_grasp_at(const WorldView& w, ObjectState knife, const Pose& pose) {
+  const Manipulation& m = manipulation_of(w, knife.type);
+  knife.pose = pose;
+  Why ignored;
+  return std::any_of(m.grasps.begin(), m.grasps.end(), [&](const GraspSpec& g) {
+    return cuts_in(*m.edge, g) && grasp_is_physical(w, knife, pose * g.pose(), g.name, ignored);
+  });
+}
+
+constexpr double kEdgeStep = 0.05;      // m between the places tried along an edge
+constexpr double kLayClearance = 0.03;  // m from every other object's footprint
+constexpr size_t kMaxLayPlaces = 6;
+constexpr double kOtherSide = 0.3;  // m of rank: a place on the food's left
+
+/// Places along the counters' edges where `knife` can lie, its tip pointing into the counter
+/// and its handle out over the edge just far enough for the grasps it cuts in (and the space
+/// beyond the edge free of the kitchen's bodies), free of the other objects; nearest `near` and
+/// the robot first.
+std::vector<Pose> edge_places(const WorldView& w, const ObjectState& knife, const Vec3& near) {
+  const Manipulation& m = manipulation_of(w, knife.type);
+  // How far in from the edge its centre lies: the innermost pad corner of the grasps it cuts
+  // in 5 mm beyond the edge.
+  ObjectState at_origin = knife;
+  at_origin.pose = Pose::Identity();
+  double innermost = -INFINITY;
+  for (const GraspSpec& g : m.grasps)
+    if (cuts_in(*m.edge, g))
+      for (const Vec3& c : pad_corners(g.pose(), width_across_fingers(at_origin, g.pose())))
+        innermost = std::max(innermost, c.x());
+  const double inward = -innermost - 0.005;
+  const Pose base = base_pose(w);
+  std::vector<std::pair<double, Pose>> found;
+  for (const Surface& s : w.model().surfaces()) {
+    const double z = s.top + knife.size.z() / 2;
+    // Each edge: a point on it, the direction into the counter, and the direction along it.
+    const std::pair<Vec3, Vec3> edges[] = {{Vec3(s.x_min, s.y_min, z), Vec3::UnitX()},
+                                           {Vec3(s.x_max, s.y_min, z), -Vec3::UnitX()},
+                                           {Vec3(s.x_min, s.y_min, z), Vec3::UnitY()},
+                                           {Vec3(s.x_min, s.y_max, z), -Vec3::UnitY()}};
+    for (const auto& [corner, in] : edges) {
+      const Vec3 along(std::abs(in.y()), std::abs(in.x()), 0);
+      const double length = along.x() * (s.x_max - s.x_min) + along.y() * (s.y_max - s.y_min);
+      for (double t = kEdgeStep; t <= length - kEdgeStep; t += kEdgeStep) {
+        const Vec3 on_edge = corner + t * along;
+        const Vec3 beyond = on_edge - 0.05 * in - Vec3(0, 0, 0.02);
+        if (std::any_of(w.kitchen().bodies.begin(), w.kitchen().bodies.end(),
+                        [&](const KitchenBody& b) { return b.box.contains(beyond); }))
+          continue;
+        const Pose pose =
+            make_pose(on_edge + inward * in,
+                      Quat(Eigen::AngleAxisd(std::atan2(in.y(), in.x()), Vec3::UnitZ())));
+        const AABB lies = AABB{-knife.size / 2, knife.size / 2}.transformed(pose);
+        const AABB kept{lies.min - Vec3(kLayClearance, kLayClearance, 0.01),
+                        lies.max + Vec3(kLayClearance, kLayClearance, 0.01)};
+        if (std::any_of(w.objects().begin(), w.objects().end(), [&](const ObjectState& o) {
+              return o.name != knife.name && !o.held_by && footprint(w, o.name).intersects(kept);
+            }))
+          continue;
+        if (!cutting_grasp_at(w, knife, pose)) continue;
+        // The right hand cuts first (thesis table 4.1): the food's right side first.
+        const bool left_of_food =
+            (base.inverse() * pose.translation()).y() > (base.inverse() * near).y();
+        const double rank = (pose.translation() - near).head<2>().norm() +
+                            0.5 * (pose.translation() - base.translation()).head<2>().norm() +
+                            (left_of_food ? kOtherSide : 0.0);
+        found.emplace_back(rank, pose);
+      }
+    }
+  }
+  std::stable_sort(found.begin(), found.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<Pose> places;
+  for (size_t i = 0; i < found.size() && i < kMaxLayPlaces; ++i) places.push_back(found[i].second);
+  return places;
+}
+
 }  // namespace
+
+std::optional<KnifeLaying> knife_laying(const Designator& d, const WorldView& w) {
+  std::vector<ObjectState> foods;
+  try {
+    foods = ground(d.designator("object"), w);
+  } catch (const Failure&) {
+    return std::nullopt;
+  }
+  for (const ObjectState& food : foods) {
+    const Manipulation& fm = manipulation_of(w, food.type);
+    if (!fm.cut) continue;
+    std::string why;
+    const std::vector<ObjectState> tools = cutting_tools(d, w, *fm.cut, &why);
+    if (tools.empty() || tools.front().held_by) return std::nullopt;
+    const ObjectState& knife = tools.front();
+    if (cutting_grasp_at(w, knife, knife.pose)) return std::nullopt;
+    const Manipulation& m = manipulation_of(w, knife.type);
+    Why ignored;
+    for (const GraspSpec& g : m.grasps)
+      if (!cuts_in(*m.edge, g) &&
+          grasp_is_physical(w, knife, grasp_frame(knife, m, base_pose(w)) * g.pose(), g.name,
+                            ignored))
+        return KnifeLaying{knife.name, g.name, edge_places(w, knife, food.pose.translation())};
+    return std::nullopt;
+  }
+  return std::nullopt;
+}
 
 std::vector<CutChoice> cut_choices(const Designator& d, const WorldView& w, const Pose& base,
                                    std::optional<Failure>& failure) {
@@ -163,6 +272,7 @@ std::vector<CutChoice> cut_choices(const Designator& d, const WorldView& w, cons
         } else {
           for (const GraspSpec& g : tm.grasps) {
             if (!knife_grasp.empty() && knife_grasp != g.name) continue;
+            if (!cuts_in(*tm.edge, g)) continue;
             if (!grasp_is_physical(w, tool, grasp_frame(tool, tm, base) * g.pose(), g.name, why))
               continue;
             grasps.emplace_back(g.name, false);
@@ -291,11 +401,16 @@ void explain_cut(const CutChoice& c, const Designator& d, const WorldView& w, Re
                 "length, scaled to this one's {}, the pads kept on the food",
                 fmt_m(c.hold_offset), arm_name(c.holder), c.food.type, fmt_m(hold.offset),
                 fmt_m(c.work_size.y()));
+  const std::string thickness_from =
+      d.has("slice-thickness") ? "the designator" : c.food.type + " knowledge";
   e["slice_thickness"] =
-      fmt::format("{}: L = length / N with N = round({} / {}) = {} (thesis 5.5.1), d from {}",
-                  fmt_m(c.plan.thickness), fmt_m(c.work_size.y()),
-                  fmt_m(d.find_number("slice-thickness").value_or(cut.thickness)), c.plan.thesis_n,
-                  d.has("slice-thickness") ? "the designator" : c.food.type + " knowledge");
+      cut.thesis_rule
+          ? fmt::format("{}: L = length / N with N = round({} / {}) = {} (thesis 5.5.1), d from {}",
+                        fmt_m(c.plan.thickness), fmt_m(c.work_size.y()),
+                        fmt_m(d.find_number("slice-thickness").value_or(cut.thickness)),
+                        c.plan.thesis_n, thickness_from)
+          : fmt::format("{}: as {} says; the heel is what remains of the {} length",
+                        fmt_m(c.plan.thickness), thickness_from, fmt_m(c.work_size.y()));
   const bool counted = d.has("slice-count");
   e["slice_count"] =
       cut.thesis_rule

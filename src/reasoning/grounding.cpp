@@ -87,10 +87,12 @@ bool grasp_is_physical(const WorldView& w, const ObjectState& o, const Pose& map
                          fmt_m(depth), into));
     return false;
   };
-  if (const std::optional<Surface> below = w.surface_below(o.pose.translation())) {
+  // A counter top over or under a pad corner (a corner beyond the counter's edge is in the air).
+  for (const Surface& s : w.model().surfaces()) {
     double lowest = INFINITY;
-    for (const Vec3& c : pads) lowest = std::min(lowest, c.z());
-    if (lowest < below->top - 0.001) return refuse(below->top - lowest, below->name);
+    for (const Vec3& c : pads)
+      if (s.covers(c.x(), c.y())) lowest = std::min(lowest, c.z());
+    if (lowest < s.top - 0.001 && lowest > s.top - 0.2) return refuse(s.top - lowest, s.name);
   }
   // An object the grasped one lies on (a knife on a cutting board): a pad corner over its box
   // must not be under its top.

@@ -11,15 +11,12 @@
 #include "cutpour/designators/sexpr.hpp"
 #include "cutpour/errors.hpp"
 #include "cutpour/reasoning/reasoning.hpp"
+#include "cutpour/robot/finger_pads.hpp"
 #include "cutpour/robot/reachability.hpp"
 
 namespace cutpour::grounding {
 
 inline constexpr double kPi = std::numbers::pi;
-inline constexpr double kPadReach = 0.01;        // finger pads reach this far past the tool frame
-inline constexpr double kPadHalfLength = 0.012;  // the pads' half extent across their closing
-inline constexpr double kPadThickness = 0.01;    // a finger pad's thickness, outside the object
-inline constexpr double kPadLength = 0.03;       // how far the pads reach back from their tips
 inline constexpr int kMaxCuts = 100;             // cuts one cutting plan may make (docs)
 inline constexpr double kApproachHeight = 0.10;  // pre-hold / pre-place height over the target
 inline constexpr double kRimClearance = 0.01;    // an upright source's bottom over the rim (m)

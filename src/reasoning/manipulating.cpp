@@ -29,7 +29,9 @@ void resolve_picking_up(const Designator& d, const WorldView& w, const Pose& bas
           a.arm = arm;
           a.grasp = g.name;
           a.grasp_turned = turned;
-          a.gripper_opening = std::min(m.opening, max_opening(w));
+          // Open 1 cm wider than the object is across the fingers, at least as the knowledge says.
+          const double across = width_across_fingers(o, grasp_frame(o, m, base) * g.pose());
+          a.gripper_opening = std::min(std::max(m.opening, across + 0.01), max_opening(w));
           a.effort = m.effort;
           a.map_T_base = base;
           a.segments = grasp_trajectory(grasp_frame(o, m, base) * grasp_pose(g, turned), m.pregrasp,

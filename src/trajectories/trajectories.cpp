@@ -104,11 +104,15 @@ CutPlan plan_cuts(const CutRequest& request, Arm holding_arm) {
   CutPlan plan;
   if (!(request.length > 0) || !(request.thickness > 0)) return plan;
   plan.thesis_n = std::max(1, static_cast<int>(std::lround(request.length / request.thickness)));
-  plan.thickness = request.length / plan.thesis_n;
+  // The thesis divides the length into N equal slices; otherwise each slice is as thick as asked
+  // and the heel is what remains.
+  plan.thickness = request.thesis_rule ? request.length / plan.thesis_n : request.thickness;
   const double s = side_sign(holding_arm);  // the holder is at +s * hold_offset
   const double half = request.length / 2;
   // Plane k sits k slices in from the free end (-s * half): the first slice is on the food.
-  const int last = request.thesis_rule ? plan.thesis_n - 2 : plan.thesis_n - 1;
+  const int last = request.thesis_rule
+                       ? plan.thesis_n - 2
+                       : static_cast<int>(std::ceil(request.length / plan.thickness - 1e-9)) - 1;
   for (int k = 1; k <= last; ++k) {
     const double y = -s * (half - k * plan.thickness);
     const bool near_holder =

@@ -121,10 +121,6 @@ TEST(Schema, ErrorsPointAtTheOffendingValue) {
        "designator:1:74: slice-count must be in [1, 100], got 0"},
       {"(an action (type cutting) (object (an object (type bread))) (slice-count 101))",
        "designator:1:74: slice-count must be in [1, 100], got 101"},
-      {"(an action (type cutting) (object (an object (type bread))) (slice-count 3)\n"
-       " (slice-thickness 0.02))",
-       "designator:2:2: cutting takes at most one of slice-thickness, slice-count, got "
-       "slice-count and slice-thickness"},
       {"(an action (type cutting) (object (an object (type bread))) (arm left) (holding-arm left))",
        "designator:1:72: arm and holding-arm are both left: the tool and the object need "
        "different arms"},
@@ -212,7 +208,7 @@ TEST(Schema, DefaultsFromTheThesis) {
   EXPECT_DOUBLE_EQ(cut.number("slice-thickness"), 0.02);
   const Designator counted = with_defaults(
       parse_sexpr("(an action (type cutting) (object (an object (type bread))) (slice-count 4))"));
-  EXPECT_FALSE(counted.has("slice-thickness"));
+  EXPECT_DOUBLE_EQ(counted.number("slice-thickness"), 0.02);  // 4 slices of 0.02 m
   const Designator pour =
       with_defaults(parse_sexpr("(an action (type pouring) (object (an object (type cup))))"));
   EXPECT_DOUBLE_EQ(pour.number("tilt-angle"), 100);

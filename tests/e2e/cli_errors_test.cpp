@@ -28,8 +28,8 @@ TEST(CliErrors, BadDesignatorsExitTwoWithOneLine) {
       {"(an action (type cutting) " + bread + " (arm 3))", "arm must be one of left, right"},
       {"(an action (type cutting) (object (an object (type unicorn))))",
        "unknown object type 'unicorn'"},
-      {"(an action (type cutting) " + bread + " (slice-thickness 0.02) (slice-count 3))",
-       "slice-thickness"},
+      {"(an action (type cutting) " + bread + " (slice-thickness 0.5) (slice-count 3))",
+       "slice-thickness must be in [0.002, 0.2] m, got 0.5"},
       {"(an action (type cutting) " + bread + " (arm left) (holding-arm left))", "holding-arm"},
       {"(an action (type cutting) " + bread + " (slice-thickness nan))", "slice-thickness"},
   };

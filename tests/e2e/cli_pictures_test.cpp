@@ -146,7 +146,7 @@ TEST(CliDemo, ReportPageWithKeyFramesOpensInHeadlessChromium) {
   EXPECT_EQ(count(page, "<tr class=\"ok\">"), 2);
   EXPECT_EQ(count(page, "<img "), 5 + 4);
   EXPECT_NE(page.find("<img src=\"cut-bread-sink-right/03-last-slice.png\""), std::string::npos);
-  EXPECT_NE(page.find("strokes_through 8"), std::string::npos);
+  EXPECT_NE(page.find("strokes_through 9"), std::string::npos);
   EXPECT_NE(page.find("poured_ml "), std::string::npos);  // the measured outcome
   EXPECT_NE(page.find("tilt_reached_deg "), std::string::npos);
   EXPECT_EQ(page.find("http"), std::string::npos);  // nothing from the network

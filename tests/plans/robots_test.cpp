@@ -125,7 +125,8 @@ TEST(RecoveryTable, EachFailureHasTheRecoveriesItsRowsName) {
             std::vector{A::DetectFromAnotherHeight});
   EXPECT_EQ(does(S::Placement, ActionType::Cutting, F::ObjectUnreachable),
             (std::vector{A::FetchKnifeFirst, A::TurnFoodFirst, A::HoldAtMiddle}));
-  EXPECT_TRUE(does(S::Placement, ActionType::Pouring, F::ObjectUnreachable).empty());
+  EXPECT_EQ(does(S::Placement, ActionType::Pouring, F::ObjectUnreachable),
+            std::vector{A::FetchSourceFirst});
   EXPECT_TRUE(does(S::Placement, ActionType::Cutting, F::DesignatorUnresolvable).empty());
   EXPECT_EQ(does(S::Arrival, ActionType::Pouring, F::ObjectUnreachable),
             std::vector{A::ChoosePlaceAgain});

@@ -44,7 +44,7 @@ TEST(CutChoices, EnumerateArmsGraspsAndBladeDirectionsRightHandFirst) {
     EXPECT_EQ(c.grasp, i % 8 < 4 ? "handle" : "front") << i;  // each arm: handle first
     EXPECT_EQ(c.turned, i % 4 >= 2) << i;
     EXPECT_EQ(c.tip_away, (i % 2 == 0) == (c.arm == Arm::Right)) << i;  // natural tip first
-    EXPECT_EQ(c.plan.planes_y.size(), 8u);
+    EXPECT_EQ(c.plan.planes_y.size(), 9u);
     EXPECT_NEAR(c.hold_offset, 0.10, 1e-12);
   }
 }
@@ -71,13 +71,13 @@ TEST(CutAction, OneChoiceBuildsEverySegmentInThePlansOrder) {
   EXPECT_EQ(labels, (std::vector<std::string>{
                         "tool-pre-grasp", "tool-grasp", "tool-lift", "pre-hold", "hold", "slice-up",
                         "slice-down", "release", "tool-pre-place", "tool-place", "tool-retreat"}));
-  EXPECT_EQ(a.segment(Phase::SliceDown)->poses.size(), 8u);
-  EXPECT_EQ(a.cut().slice_count, 8);
+  EXPECT_EQ(a.segment(Phase::SliceDown)->poses.size(), 9u);
+  EXPECT_EQ(a.cut().slice_count, 9);
   EXPECT_EQ(a.cut().hold, HoldMode::Press);
   EXPECT_TRUE(a.explanations.empty());  // explaining is its own step
   ResolvedAction explained = a;
   explain_cut(c, d, s.view(), explained);
-  EXPECT_NE(explained.explanations.at("slice_count").find("8 cuts"), std::string::npos);
+  EXPECT_NE(explained.explanations.at("slice_count").find("9 cuts"), std::string::npos);
   EXPECT_NE(explained.explanations.at("hold").find("press"), std::string::npos);
 }
 

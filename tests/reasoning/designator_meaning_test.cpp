@@ -180,8 +180,8 @@ TEST(DesignatorMeaning, TheThesisSlicingPositionResolvesAsInTheThesis) {
 }
 
 TEST(DesignatorMeaning, GraspsThatCannotBeMadeAreRefusedWithThePhysicalReason) {
-  // A knife lying flat on the counter: both its grasps close the fingers across the blade's
-  // thickness, so the lower finger would be in the counter.
+  // A knife lying flat on the counter: the grasps it cuts in close the fingers across the
+  // blade's thickness, so the lower finger would be in the counter.
   SceneState w = test::scene_state_from_text(R"(
 objects:
   - {name: big-knife-1, type: big-knife, position: [1.46, 0.45], yaw: 0.0}
@@ -191,10 +191,13 @@ objects:
                          "(grasp front))")
                 .find("the front grasp of big-knife-1 would put a finger 0.01 m into sink-counter"),
             std::string::npos);
-  EXPECT_NE(
-      failure_text(w, "(an action (type picking-up) (object (an object (type big-knife))))")
-          .find("the handle grasp of big-knife-1 would put a finger 0.01 m into sink-counter"),
-      std::string::npos);
+  // The pinch from above across the handle keeps the fingertips over the counter: it takes it.
+  EXPECT_EQ(resolve(parse_sexpr("(an action (type picking-up) (object (an object (type "
+                                "big-knife))))"),
+                    w)
+                .front()
+                .grasp,
+            "top");
   // Lying wholly on the cutting board, the lower finger would be in the board.
   SceneState on_board = test::scene_state_from_text(R"(
 objects:
@@ -202,8 +205,10 @@ objects:
   - {name: big-knife-1, type: big-knife, position: [1.52, 0.50, 0.877], yaw: 0.0}
 )");
   EXPECT_NE(
-      failure_text(on_board, "(an action (type picking-up) (object (an object (type big-knife))))")
-          .find("the handle grasp of big-knife-1 would put a finger 0.01 m into board-1"),
+      failure_text(on_board,
+                   "(an action (type picking-up) (object (an object (type big-knife))) (grasp "
+                   "front))")
+          .find("the front grasp of big-knife-1 would put a finger 0.01 m into board-1"),
       std::string::npos);
   // On the cutting board with its handle over the board's front edge, as the cutting scenes lay
   // it, the lower finger goes under the handle: the same grasp can be made.
@@ -313,14 +318,14 @@ objects:
                              w);
   EXPECT_EQ(wurst.front().cut().thesis_slices, 6);  // round(0.110 / 0.02) = round(5.5)
   EXPECT_EQ(wurst.front().cut().slice_count, 4);
-  // The default rule keeps the knife clear of the holding hand: fewer cuts.
+  // The default rule keeps the knife clear of the holding hand: fewer cuts, of 0.02 m.
   SceneState plain = test::scene_state("cut-bread-sink");
   EXPECT_EQ(
       resolve(parse_sexpr("(an action (type cutting) (object (an object (type bread))))"), plain)
           .front()
           .cut()
           .slice_count,
-      8);
+      9);
 }
 
 TEST(DesignatorMeaning, APlanWithTooManyCutsIsRefused) {

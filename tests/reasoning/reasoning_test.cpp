@@ -48,15 +48,15 @@ TEST(Reasoning, CuttingBreadAtTheSinkIsFullySpecified) {
   EXPECT_EQ(a.cut().holding_arm, Arm::Left);
   EXPECT_EQ(a.cut().hold, HoldMode::Press);  // 0.097 m across is more than the gripper opens
   EXPECT_EQ(a.cut().thesis_slices, 13);
-  EXPECT_NEAR(a.cut().slice_thickness, 0.262 / 13, 1e-9);
-  EXPECT_EQ(a.cut().slice_count, 8);
+  EXPECT_DOUBLE_EQ(a.cut().slice_thickness, 0.02);  // as asked; the heel is what remains
+  EXPECT_EQ(a.cut().slice_count, 9);
   for (const char* label :
        {"tool-pre-grasp", "tool-grasp", "tool-lift", "pre-hold", "hold", "slice-up", "slice-down",
         "release", "tool-pre-place", "tool-place", "tool-retreat"})
     EXPECT_TRUE(std::any_of(a.segments.begin(), a.segments.end(), [&](const TrajectorySegment& s) {
       return s.label == label;
     })) << label;
-  EXPECT_EQ(a.segment(Phase::SliceDown)->poses.size(), 8u);
+  EXPECT_EQ(a.segment(Phase::SliceDown)->poses.size(), 9u);
   ASSERT_NE(a.segment(Phase::Grasp, SegmentRole::Tool), nullptr);
   EXPECT_EQ(a.segment(Phase::Grasp, SegmentRole::Tool)->label, "tool-grasp");
   EXPECT_EQ(a.segment(Phase::Grasp), nullptr);  // the food is held, not grasped

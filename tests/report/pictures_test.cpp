@@ -89,7 +89,7 @@ TEST(Replay, ReadsTheFramesAndKeyMomentsOfACutAndAPour) {
   EXPECT_EQ(steps(cut),
             (std::vector<std::string>{"start", "picked-up", "first-slice", "last-slice", "end"}));
   EXPECT_EQ(cut.moments[1].caption, "picked up big-knife-1");
-  EXPECT_EQ(cut.moments[3].caption, "bread-1-slice-8 cut");
+  EXPECT_EQ(cut.moments[3].caption, "bread-1-slice-9 cut");
   EXPECT_EQ(cut.moments[4].caption, "end: success");
   const Episode pour = performed(kPour).result.episode;
   EXPECT_EQ(steps(pour), (std::vector<std::string>{"start", "picked-up", "full-tilt", "end"}));

@@ -53,22 +53,24 @@ TEST(WorkFrame, CompactObjectsFaceTheRobotWithTheirNearestSide) {
   EXPECT_TRUE(w.linear().col(2).isApprox(Vec3::UnitZ()));
 }
 
-TEST(PlanCuts, BreadFollowsTheThesisCountWithAClearanceRule) {
+TEST(PlanCuts, BreadIsCutInSlicesOfTheThicknessAskedWithAClearanceRule) {
   CutRequest r;
   r.length = 0.262;
   r.thickness = 0.02;
   r.hold_offset = 0.1;
   r.clearance = 0.05;
   const CutPlan left_holds = plan_cuts(r, Arm::Left);
-  EXPECT_EQ(left_holds.thesis_n, 13);  // round(0.262 / 0.02)
-  EXPECT_NEAR(left_holds.thickness, 0.262 / 13, 1e-12);
+  EXPECT_EQ(left_holds.thesis_n, 13);  // round(0.262 / 0.02), for the explanation
+  EXPECT_DOUBLE_EQ(left_holds.thickness, 0.02);
   ASSERT_FALSE(left_holds.planes_y.empty());
   // First cut one slice in from the right (free) end, then toward the holder on the left.
-  EXPECT_NEAR(left_holds.planes_y.front(), -0.131 + 0.262 / 13, 1e-12);
+  EXPECT_NEAR(left_holds.planes_y.front(), -0.131 + 0.02, 1e-12);
   for (size_t i = 1; i < left_holds.planes_y.size(); ++i)
-    EXPECT_NEAR(left_holds.planes_y[i] - left_holds.planes_y[i - 1], 0.262 / 13, 1e-12);
+    EXPECT_NEAR(left_holds.planes_y[i] - left_holds.planes_y[i - 1], 0.02, 1e-12);
   EXPECT_LE(left_holds.planes_y.back(), 0.1 - 0.05 + 1e-12);
-  EXPECT_EQ(static_cast<int>(left_holds.planes_y.size()) + left_holds.dropped_near_holder, 12);
+  // 13 planes fit in 0.262 m (the last 2 mm from the held end); those near the holder are
+  // dropped.
+  EXPECT_EQ(static_cast<int>(left_holds.planes_y.size()) + left_holds.dropped_near_holder, 13);
   // Mirrored for the right hand holding.
   const CutPlan right_holds = plan_cuts(r, Arm::Right);
   ASSERT_EQ(right_holds.planes_y.size(), left_holds.planes_y.size());
@@ -76,6 +78,33 @@ TEST(PlanCuts, BreadFollowsTheThesisCountWithAClearanceRule) {
   // A requested count is honoured when it fits.
   r.count = 3;
   EXPECT_EQ(plan_cuts(r, Arm::Left).planes_y.size(), 3u);
+}
+
+TEST(PlanCuts, FiveCentimetreSlicesOfALoafAreFiveCentimetresAndTheHeelIsTheRest) {
+  CutRequest r;
+  r.length = 0.26;
+  r.thickness = 0.05;
+  r.hold_offset = 0.0;  // held at its middle: room for two slices from the free end
+  r.clearance = 0.025;
+  const CutPlan plan = plan_cuts(r, Arm::Left);
+  ASSERT_EQ(plan.planes_y.size(), 2u);
+  EXPECT_DOUBLE_EQ(plan.thickness, 0.05);
+  EXPECT_NEAR(plan.planes_y[0], -0.13 + 0.05, 1e-12);
+  EXPECT_NEAR(plan.planes_y[1], -0.13 + 0.10, 1e-12);
+  // The heel: 0.26 - 2 * 0.05 m beyond the last cut.
+  EXPECT_NEAR(0.13 - plan.planes_y.back(), 0.16, 1e-12);
+}
+
+TEST(PlanCuts, TheThesisRuleDividesTheLengthEqually) {
+  CutRequest r;
+  r.length = 0.262;
+  r.thickness = 0.02;
+  r.hold_offset = 0.1;
+  r.thesis_rule = true;
+  const CutPlan plan = plan_cuts(r, Arm::Left);
+  EXPECT_NEAR(plan.thickness, 0.262 / 13, 1e-12);
+  EXPECT_EQ(plan.planes_y.size(), 11u);  // N - 2
+  EXPECT_EQ(plan.dropped_near_holder, 1);
 }
 
 TEST(PlanCuts, NothingFitsOnAShortFood) {

@@ -56,6 +56,8 @@ struct EdgeSpec {
   /// handle stays above the surface under the food.
   double lean_deg = 0.0;
   double length = 0.1;  ///< m of sharp edge, centred on the origin
+  /// The grasps it cuts in (empty: every grasp); its other grasps take it up and lay it down.
+  std::vector<std::string> grasps;
   Pose pose() const;
 };
 

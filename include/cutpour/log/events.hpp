@@ -81,6 +81,17 @@ struct PlacementChosen {
     f("probed", e.probed), f("sees", e.sees);
   }
 };
+/// A step taken before an action so that it can be done, or undone after it ("lay the knife at
+/// an edge", "knife laid at an edge" with where it lies and on what).
+struct Prepared {
+  static constexpr std::string_view kind = "event", key = "event", name = "prepared";
+  std::string step{}, object{};
+  std::optional<std::vector<double>> pose{};  ///< x y z qx qy qz qw
+  std::optional<std::string> on{};
+  static void fields(auto& e, auto&& f) {
+    f("step", e.step), f("object", e.object), f("pose", e.pose), f("on", e.on);
+  }
+};
 struct KnifeInHand {
   static constexpr std::string_view kind = "event", key = "event", name = "knife in hand";
   double off_plan_m = 0;
@@ -421,12 +432,12 @@ template <class E>
 std::optional<E> read(const json& record) {
   if (!is<E>(record)) return std::nullopt;
   E e;
-  const std::string what = E::name.empty() ? fmt::format("{} record", E::kind)
-                                           : fmt::format("{} {}", E::name, E::kind);
+  const std::string what =
+      E::name.empty() ? fmt::format("{} record", E::kind) : fmt::format("{} {}", E::name, E::kind);
   E::fields(e, [&](const char* k, auto& v, bool = false) {
     using T = std::decay_t<decltype(v)>;
-    using V = typename std::conditional_t<detail::is_optional<T>::value, T,
-                                          std::optional<T>>::value_type;
+    using V =
+        typename std::conditional_t<detail::is_optional<T>::value, T, std::optional<T>>::value_type;
     const auto it = record.find(k);
     if (it == record.end() || it->is_null()) {
       if (detail::is_optional<T>::value) return;

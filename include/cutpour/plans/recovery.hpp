@@ -29,6 +29,7 @@ enum class RecoveryAction {
   RetryMotion,              ///< the motion again from where the arm is (PlanParams::motion_retries)
   DetectFromAnotherHeight,  ///< look again from another torso height (detect-attempts)
   FetchKnifeFirst,          ///< take up the knife from a place of its own, cut with it in hand
+  FetchSourceFirst,         ///< take up the source from a place of its own, pour with it in hand
   TurnFoodFirst,            ///< take up the food, lay it down turned across the robot's view
   HoldAtMiddle,             ///< hold the food at its middle (hold-offset 0): fewer slices
   ChoosePlaceAgain,         ///< choose the place once more, from where the robot arrived

@@ -51,6 +51,19 @@ std::set<std::string> matching_places(const Designator& d, const WorldView& worl
 /// turned box bounded).
 AABB footprint(const WorldView& world, const std::string& name);
 
+/// How to make a knife that lies where none of the grasps it cuts in can be made (flat on a
+/// counter with no edge under its handle) ready to cut with: taken up with `grasp` (one of its
+/// other grasps, made where it lies) and laid at one of `places` (best first), on a counter
+/// with its handle over the counter's edge, where a grasp it cuts in can be made.
+struct KnifeLaying {
+  std::string knife, grasp;
+  std::vector<Pose> places;
+};
+/// The laying of the knife a cutting designator would cut with (its first tool), or nothing when
+/// that knife is in a hand, can be taken to cut with where it lies, or cannot be taken up at
+/// all.
+std::optional<KnifeLaying> knife_laying(const Designator& cutting, const WorldView& world);
+
 /// The `name` of a designator, given as a symbol or a string.
 std::optional<std::string> designated_name(const Designator& d);
 

@@ -86,21 +86,23 @@ struct CutRequest {
   double hold_offset = 0;    ///< |y| of the holding gripper's centre (m)
   double clearance =
       0.05;  ///< minimum distance of a cut plane from the holding gripper's centre (m)
-  /// The thesis' count instead of the clearance: the first cut one slice in from the free end,
-  /// then N - 3 more (thesis 5.5.1, listing 5.8), N - 2 in all.
+  /// The thesis' rule instead of the clearance: N equal slices of L = length / N, the first
+  /// cut one slice in from the free end, then N - 3 more (thesis 5.5.1, listing 5.8), N - 2 in
+  /// all.
   bool thesis_rule = false;
 };
 
 struct CutPlan {
   int thesis_n = 0;              ///< N = round(length / d) of the thesis (slices the length holds)
-  double thickness = 0;          ///< L = length / N
+  double thickness = 0;          ///< d as asked (L = length / N by the thesis' rule)
   std::vector<double> planes_y;  ///< work-frame y of each cut, in cutting order (free end first)
   int dropped_near_holder = 0;   ///< cut planes left out because they were too close to the holder
 };
 
-/// The thesis' rule (N, L) with a geometric clearance instead of "three left out": cuts start
-/// one slice in from the free end and stop where the knife would come within `clearance` of
-/// the holding gripper (or, with `thesis_rule`, after the thesis' N - 2 cuts). `holding_arm`
+/// Slices of the thickness asked, d, with a geometric clearance instead of the thesis' "three
+/// left out": cuts start d in from the free end, one every d, and stop where the knife would
+/// come within `clearance` of the holding gripper; the heel is what remains. With
+/// `thesis_rule`, the thesis' N - 2 cuts of L = length / N. `holding_arm`
 /// holds the end on its side. Returns no planes when none fits; a `count` larger than what fits
 /// is cut down to what fits (the caller reports it).
 CutPlan plan_cuts(const CutRequest& request, Arm holding_arm);
