@@ -5,6 +5,7 @@
 ///   handling.cpp    detecting, taking up, putting back, holding
 ///   placement.cpp   where to stand (Projection in projection.cpp)
 ///   cut.cpp, pour.cpp, actions.cpp   the plans per action type, and their table
+///   preparations.cpp  a knife laid at a counter's edge before the cut and back after it
 ///   recoveries.cpp  the recovery table and what each recovery does
 ///   outcome.cpp     the end of an episode and the verdict; perform.cpp the alternatives
 #include <functional>

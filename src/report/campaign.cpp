@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <numbers>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -38,12 +39,15 @@ struct Place {
   double away;  ///< +1: the work lies towards +x of the robot, -1: towards -x
   double top;   ///< counter top height
   double work_x, work_y;
-  double pour_x;  ///< the line of the containers across the counter
+  double pour_x;        ///< the line of the containers across the counter
+  double edge_x;        ///< the counter's front edge, toward the robot
+  double y_min, y_max;  ///< the counter's extent along its front edge
 };
 
 Place place_of(const std::string& location) {
-  if (location == "island") return {-0.30, 0.90, kPi, -1, 0.851, -0.87, 0.90, -0.85};
-  return {0.73, 0.60, 0.0, 1, 0.85, 1.50, 0.60, 1.40};
+  if (location == "island")
+    return {-0.30, 0.90, kPi, -1, 0.851, -0.87, 0.90, -0.85, -0.67, 0.52, 2.97};
+  return {0.73, 0.60, 0.0, 1, 0.85, 1.50, 0.60, 1.40, 1.28, -0.28, 1.33};
 }
 
 std::string entry(const std::string& name, const std::string& type, double x, double y, double yaw,
@@ -106,31 +110,85 @@ struct Work {
   std::string objects, designator;
 };
 
-/// A cut's scene: the food on its board, each side of its size scaled by 0.8 to 1.2; the knife
-/// beside it.
-void draw_cut(Draw& d, bool bread, Work& w, nlohmann::json& f) {
+/// How a person left the things of a cut: the knife on the board with its handle over the
+/// board's front edge (the thesis'), or flat on the counter anywhere beside the work at any yaw;
+/// the food on a board, or on the counter with no board, near its front edge.
+struct Arrangement {
+  bool knife_flat = false, board = true;
+  double knife_x = 0, knife_y = 0, knife_yaw = 0;
+  double food_in = 0;  ///< with no board: the food's centre, m in from the counter's front edge
+};
+
+/// An axis-aligned footprint (x0, x1, y0, y1) of a box of length l and width w at yaw.
+std::array<double, 4> footprint_of(double x, double y, double yaw, double l, double w) {
+  const double c = std::abs(std::cos(yaw)), s = std::abs(std::sin(yaw));
+  const double hx = (l * c + w * s) / 2, hy = (l * s + w * c) / 2;
+  return {x - hx, x + hx, y - hy, y + hy};
+}
+bool apart(const std::array<double, 4>& a, const std::array<double, 4>& b, double gap) {
+  return a[1] + gap < b[0] || b[1] + gap < a[0] || a[3] + gap < b[2] || b[3] + gap < a[2];
+}
+
+/// Draws the arrangement from its own stream (the trial's other draws stay as they were): half
+/// the knives flat on the counter, 0.1 to 0.3 m in from its front edge and 0.2 to 0.45 m to
+/// either side of the work, clear of the board (or food) by 2 cm and on the counter; a quarter
+/// of the foods with no board.
+Arrangement draw_arrangement(Draw& d, bool bread, const Place& p, double wy) {
+  Arrangement a;
+  a.board = !d.chance(0.25);
+  a.food_in = d.uniform(0.12, 0.18);
+  if (!d.chance(0.5)) return a;
+  const double length = bread ? 0.372 : 0.200, width = bread ? 0.035 : 0.021;
+  const std::array<double, 4> work = footprint_of(p.work_x, wy, kPi / 2, 0.40, 0.28);
+  for (int tries = 0; tries < 50; ++tries) {
+    a.knife_x = p.edge_x + p.away * d.uniform(0.10, 0.30);
+    a.knife_y = wy + (d.chance(0.5) ? 1 : -1) * d.uniform(0.20, 0.45);
+    a.knife_yaw = d.uniform(-kPi, kPi);
+    const std::array<double, 4> knife =
+        footprint_of(a.knife_x, a.knife_y, a.knife_yaw, length, width);
+    if (apart(knife, work, 0.02) && knife[2] > p.y_min + 0.02 && knife[3] < p.y_max - 0.02) {
+      a.knife_flat = true;
+      return a;
+    }
+  }
+  return a;
+}
+
+/// A cut's scene: the food on its board (or on the counter, `arr`), each side of its size scaled
+/// by 0.8 to 1.2; the knife beside it.
+void draw_cut(Draw& d, bool bread, const Arrangement& arr, Work& w, nlohmann::json& f) {
   const Place& p = w.p;
-  const double wx = w.wx, wy = w.wy, yaw = w.yaw;
+  const double wy = w.wy, yaw = w.yaw;
+  const double wx = arr.board ? w.wx : p.edge_x + p.away * arr.food_in;
   std::string& objects = w.objects;
   const std::array<double, 3> base_size =
       bread ? std::array{0.262, 0.097, 0.065} : std::array{0.110, 0.044, 0.032};
   std::array<double, 3> size{};
   for (int k = 0; k < 3; ++k) size[k] = base_size[k] * d.uniform(0.8, 1.2);
-  const double food_z = p.top + 0.025 + size[2] / 2 + 0.002;
+  const double food_z = p.top + (arr.board ? 0.025 : 0.0) + size[2] / 2 + 0.002;
   // Offsets from the board as in the shipped scenes, mirrored by the side the work lies on.
   const double a = p.away, knife_yaw = a > 0 ? 0.0 : kPi;
   // The board moves along the counter only, the food on it also across (the knife's handle
   // lies over the board's front edge: only so can the fingers close around it).
-  objects += entry("board-1", "cutting-board", p.work_x, wy, kPi / 2);
+  if (arr.board) objects += entry("board-1", "cutting-board", p.work_x, wy, kPi / 2);
   objects += fmt::format(
       "  - {{name: {0}-1, type: {0}, position: [{1:.4f}, {2:.4f}, {3:.4f}], yaw: {4:.4f}{5}}}\n",
       bread ? "bread" : "weisswurst", wx, wy + (bread ? 0.04 : 0.02) * a, food_z,
       -a * kPi / 2 + yaw, size_of(size));
-  objects +=
-      fmt::format("  - {{name: {}, type: {}, position: [{:.4f}, {:.4f}, {:.4f}], yaw: {:.4f}}}\n",
-                  bread ? "big-knife-1" : "knife-1", bread ? "big-knife" : "knife",
-                  p.work_x - (bread ? 0.04 : 0.11) * a, wy - (bread ? 0.15 : 0.12) * a,
-                  p.top + (bread ? 0.027 : 0.028), knife_yaw);
+  const char* knife = bread ? "big-knife-1" : "knife-1";
+  const char* knife_type = bread ? "big-knife" : "knife";
+  if (arr.knife_flat)
+    objects += entry(knife, knife_type, arr.knife_x, arr.knife_y, arr.knife_yaw);
+  else if (arr.board)
+    objects +=
+        fmt::format("  - {{name: {}, type: {}, position: [{:.4f}, {:.4f}, {:.4f}], yaw: {:.4f}}}\n",
+                    knife, knife_type, p.work_x - (bread ? 0.04 : 0.11) * a,
+                    wy - (bread ? 0.15 : 0.12) * a, p.top + (bread ? 0.027 : 0.028), knife_yaw);
+  else  // as on the board, its handle over the counter's front edge
+    objects += entry(knife, knife_type, p.edge_x + a * (bread ? 0.11 : 0.045),
+                     wy - (bread ? 0.15 : 0.12) * a, knife_yaw);
+  f["knife"] = arr.knife_flat ? "flat on the counter" : "handle over an edge";
+  f["food_on"] = arr.board ? "board" : "counter";
   const std::string arm = optional_property(d, "arm", {"left", "right"}, f["arm"]);
   w.designator = fmt::format("(an action (type cutting) (object (an object (type {}))){})",
                              bread ? "bread" : "weisswurst", arm);
@@ -140,8 +198,10 @@ void draw_cut(Draw& d, bool bread, Work& w, nlohmann::json& f) {
 
 /// A pour's scene: three places along the counter, as in the shipped scenes: the source 0.25 m
 /// to one side of the target, the third container (present with probability 0.7) 0.2 m to the
-/// other; each moved by up to 3 cm, at its own yaw.
-void draw_pour(Draw& d, bool from_bottle, Work& w, nlohmann::json& f) {
+/// other; each moved by up to 3 cm, at its own yaw. The source stands as far from the middle of
+/// the other counter's work instead when `elsewhere` is that counter's place.
+void draw_pour(Draw& d, bool from_bottle, const std::optional<Place>& elsewhere, Work& w,
+               nlohmann::json& f) {
   const Place& p = w.p;
   const double across = w.across, wy = w.wy, yaw = w.yaw;
   std::string& objects = w.objects;
@@ -153,8 +213,11 @@ void draw_pour(Draw& d, bool from_bottle, Work& w, nlohmann::json& f) {
   const std::string other = from_bottle ? "cup-1" : "bottle-1";
   const bool third = d.chance(0.7);
   const std::array<double, 3> cup{0.080 * scale, 0.081 * scale, 0.088 * scale};
-  objects += entry(source, from_bottle ? "bottle" : "cup", lane + jitter(), ys[0] + jitter(), yaw,
-                   from_bottle ? "" : size_of(cup));
+  const double source_x = elsewhere ? elsewhere->pour_x : lane;
+  const double source_y = elsewhere ? elsewhere->work_y - 0.25 : ys[0];
+  objects += entry(source, from_bottle ? "bottle" : "cup", source_x + jitter(), source_y + jitter(),
+                   yaw, from_bottle ? "" : size_of(cup));
+  f["source_on"] = elsewhere ? "the other counter" : "the same counter";
   objects += entry("cup-2", "cup", lane + jitter(), ys[1] + jitter(), d.uniform(-kPi, kPi),
                    size_of(cup) + ", fill: 0");
   if (third)
@@ -197,10 +260,17 @@ CampaignTrial draw_trial(std::uint64_t seed, int index, const Kitchen& kitchen) 
       {"start_turn_rad", round_to(start_turn, 1e4)}, {"work_along_m", round_to(along, 1e4)},
       {"work_across_m", round_to(across, 1e4)},      {"yaw_deg", round_to(yaw * 180 / kPi, 10)}};
   Work w{p, across, wx, wy, yaw, "", ""};
-  if (t.kind == "cut-bread" || t.kind == "cut-weisswurst")
-    draw_cut(d, t.kind == "cut-bread", w, f);
-  else
-    draw_pour(d, t.kind == "pour-bottle", w, f);
+  if (t.kind == "cut-bread" || t.kind == "cut-weisswurst") {
+    Draw own(seed + 0x5DEECE66Dull, index);  // the arrangement's own stream
+    draw_cut(d, t.kind == "cut-bread", draw_arrangement(own, t.kind == "cut-bread", p, wy), w, f);
+  } else {
+    // A fifth of the sources on the other counter (their own stream, as the cut's arrangement).
+    Draw own(seed + 0x5DEECE66Dull, index);
+    const std::optional<Place> elsewhere =
+        own.chance(0.2) ? std::optional(place_of(t.location == "sink" ? "island" : "sink"))
+                        : std::nullopt;
+    draw_pour(d, t.kind == "pour-bottle", elsewhere, w, f);
+  }
   // The robot's base: `back` away from the counter, `along` to its side; or, in half the
   // trials, anywhere free in the kitchen (drawn last: the other factors are as without it).
   const double c = std::cos(p.base_yaw), s = std::sin(p.base_yaw);
@@ -282,6 +352,11 @@ nlohmann::json campaign_summary(const std::vector<nlohmann::json>& records, doub
         {"location", r.at("location")},
         {"yaw", bin(f.at("yaw_deg").get<double>(), 45, "deg")},
         {"start", f.value("start", "near")},
+        {"arrangement",
+         r.at("kind").get<std::string>().starts_with("cut")
+             ? fmt::format("knife {}, food on {}", f.value("knife", "handle over an edge"),
+                           f.value("food_on", "board"))
+             : fmt::format("source on {}", f.value("source_on", "the same counter"))},
         {"start along", f.value("start", "near") == "near"
                             ? bin(f.at("start_along_m").get<double>(), 0.1, "m along")
                             : "anywhere"}};

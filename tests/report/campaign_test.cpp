@@ -47,6 +47,38 @@ TEST(Campaign, EveryKindAndPlaceIsDrawnAndEverySceneLoads) {
   EXPECT_EQ(starts, (std::set<std::string>{"anywhere", "near"}));
 }
 
+TEST(Campaign, EveryArrangementIsDrawnAndJudgedInTheSummary) {
+  // The knife flat on the counter or with its handle over an edge, the food on a board or on the
+  // counter, the pour's source on the target's counter or the other: each is drawn in 200
+  // trials, and the summary breaks the rate down by it.
+  std::set<std::string> knives, foods, sources;
+  std::vector<nlohmann::json> records;
+  for (int i = 0; i < 200; ++i) {
+    const CampaignTrial t = draw_trial(1, i, test::kitchen());
+    if (t.kind.starts_with("cut")) {
+      knives.insert(t.factors["knife"]);
+      foods.insert(t.factors["food_on"]);
+      EXPECT_EQ(t.scene.find("board-1") != std::string::npos, t.factors["food_on"] == "board");
+    } else {
+      sources.insert(t.factors["source_on"]);
+    }
+    records.push_back({{"kind", t.kind},
+                       {"location", t.location},
+                       {"factors", t.factors},
+                       {"success", i % 3 != 0},
+                       {"failure", "object-unreachable"}});
+  }
+  EXPECT_EQ(knives, (std::set<std::string>{"flat on the counter", "handle over an edge"}));
+  EXPECT_EQ(foods, (std::set<std::string>{"board", "counter"}));
+  EXPECT_EQ(sources, (std::set<std::string>{"the same counter", "the other counter"}));
+  const nlohmann::json by = campaign_summary(records, 1.0).at("by").at("arrangement");
+  int trials = 0;
+  for (const auto& [arrangement, cell] : by.items()) trials += cell.at("trials").get<int>();
+  EXPECT_EQ(trials, 200);
+  EXPECT_TRUE(by.contains("knife flat on the counter, food on counter"));
+  EXPECT_TRUE(by.contains("source on the other counter"));
+}
+
 TEST(Campaign, ShardsAreDisjointAndCoverTheCampaign) {
   std::set<int> all;
   size_t count = 0;
