@@ -75,7 +75,7 @@ void judge(RobotInterface& robot, Outcome& out, const Context& ctx) {
     return;
   }
   ObjectRoles roles = roles_of(out.action, out.world_start);
-  if (roles.food) roles.food_laid = ctx.food_laid;
+  if (roles.food) roles.food_laid = ctx.food_laid, roles.food_laid_on = ctx.food_laid_on;
   out.violations =
       judge_world(out.world_start, out.world_end, roles, robot.disturbances(), ctx.options.rules);
   std::vector<std::string> broken;
@@ -85,7 +85,7 @@ void judge(RobotInterface& robot, Outcome& out, const Context& ctx) {
     const CutDetails& cd = out.action->cut();
     out.checks.cut_outcome =
         measure_cut(out.world_start, out.world_end, out.action->object,
-                    ctx.slices_before_last + cd.slice_count, cd.slice_thickness);
+                    ctx.slices_before_last + cd.slice_count, cd.slice_thickness, ctx.food_laid_on);
     shortfall = out.checks.cut_outcome->shortfall();
   }
   if (out.action && out.action->type == ActionType::Pouring) {

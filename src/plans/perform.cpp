@@ -147,7 +147,7 @@ void try_alternatives(const Designator& d, RobotInterface& robot, Context& ctx, 
 Outcome perform(const Designator& action, RobotInterface& robot, EpisodeLog& log,
                 const PerformOptions& options) {
   Outcome out;
-  steps::Context ctx{options, log, 0, {}, 0, {}};
+  steps::Context ctx{options, log, 0, {}, 0, {}, {}};
   const double start = robot.time();
   events::write(log, start, events::ActionStart{to_sexpr(action), options.seed});
   robot.set_watchdog(options.max_sim_time, options.max_wall_time);
@@ -173,8 +173,10 @@ Outcome perform(const Designator& action, RobotInterface& robot, EpisodeLog& log
       }
     };
     std::optional<steps::KnifeLaid> laid;
-    if (*type == ActionType::Cutting && options.choose_base)
+    if (*type == ActionType::Cutting && options.choose_base) {
+      steps::put_the_food_on_a_board(d, robot, ctx);
       laid = steps::lay_the_knife_at_an_edge(d, robot, ctx);
+    }
     try {
       bool reached = !steps::plan_of(*type).needs_placement || placed();
       if (!reached) reached = steps::recover_unreachable(d, robot, ctx, out, *unreachable, placed);

@@ -20,13 +20,20 @@ std::vector<double> pose_values(const Pose& p) {
   return {v.begin(), v.end()};
 }
 
-/// Takes `object` up with `grasp` (in the `arm` hand, else either) from a place that reaches it;
-/// the outcome of the picking-up.
+/// The picking-up of `object` with `grasp` (any when empty), in the `arm` hand (else either).
+Designator picking_up(const std::string& object, const std::string& grasp,
+                      std::optional<Arm> arm = std::nullopt) {
+  return validate(
+      parse_sexpr(fmt::format("(an action (type picking-up) (object (an object (name {}))){}{})",
+                              object, grasp.empty() ? "" : fmt::format(" (grasp {})", grasp),
+                              arm ? fmt::format(" (arm {})", arm_name(*arm)) : "")));
+}
+
+/// Takes `object` up with `grasp` (any when empty, in the `arm` hand, else either) from a place
+/// that reaches it; the outcome of the picking-up.
 Outcome take_up(RobotInterface& robot, Context& ctx, const std::string& object,
                 const std::string& grasp, std::optional<Arm> arm = std::nullopt) {
-  const Designator pick = validate(parse_sexpr(
-      fmt::format("(an action (type picking-up) (object (an object (name {}))) (grasp {}){})",
-                  object, grasp, arm ? fmt::format(" (arm {})", arm_name(*arm)) : "")));
+  const Designator pick = picking_up(object, grasp, arm);
   Outcome picked;
   try {
     go_to_placement(pick, robot, ctx.log, ctx.options);
@@ -37,14 +44,14 @@ Outcome take_up(RobotInterface& robot, Context& ctx, const std::string& object,
   return picked;
 }
 
-/// Lays the held `object` down at `at` (its pose) from a place that reaches it, or from
-/// `from` (a base pose and torso height).
-Outcome lay_down(RobotInterface& robot, Context& ctx, const std::string& object, const Pose& at,
+/// Lays the held `object` down at `location` (a location designator's properties: "(pose ...)",
+/// "(on ...)") from a place that reaches it, or from `from` (a base pose and torso height).
+Outcome lay_down(RobotInterface& robot, Context& ctx, const std::string& object,
+                 const std::string& location,
                  const std::optional<std::pair<Pose, double>>& from = std::nullopt) {
-  const Designator place = validate(parse_sexpr(
-      fmt::format("(an action (type placing) (object (an object (name {}))) (location (a "
-                  "location (pose {}))))",
-                  object, pose_list(at))));
+  const Designator place = validate(parse_sexpr(fmt::format(
+      "(an action (type placing) (object (an object (name {}))) (location (a location {})))",
+      object, location)));
   Outcome placed;
   try {
     robot.park_arms();  // what the hand holds clear of the counter while the robot moves
@@ -62,7 +69,61 @@ Outcome lay_down(RobotInterface& robot, Context& ctx, const std::string& object,
   return placed;
 }
 
+/// The cutting board nearest `food` that it does not already lie on, directly or on something.
+std::optional<std::string> board_for(const World& w, const ObjectState& food) {
+  std::optional<std::string> best;
+  double nearest = INFINITY;
+  for (const ObjectState& o : w.objects()) {
+    if (!w.knowledge().is_a(o.type, "cutting-board") || o.held_by) continue;
+    if (support_of(w, food.name) == o.name) return std::nullopt;  // on a board already
+    const double d = translation_distance(o.pose, food.pose);
+    if (d < nearest) nearest = d, best = o.name;
+  }
+  return best;
+}
+
 }  // namespace
+
+void put_the_food_on_a_board(const Designator& d, RobotInterface& robot, Context& ctx) {
+  const World& w = robot.belief();
+  const WorldState state = w.state();
+  const WorldView view(w.model(), state);
+  std::vector<ObjectState> foods;
+  try {
+    foods = matching_objects(d.designator("object"), view);
+  } catch (const InputError&) {
+    return;  // resolving names it
+  }
+  if (foods.empty() || foods.front().held_by || !w.knowledge().has("cutting-board")) return;
+  const ObjectState food = foods.front();
+  const std::optional<std::string> board = board_for(w, food);
+  if (!board) return;
+  try {
+    resolve(picking_up(food.name, ""), w);
+  } catch (const Failure& f) {
+    // A loaf wider than the gripper opens: cut where it lies, the result's cut_on says so.
+    events::write(ctx.log, robot.time(),
+                  events::Prepared{fmt::format("cut where it lies: {}", f.what()), food.name});
+    return;
+  }
+  events::write(ctx.log, robot.time(), events::Prepared{"put the food on the board", food.name});
+  if (!take_up(robot, ctx, food.name, "").success) {
+    put_everything_back(robot, ctx);
+    return;  // the cut goes on where it lies
+  }
+  const Outcome placed =
+      lay_down(robot, ctx, food.name, fmt::format("(on (an object (name {})))", *board));
+  if (!placed.success) {
+    put_everything_back(robot, ctx);
+    return;
+  }
+  ctx.picked_from.erase(food.name);
+  ctx.food_laid = w.object_pose(food.name);
+  ctx.food_laid_on = support_of(w, food.name);
+  events::write(ctx.log, robot.time(),
+                events::Prepared{"food put on the board", food.name, pose_values(*ctx.food_laid),
+                                 support_of(w, food.name)});
+}
 
 std::optional<KnifeLaid> lay_the_knife_at_an_edge(const Designator& d, RobotInterface& robot,
                                                   Context& ctx) {
@@ -83,7 +144,7 @@ std::optional<KnifeLaid> lay_the_knife_at_an_edge(const Designator& d, RobotInte
   }
   Outcome placed;
   for (const Pose& at : laying->places) {
-    placed = lay_down(robot, ctx, knife, at);
+    placed = lay_down(robot, ctx, knife, fmt::format("(pose {})", pose_list(at)));
     if (placed.success) {
       ctx.picked_from.erase(knife);  // it goes back where it lay at the end, not after the cut
       events::write(ctx.log, robot.time(),
@@ -108,7 +169,9 @@ void lay_the_knife_back(const KnifeLaid& laid, RobotInterface& robot, Context& c
   // The hand that took it up where it lay lays it back there, from where it stood then.
   const Outcome picked = take_up(robot, ctx, laid.knife, laid.grasp, laid.arm);
   const Outcome placed =
-      picked.success ? lay_down(robot, ctx, laid.knife, laid.where, laid.taken_from) : Outcome{};
+      picked.success ? lay_down(robot, ctx, laid.knife,
+                                fmt::format("(pose {})", pose_list(laid.where)), laid.taken_from)
+                     : Outcome{};
   if (placed.success) {
     events::write(ctx.log, robot.time(),
                   events::Prepared{"knife laid back", laid.knife,

@@ -33,6 +33,7 @@ struct Context {
   /// failed partway): the verdict expects them too.
   int slices_before_last = 0;
   std::optional<Pose> food_laid;  ///< where the plan laid the food down, turned, to cut it
+  std::optional<std::string> food_laid_on;  ///< what it put the food on (a board), when it did
 };
 
 /// A failure record of `f`, what it happened during and at which attempt.
@@ -163,6 +164,9 @@ struct KnifeLaid {
   std::pair<Pose, double> taken_from{};
   std::optional<Arm> arm{};  ///< the hand that took it up
 };
+/// Food that lies on no cutting board while the kitchen has one is taken up and put on the
+/// nearest board first, when a hand can take it up (else it is cut where it lies, logged).
+void put_the_food_on_a_board(const Designator& d, RobotInterface& robot, Context& ctx);
 /// Lays the knife a cut would use at a counter's edge when none of the grasps it cuts in can be
 /// made where it lies (knife_laying); nothing when that is not needed or cannot help.
 /// @throws Failure when it was taken up and could not be laid (it is then put back).

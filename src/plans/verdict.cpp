@@ -100,9 +100,9 @@ std::vector<Violation> judge_world(const std::vector<ObjectState>& start,
       // Judged from where the plan laid it down to cut it, when it did.
       ObjectState laid = before;
       if (roles.food_laid) laid.pose = *roles.food_laid;
-      if (held_end_moved(laid, *after) > rules.food_tolerance ||
-          after->supported_by != before.supported_by)
-        violate("food-moved", fmt::format("left where it was held on {}", before.supported_by));
+      const std::string on = roles.food_laid_on.value_or(before.supported_by);
+      if (held_end_moved(laid, *after) > rules.food_tolerance || after->supported_by != on)
+        violate("food-moved", fmt::format("left where it was held on {}", on));
       continue;
     }
     if (moved > rules.move_tolerance || turned > rules.turn_tolerance_deg)
@@ -120,7 +120,8 @@ std::vector<Violation> judge_world(const std::vector<ObjectState>& start,
 }
 
 CutOutcome measure_cut(const std::vector<ObjectState>& start, const std::vector<ObjectState>& end,
-                       const std::string& food, int slices_planned, double thickness) {
+                       const std::string& food, int slices_planned, double thickness,
+                       const std::optional<std::string>& laid_on) {
   CutOutcome c;
   c.slices_planned = slices_planned;
   c.thickness_planned = thickness;
@@ -136,7 +137,8 @@ CutOutcome measure_cut(const std::vector<ObjectState>& start, const std::vector<
     c.slice_thickness_max_error =
         std::max(c.slice_thickness_max_error, std::abs(o.size.x() - thickness));
     const bool at_rest = o.linear_velocity.norm() < 0.01 && o.angular_velocity.norm() < 0.1;
-    if (o.supported_by != whole->supported_by || !at_rest) c.not_on_support.push_back(o.name);
+    if (o.supported_by != laid_on.value_or(whole->supported_by) || !at_rest)
+      c.not_on_support.push_back(o.name);
   }
   if (c.slices_made > 0) c.slice_thickness_mean /= c.slices_made;
   c.mass_conserved = whole->mass > 0 ? std::abs(mass - whole->mass) / whole->mass : 0;

@@ -132,6 +132,68 @@ TEST(AnyKitchen, FoodWithNoBoardIsCutWhereItLiesAndTheResultSaysSo) {
   EXPECT_EQ(slices, e.outcome.action->cut().slice_count);
 }
 
+/// The sink with the board at its thesis place and `food_line` elsewhere on the counter, the knife
+/// on the board with its handle over the board's front edge.
+std::string board_elsewhere(const std::string& food_line, const std::string& knife_line) {
+  return fmt::format(R"(robot:
+  base: {{x: 0.73, y: 0.60, yaw: 0.0}}
+  torso: 0.3
+objects:
+  - {{name: board-1, type: cutting-board, position: [1.50, 0.60], yaw: 1.5707963}}
+  - {}
+  - {}
+)",
+                     food_line, knife_line);
+}
+
+TEST(AnyKitchen, FoodBesideTheBoardIsPutOnItAndCutThere) {
+  World w = test::scene_from_text(
+      board_elsewhere("{name: weisswurst-1, type: weisswurst, position: [1.42, 1.00], yaw: 1.2}",
+                      "{name: knife-1, type: knife, position: [1.39, 0.48, 0.878], yaw: 0.0}"));
+  w.settle();
+  const Episode e = run(w, "(an action (type cutting) (object (an object (type weisswurst))))");
+  ASSERT_TRUE(e.outcome.success) << e.outcome.failure << " " << e.outcome.detail;
+  EXPECT_EQ(prepared_steps(e),
+            (std::vector<std::string>{"put the food on the board", "food put on the board"}));
+  EXPECT_EQ(e.outcome.to_json()["cut_on"], "board-1");
+  int slices = 0;
+  for (const ObjectState& o : w.objects())
+    if (o.name.starts_with("weisswurst-1-slice-")) {
+      ++slices;
+      EXPECT_EQ(o.supported_by, "board-1") << o.name;
+    }
+  EXPECT_GE(slices, 2);
+  // A slice fallen from the board onto the counter where the sausage lay at the start fails the
+  // cut's outcome.
+  const CutDetails& cd = e.outcome.action->cut();
+  std::vector<ObjectState> end = e.outcome.world_end;
+  EXPECT_EQ(measure_cut(e.outcome.world_start, end, "weisswurst-1", cd.slice_count,
+                        cd.slice_thickness, "board-1")
+                .shortfall(),
+            "");
+  for (ObjectState& o : end)
+    if (o.name == "weisswurst-1-slice-1") o.supported_by = "sink-counter";
+  EXPECT_NE(measure_cut(e.outcome.world_start, end, "weisswurst-1", cd.slice_count,
+                        cd.slice_thickness, "board-1")
+                .shortfall(),
+            "");
+}
+
+TEST(AnyKitchen, ALoafTooWideToTakeUpIsCutWhereItLiesBesideTheBoard) {
+  World w = test::scene_from_text(board_elsewhere(
+      "{name: bread-1, type: bread, position: [1.42, 1.00], yaw: 1.2}",
+      "{name: big-knife-1, type: big-knife, position: [1.46, 0.45, 0.877], yaw: 0.0}"));
+  w.settle();
+  const Episode e = run(w, kCutBread);
+  ASSERT_TRUE(e.outcome.success) << e.outcome.failure << " " << e.outcome.detail;
+  const std::vector<std::string> steps = prepared_steps(e);
+  ASSERT_EQ(steps.size(), 1u);
+  EXPECT_NE(steps[0].find("cut where it lies: designator-unresolvable: bread-1 is 0.097 m across"),
+            std::string::npos)
+      << steps[0];
+  EXPECT_EQ(e.outcome.to_json()["cut_on"], "sink-counter");
+}
+
 TEST(AnyKitchen, TheThicknessAskedIsTheThicknessMadeAndTheHeelIsTheRest) {
   World w = test::load_scene("cut-bread-sink");
   w.settle();

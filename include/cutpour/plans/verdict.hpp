@@ -20,6 +20,7 @@ namespace cutpour {
 struct ObjectRoles {
   std::optional<std::string> food;    ///< stays on its surface, within food_tolerance
   std::optional<Pose> food_laid;      ///< where the plan laid the food before cutting (turned)
+  std::optional<std::string> food_laid_on;  ///< and on what, when it put it on a board
   std::vector<std::string> returned;  ///< taken up and put back: on a surface, upright, free
   std::map<std::string, Arm> held;    ///< must end in this hand
   std::vector<std::string> placed;    ///< put down: on a surface, upright, free
@@ -104,7 +105,10 @@ class OnsetMeter {
   std::vector<std::pair<size_t, double>> left_;  // particle, tilt at which it left (-1: inside)
 };
 
+/// `laid_on`: what the plan put the food on before cutting it, when it did (else the slices must
+/// rest where the food lay at the start).
 CutOutcome measure_cut(const std::vector<ObjectState>& start, const std::vector<ObjectState>& end,
-                       const std::string& food, int slices_planned, double thickness);
+                       const std::string& food, int slices_planned, double thickness,
+                       const std::optional<std::string>& laid_on = std::nullopt);
 
 }  // namespace cutpour
