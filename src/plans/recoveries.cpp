@@ -377,18 +377,8 @@ bool recover_unreachable(Designator& d, RobotInterface& robot, Context& ctx, Out
     if (reached || (r != Recovery::NotTried && r != Recovery::FoodOutOfReach)) break;
     switch (rule->does) {
       case RecoveryAction::FetchKnifeFirst:
-        r = act_with_the_tool_fetched(d, robot, ctx, out, rule->does);
-        break;
       case RecoveryAction::FetchSourceFirst:
-        // Held as it was taken up, the source may not reach the side the pour must come from:
-        // without a given arm, each hand in turn (the left first).
-        for (const char* arm : {"left", "right"}) {
-          if (r != Recovery::NotTried && r != Recovery::FoodOutOfReach) break;
-          out.failure.clear(), out.detail.clear();
-          r = act_with_the_tool_fetched(d.has("arm") ? d : d.with("arm", Value::symbol(arm)), robot,
-                                        ctx, out, rule->does);
-          if (d.has("arm")) break;
-        }
+        r = act_with_the_tool_fetched(d, robot, ctx, out, rule->does);
         break;
       case RecoveryAction::TurnFoodFirst:
         if (const Recovery turned = turn_the_food(d, robot, ctx, out); turned == Recovery::Done)
