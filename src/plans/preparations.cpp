@@ -69,7 +69,7 @@ Outcome lay_down(RobotInterface& robot, Context& ctx, const std::string& object,
   return placed;
 }
 
-/// The cutting board nearest `food` that it does not already lie on, directly or on something.
+/// The cutting board nearest `food`; none when it lies on one already.
 std::optional<std::string> board_for(const World& w, const ObjectState& food) {
   std::optional<std::string> best;
   double nearest = INFINITY;
