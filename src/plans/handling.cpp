@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 
+#include "cutpour/designators/schema.hpp"
+#include "cutpour/designators/sexpr.hpp"
 #include "steps.hpp"
 
 namespace cutpour::steps {
@@ -88,6 +90,58 @@ void hold_food(RobotInterface& robot, Context& ctx, const ResolvedAction& a, Arm
           FailureKind::ManipulationLowLevelFailure,
           fmt::format("the {} hand held {} instead of {}", arm_name(holder), got, a.object));
   }
+}
+
+std::string pose_list(const Pose& p) {
+  const std::array<double, 7> v = to_array(p);
+  return fmt::format("({})", fmt::join(v, " "));
+}
+
+std::vector<double> pose_values(const Pose& p) {
+  const std::array<double, 7> v = to_array(p);
+  return {v.begin(), v.end()};
+}
+
+Designator picking_up(const std::string& object, const std::string& grasp, std::optional<Arm> arm) {
+  return validate(
+      parse_sexpr(fmt::format("(an action (type picking-up) (object (an object (name {}))){}{})",
+                              object, grasp.empty() ? "" : fmt::format(" (grasp {})", grasp),
+                              arm ? fmt::format(" (arm {})", arm_name(*arm)) : "")));
+}
+
+Outcome take_up(RobotInterface& robot, Context& ctx, const std::string& object,
+                const std::string& grasp, std::optional<Arm> arm) {
+  const Designator pick = picking_up(object, grasp, arm);
+  Outcome picked;
+  try {
+    go_to_placement(pick, robot, ctx.log, ctx.options);
+    try_alternatives(pick, robot, ctx, picked);
+  } catch (const Failure& f) {
+    record_failure(picked, f, ctx.log, robot.time());
+  }
+  return picked;
+}
+
+Outcome lay_down(RobotInterface& robot, Context& ctx, const std::string& object,
+                 const std::string& location, const std::optional<std::pair<Pose, double>>& from) {
+  const Designator place = validate(parse_sexpr(fmt::format(
+      "(an action (type placing) (object (an object (name {}))) (location (a location {})))",
+      object, location)));
+  Outcome placed;
+  try {
+    robot.park_arms();  // what the hand holds clear of the counter while the robot moves
+    if (from) {
+      robot.move_base(from->first);
+      robot.move_torso(from->second);
+    } else {
+      go_to_placement(place, robot, ctx.log, ctx.options);
+    }
+    try_alternatives(place, robot, ctx, placed);
+    robot.park_arms();
+  } catch (const Failure& f) {
+    record_failure(placed, f, ctx.log, robot.time());
+  }
+  return placed;
 }
 
 }  // namespace cutpour::steps

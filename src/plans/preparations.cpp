@@ -10,65 +10,6 @@
 namespace cutpour::steps {
 namespace {
 
-std::string pose_list(const Pose& p) {
-  const std::array<double, 7> v = to_array(p);
-  return fmt::format("({})", fmt::join(v, " "));
-}
-
-std::vector<double> pose_values(const Pose& p) {
-  const std::array<double, 7> v = to_array(p);
-  return {v.begin(), v.end()};
-}
-
-/// The picking-up of `object` with `grasp` (any when empty), in the `arm` hand (else either).
-Designator picking_up(const std::string& object, const std::string& grasp,
-                      std::optional<Arm> arm = std::nullopt) {
-  return validate(
-      parse_sexpr(fmt::format("(an action (type picking-up) (object (an object (name {}))){}{})",
-                              object, grasp.empty() ? "" : fmt::format(" (grasp {})", grasp),
-                              arm ? fmt::format(" (arm {})", arm_name(*arm)) : "")));
-}
-
-/// Takes `object` up with `grasp` (any when empty, in the `arm` hand, else either) from a place
-/// that reaches it; the outcome of the picking-up.
-Outcome take_up(RobotInterface& robot, Context& ctx, const std::string& object,
-                const std::string& grasp, std::optional<Arm> arm = std::nullopt) {
-  const Designator pick = picking_up(object, grasp, arm);
-  Outcome picked;
-  try {
-    go_to_placement(pick, robot, ctx.log, ctx.options);
-    try_alternatives(pick, robot, ctx, picked);
-  } catch (const Failure& f) {
-    record_failure(picked, f, ctx.log, robot.time());
-  }
-  return picked;
-}
-
-/// Lays the held `object` down at `location` (a location designator's properties: "(pose ...)",
-/// "(on ...)") from a place that reaches it, or from `from` (a base pose and torso height).
-Outcome lay_down(RobotInterface& robot, Context& ctx, const std::string& object,
-                 const std::string& location,
-                 const std::optional<std::pair<Pose, double>>& from = std::nullopt) {
-  const Designator place = validate(parse_sexpr(fmt::format(
-      "(an action (type placing) (object (an object (name {}))) (location (a location {})))",
-      object, location)));
-  Outcome placed;
-  try {
-    robot.park_arms();  // what the hand holds clear of the counter while the robot moves
-    if (from) {
-      robot.move_base(from->first);
-      robot.move_torso(from->second);
-    } else {
-      go_to_placement(place, robot, ctx.log, ctx.options);
-    }
-    try_alternatives(place, robot, ctx, placed);
-    robot.park_arms();
-  } catch (const Failure& f) {
-    record_failure(placed, f, ctx.log, robot.time());
-  }
-  return placed;
-}
-
 /// The cutting board nearest `food`; none when it lies on one already.
 std::optional<std::string> board_for(const World& w, const ObjectState& food) {
   std::optional<std::string> best;

@@ -162,8 +162,7 @@ Recovery turn_the_food(const Designator& d, RobotInterface& robot, Context& ctx,
   }
   const ObjectState o = robot.belief().object(food);
   if (o.held_by || !is_elongated(o.size)) return Recovery::NotTried;
-  const Designator pick = validate(parse_sexpr(
-      fmt::format("(an action (type picking-up) (object (an object (name {}))))", food)));
+  const Designator pick = picking_up(food, "");
   try {
     if (resolve(pick, robot.belief()).empty()) return Recovery::NotTried;
   } catch (const Failure&) {
@@ -215,12 +214,29 @@ Recovery turn_the_food(const Designator& d, RobotInterface& robot, Context& ctx,
   }
   if (!placed.success) return failed("laying down", placed);
   ctx.food_laid = robot.belief().object_pose(food);
-  const std::array<double, 7> laid = to_array(*ctx.food_laid);
-  events::write(ctx.log, robot.time(),
-                events::Recovery{.recovery = "food turned",
-                                 .object = food,
-                                 .pose = std::vector<double>(laid.begin(), laid.end())});
+  events::write(
+      ctx.log, robot.time(),
+      events::Recovery{
+          .recovery = "food turned", .object = food, .pose = pose_values(*ctx.food_laid)});
   return Recovery::Done;
+}
+
+/// Sets the held source down on the target's surface beside the target (a pour from the back
+/// side with the hand on the source's front reaches no place to pour from).
+/// @throws Failure when it cannot be set down there.
+void set_down_by_the_target(RobotInterface& robot, Context& ctx, const std::string& source,
+                            const std::string& target) {
+  const Outcome placed =
+      lay_down(robot, ctx, source,
+               fmt::format("(on (an object (name {}))) (near (an object (name {})))",
+                           support_of(robot.belief(), target), target));
+  if (!placed.success)
+    throw Failure(failure_kind(placed.failure).value_or(FailureKind::ObjectUnreachable),
+                  fmt::format("setting {} down by {}: {}", source, target, placed.detail));
+  events::write(ctx.log, robot.time(),
+                events::Recovery{.recovery = "source set down by the target",
+                                 .object = source,
+                                 .pose = pose_values(robot.belief().object_pose(source))});
 }
 
 /// The knife (or a pour's source) where it lies can be out of reach from every place that
@@ -238,13 +254,12 @@ Recovery act_with_the_tool_fetched(const Designator& d, RobotInterface& robot, C
   ++ctx.retries;
   // The hand the designator gives the knife (or not the holding one), else the one on the
   // knife's side takes it and the other holds the food.
-  std::string arm;
+  std::optional<Arm> arm;
   if (const auto given = d.find_symbol("arm"))
-    arm = fmt::format(" (arm {})", *given);
+    arm = *given == "left" ? Arm::Left : Arm::Right;
   else if (const auto holder = d.find_symbol("holding-arm"))
-    arm = *holder == "left" ? " (arm right)" : " (arm left)";
-  const Designator pick = validate(parse_sexpr(
-      fmt::format("(an action (type picking-up) (object (an object (name {}))){})", knife, arm)));
+    arm = *holder == "left" ? Arm::Right : Arm::Left;
+  const Designator pick = picking_up(knife, "", arm);
   try {
     go_to_placement(pick, robot, ctx.log, ctx.options);
   } catch (const Failure& f) {
@@ -264,10 +279,26 @@ Recovery act_with_the_tool_fetched(const Designator& d, RobotInterface& robot, C
   // Where it lay is out of reach from where the robot cuts: the cut keeps it in hand, and
   // this puts it back from the place it was taken up from.
   auto lay = ctx.picked_from.extract(knife);
+  const bool source = does == RecoveryAction::FetchSourceFirst;
+  const std::string unreachable(failure_name(FailureKind::ObjectUnreachable));
   try {
     robot.park_arms();  // the knife in hand, clear of the counter while the robot moves
-    go_to_placement(d, robot, ctx.log, ctx.options);
-    try_alternatives(d, robot, ctx, out);
+    try {
+      go_to_placement(d, robot, ctx.log, ctx.options);
+      try_alternatives(d, robot, ctx, out);
+    } catch (const Failure& f) {
+      if (!source || f.kind() != FailureKind::ObjectUnreachable || out.action) throw;
+      record_failure(out, f, ctx.log, robot.time());
+    }
+    // Held as it was taken up, the source reached no place to pour from: set down by the
+    // target, the pour takes it up as it needs to and puts it back there.
+    if (source && !out.action && out.failure == unreachable) {
+      set_down_by_the_target(robot, ctx, knife, alternatives.front().object);
+      lay = {};
+      out.failure.clear(), out.detail.clear();
+      go_to_placement(d, robot, ctx.log, ctx.options);
+      try_alternatives(d, robot, ctx, out);
+    }
   } catch (const Failure& f) {
     record_failure(out, f, ctx.log, robot.time());
   }

@@ -2,7 +2,7 @@
 /// The plans' shared steps (src/plans/ only): what one perform() call carries, the motions every
 /// plan is made of, the per-type plans and the recoveries, each in its own file:
 ///   motions.cpp     arm motions of a phase, retries, atomic motions, parking
-///   handling.cpp    detecting, taking up, putting back, holding
+///   handling.cpp    detecting, taking up, putting back, laying down, holding
 ///   placement.cpp   where to stand (Projection in projection.cpp)
 ///   cut.cpp, pour.cpp, actions.cpp   the plans per action type, and their table
 ///   preparations.cpp  a knife laid at a counter's edge before the cut and back after it
@@ -123,6 +123,22 @@ bool put_back(RobotInterface& robot, Context& ctx, const std::string& object, Ar
               const Manipulation& m);
 void hold_food(RobotInterface& robot, Context& ctx, const ResolvedAction& a, Arm holder,
                HoldMode mode, double opening);
+/// A pose as the language writes it: "(x y z qx qy qz qw)"; and as a log event's list.
+std::string pose_list(const Pose& p);
+std::vector<double> pose_values(const Pose& p);
+/// The picking-up of `object` with `grasp` (any when empty), in the `arm` hand (else either).
+Designator picking_up(const std::string& object, const std::string& grasp,
+                      std::optional<Arm> arm = std::nullopt);
+/// Takes `object` up with `grasp` (any when empty, in the `arm` hand, else either) from a place
+/// that reaches it; the outcome of the picking-up (a failure recorded in it, not thrown).
+Outcome take_up(RobotInterface& robot, Context& ctx, const std::string& object,
+                const std::string& grasp, std::optional<Arm> arm = std::nullopt);
+/// Lays the held `object` down at `location` (a location designator's properties: "(pose ...)",
+/// "(on ...)") from a place that reaches it, or from `from` (a base pose and torso height), the
+/// arms parked before and after; the outcome of the placing (a failure recorded, not thrown).
+Outcome lay_down(RobotInterface& robot, Context& ctx, const std::string& object,
+                 const std::string& location,
+                 const std::optional<std::pair<Pose, double>>& from = std::nullopt);
 
 // ---- The plans per action type (cut.cpp, pour.cpp, actions.cpp) ------------------------------
 Checks cut(RobotInterface& robot, Context& ctx, const ResolvedAction& a);
