@@ -58,6 +58,19 @@ types:
     mass: 0.8
     colour: [0.72, 0.55, 0.36, 1.0]
 
+  # A block to keep knives in, standing: four vertical slots across its x, each 8 mm wide and
+  # 8 cm long between 2 cm end walls; two 0.23 m deep for long knives, two 0.11 m for short ones
+  # (a knife stands in the deepest free slot that leaves 30 % of it above the top: scene `in:`).
+  # Of the size of common wooden blocks (about 0.10 x 0.12 x 0.24 m, 1 kg). Never carried.
+  knife-block:
+    is-a: thing
+    shape: slotted
+    size: [0.10, 0.12, 0.24]
+    wall-thickness: 0.02
+    slots: [[0.008, 0.23], [0.008, 0.23], [0.008, 0.11], [0.008, 0.11]]
+    mass: 1.0
+    colour: [0.55, 0.38, 0.22, 1.0]
+
   cutlery:
     is-a: thing
     colour: [0.75, 0.75, 0.78, 1.0]

@@ -47,6 +47,20 @@ ObjectType read_type(const YamlInput& in, const std::string& name, const YAML::N
   if (t.size)
     if (const std::string problem = shape_size_problem(t.shape, *t.size); !problem.empty())
       in.fail(node["size"] ? node["size"] : node, fmt::format("type '{}': {}", name, problem));
+  if (const YAML::Node slots = node["slots"]) {
+    in.require_sequence(slots, "slots");
+    t.slots.clear();
+    for (const YAML::Node& slot : slots) {
+      const Eigen::VectorXd v = in.numbers(slot, "slot [width, depth]", 2, 1e-3, kMaxSize);
+      t.slots.push_back({v[0], v[1]});
+    }
+  }
+  if ((t.shape == ShapeKind::Slotted) != !t.slots.empty())
+    in.fail(node, fmt::format("type '{}': slots go with shape slotted, and it needs them", name));
+  if (t.shape == ShapeKind::Slotted && t.size)
+    if (const std::string problem = slots_problem(*t.size, t.slots, t.wall_thickness);
+        !problem.empty())
+      in.fail(node["slots"], fmt::format("type '{}': {}", name, problem));
   if (t.shape == ShapeKind::Container && t.size) {
     const Vec3& s = *t.size;
     if (2 * t.wall_thickness >= std::min(s.x(), s.y()) || t.wall_thickness >= s.z())
@@ -57,14 +71,6 @@ ObjectType read_type(const YamlInput& in, const std::string& name, const YAML::N
 }
 
 }  // namespace
-
-std::string shape_size_problem(ShapeKind shape, const Vec3& size) {
-  if (shape != ShapeKind::Cylinder || std::abs(size.x() - size.y()) <= 1e-3) return "";
-  return fmt::format(
-      "a cylinder stands along z, so its size x and y are its diameter and must be equal, got "
-      "[{}, {}, {}] (a box serves for lying or flat objects)",
-      size.x(), size.y(), size.z());
-}
 
 Knowledge Knowledge::from_yaml_string(const std::string& text, const std::string& source) {
   return Knowledge().extended(text, source);
@@ -98,8 +104,9 @@ Knowledge Knowledge::extended_with(const YamlInput& in) const {
       in.fail(kv.first, fmt::format("type '{}' is already defined at {}", name,
                                     k.types_.at(name).defined_at));
     const YAML::Node body = kv.second.IsNull() ? YAML::Node(YAML::NodeType::Map) : kv.second;
-    in.require_map(body, fmt::format("type '{}'", name),
-                   {"is-a", "size", "shape", "wall-thickness", "mass", "colour", "manipulation"});
+    in.require_map(
+        body, fmt::format("type '{}'", name),
+        {"is-a", "size", "shape", "wall-thickness", "slots", "mass", "colour", "manipulation"});
     pending.emplace(name, Entry{kv.first, body});
     bodies.emplace_back(name, body);
   }

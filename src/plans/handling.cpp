@@ -67,8 +67,10 @@ bool put_back(RobotInterface& robot, Context& ctx, const std::string& object, Ar
   Pose place = back_in_place, above = back_in_place, retreat = back_in_place;
   place.translation().z() +=
       ctx.options.plan.place_drop;  // let it drop the last millimetres onto the surface
-  above.translation().z() += m.lift;
-  retreat.translation() -= back_in_place.linear().col(0) * m.pregrasp;  // as resolved
+  const TakeUpDistances moves =
+      take_up_distances(w.objects(), w.object(object), from->second, {m.pregrasp, m.lift});
+  above.translation().z() += moves.lift;
+  retreat.translation() -= back_in_place.linear().col(0) * moves.pregrasp;  // as resolved
   run_segment(robot, ctx, {"pre-place " + object, arm, {above}, Phase::PrePlace, object},
               {place, retreat});
   run_segment(robot, ctx, {"place " + object, arm, {place}, Phase::Place, object});

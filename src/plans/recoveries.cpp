@@ -259,18 +259,31 @@ Recovery act_with_the_tool_fetched(const Designator& d, RobotInterface& robot, C
     arm = *given == "left" ? Arm::Left : Arm::Right;
   else if (const auto holder = d.find_symbol("holding-arm"))
     arm = *holder == "left" ? Arm::Right : Arm::Left;
-  const Designator pick = picking_up(knife, "", arm);
-  try {
-    go_to_placement(pick, robot, ctx.log, ctx.options);
-  } catch (const Failure& f) {
-    if (f.kind() != FailureKind::ObjectUnreachable) throw;
-    log_failure(ctx.log, robot.time(), f);
-    return Recovery::NotTried;  // no place to take it up from either
+  // A knife is taken up in the first grasp it cuts in that a place reaches (one it cannot cut in
+  // would leave it in hand uncut with); anything else in any grasp.
+  std::vector<std::string> grasps{""};
+  if (const Manipulation& m = manipulation_of(robot.belief(), knife);
+      m.edge && !m.edge->grasps.empty())
+    grasps = m.edge->grasps;
+  std::optional<Designator> pick;
+  for (const std::string& grasp : grasps) {
+    try {
+      pick = picking_up(knife, grasp, arm);
+      go_to_placement(*pick, robot, ctx.log, ctx.options);
+      break;
+    } catch (const Failure& f) {
+      if (f.kind() != FailureKind::ObjectUnreachable &&
+          f.kind() != FailureKind::DesignatorUnresolvable)
+        throw;
+      log_failure(ctx.log, robot.time(), f);
+      pick.reset();
+    }
   }
+  if (!pick) return Recovery::NotTried;  // no place to take it up from either
   const Pose pick_base = robot.base();
   const double pick_torso = robot.torso();
   Outcome picked;
-  try_alternatives(pick, robot, ctx, picked);
+  try_alternatives(*pick, robot, ctx, picked);
   if (!picked.success) {
     out.failure = picked.failure;
     out.detail = fmt::format("taking up {} first: {}", knife, picked.detail);

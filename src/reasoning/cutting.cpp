@@ -330,10 +330,12 @@ ResolvedAction cut_action(const CutChoice& c, const WorldView& w, const Pose& ba
   const Pose knife_T_tool =
       c.gripper_T_tool ? c.gripper_T_tool->inverse() : grasp_pose(*tm.grasp(c.grasp), c.turned);
   const Pose map_T_tool_grasp = grasp_frame(c.tool, tm, base) * knife_T_tool;
+  const TakeUpDistances tool_moves =
+      take_up_distances(w.objects(), c.tool, c.tool.pose, {tm.pregrasp, tm.lift});
   if (!a.tool_held)
     for (const TrajectorySegment& s :
-         in_role(grasp_trajectory(map_T_tool_grasp, tm.pregrasp, tm.lift, c.arm), SegmentRole::Tool,
-                 c.tool.name))
+         in_role(grasp_trajectory(map_T_tool_grasp, tool_moves.pregrasp, tool_moves.lift, c.arm),
+                 SegmentRole::Tool, c.tool.name))
       a.segments.push_back(s);
   const Pose map_T_hold = hold_pose(c.map_T_work, c.work_size, hold, c.hold_offset, c.holder);
   const Pose above_hold = with_z_offset(map_T_hold, kApproachHeight);
@@ -357,7 +359,7 @@ ResolvedAction cut_action(const CutChoice& c, const WorldView& w, const Pose& ba
   // Back along the approach, as put_back retreats: the lower finger is under the handle.
   if (!a.tool_held)
     for (const TrajectorySegment& s :
-         in_role(put_back_trajectory(map_T_tool_grasp, tm.pregrasp, tm.lift, c.arm),
+         in_role(put_back_trajectory(map_T_tool_grasp, tool_moves.pregrasp, tool_moves.lift, c.arm),
                  SegmentRole::Tool, c.tool.name))
       a.segments.push_back(s);
   return a;

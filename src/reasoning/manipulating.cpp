@@ -34,8 +34,10 @@ void resolve_picking_up(const Designator& d, const WorldView& w, const Pose& bas
           a.gripper_opening = std::min(std::max(m.opening, across + 0.01), max_opening(w));
           a.effort = m.effort;
           a.map_T_base = base;
-          a.segments = grasp_trajectory(grasp_frame(o, m, base) * grasp_pose(g, turned), m.pregrasp,
-                                        m.lift, arm);
+          const TakeUpDistances moves =
+              take_up_distances(w.objects(), o, o.pose, {m.pregrasp, m.lift});
+          a.segments = grasp_trajectory(grasp_frame(o, m, base) * grasp_pose(g, turned),
+                                        moves.pregrasp, moves.lift, arm);
           for (TrajectorySegment& s : a.segments) s.object = o.name;
           a.explanations["arm"] =
               d.has("arm") ? "given"

@@ -30,6 +30,7 @@ Shape shape_of(ShapeKind k) {
     case ShapeKind::Container:
       return Shape::Container;
     case ShapeKind::Box:
+    case ShapeKind::Slotted:  // drawn whole: what stands in its slots shows above its top
       break;
   }
   return Shape::Box;

@@ -41,20 +41,29 @@ Scene read_scene(const YamlInput& in) {
   in.require_sequence(objects, "objects");
   std::set<std::string> names;
   for (const YAML::Node& o : objects) {
-    in.require_map(o, "object",
-                   {"name", "type", "position", "yaw", "orientation", "size", "held-by", "fill"});
+    in.require_map(
+        o, "object",
+        {"name", "type", "position", "in", "yaw", "orientation", "size", "held-by", "fill"});
     SceneObject obj;
     obj.where = in.where(o);
     obj.name = in.string(in.required(o, "name", "object"), "name");
     if (!names.insert(obj.name).second)
       in.fail(o["name"], fmt::format("duplicate object name '{}'", obj.name));
     obj.type = in.string(in.required(o, "type", "object"), "type");
-    const YAML::Node p = in.required(o, "position", "object");
-    if (!p.IsSequence() || (p.size() != 2 && p.size() != 3))
-      in.fail(p, fmt::format("position of '{}' must be [x, y] or [x, y, z]", obj.name));
-    obj.x = in.number(p[0], "position x", -kMaxCoordinate, kMaxCoordinate);
-    obj.y = in.number(p[1], "position y", -kMaxCoordinate, kMaxCoordinate);
-    if (p.size() == 3) obj.z = in.number(p[2], "position z", -kMaxCoordinate, kMaxCoordinate);
+    if (const YAML::Node holder = o["in"]) {
+      obj.in = in.string(holder, "in");
+      for (const char* key : {"position", "yaw", "orientation", "held-by"})
+        if (o[key])
+          in.fail(o[key], fmt::format("'{}' stands in '{}': its slot gives its {}, not the scene",
+                                      obj.name, obj.in, key));
+    } else {
+      const YAML::Node p = in.required(o, "position", "object");
+      if (!p.IsSequence() || (p.size() != 2 && p.size() != 3))
+        in.fail(p, fmt::format("position of '{}' must be [x, y] or [x, y, z]", obj.name));
+      obj.x = in.number(p[0], "position x", -kMaxCoordinate, kMaxCoordinate);
+      obj.y = in.number(p[1], "position y", -kMaxCoordinate, kMaxCoordinate);
+      if (p.size() == 3) obj.z = in.number(p[2], "position z", -kMaxCoordinate, kMaxCoordinate);
+    }
     if (o["yaw"]) obj.yaw = in.number(o["yaw"], "yaw", -kMaxAngle, kMaxAngle);
     if (const YAML::Node q = o["orientation"]) {
       if (o["yaw"]) in.fail(q, fmt::format("'{}' has both yaw and orientation", obj.name));
@@ -99,6 +108,20 @@ std::string exact(double v) {
   return fmt::format("{}", v);
 }
 
+/// Where a scene object is, as its entry writes it: in what, or its position and orientation.
+std::string where_of(const SceneObject& o) {
+  if (!o.in.empty()) return fmt::format(", in: {}", o.in);
+  std::string out = fmt::format(", position: [{}, {}", exact(o.x), exact(o.y));
+  out += o.z ? fmt::format(", {}]", exact(*o.z)) : std::string("]");
+  if (o.orientation)
+    out += fmt::format(", orientation: [{}, {}, {}, {}]", exact(o.orientation->x()),
+                       exact(o.orientation->y()), exact(o.orientation->z()),
+                       exact(o.orientation->w()));
+  else if (o.yaw != 0)
+    out += fmt::format(", yaw: {}", exact(o.yaw));
+  return out;
+}
+
 }  // namespace
 
 std::string Scene::to_yaml() const {
@@ -117,15 +140,7 @@ std::string Scene::to_yaml() const {
   }
   out += objects.empty() ? "objects: []\n" : "objects:\n";
   for (const SceneObject& o : objects) {
-    out += fmt::format("  - {{name: {}, type: {}, position: [{}, {}", o.name, o.type, exact(o.x),
-                       exact(o.y));
-    out += o.z ? fmt::format(", {}]", exact(*o.z)) : std::string("]");
-    if (o.orientation)
-      out += fmt::format(", orientation: [{}, {}, {}, {}]", exact(o.orientation->x()),
-                         exact(o.orientation->y()), exact(o.orientation->z()),
-                         exact(o.orientation->w()));
-    else if (o.yaw != 0)
-      out += fmt::format(", yaw: {}", exact(o.yaw));
+    out += fmt::format("  - {{name: {}, type: {}{}", o.name, o.type, where_of(o));
     if (o.size)
       out += fmt::format(", size: [{}, {}, {}]", exact(o.size->x()), exact(o.size->y()),
                          exact(o.size->z()));

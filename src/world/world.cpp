@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "cutpour/errors.hpp"
+#include "cutpour/knowledge/shapes.hpp"
 #include "world_impl.hpp"
 
 namespace cutpour {
@@ -39,9 +40,8 @@ bool descends_from(const RobotModel& m, int link, int ancestor) {
 
 }  // namespace
 
-std::vector<std::unique_ptr<btCollisionShape>> World::Impl::object_shapes(ShapeKind kind,
-                                                                          const Vec3& size,
-                                                                          double wall) const {
+std::vector<std::unique_ptr<btCollisionShape>> World::Impl::object_shapes(
+    ShapeKind kind, const Vec3& size, double wall, const std::vector<Slot>& slots) const {
   const double margin = physics.shape_margin;
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   switch (kind) {
@@ -55,22 +55,16 @@ std::vector<std::unique_ptr<btCollisionShape>> World::Impl::object_shapes(ShapeK
       shapes.push_back(std::move(c));
       break;
     }
-    case ShapeKind::Container: {
+    case ShapeKind::Container:
+    case ShapeKind::Slotted: {
       auto compound = std::make_unique<btCompoundShape>();
-      const Vec3 h = size / 2;
-      // bottom, then walls at -x, +x (full depth) and -y, +y (between the x walls)
-      const std::vector<std::pair<Vec3, Vec3>> parts = {
-          {{0, 0, -h.z() + wall / 2}, {size.x(), size.y(), wall}},
-          {{-h.x() + wall / 2, 0, 0}, {wall, size.y(), size.z()}},
-          {{h.x() - wall / 2, 0, 0}, {wall, size.y(), size.z()}},
-          {{0, -h.y() + wall / 2, 0}, {size.x() - 2 * wall, wall, size.z()}},
-          {{0, h.y() - wall / 2, 0}, {size.x() - 2 * wall, wall, size.z()}}};
       shapes.push_back(nullptr);
-      for (const auto& [center, extent] : parts) {
-        shapes.push_back(box_shape(extent));
+      for (const BoxPart& part : kind == ShapeKind::Container ? container_parts(size, wall)
+                                                              : slotted_parts(size, slots, wall)) {
+        shapes.push_back(box_shape(part.extent));
         btTransform t;
         t.setIdentity();
-        t.setOrigin(to_bt(center));
+        t.setOrigin(to_bt(part.centre));
         compound->addChildShape(t, shapes.back().get());
       }
       compound->setMargin(margin);
@@ -429,8 +423,13 @@ void World::add_object(const ObjectSpec& spec) {
   if (e.shape == ShapeKind::Container &&
       (2 * t.wall_thickness >= std::min(e.size.x(), e.size.y()) || t.wall_thickness >= e.size.z()))
     throw InputError(fmt::format("container '{}' is too small for its walls", spec.name));
-  e.body = m.make_body(BodyKind::Object, e.name, m.object_shapes(e.shape, e.size, t.wall_thickness),
-                       e.mass, spec.pose);
+  if (e.shape == ShapeKind::Slotted)
+    if (const std::string problem = slots_problem(e.size, t.slots, t.wall_thickness);
+        !problem.empty())
+      throw InputError(fmt::format("'{}': {}", spec.name, problem));
+  e.body =
+      m.make_body(BodyKind::Object, e.name,
+                  m.object_shapes(e.shape, e.size, t.wall_thickness, t.slots), e.mass, spec.pose);
   auto check = [&](const Body& other) {
     if (auto d = m.contact_distance(*e.body, other, 0.0); d && *d < -m.physics.overlap_tolerance)
       throw InputError(fmt::format("'{}' overlaps '{}' by {:.4f} m", e.name, other.name, -*d));
@@ -724,6 +723,23 @@ std::optional<ObjectState> object_below(const std::vector<ObjectState>& objects,
       best = &o;
   }
   return best ? std::optional(*best) : std::nullopt;
+}
+
+TakeUpDistances take_up_distances(const std::vector<ObjectState>& objects, const ObjectState& o,
+                                  const Pose& pose, const TakeUpDistances& knowledge) {
+  constexpr double kOutBy = 0.03;         // m its lowest point ends above the slot's top
+  constexpr double kSlotPregrasp = 0.10;  // m the hand stands back over a slot, at most
+  const Vec3 half = 0.5 * (pose.linear().cwiseAbs() * o.size);
+  const Vec3 bottom = pose.translation() - Vec3(0, 0, half.z());
+  TakeUpDistances d = knowledge;
+  for (const ObjectState& u : objects) {
+    if (u.name == o.name || u.held_by || u.shape != ShapeKind::Slotted) continue;
+    const AABB box = AABB::from_center_size(Vec3::Zero(), u.size).transformed(u.pose);
+    if (!box.contains(bottom)) continue;
+    d.lift = std::max(d.lift, box.max.z() - bottom.z() + kOutBy);
+    d.pregrasp = std::min(d.pregrasp, kSlotPregrasp);
+  }
+  return d;
 }
 
 }  // namespace cutpour

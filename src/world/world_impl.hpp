@@ -105,8 +105,8 @@ struct World::Impl {
                                   double mass, const Pose& pose) const;
   std::unique_ptr<btCollisionShape> box_shape(const Vec3& size) const;
   /// The collision shapes of an object; shapes[0] is the root.
-  std::vector<std::unique_ptr<btCollisionShape>> object_shapes(ShapeKind kind, const Vec3& size,
-                                                               double wall) const;
+  std::vector<std::unique_ptr<btCollisionShape>> object_shapes(
+      ShapeKind kind, const Vec3& size, double wall, const std::vector<Slot>& slots = {}) const;
   /// Moves robot bodies and attached objects to `state` (teleport: no velocity imparted).
   void update_robot();
   /// Brings the broadphase's boxes of the robot's bodies up to date (before a step or a ray).

@@ -2,6 +2,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <optional>
+#include <set>
 #include <vector>
 
 #include <fmt/format.h>
@@ -119,8 +122,53 @@ void fill_supports(const WorldModel& model, std::vector<ObjectState>& objects) {
     for (const KitchenBody& kb : model.kitchen().bodies) consider(kb.name, kb.box);
     for (size_t j = 0; j < objects.size(); ++j)
       if (j != i && objects[j].attached_to.empty()) consider(objects[j].name, boxes[j]);
+    // Standing in a slot (a knife in its block): the slotted body holds it.
+    for (size_t j = 0; j < objects.size(); ++j)
+      if (j != i && objects[j].attached_to.empty() && objects[j].shape == ShapeKind::Slotted &&
+          boxes[j].contains(Vec3(c.x(), c.y(), box.min.z())))
+        o.supported_by = objects[j].name;
   }
 }
+
+namespace {
+
+/// The pose of `o` standing in a free slot of `holder` (an object before it), its tip on the
+/// slot's floor, its length (x) pointing down and its width (y) along the slot: of the free
+/// slots its thickness fits (with 1 mm either side) and its width (2 mm), the deepest that leaves
+/// at least 30 % of its length above the top. The slot is marked taken.
+Pose in_a_slot(const WorldModel& model, const std::vector<ObjectState>& before,
+               const ObjectState& o, const std::string& holder, std::set<size_t>& taken) {
+  const auto h = std::find_if(before.begin(), before.end(),
+                              [&](const ObjectState& b) { return b.name == holder; });
+  if (h == before.end())
+    throw InputError(
+        fmt::format("'{}' is in '{}', which is not an object listed before it", o.name, holder));
+  const ObjectType& t = model.knowledge().type(h->type);
+  if (h->shape != ShapeKind::Slotted)
+    throw InputError(fmt::format("'{}' is in '{}', which has no slots ({} is {})", o.name, holder,
+                                 h->type, shape_name(h->shape)));
+  std::optional<size_t> best;
+  for (size_t i = 0; i < t.slots.size(); ++i) {
+    const Slot& slot = t.slots[i];
+    const bool fits = o.size.z() + 0.002 <= slot.width &&
+                      o.size.y() + 0.002 <= slot_length(h->size, t.wall_thickness) &&
+                      slot.depth <= 0.7 * o.size.x();
+    if (!taken.count(i) && fits && (!best || slot.depth > t.slots[*best].depth)) best = i;
+  }
+  if (!best)
+    throw InputError(
+        fmt::format("'{}' ({} x {} x {} m) fits no free slot of '{}' ({} slots, {} taken)", o.name,
+                    o.size.x(), o.size.y(), o.size.z(), holder, t.slots.size(), taken.size()));
+  taken.insert(*best);
+  Mat3 standing;  // its x down, its y along the slot, its z across it
+  standing.col(0) = -Vec3::UnitZ();
+  standing.col(1) = Vec3::UnitY();
+  standing.col(2) = Vec3::UnitX();
+  const Vec3 floor = slot_floor(h->size, t.slots, *best);
+  return h->pose * make_pose(floor + Vec3(0, 0, o.size.x() / 2), Quat(standing));
+}
+
+}  // namespace
 
 WorldState state_from_scene(const WorldModel& model, const Scene& scene) {
   const RobotModel& robot = model.robot();
@@ -141,6 +189,7 @@ WorldState state_from_scene(const WorldModel& model, const Scene& scene) {
   s.robot.joints = robot.clamped(s.robot.joints);
   const std::vector<Pose> fk = robot.forward_kinematics(s.robot.joints);
   require_robot_clear(model, s.robot, fk, robot_where);
+  std::map<std::string, std::set<size_t>> slots_taken;  // per slotted object
   for (const SceneObject& o : scene.objects) {
     try {
       for (const KitchenBody& kb : model.kitchen().bodies)
@@ -162,7 +211,9 @@ WorldState state_from_scene(const WorldModel& model, const Scene& scene) {
                                : planar_pose(o.x, o.y, o.yaw);
       const double half = half_height(obj.pose.linear(), obj.size);
       const auto surface = model.surface_below({o.x, o.y, 1e9});
-      if (o.z) {
+      if (!o.in.empty()) {
+        obj.pose = in_a_slot(model, s.objects, obj, o.in, slots_taken[o.in]);
+      } else if (o.z) {
         if (!surface && o.held_by.empty() && *o.z - half > model.physics().support_tolerance)
           throw InputError(fmt::format("'{}' at ({}, {}, {}) is in the air above no surface",
                                        o.name, o.x, o.y, *o.z));

@@ -229,5 +229,101 @@ TEST(AnyKitchen, APourFromAnotherCounterCarriesTheSourceToTheTargetAndBack) {
   EXPECT_FALSE(w.object("cup-1").held_by.has_value());
 }
 
+TEST(AnyKitchen, ASourceThatCannotPourFromTheHandItWasTakenUpInIsSetDownByTheTarget) {
+  // Campaign trial 18 of seed 1: the cup taken up at the sink reaches no place at the island to
+  // pour from its right side as it is held; set down beside the target, it is taken up again.
+  World w = test::scene_from_text(R"(robot:
+  base: {x: -0.2016, y: 1.1504, yaw: 3.2791}
+  torso: 0.3
+objects:
+  - {name: cup-1, type: cup, position: [1.4188, 0.3756], yaw: -1.5803, size: [0.0804, 0.0814, 0.0884]}
+  - {name: cup-2, type: cup, position: [-0.8296, 0.9464], yaw: 2.3431, size: [0.0804, 0.0814, 0.0884], fill: 0}
+)");
+  w.settle();
+  const double water = w.object("cup-1").liquid_ml;
+  const Episode e = run(w,
+                        "(an action (type pouring) (source (an object (name cup-1))) (object (an "
+                        "object (name cup-2))) (side right))");
+  ASSERT_TRUE(e.outcome.success) << e.outcome.failure << " " << e.outcome.detail;
+  std::vector<std::string> recoveries;
+  for (const nlohmann::json& j : e.events)
+    if (j.value("kind", "") == "recovery" &&
+        j.value("recovery", "") != "navigated to a base pose that reaches every pose")
+      recoveries.push_back(j["recovery"]);
+  EXPECT_EQ(recoveries, (std::vector<std::string>{"take up the source first",
+                                                  "source set down by the target"}));
+  EXPECT_GT(w.object("cup-2").liquid_ml, 0.9 * water);
+  const WorldState end = w.state();
+  const WorldView view(w.model(), end);
+  EXPECT_EQ(view.object("cup-1").supported_by, "kitchen-island");
+  EXPECT_FALSE(w.object("cup-1").held_by.has_value());
+}
+
+/// The sink with the board and bread of the thesis and a knife block beside the board.
+std::string block_scene(const std::string& knives) {
+  return sink_scene("{name: knife-block-1, type: knife-block, position: [1.45, 0.30]}\n" + knives);
+}
+
+TEST(KnifeBlock, KnivesStandInTheDeepestFreeSlotThatLeavesAThirdOfThemAbove) {
+  World w = test::scene_from_text(
+      block_scene("  - {name: big-knife-1, type: big-knife, in: knife-block-1}\n"
+                  "  - {name: knife-1, type: knife, in: knife-block-1}\n"
+                  "  - {name: big-knife-2, type: big-knife, in: knife-block-1}\n"));
+  const Pose block = w.object_pose("knife-block-1");
+  const double floor_deep = block.translation().z() - 0.12 + 0.01;   // under the 0.23 m slots
+  const double floor_short = block.translation().z() - 0.12 + 0.13;  // under the 0.11 m ones
+  // Slot centres across the block's x: walls of (0.10 - 4 x 0.008) / 5 between them.
+  const double wall = (0.10 - 4 * 0.008) / 5;
+  auto slot_x = [&](int i) {
+    return block.translation().x() - 0.05 + wall * (i + 1) + 0.008 * i + 0.004;
+  };
+  const struct {
+    const char* name;
+    int slot;
+    double floor, length;
+  } expected[] = {{"big-knife-1", 0, floor_deep, 0.372},
+                  {"knife-1", 2, floor_short, 0.200},
+                  {"big-knife-2", 1, floor_deep, 0.372}};
+  for (const auto& k : expected) {
+    SCOPED_TRACE(k.name);
+    const Pose p = w.object_pose(k.name);
+    EXPECT_NEAR(p.translation().x(), slot_x(k.slot), 1e-6);
+    EXPECT_NEAR(p.translation().z() - k.length / 2, k.floor, 1e-6);  // the tip on the floor
+    EXPECT_NEAR(p.linear().col(0).z(), -1, 1e-9);                    // pointing down
+  }
+  w.settle();
+  const WorldState settled = w.state();
+  const WorldView view(w.model(), settled);
+  for (const auto& k : expected) {
+    SCOPED_TRACE(k.name);
+    EXPECT_EQ(view.object(k.name).supported_by, "knife-block-1");
+    EXPECT_LT(view.object(k.name).pose.linear().col(0).z(), -0.999);  // still standing in it
+  }
+}
+
+TEST(KnifeBlock, AKnifeDrawnOutOfItsBlockLiftsClearOfItAndGoesBackIntoItsSlot) {
+  // The PR2 cannot point its hand down at the 1.43 m the long knife's handle reaches when drawn
+  // out (the `handle` grasp, the one it cuts in here): it draws it out from the side (`front`),
+  // finds no place to cut with it so held, and puts it back into its slot. The cut fails as
+  // object-unreachable, by name (docs/plans.md, "A knife block").
+  World w = test::scene_from_text(
+      block_scene("  - {name: big-knife-1, type: big-knife, in: knife-block-1}\n"));
+  w.settle();
+  const Pose stood = w.object_pose("big-knife-1");
+  const double block_top = w.object_pose("knife-block-1").translation().z() + 0.12;
+  const Episode e = run(w, kCutBread);
+  EXPECT_FALSE(e.outcome.success);
+  EXPECT_EQ(e.outcome.failure, "object-unreachable");
+  // While in hand it was out of the block: its lowest point 3 cm over the top after the lift.
+  double highest_tip = -INFINITY;
+  for (const nlohmann::json& j : e.events)
+    if (j.value("kind", "") == "sample")
+      highest_tip = std::max(highest_tip, j["poses"][3][2].get<double>() - 0.186);
+  EXPECT_GT(highest_tip, block_top + 0.029);
+  EXPECT_FALSE(w.object("big-knife-1").held_by.has_value());
+  EXPECT_LT(translation_distance(w.object_pose("big-knife-1"), stood), 0.01);
+  EXPECT_LT(turned_deg(w.object_pose("big-knife-1"), stood), 3);
+}
+
 }  // namespace
 }  // namespace cutpour

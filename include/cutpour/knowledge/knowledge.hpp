@@ -19,27 +19,36 @@ class YamlInput;  // the private YAML reader (src/yaml/)
 /// How an object's collision body is built from its size (object frame at the box centre,
 /// x = long side, z = up).
 enum class ShapeKind {
-  Box,       ///< a solid box of the size
-  Cylinder,  ///< a solid cylinder along z, radius max(size x, size y) / 2
-  Container  ///< open at the top: a bottom and four walls of `wall_thickness` inside the size
+  Box,        ///< a solid box of the size
+  Cylinder,   ///< a solid cylinder along z, radius max(size x, size y) / 2
+  Container,  ///< open at the top: a bottom and four walls of `wall_thickness` inside the size
+  Slotted     ///< a box with `slots` cut into its top (a knife block): shapes.hpp
 };
 
-inline constexpr auto kShapeNames = enum_names<ShapeKind::Container>({
+inline constexpr auto kShapeNames = enum_names<ShapeKind::Slotted>({
     {ShapeKind::Box, "box"},
     {ShapeKind::Cylinder, "cylinder"},
     {ShapeKind::Container, "container"},
+    {ShapeKind::Slotted, "slotted"},
 });
 static_assert(kShapeNames.complete());
 inline std::string_view shape_name(ShapeKind value) {
   return kShapeNames.name(value);
 }
 
+/// A slot cut into the top of a slotted body: `width` across the body's x, `depth` down from its
+/// top, running along y between end walls of the type's wall thickness.
+struct Slot {
+  double width = 0, depth = 0;
+};
+
 struct ObjectType {
   std::string name;
   std::string parent;        ///< "" for a root type
   std::optional<Vec3> size;  ///< metres, x y z; types without a size are abstract
   ShapeKind shape = ShapeKind::Box;
-  double wall_thickness = 0.005;          ///< metres, containers only
+  double wall_thickness = 0.005;          ///< metres: containers' walls, slotted bodies' end walls
+  std::vector<Slot> slots;                ///< slotted bodies only, in order along x
   double mass = 0.2;                      ///< kg
   std::optional<Eigen::Vector4d> colour;  ///< rgba in [0, 1]
   /// Grasps, holding, cutting and pouring knowledge (inherited field by field from the parent).

@@ -24,6 +24,9 @@ struct SceneObject {
   std::optional<Quat> orientation;  ///< a full orientation instead of the yaw
   std::optional<Vec3> size;         ///< overrides the type's size
   std::string held_by;              ///< "left" or "right": in that hand, as it is placed
+  /// A slotted object listed before it (a knife block) that it stands in, its tip on a slot's
+  /// floor (World::from_scene chooses the slot); then x, y, z and the orientation are unused.
+  std::string in;
   /// Fraction of a container's cavity filled with liquid; absent: the knowledge's default (a
   /// source's pour fill, else empty).
   std::optional<double> fill;

@@ -122,6 +122,17 @@ inline double footprint_margin(const ObjectState& o, const Vec3& p) {
 std::optional<ObjectState> object_below(const std::vector<ObjectState>& objects, const Vec3& p,
                                         const std::string& except);
 
+/// How far a hand's pre-grasp stands back along the approach and how high it lifts to take up
+/// `o`, posed `pose`: the knowledge's distances, but out of a slotted object it stands in (a knife
+/// out of its block) it lifts until its lowest point is 3 cm above that object's top, and it comes
+/// from at most 0.1 m back (a long knife's handle stands 1.2 m high in its block: 0.2 m over it
+/// the PR2's hand cannot point down). Putting it back moves the same distances.
+struct TakeUpDistances {
+  double pregrasp = 0, lift = 0;
+};
+TakeUpDistances take_up_distances(const std::vector<ObjectState>& objects, const ObjectState& o,
+                                  const Pose& pose, const TakeUpDistances& knowledge);
+
 /// Read-only questions about a state, answered from the model and the state alone (no physics):
 /// what reasoning needs. Link poses are computed once, by forward kinematics.
 class WorldView {
