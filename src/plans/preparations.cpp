@@ -23,6 +23,26 @@ std::optional<std::string> board_for(const World& w, const ObjectState& food) {
   return best;
 }
 
+/// Puts the held knife back into the slot it was drawn out of, from where it was taken up: the
+/// taking up reversed (a placing puts things on tops, not into slots).
+Outcome into_its_slot(RobotInterface& robot, Context& ctx, const KnifeLaid& laid) {
+  Outcome placed;
+  try {
+    robot.park_arms();
+    robot.move_base(laid.taken_from.first);
+    robot.move_torso(laid.taken_from.second);
+    const std::optional<Arm> hand = robot.belief().object(laid.knife).held_by;
+    ctx.picked_from[laid.knife] = laid.where;
+    placed.success = hand && put_back(robot, ctx, laid.knife, *hand,
+                                      manipulation_of(robot.belief(), laid.knife));
+    robot.park_arms();
+  } catch (const Failure& f) {
+    record_failure(placed, f, ctx.log, robot.time());
+  }
+  ctx.picked_from.erase(laid.knife);
+  return placed;
+}
+
 }  // namespace
 
 void put_the_food_on_a_board(const Designator& d, RobotInterface& robot, Context& ctx) {
@@ -77,7 +97,7 @@ std::optional<KnifeLaid> lay_the_knife_at_an_edge(const Designator& d, RobotInte
   events::write(ctx.log, robot.time(), events::Prepared{"lay the knife at an edge", knife});
   const Outcome picked = take_up(robot, ctx, knife, laying->grasp);
   laid.taken_from = {robot.base(), robot.torso()};
-  if (picked.action) laid.arm = picked.action->arm;
+  if (picked.action) laid.arm = picked.action->arm, laid.grasp = picked.action->grasp;
   if (!picked.success) {
     put_everything_back(robot, ctx);
     throw Failure(failure_kind(picked.failure).value_or(FailureKind::ManipulationGoalNotReached),
@@ -110,9 +130,11 @@ void lay_the_knife_back(const KnifeLaid& laid, RobotInterface& robot, Context& c
   // The hand that took it up where it lay lays it back there, from where it stood then.
   const Outcome picked = take_up(robot, ctx, laid.knife, laid.grasp, laid.arm);
   const Outcome placed =
-      picked.success ? lay_down(robot, ctx, laid.knife,
-                                fmt::format("(pose {})", pose_list(laid.where)), laid.taken_from)
-                     : Outcome{};
+      !picked.success ? Outcome{}
+      : standing_in(robot.belief().objects(), knife, laid.where)
+          ? into_its_slot(robot, ctx, laid)
+          : lay_down(robot, ctx, laid.knife, fmt::format("(pose {})", pose_list(laid.where)),
+                     laid.taken_from);
   if (placed.success) {
     events::write(ctx.log, robot.time(),
                   events::Prepared{"knife laid back", laid.knife,

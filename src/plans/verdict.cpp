@@ -43,8 +43,9 @@ double round_to(double v, double unit) {
   return std::round(v * per) / per;
 }
 
-double tilt_deg(const ObjectState& o) {
-  return std::acos(std::clamp(o.pose.linear().col(2).z(), -1.0, 1.0)) / kDeg;
+/// How far an object's z axis leans from `up` (the vertical, or how it stood at the start).
+double tilt_deg(const ObjectState& o, const Vec3& up = Vec3::UnitZ()) {
+  return std::acos(std::clamp(o.pose.linear().col(2).dot(up), -1.0, 1.0)) / kDeg;
 }
 
 }  // namespace
@@ -91,9 +92,15 @@ std::vector<Violation> judge_world(const std::vector<ObjectState>& start,
       violate("unsupported", "rests on no surface or object");
       continue;
     }
+    // What it took up and returned stands as it stood (upright, or a knife in its block); what
+    // it placed stands upright.
     if (contains(roles.returned, name) || contains(roles.placed, name)) {
-      if (tilt_deg(*after) > rules.upright_tolerance_deg)
-        violate("not-upright", fmt::format("is tilted {:.1f} deg from upright", tilt_deg(*after)));
+      const bool returned = contains(roles.returned, name);
+      const double tilt =
+          tilt_deg(*after, returned ? before.pose.linear().col(2) : Vec3(Vec3::UnitZ()));
+      if (tilt > rules.upright_tolerance_deg)
+        violate("not-upright", fmt::format("is tilted {:.1f} deg from {}", tilt,
+                                           returned ? "how it stood" : "upright"));
       continue;
     }
     if (roles.food == name) {

@@ -166,7 +166,10 @@ std::optional<KnifeLaying> knife_laying(const Designator& d, const WorldView& w)
     const std::vector<ObjectState> tools = cutting_tools(d, w, *fm.cut, &why);
     if (tools.empty() || tools.front().held_by) return std::nullopt;
     const ObjectState& knife = tools.front();
-    if (cutting_grasp_at(w, knife, knife.pose)) return std::nullopt;
+    // Standing in a block it is laid at an edge too: drawn out in a grasp it cuts in, pointing
+    // down, a long knife's handle comes higher than the PR2's hand can point down.
+    if (!standing_in(w.objects(), knife, knife.pose) && cutting_grasp_at(w, knife, knife.pose))
+      return std::nullopt;
     const Manipulation& m = manipulation_of(w, knife.type);
     Why ignored;
     for (const GraspSpec& g : m.grasps)

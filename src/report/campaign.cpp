@@ -111,11 +111,12 @@ struct Work {
 };
 
 /// How a person left the things of a cut: the knife on the board with its handle over the
-/// board's front edge (the thesis'), or flat on the counter anywhere beside the work at any yaw;
-/// the food on a board, or on the counter with no board, near its front edge.
+/// board's front edge (the thesis'), flat on the counter anywhere beside the work at any yaw, or
+/// in a knife block beside the work; the food on a board, or on the counter with no board, near
+/// its front edge.
 struct Arrangement {
-  bool knife_flat = false, board = true;
-  double knife_x = 0, knife_y = 0, knife_yaw = 0;
+  bool knife_flat = false, board = true, block = false;
+  double knife_x = 0, knife_y = 0, knife_yaw = 0;  ///< the flat knife's, or the block's
   double food_in = 0;  ///< with no board: the food's centre, m in from the counter's front edge
 };
 
@@ -129,28 +130,47 @@ bool apart(const std::array<double, 4>& a, const std::array<double, 4>& b, doubl
   return a[1] + gap < b[0] || b[1] + gap < a[0] || a[3] + gap < b[2] || b[3] + gap < a[2];
 }
 
+/// A place beside the work on the counter for a box of `length` x `width`: `in` m in from the
+/// front edge, `aside` m to either side of the work, at `yaw` (none of 50 draws clear of the
+/// board, or food, by 2 cm and on the counter: none).
+std::optional<std::array<double, 3>> beside_the_work(Draw& d, const Place& p, double wy,
+                                                     double length, double width,
+                                                     std::array<double, 2> in,
+                                                     std::array<double, 2> aside,
+                                                     std::array<double, 2> yaw) {
+  const std::array<double, 4> work = footprint_of(p.work_x, wy, kPi / 2, 0.40, 0.28);
+  for (int tries = 0; tries < 50; ++tries) {
+    const double x = p.edge_x + p.away * d.uniform(in[0], in[1]);
+    const double y = wy + (d.chance(0.5) ? 1 : -1) * d.uniform(aside[0], aside[1]);
+    const double z = d.uniform(yaw[0], yaw[1]);
+    const std::array<double, 4> box = footprint_of(x, y, z, length, width);
+    if (apart(box, work, 0.02) && box[2] > p.y_min + 0.02 && box[3] < p.y_max - 0.02)
+      return std::array{x, y, z};
+  }
+  return std::nullopt;
+}
+
 /// Draws the arrangement from its own stream (the trial's other draws stay as they were): half
 /// the knives flat on the counter, 0.1 to 0.3 m in from its front edge and 0.2 to 0.45 m to
-/// either side of the work, clear of the board (or food) by 2 cm and on the counter; a quarter
-/// of the foods with no board.
+/// either side of the work, clear of the board (or food) by 2 cm and on the counter; of the
+/// others a third in a knife block 0.08 to 0.25 m in and 0.25 to 0.45 m aside, its front (-x)
+/// toward the counter's front edge within 0.3 rad; a quarter of the foods with no board.
 Arrangement draw_arrangement(Draw& d, bool bread, const Place& p, double wy) {
   Arrangement a;
   a.board = !d.chance(0.25);
   a.food_in = d.uniform(0.12, 0.18);
-  if (!d.chance(0.5)) return a;
-  const double length = bread ? 0.372 : 0.200, width = bread ? 0.035 : 0.021;
-  const std::array<double, 4> work = footprint_of(p.work_x, wy, kPi / 2, 0.40, 0.28);
-  for (int tries = 0; tries < 50; ++tries) {
-    a.knife_x = p.edge_x + p.away * d.uniform(0.10, 0.30);
-    a.knife_y = wy + (d.chance(0.5) ? 1 : -1) * d.uniform(0.20, 0.45);
-    a.knife_yaw = d.uniform(-kPi, kPi);
-    const std::array<double, 4> knife =
-        footprint_of(a.knife_x, a.knife_y, a.knife_yaw, length, width);
-    if (apart(knife, work, 0.02) && knife[2] > p.y_min + 0.02 && knife[3] < p.y_max - 0.02) {
-      a.knife_flat = true;
-      return a;
-    }
+  std::optional<std::array<double, 3>> at;
+  if (d.chance(0.5)) {
+    at = beside_the_work(d, p, wy, bread ? 0.372 : 0.200, bread ? 0.035 : 0.021, {0.10, 0.30},
+                         {0.20, 0.45}, {-kPi, kPi});
+    a.knife_flat = at.has_value();
+  } else if (d.chance(1.0 / 3)) {
+    const double front = p.away > 0 ? 0.0 : kPi;
+    at = beside_the_work(d, p, wy, 0.10, 0.12, {0.08, 0.25}, {0.25, 0.45},
+                         {front - 0.3, front + 0.3});
+    a.block = at.has_value();
   }
+  if (at) a.knife_x = (*at)[0], a.knife_y = (*at)[1], a.knife_yaw = (*at)[2];
   return a;
 }
 
@@ -177,17 +197,23 @@ void draw_cut(Draw& d, bool bread, const Arrangement& arr, Work& w, nlohmann::js
       -a * kPi / 2 + yaw, size_of(size));
   const char* knife = bread ? "big-knife-1" : "knife-1";
   const char* knife_type = bread ? "big-knife" : "knife";
-  if (arr.knife_flat)
+  if (arr.knife_flat) {
     objects += entry(knife, knife_type, arr.knife_x, arr.knife_y, arr.knife_yaw);
-  else if (arr.board)
+  } else if (arr.block) {
+    objects += entry("knife-block-1", "knife-block", arr.knife_x, arr.knife_y, arr.knife_yaw);
+    objects += fmt::format("  - {{name: {}, type: {}, in: knife-block-1}}\n", knife, knife_type);
+  } else if (arr.board) {
     objects +=
         fmt::format("  - {{name: {}, type: {}, position: [{:.4f}, {:.4f}, {:.4f}], yaw: {:.4f}}}\n",
                     knife, knife_type, p.work_x - (bread ? 0.04 : 0.11) * a,
                     wy - (bread ? 0.15 : 0.12) * a, p.top + (bread ? 0.027 : 0.028), knife_yaw);
-  else  // as on the board, its handle over the counter's front edge
+  } else {  // as on the board, its handle over the counter's front edge
     objects += entry(knife, knife_type, p.edge_x + a * (bread ? 0.11 : 0.045),
                      wy - (bread ? 0.15 : 0.12) * a, knife_yaw);
-  f["knife"] = arr.knife_flat ? "flat on the counter" : "handle over an edge";
+  }
+  f["knife"] = arr.knife_flat ? "flat on the counter"
+               : arr.block    ? "in a block"
+                              : "handle over an edge";
   f["food_on"] = arr.board ? "board" : "counter";
   const std::string arm = optional_property(d, "arm", {"left", "right"}, f["arm"]);
   w.designator = fmt::format("(an action (type cutting) (object (an object (type {}))){})",

@@ -725,21 +725,28 @@ std::optional<ObjectState> object_below(const std::vector<ObjectState>& objects,
   return best ? std::optional(*best) : std::nullopt;
 }
 
+std::optional<ObjectState> standing_in(const std::vector<ObjectState>& objects,
+                                       const ObjectState& o, const Pose& pose) {
+  const Vec3 half = 0.5 * (pose.linear().cwiseAbs() * o.size);
+  const Vec3 bottom = pose.translation() - Vec3(0, 0, half.z());
+  for (const ObjectState& u : objects)
+    if (u.name != o.name && !u.held_by && u.shape == ShapeKind::Slotted &&
+        AABB::from_center_size(Vec3::Zero(), u.size).transformed(u.pose).contains(bottom))
+      return u;
+  return std::nullopt;
+}
+
 TakeUpDistances take_up_distances(const std::vector<ObjectState>& objects, const ObjectState& o,
                                   const Pose& pose, const TakeUpDistances& knowledge) {
   constexpr double kOutBy = 0.03;         // m its lowest point ends above the slot's top
   constexpr double kSlotPregrasp = 0.10;  // m the hand stands back over a slot, at most
-  const Vec3 half = 0.5 * (pose.linear().cwiseAbs() * o.size);
-  const Vec3 bottom = pose.translation() - Vec3(0, 0, half.z());
-  TakeUpDistances d = knowledge;
-  for (const ObjectState& u : objects) {
-    if (u.name == o.name || u.held_by || u.shape != ShapeKind::Slotted) continue;
-    const AABB box = AABB::from_center_size(Vec3::Zero(), u.size).transformed(u.pose);
-    if (!box.contains(bottom)) continue;
-    d.lift = std::max(d.lift, box.max.z() - bottom.z() + kOutBy);
-    d.pregrasp = std::min(d.pregrasp, kSlotPregrasp);
-  }
-  return d;
+  const std::optional<ObjectState> holder = standing_in(objects, o, pose);
+  if (!holder) return knowledge;
+  const double top =
+      AABB::from_center_size(Vec3::Zero(), holder->size).transformed(holder->pose).max.z();
+  const double bottom = pose.translation().z() - 0.5 * (pose.linear().cwiseAbs() * o.size).z();
+  return {std::min(knowledge.pregrasp, kSlotPregrasp),
+          std::max(knowledge.lift, top - bottom + kOutBy)};
 }
 
 }  // namespace cutpour

@@ -160,10 +160,12 @@ Pose in_a_slot(const WorldModel& model, const std::vector<ObjectState>& before,
         fmt::format("'{}' ({} x {} x {} m) fits no free slot of '{}' ({} slots, {} taken)", o.name,
                     o.size.x(), o.size.y(), o.size.z(), holder, t.slots.size(), taken.size()));
   taken.insert(*best);
-  Mat3 standing;  // its x down, its y along the slot, its z across it
+  // Its x down, its y along the slot, its z across it toward the block's -x (the front): a top
+  // pinch (along -z) comes from there.
+  Mat3 standing;
   standing.col(0) = -Vec3::UnitZ();
-  standing.col(1) = Vec3::UnitY();
-  standing.col(2) = Vec3::UnitX();
+  standing.col(1) = -Vec3::UnitY();
+  standing.col(2) = -Vec3::UnitX();
   const Vec3 floor = slot_floor(h->size, t.slots, *best);
   return h->pose * make_pose(floor + Vec3(0, 0, o.size.x() / 2), Quat(standing));
 }

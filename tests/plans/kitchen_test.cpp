@@ -301,28 +301,49 @@ TEST(KnifeBlock, KnivesStandInTheDeepestFreeSlotThatLeavesAThirdOfThemAbove) {
   }
 }
 
-TEST(KnifeBlock, AKnifeDrawnOutOfItsBlockLiftsClearOfItAndGoesBackIntoItsSlot) {
-  // The PR2 cannot point its hand down at the 1.43 m the long knife's handle reaches when drawn
-  // out (the `handle` grasp, the one it cuts in here): it draws it out from the side (`front`),
-  // finds no place to cut with it so held, and puts it back into its slot. The cut fails as
-  // object-unreachable, by name (docs/plans.md, "A knife block").
+TEST(KnifeBlock, AKnifeInItsBlockIsDrawnOutLaidAtAnEdgeCutWithAndPutBackIntoItsSlot) {
+  // Drawn out in a grasp it cuts in, pointing down, the long knife's handle would come to
+  // 1.43 m, where the PR2's hand cannot point down: it is drawn out with the top pinch from the
+  // block's front, laid at the counter's edge as a knife lying flat is, and put back after.
   World w = test::scene_from_text(
-      block_scene("  - {name: big-knife-1, type: big-knife, in: knife-block-1}\n"));
+      sink_scene("{name: knife-block-1, type: knife-block, position: [1.45, 0.15]}\n"
+                 "  - {name: big-knife-1, type: big-knife, in: knife-block-1}"));
   w.settle();
   const Pose stood = w.object_pose("big-knife-1");
   const double block_top = w.object_pose("knife-block-1").translation().z() + 0.12;
   const Episode e = run(w, kCutBread);
-  EXPECT_FALSE(e.outcome.success);
-  EXPECT_EQ(e.outcome.failure, "object-unreachable");
-  // While in hand it was out of the block: its lowest point 3 cm over the top after the lift.
+  ASSERT_TRUE(e.outcome.success) << e.outcome.failure << " " << e.outcome.detail;
+  EXPECT_EQ(prepared_steps(e),
+            (std::vector<std::string>{"lay the knife at an edge", "knife laid at an edge",
+                                      "lay the knife back", "knife laid back"}));
+  // While in hand it came out of the block: its tip 3 cm over the top after the lift.
   double highest_tip = -INFINITY;
   for (const nlohmann::json& j : e.events)
     if (j.value("kind", "") == "sample")
       highest_tip = std::max(highest_tip, j["poses"][3][2].get<double>() - 0.186);
   EXPECT_GT(highest_tip, block_top + 0.029);
+  EXPECT_GE(e.outcome.checks.cut_outcome->slices_made, 8);
   EXPECT_FALSE(w.object("big-knife-1").held_by.has_value());
   EXPECT_LT(translation_distance(w.object_pose("big-knife-1"), stood), 0.01);
   EXPECT_LT(turned_deg(w.object_pose("big-knife-1"), stood), 3);
+  const WorldState end = w.state();
+  EXPECT_EQ(WorldView(w.model(), end).object("big-knife-1").supported_by, "knife-block-1");
+  EXPECT_TRUE(e.outcome.violations.empty());
+  // The same end, but the knife left flat on the counter's edge where it was cut with: it does
+  // not stand as it stood, and the verdict says so.
+  std::vector<ObjectState> left = e.outcome.world_end;
+  for (ObjectState& o : left)
+    if (o.name == "big-knife-1") {
+      o.pose = prepared_pose(e, "knife laid at an edge");
+      o.supported_by = "sink-counter";
+    }
+  ObjectRoles roles;
+  roles.food = "bread-1";
+  roles.returned = {"big-knife-1"};
+  const std::vector<Violation> broken = judge_world(e.outcome.world_start, left, roles);
+  ASSERT_EQ(broken.size(), 1u);
+  EXPECT_EQ(broken.front().object, "big-knife-1");
+  EXPECT_EQ(broken.front().rule, "not-upright");
 }
 
 }  // namespace

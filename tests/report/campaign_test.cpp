@@ -68,7 +68,8 @@ TEST(Campaign, EveryArrangementIsDrawnAndJudgedInTheSummary) {
                        {"success", i % 3 != 0},
                        {"failure", "object-unreachable"}});
   }
-  EXPECT_EQ(knives, (std::set<std::string>{"flat on the counter", "handle over an edge"}));
+  EXPECT_EQ(knives,
+            (std::set<std::string>{"flat on the counter", "handle over an edge", "in a block"}));
   EXPECT_EQ(foods, (std::set<std::string>{"board", "counter"}));
   EXPECT_EQ(sources, (std::set<std::string>{"the same counter", "the other counter"}));
   const nlohmann::json by = campaign_summary(records, 1.0).at("by").at("arrangement");

@@ -52,9 +52,10 @@ std::set<std::string> matching_places(const Designator& d, const WorldView& worl
 AABB footprint(const WorldView& world, const std::string& name);
 
 /// How to make a knife that lies where none of the grasps it cuts in can be made (flat on a
-/// counter with no edge under its handle) ready to cut with: taken up with `grasp` (one of its
-/// other grasps, made where it lies) and laid at one of `places` (best first), on a counter
-/// with its handle over the counter's edge, where a grasp it cuts in can be made.
+/// counter with no edge under its handle), or that stands in a knife block, ready to cut with:
+/// taken up with `grasp` (one of its other grasps, made where it lies) and laid at one of
+/// `places` (best first), on a counter with its handle over the counter's edge, where a grasp
+/// it cuts in can be made.
 struct KnifeLaying {
   std::string knife, grasp;
   std::vector<Pose> places;

@@ -122,6 +122,11 @@ inline double footprint_margin(const ObjectState& o, const Vec3& p) {
 std::optional<ObjectState> object_below(const std::vector<ObjectState>& objects, const Vec3& p,
                                         const std::string& except);
 
+/// The slotted object (a knife block) that `o`, posed `pose`, stands in: the one whose box holds
+/// its lowest point; none when it stands in none.
+std::optional<ObjectState> standing_in(const std::vector<ObjectState>& objects,
+                                       const ObjectState& o, const Pose& pose);
+
 /// How far a hand's pre-grasp stands back along the approach and how high it lifts to take up
 /// `o`, posed `pose`: the knowledge's distances, but out of a slotted object it stands in (a knife
 /// out of its block) it lifts until its lowest point is 3 cm above that object's top, and it comes
