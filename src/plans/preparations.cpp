@@ -47,11 +47,9 @@ Outcome into_its_slot(RobotInterface& robot, Context& ctx, const KnifeLaid& laid
 
 void put_the_food_on_a_board(const Designator& d, RobotInterface& robot, Context& ctx) {
   const World& w = robot.belief();
-  const WorldState state = w.state();
-  const WorldView view(w.model(), state);
   std::vector<ObjectState> foods;
   try {
-    foods = matching_objects(d.designator("object"), view);
+    foods = matching_objects(d.designator("object"), w);
   } catch (const InputError&) {
     return;  // resolving names it
   }
@@ -88,9 +86,7 @@ void put_the_food_on_a_board(const Designator& d, RobotInterface& robot, Context
 
 std::optional<KnifeLaid> lay_the_knife_at_an_edge(const Designator& d, RobotInterface& robot,
                                                   Context& ctx) {
-  const WorldState state = robot.belief().state();
-  const std::optional<KnifeLaying> laying =
-      knife_laying(d, WorldView(robot.belief().model(), state));
+  const std::optional<KnifeLaying> laying = knife_laying(d, robot.belief());
   if (!laying || laying->places.empty()) return std::nullopt;
   const std::string& knife = laying->knife;
   KnifeLaid laid{knife, laying->grasp, robot.belief().object_pose(knife)};

@@ -106,6 +106,16 @@ std::vector<ResolvedAction> resolve(const Designator& action, const World& world
   return resolve(action, WorldView(world.model(), state), options);
 }
 
+std::vector<ObjectState> matching_objects(const Designator& object, const World& world) {
+  const WorldState state = world.state();
+  return matching_objects(object, WorldView(world.model(), state));
+}
+
+std::optional<KnifeLaying> knife_laying(const Designator& cutting, const World& world) {
+  const WorldState state = world.state();
+  return knife_laying(cutting, WorldView(world.model(), state));
+}
+
 std::vector<ResolvedAction> resolve(const Designator& action, const WorldView& world,
                                     const ResolveOptions& options) {
   const Designator d = validate(action);

@@ -47,21 +47,22 @@ double turned_deg(const Pose& a, const Pose& b) {
   return Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle() * 180 / M_PI;
 }
 
+/// The sink where the thesis' robot stands: the board (unless `board` is false), then `objects`
+/// (scene entries, one per line).
+std::string sink(const std::vector<std::string>& objects, bool board = true) {
+  std::string text = "robot:\n  base: {x: 0.73, y: 0.60, yaw: 0.0}\n  torso: 0.3\nobjects:\n";
+  if (board)
+    text += "  - {name: board-1, type: cutting-board, position: [1.50, 0.60], yaw: 1.5707963}\n";
+  for (const std::string& o : objects) text += "  - " + o + "\n";
+  return text;
+}
+
+/// The sink with the bread on its board (or on the counter) and the knife of `knife_line`.
 std::string sink_scene(const std::string& knife_line, bool board = true) {
-  return fmt::format(R"(robot:
-  base: {{x: 0.73, y: 0.60, yaw: 0.0}}
-  torso: 0.3
-objects:
-{}  - {}
-  - {}
-)",
-                     board ? "  - {name: board-1, type: cutting-board, position: [1.50, 0.60], "
-                             "yaw: 1.5707963}\n"
-                           : "",
-                     board ? "{name: bread-1, type: bread, position: [1.50, 0.64, 0.909], yaw: "
-                             "1.5707963}"
-                           : "{name: bread-1, type: bread, position: [1.47, 0.64], yaw: 1.5707963}",
-                     knife_line);
+  return sink({board ? "{name: bread-1, type: bread, position: [1.50, 0.64, 0.909], yaw: 1.5707963}"
+                     : "{name: bread-1, type: bread, position: [1.47, 0.64], yaw: 1.5707963}",
+               knife_line},
+              board);
 }
 
 constexpr const char* kCutBread = "(an action (type cutting) (object (an object (type bread))))";
@@ -132,24 +133,10 @@ TEST(AnyKitchen, FoodWithNoBoardIsCutWhereItLiesAndTheResultSaysSo) {
   EXPECT_EQ(slices, e.outcome.action->cut().slice_count);
 }
 
-/// The sink with the board at its thesis place and `food_line` elsewhere on the counter, the knife
-/// on the board with its handle over the board's front edge.
-std::string board_elsewhere(const std::string& food_line, const std::string& knife_line) {
-  return fmt::format(R"(robot:
-  base: {{x: 0.73, y: 0.60, yaw: 0.0}}
-  torso: 0.3
-objects:
-  - {{name: board-1, type: cutting-board, position: [1.50, 0.60], yaw: 1.5707963}}
-  - {}
-  - {}
-)",
-                     food_line, knife_line);
-}
-
 TEST(AnyKitchen, FoodBesideTheBoardIsPutOnItAndCutThere) {
   World w = test::scene_from_text(
-      board_elsewhere("{name: weisswurst-1, type: weisswurst, position: [1.42, 1.00], yaw: 1.2}",
-                      "{name: knife-1, type: knife, position: [1.39, 0.48, 0.878], yaw: 0.0}"));
+      sink({"{name: weisswurst-1, type: weisswurst, position: [1.42, 1.00], yaw: 1.2}",
+            "{name: knife-1, type: knife, position: [1.39, 0.48, 0.878], yaw: 0.0}"}));
   w.settle();
   const Episode e = run(w, "(an action (type cutting) (object (an object (type weisswurst))))");
   ASSERT_TRUE(e.outcome.success) << e.outcome.failure << " " << e.outcome.detail;
@@ -180,9 +167,9 @@ TEST(AnyKitchen, FoodBesideTheBoardIsPutOnItAndCutThere) {
 }
 
 TEST(AnyKitchen, ALoafTooWideToTakeUpIsCutWhereItLiesBesideTheBoard) {
-  World w = test::scene_from_text(board_elsewhere(
-      "{name: bread-1, type: bread, position: [1.42, 1.00], yaw: 1.2}",
-      "{name: big-knife-1, type: big-knife, position: [1.46, 0.45, 0.877], yaw: 0.0}"));
+  World w = test::scene_from_text(
+      sink({"{name: bread-1, type: bread, position: [1.42, 1.00], yaw: 1.2}",
+            "{name: big-knife-1, type: big-knife, position: [1.46, 0.45, 0.877], yaw: 0.0}"}));
   w.settle();
   const Episode e = run(w, kCutBread);
   ASSERT_TRUE(e.outcome.success) << e.outcome.failure << " " << e.outcome.detail;

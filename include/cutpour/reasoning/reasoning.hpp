@@ -42,6 +42,7 @@ std::vector<ResolvedAction> resolve(const Designator& action, const World& world
 /// directly or on something resting on it) and colour (the nearest colour name).
 /// @throws InputError for an unknown type.
 std::vector<ObjectState> matching_objects(const Designator& object, const WorldView& world);
+std::vector<ObjectState> matching_objects(const Designator& object, const World& world);
 
 /// The names of the kitchen bodies and objects an object designator describes (kitchen bodies
 /// only when it gives no pose, location or colour). @throws InputError for an unknown type.
@@ -64,6 +65,7 @@ struct KnifeLaying {
 /// that knife is in a hand, can be taken to cut with where it lies, or cannot be taken up at
 /// all.
 std::optional<KnifeLaying> knife_laying(const Designator& cutting, const WorldView& world);
+std::optional<KnifeLaying> knife_laying(const Designator& cutting, const World& world);
 
 /// The `name` of a designator, given as a symbol or a string.
 std::optional<std::string> designated_name(const Designator& d);
