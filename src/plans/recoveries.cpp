@@ -221,6 +221,33 @@ Recovery turn_the_food(const Designator& d, RobotInterface& robot, Context& ctx,
   return Recovery::Done;
 }
 
+/// Goes to a place from which the `arm` hand (else either) takes `object` up: a knife in the
+/// first grasp it cuts in that a place reaches (one it cannot cut in would leave it in hand
+/// uncut with), anything else in any grasp. The picking-up; none when no place reaches it
+/// (logged).
+std::optional<Designator> go_to_take_up(RobotInterface& robot, Context& ctx,
+                                        const std::string& object, std::optional<Arm> arm) {
+  std::vector<std::string> grasps{""};
+  if (const Manipulation& m = manipulation_of(robot.belief(), object);
+      m.edge && !m.edge->grasps.empty())
+    grasps = m.edge->grasps;
+  for (const std::string& grasp : grasps) {
+    try {
+      const Designator pick = picking_up(object, grasp, arm);
+      go_to_placement(pick, robot, ctx.log, ctx.options);
+      return pick;
+    } catch (const InputError& e) {  // a knowledge grasp the language has no symbol for
+      log_failure(ctx.log, robot.time(), Failure(FailureKind::DesignatorUnresolvable, e.what()));
+    } catch (const Failure& f) {
+      if (f.kind() != FailureKind::ObjectUnreachable &&
+          f.kind() != FailureKind::DesignatorUnresolvable)
+        throw;
+      log_failure(ctx.log, robot.time(), f);
+    }
+  }
+  return std::nullopt;
+}
+
 /// Sets the held source down on the target's surface beside the target (a pour from the back
 /// side with the hand on the source's front reaches no place to pour from).
 /// @throws Failure when it cannot be set down there.
@@ -259,26 +286,7 @@ Recovery act_with_the_tool_fetched(const Designator& d, RobotInterface& robot, C
     arm = *given == "left" ? Arm::Left : Arm::Right;
   else if (const auto holder = d.find_symbol("holding-arm"))
     arm = *holder == "left" ? Arm::Right : Arm::Left;
-  // A knife is taken up in the first grasp it cuts in that a place reaches (one it cannot cut in
-  // would leave it in hand uncut with); anything else in any grasp.
-  std::vector<std::string> grasps{""};
-  if (const Manipulation& m = manipulation_of(robot.belief(), knife);
-      m.edge && !m.edge->grasps.empty())
-    grasps = m.edge->grasps;
-  std::optional<Designator> pick;
-  for (const std::string& grasp : grasps) {
-    try {
-      pick = picking_up(knife, grasp, arm);
-      go_to_placement(*pick, robot, ctx.log, ctx.options);
-      break;
-    } catch (const Failure& f) {
-      if (f.kind() != FailureKind::ObjectUnreachable &&
-          f.kind() != FailureKind::DesignatorUnresolvable)
-        throw;
-      log_failure(ctx.log, robot.time(), f);
-      pick.reset();
-    }
-  }
+  const std::optional<Designator> pick = go_to_take_up(robot, ctx, knife, arm);
   if (!pick) return Recovery::NotTried;  // no place to take it up from either
   const Pose pick_base = robot.base();
   const double pick_torso = robot.torso();
