@@ -91,11 +91,13 @@ types:
       # `top` pinches the handle from above across its width, the fingertips 0.5 mm over what
       # the knife lies on: it takes up a knife lying flat with no edge under its handle, to lay
       # it with the handle over an edge for `handle` (docs/plans.md, "The knife laid at an
-      # edge"). It does not cut: the lower finger would be under the edge line.
+      # edge"). It does not cut: the lower finger would be under the edge line. `blade` is the
+      # same pinch on the middle of the blade, for a knife whose handle lies out of reach.
       grasps:
         handle: {position: [-0.126, 0.012, 0], approach: [1, 0, 0], up: [0, 1, 0]}
         front: {position: [-0.126, 0, 0], approach: [0, 1, 0], up: [1, 0, 0]}
         top: {position: [-0.126, 0, 0.009], approach: [0, 0, -1], up: [1, 0, 0]}
+        blade: {position: [0.06, 0, 0.009], approach: [0, 0, -1], up: [1, 0, 0]}
       # The blade (the first 0.25 m from the tip) stays upright, vertical to the board, while
       # cutting, held in the `handle` or `front` grasp.
       edge: {position: [0.06, -0.0175, 0], along: [1, 0, 0], spine: [0, 1, 0], lean: 0, length: 0.25, grasps: [handle, front]}
@@ -109,6 +111,7 @@ types:
         handle: {position: [-0.06, 0.008, 0], approach: [1, 0, 0], up: [0, 1, 0]}
         front: {position: [-0.06, 0, 0], approach: [0, 1, 0], up: [1, 0, 0]}
         top: {position: [-0.06, 0, 0.008], approach: [0, 0, -1], up: [1, 0, 0]}
+        blade: {position: [0.04, 0, 0.008], approach: [0, 0, -1], up: [1, 0, 0]}
       edge: {position: [0.04, -0.0105, 0], along: [1, 0, 0], spine: [0, 1, 0], lean: 0, length: 0.11, grasps: [handle, front]}
 
   # Containers are open at the top (bottom + four walls) so that liquid can go in.

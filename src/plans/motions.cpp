@@ -47,7 +47,8 @@ const Manipulation& manipulation_of(const World& w, const std::string& object) {
 
 /// Free moves into a pre-pose or a pour's approach touch nothing; a grasp and a lift may touch
 /// the object and what it rests on, a hold and the knife's strokes the food and its support, a
-/// placing and the retreat from it the object, the surface and any object below, the pour's
+/// placing and the retreat from it the object, the surfaces below the hand and below the object
+/// and any object below, the pour's
 /// tilt and retract the target. Everything else is avoided (CollisionMode::AvoidAll).
 ArmMoveRequest request_for(const World& w, const TrajectorySegment& s) {
   ArmMoveRequest r{s.label, CollisionMode::AvoidAll, true, {}};
@@ -80,6 +81,9 @@ ArmMoveRequest request_for(const World& w, const TrajectorySegment& s) {
     case Phase::Place:
     case Phase::Retreat:
       r.may_touch = {o, surface_below(s.poses.back())};
+      // A knife laid with its handle over a counter's edge is held beyond the edge.
+      if (w.has_object(o) && w.object(o).held_by)
+        r.may_touch.push_back(surface_below(s.poses.back() * w.object(o).link_T_object));
       if (const std::optional<ObjectState> board =
               object_below(w.objects(), s.poses.back().translation(), o))
         r.may_touch.push_back(board->name);

@@ -174,7 +174,7 @@ Outcome perform(const Designator& action, RobotInterface& robot, EpisodeLog& log
     };
     std::optional<steps::KnifeLaid> laid;
     if (*type == ActionType::Cutting && options.choose_base) {
-      steps::put_the_food_on_a_board(d, robot, ctx);
+      steps::put_the_food_where_it_is_cut(d, robot, ctx);
       laid = steps::lay_the_knife_at_an_edge(d, robot, ctx);
     }
     try {

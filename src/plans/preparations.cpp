@@ -10,6 +10,12 @@
 namespace cutpour::steps {
 namespace {
 
+// Food with no board to go on that lies farther in from the counter's edge than a hand holding
+// the knife level reaches (the forearm would be on the counter) is brought nearer first: a
+// weisswurst cut with the small knife is reached up to 0.22 m in, not at 0.26 (docs/plans.md).
+constexpr double kFoodWithinReach = 0.18;  // m from the edge to the food's centre
+constexpr double kFoodBroughtTo = 0.14;
+
 /// The cutting board nearest `food`; none when it lies on one already.
 std::optional<std::string> board_for(const World& w, const ObjectState& food) {
   std::optional<std::string> best;
@@ -45,7 +51,7 @@ Outcome into_its_slot(RobotInterface& robot, Context& ctx, const KnifeLaid& laid
 
 }  // namespace
 
-void put_the_food_on_a_board(const Designator& d, RobotInterface& robot, Context& ctx) {
+void put_the_food_where_it_is_cut(const Designator& d, RobotInterface& robot, Context& ctx) {
   const World& w = robot.belief();
   std::vector<ObjectState> foods;
   try {
@@ -53,10 +59,15 @@ void put_the_food_on_a_board(const Designator& d, RobotInterface& robot, Context
   } catch (const InputError&) {
     return;  // resolving names it
   }
-  if (foods.empty() || foods.front().held_by || !w.knowledge().has("cutting-board")) return;
+  if (foods.empty() || foods.front().held_by) return;
   const ObjectState food = foods.front();
-  const std::optional<std::string> board = board_for(w, food);
-  if (!board) return;
+  const std::optional<std::string> board =
+      w.knowledge().has("cutting-board") ? board_for(w, food) : std::nullopt;
+  std::optional<Pose> nearer;
+  if (!board) {
+    nearer = nearer_place(w, food.name, kFoodWithinReach, kFoodBroughtTo);
+    if (!nearer) return;  // on a board already, or near enough the edge
+  }
   try {
     resolve(picking_up(food.name, ""), w);
   } catch (const Failure& f) {
@@ -65,13 +76,17 @@ void put_the_food_on_a_board(const Designator& d, RobotInterface& robot, Context
                   events::Prepared{fmt::format("cut where it lies: {}", f.what()), food.name});
     return;
   }
-  events::write(ctx.log, robot.time(), events::Prepared{"put the food on the board", food.name});
+  const auto [step, done] =
+      board ? std::pair{"put the food on the board", "food put on the board"}
+            : std::pair{"bring the food nearer the edge", "food brought nearer the edge"};
+  events::write(ctx.log, robot.time(), events::Prepared{step, food.name});
   if (!take_up(robot, ctx, food.name, "").success) {
     put_everything_back(robot, ctx);
     return;  // the cut goes on where it lies
   }
-  const Outcome placed =
-      lay_down(robot, ctx, food.name, fmt::format("(on (an object (name {})))", *board));
+  const Outcome placed = lay_down(robot, ctx, food.name,
+                                  board ? fmt::format("(on (an object (name {})))", *board)
+                                        : fmt::format("(pose {})", pose_list(*nearer)));
   if (!placed.success) {
     put_everything_back(robot, ctx);
     return;
@@ -79,9 +94,9 @@ void put_the_food_on_a_board(const Designator& d, RobotInterface& robot, Context
   ctx.picked_from.erase(food.name);
   ctx.food_laid = w.object_pose(food.name);
   ctx.food_laid_on = support_of(w, food.name);
-  events::write(ctx.log, robot.time(),
-                events::Prepared{"food put on the board", food.name, pose_values(*ctx.food_laid),
-                                 support_of(w, food.name)});
+  events::write(
+      ctx.log, robot.time(),
+      events::Prepared{done, food.name, pose_values(*ctx.food_laid), support_of(w, food.name)});
 }
 
 std::optional<KnifeLaid> lay_the_knife_at_an_edge(const Designator& d, RobotInterface& robot,
@@ -89,9 +104,15 @@ std::optional<KnifeLaid> lay_the_knife_at_an_edge(const Designator& d, RobotInte
   const std::optional<KnifeLaying> laying = knife_laying(d, robot.belief());
   if (!laying || laying->places.empty()) return std::nullopt;
   const std::string& knife = laying->knife;
-  KnifeLaid laid{knife, laying->grasp, robot.belief().object_pose(knife)};
+  KnifeLaid laid{knife, laying->grasps.front(), robot.belief().object_pose(knife)};
   events::write(ctx.log, robot.time(), events::Prepared{"lay the knife at an edge", knife});
-  const Outcome picked = take_up(robot, ctx, knife, laying->grasp);
+  // Lying far in, the handle may be out of reach where the blade is not: the next grasp is
+  // tried while no place reached the last one (nothing was carried out).
+  Outcome picked;
+  for (const std::string& grasp : laying->grasps) {
+    picked = take_up(robot, ctx, knife, grasp);
+    if (picked.success || picked.action) break;
+  }
   laid.taken_from = {robot.base(), robot.torso()};
   if (picked.action) laid.arm = picked.action->arm, laid.grasp = picked.action->grasp;
   if (!picked.success) {

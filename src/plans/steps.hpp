@@ -181,8 +181,9 @@ struct KnifeLaid {
   std::optional<Arm> arm{};  ///< the hand that took it up
 };
 /// Food that lies on no cutting board while the kitchen has one is taken up and put on the
-/// nearest board first, when a hand can take it up (else it is cut where it lies, logged).
-void put_the_food_on_a_board(const Designator& d, RobotInterface& robot, Context& ctx);
+/// nearest board first; with no board, food lying far in on a counter is laid nearer its edge
+/// (nearer_place). Both when a hand can take it up (else it is cut where it lies, logged).
+void put_the_food_where_it_is_cut(const Designator& d, RobotInterface& robot, Context& ctx);
 /// Lays the knife a cut would use at a counter's edge when none of the grasps it cuts in can be
 /// made where it lies (knife_laying); nothing when that is not needed or cannot help.
 /// @throws Failure when it was taken up and could not be laid (it is then put back).

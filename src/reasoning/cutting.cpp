@@ -1,5 +1,6 @@
 // Grounding cutting: which food, knife, arms, grasp, blade direction and cut planes.
 #include <algorithm>
+#include <array>
 
 #include "cutpour/reasoning/choices.hpp"
 #include "grounding.hpp"
@@ -88,6 +89,39 @@ constexpr double kLayClearance = 0.03;  // m from every other object's footprint
 constexpr size_t kMaxLayPlaces = 6;
 constexpr double kOtherSide = 0.3;  // m of rank: a place on the food's left
 
+/// An edge of a counter's top: a point on it at height z (its start), the direction into the
+/// counter and the direction along it, and its length.
+struct CounterEdge {
+  Vec3 start, in, along;
+  double length;
+};
+std::array<CounterEdge, 4> counter_edges(const Surface& s, double z) {
+  const double dx = s.x_max - s.x_min, dy = s.y_max - s.y_min;
+  return {CounterEdge{Vec3(s.x_min, s.y_min, z), Vec3::UnitX(), Vec3::UnitY(), dy},
+          CounterEdge{Vec3(s.x_max, s.y_min, z), -Vec3::UnitX(), Vec3::UnitY(), dy},
+          CounterEdge{Vec3(s.x_min, s.y_min, z), Vec3::UnitY(), Vec3::UnitX(), dx},
+          CounterEdge{Vec3(s.x_min, s.y_max, z), -Vec3::UnitY(), Vec3::UnitX(), dx}};
+}
+
+/// Whether the space just beyond `on_edge` (out of the counter, below its top) is free of the
+/// kitchen's bodies: where the robot can stand and a handle can hang over.
+bool open_beyond(const WorldView& w, const Vec3& on_edge, const Vec3& in) {
+  const Vec3 beyond = on_edge - 0.05 * in - Vec3(0, 0, 0.02);
+  return std::none_of(w.kitchen().bodies.begin(), w.kitchen().bodies.end(),
+                      [&](const KitchenBody& b) { return b.box.contains(beyond); });
+}
+
+/// Whether a box of `size` at `pose` keeps kLayClearance from every other object lying about.
+bool clear_of_others(const WorldView& w, const std::string& name, const Vec3& size,
+                     const Pose& pose) {
+  const AABB lies = AABB{-size / 2, size / 2}.transformed(pose);
+  const AABB kept{lies.min - Vec3(kLayClearance, kLayClearance, 0.01),
+                  lies.max + Vec3(kLayClearance, kLayClearance, 0.01)};
+  return std::none_of(w.objects().begin(), w.objects().end(), [&](const ObjectState& o) {
+    return o.name != name && !o.held_by && footprint(w, o.name).intersects(kept);
+  });
+}
+
 /// Places along the counters' edges where `knife` can lie, its tip pointing into the counter
 /// and its handle out over the edge just far enough for the grasps it cuts in (and the space
 /// beyond the edge free of the kitchen's bodies), free of the other objects; nearest `near` and
@@ -107,31 +141,14 @@ std::vector<Pose> edge_places(const WorldView& w, const ObjectState& knife, cons
   const Pose base = base_pose(w);
   std::vector<std::pair<double, Pose>> found;
   for (const Surface& s : w.model().surfaces()) {
-    const double z = s.top + knife.size.z() / 2;
-    // Each edge: a point on it, the direction into the counter, and the direction along it.
-    const std::pair<Vec3, Vec3> edges[] = {{Vec3(s.x_min, s.y_min, z), Vec3::UnitX()},
-                                           {Vec3(s.x_max, s.y_min, z), -Vec3::UnitX()},
-                                           {Vec3(s.x_min, s.y_min, z), Vec3::UnitY()},
-                                           {Vec3(s.x_min, s.y_max, z), -Vec3::UnitY()}};
-    for (const auto& [corner, in] : edges) {
-      const Vec3 along(std::abs(in.y()), std::abs(in.x()), 0);
-      const double length = along.x() * (s.x_max - s.x_min) + along.y() * (s.y_max - s.y_min);
-      for (double t = kEdgeStep; t <= length - kEdgeStep; t += kEdgeStep) {
-        const Vec3 on_edge = corner + t * along;
-        const Vec3 beyond = on_edge - 0.05 * in - Vec3(0, 0, 0.02);
-        if (std::any_of(w.kitchen().bodies.begin(), w.kitchen().bodies.end(),
-                        [&](const KitchenBody& b) { return b.box.contains(beyond); }))
-          continue;
+    for (const CounterEdge& e : counter_edges(s, s.top + knife.size.z() / 2)) {
+      for (double t = kEdgeStep; t <= e.length - kEdgeStep; t += kEdgeStep) {
+        const Vec3 on_edge = e.start + t * e.along;
+        if (!open_beyond(w, on_edge, e.in)) continue;
         const Pose pose =
-            make_pose(on_edge + inward * in,
-                      Quat(Eigen::AngleAxisd(std::atan2(in.y(), in.x()), Vec3::UnitZ())));
-        const AABB lies = AABB{-knife.size / 2, knife.size / 2}.transformed(pose);
-        const AABB kept{lies.min - Vec3(kLayClearance, kLayClearance, 0.01),
-                        lies.max + Vec3(kLayClearance, kLayClearance, 0.01)};
-        if (std::any_of(w.objects().begin(), w.objects().end(), [&](const ObjectState& o) {
-              return o.name != knife.name && !o.held_by && footprint(w, o.name).intersects(kept);
-            }))
-          continue;
+            make_pose(on_edge + inward * e.in,
+                      Quat(Eigen::AngleAxisd(std::atan2(e.in.y(), e.in.x()), Vec3::UnitZ())));
+        if (!clear_of_others(w, knife.name, knife.size, pose)) continue;
         if (!cutting_grasp_at(w, knife, pose)) continue;
         // The right hand cuts first (thesis table 4.1): the food's right side first.
         const bool left_of_food =
@@ -151,6 +168,39 @@ std::vector<Pose> edge_places(const WorldView& w, const ObjectState& knife, cons
 }
 
 }  // namespace
+
+std::optional<Pose> nearer_place(const WorldView& w, const std::string& food, double far_in,
+                                 double near_in) {
+  const ObjectState& o = w.object(food);
+  const Vec3 centre = o.pose.translation();
+  const std::optional<Surface> s = w.model().surface_below(centre);
+  if (!s || o.supported_by != s->name) return std::nullopt;  // on a board, or not on a counter
+  std::optional<CounterEdge> nearest;
+  Vec3 foot;  // the centre's foot on the nearest edge
+  double depth = INFINITY;
+  for (const CounterEdge& e : counter_edges(*s, centre.z())) {
+    const Vec3 on_edge =
+        e.start + std::clamp((centre - e.start).dot(e.along), 0.0, e.length) * e.along;
+    const double d = (centre - on_edge).dot(e.in);
+    if (d < depth && open_beyond(w, on_edge, e.in)) depth = d, nearest = e, foot = on_edge;
+  }
+  if (!nearest || depth <= far_in) return std::nullopt;
+  // Its length along the edge, turned the lesser way.
+  double yaw = std::atan2(nearest->along.y(), nearest->along.x());
+  if (std::abs(wrap_angle(yaw - yaw_of(o.pose))) > kPi / 2) yaw = wrap_angle(yaw + kPi);
+  for (const double along : {0.0, 0.05, -0.05, 0.1, -0.1, 0.15, -0.15, 0.2, -0.2}) {
+    const Pose pose = make_pose(foot + along * nearest->along + near_in * nearest->in,
+                                Quat(Eigen::AngleAxisd(yaw, Vec3::UnitZ())));
+    bool on_it = true;
+    for (int k = 0; k < 4 && on_it; ++k) {
+      const Vec3 corner = pose * Vec3(k & 1 ? o.size.x() / 2 : -o.size.x() / 2,
+                                      k & 2 ? o.size.y() / 2 : -o.size.y() / 2, 0);
+      on_it = s->covers(corner.x(), corner.y());
+    }
+    if (on_it && clear_of_others(w, food, o.size, pose)) return pose;
+  }
+  return std::nullopt;
+}
 
 std::optional<KnifeLaying> knife_laying(const Designator& d, const WorldView& w) {
   std::vector<ObjectState> foods;
@@ -172,12 +222,15 @@ std::optional<KnifeLaying> knife_laying(const Designator& d, const WorldView& w)
       return std::nullopt;
     const Manipulation& m = manipulation_of(w, knife.type);
     Why ignored;
+    KnifeLaying laying{knife.name, {}, {}};
     for (const GraspSpec& g : m.grasps)
       if (!cuts_in(*m.edge, g) &&
           grasp_is_physical(w, knife, grasp_frame(knife, m, base_pose(w)) * g.pose(), g.name,
                             ignored))
-        return KnifeLaying{knife.name, g.name, edge_places(w, knife, food.pose.translation())};
-    return std::nullopt;
+        laying.grasps.push_back(g.name);
+    if (laying.grasps.empty()) return std::nullopt;
+    laying.places = edge_places(w, knife, food.pose.translation());
+    return laying;
   }
   return std::nullopt;
 }

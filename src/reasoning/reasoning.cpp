@@ -116,6 +116,12 @@ std::optional<KnifeLaying> knife_laying(const Designator& cutting, const World& 
   return knife_laying(cutting, WorldView(world.model(), state));
 }
 
+std::optional<Pose> nearer_place(const World& world, const std::string& food, double far_in,
+                                 double near_in) {
+  const WorldState state = world.state();
+  return nearer_place(WorldView(world.model(), state), food, far_in, near_in);
+}
+
 std::vector<ResolvedAction> resolve(const Designator& action, const WorldView& world,
                                     const ResolveOptions& options) {
   const Designator d = validate(action);

@@ -32,6 +32,30 @@ double half_height(const Mat3& map_R_object, const Vec3& size) {
   return (map_R_object.cwiseAbs() * (size / 2)).z();
 }
 
+/// The top of what a two-number position puts `o` on: the highest of the kitchen's surfaces
+/// below its centre and the objects placed before whose footprint holds all of its own (a food
+/// on a board; a loaf over a cup is not on the cup but in it, an overlap).
+std::optional<double> top_below(const WorldModel& model, const std::vector<ObjectState>& placed,
+                                const ObjectState& o) {
+  const Vec3 centre = o.pose.translation();
+  std::optional<double> top;
+  if (const auto surface = model.surface_below({centre.x(), centre.y(), 1e9})) top = surface->top;
+  for (const ObjectState& under : placed) {
+    const auto holds = [&](const Vec3& corner) {
+      const Vec3 local = under.pose.inverse() * (o.pose * corner);
+      return std::abs(local.x()) <= under.size.x() / 2 && std::abs(local.y()) <= under.size.y() / 2;
+    };
+    bool all = !under.held_by;
+    for (int k = 0; k < 8 && all; ++k)
+      all = holds(
+          Vec3(k & 1 ? 0.5 : -0.5, k & 2 ? 0.5 : -0.5, k & 4 ? 0.5 : -0.5).cwiseProduct(o.size));
+    if (all)
+      top = std::max(top.value_or(-INFINITY),
+                     under.pose.translation().z() + half_height(under.pose.linear(), under.size));
+  }
+  return top;
+}
+
 Pose map_T_base(const BasePose& b) {
   return planar_pose(b.x, b.y, b.yaw);
 }
@@ -221,10 +245,11 @@ WorldState state_from_scene(const WorldModel& model, const Scene& scene) {
                                        o.name, o.x, o.y, *o.z));
         obj.pose.translation().z() = *o.z;
       } else {
-        if (!surface)
+        const std::optional<double> top = top_below(model, s.objects, obj);
+        if (!top)
           throw InputError(
               fmt::format("'{}' at ({}, {}) has no surface below it", o.name, o.x, o.y));
-        obj.pose.translation().z() = surface->top + half;
+        obj.pose.translation().z() = *top + half;
       }
       if (!o.held_by.empty()) {
         const Arm arm = o.held_by == "left" ? Arm::Left : Arm::Right;

@@ -94,6 +94,32 @@ TEST(AnyKitchen, AKnifeLyingFlatOnTheCounterIsLaidAtAnEdgeCutWithAndLaidBackAtEi
   }
 }
 
+/// The grasps of the alternatives carried out that take `object` (or cut with it), in order.
+std::vector<std::string> grasps_on(const Episode& e, const std::string& object) {
+  std::vector<std::string> grasps;
+  for (const nlohmann::json& j : e.events)
+    if (j.value("event", "") == "alternative" && j["resolved"]["grasp"].is_string() &&
+        (j["resolved"].value("object", "") == object || j["resolved"].value("tool", "") == object))
+      grasps.push_back(j["resolved"]["grasp"]);
+  return grasps;
+}
+
+TEST(AnyKitchen, AKnifeWhoseHandleLiesOutOfReachIsTakenUpByItsBladeAndLaidBack) {
+  // Its tip toward the robot, the handle 0.45 m in from the counter's front edge: beyond a
+  // hand pointing down, where the blade's middle (0.26 m in) is not.
+  World w = test::scene_from_text(
+      sink_scene("{name: big-knife-1, type: big-knife, position: [1.60, 0.15], yaw: 3.1415926}"));
+  w.settle();
+  const Pose lay = w.object_pose("big-knife-1");
+  const Episode e = run(w, kCutBread);
+  ASSERT_TRUE(e.outcome.success) << e.outcome.failure << " " << e.outcome.detail;
+  // Taken up by the blade, cut with in the handle grasp, laid back by the blade.
+  EXPECT_EQ(grasps_on(e, "big-knife-1"), (std::vector<std::string>{"blade", "handle", "blade"}));
+  const ObjectState knife = w.object("big-knife-1");
+  EXPECT_LT(translation_distance(knife.pose, lay), 0.01);
+  EXPECT_LT(turned_deg(knife.pose, lay), 5.0);
+}
+
 TEST(AnyKitchen, AKnifeThatFellOffTheEdgeIsAViolationOfTheVerdict) {
   World w = test::scene_from_text(
       sink_scene("{name: big-knife-1, type: big-knife, position: [1.60, 0.15], yaw: 0.7}"));
@@ -117,6 +143,18 @@ TEST(AnyKitchen, AKnifeThatFellOffTheEdgeIsAViolationOfTheVerdict) {
   EXPECT_EQ(broken.front().object, "big-knife-1");
 }
 
+/// As many slices of `food` as the cut planned, each resting on `surface`.
+void expect_slices_on(const World& w, const Episode& e, const std::string& food,
+                      const std::string& surface) {
+  int slices = 0;
+  for (const ObjectState& o : w.objects())
+    if (o.name.starts_with(food + "-slice-")) {
+      ++slices;
+      EXPECT_EQ(o.supported_by, surface) << o.name;
+    }
+  EXPECT_EQ(slices, e.outcome.action->cut().slice_count);
+}
+
 TEST(AnyKitchen, FoodWithNoBoardIsCutWhereItLiesAndTheResultSaysSo) {
   World w = test::scene_from_text(
       sink_scene("{name: big-knife-1, type: big-knife, position: [1.60, 0.20], yaw: -1.2}", false));
@@ -124,13 +162,27 @@ TEST(AnyKitchen, FoodWithNoBoardIsCutWhereItLiesAndTheResultSaysSo) {
   const Episode e = run(w, kCutBread);
   ASSERT_TRUE(e.outcome.success) << e.outcome.failure << " " << e.outcome.detail;
   EXPECT_EQ(e.outcome.to_json()["cut_on"], "sink-counter");
-  int slices = 0;
-  for (const ObjectState& o : w.objects())
-    if (o.name.starts_with("bread-1-slice-")) {
-      ++slices;
-      EXPECT_EQ(o.supported_by, "sink-counter") << o.name;
-    }
-  EXPECT_EQ(slices, e.outcome.action->cut().slice_count);
+  expect_slices_on(w, e, "bread-1", "sink-counter");
+}
+
+TEST(AnyKitchen, FoodFarInWithNoBoardIsBroughtNearerTheEdgeAndCutThere) {
+  // At the island, 0.27 m in from its front edge (x = -0.67): a hand holding the small knife
+  // level does not reach its cut planes there. The knife lies at the island's far end.
+  World w = test::scene_from_text(
+      "robot:\n  base: {x: -0.06, y: 1.30, yaw: 3.06}\n  torso: 0.3\nobjects:\n"
+      "  - {name: weisswurst-1, type: weisswurst, position: [-0.94, 1.384], yaw: -1.1459}\n"
+      "  - {name: knife-1, type: knife, position: [-1.15, 2.81], yaw: 2.4801}\n");
+  w.settle();
+  const Episode e = run(w, "(an action (type cutting) (object (an object (type weisswurst))))");
+  ASSERT_TRUE(e.outcome.success) << e.outcome.failure << " " << e.outcome.detail;
+  const std::vector<std::string> steps = prepared_steps(e);
+  ASSERT_GE(steps.size(), 2u);
+  EXPECT_EQ(steps[0], "bring the food nearer the edge");
+  EXPECT_EQ(steps[1], "food brought nearer the edge");
+  const Pose nearer = prepared_pose(e, "food brought nearer the edge");
+  EXPECT_NEAR(nearer.translation().x(), -0.67 - 0.14, 0.01);
+  EXPECT_EQ(e.outcome.to_json()["cut_on"], "kitchen-island");
+  expect_slices_on(w, e, "weisswurst-1", "kitchen-island");
 }
 
 TEST(AnyKitchen, FoodBesideTheBoardIsPutOnItAndCutThere) {

@@ -315,5 +315,29 @@ TEST(Reasoning, ANewFoodIsDataOnly) {
   EXPECT_GT(a.cut().slice_count, 5);
 }
 
+TEST(Reasoning, FoodFarInOnACounterIsGivenAPlaceNearerTheEdgeAlongIt) {
+  const auto place = [](const std::string& objects) {
+    const SceneState w = test::scene_state_from_text("objects:\n" + objects);
+    return nearer_place(w.view(), "weisswurst-1", 0.18, 0.14);
+  };
+  const std::string far =
+      "  - {name: weisswurst-1, type: weisswurst, position: [1.55, 0.98], yaw: 0.3}\n";
+  // 0.27 m in from the sink counter's front edge (x = 1.28): 0.14 m in, along the edge (map y),
+  // turned the lesser way (from 0.3 rad to pi/2).
+  const std::optional<Pose> p = place(far);
+  ASSERT_TRUE(p.has_value());
+  EXPECT_NEAR(p->translation().x(), 1.28 + 0.14, 1e-9);
+  EXPECT_NEAR(p->translation().y(), 0.98, 1e-9);
+  EXPECT_NEAR(yaw_of(*p), M_PI / 2, 1e-9);
+  // A knife lying there: the next free place along the edge.
+  const std::optional<Pose> beside =
+      place(far + "  - {name: knife-1, type: knife, position: [1.40, 0.98], yaw: 0}\n");
+  ASSERT_TRUE(beside.has_value());
+  EXPECT_GT(std::abs(beside->translation().y() - 0.98), 0.04);
+  // Near enough already, or on a board: nothing.
+  EXPECT_FALSE(place("  - {name: weisswurst-1, type: weisswurst, position: [1.42, 0.98]}\n"));
+  EXPECT_FALSE(place("  - {name: board-1, type: cutting-board, position: [1.55, 0.98]}\n" + far));
+}
+
 }  // namespace
 }  // namespace cutpour

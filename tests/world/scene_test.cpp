@@ -74,6 +74,20 @@ TEST(Scene, TwoAndThreeNumberPositions) {
   EXPECT_NEAR(yaw_of(w.object("big-knife-1").pose), 1.57, 0.01);
 }
 
+TEST(Scene, ATwoNumberPositionOverABoardRestsOnTheBoard) {
+  World w = test::scene_from_text(
+      "objects:\n"
+      "  - {name: board-1, type: cutting-board, position: [1.50, 0.60], yaw: 1.5707963}\n"
+      "  - {name: bread-1, type: bread, position: [1.50, 0.62], yaw: 1.4}\n"
+      "  - {name: cup-1, type: cup, position: [1.70, 0.60]}\n");
+  // The board's top is at 0.85 + 0.025; the cup beside it stands on the counter.
+  EXPECT_NEAR(w.object("bread-1").pose.translation().z(), 0.875 + 0.0325, 1e-9);
+  EXPECT_NEAR(w.object("cup-1").pose.translation().z(), 0.85 + 0.044, 1e-9);
+  w.settle();
+  EXPECT_NEAR(test::bottom_of(w.object("bread-1")), 0.875, 0.003);
+  EXPECT_EQ(w.object("bread-1").supported_by, "board-1");
+}
+
 TEST(Scene, DefaultsToTheStartPose) {
   const World w = test::scene_from_text("objects: []\n");
   EXPECT_DOUBLE_EQ(w.robot_state().base.x, 0.73);

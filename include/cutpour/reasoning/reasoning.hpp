@@ -54,11 +54,13 @@ AABB footprint(const WorldView& world, const std::string& name);
 
 /// How to make a knife that lies where none of the grasps it cuts in can be made (flat on a
 /// counter with no edge under its handle), or that stands in a knife block, ready to cut with:
-/// taken up with `grasp` (one of its other grasps, made where it lies) and laid at one of
-/// `places` (best first), on a counter with its handle over the counter's edge, where a grasp
-/// it cuts in can be made.
+/// taken up with the first of `grasps` that a place reaches (its other grasps that can be made
+/// where it lies, in the knowledge's order: the handle's pinch, then the blade's) and laid at one
+/// of `places` (best first), on a counter with its handle over the counter's edge, where a grasp it
+/// cuts in can be made.
 struct KnifeLaying {
-  std::string knife, grasp;
+  std::string knife;
+  std::vector<std::string> grasps;
   std::vector<Pose> places;
 };
 /// The laying of the knife a cutting designator would cut with (its first tool), or nothing when
@@ -66,6 +68,15 @@ struct KnifeLaying {
 /// all.
 std::optional<KnifeLaying> knife_laying(const Designator& cutting, const WorldView& world);
 std::optional<KnifeLaying> knife_laying(const Designator& cutting, const World& world);
+
+/// Where `food` lying on a counter farther than `far_in` (m) from the nearest edge the robot can
+/// stand at is laid to be cut there within reach: on the same counter, its centre `near_in` in
+/// from that edge, its length along it, clear of the other objects. Nothing when it lies near
+/// enough, on something else (a board), or no such place is free.
+std::optional<Pose> nearer_place(const WorldView& world, const std::string& food, double far_in,
+                                 double near_in);
+std::optional<Pose> nearer_place(const World& world, const std::string& food, double far_in,
+                                 double near_in);
 
 /// The `name` of a designator, given as a symbol or a string.
 std::optional<std::string> designated_name(const Designator& d);
