@@ -114,7 +114,7 @@ void judge(RobotInterface& robot, Outcome& out, const Context& ctx) {
 void end_episode(RobotInterface& robot, Outcome& out, const Context& ctx,
                  std::optional<ActionType> type) {
   for (Arm arm : type ? arms_to_park(*type, out.action) : std::vector<Arm>{}) {
-    const std::optional<Failure> f = park_at_the_end(robot, ctx.log, arm);
+    const std::optional<Failure> f = park_holding(robot, ctx.log, arm, "the end of the episode");
     if (f && out.success) {
       out.success = false;
       out.failure = std::string(f->name());

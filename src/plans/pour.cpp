@@ -87,6 +87,9 @@ Tilting tilt_under_flow_control(RobotInterface& robot, Context& ctx, const Resol
     const double next =
         std::clamp(tilt + rate * plan.pour_step, params.min_tilt, control.max_tilt());
     const double t0 = robot.time();
+    // Tilting an empty source back, the arm may go round a joint limit the straight way would
+    // jump across: nothing is left to spill.
+    request.free_if_jump = next < tilt && source_ml <= params.empty_ml;
     try {
       with_retries(robot, ctx, request.label,
                    [&] { robot.move_arm(arm, {pd.pivot.tilted(next)}, request); });

@@ -73,7 +73,7 @@ const std::vector<RecoveryRule>& recovery_table() {
        A::PutBackFromParkedArm,
        "put back from the parked arm"},
       {S::ParkBetween, {}, {}, {}, A::BackOffEmptyHands, "backed off"},
-      {S::ParkAtTheEnd, {}, {}, {}, A::BackBaseAwayToPark, "backed the base away to park"},
+      {S::ParkHolding, {}, {}, {}, A::BackBaseAwayToPark, "backed the base away to park"},
   };
   return table;
 }
@@ -303,7 +303,12 @@ Recovery act_with_the_tool_fetched(const Designator& d, RobotInterface& robot, C
   const bool source = does == RecoveryAction::FetchSourceFirst;
   const std::string unreachable(failure_name(FailureKind::ObjectUnreachable));
   try {
-    robot.park_arms();  // the knife in hand, clear of the counter while the robot moves
+    // The tool in hand, clear of the counter while the robot moves.
+    if (try_park(robot, ctx.log, "taking the tool up first"))
+      for (Arm arm : {Arm::Left, Arm::Right})
+        if (const std::optional<Failure> f =
+                park_holding(robot, ctx.log, arm, "taking the tool up first"))
+          throw *f;
     try {
       go_to_placement(d, robot, ctx.log, ctx.options);
       try_alternatives(d, robot, ctx, out);
@@ -386,14 +391,15 @@ void put_everything_back(RobotInterface& robot, Context& ctx) {
   }
 }
 
-/// Parks `arm` at the end of an episode. A hand that holds what it took up may swing it into
-/// where it lay on the way to the park posture (a bottle into the counter, next to a cup): the
-/// base then backs straight away by kParkBackOff, and the arm parks from there.
-std::optional<Failure> park_at_the_end(RobotInterface& robot, EpisodeLog& log, Arm arm) {
+/// Parks `arm` (`during` says when, for the log). A hand that holds what it took up may swing it
+/// into where it lay on the way to the park posture (a bottle into the counter, next to a cup):
+/// the base then backs straight away by kParkBackOff, and the arm parks from there.
+std::optional<Failure> park_holding(RobotInterface& robot, EpisodeLog& log, Arm arm,
+                                    const std::string& during) {
   constexpr double kParkBackOff = 0.25;  // m
-  const std::optional<Failure> f = try_park(robot, log, "the end of the episode", arm);
+  const std::optional<Failure> f = try_park(robot, log, during, arm);
   if (!f || !holds_something(robot.belief(), arm)) return f;
-  const RecoveryRule* rule = recovery_for(RecoveryStage::ParkAtTheEnd, std::nullopt, f->kind());
+  const RecoveryRule* rule = recovery_for(RecoveryStage::ParkHolding, std::nullopt, f->kind());
   if (!rule) return f;
   try {
     robot.move_base(robot.base() * make_pose(Vec3(-kParkBackOff, 0, 0)));
@@ -404,7 +410,7 @@ std::optional<Failure> park_at_the_end(RobotInterface& robot, EpisodeLog& log, A
   events::write(
       log, robot.time(),
       events::Recovery{.recovery = std::string(rule->name), .arm = std::string(arm_name(arm))});
-  return try_park(robot, log, "the end of the episode", arm);
+  return try_park(robot, log, during, arm);
 }
 
 /// The rules of the action's type in the table's order, each while no place reaches it and none

@@ -17,6 +17,9 @@ using namespace simulated;
 
 namespace {
 
+constexpr double kRouteClearance = 0.025;  // m: a route planned again keeps this clear
+constexpr double kRouteEnds = 0.1;         // m around the start and the goal that need not
+
 /// The steps of one leg of `distance` m and `turn` rad: each step's progress f in (0, 1] along
 /// the leg and its seconds. At the base's speeds when it carries no liquid; else from rest to
 /// rest in a trapezoid in f within the carried containers' speed and acceleration limits, the
@@ -64,18 +67,28 @@ BasePose base_on_floor(const World& world, const Pose& map_T_base) {
   return at;
 }
 
-std::optional<CollisionPair> SimulatedRobot::base_collision(const BasePose& at) {
+std::optional<CollisionPair> SimulatedRobot::base_collision(const BasePose& at, double margin) {
   world_.set_base(at);
-  for (const CollisionPair& p : world_.check_collisions(CollisionMode::AvoidAll, Arm::Right).pairs)
+  CollisionOptions options;
+  options.margin = margin;
+  for (const CollisionPair& p :
+       world_.check_collisions(CollisionMode::AvoidAll, Arm::Right, options).pairs)
     if (!world_.robot_model().find_link(p.b)) return p;
   return std::nullopt;
 }
 
-SimulatedRobot::BaseRoute SimulatedRobot::base_route(const BasePose& from, const BasePose& target) {
+SimulatedRobot::BaseRoute SimulatedRobot::base_route(const BasePose& from, const BasePose& target,
+                                                     double clearance) {
   const AABB floor = world_.kitchen().floor_bounds();
+  // The ends stand where they stand (at a counter, within millimetres of it).
+  const auto near_an_end = [&](double x, double y) {
+    return std::hypot(x - from.x, y - from.y) < kRouteEnds ||
+           std::hypot(x - target.x, y - target.y) < kRouteEnds;
+  };
   const BasePlanner planner(
       floor.min.head<2>(), floor.max.head<2>(), [&](double x, double y, double yaw) {
-        return world_.kitchen().on_floor(x, y) && !base_collision({x, y, yaw});
+        const double margin = near_an_end(x, y) ? CollisionOptions{}.margin : clearance;
+        return world_.kitchen().on_floor(x, y) && !base_collision({x, y, yaw}, margin);
       });
   const Se2 start{from.x, from.y, from.yaw}, goal{target.x, target.y, target.yaw};
   if (planner.straight_line_valid(start, goal)) {
@@ -95,6 +108,32 @@ SimulatedRobot::BaseRoute SimulatedRobot::base_route(const BasePose& from, const
   return route;
 }
 
+std::vector<std::pair<BasePose, double>> SimulatedRobot::route_steps(const BasePose& from,
+                                                                     const BaseRoute& route) {
+  // Carrying liquid, each leg goes from rest to rest within the carried containers' speed and
+  // acceleration limits (as an arm's motion does), so that the liquid stays in.
+  const std::vector<std::string> carried = carried_liquid({Arm::Left, Arm::Right});
+  double lever = 0;  // m: the farthest carried container from the base's centre
+  for (const std::string& name : carried)
+    lever = std::max(
+        lever, (world_.object_pose(name).translation().head<2>() - Eigen::Vector2d(from.x, from.y))
+                   .norm());
+  std::vector<std::pair<BasePose, double>> steps;
+  BasePose leg_start = from;
+  for (const BasePose& to : route.corners) {
+    const double distance = std::hypot(to.x - leg_start.x, to.y - leg_start.y);
+    const double turn = wrap_angle(to.yaw - leg_start.yaw);
+    for (const auto& [f, seconds] : leg_steps(distance, turn, !carried.empty(), lever))
+      steps.push_back({f >= 1 ? to  // exactly, as the placement projected it
+                              : BasePose{leg_start.x + f * (to.x - leg_start.x),
+                                         leg_start.y + f * (to.y - leg_start.y),
+                                         wrap_angle(leg_start.yaw + f * turn)},
+                       seconds});
+    leg_start = to;
+  }
+  return steps;
+}
+
 void SimulatedRobot::move_base(const Pose& map_T_base) {
   check_watchdog("move-base");
   const BasePose from = world_.robot_state().base;
@@ -108,38 +147,29 @@ void SimulatedRobot::move_base(const Pose& map_T_base) {
                               target.y, target.yaw, hit->a, hit->b));
   }
   // Straight there when that is free, else around the furniture on a path planned with OMPL
-  // over the floor (docs/planning.md); the same world and seed give the same path.
-  const BaseRoute route = base_route(from, target);
-  // Along the route in small steps, each checked (the execution's own monitor). Carrying
-  // liquid, each leg goes from rest to rest within the carried containers' speed and
-  // acceleration limits (as an arm's motion does), so that the liquid stays in.
-  const std::vector<std::string> carried = carried_liquid({Arm::Left, Arm::Right});
-  double lever = 0;  // m: the farthest carried container from the base's centre
-  for (const std::string& name : carried)
-    lever = std::max(
-        lever, (world_.object_pose(name).translation().head<2>() - Eigen::Vector2d(from.x, from.y))
-                   .norm());
-  for (const BasePose& to : route.corners) {
-    const BasePose leg_start = world_.robot_state().base;
-    const double distance = std::hypot(to.x - leg_start.x, to.y - leg_start.y);
-    const double turn = wrap_angle(to.yaw - leg_start.yaw);
-    for (const auto& [f, seconds] : leg_steps(distance, turn, !carried.empty(), lever)) {
-      const BasePose at = f >= 1 ? to  // exactly, as the placement projected it
-                                 : BasePose{leg_start.x + f * (to.x - leg_start.x),
-                                            leg_start.y + f * (to.y - leg_start.y),
-                                            wrap_angle(leg_start.yaw + f * turn)};
-      const BasePose last = world_.robot_state().base;
-      if (const auto hit = base_collision(at)) {
-        world_.set_base(last);
-        end_motion("move-base");
-        throw Failure(
-            FailureKind::NavigationPoseUnreachable,
-            fmt::format("base on the way to ({:.2f}, {:.2f}, {:.2f}) collides at ({:.2f}, "
-                        "{:.2f}): {} vs {}",
-                        target.x, target.y, target.yaw, at.x, at.y, hit->a, hit->b));
-      }
-      advance(seconds);
+  // over the floor (docs/planning.md); the same world and seed give the same path. The plan
+  // checks its motions every 2 cm, the execution at its own steps: where those graze what the
+  // plan passed, planned again clear of everything by the plan's resolution.
+  BaseRoute route = base_route(from, target, CollisionOptions{}.margin);
+  std::vector<std::pair<BasePose, double>> steps = route_steps(from, route);
+  if (std::any_of(steps.begin(), steps.end(),
+                  [&](const auto& step) { return base_collision(step.first).has_value(); })) {
+    route = base_route(from, target, kRouteClearance);
+    steps = route_steps(from, route);
+  }
+  world_.set_base(from);
+  // Along the route in those steps, each checked (the execution's own monitor).
+  for (const auto& [at, seconds] : steps) {
+    const BasePose last = world_.robot_state().base;
+    if (const auto hit = base_collision(at)) {
+      world_.set_base(last);
+      end_motion("move-base");
+      throw Failure(FailureKind::NavigationPoseUnreachable,
+                    fmt::format("base on the way to ({:.2f}, {:.2f}, {:.2f}) collides at ({:.2f}, "
+                                "{:.2f}): {} vs {}",
+                                target.x, target.y, target.yaw, at.x, at.y, hit->a, hit->b));
     }
+    advance(seconds);
   }
   events::MoveBase record{target.x, target.y, target.yaw};
   if (route.planned) {  // the planned corners after the start, the goal last

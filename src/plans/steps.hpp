@@ -195,8 +195,9 @@ void lay_the_knife_back(const KnifeLaid& laid, RobotInterface& robot, Context& c
 // ---- Recoveries (recoveries.cpp) -------------------------------------------------------------
 /// Before the next alternative: what the hands took up goes back, both arms park.
 void put_everything_back(RobotInterface& robot, Context& ctx);
-/// Parks `arm` at the end of an episode, backing the base away when what it holds is in the way.
-std::optional<Failure> park_at_the_end(RobotInterface& robot, EpisodeLog& log, Arm arm);
+/// Parks `arm`, backing the base away when what it holds is in the way (`during` for the log).
+std::optional<Failure> park_holding(RobotInterface& robot, EpisodeLog& log, Arm arm,
+                                    const std::string& during);
 /// The recoveries when no place reaches a cut or a pour (the recovery table's object-unreachable
 /// rows of its type): returns whether a place now reaches it (it is then carried out as usual);
 /// false when a recovery ended the episode (`out` says how). @throws Failure `unreachable` when no

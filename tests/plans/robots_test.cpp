@@ -109,6 +109,46 @@ TEST(Robots, ADryRunFailsByNameWhereTheArmCannotReach) {
   }
 }
 
+TEST(Robots, TheBaseGoesRoundACornerItsRouteWouldGraze) {
+  // Campaign trial 773 (seed 1): from behind the island to its front-right corner, the straight
+  // way passes the island's corner within the route's 2 cm check, the moving base's own finer
+  // steps touched it. The route is planned again clear of it.
+  World w =
+      test::scene_from_text("robot:\n  base: {x: 0.094, y: 2.4517, yaw: -0.5064}\nobjects: []\n");
+  EpisodeLog log;
+  SimulatedRobot robot(w, log);
+  const Pose goal = planar_pose(-0.7313, 0.1180, M_PI / 2);
+  ASSERT_NO_THROW(robot.move_base(goal));
+  EXPECT_LT(translation_distance(robot.base(), goal), 1e-9);
+}
+
+TEST(Robots, AnEmptySourceTiltedBackGoesRoundAJointLimit) {
+  // Campaign trial 372 (seed 1): the cup poured empty into cup-2 from its back side, the left
+  // arm's first step back from 97 degrees would jump 0.62 rad across a joint limit.
+  World w = test::scene_from_text(
+      "robot:\n  base: {x: -0.2394, y: 0.9972, yaw: 3.1731}\n  torso: 0.3\nobjects:\n"
+      "  - {name: cup-1, type: cup, position: [-0.7946, 0.5993], yaw: -1.9558, size: [0.0822, "
+      "0.0832, 0.0904]}\n"
+      "  - {name: cup-2, type: cup, position: [-0.8063, 0.8558], yaw: 2.1141, size: [0.0822, "
+      "0.0832, 0.0904], fill: 0}\n"
+      "  - {name: bottle-1, type: bottle, position: [-0.7981, 1.0754], yaw: -1.3004}\n");
+  w.settle();
+  EpisodeLog log;
+  SimulatedRobot robot(w, log);
+  const Episode e = run_plan(robot, log,
+                             "(an action (type pouring) (source (an object (name cup-1))) (object "
+                             "(an object (name cup-2))) (side back))");
+  ASSERT_TRUE(e.outcome.success) << e.outcome.failure << " " << e.outcome.detail;
+  ASSERT_TRUE(e.outcome.checks.pour_outcome.has_value());
+  EXPECT_DOUBLE_EQ(e.outcome.checks.pour_outcome->spilled_ml, 0.0);
+  EXPECT_DOUBLE_EQ(e.outcome.checks.pour_outcome->remaining_ml, 0.0);
+  int round = 0;
+  for (const nlohmann::json& r : log.of_kind("recovery"))
+    round += r.value("recovery", "") == "a free move instead of the straight line" &&
+             r.value("motion", "") == "tilt";
+  EXPECT_GE(round, 1);
+}
+
 TEST(RecoveryTable, EachFailureHasTheRecoveriesItsRowsName) {
   using F = FailureKind;
   using S = RecoveryStage;
@@ -140,7 +180,7 @@ TEST(RecoveryTable, EachFailureHasTheRecoveriesItsRowsName) {
   EXPECT_TRUE(does(S::PutSourceBack, ActionType::Pouring, F::EpisodeTimeout).empty());
   EXPECT_EQ(does(S::ParkBetween, {}, F::ManipulationLowLevelFailure),
             std::vector{A::BackOffEmptyHands});
-  EXPECT_EQ(does(S::ParkAtTheEnd, {}, F::ManipulationLowLevelFailure),
+  EXPECT_EQ(does(S::ParkHolding, {}, F::ManipulationLowLevelFailure),
             std::vector{A::BackBaseAwayToPark});
 }
 

@@ -21,7 +21,7 @@ enum class RecoveryStage {
   Alternative,    ///< an alternative failed while it was carried out
   PutSourceBack,  ///< the poured source's way back
   ParkBetween,    ///< an arm cannot park between alternatives
-  ParkAtTheEnd,   ///< an arm cannot park at the end of the episode
+  ParkHolding,    ///< a holding arm cannot park (the episode's end, a tool or source fetched)
 };
 
 /// What a recovery does.

@@ -163,16 +163,23 @@ class SimulatedRobot : public RobotInterface {
   /// The collision-free route of one arm to its park posture (what the hand holds may brush
   /// the robot). @throws Failure manipulation-low-level-failure.
   std::vector<JointPositions> park_route(Arm arm, const JointPositions& park);
-  /// The first collision of the base and what the robot holds, standing at `at` (left there).
-  std::optional<CollisionPair> base_collision(const BasePose& at);
+  /// The first collision of the base and what the robot holds, standing at `at` (left there),
+  /// within `margin` m.
+  std::optional<CollisionPair> base_collision(const BasePose& at,
+                                              double margin = CollisionOptions{}.margin);
   /// The base's way from `from` to `target`: straight when that is free, else the corners of a
-  /// path planned around the furniture (after the start, the goal last).
+  /// path planned around the furniture (after the start, the goal last); every pose on the way
+  /// `clearance` m clear of everything but near the start and the goal.
   /// @throws Failure navigation-pose-unreachable when there is none.
   struct BaseRoute {
     std::vector<BasePose> corners;
     bool planned = false;
   };
-  BaseRoute base_route(const BasePose& from, const BasePose& target);
+  BaseRoute base_route(const BasePose& from, const BasePose& target, double clearance);
+  /// The poses the base passes through along `route` from `from` in its checked steps, and
+  /// each step's seconds.
+  std::vector<std::pair<BasePose, double>> route_steps(const BasePose& from,
+                                                       const BaseRoute& route);
   /// Seconds a change of joint positions takes at the velocity limits.
   double duration(const JointPositions& from, const JointPositions& to) const;
   /// Physics steps for `seconds` (samples are taken by the step observer).
