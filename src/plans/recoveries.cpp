@@ -305,9 +305,9 @@ Recovery act_with_the_tool_fetched(const Designator& d, RobotInterface& robot, C
   try {
     // The tool in hand, clear of the counter while the robot moves.
     if (try_park(robot, ctx.log, "taking the tool up first"))
-      for (Arm arm : {Arm::Left, Arm::Right})
+      for (Arm hand : {Arm::Left, Arm::Right})
         if (const std::optional<Failure> f =
-                park_holding(robot, ctx.log, arm, "taking the tool up first"))
+                park_holding(robot, ctx.log, hand, "taking the tool up first"))
           throw *f;
     try {
       go_to_placement(d, robot, ctx.log, ctx.options);
