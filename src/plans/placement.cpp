@@ -3,6 +3,7 @@
 // what the plan detects.
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <numbers>
 
 #include <fmt/format.h>
@@ -21,13 +22,17 @@ namespace {
 /// anywhere; the counters are axis-aligned, so one of these faces the counter's free side), and
 /// for a cut also across the food's length.
 /// None when the action does not resolve.
-std::vector<Pose> bases_facing_the_work(const Designator& d, const WorldView& view,
+/// The alternatives of an action as the robot would stand at a base pose (ResolveOptions::base).
+using Resolver =
+    std::function<std::vector<ResolvedAction>(const WorldView&, const ResolveOptions&)>;
+
+std::vector<Pose> bases_facing_the_work(const Resolver& resolve_at, const WorldView& view,
                                         const Pose& here, double reach_ahead) {
   std::vector<ResolvedAction> alternatives;
   try {
     ResolveOptions ro;
     ro.base = here;
-    alternatives = resolve(d, view, ro);
+    alternatives = resolve_at(view, ro);
   } catch (const Failure&) {
     return {};
   }
@@ -75,8 +80,8 @@ std::vector<Pose> bases_facing_the_work(const Designator& d, const WorldView& vi
 
 /// The base poses the placement tries, in order: the current one, those 0.1 and 0.2 m around it
 /// and those facing the work (none but the current when the base is not to be chosen).
-std::vector<Pose> candidate_bases(const Designator& d, const WorldView& view, const Pose& here,
-                                  const PerformOptions& options) {
+std::vector<Pose> candidate_bases(const Resolver& resolve_at, const WorldView& view,
+                                  const Pose& here, const PerformOptions& options) {
   std::vector<Pose> bases{here};
   if (!options.choose_base) return bases;
   const double step = options.plan.base_search_step;
@@ -85,7 +90,7 @@ std::vector<Pose> candidate_bases(const Designator& d, const WorldView& view, co
       for (double dy : {0.0, r, -r})
         if (std::max(std::abs(dx), std::abs(dy)) == r)
           bases.push_back(here * make_pose(Vec3(dx, dy, 0)));
-  for (const Pose& b : bases_facing_the_work(d, view, here, options.plan.reach_ahead))
+  for (const Pose& b : bases_facing_the_work(resolve_at, view, here, options.plan.reach_ahead))
     bases.push_back(b);
   return bases;
 }
@@ -155,16 +160,16 @@ class PlacementSearch {
   int unseen_probed_ = 0;
 };
 
-}  // namespace
-
-Placement choose_placement(const Designator& d, RobotInterface& robot, EpisodeLog& log,
-                           const PerformOptions& options) {
+/// The placement search of both choose_placement()s; `what` names the action in the failure.
+Placement choose_placement_of(const Resolver& resolve_at, const std::string& what,
+                              RobotInterface& robot, EpisodeLog& log,
+                              const PerformOptions& options) {
   const World& world = robot.belief();
   const WorldState now = world.state();
   const WorldView view(world.model(), now);
   Projection projection(world);  // what-if: the belief never moves
   const Pose here = robot.base();
-  const std::vector<Pose> bases = candidate_bases(d, view, here, options);
+  const std::vector<Pose> bases = candidate_bases(resolve_at, view, here, options);
   // Each is projected as the world will have it once the base is there, to the last bit: the
   // robot keeps x, y and yaw_of(base) and rebuilds its pose from them, and where it stands already
   // it keeps `here`. (A yaw one rounding apart, from planarising twice, turned a marginal pose's
@@ -183,7 +188,7 @@ Placement choose_placement(const Designator& d, RobotInterface& robot, EpisodeLo
     ro.base = as_reached(base);
     std::vector<ResolvedAction> alternatives;
     try {
-      alternatives = resolve(d, view, ro);
+      alternatives = resolve_at(view, ro);
     } catch (const Failure& f) {
       if (!first_failure) first_failure = f;
       continue;
@@ -199,14 +204,33 @@ Placement choose_placement(const Designator& d, RobotInterface& robot, EpisodeLo
       FailureKind::ObjectUnreachable,
       fmt::format("no base pose within 0.2 m or facing the work and no torso height reaches every "
                   "pose of {} ({} tried)",
-                  to_sexpr(d), search.probed()));
+                  what, search.probed()));
+}
+
+}  // namespace
+
+Placement choose_placement(const Designator& d, RobotInterface& robot, EpisodeLog& log,
+                           const PerformOptions& options) {
+  return choose_placement_of(
+      [&](const WorldView& view, const ResolveOptions& ro) { return resolve(d, view, ro); },
+      to_sexpr(d), robot, log, options);
+}
+
+Placement choose_placement(const ResolvedAction& motions, RobotInterface& robot, EpisodeLog& log,
+                           const PerformOptions& options) {
+  return choose_placement_of(
+      [&](const WorldView&, const ResolveOptions& ro) {
+        ResolvedAction a = motions;
+        a.map_T_base = *ro.base;
+        return std::vector{a};
+      },
+      fmt::format("the motions of {}", motions.object), robot, log, options);
 }
 
 namespace steps {
 
-void go_to_placement(const Designator& d, RobotInterface& robot, EpisodeLog& log,
-                     const PerformOptions& options) {
-  const Placement p = choose_placement(d, robot, log, options);
+namespace {
+void go_to(const Placement& p, RobotInterface& robot, EpisodeLog& log) {
   if (!p.base.isApprox(robot.base())) {
     robot.park_arms();  // a hand left over the counter (something just put back) moves with it
     robot.move_base(p.base);
@@ -214,6 +238,17 @@ void go_to_placement(const Designator& d, RobotInterface& robot, EpisodeLog& log
                   events::Recovery{"navigated to a base pose that reaches every pose"});
   }
   robot.move_torso(p.torso);
+}
+}  // namespace
+
+void go_to_placement(const Designator& d, RobotInterface& robot, EpisodeLog& log,
+                     const PerformOptions& options) {
+  go_to(choose_placement(d, robot, log, options), robot, log);
+}
+
+void go_to_placement(const ResolvedAction& motions, RobotInterface& robot, EpisodeLog& log,
+                     const PerformOptions& options) {
+  go_to(choose_placement(motions, robot, log, options), robot, log);
 }
 
 }  // namespace steps

@@ -10,12 +10,6 @@
 namespace cutpour::steps {
 namespace {
 
-// Food with no board to go on that lies farther in from the counter's edge than a hand holding
-// the knife level reaches (the forearm would be on the counter) is brought nearer first: a
-// weisswurst cut with the small knife is reached up to 0.22 m in, not at 0.26 (docs/plans.md).
-constexpr double kFoodWithinReach = 0.18;  // m from the edge to the food's centre
-constexpr double kFoodBroughtTo = 0.14;
-
 /// The cutting board nearest `food`; none when it lies on one already.
 std::optional<std::string> board_for(const World& w, const ObjectState& food) {
   std::optional<std::string> best;
@@ -49,7 +43,75 @@ Outcome into_its_slot(RobotInterface& robot, Context& ctx, const KnifeLaid& laid
   return placed;
 }
 
+/// One push, as a hold is made: a free move above the food and down beside it, then straight
+/// legs that may touch it and what it lies on, the push itself slowly (the food slides, it is not
+/// struck); a push stopped short (logged) ends going up out of it. @throws Failure
+/// object-unreachable when no place reaches it (nothing moved), else a motion's failure that
+/// leaves the hand where it is.
+void push_once(RobotInterface& robot, Context& ctx, const std::string& food, const FoodPush& push) {
+  constexpr double kPushSpeed = 0.1;  // m/s
+  ResolvedAction motions;
+  motions.type = ActionType::Holding;
+  motions.object = food;
+  motions.arm = push.arm;
+  const std::vector<Pose>& p = push.poses;
+  motions.segments = {{"pre-push", push.arm, {p[0], p[1]}, Phase::PreHold, food},
+                      {"push", push.arm, {p[2]}, Phase::Hold, food},
+                      {"push-up", push.arm, {p[3]}, Phase::Release, food}};
+  go_to_placement(motions, robot, ctx.log, ctx.options);
+  robot.open_gripper(push.arm, 0.0);
+  run_segment(robot, ctx, motions, Phase::PreHold);
+  ArmMoveRequest slowly = request_for(robot.belief(), motions.segments[1]);
+  slowly.pace = (p[2].translation() - p[1].translation()).norm() / kPushSpeed;
+  try {
+    with_retries(robot, ctx, slowly.label, [&] { robot.move_arm(push.arm, {p[2]}, slowly); });
+    run_segment(robot, ctx, motions, Phase::Release);
+  } catch (const Failure& f) {
+    // The food, pushed, came against the arm (it moves where no projection saw it): the hand
+    // goes straight up out of it, whatever it touches on the way (a failure here is thrown).
+    log_failure(ctx.log, robot.time(), f);
+    ArmMoveRequest out{.label = "push-up", .collision = CollisionMode::AllowAll, .may_touch = {}};
+    robot.move_arm(push.arm, {p[3]}, out);
+  }
+  robot.park_arms();
+  events::write(ctx.log, robot.time(),
+                events::Prepared{push.turns ? "food pushed round" : "food pushed nearer", food,
+                                 pose_values(robot.belief().object_pose(food)),
+                                 support_of(robot.belief(), food)});
+}
+
 }  // namespace
+
+int push_the_food(RobotInterface& robot, Context& ctx, const std::string& food,
+                  double along_enough_deg) {
+  constexpr int kPushes = 10;
+  int pushes = 0;
+  std::optional<Vec3> edge_in;  // toward the edge of the first push, not another it comes near
+  // It is judged (and cut) where the last push left it.
+  const auto end_pushing = [&] {
+    if (pushes > 0) {
+      ctx.food_laid = robot.belief().object_pose(food);
+      ctx.food_laid_on = support_of(robot.belief(), food);
+    }
+    return pushes;
+  };
+  for (bool pushed = true; pushed && pushes < kPushes;) {
+    pushed = false;
+    // The first of the ways to push it that a place reaches.
+    for (const FoodPush& push : food_pushes(robot.belief(), food, along_enough_deg,
+                                            kFoodWithinReach, kFoodBroughtTo, edge_in)) {
+      try {
+        push_once(robot, ctx, food, push);
+        pushed = true, edge_in = push.edge_in, ++pushes;
+        break;
+      } catch (const Failure& f) {
+        log_failure(ctx.log, robot.time(), f);
+        if (f.kind() != FailureKind::ObjectUnreachable) return end_pushing();
+      }
+    }
+  }
+  return end_pushing();
+}
 
 void put_the_food_where_it_is_cut(const Designator& d, RobotInterface& robot, Context& ctx) {
   const World& w = robot.belief();
@@ -71,9 +133,15 @@ void put_the_food_where_it_is_cut(const Designator& d, RobotInterface& robot, Co
   try {
     resolve(picking_up(food.name, ""), w);
   } catch (const Failure& f) {
-    // A loaf wider than the gripper opens: cut where it lies, the result's cut_on says so.
+    // A loaf wider than the gripper opens: cut where it lies, the result's cut_on says so;
+    // pushed nearer the edge first when it lies far in.
     events::write(ctx.log, robot.time(),
                   events::Prepared{fmt::format("cut where it lies: {}", f.what()), food.name});
+    if (!food_pushes(w, food.name, 90, kFoodWithinReach, kFoodBroughtTo).empty()) {
+      events::write(ctx.log, robot.time(),
+                    events::Prepared{"push the food nearer the edge", food.name});
+      push_the_food(robot, ctx, food.name, 90);
+    }
     return;
   }
   const auto [step, done] =
@@ -125,6 +193,7 @@ std::optional<KnifeLaid> lay_the_knife_at_an_edge(const Designator& d, RobotInte
     placed = lay_down(robot, ctx, knife, fmt::format("(pose {})", pose_list(at)));
     if (placed.success) {
       ctx.picked_from.erase(knife);  // it goes back where it lay at the end, not after the cut
+      laid.at_edge = robot.belief().object_pose(knife);
       events::write(ctx.log, robot.time(),
                     events::Prepared{"knife laid at an edge", knife,
                                      pose_values(robot.belief().object_pose(knife)),
@@ -146,16 +215,20 @@ void lay_the_knife_back(const KnifeLaid& laid, RobotInterface& robot, Context& c
   ctx.picked_from.erase(laid.knife);
   // The hand that took it up where it lay lays it back there, from where it stood then.
   const Outcome picked = take_up(robot, ctx, laid.knife, laid.grasp, laid.arm);
-  const Outcome placed =
-      !picked.success ? Outcome{}
-      : standing_in(robot.belief().objects(), knife, laid.where)
-          ? into_its_slot(robot, ctx, laid)
-          : lay_down(robot, ctx, laid.knife, fmt::format("(pose {})", pose_list(laid.where)),
-                     laid.taken_from);
+  Outcome placed = !picked.success ? Outcome{}
+                   : standing_in(robot.belief().objects(), knife, laid.where)
+                       ? into_its_slot(robot, ctx, laid)
+                       : lay_down(robot, ctx, laid.knife,
+                                  fmt::format("(pose {})", pose_list(laid.where)), laid.taken_from);
+  // Where it lay is out of reach now (the cut's slices lie in the way, say): it stays where it
+  // was cut from, at the edge, and the event says so.
+  const bool at_edge = !placed.success && robot.belief().object(laid.knife).held_by;
+  if (at_edge)
+    placed = lay_down(robot, ctx, laid.knife, fmt::format("(pose {})", pose_list(laid.at_edge)));
   if (placed.success) {
     events::write(ctx.log, robot.time(),
-                  events::Prepared{"knife laid back", laid.knife,
-                                   pose_values(robot.belief().object_pose(laid.knife)),
+                  events::Prepared{at_edge ? "knife laid back at the edge" : "knife laid back",
+                                   laid.knife, pose_values(robot.belief().object_pose(laid.knife)),
                                    support_of(robot.belief(), laid.knife)});
     return;
   }

@@ -32,7 +32,8 @@ bool Projection::reachable(const ResolvedAction& a, double torso) {
     }
   } put_back{scratch, taken};
   const auto take = [&](const std::string& name) {
-    if (name.empty() || !scratch.has_object(name)) return;
+    // One in a hand already goes with the hand (and cannot be moved away).
+    if (name.empty() || !scratch.has_object(name) || scratch.object(name).held_by) return;
     taken.push_back({name, scratch.object_pose(name)});
     scratch.set_object_pose(name, make_pose(Vec3(0, 0, -100)));  // out of every check's way
   };

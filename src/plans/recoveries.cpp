@@ -146,6 +146,18 @@ void back_off_empty_hands(RobotInterface& robot, EpisodeLog& log, double back_of
 /// back where it lay).
 enum class Recovery { NotTried, Failed, Done, FoodOutOfReach };
 
+/// Food no hand can take up (a loaf wider than the gripper opens) is pushed round instead, and
+/// nearer the edge if need be (docs/plans.md, "Turning the food").
+Recovery push_the_food_round(const std::string& food, RobotInterface& robot, Context& ctx) {
+  constexpr double kAlongEnough = 30;  // deg
+  if (food_pushes(robot.belief(), food, kAlongEnough, kFoodWithinReach, kFoodBroughtTo).empty())
+    return Recovery::NotTried;
+  events::write(ctx.log, robot.time(),
+                events::Recovery{.recovery = "push the food round", .object = food});
+  ++ctx.retries;
+  return push_the_food(robot, ctx, food, kAlongEnough) > 0 ? Recovery::Done : Recovery::NotTried;
+}
+
 /// Long food that points at the robot puts one end out of reach of the hand that must hold it
 /// or cut there, wherever the robot stands at the counter. Food that the hand can take up (the
 /// weisswurst, a loaf narrower than the gripper opens) is taken up and laid down where it lay,
@@ -164,9 +176,9 @@ Recovery turn_the_food(const Designator& d, RobotInterface& robot, Context& ctx,
   if (o.held_by || !is_elongated(o.size)) return Recovery::NotTried;
   const Designator pick = picking_up(food, "");
   try {
-    if (resolve(pick, robot.belief()).empty()) return Recovery::NotTried;
+    if (resolve(pick, robot.belief()).empty()) return push_the_food_round(food, robot, ctx);
   } catch (const Failure&) {
-    return Recovery::NotTried;  // no grasp for it, or it does not fit the gripper
+    return push_the_food_round(food, robot, ctx);  // no grasp, or it does not fit the hand
   }
   try {
     go_to_placement(pick, robot, ctx.log, ctx.options);

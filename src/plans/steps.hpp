@@ -159,6 +159,8 @@ const Plan& plan_of(ActionType type);
 /// Drives to the placement's base pose (when it is elsewhere) and torso height.
 void go_to_placement(const Designator& d, RobotInterface& robot, EpisodeLog& log,
                      const PerformOptions& options);
+void go_to_placement(const ResolvedAction& motions, RobotInterface& robot, EpisodeLog& log,
+                     const PerformOptions& options);
 
 // ---- Alternatives and the episode (perform.cpp, outcome.cpp) ---------------------------------
 /// A key telling alternatives apart, so that none is tried twice.
@@ -178,11 +180,24 @@ struct KnifeLaid {
   std::string knife{}, grasp{};
   Pose where = Pose::Identity();
   std::pair<Pose, double> taken_from{};
-  std::optional<Arm> arm{};  ///< the hand that took it up
+  std::optional<Arm> arm{};         ///< the hand that took it up
+  Pose at_edge = Pose::Identity();  ///< where it was laid at the edge
 };
+// Food with no board to go on that lies farther in from the counter's edge than a hand holding
+// the knife level reaches (the forearm would be on the counter) is brought nearer first: a
+// weisswurst cut with the small knife is reached up to 0.22 m in, not at 0.26 (docs/plans.md).
+constexpr double kFoodWithinReach = 0.18;  // m from the edge to the food's centre
+constexpr double kFoodBroughtTo = 0.14;
+/// Pushes `food`, which no hand takes up, with the closed fingers as food_push() says (turned to
+/// within `along_enough_deg` of along the nearest edge, then nearer it) until it needs no more
+/// push, at most ten times, each from where a hand reaches; a push that fails ends the pushing
+/// (logged). ctx.food_laid is then where it lies. Returns the pushes made.
+int push_the_food(RobotInterface& robot, Context& ctx, const std::string& food,
+                  double along_enough_deg);
 /// Food that lies on no cutting board while the kitchen has one is taken up and put on the
 /// nearest board first; with no board, food lying far in on a counter is laid nearer its edge
-/// (nearer_place). Both when a hand can take it up (else it is cut where it lies, logged).
+/// (nearer_place). Both when a hand can take it up (else it is cut where it lies,
+/// logged, pushed nearer first when it lies far in).
 void put_the_food_where_it_is_cut(const Designator& d, RobotInterface& robot, Context& ctx);
 /// Lays the knife a cut would use at a counter's edge when none of the grasps it cuts in can be
 /// made where it lies (knife_laying); nothing when that is not needed or cannot help.

@@ -111,6 +111,28 @@ bool open_beyond(const WorldView& w, const Vec3& on_edge, const Vec3& in) {
                       [&](const KitchenBody& b) { return b.box.contains(beyond); });
 }
 
+/// The edge of `s` nearest `point` beyond which the robot can stand (of those pointing `in` into
+/// the counter, if given): the foot of `point` on it and how far in from it `point` lies.
+struct NearestEdge {
+  CounterEdge edge;
+  Vec3 foot;
+  double depth;
+};
+std::optional<NearestEdge> nearest_open_edge(const WorldView& w, const Surface& s,
+                                             const Vec3& point,
+                                             const std::optional<Vec3>& in = std::nullopt) {
+  std::optional<NearestEdge> nearest;
+  for (const CounterEdge& e : counter_edges(s, point.z())) {
+    if (in && e.in.dot(*in) < 0.99) continue;
+    const Vec3 on_edge =
+        e.start + std::clamp((point - e.start).dot(e.along), 0.0, e.length) * e.along;
+    const double d = (point - on_edge).dot(e.in);
+    if ((!nearest || d < nearest->depth) && open_beyond(w, on_edge, e.in))
+      nearest = NearestEdge{e, on_edge, d};
+  }
+  return nearest;
+}
+
 /// Whether a box of `size` at `pose` keeps kLayClearance from every other object lying about.
 bool clear_of_others(const WorldView& w, const std::string& name, const Vec3& size,
                      const Pose& pose) {
@@ -124,9 +146,16 @@ bool clear_of_others(const WorldView& w, const std::string& name, const Vec3& si
 
 /// Places along the counters' edges where `knife` can lie, its tip pointing into the counter
 /// and its handle out over the edge just far enough for the grasps it cuts in (and the space
-/// beyond the edge free of the kitchen's bodies), free of the other objects; nearest `near` and
-/// the robot first.
-std::vector<Pose> edge_places(const WorldView& w, const ObjectState& knife, const Vec3& near) {
+/// beyond the edge free of the kitchen's bodies), free of the other objects and 0.12 m clear of
+/// the food; nearest the food and the robot first.
+std::vector<Pose> edge_places(const WorldView& w, const ObjectState& knife,
+                              const ObjectState& food) {
+  const Vec3 near = food.pose.translation();
+  // Out of the way of the food's hold and of a push of it (food_push), not only clear of it.
+  constexpr double kFoodClearance = 0.12;
+  const AABB food_area = footprint(w, food.name);
+  const AABB kept_clear{food_area.min - Vec3(kFoodClearance, kFoodClearance, 0.05),
+                        food_area.max + Vec3(kFoodClearance, kFoodClearance, 0.05)};
   const Manipulation& m = manipulation_of(w, knife.type);
   // How far in from the edge its centre lies: the innermost pad corner of the grasps it cuts
   // in 5 mm beyond the edge.
@@ -149,6 +178,8 @@ std::vector<Pose> edge_places(const WorldView& w, const ObjectState& knife, cons
             make_pose(on_edge + inward * e.in,
                       Quat(Eigen::AngleAxisd(std::atan2(e.in.y(), e.in.x()), Vec3::UnitZ())));
         if (!clear_of_others(w, knife.name, knife.size, pose)) continue;
+        if (AABB{-knife.size / 2, knife.size / 2}.transformed(pose).intersects(kept_clear))
+          continue;
         if (!cutting_grasp_at(w, knife, pose)) continue;
         // The right hand cuts first (thesis table 4.1): the food's right side first.
         const bool left_of_food =
@@ -175,21 +206,15 @@ std::optional<Pose> nearer_place(const WorldView& w, const std::string& food, do
   const Vec3 centre = o.pose.translation();
   const std::optional<Surface> s = w.model().surface_below(centre);
   if (!s || o.supported_by != s->name) return std::nullopt;  // on a board, or not on a counter
-  std::optional<CounterEdge> nearest;
-  Vec3 foot;  // the centre's foot on the nearest edge
-  double depth = INFINITY;
-  for (const CounterEdge& e : counter_edges(*s, centre.z())) {
-    const Vec3 on_edge =
-        e.start + std::clamp((centre - e.start).dot(e.along), 0.0, e.length) * e.along;
-    const double d = (centre - on_edge).dot(e.in);
-    if (d < depth && open_beyond(w, on_edge, e.in)) depth = d, nearest = e, foot = on_edge;
-  }
-  if (!nearest || depth <= far_in) return std::nullopt;
+  const std::optional<NearestEdge> nearest = nearest_open_edge(w, *s, centre);
+  if (!nearest || nearest->depth <= far_in) return std::nullopt;
+  const Vec3 foot = nearest->foot;
   // Its length along the edge, turned the lesser way.
-  double yaw = std::atan2(nearest->along.y(), nearest->along.x());
+  const CounterEdge& edge = nearest->edge;
+  double yaw = std::atan2(edge.along.y(), edge.along.x());
   if (std::abs(wrap_angle(yaw - yaw_of(o.pose))) > kPi / 2) yaw = wrap_angle(yaw + kPi);
   for (const double along : {0.0, 0.05, -0.05, 0.1, -0.1, 0.15, -0.15, 0.2, -0.2}) {
-    const Pose pose = make_pose(foot + along * nearest->along + near_in * nearest->in,
+    const Pose pose = make_pose(foot + along * edge.along + near_in * edge.in,
                                 Quat(Eigen::AngleAxisd(yaw, Vec3::UnitZ())));
     bool on_it = true;
     for (int k = 0; k < 4 && on_it; ++k) {
@@ -200,6 +225,110 @@ std::optional<Pose> nearer_place(const WorldView& w, const std::string& food, do
     if (on_it && clear_of_others(w, food, o.size, pose)) return pose;
   }
   return std::nullopt;
+}
+
+namespace {
+
+/// A gripper pointing down, its fingers closing along `along` (horizontal).
+Quat fingers_down_along(const Vec3& along) {
+  Mat3 r;
+  r.col(0) = -Vec3::UnitZ();
+  r.col(1) = along;
+  r.col(2) = r.col(0).cross(r.col(1));
+  return Quat(r);
+}
+
+/// Whether no object but `o`, what it rests on and what is held has its footprint in `box`.
+bool nothing_else_in(const WorldView& w, const ObjectState& o, const AABB& box) {
+  return std::none_of(w.objects().begin(), w.objects().end(), [&](const ObjectState& other) {
+    return other.name != o.name && other.name != o.supported_by && !other.held_by &&
+           footprint(w, other.name).intersects(box);
+  });
+}
+
+}  // namespace
+
+std::vector<FoodPush> food_pushes(const WorldView& w, const std::string& food, double enough_deg,
+                                  double far_in, double near_in,
+                                  const std::optional<Vec3>& edge_in) {
+  // The fingertips 25 mm over the surface; a push starts 35 mm off the food's side and turns it
+  // pushing 80 mm into where the side was, 30 mm in from its end, or brings it nearer pushing
+  // its far side at the middle, at most 0.1 m at a time.
+  constexpr double kOver = 0.035, kInFromEnd = 0.03, kOff = 0.035, kInto = 0.08, kNearer = 0.1,
+                   kAbove = 0.1;
+  constexpr double kSwept = 0.06;  // m the food may go, where nothing else may lie
+  const ObjectState& o = w.object(food);
+  const Vec3 centre = o.pose.translation();
+  const std::optional<Surface> s = w.model().surface_below(centre);
+  // On a board it would be pushed off the board's edge (in 2 of 4 campaign trials).
+  if (!s || o.held_by || o.supported_by != s->name) return {};
+  const std::optional<NearestEdge> nearest = nearest_open_edge(w, *s, centre, edge_in);
+  if (!nearest) return {};
+  const CounterEdge& edge = nearest->edge;
+  // Its length, from the far end to the end nearer the edge.
+  Vec3 toward = o.pose.linear().col(0);
+  toward.z() = 0;
+  if (toward.norm() < 1e-9) return {};
+  toward.normalize();
+  if (toward.dot(edge.in) > 0) toward = -toward;
+  // The turn (counter-clockwise) from its length to along the edge, the lesser way round.
+  double turn = std::atan2(toward.cross(edge.along).z(), toward.dot(edge.along));
+  if (std::abs(turn) > kPi / 2) turn = wrap_angle(turn + kPi);
+  const double off_deg = std::abs(turn) * 180 / kPi;
+  const double z = centre.z() - o.size.z() / 2 + kOver;
+  const Quat q = fingers_down_along(toward);
+  const AABB lies = AABB{-o.size / 2, o.size / 2}.transformed(o.pose);
+  // A push at one end turns it about a point toward its other end: the pushed end's half moves.
+  const Quat along_food(Eigen::AngleAxisd(std::atan2(toward.y(), toward.x()), Vec3::UnitZ()));
+  auto half = [&](double end) {
+    return AABB::from_center_size(Vec3(end * o.size.x() / 4, 0, 0),
+                                  Vec3(o.size.x() / 2, o.size.y(), o.size.z()))
+        .transformed(make_pose(centre, along_food));
+  };
+  // The push from `side` along `push` (horizontal), if nothing else lies where the hand comes
+  // down or the food may go.
+  auto push_from = [&](const Vec3& side, const Vec3& push, double into,
+                       const AABB& moves) -> std::optional<FoodPush> {
+    const Vec3 from(side.x() - kOff * push.x(), side.y() - kOff * push.y(), z);
+    const Vec3 to(side.x() + into * push.x(), side.y() + into * push.y(), z);
+    const AABB hand = AABB::from_center_size(from, Vec3(0.04, 0.04, 0.2));
+    const AABB goes =
+        lies.merged({moves.min + kSwept * push, moves.max + kSwept * push}).merged(hand);
+    if (!nothing_else_in(w, o, goes)) return {};
+    const Vec3 up(0, 0, kAbove);
+    // Seen from the edge, a push to the left comes from the right hand (and one toward the
+    // edge from the right hand too, the thesis' first).
+    const Vec3 left = Vec3::UnitZ().cross(edge.in);
+    return FoodPush{
+        push.dot(left) >= -1e-9 ? Arm::Right : Arm::Left,
+        {make_pose(from + up, q), make_pose(from, q), make_pose(to, q), make_pose(to + up, q)},
+        off_deg,
+        off_deg > enough_deg,
+        edge.in};
+  };
+  std::vector<FoodPush> pushes;
+  auto add = [&](std::optional<FoodPush> p) {
+    if (p) pushes.push_back(std::move(*p));
+  };
+  if (off_deg > enough_deg) {
+    // The lesser turn, and the greater when not much greater; each pushing the far end first
+    // (turned about a point near the edge, the food comes nearer it; pushed at its near end it
+    // goes farther in), then the near end.
+    for (const double sense : {1.0, -1.0}) {
+      if (sense < 0 && off_deg < 60) break;
+      const Vec3 turning = sense * (turn >= 0 ? 1 : -1) * Vec3::UnitZ().cross(toward);
+      for (const double end : {-1.0, 1.0}) {
+        const Vec3 push = end * turning;  // the two ends move opposite ways
+        add(push_from(
+            centre + end * (o.size.x() / 2 - kInFromEnd) * toward - (o.size.y() / 2) * push, push,
+            kInto, half(end)));
+      }
+    }
+  } else if (nearest->depth > far_in) {
+    add(push_from(centre + (o.size.y() / 2) * edge.in, -edge.in,
+                  std::min(nearest->depth - near_in, kNearer), lies));
+  }
+  return pushes;
 }
 
 std::optional<KnifeLaying> knife_laying(const Designator& d, const WorldView& w) {
@@ -229,7 +358,7 @@ std::optional<KnifeLaying> knife_laying(const Designator& d, const WorldView& w)
                             ignored))
         laying.grasps.push_back(g.name);
     if (laying.grasps.empty()) return std::nullopt;
-    laying.places = edge_places(w, knife, food.pose.translation());
+    laying.places = edge_places(w, knife, food);
     return laying;
   }
   return std::nullopt;

@@ -122,6 +122,13 @@ std::optional<Pose> nearer_place(const World& world, const std::string& food, do
   return nearer_place(WorldView(world.model(), state), food, far_in, near_in);
 }
 
+std::vector<FoodPush> food_pushes(const World& world, const std::string& food, double enough_deg,
+                                  double far_in, double near_in,
+                                  const std::optional<Vec3>& edge_in) {
+  const WorldState state = world.state();
+  return food_pushes(WorldView(world.model(), state), food, enough_deg, far_in, near_in, edge_in);
+}
+
 std::vector<ResolvedAction> resolve(const Designator& action, const WorldView& world,
                                     const ResolveOptions& options) {
   const Designator d = validate(action);

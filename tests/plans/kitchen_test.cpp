@@ -233,6 +233,45 @@ TEST(AnyKitchen, ALoafTooWideToTakeUpIsCutWhereItLiesBesideTheBoard) {
   EXPECT_EQ(e.outcome.to_json()["cut_on"], "sink-counter");
 }
 
+TEST(AnyKitchen, ALoafTooWideToTakeUpPointingAtTheRobotIsPushedRoundAndCut) {
+  // Pointing at the robot, no hand holding the knife level reaches its cut planes (the forearm
+  // would lie on the counter), and no hand takes it up to turn it (0.097 m across).
+  World w = test::scene_from_text(
+      sink({"{name: bread-1, type: bread, position: [1.45, 0.60], yaw: 0.0}",
+            "{name: big-knife-1, type: big-knife, position: [1.40, 0.20], yaw: 0.0}"},
+           false));
+  w.settle();
+  const Pose lay = w.object_pose("bread-1");
+  const Episode e = run(w, kCutBread);
+  ASSERT_TRUE(e.outcome.success) << e.outcome.failure << " " << e.outcome.detail;
+  // Where the last push left it.
+  std::optional<Pose> pushed;
+  for (const nlohmann::json& j : e.events)
+    if (j.value("event", "") == "prepared" && j["step"] == "food pushed round")
+      pushed = make_pose(Vec3(j["pose"][0], j["pose"][1], j["pose"][2]),
+                         Quat(j["pose"][6], j["pose"][3], j["pose"][4], j["pose"][5]));
+  ASSERT_TRUE(pushed.has_value());
+  const Pose at = *pushed;
+  // Within 30 degrees of along the counter's front edge (the map's y), on the counter.
+  const double along_y = std::abs(std::abs(yaw_of(at)) - M_PI / 2) * 180 / M_PI;
+  EXPECT_LE(along_y, 30.0) << yaw_of(at);
+  EXPECT_GT(turned_deg(lay, at), 60.0);
+  EXPECT_EQ(e.outcome.to_json()["cut_on"], "sink-counter");
+  expect_slices_on(w, e, "bread-1", "sink-counter");
+  // Judged from where it was pushed to: the loaf moved back where it lay fails the verdict.
+  std::vector<ObjectState> end = e.outcome.world_end;
+  for (ObjectState& o : end)
+    if (o.name == "bread-1") o.pose = lay;
+  ObjectRoles roles;
+  roles.food = "bread-1";
+  roles.food_laid = at;
+  roles.food_laid_on = "sink-counter";
+  bool moved = false;
+  for (const Violation& v : judge_world(e.outcome.world_start, end, roles))
+    moved = moved || (v.object == "bread-1" && v.rule == "food-moved");
+  EXPECT_TRUE(moved);
+}
+
 TEST(AnyKitchen, TheThicknessAskedIsTheThicknessMadeAndTheHeelIsTheRest) {
   World w = test::load_scene("cut-bread-sink");
   w.settle();

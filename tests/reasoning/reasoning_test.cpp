@@ -339,5 +339,51 @@ TEST(Reasoning, FoodFarInOnACounterIsGivenAPlaceNearerTheEdgeAlongIt) {
   EXPECT_FALSE(place("  - {name: board-1, type: cutting-board, position: [1.55, 0.98]}\n" + far));
 }
 
+TEST(Reasoning, FoodPointingAtTheEdgeIsPushedAtEitherEndThenNearerTheEdge) {
+  const auto pushes = [](double x, double y, double yaw, double enough_deg,
+                         const std::string& more = "") {
+    const SceneState w = test::scene_state_from_text(
+        fmt::format("objects:\n  - {{name: bread-1, type: bread, position: [{}, {}], yaw: {}}}\n{}",
+                    x, y, yaw, more));
+    return food_pushes(w.view(), "bread-1", enough_deg, 0.18, 0.14);
+  };
+  // Pointing at the sink counter's front edge (x = 1.28), turned 0.2 rad counter-clockwise: the
+  // lesser turn to along the edge (map y) is counter-clockwise. First its far end (toward +x) is
+  // pushed toward +y from its -y side by the right hand, then its near end toward -y by the
+  // left; 30 mm in from the end, 25 mm over the counter (top 0.85 m). 78.5 degrees off, the
+  // greater turn is pushed too, after those.
+  const std::vector<FoodPush> p = pushes(1.45, 0.60, 0.2, 30);
+  ASSERT_EQ(p.size(), 4u);
+  EXPECT_NEAR(p[0].off_deg, 90 - 0.2 * 180 / M_PI, 1e-6);
+  EXPECT_TRUE(p[0].turns);
+  const Vec3 far_from = p[0].poses[1].translation(), far_to = p[0].poses[2].translation();
+  EXPECT_EQ(p[0].arm, Arm::Right);
+  EXPECT_GT(far_from.x(), 1.45);
+  EXPECT_LT(far_from.y(), far_to.y());
+  EXPECT_NEAR(far_from.z(), 0.85 + 0.035, 1e-3);
+  EXPECT_NEAR(p[0].poses[0].translation().z() - far_from.z(), 0.1, 1e-9);
+  EXPECT_NEAR(p[0].poses[1].linear().col(0).z(), -1, 1e-9);  // the fingers point down
+  EXPECT_EQ(p[1].arm, Arm::Left);
+  EXPECT_LT(p[1].poses[1].translation().x(), 1.45);
+  EXPECT_GT(p[1].poses[1].translation().y(), p[1].poses[2].translation().y());
+  // Something lying just beside its far end, on the side that push would shove it to: that way
+  // is not offered.
+  const std::vector<FoodPush> q =
+      pushes(1.45, 0.60, 0.2, 30, "  - {name: cup-1, type: cup, position: [1.55, 0.74]}\n");
+  ASSERT_FALSE(q.empty());
+  for (const FoodPush& f : q)
+    EXPECT_FALSE(f.poses[1].translation().x() > 1.45 && f.poses[2].translation().y() > 0.6);
+  // Along the edge but 0.27 m in: its far side pushed toward the edge, by 0.1 m at most.
+  const std::vector<FoodPush> nearer = pushes(1.55, 0.60, M_PI / 2, 30);
+  ASSERT_EQ(nearer.size(), 1u);
+  EXPECT_FALSE(nearer[0].turns);
+  EXPECT_NEAR(nearer[0].poses[1].translation().x() - nearer[0].poses[2].translation().x(),
+              0.035 + 0.1, 1e-6);
+  EXPECT_NEAR(nearer[0].poses[1].translation().x(), 1.55 + 0.097 / 2 + 0.035, 1e-6);
+  // Along it and near it, or within the turn asked for: nothing.
+  EXPECT_TRUE(pushes(1.40, 0.60, M_PI / 2 - 0.3, 30).empty());
+  EXPECT_TRUE(pushes(1.40, 0.60, 0.2, 90).empty());
+}
+
 }  // namespace
 }  // namespace cutpour

@@ -139,6 +139,10 @@ struct Placement {
 /// @throws Failure object-unreachable (or the resolution's failure when nothing resolves).
 Placement choose_placement(const Designator& action, RobotInterface& robot, EpisodeLog& log,
                            const PerformOptions& options = {});
+/// The same for motions given in the map (a push of the food): every place tries them as they
+/// are, standing there.
+Placement choose_placement(const ResolvedAction& motions, RobotInterface& robot, EpisodeLog& log,
+                           const PerformOptions& options = {});
 
 /// Resolves and executes `action` with the robot. Never throws Failure: failures end in the
 /// outcome (and the log). @throws InputError for an invalid designator.

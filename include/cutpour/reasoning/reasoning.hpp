@@ -78,6 +78,30 @@ std::optional<Pose> nearer_place(const WorldView& world, const std::string& food
 std::optional<Pose> nearer_place(const World& world, const std::string& food, double far_in,
                                  double near_in);
 
+/// One push of food that no hand can take up (a loaf wider than the gripper opens) on what it
+/// lies on, toward lying along and near the nearest edge the robot can stand at: the closed
+/// fingers, pointing down, go down beside it and push it, sideways at one end to turn it, toward
+/// the edge at its far side to bring it nearer.
+struct FoodPush {
+  Arm arm;                  ///< the hand on the side it pushes from
+  std::vector<Pose> poses;  ///< above the start, the start, the end of the push, above the end
+  double off_deg;           ///< how far the food's length is from along the edge now
+  bool turns;               ///< a push that turns it (else one that brings it nearer)
+  Vec3 edge_in;             ///< the edge's direction into the counter
+};
+/// The next push, the ways it can be made in the order to try them: ones that turn it while its
+/// length is more than `enough_deg` from along that edge (at its far end first, then at its near
+/// end), then one that brings it nearer while its centre is farther in than `far_in` (m), to
+/// `near_in`. `edge_in` keeps to the edge of an earlier push (its FoodPush::edge_in). None when
+/// it lies so already, on something other than a counter (a board), or where a push would shove
+/// it into something else.
+std::vector<FoodPush> food_pushes(const WorldView& world, const std::string& food,
+                                  double enough_deg, double far_in, double near_in,
+                                  const std::optional<Vec3>& edge_in = std::nullopt);
+std::vector<FoodPush> food_pushes(const World& world, const std::string& food, double enough_deg,
+                                  double far_in, double near_in,
+                                  const std::optional<Vec3>& edge_in = std::nullopt);
+
 /// The `name` of a designator, given as a symbol or a string.
 std::optional<std::string> designated_name(const Designator& d);
 
