@@ -122,6 +122,16 @@ void end_episode(RobotInterface& robot, Outcome& out, const Context& ctx,
     }
   }
   robot.wait(ctx.options.settle_time);
+  // A body that is still moving then (a slice rocking on its face after a late jolt of the
+  // contact solver) is given as long again, in quarter seconds, to come to rest before the
+  // verdict: what is judged is where things come to rest, and one rolling away keeps moving.
+  const auto moving = [&] {
+    for (const ObjectState& o : robot.truth().objects())
+      if (!o.held_by && !at_rest(o)) return true;
+    return false;
+  };
+  for (double waited = 0; waited < ctx.options.settle_time && moving(); waited += 0.25)
+    robot.wait(0.25);
   judge(robot, out, ctx);
 }
 

@@ -43,41 +43,69 @@ Outcome into_its_slot(RobotInterface& robot, Context& ctx, const KnifeLaid& laid
   return placed;
 }
 
-/// One push, as a hold is made: a free move above the food and down beside it, then straight
-/// legs that may touch it and what it lies on, the push itself slowly (the food slides, it is not
-/// struck); a push stopped short (logged) ends going up out of it. @throws Failure
-/// object-unreachable when no place reaches it (nothing moved), else a motion's failure that
-/// leaves the hand where it is.
-void push_once(RobotInterface& robot, Context& ctx, const std::string& food, const FoodPush& push) {
+/// One push, as a hold is made: a free move above the food and down beside it (the post's hand
+/// first, when it has one), then straight legs that may touch it and what it lies on, the push
+/// itself slowly (the food slides, it is not struck); a push stopped short (logged) ends going up
+/// out of it. False when a hand could not come down beside the food (nothing moved; the hands are
+/// parked again). @throws Failure object-unreachable when no place reaches it (nothing moved),
+/// else a motion's failure that leaves the hand where it is.
+bool push_once(RobotInterface& robot, Context& ctx, const std::string& food, const FoodPush& push) {
   constexpr double kPushSpeed = 0.1;  // m/s
   ResolvedAction motions;
   motions.type = ActionType::Holding;
   motions.object = food;
   motions.arm = push.arm;
   const std::vector<Pose>& p = push.poses;
+  const std::vector<Pose> way(p.begin() + 2, p.end() - 1);
   motions.segments = {{"pre-push", push.arm, {p[0], p[1]}, Phase::PreHold, food},
-                      {"push", push.arm, {p[2]}, Phase::Hold, food},
-                      {"push-up", push.arm, {p[3]}, Phase::Release, food}};
+                      {"push", push.arm, way, Phase::Hold, food},
+                      {"push-up", push.arm, {p.back()}, Phase::Release, food}};
+  const Arm other = other_arm(push.arm);
+  const bool posted = !push.post.empty();
+  const TrajectorySegment post{"post", other, push.post, Phase::PreHold, food},
+      post_up{"post-up", other, {posted ? push.post.front() : Pose()}, Phase::Release, food};
+  if (posted) motions.segments.insert(motions.segments.end(), {post, post_up});
   go_to_placement(motions, robot, ctx.log, ctx.options);
-  robot.open_gripper(push.arm, 0.0);
-  run_segment(robot, ctx, motions, Phase::PreHold);
-  ArmMoveRequest slowly = request_for(robot.belief(), motions.segments[1]);
-  slowly.pace = (p[2].translation() - p[1].translation()).norm() / kPushSpeed;
+  const ArmMoveRequest straight_up{
+      .label = "push-up", .collision = CollisionMode::AllowAll, .may_touch = {}};
+  bool post_down = false;
   try {
-    with_retries(robot, ctx, slowly.label, [&] { robot.move_arm(push.arm, {p[2]}, slowly); });
-    run_segment(robot, ctx, motions, Phase::Release);
+    if (posted) {
+      robot.open_gripper(other, 0.0);
+      run_segment(robot, ctx, post, {});
+      post_down = true;
+    }
+    robot.open_gripper(push.arm, 0.0);
+    run_segment(robot, ctx, motions, Phase::PreHold);
   } catch (const Failure& f) {
-    // The food, pushed, came against the arm (it moves where no projection saw it): the hand
-    // goes straight up out of it, whatever it touches on the way (a failure here is thrown).
+    // The pushing hand away first: the post's straight way up can pass where that arm is.
     log_failure(ctx.log, robot.time(), f);
-    ArmMoveRequest out{.label = "push-up", .collision = CollisionMode::AllowAll, .may_touch = {}};
-    robot.move_arm(push.arm, {p[3]}, out);
+    robot.park_arms(push.arm);
+    if (post_down) robot.move_arm(other, {push.post.front()}, straight_up);
+    robot.park_arms();
+    return false;
+  }
+  ArmMoveRequest slowly = request_for(robot.belief(), motions.segments[1]);
+  double length = 0;
+  for (size_t i = 1; i + 2 < p.size(); ++i) length += translation_distance(p[i], p[i + 1]);
+  slowly.pace = length / kPushSpeed;
+  try {
+    with_retries(robot, ctx, slowly.label, [&] { robot.move_arm(push.arm, way, slowly); });
+    run_segment(robot, ctx, motions, Phase::Release);
+    if (posted) run_segment(robot, ctx, post_up, {});
+  } catch (const Failure& f) {
+    // The food, pushed, came against the arm (it moves where no projection saw it): the hands
+    // go straight up out of it, whatever they touch on the way (a failure here is thrown).
+    log_failure(ctx.log, robot.time(), f);
+    robot.move_arm(push.arm, {p.back()}, straight_up);
+    if (posted) robot.move_arm(other, {push.post.front()}, straight_up);
   }
   robot.park_arms();
   events::write(ctx.log, robot.time(),
                 events::Prepared{push.turns ? "food pushed round" : "food pushed nearer", food,
                                  pose_values(robot.belief().object_pose(food)),
                                  support_of(robot.belief(), food)});
+  return true;
 }
 
 }  // namespace
@@ -101,7 +129,7 @@ int push_the_food(RobotInterface& robot, Context& ctx, const std::string& food,
     for (const FoodPush& push : food_pushes(robot.belief(), food, along_enough_deg,
                                             kFoodWithinReach, kFoodBroughtTo, edge_in)) {
       try {
-        push_once(robot, ctx, food, push);
+        if (!push_once(robot, ctx, food, push)) continue;
         pushed = true, edge_in = push.edge_in, ++pushes;
         break;
       } catch (const Failure& f) {

@@ -188,9 +188,10 @@ struct KnifeLaid {
 // weisswurst cut with the small knife is reached up to 0.22 m in, not at 0.26 (docs/plans.md).
 constexpr double kFoodWithinReach = 0.18;  // m from the edge to the food's centre
 constexpr double kFoodBroughtTo = 0.14;
-/// Pushes `food`, which no hand takes up, with the closed fingers as food_push() says (turned to
-/// within `along_enough_deg` of along the nearest edge, then nearer it) until it needs no more
-/// push, at most ten times, each from where a hand reaches; a push that fails ends the pushing
+/// Pushes `food`, which no hand takes up, with the closed fingers as food_pushes() says (turned
+/// to within `along_enough_deg` of along the nearest edge, then nearer it) until it needs no more
+/// push, at most ten times, each the first way a place reaches and both hands come down for; a
+/// push stopped short counts and the pushing goes on; a motion failing otherwise ends it
 /// (logged). ctx.food_laid is then where it lies. Returns the pushes made.
 int push_the_food(RobotInterface& robot, Context& ctx, const std::string& food,
                   double along_enough_deg);

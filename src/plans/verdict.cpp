@@ -126,6 +126,10 @@ std::vector<Violation> judge_world(const std::vector<ObjectState>& start,
   return out;
 }
 
+bool at_rest(const ObjectState& o) {
+  return o.linear_velocity.norm() < 0.01 && o.angular_velocity.norm() < 0.1;
+}
+
 CutOutcome measure_cut(const std::vector<ObjectState>& start, const std::vector<ObjectState>& end,
                        const std::string& food, int slices_planned, double thickness,
                        const std::optional<std::string>& laid_on) {
@@ -143,8 +147,7 @@ CutOutcome measure_cut(const std::vector<ObjectState>& start, const std::vector<
     c.slice_thickness_mean += o.size.x();
     c.slice_thickness_max_error =
         std::max(c.slice_thickness_max_error, std::abs(o.size.x() - thickness));
-    const bool at_rest = o.linear_velocity.norm() < 0.01 && o.angular_velocity.norm() < 0.1;
-    if (o.supported_by != laid_on.value_or(whole->supported_by) || !at_rest)
+    if (o.supported_by != laid_on.value_or(whole->supported_by) || !at_rest(o))
       c.not_on_support.push_back(o.name);
   }
   if (c.slices_made > 0) c.slice_thickness_mean /= c.slices_made;

@@ -1,6 +1,8 @@
 // Grounding cutting: which food, knife, arms, grasp, blade direction and cut planes.
 #include <algorithm>
 #include <array>
+#include <initializer_list>
+#include <string_view>
 
 #include "cutpour/reasoning/choices.hpp"
 #include "grounding.hpp"
@@ -133,15 +135,29 @@ std::optional<NearestEdge> nearest_open_edge(const WorldView& w, const Surface& 
   return nearest;
 }
 
+/// Whether no object lying about (held ones do not) but those named `but` has its footprint in
+/// `box`.
+bool nothing_else_in(const WorldView& w, const AABB& box,
+                     std::initializer_list<std::string_view> but) {
+  return std::none_of(w.objects().begin(), w.objects().end(), [&](const ObjectState& o) {
+    return std::find(but.begin(), but.end(), o.name) == but.end() && !o.held_by &&
+           footprint(w, o.name).intersects(box);
+  });
+}
+
+/// Whether no object but `o` itself and what it rests on has its footprint in `box`.
+bool nothing_else_in(const WorldView& w, const ObjectState& o, const AABB& box) {
+  return nothing_else_in(w, box, {o.name, o.supported_by});
+}
+
 /// Whether a box of `size` at `pose` keeps kLayClearance from every other object lying about.
 bool clear_of_others(const WorldView& w, const std::string& name, const Vec3& size,
                      const Pose& pose) {
   const AABB lies = AABB{-size / 2, size / 2}.transformed(pose);
-  const AABB kept{lies.min - Vec3(kLayClearance, kLayClearance, 0.01),
-                  lies.max + Vec3(kLayClearance, kLayClearance, 0.01)};
-  return std::none_of(w.objects().begin(), w.objects().end(), [&](const ObjectState& o) {
-    return o.name != name && !o.held_by && footprint(w, o.name).intersects(kept);
-  });
+  return nothing_else_in(w,
+                         {lies.min - Vec3(kLayClearance, kLayClearance, 0.01),
+                          lies.max + Vec3(kLayClearance, kLayClearance, 0.01)},
+                         {name});
 }
 
 /// Places along the counters' edges where `knife` can lie, its tip pointing into the counter
@@ -151,7 +167,7 @@ bool clear_of_others(const WorldView& w, const std::string& name, const Vec3& si
 std::vector<Pose> edge_places(const WorldView& w, const ObjectState& knife,
                               const ObjectState& food) {
   const Vec3 near = food.pose.translation();
-  // Out of the way of the food's hold and of a push of it (food_push), not only clear of it.
+  // Out of the way of the food's hold and of a push of it (food_pushes), not only clear of it.
   constexpr double kFoodClearance = 0.12;
   const AABB food_area = footprint(w, food.name);
   const AABB kept_clear{food_area.min - Vec3(kFoodClearance, kFoodClearance, 0.05),
@@ -238,12 +254,21 @@ Quat fingers_down_along(const Vec3& along) {
   return Quat(r);
 }
 
-/// Whether no object but `o`, what it rests on and what is held has its footprint in `box`.
-bool nothing_else_in(const WorldView& w, const ObjectState& o, const AABB& box) {
-  return std::none_of(w.objects().begin(), w.objects().end(), [&](const ObjectState& other) {
-    return other.name != o.name && other.name != o.supported_by && !other.held_by &&
-           footprint(w, other.name).intersects(box);
-  });
+/// The fingertips' way from `side` pushing along `push` (horizontal) by `into` (m): straight,
+/// or going round `about` in four straight legs, the gripper turning with them.
+std::vector<Pose> push_way(const Vec3& side, const Vec3& push, double into,
+                           const std::optional<Vec3>& about, const Quat& q) {
+  constexpr int kLegs = 4;
+  if (!about) return {make_pose(side + into * push, q)};
+  const Vec3 arm(side.x() - about->x(), side.y() - about->y(), 0);
+  const double sense = arm.cross(push).z() >= 0 ? 1.0 : -1.0;
+  std::vector<Pose> way;
+  for (int k = 0; k <= kLegs; ++k) {
+    const Eigen::AngleAxisd turned(sense * into / arm.norm() * k / kLegs, Vec3::UnitZ());
+    const Vec3 at = *about + turned * arm;
+    way.push_back(make_pose(Vec3(at.x(), at.y(), side.z()), turned * q));
+  }
+  return way;
 }
 
 }  // namespace
@@ -257,6 +282,8 @@ std::vector<FoodPush> food_pushes(const WorldView& w, const std::string& food, d
   constexpr double kOver = 0.035, kInFromEnd = 0.03, kOff = 0.035, kInto = 0.08, kNearer = 0.1,
                    kAbove = 0.1;
   constexpr double kSwept = 0.06;  // m the food may go, where nothing else may lie
+  // A post's fingertips' centre off the food's side, and where a push about it meets the food.
+  constexpr double kPostOff = 0.02, kBeyondMiddle = 0.03;
   const ObjectState& o = w.object(food);
   const Vec3 centre = o.pose.translation();
   const std::optional<Surface> s = w.model().surface_below(centre);
@@ -286,25 +313,26 @@ std::vector<FoodPush> food_pushes(const WorldView& w, const std::string& food, d
         .transformed(make_pose(centre, along_food));
   };
   // The push from `side` along `push` (horizontal), if nothing else lies where the hand comes
-  // down or the food may go.
-  auto push_from = [&](const Vec3& side, const Vec3& push, double into,
-                       const AABB& moves) -> std::optional<FoodPush> {
+  // down or the food may go. Turning it `about` a post, the fingertips go round the post,
+  // staying at the spot of its side they push (a straight push would slide along the turning
+  // side and shove the food along its length).
+  auto push_from = [&](const Vec3& side, const Vec3& push, double into, const AABB& moves,
+                       const std::optional<Vec3>& about) -> std::optional<FoodPush> {
     const Vec3 from(side.x() - kOff * push.x(), side.y() - kOff * push.y(), z);
-    const Vec3 to(side.x() + into * push.x(), side.y() + into * push.y(), z);
     const AABB hand = AABB::from_center_size(from, Vec3(0.04, 0.04, 0.2));
     const AABB goes =
         lies.merged({moves.min + kSwept * push, moves.max + kSwept * push}).merged(hand);
     if (!nothing_else_in(w, o, goes)) return {};
     const Vec3 up(0, 0, kAbove);
+    std::vector<Pose> way{make_pose(from + up, q), make_pose(from, q)};
+    for (const Pose& p : push_way(Vec3(side.x(), side.y(), z), push, into, about, q))
+      way.push_back(p);
+    way.push_back(make_pose(way.back().translation() + up, Quat(way.back().linear())));
     // Seen from the edge, a push to the left comes from the right hand (and one toward the
     // edge from the right hand too, the thesis' first).
     const Vec3 left = Vec3::UnitZ().cross(edge.in);
-    return FoodPush{
-        push.dot(left) >= -1e-9 ? Arm::Right : Arm::Left,
-        {make_pose(from + up, q), make_pose(from, q), make_pose(to, q), make_pose(to + up, q)},
-        off_deg,
-        off_deg > enough_deg,
-        edge.in};
+    const Arm arm = push.dot(left) >= -1e-9 ? Arm::Right : Arm::Left;
+    return FoodPush{arm, std::move(way), off_deg, off_deg > enough_deg, edge.in, {}};
   };
   std::vector<FoodPush> pushes;
   auto add = [&](std::optional<FoodPush> p) {
@@ -321,12 +349,27 @@ std::vector<FoodPush> food_pushes(const WorldView& w, const std::string& food, d
         const Vec3 push = end * turning;  // the two ends move opposite ways
         add(push_from(
             centre + end * (o.size.x() / 2 - kInFromEnd) * toward - (o.size.y() / 2) * push, push,
-            kInto, half(end)));
+            kInto, half(end), std::nullopt));
+        if (end > 0) continue;
+        // The far end out of reach: the other hand posted at the near end's side, where that
+        // end would go, the food pushed just beyond its middle turns about the post.
+        const Vec3 pivot =
+            centre + (o.size.x() / 2 - kInFromEnd) * toward - (o.size.y() / 2) * push;
+        const Vec3 post(pivot.x() - kPostOff * push.x(), pivot.y() - kPostOff * push.y(), z);
+        if (!nothing_else_in(w, o, AABB::from_center_size(post, Vec3(0.04, 0.04, 0.2)))) continue;
+        std::optional<FoodPush> posted =
+            push_from(centre - kBeyondMiddle * toward - (o.size.y() / 2) * push, push, kInto,
+                      half(end), pivot);
+        if (!posted) continue;
+        // The hand on that side, nearer the robot, is the post; the other reaches past it.
+        posted->arm = other_arm(posted->arm);
+        posted->post = {make_pose(post + Vec3(0, 0, kAbove), q), make_pose(post, q)};
+        pushes.push_back(std::move(*posted));
       }
     }
   } else if (nearest->depth > far_in) {
     add(push_from(centre + (o.size.y() / 2) * edge.in, -edge.in,
-                  std::min(nearest->depth - near_in, kNearer), lies));
+                  std::min(nearest->depth - near_in, kNearer), lies, std::nullopt));
   }
   return pushes;
 }

@@ -272,6 +272,28 @@ TEST(AnyKitchen, ALoafTooWideToTakeUpPointingAtTheRobotIsPushedRoundAndCut) {
   EXPECT_TRUE(moved);
 }
 
+TEST(AnyKitchen, AFarInLoafIsTurnedAboutTheOtherHandPostedAtItsNearEndAndComesNearer) {
+  // 0.21 m in from the sink counter's front edge (x = 1.28), pointing at the robot: its far end
+  // is out of reach of a push, and pushed at its near end alone it would turn about its far end,
+  // going farther in. The right hand stands at its near end while the left pushes it round.
+  World w = test::scene_from_text(
+      "robot:\n  base: {x: 0.697, y: 0.901, yaw: -0.2730}\n  torso: 0.3\nobjects:\n"
+      "  - {name: bread-1, type: bread, position: [1.489, 0.929], yaw: -2.6942}\n"
+      "  - {name: big-knife-1, type: big-knife, position: [1.613, 0.120], yaw: 0.2401}\n");
+  w.settle();
+  const double depth = w.object_pose("bread-1").translation().x() - 1.28;
+  const Episode e = run(w, kCutBread);
+  ASSERT_TRUE(e.outcome.success) << e.outcome.failure << " " << e.outcome.detail;
+  int posts = 0;
+  for (const nlohmann::json& j : e.events)
+    if (j.value("label", "") == "post") ++posts;
+  EXPECT_GE(posts, 1);
+  const Pose pushed = prepared_pose(e, "food pushed round");  // the first push
+  EXPECT_LT(pushed.translation().x() - 1.28, depth);
+  EXPECT_EQ(e.outcome.to_json()["cut_on"], "sink-counter");
+  expect_slices_on(w, e, "bread-1", "sink-counter");
+}
+
 TEST(AnyKitchen, TheThicknessAskedIsTheThicknessMadeAndTheHeelIsTheRest) {
   World w = test::load_scene("cut-bread-sink");
   w.settle();

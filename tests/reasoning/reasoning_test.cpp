@@ -350,10 +350,11 @@ TEST(Reasoning, FoodPointingAtTheEdgeIsPushedAtEitherEndThenNearerTheEdge) {
   // Pointing at the sink counter's front edge (x = 1.28), turned 0.2 rad counter-clockwise: the
   // lesser turn to along the edge (map y) is counter-clockwise. First its far end (toward +x) is
   // pushed toward +y from its -y side by the right hand, then its near end toward -y by the
-  // left; 30 mm in from the end, 25 mm over the counter (top 0.85 m). 78.5 degrees off, the
-  // greater turn is pushed too, after those.
+  // left; 30 mm in from the end, 25 mm over the counter (top 0.85 m). Between those, the same
+  // turn just beyond its middle about the right hand posted at its near end. 78.5 degrees off,
+  // the greater turn is pushed too, after those.
   const std::vector<FoodPush> p = pushes(1.45, 0.60, 0.2, 30);
-  ASSERT_EQ(p.size(), 4u);
+  ASSERT_EQ(p.size(), 6u);
   EXPECT_NEAR(p[0].off_deg, 90 - 0.2 * 180 / M_PI, 1e-6);
   EXPECT_TRUE(p[0].turns);
   const Vec3 far_from = p[0].poses[1].translation(), far_to = p[0].poses[2].translation();
@@ -363,16 +364,30 @@ TEST(Reasoning, FoodPointingAtTheEdgeIsPushedAtEitherEndThenNearerTheEdge) {
   EXPECT_NEAR(far_from.z(), 0.85 + 0.035, 1e-3);
   EXPECT_NEAR(p[0].poses[0].translation().z() - far_from.z(), 0.1, 1e-9);
   EXPECT_NEAR(p[0].poses[1].linear().col(0).z(), -1, 1e-9);  // the fingers point down
+  EXPECT_TRUE(p[0].post.empty());
+  // Posted: the right hand at the near end's -y side, the left pushing toward +y from that side
+  // round the post (its way keeps its distance from the post).
+  ASSERT_EQ(p[1].post.size(), 2u);
   EXPECT_EQ(p[1].arm, Arm::Left);
-  EXPECT_LT(p[1].poses[1].translation().x(), 1.45);
-  EXPECT_GT(p[1].poses[1].translation().y(), p[1].poses[2].translation().y());
+  const Vec3 post = p[1].post[1].translation();
+  EXPECT_LT(post.x(), 1.45 - 0.08);
+  EXPECT_LT(post.y(), 0.60 - 0.0485);
+  EXPECT_NEAR(post.z(), far_from.z(), 1e-9);
+  const Vec3 start = p[1].poses[2].translation(), end = p[1].poses.end()[-2].translation();
+  EXPECT_GT(start.x(), 1.45);
+  EXPECT_GT(end.y(), start.y());
+  EXPECT_NEAR((end - post).head<2>().norm(), (start - post).head<2>().norm(), 0.03);
+  EXPECT_EQ(p[2].arm, Arm::Left);
+  EXPECT_TRUE(p[2].post.empty());
+  EXPECT_LT(p[2].poses[1].translation().x(), 1.45);
+  EXPECT_GT(p[2].poses[1].translation().y(), p[2].poses[2].translation().y());
   // Something lying just beside its far end, on the side that push would shove it to: that way
   // is not offered.
   const std::vector<FoodPush> q =
       pushes(1.45, 0.60, 0.2, 30, "  - {name: cup-1, type: cup, position: [1.55, 0.74]}\n");
   ASSERT_FALSE(q.empty());
   for (const FoodPush& f : q)
-    EXPECT_FALSE(f.poses[1].translation().x() > 1.45 && f.poses[2].translation().y() > 0.6);
+    EXPECT_FALSE(f.poses[1].translation().x() > 1.45 && f.poses.end()[-2].translation().y() > 0.6);
   // Along the edge but 0.27 m in: its far side pushed toward the edge, by 0.1 m at most.
   const std::vector<FoodPush> nearer = pushes(1.55, 0.60, M_PI / 2, 30);
   ASSERT_EQ(nearer.size(), 1u);

@@ -18,12 +18,12 @@ namespace cutpour {
 
 /// How the action treated each object; every object not named here must not move.
 struct ObjectRoles {
-  std::optional<std::string> food;    ///< stays on its surface, within food_tolerance
-  std::optional<Pose> food_laid;      ///< where the plan laid the food before cutting (turned)
+  std::optional<std::string> food;  ///< stays on its surface, within food_tolerance
+  std::optional<Pose> food_laid;    ///< where the plan laid the food before cutting (turned)
   std::optional<std::string> food_laid_on;  ///< and on what, when it put it on a board
-  std::vector<std::string> returned;  ///< taken up and put back: on a surface, upright, free
-  std::map<std::string, Arm> held;    ///< must end in this hand
-  std::vector<std::string> placed;    ///< put down: on a surface, upright, free
+  std::vector<std::string> returned;        ///< taken up and put back: on a surface, upright, free
+  std::map<std::string, Arm> held;          ///< must end in this hand
+  std::vector<std::string> placed;          ///< put down: on a surface, upright, free
 };
 
 struct VerdictRules {
@@ -104,6 +104,9 @@ class OnsetMeter {
   std::string source_;
   std::vector<std::pair<size_t, double>> left_;  // particle, tilt at which it left (-1: inside)
 };
+
+/// Still: moving slower than 1 cm/s and turning slower than 0.1 rad/s.
+bool at_rest(const ObjectState& o);
 
 /// `laid_on`: what the plan put the food on before cutting it, when it did (else the slices must
 /// rest where the food lay at the start).

@@ -84,10 +84,14 @@ std::optional<Pose> nearer_place(const World& world, const std::string& food, do
 /// the edge at its far side to bring it nearer.
 struct FoodPush {
   Arm arm;                  ///< the hand on the side it pushes from
-  std::vector<Pose> poses;  ///< above the start, the start, the end of the push, above the end
+  std::vector<Pose> poses;  ///< above the start, the start, the push's way, above its end
   double off_deg;           ///< how far the food's length is from along the edge now
   bool turns;               ///< a push that turns it (else one that brings it nearer)
   Vec3 edge_in;             ///< the edge's direction into the counter
+  /// The other hand as a post that the food turns about (above it, then at it, beside the end
+  /// nearer the edge), when the push turns it at its middle: a far-in loaf's far end is out of
+  /// reach, and pushed at its near end alone it turns about its far end, going farther in.
+  std::vector<Pose> post;
 };
 /// The next push, the ways it can be made in the order to try them: ones that turn it while its
 /// length is more than `enough_deg` from along that edge (at its far end first, then at its near
