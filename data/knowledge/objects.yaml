@@ -98,6 +98,7 @@ types:
         front: {position: [-0.126, 0, 0], approach: [0, 1, 0], up: [1, 0, 0]}
         top: {position: [-0.126, 0, 0.009], approach: [0, 0, -1], up: [1, 0, 0]}
         blade: {position: [0.06, 0, 0.009], approach: [0, 0, -1], up: [1, 0, 0]}
+        tip: {position: [0.15, 0, 0.009], approach: [0, 0, -1], up: [1, 0, 0]}
       # The blade (the first 0.25 m from the tip) stays upright, vertical to the board, while
       # cutting, held in the `handle` or `front` grasp.
       edge: {position: [0.06, -0.0175, 0], along: [1, 0, 0], spine: [0, 1, 0], lean: 0, length: 0.25, grasps: [handle, front]}
@@ -112,6 +113,7 @@ types:
         front: {position: [-0.06, 0, 0], approach: [0, 1, 0], up: [1, 0, 0]}
         top: {position: [-0.06, 0, 0.008], approach: [0, 0, -1], up: [1, 0, 0]}
         blade: {position: [0.04, 0, 0.008], approach: [0, 0, -1], up: [1, 0, 0]}
+        tip: {position: [0.08, 0, 0.008], approach: [0, 0, -1], up: [1, 0, 0]}
       edge: {position: [0.04, -0.0105, 0], along: [1, 0, 0], spine: [0, 1, 0], lean: 0, length: 0.11, grasps: [handle, front]}
 
   # Containers are open at the top (bottom + four walls) so that liquid can go in.

@@ -61,9 +61,10 @@ std::vector<PropertySpec> make_property_specs() {
        0,
        0,
        false,
-       {"top", "front", "left", "right", "back", "handle", "blade", "left-top", "right-top"},
-       "How the gripper takes the object (a grasp of its type's knowledge: `handle` and "
-       "`blade` are a knife's); for cutting the slice position (left-top, right-top)."},
+       {"top", "front", "left", "right", "back", "handle", "blade", "tip", "left-top",
+        "right-top"},
+       "How the gripper takes the object (a grasp of its type's knowledge: `handle`, `blade` "
+       "and `tip` are a knife's); for cutting the slice position (left-top, right-top)."},
       {"side",
        ValueType::Symbol,
        "",

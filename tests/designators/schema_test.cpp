@@ -136,7 +136,7 @@ TEST(Schema, ErrorsPointAtTheOffendingValue) {
       {"(an action (type pouring) (object (an object (type cup))) (side top))",
        "designator:1:65: side must be one of left, right, front, back, got the symbol top"},
       {"(an action (type picking-up) (object (an object (type cup))) (grasp sideways))",
-       "designator:1:69: grasp must be one of top, front, left, right, back, handle, blade, "
+       "designator:1:69: grasp must be one of top, front, left, right, back, handle, blade, tip, "
        "left-top, right-top, got the symbol sideways"},
       {"(an action (type navigating))", "designator:1:1: navigating needs one of location, pose"},
       {"(an action (type navigating) (pose (1 2)))",
