@@ -63,7 +63,8 @@ bool push_once(RobotInterface& robot, Context& ctx, const std::string& food, con
   const Arm other = other_arm(push.arm);
   const bool posted = !push.post.empty();
   const TrajectorySegment post{"post", other, push.post, Phase::PreHold, food},
-      post_up{"post-up", other, {posted ? push.post.front() : Pose()}, Phase::Release, food};
+      post_up{
+          "post-up", other, {posted ? push.post.front() : Pose::Identity()}, Phase::Release, food};
   if (posted) motions.segments.insert(motions.segments.end(), {post, post_up});
   go_to_placement(motions, robot, ctx.log, ctx.options);
   const ArmMoveRequest straight_up{
