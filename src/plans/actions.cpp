@@ -52,11 +52,7 @@ Checks navigate(RobotInterface& robot, Context&, const ResolvedAction& a) {
   if (n.torso) robot.move_torso(*n.torso);
   bool there = translation_distance(robot.base(), n.target) < 1e-6 &&
                (!n.torso || std::abs(robot.torso() - *n.torso) < 1e-6);
-  const PerceptionOptions seen;
-  for (const std::string& name : n.sees) {
-    robot.look_at(robot.belief().object_pose(name).translation());
-    there = there && robot.belief().visible_fraction(name, seen) + 1e-12 >= seen.min_visible;
-  }
+  for (const std::string& name : n.sees) there = in_view(robot, name) && there;
   return ok_if(there);
 }
 

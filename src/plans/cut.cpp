@@ -20,7 +20,13 @@ struct Strokes {
 void take_up_knife(RobotInterface& robot, Context& ctx, const ResolvedAction& a, Strokes& s) {
   const World& w = robot.belief();
   const Arm arm = *a.arm;
-  detect_with_retries(robot, ctx, {std::nullopt, a.tool}, w.object_pose(a.tool).translation());
+  // A knife the robot laid at an edge itself may be hidden from where it cuts (behind a knife
+  // block): it lies where it was let go of.
+  if (ctx.laid_by_hand.contains(a.tool) && !in_view(robot, a.tool))
+    events::write(ctx.log, robot.time(),
+                  events::Prepared{"the knife lies where it was laid, out of view", a.tool});
+  else
+    detect_with_retries(robot, ctx, {std::nullopt, a.tool}, w.object_pose(a.tool).translation());
   pick_up(robot, ctx, a, a.tool, SegmentRole::Tool, arm);
   const Pose planned =
       segment(a, Phase::Grasp, SegmentRole::Tool).poses.back().inverse() * ctx.picked_from[a.tool];

@@ -43,6 +43,12 @@ std::vector<Detection> detect_with_retries(RobotInterface& robot, Context& ctx,
   }
 }
 
+bool in_view(RobotInterface& robot, const std::string& object) {
+  const PerceptionOptions seen;
+  robot.look_at(robot.belief().object_pose(object).translation());
+  return robot.belief().visible_fraction(object, seen) + 1e-12 >= seen.min_visible;
+}
+
 void pick_up(RobotInterface& robot, Context& ctx, const ResolvedAction& a,
              const std::string& object, SegmentRole role, Arm arm) {
   ctx.picked_from[object] = robot.belief().object_pose(object);

@@ -147,7 +147,7 @@ void try_alternatives(const Designator& d, RobotInterface& robot, Context& ctx, 
 Outcome perform(const Designator& action, RobotInterface& robot, EpisodeLog& log,
                 const PerformOptions& options) {
   Outcome out;
-  steps::Context ctx{options, log, 0, {}, 0, {}, {}};
+  steps::Context ctx{options, log, 0, {}, 0, {}, {}, {}};
   const double start = robot.time();
   events::write(log, start, events::ActionStart{to_sexpr(action), options.seed});
   robot.set_watchdog(options.max_sim_time, options.max_wall_time);

@@ -10,13 +10,25 @@
 namespace cutpour::steps {
 namespace {
 
-/// The cutting board nearest `food`; none when it lies on one already.
+/// True when every corner of `o`'s box lies over `support`'s seen from above.
+bool lies_within(const ObjectState& o, const ObjectState& support) {
+  for (int i = 0; i < 8; ++i) {
+    const Vec3 corner(i & 1 ? 0.5 : -0.5, i & 2 ? 0.5 : -0.5, i & 4 ? 0.5 : -0.5);
+    if (footprint_margin(support, o.pose * corner.cwiseProduct(o.size)) < 0) return false;
+  }
+  return true;
+}
+
+/// The cutting board nearest `food`; none when it lies on one already, all of it over the board
+/// (a loaf lying across a board narrower than it is long is put on it again: the end slices would
+/// fall off the board's edge).
 std::optional<std::string> board_for(const World& w, const ObjectState& food) {
   std::optional<std::string> best;
   double nearest = INFINITY;
   for (const ObjectState& o : w.objects()) {
     if (!w.knowledge().is_a(o.type, "cutting-board") || o.held_by) continue;
-    if (support_of(w, food.name) == o.name) return std::nullopt;  // on a board already
+    if (support_of(w, food.name) == o.name)
+      return lies_within(food, o) ? std::nullopt : std::optional(o.name);
     const double d = translation_distance(o.pose, food.pose);
     if (d < nearest) nearest = d, best = o.name;
   }
@@ -29,8 +41,9 @@ Outcome into_its_slot(RobotInterface& robot, Context& ctx, const KnifeLaid& laid
   Outcome placed;
   try {
     robot.park_arms();
-    robot.move_base(laid.taken_from.first);
+    // The torso first: at another height the parked knife may meet the block on the way.
     robot.move_torso(laid.taken_from.second);
+    robot.move_base(laid.taken_from.first);
     const std::optional<Arm> hand = robot.belief().object(laid.knife).held_by;
     ctx.picked_from[laid.knife] = laid.where;
     placed.success = hand && put_back(robot, ctx, laid.knife, *hand,
@@ -222,6 +235,7 @@ std::optional<KnifeLaid> lay_the_knife_at_an_edge(const Designator& d, RobotInte
     placed = lay_down(robot, ctx, knife, fmt::format("(pose {})", pose_list(at)));
     if (placed.success) {
       ctx.picked_from.erase(knife);  // it goes back where it lay at the end, not after the cut
+      ctx.laid_by_hand.insert(knife);
       laid.at_edge = robot.belief().object_pose(knife);
       events::write(ctx.log, robot.time(),
                     events::Prepared{"knife laid at an edge", knife,

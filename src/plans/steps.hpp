@@ -34,6 +34,9 @@ struct Context {
   int slices_before_last = 0;
   std::optional<Pose> food_laid;  ///< where the plan laid the food down, turned, to cut it
   std::optional<std::string> food_laid_on;  ///< what it put the food on (a board), when it did
+  /// What the robot laid down itself this episode (a knife laid at an edge): it knows where that
+  /// lies without seeing it again.
+  std::set<std::string> laid_by_hand;
 };
 
 /// A failure record of `f`, what it happened during and at which attempt.
@@ -115,6 +118,8 @@ std::optional<Failure> try_park(RobotInterface& robot, EpisodeLog& log, const st
 /// Detects `q` looking at `look`, each retry from another torso height (restored after).
 std::vector<Detection> detect_with_retries(RobotInterface& robot, Context& ctx,
                                            const PerceptionQuery& q, const Vec3& look);
+/// Points the camera at `object` and tells whether enough of it is in view to be detected.
+bool in_view(RobotInterface& robot, const std::string& object);
 /// Takes `object` up with the pre-grasp, grasp and lift segments of `role`.
 void pick_up(RobotInterface& robot, Context& ctx, const ResolvedAction& a,
              const std::string& object, SegmentRole role, Arm arm);

@@ -230,23 +230,37 @@ void resolve_placing(const Designator& d, const WorldView& w, const Pose& base, 
       // places it describes (spots_for), else straight below where it is now, on the surface.
       // Upright, heading as it does now, unless the pose turns it: a hand that parked tilts what
       // it holds (a cup of water 20 degrees), and it is not put down so.
-      Mat3 turn = Eigen::AngleAxisd(yaw_of(o.pose), Vec3::UnitZ()).toRotationMatrix();
-      std::vector<std::pair<Vec3, std::string>> spots{
-          {o.pose.translation(), "straight below, on the surface under it"}};
+      struct Place {
+        Vec3 at;
+        Mat3 turn;
+        std::string why;
+      };
+      const Mat3 heading = Eigen::AngleAxisd(yaw_of(o.pose), Vec3::UnitZ()).toRotationMatrix();
+      std::vector<Place> places{
+          {o.pose.translation(), heading, "straight below, on the surface under it"}};
       if (auto loc = d.find_designator("location")) {
         if (const Value* p = loc->find("pose")) {
-          if (p->as_list().size() == 7) turn = pose_of(*p).linear();
-          spots = {{pose_of(*p).translation(), "the location's pose"}};
+          const Pose at = pose_of(*p);
+          places = {{at.translation(), p->as_list().size() == 7 ? at.linear() : heading,
+                     "the location's pose"}};
         } else {
-          spots.clear();
-          for (const Spot& s : spots_for(*loc, w, o, turn, arm)) spots.push_back({s.at, s.why});
-          if (spots.empty())
+          // Heading as it does now; where that fits nowhere (a loaf longer than a board is
+          // wide), turned a quarter in the hand.
+          places.clear();
+          for (const Mat3& turn :
+               {heading, Mat3(heading * Eigen::AngleAxisd(kPi / 2, Vec3::UnitZ()))}) {
+            for (const Spot& s : spots_for(*loc, w, o, turn, arm))
+              places.push_back(
+                  {s.at, turn, turn == heading ? s.why : s.why + ", turned a quarter"});
+            if (!places.empty()) break;
+          }
+          if (places.empty())
             why.note(FailureKind::DesignatorUnresolvable,
                      fmt::format("no free place for {} {}", o.name, describe(*loc)));
         }
       }
-      for (const auto& [spot, where] : spots)
-        add_placing(w, o, arm, *gripper_T_object, spot, turn, where, base, why, out);
+      for (const Place& p : places)
+        add_placing(w, o, arm, *gripper_T_object, p.at, p.turn, p.why, base, why, out);
     }
   }
 }

@@ -218,6 +218,27 @@ TEST(AnyKitchen, FoodBesideTheBoardIsPutOnItAndCutThere) {
             "");
 }
 
+TEST(AnyKitchen, ALoafLyingAcrossABoardNarrowerThanItIsLongIsPutOnItAgainTurnedAQuarter) {
+  // 0.31 m long across the board's 0.28 m: its end slices would fall off the board's edges.
+  World w = test::scene_from_text(
+      sink({"{name: bread-1, type: bread, position: [1.50, 0.60, 0.909], yaw: 0.0, size: [0.31, "
+            "0.082, 0.07]}",
+            "{name: big-knife-1, type: big-knife, position: [1.46, 0.25, 0.877], yaw: 0.0}"}));
+  w.settle();
+  const Pose lay = w.object_pose("bread-1");
+  const Episode e = run(w, kCutBread);
+  ASSERT_TRUE(e.outcome.success) << e.outcome.failure << " " << e.outcome.detail;
+  const std::vector<std::string> steps = prepared_steps(e);
+  ASSERT_GE(steps.size(), 2u);
+  EXPECT_EQ(steps[0], "put the food on the board");
+  EXPECT_NEAR(turned_deg(prepared_pose(e, "food put on the board"), lay), 90, 15);
+  EXPECT_EQ(e.outcome.to_json()["cut_on"], "board-1");
+  for (const ObjectState& o : w.objects())
+    if (o.name.starts_with("bread-1")) {
+      EXPECT_EQ(o.supported_by, "board-1") << o.name;
+    }
+}
+
 TEST(AnyKitchen, ALoafTooWideToTakeUpIsCutWhereItLiesBesideTheBoard) {
   World w = test::scene_from_text(
       sink({"{name: bread-1, type: bread, position: [1.42, 1.00], yaw: 1.2}",
@@ -444,6 +465,22 @@ TEST(KnifeBlock, AKnifeInItsBlockIsDrawnOutLaidAtAnEdgeCutWithAndPutBackIntoItsS
   ASSERT_EQ(broken.size(), 1u);
   EXPECT_EQ(broken.front().object, "big-knife-1");
   EXPECT_EQ(broken.front().rule, "not-upright");
+}
+
+TEST(KnifeBlock, AKnifeLaidAtAnEdgeBehindItsBlockIsTakenFromWhereItWasLaid) {
+  // Laid at the edge beside the block, the knife is hidden behind it from where the robot cuts:
+  // the robot laid it there itself and takes it from there unseen, not failing to detect it.
+  World w = test::scene_from_text(
+      sink_scene("{name: knife-block-1, type: knife-block, position: [1.37, 0.29]}\n"
+                 "  - {name: big-knife-1, type: big-knife, in: knife-block-1}"));
+  w.settle();
+  const Episode e = run(w, kCutBread);
+  ASSERT_TRUE(e.outcome.success) << e.outcome.failure << " " << e.outcome.detail;
+  EXPECT_EQ(prepared_steps(e),
+            (std::vector<std::string>{"lay the knife at an edge", "knife laid at an edge",
+                                      "the knife lies where it was laid, out of view",
+                                      "lay the knife back", "knife laid back"}));
+  EXPECT_EQ(WorldView(w.model(), w.state()).object("big-knife-1").supported_by, "knife-block-1");
 }
 
 }  // namespace

@@ -83,7 +83,7 @@ INSTANTIATE_TEST_SUITE_P(BreadAndWeisswurstAtFourYaws, PhysicalCut,
                                          CutCase{"cut-weisswurst-sink", "weisswurst", -1.3},
                                          CutCase{"cut-weisswurst-sink", "weisswurst", -1.0}));
 
-TEST(PhysicalCut, ASliceTakenAwayFailsTheVerdict) {
+TEST(PhysicalCut, ASliceTakenAwayOrStillSlidingFailsTheVerdict) {
   World w = test::load_scene("cut-bread-sink");
   w.settle();
   const Outcome o = run(w, "(an action (type cutting) (object (an object (type bread))))");
@@ -93,6 +93,12 @@ TEST(PhysicalCut, ASliceTakenAwayFailsTheVerdict) {
   EXPECT_EQ(
       measure_cut(o.world_start, end, "bread-1", cd.slice_count, cd.slice_thickness).shortfall(),
       "");
+  // A slice still sliding when the episode ends is not judged where it happens to be.
+  for (ObjectState& s : end)
+    if (s.name == "bread-1-slice-2") s.linear_velocity = Vec3(0.05, 0, 0);
+  EXPECT_EQ(
+      measure_cut(o.world_start, end, "bread-1", cd.slice_count, cd.slice_thickness).shortfall(),
+      "not at rest where the food lay: bread-1-slice-2");
   w.remove_object("bread-1-slice-3");
   const CutOutcome broken =
       measure_cut(o.world_start, w.objects(), "bread-1", cd.slice_count, cd.slice_thickness);
