@@ -137,7 +137,13 @@ Outcome lay_down(RobotInterface& robot, Context& ctx, const std::string& object,
       object, location)));
   Outcome placed;
   try {
-    robot.park_arms();  // what the hand holds clear of the counter while the robot moves
+    // What the hand holds clear of the counter while the robot moves; a knife taken by its tip
+    // may meet the counter on the way there: the base backs away first.
+    const std::optional<Arm> hand = robot.belief().object(object).held_by;
+    if (const std::optional<Failure> f =
+            hand ? park_holding(robot, ctx.log, *hand, "laying it down") : std::nullopt)
+      throw *f;
+    robot.park_arms();
     if (from) {
       robot.move_base(from->first);
       robot.move_torso(from->second);

@@ -155,6 +155,26 @@ void expect_slices_on(const World& w, const Episode& e, const std::string& food,
   EXPECT_EQ(slices, e.outcome.action->cut().slice_count);
 }
 
+TEST(AnyKitchen, AKnifeTakenByItsTipBacksAwayWhenItsParkWouldMeetTheCounter) {
+  // Taken up by its tip at the island, the knife's handle would touch the counter in the park
+  // posture: the base backs away, the arm parks, and the knife is carried to the board's counter.
+  World w = test::scene_from_text(
+      "robot:\n  base: {x: 3.163, y: -1.026, yaw: -0.6474}\n  torso: 0.3\nobjects:\n"
+      "  - {name: weisswurst-1, type: weisswurst, position: [-0.836, 1.393], yaw: 2.2144}\n"
+      "  - {name: board-1, type: cutting-board, position: [1.521, 0.138], yaw: -1.8907}\n"
+      "  - {name: big-knife-1, type: big-knife, position: [-1.162, 2.415], yaw: 2.3049}\n");
+  w.settle();
+  const Episode e = run(w, "(an action (type cutting) (object (an object (type weisswurst))))");
+  ASSERT_TRUE(e.outcome.success) << e.outcome.failure << " " << e.outcome.detail;
+  int backed = 0;
+  for (const nlohmann::json& j : e.events)
+    backed += j.value("recovery", "") == "backed the base away to park";
+  EXPECT_GE(backed, 1);
+  const std::vector<std::string> steps = prepared_steps(e);
+  EXPECT_NE(std::find(steps.begin(), steps.end(), "knife laid at an edge"), steps.end());
+  EXPECT_EQ(e.outcome.to_json()["cut_on"], "board-1");
+}
+
 TEST(AnyKitchen, FoodWithNoBoardIsCutWhereItLiesAndTheResultSaysSo) {
   World w = test::scene_from_text(
       sink_scene("{name: big-knife-1, type: big-knife, position: [1.60, 0.20], yaw: -1.2}", false));
