@@ -51,6 +51,33 @@ types:
         top: {position: [0, 0, 0], approach: [0, 0, -1], up: [0, 1, 0]}
       pregrasp: 0.18
 
+  # Long foods of typical sizes (docs/world.md, "Object types": masses from USDA FoodData
+  # Central's portion weights, lengths from their portion descriptions, the widths from the
+  # mass at the food's density), boxes of their bounding size as bread and weisswurst are.
+  # Narrower than the gripper opens, they are held with the fingers closed across them.
+  cucumber:
+    is-a: food
+    size: [0.210, 0.044, 0.044]
+    mass: 0.301
+    colour: [0.22, 0.45, 0.16, 1.0]
+    manipulation:
+      hold: {offset: 0.07, mode: grasp, depth: 0.016}
+      cut: {tools: [big-knife, knife], thickness: 0.01, above: 0.03, stop: 0.0005, clearance: 0.04}
+      grasps:
+        top: {position: [0, 0, 0], approach: [0, 0, -1], up: [0, 1, 0]}
+      pregrasp: 0.18
+  carrot:
+    is-a: food
+    size: [0.180, 0.028, 0.028]
+    mass: 0.061
+    colour: [0.93, 0.47, 0.11, 1.0]
+    manipulation:
+      hold: {offset: 0.06, mode: grasp, depth: 0.010}
+      cut: {tools: [knife, big-knife], thickness: 0.01, above: 0.03, stop: 0.0005, clearance: 0.035}
+      grasps:
+        top: {position: [0, 0, 0], approach: [0, 0, -1], up: [0, 1, 0]}
+      pregrasp: 0.18
+
   # A board to cut on: the knife goes down to it and no deeper.
   cutting-board:
     is-a: thing
@@ -149,6 +176,36 @@ types:
           right: [0, -0.02, 0.05]
           front: [-0.02, 0, 0.05]
           back: [0.02, 0, 0.05]
+  # A drinking glass (a 300 ml tumbler: 7.5 cm across, 11.5 cm tall, walls 3 mm) and a cereal
+  # bowl (15 cm across, 6.5 cm deep, about 1 l to the brim), square in plan as the cup is; the
+  # source's lip goes 2 cm (the glass) or 3.5 cm (the bowl) inside the rim.
+  glass:
+    is-a: container
+    size: [0.075, 0.075, 0.115]
+    wall-thickness: 0.003
+    mass: 0.25
+    colour: [0.80, 0.90, 0.95, 0.6]
+    manipulation:
+      pour:
+        lip:
+          left: [0, 0.0175, 0.07]
+          right: [0, -0.0175, 0.07]
+          front: [-0.0175, 0, 0.07]
+          back: [0.0175, 0, 0.07]
+  bowl:
+    is-a: container
+    size: [0.150, 0.150, 0.065]
+    mass: 0.35
+    colour: [0.92, 0.88, 0.80, 1.0]
+    manipulation:
+      # Too wide for one hand to take (the gripper opens 0.09 m): poured into, not from.
+      pour:
+        from: false
+        lip:
+          left: [0, 0.04, 0.045]
+          right: [0, -0.04, 0.045]
+          front: [-0.04, 0, 0.045]
+          back: [0.04, 0, 0.045]
   # The bottle is modelled without its neck: an open container of the bottle's bounding box.
   bottle:
     is-a: container

@@ -36,17 +36,26 @@ std::vector<PourChoice> pour_choices(const Designator& d, const WorldView& w, co
       continue;
     }
     std::vector<ObjectState> sources;
-    for (const ObjectState& o :
-         d.find_designator("source") ? ground(*d.find_designator("source"), w) : w.objects()) {
+    std::vector<std::string> not_sources;  // what the designator's source names but cannot be
+    const std::optional<Designator> named = d.find_designator("source");
+    for (const ObjectState& o : named ? ground(*named, w) : w.objects()) {
+      if (o.name == target.name) continue;
       const Manipulation& m = manipulation_of(w, o.type);
-      if (o.name != target.name && m.pour && m.pour->from && !m.grasps.empty())
+      if (m.pour && m.pour->from && !m.grasps.empty())
         sources.push_back(o);
+      else if (named)
+        not_sources.push_back(fmt::format("{} ({})", o.name, o.type));
     }
     std::stable_partition(sources.begin(), sources.end(),
                           [](const ObjectState& o) { return o.held_by.has_value(); });
     if (sources.empty()) {
-      why.note(FailureKind::ObjectNowhereToBeFound,
-               fmt::format("nothing to pour from into {}", target.name));
+      if (!not_sources.empty())
+        why.note(FailureKind::DesignatorUnresolvable,
+                 fmt::format("{} cannot be poured from: the knowledge has no pour from it",
+                             fmt::join(not_sources, ", ")));
+      else
+        why.note(FailureKind::ObjectNowhereToBeFound,
+                 fmt::format("nothing to pour from into {}", target.name));
       continue;
     }
     for (const ObjectState& source : sources) {

@@ -83,6 +83,31 @@ INSTANTIATE_TEST_SUITE_P(BreadAndWeisswurstAtFourYaws, PhysicalCut,
                                          CutCase{"cut-weisswurst-sink", "weisswurst", -1.3},
                                          CutCase{"cut-weisswurst-sink", "weisswurst", -1.0}));
 
+// The long foods the knowledge adds by data alone, on the thesis' board with no size in the
+// scene: sliced to their knowledge's thickness, every slice at rest on the board.
+TEST(PhysicalCut, TheCucumberAndTheCarrotAreSlicedByTheirKnowledgeAlone) {
+  for (const std::string food : {"cucumber", "carrot"}) {
+    SCOPED_TRACE(food);
+    std::string scene = test::scene_text("cut-bread-sink");
+    const std::string bread = "{name: bread-1, type: bread, position: [1.50, 0.64, 0.909]";
+    ASSERT_NE(scene.find(bread), std::string::npos);
+    scene.replace(scene.find(bread), bread.size(),
+                  fmt::format("{{name: {}-1, type: {}, position: [1.50, 0.64]", food, food));
+    World w = test::scene_from_text(scene);
+    w.settle();
+    const Outcome o =
+        run(w, fmt::format("(an action (type cutting) (object (an object (type {}))))", food));
+    ASSERT_TRUE(o.success) << o.failure << ": " << o.detail;
+    const CutOutcome& cut = *o.checks.cut_outcome;
+    EXPECT_EQ(cut.slices_made, cut.slices_planned);
+    EXPECT_GE(cut.slices_planned, 10);
+    EXPECT_NEAR(cut.thickness_planned, 0.01, 1e-9);
+    EXPECT_LT(cut.slice_thickness_max_error, 0.001);
+    EXPECT_TRUE(cut.not_on_support.empty());
+    EXPECT_LT(cut.mass_conserved, 1e-6);
+  }
+}
+
 TEST(PhysicalCut, ASliceTakenAwayOrStillSlidingFailsTheVerdict) {
   World w = test::load_scene("cut-bread-sink");
   w.settle();
@@ -174,6 +199,36 @@ TEST(PhysicalPour, ANearlyFullCupComesInHighAndPoursWithItsLipLow) {
   // 0.5 % at the spacing 0.0094, 0.6 to 1.0 % at 0.007 (as the last digits fall).
   EXPECT_LE(p.spilled_ml, 0.015 * p.liquid_ml);
   expect_liquid_conserved(w);
+}
+
+// The glass and the bowl of the knowledge, poured from and into with no size in the scene.
+TEST(PhysicalPour, TheGlassPoursIntoTheBowlAndTheCupIntoTheGlass) {
+  const std::string robot =
+      "robot:\n  base: {x: 0.73, y: 0.60, yaw: 0.0}\n  torso: 0.3\nobjects:\n";
+  const struct {
+    std::string objects, designator;
+  } pours[] = {
+      {"  - {name: glass-1, type: glass, position: [1.40, 0.40]}\n"
+       "  - {name: bowl-1, type: bowl, position: [1.45, 0.65]}\n",
+       "(an action (type pouring) (object (an object (type bowl))) (source (an object (type "
+       "glass))))"},
+      {"  - {name: cup-1, type: cup, position: [1.40, 0.40]}\n"
+       "  - {name: glass-1, type: glass, position: [1.40, 0.60], fill: 0}\n",
+       "(an action (type pouring) (object (an object (type glass))) (source (an object (type "
+       "cup))))"},
+  };
+  for (const auto& pour : pours) {
+    SCOPED_TRACE(pour.designator);
+    World w = test::scene_from_text(robot + pour.objects);
+    w.settle();
+    const Outcome o = run(w, pour.designator);
+    ASSERT_TRUE(o.success) << o.failure << ": " << o.detail;
+    const PourOutcome& p = *o.checks.pour_outcome;
+    EXPECT_GT(p.liquid_ml, 200);
+    EXPECT_GE(p.poured_ml, 0.95 * (p.liquid_ml - p.remaining_ml));
+    EXPECT_LE(p.spilled_ml, 0.02 * p.liquid_ml);
+    expect_liquid_conserved(w);
+  }
 }
 
 TEST(PhysicalPour, ALipMisplacedOffTheTargetSpillsAndFails) {

@@ -284,6 +284,20 @@ TEST(Reasoning, NamedFailuresWhenTheWorldHasNoSolution) {
   EXPECT_EQ(failure_of(
                 busy, "(an action (type picking-up) (object (an object (type cup) (name cup-2))))"),
             FailureKind::NoFreeHand);
+  // A bowl is poured into, not from (no hand takes it): named as the source, it says so.
+  const SceneState bowl = test::scene_state_from_text(
+      "objects:\n  - {name: bowl-1, type: bowl, position: [1.45, 0.40]}\n"
+      "  - {name: glass-1, type: glass, position: [1.40, 0.70]}\n");
+  try {
+    resolve_in(bowl,
+               "(an action (type pouring) (object (an object (type glass))) (source (an object "
+               "(type bowl))))");
+    ADD_FAILURE() << "the bowl was taken as a source";
+  } catch (const Failure& f) {
+    EXPECT_EQ(f.kind(), FailureKind::DesignatorUnresolvable);
+    EXPECT_NE(std::string(f.what()).find("bowl-1 (bowl) cannot be poured from"), std::string::npos)
+        << f.what();
+  }
   EXPECT_THROW(resolve_in(w, "(an action (type cutting) (object (an object (type unicorn))))"),
                InputError);
   EXPECT_THROW(resolve_in(w,

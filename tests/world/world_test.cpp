@@ -84,6 +84,30 @@ TEST(World, AllSixSetupsLoadSettleAndRestOnTheirSurface) {
   }
 }
 
+TEST(World, TheCucumberCarrotGlassAndBowlLoadAtTheirKnowledgeSizeAndSettle) {
+  World w = test::scene_from_text(
+      "objects:\n"
+      "  - {name: cucumber-1, type: cucumber, position: [1.45, 0.0], yaw: 0.3}\n"
+      "  - {name: carrot-1, type: carrot, position: [1.45, 0.3], yaw: -1.2}\n"
+      "  - {name: glass-1, type: glass, position: [1.45, 0.6]}\n"
+      "  - {name: bowl-1, type: bowl, position: [1.45, 0.9]}\n");
+  EXPECT_LT(w.settle(), 2.0);
+  const std::map<std::string, Vec3> sizes{{"cucumber-1", {0.210, 0.044, 0.044}},
+                                          {"carrot-1", {0.180, 0.028, 0.028}},
+                                          {"glass-1", {0.075, 0.075, 0.115}},
+                                          {"bowl-1", {0.150, 0.150, 0.065}}};
+  for (const ObjectState& s : w.objects()) {
+    SCOPED_TRACE(s.name);
+    EXPECT_TRUE(s.size.isApprox(sizes.at(s.name), 1e-9)) << s.size.transpose();
+    EXPECT_EQ(s.supported_by, "sink-counter");
+    EXPECT_NEAR(bottom_of(s), 0.85, 0.003);
+    EXPECT_GT(s.pose.linear()(2, 2), 0.999);
+    EXPECT_LT(s.linear_velocity.norm(), 0.01);
+  }
+  EXPECT_GT(w.object("glass-1").liquid_ml, 0);  // a source, filled by default
+  EXPECT_EQ(w.object("bowl-1").liquid_ml, 0);   // poured into only
+}
+
 TEST(World, SettlingIsDeterministicBitForBit) {
   World a = load_scene("pour-sink");
   World b = load_scene("pour-sink");
