@@ -61,8 +61,7 @@ std::vector<PropertySpec> make_property_specs() {
        0,
        0,
        false,
-       {"top", "front", "left", "right", "back", "handle", "blade", "tip", "left-top",
-        "right-top"},
+       {"top", "front", "left", "right", "back", "handle", "blade", "tip", "left-top", "right-top"},
        "How the gripper takes the object (a grasp of its type's knowledge: `handle`, `blade` "
        "and `tip` are a knife's); for cutting the slice position (left-top, right-top)."},
       {"side",
@@ -83,6 +82,16 @@ std::vector<PropertySpec> make_property_specs() {
        "Cutting: thickness d of each slice; as many slices as fit beside the holding hand, the "
        "heel what remains (the thesis' rule, `cut.rule: thesis`, divides the length equally "
        "instead). At least 2 mm, about a blade's thickness."},
+      {"technique",
+       ValueType::Symbol,
+       "",
+       0,
+       0,
+       false,
+       {"slicing", "halving", "quartering"},
+       "Cutting: slices of a thickness, two equal halves (one cut through the middle) or four "
+       "equal quarters (the middle, then each half's middle). Inferred from the food's "
+       "knowledge (`cut.technique`, slicing unless it says otherwise)."},
       {"slice-count",
        ValueType::Integer,
        "",
@@ -247,6 +256,7 @@ std::vector<ActionSpec> make_action_specs() {
         {"arm"},
         {"holding-arm"},
         {"grasp"},
+        {"technique"},
         {"slice-thickness", false, "0.02"},
         {"slice-count"},
         {"hold-offset"}},

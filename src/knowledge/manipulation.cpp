@@ -5,11 +5,18 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
+#include "cutpour/enum_names.hpp"
 #include "cutpour/yaml/yaml_input.hpp"
 #include "manipulation_yaml.hpp"
 
 namespace cutpour {
 namespace {
+
+constexpr auto kCutTechniques = enum_names<CutTechnique::Quartering>({
+    {CutTechnique::Slicing, "slicing"},
+    {CutTechnique::Halving, "halving"},
+    {CutTechnique::Quartering, "quartering"},
+});
 
 constexpr double kMaxOffset = 2.0;  // metres: nothing a gripper reaches is further from an object
 
@@ -33,6 +40,16 @@ GraspSpec read_grasp(const YamlInput& in, const std::string& name, const YAML::N
 }
 
 }  // namespace
+
+std::string_view cut_technique_name(CutTechnique t) {
+  return kCutTechniques.name(t);
+}
+std::optional<CutTechnique> parse_cut_technique(std::string_view name) {
+  return kCutTechniques.value(name);
+}
+int pieces_of(CutTechnique t) {
+  return t == CutTechnique::Halving ? 2 : t == CutTechnique::Quartering ? 4 : 0;
+}
 
 Pose GraspSpec::pose() const {
   return frame_from_xz(position, approach, up);
@@ -83,12 +100,21 @@ Manipulation read_manipulation(const YamlInput& in, const YAML::Node& node,
     m.hold = hold;
   }
   if (const YAML::Node c = node["cut"]) {
-    in.require_map(c, "cut", {"tools", "thickness", "above", "stop", "clearance", "rule"});
+    in.require_map(c, "cut",
+                   {"tools", "technique", "thickness", "above", "stop", "clearance", "rule"});
     CutSpec cut = m.cut.value_or(CutSpec{});
     if (const YAML::Node tools = c["tools"]) {
       in.require_sequence(tools, "cut tools");
       cut.tools.clear();
       for (const auto& t : tools) cut.tools.push_back(in.string(t, "cut tool"));
+    }
+    if (c["technique"]) {
+      const std::string t = in.string(c["technique"], "cut technique");
+      const std::optional<CutTechnique> technique = parse_cut_technique(t);
+      if (!technique)
+        in.fail(c["technique"],
+                fmt::format("cut technique must be {}, got '{}'", kCutTechniques.list(), t));
+      cut.technique = *technique;
     }
     if (c["thickness"]) cut.thickness = in.number(c["thickness"], "cut thickness", 0.002, 0.2);
     if (c["rule"]) {

@@ -86,6 +86,9 @@ void judge(RobotInterface& robot, Outcome& out, const Context& ctx) {
     out.checks.cut_outcome =
         measure_cut(out.world_start, out.world_end, out.action->object,
                     ctx.slices_before_last + cd.slice_count, cd.slice_thickness, ctx.food_laid_on);
+    // Halves within 10 % of equal mass, quarters within 15 %.
+    if (cd.technique != CutTechnique::Slicing)
+      out.checks.cut_outcome->equal_within = cd.technique == CutTechnique::Halving ? 0.10 : 0.15;
     shortfall = out.checks.cut_outcome->shortfall();
   }
   if (out.action && out.action->type == ActionType::Pouring) {
@@ -169,6 +172,7 @@ nlohmann::json Outcome::to_json() const {
   j["failure"] = failure.empty() ? nlohmann::json() : nlohmann::json(failure);
   j["detail"] = detail.empty() ? nlohmann::json() : nlohmann::json(detail);
   j["slices_planned"] = cut ? nlohmann::json(cut->slice_count) : nlohmann::json();
+  j["technique"] = cut ? nlohmann::json(cut_technique_name(cut->technique)) : nlohmann::json();
   // What the food was cut on: a board, or the counter where it lay when there is none.
   j["cut_on"] = nlohmann::json();
   for (const std::vector<ObjectState>* world : {&world_end, &world_start})

@@ -138,10 +138,14 @@ CutOutcome measure_cut(const std::vector<ObjectState>& start, const std::vector<
   c.thickness_planned = thickness;
   const ObjectState* whole = find(start, food);
   if (!whole) return c;
-  double mass = 0;
+  double mass = 0, lightest = INFINITY, heaviest = 0;
+  int pieces = 0;
   for (const ObjectState& o : end) {
     const bool slice = o.name.starts_with(food + "-slice-") && !find(start, o.name);
-    if (o.name == food || slice) mass += o.mass;
+    if (o.name == food || slice) {
+      mass += o.mass, ++pieces;
+      lightest = std::min(lightest, o.mass), heaviest = std::max(heaviest, o.mass);
+    }
     if (!slice) continue;
     ++c.slices_made;
     c.slice_thickness_mean += o.size.x();
@@ -151,6 +155,7 @@ CutOutcome measure_cut(const std::vector<ObjectState>& start, const std::vector<
       c.not_on_support.push_back(o.name);
   }
   if (c.slices_made > 0) c.slice_thickness_mean /= c.slices_made;
+  if (pieces > 1) c.piece_mass_spread = (heaviest - lightest) / (mass / pieces);
   c.mass_conserved = whole->mass > 0 ? std::abs(mass - whole->mass) / whole->mass : 0;
   return c;
 }
@@ -165,17 +170,23 @@ std::string CutOutcome::shortfall(double tolerance) const {
   if (!not_on_support.empty())
     missing.push_back(
         fmt::format("not at rest where the food lay: {}", fmt::join(not_on_support, ", ")));
+  if (equal_within && piece_mass_spread > *equal_within)
+    missing.push_back(
+        fmt::format("the pieces' masses differ by {:.1f} % of their mean (at most {:.0f} %)",
+                    piece_mass_spread * 100, *equal_within * 100));
   if (mass_conserved > 0.01)
     missing.push_back(fmt::format("the pieces' mass is {:.1f} % off", mass_conserved * 100));
   return fmt::format("{}", fmt::join(missing, "; "));
 }
 
 nlohmann::json CutOutcome::to_json() const {
-  return {{"slices_made", slices_made},
-          {"slice_thickness_mean", round_to(slice_thickness_mean, 1e-5)},
-          {"slice_thickness_max_error", round_to(slice_thickness_max_error, 1e-5)},
-          {"mass_conserved", round_to(mass_conserved, 1e-6)},
-          {"slices_not_on_support", not_on_support}};
+  nlohmann::json j = {{"slices_made", slices_made},
+                      {"slice_thickness_mean", round_to(slice_thickness_mean, 1e-5)},
+                      {"slice_thickness_max_error", round_to(slice_thickness_max_error, 1e-5)},
+                      {"mass_conserved", round_to(mass_conserved, 1e-6)},
+                      {"slices_not_on_support", not_on_support}};
+  if (equal_within) j["piece_mass_spread"] = round_to(piece_mass_spread, 1e-4);
+  return j;
 }
 
 PourOutcome measure_pour(const std::vector<ObjectState>& start, const std::vector<ObjectState>& end,

@@ -437,8 +437,23 @@ std::vector<CutChoice> cut_choices(const Designator& d, const WorldView& w, cons
     }
     const Pose map_T_work = work_frame(food.pose, food.size, base);
     c.work_size = work_size(food.pose, food.size, map_T_work);
+    const std::optional<std::string_view> technique_given = d.find_symbol("technique");
+    c.technique = technique_given ? *parse_cut_technique(*technique_given) : cut.technique;
+    const int pieces = pieces_of(c.technique);
+    if (pieces > 0 && (d.has("slice-count") || d.has("slice-thickness"))) {
+      why.note(FailureKind::DesignatorUnresolvable,
+               fmt::format("{} makes {} equal pieces of {}: slice-count and slice-thickness are "
+                           "for slicing",
+                           cut_technique_name(c.technique), pieces, food.name));
+      continue;
+    }
     c.hold_offset = hold_offset(*fm.hold, w.knowledge().type(food.type), c.work_size.y(),
                                 d.find_number("hold-offset"));
+    // Quartering cuts each half in its middle: the hand holds the far half beyond its cut, as
+    // near its end as keeps the pads on the food.
+    if (c.technique == CutTechnique::Quartering && !d.has("hold-offset"))
+      c.hold_offset = hold_offset(*fm.hold, w.knowledge().type(food.type), c.work_size.y(),
+                                  std::max(c.hold_offset, c.work_size.y() / 4 + cut.clearance));
     const std::optional<double> count = d.find_number("slice-count");
     for (const ObjectState& tool : tools) {
       c.tool = tool;
@@ -476,8 +491,17 @@ std::vector<CutChoice> cut_choices(const Designator& d, const WorldView& w, cons
         request.hold_offset = c.hold_offset;
         request.clearance = cut.clearance;
         request.thesis_rule = cut.thesis_rule;
-        c.plan = plan_cuts(request, c.holder);
+        c.plan = pieces > 0 ? plan_equal_pieces(request, pieces, c.holder)
+                            : plan_cuts(request, c.holder);
         const int cuts = static_cast<int>(c.plan.planes_y.size());
+        if (pieces > 0 && cuts == 0) {
+          why.note(FailureKind::DesignatorUnresolvable,
+                   fmt::format("{} {} ({} long) would cut within {} of the {} hand holding it {} "
+                               "from the centre",
+                               cut_technique_name(c.technique), food.name, fmt_m(c.work_size.y()),
+                               fmt_m(cut.clearance), arm_name(c.holder), fmt_m(c.hold_offset)));
+          continue;
+        }
         if (cuts == 0 || (count && cuts < *count)) {
           why.note(FailureKind::DesignatorUnresolvable,
                    fmt::format("{} slices of {} fit on {} ({} long) with the {} hand holding it {} "
@@ -546,6 +570,7 @@ ResolvedAction cut_action(const CutChoice& c, const WorldView& w, const Pose& ba
   a.effort = tm.effort;
   a.map_T_base = base;
   CutDetails details;
+  details.technique = c.technique;
   details.holding_arm = c.holder;
   details.hold = hold.press ? HoldMode::Press : HoldMode::Grasp;
   details.hold_opening = hold.press ? 0.0 : std::min(fm.opening, max_opening(w));
@@ -655,6 +680,19 @@ void explain_cut(const CutChoice& c, const Designator& d, const WorldView& w, Re
                 "out 3)",
                 count_phrase(cuts, "cut"), counted ? "the designator's count of " : "",
                 fmt_m(cut.clearance), c.plan.dropped_near_holder);
+  e["technique"] = d.has("technique")
+                       ? fmt::format("{}: the designator's", cut_technique_name(c.technique))
+                       : fmt::format("{}: {} knowledge (cut technique)",
+                                     cut_technique_name(c.technique), c.food.type);
+  if (const int pieces = pieces_of(c.technique); pieces > 0) {
+    e["slice_thickness"] = fmt::format("{}: {} equal pieces of the {} length",
+                                       fmt_m(c.plan.thickness), pieces, fmt_m(c.work_size.y()));
+    e["slice_count"] = fmt::format(
+        "{}: {}, from the free end toward the holder, none within {} of the holding gripper",
+        count_phrase(cuts, "cut"),
+        pieces == 2 ? "through the middle" : "through the middle and each half's middle",
+        fmt_m(cut.clearance));
+  }
   const bool natural = c.tip_away == (c.arm == Arm::Right);
   e["tip"] = fmt::format("knife tip {} the robot{}", c.tip_away ? "away from" : "toward",
                          natural ? ": the hand's arm then comes from its own side" : "");

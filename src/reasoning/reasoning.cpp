@@ -167,6 +167,7 @@ nlohmann::json ResolvedAction::to_json(bool with_poses) const {
       [&](const auto& d) {
         using D = std::decay_t<decltype(d)>;
         if constexpr (std::is_same_v<D, CutDetails>) {
+          j["technique"] = cut_technique_name(d.technique);
           j["holding_arm"] = arm_name(d.holding_arm);
           j["hold"] = hold_mode_name(d.hold);
           j["slice_thickness"] = std::round(d.slice_thickness * 1e6) / 1e6;

@@ -128,6 +128,25 @@ CutPlan plan_cuts(const CutRequest& request, Arm holding_arm) {
   return plan;
 }
 
+CutPlan plan_equal_pieces(const CutRequest& request, int pieces, Arm holding_arm) {
+  CutPlan plan;
+  if (!(request.length > 0) || pieces < 2) return plan;
+  plan.thickness = request.length / pieces;
+  plan.thesis_n = pieces;
+  const double s = side_sign(holding_arm), half = request.length / 2;
+  for (int k = 1; k < pieces; ++k) {
+    const double y = -s * (half - k * plan.thickness);
+    // (A hold placed at the clearance exactly is clear of it: 1e-9 m for the rounding.)
+    if (std::abs(y - s * request.hold_offset) < request.clearance - 1e-9 ||
+        s * y > request.hold_offset)
+      ++plan.dropped_near_holder;
+    else
+      plan.planes_y.push_back(y);
+  }
+  if (plan.dropped_near_holder > 0) plan.planes_y.clear();  // unequal pieces are no halves
+  return plan;
+}
+
 Pose edge_target(const SliceGeometry& g, double y, double z) {
   const Vec3 x(g.tip_away ? 1.0 : -1.0, 0, 0);
   return g.map_T_work * frame_from_xz(Vec3(0, y, z), x, Vec3::UnitZ()) *

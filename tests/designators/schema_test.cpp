@@ -100,7 +100,7 @@ TEST(Schema, ErrorsPointAtTheOffendingValue) {
        "tilting-back, retracting)"},
       {"(an action (type cutting) (object (an object (type bread))) (colour red))",
        "designator:1:61: cutting takes no property 'colour' (it takes object, tool, arm, "
-       "holding-arm, grasp, slice-thickness, slice-count, hold-offset)"},
+       "holding-arm, grasp, technique, slice-thickness, slice-count, hold-offset)"},
       {"(an action (type cutting) (object (an object (type bread)))\n (arm 3))",
        "designator:2:7: arm must be one of left, right, got the number 3"},
       {"(an action (type cutting) (object (an object (type bread))) (slice-thickness left))",

@@ -96,9 +96,9 @@ TEST(CliResolve, RotatedBreadIsCutAcrossItsLongAxis) {
 }
 
 TEST(CliResolve, TypeAddedAsKnowledgeIsCutWithoutCodeChanges) {
-  const TempDir dir("resolve_cucumber");
-  const std::string knowledge = dir.write("cucumber.yaml", R"(types:
-  cucumber:
+  const TempDir dir("resolve_zucchini");
+  const std::string knowledge = dir.write("zucchini.yaml", R"(types:
+  zucchini:
     is-a: food
     size: [0.20, 0.04, 0.04]
     manipulation:
@@ -108,14 +108,14 @@ TEST(CliResolve, TypeAddedAsKnowledgeIsCutWithoutCodeChanges) {
   const std::string scene = dir.write(
       "scene.yaml",
       sink_scene(kSinkBoard +  // on the board, the knife as in cut-weisswurst-sink
-                 "  - {name: cucumber-1, type: cucumber, position: [1.50, 0.62, 0.95], yaw: "
+                 "  - {name: zucchini-1, type: zucchini, position: [1.50, 0.62, 0.95], yaw: "
                  "-1.5707963}\n  - {name: knife-1, type: knife, position: [1.39, 0.48, 0.878], "
                  "yaw: 0.0}\n"));
-  const std::string cut = "(an action (type cutting) (object (an object (type cucumber))))";
+  const std::string cut = "(an action (type cutting) (object (an object (type zucchini))))";
   const nlohmann::json a =
       resolve_json(scene, cut, "--json --knowledge " + shell_quote(knowledge))["action"];
   EXPECT_EQ(a["type"], "cutting");
-  EXPECT_EQ(a["object"], "cucumber-1");
+  EXPECT_EQ(a["object"], "zucchini-1");
   EXPECT_EQ(a["tool"], "knife-1");
   EXPECT_EQ(a["hold"], "grasp");
   EXPECT_GE(a["slice_count"].get<int>(), 1);

@@ -59,10 +59,10 @@ TEST(Knowledge, HierarchyMatchesAncestors) {
 
 TEST(Knowledge, ExtendedAddsTypesAndKeepsTheOriginal) {
   const Knowledge more = objects().extended(
-      "types:\n  cucumber: {is-a: food, size: [0.2, 0.04, 0.04], mass: 0.3}\n", "more.yaml");
-  EXPECT_TRUE(more.is_a("cucumber", "food"));
-  EXPECT_DOUBLE_EQ(more.type("cucumber").mass, 0.3);
-  EXPECT_FALSE(objects().has("cucumber"));
+      "types:\n  zucchini: {is-a: food, size: [0.2, 0.04, 0.04], mass: 0.3}\n", "more.yaml");
+  EXPECT_TRUE(more.is_a("zucchini", "food"));
+  EXPECT_DOUBLE_EQ(more.type("zucchini").mass, 0.3);
+  EXPECT_FALSE(objects().has("zucchini"));
   try {
     objects().extended("types:\n  bread: {is-a: food}\n", "more.yaml");
     FAIL();
@@ -118,6 +118,8 @@ TEST(Knowledge, BadManipulationEntriesNameFileLineAndValue) {
   EXPECT_TRUE(has(m, "orthogonal")) << m;
   m = error_of("types:\n  a:\n    manipulation:\n      cut: {tools: [], thickness: 0.02}\n");
   EXPECT_TRUE(has(m, "at least one tool")) << m;
+  m = error_of("types:\n  a:\n    manipulation:\n      cut: {tools: [knife], technique: dicing}\n");
+  EXPECT_TRUE(has(m, "k.yaml:4:") && has(m, "slicing, halving or quartering, got 'dicing'")) << m;
   m = error_of(
       "types:\n  a:\n    manipulation:\n      pour: {into: true, lip: {up: [0, 0.02, 0.06]}}\n");
   EXPECT_TRUE(has(m, "k.yaml:4:") && has(m, "up")) << m;

@@ -83,17 +83,21 @@ INSTANTIATE_TEST_SUITE_P(BreadAndWeisswurstAtFourYaws, PhysicalCut,
                                          CutCase{"cut-weisswurst-sink", "weisswurst", -1.3},
                                          CutCase{"cut-weisswurst-sink", "weisswurst", -1.0}));
 
+/// cut-bread-sink with `food` on the board in the bread's place, its size from the knowledge.
+std::string with_food(const std::string& food) {
+  std::string scene = test::scene_text("cut-bread-sink");
+  const std::string bread = "{name: bread-1, type: bread, position: [1.50, 0.64, 0.909]";
+  EXPECT_NE(scene.find(bread), std::string::npos);
+  return scene.replace(scene.find(bread), bread.size(),
+                       fmt::format("{{name: {}-1, type: {}, position: [1.50, 0.64]", food, food));
+}
+
 // The long foods the knowledge adds by data alone, on the thesis' board with no size in the
 // scene: sliced to their knowledge's thickness, every slice at rest on the board.
 TEST(PhysicalCut, TheCucumberAndTheCarrotAreSlicedByTheirKnowledgeAlone) {
   for (const std::string food : {"cucumber", "carrot"}) {
     SCOPED_TRACE(food);
-    std::string scene = test::scene_text("cut-bread-sink");
-    const std::string bread = "{name: bread-1, type: bread, position: [1.50, 0.64, 0.909]";
-    ASSERT_NE(scene.find(bread), std::string::npos);
-    scene.replace(scene.find(bread), bread.size(),
-                  fmt::format("{{name: {}-1, type: {}, position: [1.50, 0.64]", food, food));
-    World w = test::scene_from_text(scene);
+    World w = test::scene_from_text(with_food(food));
     w.settle();
     const Outcome o =
         run(w, fmt::format("(an action (type cutting) (object (an object (type {}))))", food));
@@ -105,6 +109,42 @@ TEST(PhysicalCut, TheCucumberAndTheCarrotAreSlicedByTheirKnowledgeAlone) {
     EXPECT_LT(cut.slice_thickness_max_error, 0.001);
     EXPECT_TRUE(cut.not_on_support.empty());
     EXPECT_LT(cut.mass_conserved, 1e-6);
+  }
+}
+
+TEST(PhysicalCut, TheCucumberIsHalvedAndQuarteredIntoEqualPiecesAtRestOnTheBoard) {
+  for (const auto& [technique, pieces] : {std::pair{"halving", 2}, std::pair{"quartering", 4}}) {
+    SCOPED_TRACE(technique);
+    World w = test::scene_from_text(with_food("cucumber"));
+    w.settle();
+    const double mass = w.object("cucumber-1").mass;
+    const Outcome o = run(w, fmt::format("(an action (type cutting) (object (an object (type "
+                                         "cucumber))) (technique {}))",
+                                         technique));
+    ASSERT_TRUE(o.success) << o.failure << ": " << o.detail;
+    EXPECT_EQ(o.to_json()["technique"], technique);
+    const CutOutcome& cut = *o.checks.cut_outcome;
+    EXPECT_EQ(cut.slices_made, pieces - 1);
+    EXPECT_NEAR(cut.thickness_planned, 0.21 / pieces, 1e-9);
+    ASSERT_TRUE(cut.equal_within.has_value());
+    EXPECT_LT(cut.piece_mass_spread, 0.02);
+    int found = 0;
+    for (const ObjectState& p : w.objects())
+      if (p.name.starts_with("cucumber-1")) {
+        ++found;
+        EXPECT_EQ(p.supported_by, "board-1") << p.name;
+        EXPECT_NEAR(p.mass, mass / pieces, 0.1 * mass / pieces) << p.name;
+      }
+    EXPECT_EQ(found, pieces);
+    // Broken on purpose: one half a fifth heavier than the other is no halving.
+    std::vector<ObjectState> end = o.world_end;
+    for (ObjectState& p : end)
+      if (p.name == "cucumber-1") p.mass *= 1.2;
+    CutOutcome unequal = measure_cut(o.world_start, end, "cucumber-1", cut.slices_planned,
+                                     cut.thickness_planned, std::string("board-1"));
+    unequal.equal_within = cut.equal_within;
+    EXPECT_NE(unequal.shortfall().find("the pieces' masses differ"), std::string::npos)
+        << unequal.shortfall();
   }
 }
 

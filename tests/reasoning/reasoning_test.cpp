@@ -270,6 +270,44 @@ TEST(Reasoning, EveryActionTypeResolvesInTheThesisScenes) {
   EXPECT_NE(lay.explanations.at("location").find("on board-1"), std::string::npos);
 }
 
+TEST(Reasoning, TheTechniqueIsTheDesignatorsOrTheKnowledgesAndSaysWhy) {
+  SceneState w = test::scene_state_from_text(
+      "robot:\n  base: {x: 0.73, y: 0.60, yaw: 0.0}\n  torso: 0.3\nobjects:\n"
+      "  - {name: board-1, type: cutting-board, position: [1.50, 0.60], yaw: 1.5707963}\n"
+      "  - {name: cucumber-1, type: cucumber, position: [1.50, 0.64, 0.9095], yaw: -1.5707963}\n"
+      "  - {name: carrot-1, type: carrot, position: [1.40, 1.00, 0.864], yaw: -1.5707963}\n"
+      "  - {name: big-knife-1, type: big-knife, position: [1.46, 0.45, 0.877], yaw: 0.0}\n");
+  const std::string cucumber = "(an action (type cutting) (object (an object (type cucumber)))";
+  const ResolvedAction sliced = resolve_in(w, cucumber + ")").front();
+  EXPECT_EQ(sliced.cut().technique, CutTechnique::Slicing);
+  EXPECT_EQ(sliced.explanations.at("technique"), "slicing: cucumber knowledge (cut technique)");
+  const ResolvedAction halved = resolve_in(w, cucumber + " (technique halving))").front();
+  EXPECT_EQ(halved.cut().technique, CutTechnique::Halving);
+  EXPECT_EQ(halved.cut().slice_count, 1);
+  EXPECT_NEAR(halved.cut().slice_thickness, 0.105, 1e-9);
+  EXPECT_EQ(halved.explanations.at("technique"), "halving: the designator's");
+  const ResolvedAction quartered = resolve_in(w, cucumber + " (technique quartering))").front();
+  EXPECT_EQ(quartered.cut().slice_count, 3);
+  EXPECT_NEAR(quartered.cut().slice_thickness, 0.0525, 1e-9);
+  // Slices do not go with halves; the carrot is too short for a hold beside its quarter cut.
+  for (const std::string& text :
+       {cucumber + " (technique halving) (slice-count 3))",
+        std::string("(an action (type cutting) (object (an object (type carrot))) (technique "
+                    "quartering))")}) {
+    SCOPED_TRACE(text);
+    try {
+      resolve_in(w, text);
+      ADD_FAILURE() << "resolved";
+    } catch (const Failure& f) {
+      EXPECT_EQ(f.kind(), FailureKind::DesignatorUnresolvable);
+      EXPECT_TRUE(std::string(f.what()).find("are for slicing") != std::string::npos ||
+                  std::string(f.what()).find(
+                      "quartering carrot-1 (0.18 m long) would cut within") != std::string::npos)
+          << f.what();
+    }
+  }
+}
+
 TEST(Reasoning, NamedFailuresWhenTheWorldHasNoSolution) {
   SceneState w = test::scene_state("cut-bread-sink");
   EXPECT_EQ(failure_of(w, "(an action (type cutting) (object (an object (type weisswurst))))"),
@@ -309,20 +347,20 @@ TEST(Reasoning, NamedFailuresWhenTheWorldHasNoSolution) {
 TEST(Reasoning, ANewFoodIsDataOnly) {
   const Knowledge k = test::objects().extended(
       "types:\n"
-      "  cucumber:\n"
+      "  zucchini:\n"
       "    is-a: food\n"
       "    size: [0.20, 0.04, 0.04]\n"
       "    manipulation: {hold: {offset: 0.07, mode: grasp}, cut: {tools: [knife], thickness: "
       "0.01}}\n",
-      "cucumber.yaml");
+      "zucchini.yaml");
   SceneState w = test::scene_state_from_text(
       "objects:\n"  // as cut-weisswurst-sink
       "  - {name: board-1, type: cutting-board, position: [1.50, 0.60], yaw: 1.5707963}\n"
-      "  - {name: cucumber-1, type: cucumber, position: [1.50, 0.62, 0.896], yaw: 1.5707963}\n"
+      "  - {name: zucchini-1, type: zucchini, position: [1.50, 0.62, 0.896], yaw: 1.5707963}\n"
       "  - {name: knife-1, type: knife, position: [1.39, 0.48, 0.878], yaw: 0.0}\n",
       test::model_with(k));
   const ResolvedAction a =
-      resolve_in(w, "(an action (type cutting) (object (an object (type cucumber))))").front();
+      resolve_in(w, "(an action (type cutting) (object (an object (type zucchini))))").front();
   EXPECT_EQ(a.tool, "knife-1");
   EXPECT_EQ(a.cut().hold, HoldMode::Grasp);
   EXPECT_EQ(a.cut().thesis_slices, 20);

@@ -11,6 +11,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "cutpour/geometry/pose.hpp"
@@ -35,12 +36,21 @@ struct HoldSpec {
   double depth = 0.01;  ///< grasp: how far below the top the tool frame goes (m)
 };
 
+/// How a food is cut: into slices of a thickness, in two equal halves (one cut through the
+/// middle) or in four equal quarters (the middle, then each half's).
+enum class CutTechnique { Slicing, Halving, Quartering };
+std::string_view cut_technique_name(CutTechnique t);
+std::optional<CutTechnique> parse_cut_technique(std::string_view name);
+/// The technique's pieces: 2 for halving, 4 for quartering, none for slicing.
+int pieces_of(CutTechnique t);
+
 struct CutSpec {
   std::vector<std::string> tools;  ///< tool types that cut this food, preferred first
-  double thickness = 0.02;         ///< default slice thickness d (m), thesis 5.5.1
-  double above = 0.03;             ///< slice-up: edge over the top (m)
-  double stop = 0.003;             ///< slice-down: edge over the bottom (m)
-  double clearance = 0.05;         ///< no cut nearer the holding gripper's centre (m)
+  CutTechnique technique = CutTechnique::Slicing;  ///< the default (`cut.technique`)
+  double thickness = 0.02;                         ///< default slice thickness d (m), thesis 5.5.1
+  double above = 0.03;                             ///< slice-up: edge over the top (m)
+  double stop = 0.003;                             ///< slice-down: edge over the bottom (m)
+  double clearance = 0.05;  ///< no cut nearer the holding gripper's centre (m)
   /// `rule: thesis`: the thesis' count, N - 2 cuts of length / N (three of N + 1 planes left
   /// out), whatever the clearance; `rule: clearance` (default): none within `clearance`.
   bool thesis_rule = false;

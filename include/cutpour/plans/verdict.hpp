@@ -60,6 +60,10 @@ struct CutOutcome {
   double slice_thickness_max_error = 0;     ///< m, the largest |thickness - planned|
   double mass_conserved = 0;                ///< relative error of the pieces' mass sum
   std::vector<std::string> not_on_support;  ///< slices not at rest on what the food lay on
+  /// (heaviest - lightest) / mean mass of the pieces (the slices and what is left of the food).
+  double piece_mass_spread = 0;
+  /// Halving and quartering: the most the spread may be (0.10, 0.15); none for slicing.
+  std::optional<double> equal_within;
   /// "" when every planned slice exists within `tolerance` (m) of the planned thickness, at
   /// rest on the food's support, and the mass is conserved; else what falls short.
   std::string shortfall(double tolerance = 0.001) const;

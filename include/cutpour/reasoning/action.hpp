@@ -43,6 +43,7 @@ enum class HoldMode { Press, Grasp };
 std::string_view hold_mode_name(HoldMode mode);
 
 struct CutDetails {
+  CutTechnique technique = CutTechnique::Slicing;
   Arm holding_arm = Arm::Left;  ///< the arm holding the food
   HoldMode hold = HoldMode::Press;
   double hold_opening = 0;     ///< the holding gripper's opening (m)

@@ -26,6 +26,7 @@ struct CutChoice {
   Pose map_T_work = Pose::Identity();  ///< the food's work frame
   Vec3 work_size = Vec3::Zero();
   double hold_offset = 0;  ///< the holding hand's distance from the centre (m)
+  CutTechnique technique = CutTechnique::Slicing;
   CutPlan plan;
   std::string tool_why;  ///< how the knife was found
   size_t foods = 1;      ///< how many objects matched the designator's object

@@ -106,6 +106,11 @@ struct CutPlan {
 /// holds the end on its side. Returns no planes when none fits; a `count` larger than what fits
 /// is cut down to what fits (the caller reports it).
 CutPlan plan_cuts(const CutRequest& request, Arm holding_arm);
+/// The cuts that part the food into `pieces` pieces of equal length (2: one cut through the
+/// middle; 4: the middle and each half's, the free end's first); the plan's thickness is a
+/// piece's. No planes when one would come within `clearance` of the holding gripper's centre
+/// (or lie beyond it).
+CutPlan plan_equal_pieces(const CutRequest& request, int pieces, Arm holding_arm);
 
 /// Gripper poses for cutting: for each plane the knife's cutting edge goes to `above` over the
 /// food's top ("slice-up") and down to `stop` over its bottom ("slice-down").
