@@ -100,6 +100,16 @@ Vec3 work_size(const Pose& map_T_object, const Vec3& size, const Pose& map_T_wor
   return r.cwiseAbs() * size;
 }
 
+namespace {
+/// Whether a cut plane at work-frame y comes within the clearance of the holding gripper's
+/// centre (at +s * hold_offset) or lies beyond it; `slack` lets a plane at the clearance exactly
+/// pass despite the rounding.
+bool near_holder(double y, double s, const CutRequest& request, double slack = 0) {
+  return std::abs(y - s * request.hold_offset) < request.clearance - slack ||
+         s * y > request.hold_offset;
+}
+}  // namespace
+
 CutPlan plan_cuts(const CutRequest& request, Arm holding_arm) {
   CutPlan plan;
   if (!(request.length > 0) || !(request.thickness > 0)) return plan;
@@ -115,9 +125,7 @@ CutPlan plan_cuts(const CutRequest& request, Arm holding_arm) {
                        : static_cast<int>(std::ceil(request.length / plan.thickness - 1e-9)) - 1;
   for (int k = 1; k <= last; ++k) {
     const double y = -s * (half - k * plan.thickness);
-    const bool near_holder =
-        std::abs(y - s * request.hold_offset) < request.clearance || s * y > request.hold_offset;
-    if (!request.thesis_rule && near_holder) {
+    if (!request.thesis_rule && near_holder(y, s, request)) {
       ++plan.dropped_near_holder;
       continue;
     }
@@ -136,9 +144,8 @@ CutPlan plan_equal_pieces(const CutRequest& request, int pieces, Arm holding_arm
   const double s = side_sign(holding_arm), half = request.length / 2;
   for (int k = 1; k < pieces; ++k) {
     const double y = -s * (half - k * plan.thickness);
-    // (A hold placed at the clearance exactly is clear of it: 1e-9 m for the rounding.)
-    if (std::abs(y - s * request.hold_offset) < request.clearance - 1e-9 ||
-        s * y > request.hold_offset)
+    // Quartering places the hold at the clearance from the quarter cut exactly.
+    if (near_holder(y, s, request, 1e-9))
       ++plan.dropped_near_holder;
     else
       plan.planes_y.push_back(y);
