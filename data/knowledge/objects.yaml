@@ -31,13 +31,24 @@ types:
       # The loaf (0.097 m across) is wider than the gripper opens: the free hand presses
       # on its end from above, 0.1 m from the centre (FACTS.md left-hold / right-hold).
       hold: {offset: 0.10, mode: press}
-      cut: {tools: [big-knife], thickness: 0.02, above: 0.03, stop: 0.0005, clearance: 0.05}
+      # A bread knife saws through the crust (docs/plans.md, "Strokes").
+      cut: {tools: [big-knife], stroke: sawing, thickness: 0.02, above: 0.03, stop: 0.0005, clearance: 0.05}
       # A narrower loaf (under the gripper's 0.09 m) is taken up from above, the fingers
       # closing across it, to lay it down turned when it points at the robot (docs/plans.md,
       # "Turning the food"); the resolver refuses the grasp for a loaf wider than that.
       grasps:
         top: {position: [0, 0, 0], approach: [0, 0, -1], up: [0, 1, 0]}
       pregrasp: 0.18
+  # A baguette: 250 g, about 0.6 m long and 6 cm across (docs/world.md, "Object types").
+  # Longer than the cutting board, it is cut where it lies; sawn as bread is, held with the
+  # fingers closed across it 0.25 m from its middle.
+  baguette:
+    is-a: bread
+    size: [0.60, 0.060, 0.055]
+    mass: 0.25
+    colour: [0.85, 0.66, 0.38, 1.0]
+    manipulation:
+      hold: {offset: 0.25, mode: grasp, depth: 0.012}
   weisswurst:
     is-a: food
     size: [0.110, 0.044, 0.032]
@@ -62,7 +73,9 @@ types:
     colour: [0.22, 0.45, 0.16, 1.0]
     manipulation:
       hold: {offset: 0.07, mode: grasp, depth: 0.016}
-      cut: {tools: [big-knife, knife], thickness: 0.01, above: 0.03, stop: 0.0005, clearance: 0.04}
+      # The blade passes 18 mm from the pads (12 mm each side of the hold): quartered with one
+      # hold down to 0.168 m long (4 x (0.03 + 0.012)).
+      cut: {tools: [big-knife, knife], thickness: 0.01, above: 0.03, stop: 0.0005, clearance: 0.03}
       grasps:
         top: {position: [0, 0, 0], approach: [0, 0, -1], up: [0, 1, 0]}
       pregrasp: 0.18

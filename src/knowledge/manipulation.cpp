@@ -18,6 +18,11 @@ constexpr auto kCutTechniques = enum_names<CutTechnique::Quartering>({
     {CutTechnique::Quartering, "quartering"},
 });
 
+constexpr auto kCutStrokes = enum_names<CutStroke::Sawing>({
+    {CutStroke::Press, "press"},
+    {CutStroke::Sawing, "sawing"},
+});
+
 constexpr double kMaxOffset = 2.0;  // metres: nothing a gripper reaches is further from an object
 
 /// Two unit-length, orthogonal axis vectors or an error at `node`.
@@ -46,6 +51,9 @@ std::string_view cut_technique_name(CutTechnique t) {
 }
 std::optional<CutTechnique> parse_cut_technique(std::string_view name) {
   return kCutTechniques.value(name);
+}
+std::string_view cut_stroke_name(CutStroke s) {
+  return kCutStrokes.name(s);
 }
 int pieces_of(CutTechnique t) {
   return t == CutTechnique::Halving ? 2 : t == CutTechnique::Quartering ? 4 : 0;
@@ -101,7 +109,8 @@ Manipulation read_manipulation(const YamlInput& in, const YAML::Node& node,
   }
   if (const YAML::Node c = node["cut"]) {
     in.require_map(c, "cut",
-                   {"tools", "technique", "thickness", "above", "stop", "clearance", "rule"});
+                   {"tools", "technique", "stroke", "saw-amplitude", "saw-passes", "thickness",
+                    "above", "stop", "clearance", "rule"});
     CutSpec cut = m.cut.value_or(CutSpec{});
     if (const YAML::Node tools = c["tools"]) {
       in.require_sequence(tools, "cut tools");
@@ -116,6 +125,17 @@ Manipulation read_manipulation(const YamlInput& in, const YAML::Node& node,
                 fmt::format("cut technique must be {}, got '{}'", kCutTechniques.list(), t));
       cut.technique = *technique;
     }
+    if (c["stroke"]) {
+      const std::string t = in.string(c["stroke"], "cut stroke");
+      const std::optional<CutStroke> stroke = kCutStrokes.value(t);
+      if (!stroke)
+        in.fail(c["stroke"], fmt::format("cut stroke must be {}, got '{}'", kCutStrokes.list(), t));
+      cut.stroke = *stroke;
+    }
+    if (c["saw-amplitude"])
+      cut.saw_amplitude = in.number(c["saw-amplitude"], "cut saw-amplitude", 0.005, 0.1);
+    if (c["saw-passes"])
+      cut.saw_passes = static_cast<int>(in.whole_number(c["saw-passes"], "cut saw-passes", 2, 20));
     if (c["thickness"]) cut.thickness = in.number(c["thickness"], "cut thickness", 0.002, 0.2);
     if (c["rule"]) {
       const std::string rule = in.string(c["rule"], "cut rule");

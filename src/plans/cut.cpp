@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "cutpour/robot/arm_motion.hpp"
 #include "steps.hpp"
 
 namespace cutpour::steps {
@@ -60,15 +61,42 @@ bool stroke(RobotInterface& robot, Context& ctx, const ResolvedAction& a, const 
             size_t k, const std::vector<Pose>& first_legs) {
   TrajectorySegment over = s.up, through = s.down;
   over.poses = {s.up.poses[k]};
-  through.poses = {s.down.poses[k]};
+  through.poses = stroke_down(s.up.poses[k], s.down.poses[k], a.cut().saw);
   // The way to the pose over the cut touches nothing: the knife, let touch the food there,
   // could sweep through the loaf's end and push it along (campaign trial 850: 4.3 cm).
   TrajectorySegment to_over = over;
   to_over.phase = Phase::Approach;
-  atomic_motion(robot, ctx, ActionType::Approaching, to_over, k == 0,
-                k == 0 ? first_legs : std::vector<Pose>{});
+  try {
+    atomic_motion(robot, ctx, ActionType::Approaching, to_over, k == 0,
+                  k == 0 ? first_legs : std::vector<Pose>{});
+  } catch (const JointJump& f) {
+    // After a saw's passes the arm may be on another branch of its IK than the straight way to
+    // the next cut needs: it goes there by a free move, touching nothing.
+    if (k == 0) throw;
+    events::write(ctx.log, robot.time(),
+                  events::Recovery{.recovery = "a free move instead of the straight line",
+                                   .motion = to_over.label,
+                                   .after = f.what()});
+    atomic_motion(robot, ctx, ActionType::Approaching, to_over, true);
+  }
   robot.begin_stroke(a.tool, a.object);
-  atomic_motion(robot, ctx, ActionType::Slicing, through);
+  try {
+    atomic_motion(robot, ctx, ActionType::Slicing, through);
+  } catch (const Failure& f) {
+    // A saw's passes may take the wrist where its joints jump (or out of reach) when the knife
+    // is held otherwise than planned: the stroke goes straight down from where the arm is.
+    const bool kinematic = f.kind() == FailureKind::ManipulationGoalNotReached ||
+                           f.kind() == FailureKind::ManipulationPoseUnreachable;
+    if (through.poses.size() == 1 || !kinematic) throw;
+    ++ctx.retries;
+    events::write(ctx.log, robot.time(),
+                  events::Recovery{.recovery = "pressed instead of sawing",
+                                   .motion = through.label,
+                                   .after = f.what(),
+                                   .index = static_cast<int>(k + 1)});
+    through.poses = {s.down.poses[k]};
+    atomic_motion(robot, ctx, ActionType::Slicing, through);
+  }
   const StrokeResult r =
       robot.end_stroke(*a.arm, a.tool, a.object, a.cut().holding_arm, ctx.options.plan.cut_through);
   events::write(

@@ -135,6 +135,7 @@ void move_arm(RobotInterface& robot, Context& ctx, Arm arm, const std::vector<Po
 std::vector<Move> planned_moves(const World& w, const ResolvedAction& a) {
   std::vector<Move> moves;
   const TrajectorySegment* down = a.segment(Phase::SliceDown);
+  const CutDetails* cut = std::get_if<CutDetails>(&a.details);
   for (const TrajectorySegment& s : a.segments) {
     if (s.phase == Phase::SliceDown) continue;
     ArmMoveRequest r = request_for(w, s);
@@ -143,8 +144,10 @@ std::vector<Move> planned_moves(const World& w, const ResolvedAction& a) {
         r.straight = k > 0;
         moves.push_back({s.arm, Phase::SliceUp, r, {s.poses[k]}, s.object, s.role});
         r.straight = true;
-        moves.push_back(
-            {s.arm, Phase::SliceDown, r, {down->poses[k], s.poses[k]}, s.object, s.role});
+        std::vector<Pose> through =
+            stroke_down(s.poses[k], down->poses[k], cut ? cut->saw : SawStroke{});
+        through.push_back(s.poses[k]);
+        moves.push_back({s.arm, Phase::SliceDown, r, through, s.object, s.role});
       }
       continue;
     }

@@ -19,20 +19,40 @@ bool lies_within(const ObjectState& o, const ObjectState& support) {
   return true;
 }
 
-/// The cutting board nearest `food`; none when it lies on one already, all of it over the board
-/// (a loaf lying across a board narrower than it is long is put on it again: the end slices would
-/// fall off the board's edge).
+/// Whether food of footprint `food` fits on a board's top lying along one of its sides.
+bool fits_on(const Vec3& food, const Vec3& board) {
+  const double long_food = std::max(food.x(), food.y()), short_food = std::min(food.x(), food.y());
+  return long_food <= std::max(board.x(), board.y()) &&
+         short_food <= std::min(board.x(), board.y());
+}
+
+/// The cutting board nearest `food` of those it fits on; none when it lies on one already, all of
+/// it over the board (a loaf lying across a board narrower than it is long is put on it again:
+/// the end slices would fall off the board's edge). Food longer than every board (a baguette) is
+/// cut where it lies.
 std::optional<std::string> board_for(const World& w, const ObjectState& food) {
   std::optional<std::string> best;
   double nearest = INFINITY;
   for (const ObjectState& o : w.objects()) {
     if (!w.knowledge().is_a(o.type, "cutting-board") || o.held_by) continue;
+    if (!fits_on(food.size, o.size)) continue;
     if (support_of(w, food.name) == o.name)
       return lies_within(food, o) ? std::nullopt : std::optional(o.name);
     const double d = translation_distance(o.pose, food.pose);
     if (d < nearest) nearest = d, best = o.name;
   }
   return best;
+}
+
+/// A board of the kitchen when there are boards and `food` fits on none of them.
+std::optional<ObjectState> board_too_small(const World& w, const ObjectState& food) {
+  std::optional<ObjectState> small;
+  for (const ObjectState& o : w.objects()) {
+    if (!w.knowledge().is_a(o.type, "cutting-board")) continue;
+    if (fits_on(food.size, o.size)) return std::nullopt;
+    small = o;
+  }
+  return small;
 }
 
 /// Puts the held knife back into the slot it was drawn out of, from where it was taken up: the
@@ -167,6 +187,13 @@ void put_the_food_where_it_is_cut(const Designator& d, RobotInterface& robot, Co
   const ObjectState food = foods.front();
   const std::optional<std::string> board =
       w.knowledge().has("cutting-board") ? board_for(w, food) : std::nullopt;
+  if (const std::optional<ObjectState> small = board ? std::nullopt : board_too_small(w, food))
+    events::write(ctx.log, robot.time(),
+                  events::Prepared{fmt::format("no board holds it: {} ({} by {} m) is larger than "
+                                               "{} ({} by {} m)",
+                                               food.name, food.size.x(), food.size.y(), small->name,
+                                               small->size.x(), small->size.y()),
+                                   food.name});
   std::optional<Pose> nearer;
   if (!board) {
     nearer = nearer_place(w, food.name, kFoodWithinReach, kFoodBroughtTo);

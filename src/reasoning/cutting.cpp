@@ -553,6 +553,21 @@ std::vector<CutChoice> cut_choices(const Designator& d, const WorldView& w, cons
   return out;
 }
 
+/// The stroke the knowledge asks for; a saw goes back and forth at most as far as keeps the
+/// sharp edge across the whole food (5 mm to spare each side), and presses when that is under
+/// 5 mm.
+SawStroke saw_stroke(const CutSpec& cut, const EdgeSpec& edge, const CutChoice& c) {
+  SawStroke saw;
+  if (cut.stroke != CutStroke::Sawing) return saw;
+  constexpr double kSpare = 0.005;
+  const double most = (edge.length - c.work_size.x()) / 2 - kSpare;
+  if (most < kSpare) return saw;
+  saw.along = c.map_T_work.linear().col(0);
+  saw.amplitude = std::min(cut.saw_amplitude, most);
+  saw.passes = cut.saw_passes;
+  return saw;
+}
+
 ResolvedAction cut_action(const CutChoice& c, const WorldView& w, const Pose& base) {
   const Manipulation& fm = manipulation_of(w, c.food.type);
   const Manipulation& tm = manipulation_of(w, c.tool.type);
@@ -578,6 +593,8 @@ ResolvedAction cut_action(const CutChoice& c, const WorldView& w, const Pose& ba
   details.slice_count = static_cast<int>(c.plan.planes_y.size());
   details.thesis_slices = c.plan.thesis_n;
   details.tip_away = c.tip_away;
+  details.saw = saw_stroke(cut, *tm.edge, c);
+  details.stroke = details.saw.amplitude > 0 ? CutStroke::Sawing : CutStroke::Press;
   a.details = details;
   // knife_T_tool: from the grasp knowledge, or from how the knife is held now.
   const Pose knife_T_tool =
@@ -693,6 +710,25 @@ void explain_cut(const CutChoice& c, const Designator& d, const WorldView& w, Re
         pieces == 2 ? "through the middle" : "through the middle and each half's middle",
         fmt_m(cut.clearance));
   }
+  const SawStroke& saw = a.cut().saw;
+  const EdgeSpec& edge = *manipulation_of(w, c.tool.type).edge;
+  if (a.cut().stroke == CutStroke::Sawing)
+    e["stroke"] = fmt::format(
+        "sawing: {} knowledge (cut stroke); the blade goes {} each way along itself {} times "
+        "on the way down{}",
+        c.food.type, fmt_m(saw.amplitude), saw.passes,
+        saw.amplitude < cut.saw_amplitude
+            ? fmt::format(", no farther than keeps its {} edge across the {} width",
+                          fmt_m(edge.length), fmt_m(c.work_size.x()))
+            : "");
+  else
+    e["stroke"] = cut.stroke == CutStroke::Sawing
+                      ? fmt::format(
+                            "press: {} knowledge saws, but the {} edge of {} is not long enough "
+                            "to go back and forth across the {} width",
+                            c.food.type, fmt_m(edge.length), c.tool.type, fmt_m(c.work_size.x()))
+                      : fmt::format("press: {} knowledge (cut stroke), straight down through it",
+                                    c.food.type);
   const bool natural = c.tip_away == (c.arm == Arm::Right);
   e["tip"] = fmt::format("knife tip {} the robot{}", c.tip_away ? "away from" : "toward",
                          natural ? ": the hand's arm then comes from its own side" : "");

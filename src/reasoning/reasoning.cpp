@@ -168,6 +168,9 @@ nlohmann::json ResolvedAction::to_json(bool with_poses) const {
         using D = std::decay_t<decltype(d)>;
         if constexpr (std::is_same_v<D, CutDetails>) {
           j["technique"] = cut_technique_name(d.technique);
+          j["stroke"] = cut_stroke_name(d.stroke);
+          j["saw_amplitude"] = std::round(d.saw.amplitude * 1e6) / 1e6;
+          j["saw_passes"] = d.saw.passes;
           j["holding_arm"] = arm_name(d.holding_arm);
           j["hold"] = hold_mode_name(d.hold);
           j["slice_thickness"] = std::round(d.slice_thickness * 1e6) / 1e6;

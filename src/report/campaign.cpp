@@ -110,6 +110,42 @@ struct Work {
   std::string objects, designator;
 };
 
+/// A food a cut trial cuts: its type and knowledge size (data/knowledge/objects.yaml; the test
+/// Campaign.EveryTypeAndTechniqueIsDrawnAtItsKnowledgeSize holds them equal), whether the scene
+/// gives it the big knife or the small one, the techniques a designator may name for it (the
+/// knowledge's own is drawn as `inferred`), and whether it fits on the board (a baguette does not:
+/// it lies on the counter).
+struct FoodKind {
+  const char* type;
+  std::array<double, 3> size;
+  bool big_knife;
+  std::vector<std::string> techniques;
+  bool fits_board = true;
+};
+const FoodKind kBread{"bread", {0.262, 0.097, 0.065}, true, {}},
+    kBaguette{"baguette", {0.600, 0.060, 0.055}, true, {}, false},
+    kWeisswurst{"weisswurst", {0.110, 0.044, 0.032}, false, {}},
+    kCucumber{"cucumber", {0.210, 0.044, 0.044}, false, {"slicing", "halving", "quartering"}},
+    kCarrot{"carrot", {0.180, 0.028, 0.028}, false, {"slicing", "halving"}};
+
+/// The food of a cut-bread trial (a quarter baguettes) or a cut-weisswurst one (a weisswurst,
+/// a cucumber or a carrot: 0.4, 0.3, 0.3), from the trial's variant stream.
+const FoodKind& draw_food(Draw& variant, bool bread) {
+  if (bread) return variant.chance(0.25) ? kBaguette : kBread;
+  const double u = variant.uniform();
+  return u < 0.4 ? kWeisswurst : u < 0.7 ? kCucumber : kCarrot;
+}
+
+/// Where along the counter the food's centre lies: as in the shipped scenes, 4 cm (the big
+/// knife's food) or 2 cm from the middle of the work; a food longer than the board is kept with
+/// its longest drawn length 3 cm within the counter's ends.
+double food_centre_y(const FoodKind& food, const Place& p, double wy) {
+  const double y = wy + (food.big_knife ? 0.04 : 0.02) * p.away;
+  if (food.fits_board) return y;
+  const double half = 0.6 * food.size[0] + 0.03;
+  return std::clamp(y, p.y_min + half, p.y_max - half);
+}
+
 /// How a person left the things of a cut: the knife on the board with its handle over the
 /// board's front edge (the thesis'), flat on the counter anywhere beside the work at any yaw, or
 /// in a knife block beside the work; the food on a board, or on the counter with no board, near
@@ -130,15 +166,16 @@ bool apart(const std::array<double, 4>& a, const std::array<double, 4>& b, doubl
   return a[1] + gap < b[0] || b[1] + gap < a[0] || a[3] + gap < b[2] || b[3] + gap < a[2];
 }
 
-/// A place beside the work on the counter for a box of `length` x `width`: `in` m in from the
-/// front edge, `aside` m to either side of the work, at `yaw` (none of 50 draws clear of the
-/// board, or food, by 2 cm and on the counter: none).
+/// A place beside the work (the board's footprint, or as long as the food when longer) on the
+/// counter for a box of `length` x `width`: `in` m in from the front edge, `aside` m to either
+/// side of the work, at `yaw` (none of 50 draws clear of the work by 2 cm and on the counter:
+/// none).
 std::optional<std::array<double, 3>> beside_the_work(Draw& d, const Place& p, double wy,
-                                                     double length, double width,
-                                                     std::array<double, 2> in,
+                                                     double work_length, double length,
+                                                     double width, std::array<double, 2> in,
                                                      std::array<double, 2> aside,
                                                      std::array<double, 2> yaw) {
-  const std::array<double, 4> work = footprint_of(p.work_x, wy, kPi / 2, 0.40, 0.28);
+  const std::array<double, 4> work = footprint_of(p.work_x, wy, kPi / 2, work_length, 0.28);
   for (int tries = 0; tries < 50; ++tries) {
     const double x = p.edge_x + p.away * d.uniform(in[0], in[1]);
     const double y = wy + (d.chance(0.5) ? 1 : -1) * d.uniform(aside[0], aside[1]);
@@ -155,18 +192,22 @@ std::optional<std::array<double, 3>> beside_the_work(Draw& d, const Place& p, do
 /// either side of the work, clear of the board (or food) by 2 cm and on the counter; of the
 /// others a third in a knife block 0.08 to 0.25 m in and 0.25 to 0.45 m aside, its front (-x)
 /// toward the counter's front edge within 0.3 rad; a quarter of the foods with no board.
-Arrangement draw_arrangement(Draw& d, bool bread, const Place& p, double wy) {
+Arrangement draw_arrangement(Draw& d, const FoodKind& food, const Place& p, double wy) {
   Arrangement a;
-  a.board = !d.chance(0.25);
+  a.board = !d.chance(0.25) && food.fits_board;
   a.food_in = d.uniform(0.12, 0.18);
+  // Its longest drawn size, beside the 4 cm it is moved along the work.
+  const double work_length = food.fits_board ? 0.40 : 1.2 * food.size[0] + 0.08;
+  const double work_y = food.fits_board ? wy : food_centre_y(food, p, wy);
+  const bool big = food.big_knife;
   std::optional<std::array<double, 3>> at;
   if (d.chance(0.5)) {
-    at = beside_the_work(d, p, wy, bread ? 0.372 : 0.200, bread ? 0.035 : 0.021, {0.10, 0.30},
-                         {0.20, 0.45}, {-kPi, kPi});
+    at = beside_the_work(d, p, work_y, work_length, big ? 0.372 : 0.200, big ? 0.035 : 0.021,
+                         {0.10, 0.30}, {0.20, 0.45}, {-kPi, kPi});
     a.knife_flat = at.has_value();
   } else if (d.chance(1.0 / 3)) {
     const double front = p.away > 0 ? 0.0 : kPi;
-    at = beside_the_work(d, p, wy, 0.10, 0.12, {0.08, 0.25}, {0.25, 0.45},
+    at = beside_the_work(d, p, work_y, work_length, 0.10, 0.12, {0.08, 0.25}, {0.25, 0.45},
                          {front - 0.3, front + 0.3});
     a.block = at.has_value();
   }
@@ -175,28 +216,36 @@ Arrangement draw_arrangement(Draw& d, bool bread, const Place& p, double wy) {
 }
 
 /// A cut's scene: the food on its board (or on the counter, `arr`), each side of its size scaled
-/// by 0.8 to 1.2; the knife beside it.
-void draw_cut(Draw& d, bool bread, const Arrangement& arr, Work& w, nlohmann::json& f) {
+/// by 0.8 to 1.2; the knife beside it. A food longer than the board (a baguette) lies along the
+/// counter's edge, turned from it by up to 0.3 rad; a technique for it is drawn from `variant`.
+void draw_cut(Draw& d, Draw& variant, const FoodKind& food, const Arrangement& arr, Work& w,
+              nlohmann::json& f) {
   const Place& p = w.p;
   const double wy = w.wy, yaw = w.yaw;
   const double wx = arr.board ? w.wx : p.edge_x + p.away * arr.food_in;
   std::string& objects = w.objects;
-  const std::array<double, 3> base_size =
-      bread ? std::array{0.262, 0.097, 0.065} : std::array{0.110, 0.044, 0.032};
+  const std::array<double, 3>& base_size = food.size;
   std::array<double, 3> size{};
   for (int k = 0; k < 3; ++k) size[k] = base_size[k] * d.uniform(0.8, 1.2);
   const double food_z = p.top + (arr.board ? 0.025 : 0.0) + size[2] / 2 + 0.002;
   // Offsets from the board as in the shipped scenes, mirrored by the side the work lies on.
   const double a = p.away, knife_yaw = a > 0 ? 0.0 : kPi;
+  const bool big = food.big_knife;
+  const double along_edge = 0.3 * std::sin(yaw) + (std::cos(yaw) < 0 ? kPi : 0.0);
+  const double food_yaw = food.fits_board ? yaw : std::remainder(along_edge, 2 * kPi);
+  const double food_y = food_centre_y(food, p, wy);
+  // The knife with its handle over an edge lies beside the work (beyond a food longer than the
+  // board).
+  const double knife_y =
+      food.fits_board ? wy - (big ? 0.15 : 0.12) * a : food_y - (size[0] / 2 + 0.04) * a;
   // The board moves along the counter only, the food on it also across (the knife's handle
   // lies over the board's front edge: only so can the fingers close around it).
   if (arr.board) objects += entry("board-1", "cutting-board", p.work_x, wy, kPi / 2);
   objects += fmt::format(
       "  - {{name: {0}-1, type: {0}, position: [{1:.4f}, {2:.4f}, {3:.4f}], yaw: {4:.4f}{5}}}\n",
-      bread ? "bread" : "weisswurst", wx, wy + (bread ? 0.04 : 0.02) * a, food_z,
-      -a * kPi / 2 + yaw, size_of(size));
-  const char* knife = bread ? "big-knife-1" : "knife-1";
-  const char* knife_type = bread ? "big-knife" : "knife";
+      food.type, wx, food_y, food_z, -a * kPi / 2 + food_yaw, size_of(size));
+  const char* knife = big ? "big-knife-1" : "knife-1";
+  const char* knife_type = big ? "big-knife" : "knife";
   if (arr.knife_flat) {
     objects += entry(knife, knife_type, arr.knife_x, arr.knife_y, arr.knife_yaw);
   } else if (arr.block) {
@@ -205,19 +254,24 @@ void draw_cut(Draw& d, bool bread, const Arrangement& arr, Work& w, nlohmann::js
   } else if (arr.board) {
     objects +=
         fmt::format("  - {{name: {}, type: {}, position: [{:.4f}, {:.4f}, {:.4f}], yaw: {:.4f}}}\n",
-                    knife, knife_type, p.work_x - (bread ? 0.04 : 0.11) * a,
-                    wy - (bread ? 0.15 : 0.12) * a, p.top + (bread ? 0.027 : 0.028), knife_yaw);
+                    knife, knife_type, p.work_x - (big ? 0.04 : 0.11) * a, knife_y,
+                    p.top + (big ? 0.027 : 0.028), knife_yaw);
   } else {  // as on the board, its handle over the counter's front edge
-    objects += entry(knife, knife_type, p.edge_x + a * (bread ? 0.11 : 0.045),
-                     wy - (bread ? 0.15 : 0.12) * a, knife_yaw);
+    objects += entry(knife, knife_type, p.edge_x + a * (big ? 0.11 : 0.045), knife_y, knife_yaw);
   }
   f["knife"] = arr.knife_flat ? "flat on the counter"
                : arr.block    ? "in a block"
                               : "handle over an edge";
   f["food_on"] = arr.board ? "board" : "counter";
+  f["food"] = food.type;
+  if (!food.fits_board) f["yaw_deg"] = round_to(food_yaw * 180 / kPi, 10);
   const std::string arm = optional_property(d, "arm", {"left", "right"}, f["arm"]);
-  w.designator = fmt::format("(an action (type cutting) (object (an object (type {}))){})",
-                             bread ? "bread" : "weisswurst", arm);
+  const std::string technique =
+      food.techniques.empty()
+          ? ""
+          : optional_property(variant, "technique", food.techniques, f["technique"]);
+  w.designator = fmt::format("(an action (type cutting) (object (an object (type {}))){}{})",
+                             food.type, arm, technique);
   f["size_scale"] = {round_to(size[0] / base_size[0], 1e3), round_to(size[1] / base_size[1], 1e3),
                      round_to(size[2] / base_size[2], 1e3)};
 }
@@ -225,9 +279,11 @@ void draw_cut(Draw& d, bool bread, const Arrangement& arr, Work& w, nlohmann::js
 /// A pour's scene: three places along the counter, as in the shipped scenes: the source 0.25 m
 /// to one side of the target, the third container (present with probability 0.7) 0.2 m to the
 /// other; each moved by up to 3 cm, at its own yaw. The source stands as far from the middle of
-/// the other counter's work instead when `elsewhere` is that counter's place.
-void draw_pour(Draw& d, bool from_bottle, const std::optional<Place>& elsewhere, Work& w,
-               nlohmann::json& f) {
+/// the other counter's work instead when `elsewhere` is that counter's place. From `variant`: a
+/// quarter of the cups poured from are glasses, and the target is a cup, a glass or a bowl
+/// (0.6, 0.2, 0.2), at their knowledge's sizes but for the cups.
+void draw_pour(Draw& d, Draw& variant, bool from_bottle, const std::optional<Place>& elsewhere,
+               Work& w, nlohmann::json& f) {
   const Place& p = w.p;
   const double across = w.across, wy = w.wy, yaw = w.yaw;
   std::string& objects = w.objects;
@@ -235,17 +291,21 @@ void draw_pour(Draw& d, bool from_bottle, const std::optional<Place>& elsewhere,
   const double ys[] = {wy - 0.25, wy, wy + 0.2};
   const auto jitter = [&] { return d.uniform(-0.03, 0.03); };
   const double scale = d.uniform(0.9, 1.1);
-  const std::string source = from_bottle ? "bottle-1" : "cup-1";
+  const std::string source_type = from_bottle ? "bottle" : variant.chance(0.25) ? "glass" : "cup";
+  const double u = variant.uniform();
+  const std::string target_type = u < 0.6 ? "cup" : u < 0.8 ? "glass" : "bowl";
+  const std::string source = source_type + "-1", target = target_type + "-2";
   const std::string other = from_bottle ? "cup-1" : "bottle-1";
   const bool third = d.chance(0.7);
   const std::array<double, 3> cup{0.080 * scale, 0.081 * scale, 0.088 * scale};
+  const auto sized = [&](const std::string& type) { return type == "cup" ? size_of(cup) : ""; };
   const double source_x = elsewhere ? elsewhere->pour_x : lane;
   const double source_y = elsewhere ? elsewhere->work_y - 0.25 : ys[0];
-  objects += entry(source, from_bottle ? "bottle" : "cup", source_x + jitter(), source_y + jitter(),
-                   yaw, from_bottle ? "" : size_of(cup));
+  objects +=
+      entry(source, source_type, source_x + jitter(), source_y + jitter(), yaw, sized(source_type));
   f["source_on"] = elsewhere ? "the other counter" : "the same counter";
-  objects += entry("cup-2", "cup", lane + jitter(), ys[1] + jitter(), d.uniform(-kPi, kPi),
-                   size_of(cup) + ", fill: 0");
+  objects += entry(target, target_type, lane + jitter(), ys[1] + jitter(), d.uniform(-kPi, kPi),
+                   sized(target_type) + ", fill: 0");
   if (third)
     objects += entry(other, from_bottle ? "cup" : "bottle", lane + jitter(), ys[2] + jitter(),
                      d.uniform(-kPi, kPi));
@@ -253,10 +313,12 @@ void draw_pour(Draw& d, bool from_bottle, const std::optional<Place>& elsewhere,
       optional_property(d, "side", {"front", "back", "left", "right"}, f["side"]);
   w.designator = fmt::format(
       "(an action (type pouring) (source (an object (name {}))) (object (an object (name "
-      "cup-2))){})",
-      source, side);
+      "{}))){})",
+      source, target, side);
   f["cup_scale"] = round_to(scale, 1e3);
   f["third_container"] = third;
+  f["source_type"] = source_type;
+  f["target_type"] = target_type;
 }
 
 }  // namespace
@@ -286,16 +348,19 @@ CampaignTrial draw_trial(std::uint64_t seed, int index, const Kitchen& kitchen) 
       {"start_turn_rad", round_to(start_turn, 1e4)}, {"work_along_m", round_to(along, 1e4)},
       {"work_across_m", round_to(across, 1e4)},      {"yaw_deg", round_to(yaw * 180 / kPi, 10)}};
   Work w{p, across, wx, wy, yaw, "", ""};
+  // The types and techniques drawn have a stream of their own too.
+  Draw variant(seed + 0x2545F4914F6CDD1Dull, index);
   if (t.kind == "cut-bread" || t.kind == "cut-weisswurst") {
     Draw own(seed + 0x5DEECE66Dull, index);  // the arrangement's own stream
-    draw_cut(d, t.kind == "cut-bread", draw_arrangement(own, t.kind == "cut-bread", p, wy), w, f);
+    const FoodKind& food = draw_food(variant, t.kind == "cut-bread");
+    draw_cut(d, variant, food, draw_arrangement(own, food, p, wy), w, f);
   } else {
     // A fifth of the sources on the other counter (their own stream, as the cut's arrangement).
     Draw own(seed + 0x5DEECE66Dull, index);
     const std::optional<Place> elsewhere =
         own.chance(0.2) ? std::optional(place_of(t.location == "sink" ? "island" : "sink"))
                         : std::nullopt;
-    draw_pour(d, t.kind == "pour-bottle", elsewhere, w, f);
+    draw_pour(d, variant, t.kind == "pour-bottle", elsewhere, w, f);
   }
   // The robot's base: `back` away from the counter, `along` to its side; or, in half the
   // trials, anywhere free in the kitchen (drawn last: the other factors are as without it).
@@ -360,6 +425,13 @@ std::array<double, 2> wilson_interval(int k, int n) {
   return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
 }
 
+namespace {
+/// "cucumber", "cucumber halving": the food, and the technique the designator names.
+std::string object_bin(const std::string& food, const std::string& technique) {
+  return technique == "inferred" ? food : food + " " + technique;
+}
+}  // namespace
+
 nlohmann::json campaign_summary(const std::vector<nlohmann::json>& records, double wall_time_s) {
   int succeeded = 0;
   std::map<std::string, int> failures;
@@ -383,6 +455,13 @@ nlohmann::json campaign_summary(const std::vector<nlohmann::json>& records, doub
              ? fmt::format("knife {}, food on {}", f.value("knife", "handle over an edge"),
                            f.value("food_on", "board"))
              : fmt::format("source on {}", f.value("source_on", "the same counter"))},
+        {"objects",
+         r.at("kind").get<std::string>().starts_with("cut")
+             ? object_bin(f.value("food", r.at("kind").get<std::string>().substr(4)),
+                          f.value("technique", "inferred"))
+             : fmt::format("{} into {}",
+                           f.value("source_type", r.at("kind").get<std::string>().substr(5)),
+                           f.value("target_type", "cup"))},
         {"start along", f.value("start", "near") == "near"
                             ? bin(f.at("start_along_m").get<double>(), 0.1, "m along")
                             : "anywhere"}};

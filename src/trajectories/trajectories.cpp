@@ -173,6 +173,21 @@ std::vector<TrajectorySegment> slicing_trajectory(const SliceGeometry& g, const 
   return {up, down};
 }
 
+std::vector<Pose> stroke_down(const Pose& over, const Pose& down, const SawStroke& saw) {
+  if (!(saw.amplitude > 0) || saw.passes < 1) return {down};
+  std::vector<Pose> poses;
+  const Vec3 along = saw.along.normalized();
+  for (int i = 1; i <= saw.passes; ++i) {
+    Pose p = down;
+    const double t = static_cast<double>(i) / (saw.passes + 1);
+    p.translation() = over.translation() + t * (down.translation() - over.translation()) +
+                      (i % 2 == 1 ? 1.0 : -1.0) * saw.amplitude * along;
+    poses.push_back(p);
+  }
+  poses.push_back(down);
+  return poses;
+}
+
 PourSide parse_pour_side(std::string_view name) {
   if (const auto side = kPourSideNames.value(name)) return *side;
   throw InputError(fmt::format("unknown side '{}' ({})", name, kPourSideNames.list()));

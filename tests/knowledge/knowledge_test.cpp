@@ -120,6 +120,10 @@ TEST(Knowledge, BadManipulationEntriesNameFileLineAndValue) {
   EXPECT_TRUE(has(m, "at least one tool")) << m;
   m = error_of("types:\n  a:\n    manipulation:\n      cut: {tools: [knife], technique: dicing}\n");
   EXPECT_TRUE(has(m, "k.yaml:4:") && has(m, "slicing, halving or quartering, got 'dicing'")) << m;
+  m = error_of("types:\n  a:\n    manipulation:\n      cut: {tools: [knife], stroke: hack}\n");
+  EXPECT_TRUE(has(m, "k.yaml:4:") && has(m, "press or sawing, got 'hack'")) << m;
+  m = error_of("types:\n  a:\n    manipulation:\n      cut: {tools: [knife], saw-passes: 2.5}\n");
+  EXPECT_TRUE(has(m, "k.yaml:4:") && has(m, "saw-passes")) << m;
   m = error_of(
       "types:\n  a:\n    manipulation:\n      pour: {into: true, lip: {up: [0, 0.02, 0.06]}}\n");
   EXPECT_TRUE(has(m, "k.yaml:4:") && has(m, "up")) << m;

@@ -83,6 +83,65 @@ INSTANTIATE_TEST_SUITE_P(BreadAndWeisswurstAtFourYaws, PhysicalCut,
                                          CutCase{"cut-weisswurst-sink", "weisswurst", -1.3},
                                          CutCase{"cut-weisswurst-sink", "weisswurst", -1.0}));
 
+// The bread is sawn (its knowledge's stroke): each stroke goes down in the passes back and forth
+// along the blade and through, the slices as thick as planned (nothing shoved); the weisswurst is
+// pressed straight down.
+TEST(PhysicalCut, TheBreadIsSawnThroughAndTheWeisswurstPressed) {
+  for (const auto& [scene, food, stroke, waypoints] :
+       {std::tuple{"cut-bread-sink", "bread", "sawing", 5},
+        std::tuple{"cut-weisswurst-sink", "weisswurst", "press", 1}}) {
+    SCOPED_TRACE(food);
+    World w = test::load_scene(scene);
+    w.settle();
+    EpisodeLog log;
+    SimulatedRobot robot(w, log);
+    const Outcome o = perform(
+        parse_sexpr(fmt::format("(an action (type cutting) (object (an object (type {}))))", food)),
+        robot, log);
+    ASSERT_TRUE(o.success) << o.failure << ": " << o.detail;
+    EXPECT_EQ(o.to_json()["stroke"], stroke);
+    const CutOutcome& cut = *o.checks.cut_outcome;
+    EXPECT_EQ(o.checks.cut->strokes_through, cut.slices_planned);
+    EXPECT_EQ(cut.slices_made, cut.slices_planned);
+    EXPECT_LT(cut.slice_thickness_max_error, 0.0005);
+    int strokes = 0;
+    for (const nlohmann::json& m : log.of_kind("motion"))
+      if (m.value("label", "") == "slicing" && m.value("motion", "") == "move-arm") {
+        EXPECT_EQ(m["waypoints"], waypoints);
+        ++strokes;
+      }
+    EXPECT_EQ(strokes, cut.slices_planned);
+  }
+}
+
+// A baguette (0.6 m) is longer than the board (0.4 m): it is cut where it lies on the counter,
+// sawn as bread is, every slice at rest there; the board is not taken.
+TEST(PhysicalCut, ABaguetteLongerThanTheBoardIsSawnWhereItLies) {
+  World w = test::scene_from_text(
+      "robot:\n  base: {x: 0.73, y: 0.60, yaw: 0.0}\n  torso: 0.3\nobjects:\n"
+      "  - {name: board-1, type: cutting-board, position: [1.55, 1.05], yaw: 1.5707963}\n"
+      "  - {name: baguette-1, type: baguette, position: [1.42, 0.50], yaw: -1.5707963}\n"
+      "  - {name: big-knife-1, type: big-knife, position: [1.38, 0.05], yaw: 0.3}\n");
+  w.settle();
+  EpisodeLog log;
+  SimulatedRobot robot(w, log);
+  const Outcome o = perform(
+      parse_sexpr("(an action (type cutting) (object (an object (type baguette))))"), robot, log);
+  ASSERT_TRUE(o.success) << o.failure << ": " << o.detail;
+  EXPECT_EQ(o.to_json()["stroke"], "sawing");
+  EXPECT_EQ(o.to_json()["cut_on"], "sink-counter");
+  const CutOutcome& cut = *o.checks.cut_outcome;
+  EXPECT_EQ(cut.slices_made, cut.slices_planned);
+  EXPECT_GE(cut.slices_planned, 20);
+  EXPECT_LT(cut.slice_thickness_max_error, 0.001);
+  EXPECT_TRUE(cut.not_on_support.empty());
+  bool said = false;
+  for (const nlohmann::json& e : log.of_kind("event"))
+    said |= e.value("step", "").starts_with("no board holds it: baguette-1 (0.6 by 0.06 m)");
+  EXPECT_TRUE(said);
+  EXPECT_TRUE(w.object("board-1").pose.translation().isApprox(Vec3(1.55, 1.05, 0.8625), 1e-3));
+}
+
 /// cut-bread-sink with `food` on the board in the bread's place, its size from the knowledge.
 std::string with_food(const std::string& food) {
   std::string scene = test::scene_text("cut-bread-sink");

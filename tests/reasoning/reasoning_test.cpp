@@ -367,6 +367,89 @@ TEST(Reasoning, ANewFoodIsDataOnly) {
   EXPECT_GT(a.cut().slice_count, 5);
 }
 
+// The bread is sawn (its knowledge's cut stroke), back and forth along the blade in the cut's
+// plane; the weisswurst pressed straight down. A knife whose edge is too short to saw across a
+// food presses it, and one a little longer saws no farther than keeps the edge across it.
+TEST(Reasoning, TheStrokeIsTheKnowledgesSawingGoesAlongTheBladeInTheCutsPlane) {
+  const SceneState bread = test::scene_state("cut-bread-sink");
+  const ResolvedAction sawn = resolve_in(bread, kCutBread).front();
+  const CutDetails& cd = sawn.cut();
+  EXPECT_EQ(cd.stroke, CutStroke::Sawing);
+  EXPECT_NEAR(cd.saw.amplitude, 0.03, 1e-12);
+  EXPECT_EQ(cd.saw.passes, 4);
+  EXPECT_EQ(sawn.explanations.at("stroke"),
+            "sawing: bread knowledge (cut stroke); the blade goes 0.03 m each way along itself 4 "
+            "times on the way down");
+  const TrajectorySegment& up = *sawn.segment(Phase::SliceUp);
+  const TrajectorySegment& down = *sawn.segment(Phase::SliceDown);
+  for (size_t k = 0; k < up.poses.size(); ++k) {
+    const std::vector<Pose> path = stroke_down(up.poses[k], down.poses[k], cd.saw);
+    ASSERT_EQ(path.size(), 5u);
+    EXPECT_TRUE(path.back().isApprox(down.poses[k]));
+    double lowest = up.poses[k].translation().z();
+    for (size_t i = 0; i < path.size(); ++i) {
+      const Vec3 d = path[i].translation() - up.poses[k].translation();
+      const double along = d.dot(cd.saw.along);
+      EXPECT_NEAR(std::abs(along), i + 1 < path.size() ? 0.03 : 0.0, 1e-9) << k << " " << i;
+      // Back and forth: each pass the other way.
+      const double before =
+          i == 0 ? 0 : (path[i - 1].translation() - up.poses[k].translation()).dot(cd.saw.along);
+      if (i > 0 && i + 1 < path.size()) EXPECT_LT(along * before, 0) << k << " " << i;
+      // In the cut's plane: nothing across the blade, which is horizontal and across the loaf.
+      EXPECT_NEAR((d - along * cd.saw.along - Vec3(0, 0, d.z())).norm(), 0, 1e-9);
+      EXPECT_LT(path[i].translation().z(), lowest);
+      lowest = path[i].translation().z();
+      EXPECT_TRUE(path[i].linear().isApprox(down.poses[k].linear()));
+    }
+  }
+  EXPECT_NEAR(cd.saw.along.z(), 0, 1e-12);
+  const ResolvedAction pressed =
+      resolve_in(test::scene_state("cut-weisswurst-sink"),
+                 "(an action (type cutting) (object (an object (type weisswurst))))")
+          .front();
+  EXPECT_EQ(pressed.cut().stroke, CutStroke::Press);
+  EXPECT_EQ(pressed.cut().saw.amplitude, 0);
+  EXPECT_EQ(stroke_down(pressed.segment(Phase::SliceUp)->poses[0],
+                        pressed.segment(Phase::SliceDown)->poses[0], pressed.cut().saw)
+                .size(),
+            1u);
+  EXPECT_EQ(pressed.explanations.at("stroke"),
+            "press: weisswurst knowledge (cut stroke), straight down through it");
+  // Sawing foods cut with the small knife (an edge of 0.11 m): one as wide as the bread is
+  // pressed, one 0.06 m wide sawn 0.02 m each way.
+  const Knowledge k = test::objects().extended(
+      "types:\n"
+      "  loaf:\n    is-a: food\n    size: [0.20, 0.097, 0.06]\n"
+      "    manipulation: {hold: {offset: 0.06, mode: press}, cut: {tools: [knife], stroke: "
+      "sawing}}\n"
+      "  roll:\n    is-a: food\n    size: [0.20, 0.06, 0.06]\n"
+      "    manipulation: {hold: {offset: 0.06, mode: press}, cut: {tools: [knife], stroke: "
+      "sawing}}\n",
+      "sawn.yaml");
+  for (const auto& [food, amplitude] : {std::pair{"loaf", 0.0}, std::pair{"roll", 0.02}}) {
+    SCOPED_TRACE(food);
+    const SceneState w = test::scene_state_from_text(
+        fmt::format("objects:\n"
+                    "  - {{name: board-1, type: cutting-board, position: [1.50, 0.60], yaw: "
+                    "1.5707963}}\n"
+                    "  - {{name: {0}-1, type: {0}, position: [1.50, 0.62], yaw: 1.5707963}}\n"
+                    "  - {{name: knife-1, type: knife, position: [1.39, 0.48, 0.878], yaw: 0.0}}\n",
+                    food),
+        test::model_with(k));
+    const ResolvedAction a =
+        resolve_in(w,
+                   fmt::format("(an action (type cutting) (object (an object (type {}))))", food))
+            .front();
+    EXPECT_NEAR(a.cut().saw.amplitude, amplitude, 1e-9);
+    EXPECT_EQ(a.cut().stroke, amplitude > 0 ? CutStroke::Sawing : CutStroke::Press);
+    EXPECT_NE(a.explanations.at("stroke").find(
+                  amplitude > 0 ? "no farther than keeps its 0.11 m edge across the 0.06 m width"
+                                : "is not long enough"),
+              std::string::npos)
+        << a.explanations.at("stroke");
+  }
+}
+
 TEST(Reasoning, FoodFarInOnACounterIsGivenAPlaceNearerTheEdgeAlongIt) {
   const auto place = [](const std::string& objects) {
     const SceneState w = test::scene_state_from_text("objects:\n" + objects);

@@ -80,6 +80,51 @@ TEST(Campaign, EveryArrangementIsDrawnAndJudgedInTheSummary) {
   EXPECT_TRUE(by.contains("source on the other counter"));
 }
 
+// Every food type and technique and every container a pour can go between are drawn in 400
+// trials, at the knowledge's sizes scaled as the factors say; the summary bins them.
+TEST(Campaign, EveryTypeAndTechniqueIsDrawnAtItsKnowledgeSize) {
+  const WorldModelPtr model = WorldModel::load(default_model_files());
+  std::set<std::string> cut, pour;
+  std::vector<nlohmann::json> records;
+  for (int i = 0; i < 400; ++i) {
+    const CampaignTrial t = draw_trial(1, i, test::kitchen());
+    const nlohmann::json& f = t.factors;
+    if (t.kind.starts_with("cut")) {
+      const std::string food = f["food"];
+      cut.insert(food + " " + f.value("technique", "inferred"));
+      if (food == "baguette") {
+        EXPECT_EQ(f["food_on"], "counter");
+      }
+      const World w = World::from_scene(model, Scene::from_yaml_string(t.scene, "trial"));
+      const Vec3 size = w.object(food + "-1").size;
+      const Vec3 known = *model->knowledge().type(food).size;
+      for (int k = 0; k < 3; ++k)
+        EXPECT_NEAR(size[k], known[k] * f["size_scale"][k].get<double>(), 6e-4 * known[k] + 1e-4)
+            << i << " " << k;  // the scale is rounded to 1e-3
+      EXPECT_NE(t.designator.find("(type " + food + ")"), std::string::npos);
+    } else {
+      pour.insert(f["source_type"].get<std::string>() + " into " +
+                  f["target_type"].get<std::string>());
+      EXPECT_NE(t.designator.find("(name " + f["target_type"].get<std::string>() + "-2)"),
+                std::string::npos);
+    }
+    records.push_back(
+        {{"kind", t.kind}, {"location", t.location}, {"factors", f}, {"success", true}});
+  }
+  EXPECT_EQ(cut, (std::set<std::string>{"bread inferred", "baguette inferred", "weisswurst inferred",
+                                         "cucumber inferred", "cucumber slicing", "cucumber halving",
+                                         "cucumber quartering", "carrot inferred", "carrot slicing",
+                                         "carrot halving"}));
+  for (const char* p : {"cup into cup", "cup into glass", "cup into bowl", "glass into cup",
+                        "glass into glass", "glass into bowl", "bottle into cup",
+                        "bottle into glass", "bottle into bowl"})
+    EXPECT_TRUE(pour.contains(p)) << p;
+  const nlohmann::json by = campaign_summary(records, 1.0).at("by").at("objects");
+  EXPECT_TRUE(by.contains("cucumber quartering"));
+  EXPECT_TRUE(by.contains("baguette"));
+  EXPECT_TRUE(by.contains("glass into bowl"));
+}
+
 TEST(Campaign, ShardsAreDisjointAndCoverTheCampaign) {
   std::set<int> all;
   size_t count = 0;

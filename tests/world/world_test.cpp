@@ -84,18 +84,20 @@ TEST(World, AllSixSetupsLoadSettleAndRestOnTheirSurface) {
   }
 }
 
-TEST(World, TheCucumberCarrotGlassAndBowlLoadAtTheirKnowledgeSizeAndSettle) {
+TEST(World, TheCucumberCarrotBaguetteGlassAndBowlLoadAtTheirKnowledgeSizeAndSettle) {
   World w = test::scene_from_text(
       "objects:\n"
       "  - {name: cucumber-1, type: cucumber, position: [1.45, 0.0], yaw: 0.3}\n"
       "  - {name: carrot-1, type: carrot, position: [1.45, 0.3], yaw: -1.2}\n"
       "  - {name: glass-1, type: glass, position: [1.45, 0.6]}\n"
-      "  - {name: bowl-1, type: bowl, position: [1.45, 0.9]}\n");
+      "  - {name: bowl-1, type: bowl, position: [1.45, 0.9]}\n"
+      "  - {name: baguette-1, type: baguette, position: [1.50, 1.25], yaw: 0.0}\n");
   EXPECT_LT(w.settle(), 2.0);
   const std::map<std::string, Vec3> sizes{{"cucumber-1", {0.210, 0.044, 0.044}},
                                           {"carrot-1", {0.180, 0.028, 0.028}},
                                           {"glass-1", {0.075, 0.075, 0.115}},
-                                          {"bowl-1", {0.150, 0.150, 0.065}}};
+                                          {"bowl-1", {0.150, 0.150, 0.065}},
+                                          {"baguette-1", {0.600, 0.060, 0.055}}};
   for (const ObjectState& s : w.objects()) {
     SCOPED_TRACE(s.name);
     EXPECT_TRUE(s.size.isApprox(sizes.at(s.name), 1e-9)) << s.size.transpose();

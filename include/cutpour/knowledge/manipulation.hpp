@@ -44,13 +44,21 @@ std::optional<CutTechnique> parse_cut_technique(std::string_view name);
 /// The technique's pieces: 2 for halving, 4 for quartering, none for slicing.
 int pieces_of(CutTechnique t);
 
+/// How the knife goes down through the food: straight down (a press-chop), or sawing, the
+/// blade moving back and forth along itself while it lowers (a bread knife through a crust).
+enum class CutStroke { Press, Sawing };
+std::string_view cut_stroke_name(CutStroke s);
+
 struct CutSpec {
   std::vector<std::string> tools;  ///< tool types that cut this food, preferred first
   CutTechnique technique = CutTechnique::Slicing;  ///< the default (`cut.technique`)
-  double thickness = 0.02;                         ///< default slice thickness d (m), thesis 5.5.1
-  double above = 0.03;                             ///< slice-up: edge over the top (m)
-  double stop = 0.003;                             ///< slice-down: edge over the bottom (m)
-  double clearance = 0.05;  ///< no cut nearer the holding gripper's centre (m)
+  CutStroke stroke = CutStroke::Press;             ///< `cut.stroke`
+  double saw_amplitude = 0.03;  ///< sawing: how far the blade goes each way from its middle (m)
+  int saw_passes = 4;           ///< sawing: moves along the blade on the way down, each way one
+  double thickness = 0.02;      ///< default slice thickness d (m), thesis 5.5.1
+  double above = 0.03;          ///< slice-up: edge over the top (m)
+  double stop = 0.003;          ///< slice-down: edge over the bottom (m)
+  double clearance = 0.05;      ///< no cut nearer the holding gripper's centre (m)
   /// `rule: thesis`: the thesis' count, N - 2 cuts of length / N (three of N + 1 planes left
   /// out), whatever the clearance; `rule: clearance` (default): none within `clearance`.
   bool thesis_rule = false;

@@ -51,6 +51,8 @@ struct CutDetails {
   int slice_count = 0;         ///< cuts planned (each makes one slice)
   int thesis_slices = 0;       ///< N of the thesis: slices the food's length holds
   bool tip_away = true;        ///< knife tip pointing away from the robot
+  CutStroke stroke = CutStroke::Press;
+  SawStroke saw;  ///< how each stroke goes down (amplitude 0 for a press)
 };
 struct PourDetails {
   PourSide side = PourSide::Front;

@@ -127,6 +127,18 @@ struct SliceGeometry {
 std::vector<TrajectorySegment> slicing_trajectory(const SliceGeometry& g, const CutPlan& plan,
                                                   Arm arm);
 
+/// How a stroke goes down: straight (amplitude 0, a press-chop), or sawing, the blade moving
+/// `amplitude` each way along `along` (map, the blade's direction) from where it goes straight
+/// down, `passes` times, then back to the middle at the bottom.
+struct SawStroke {
+  Vec3 along = Vec3::UnitX();
+  double amplitude = 0;
+  int passes = 0;
+};
+/// The gripper poses of one stroke from over the cut (`over`, not included) down to `down`: `down`
+/// alone for a press, the sawing passes' ends evenly spaced in height, then `down`.
+std::vector<Pose> stroke_down(const Pose& over, const Pose& down, const SawStroke& saw);
+
 /// The edge frame a slice targets: x along the blade (toward its tip), z from the edge up to the
 /// spine (leaning by g.lean about x, the hand's side up), at work-frame point (0, y, z).
 Pose edge_target(const SliceGeometry& g, double y, double z);
