@@ -91,6 +91,50 @@ types:
         top: {position: [0, 0, 0], approach: [0, 0, -1], up: [0, 1, 0]}
       pregrasp: 0.18
 
+  # Round foods (docs/world.md, "Round foods"): ellipsoids of a medium one's USDA FoodData
+  # Central diameter, their height from the same mass at the food's density. They are halved
+  # by default and held from above, the closed fingers bearing down on the top (sliced: on
+  # its crest) so that they cannot roll.
+  apple:
+    is-a: food
+    shape: ellipsoid
+    rolling-friction: 0.005
+    size: [0.076, 0.076, 0.070]
+    mass: 0.182
+    colour: [0.78, 0.12, 0.10, 1.0]
+    manipulation:
+      hold: {offset: 0.026, mode: press}
+      cut: {tools: [knife, big-knife], technique: halving, thickness: 0.01, above: 0.03, stop: 0.0005, clearance: 0.02}
+      grasps:
+        top: {position: [0, 0, 0], approach: [0, 0, -1], up: [0, 1, 0]}
+      pregrasp: 0.18
+  tomato:
+    is-a: food
+    shape: ellipsoid
+    rolling-friction: 0.005
+    size: [0.066, 0.066, 0.054]
+    mass: 0.123
+    colour: [0.86, 0.16, 0.10, 1.0]
+    manipulation:
+      hold: {offset: 0.023, mode: press}
+      cut: {tools: [knife, big-knife], technique: halving, thickness: 0.008, above: 0.03, stop: 0.0005, clearance: 0.018}
+      grasps:
+        top: {position: [0, 0, 0], approach: [0, 0, -1], up: [0, 1, 0]}
+      pregrasp: 0.18
+  onion:
+    is-a: food
+    shape: ellipsoid
+    rolling-friction: 0.005
+    size: [0.064, 0.064, 0.058]
+    mass: 0.110
+    colour: [0.80, 0.62, 0.36, 1.0]
+    manipulation:
+      hold: {offset: 0.023, mode: press}
+      cut: {tools: [big-knife, knife], technique: halving, thickness: 0.006, above: 0.03, stop: 0.0005, clearance: 0.018}
+      grasps:
+        top: {position: [0, 0, 0], approach: [0, 0, -1], up: [0, 1, 0]}
+      pregrasp: 0.18
+
   # A board to cut on: the knife goes down to it and no deeper.
   cutting-board:
     is-a: thing

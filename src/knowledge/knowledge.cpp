@@ -41,6 +41,8 @@ ObjectType read_type(const YamlInput& in, const std::string& name, const YAML::N
   if (node["wall-thickness"])
     t.wall_thickness = in.number(node["wall-thickness"], "wall-thickness", 1e-4, 0.1);
   if (node["mass"]) t.mass = in.number(node["mass"], "mass", 1e-4, 100.0);
+  if (node["rolling-friction"])
+    t.rolling_friction = in.number(node["rolling-friction"], "rolling-friction", 0.0, 0.1);
   if (node["colour"]) t.colour = in.numbers(node["colour"], "colour", 4, 0.0, 1.0);
   if (node["manipulation"])
     t.manipulation = read_manipulation(in, node["manipulation"], t.manipulation);
@@ -104,9 +106,9 @@ Knowledge Knowledge::extended_with(const YamlInput& in) const {
       in.fail(kv.first, fmt::format("type '{}' is already defined at {}", name,
                                     k.types_.at(name).defined_at));
     const YAML::Node body = kv.second.IsNull() ? YAML::Node(YAML::NodeType::Map) : kv.second;
-    in.require_map(
-        body, fmt::format("type '{}'", name),
-        {"is-a", "size", "shape", "wall-thickness", "slots", "mass", "colour", "manipulation"});
+    in.require_map(body, fmt::format("type '{}'", name),
+                   {"is-a", "size", "shape", "wall-thickness", "slots", "mass", "rolling-friction",
+                    "colour", "manipulation"});
     pending.emplace(name, Entry{kv.first, body});
     bodies.emplace_back(name, body);
   }

@@ -122,8 +122,16 @@ Checks cut(RobotInterface& robot, Context& ctx, const ResolvedAction& a) {
   Checks checks;
   checks.cut = Checks::Cut{static_cast<int>(s.up.poses.size()), 0};
   const std::vector<Pose> first_legs = legs_after_first_approach(w, a, s);
-  for (size_t k = 0; k < s.up.poses.size(); ++k)
-    if (stroke(robot, ctx, a, s, k, first_legs)) ++checks.cut->strokes_through;
+  try {
+    for (size_t k = 0; k < s.up.poses.size(); ++k)
+      if (stroke(robot, ctx, a, s, k, first_legs)) ++checks.cut->strokes_through;
+  } catch (const Failure&) {
+    // What comes next (a recovery, another alternative) starts with the food let go: a hand
+    // holding it would drag it along.
+    if (robot.belief().has_object(a.object) && robot.belief().object(a.object).held_by == holder)
+      robot.open_gripper(holder, std::max(cd.hold_opening, 0.05));
+    throw;
+  }
   // Let go of the food first, so that the knife can go back across the table.
   robot.open_gripper(holder, std::max(cd.hold_opening, 0.05));
   run_segment(robot, ctx, a, Phase::Release);

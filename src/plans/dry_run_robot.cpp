@@ -94,6 +94,10 @@ std::string DryRunRobot::close_gripper(Arm arm, double effort) {
   return grip.object;
 }
 
+void DryRunRobot::bear_down(Arm arm, const std::string& object) {
+  world_.attach(object, world_.model().config().arm(arm).tool_frame);
+}
+
 void DryRunRobot::move_torso(double height) {
   const Joint& torso = world_.robot_model().actuated_joint(ik_.torso_index());
   if (!(height >= torso.lower && height <= torso.upper))

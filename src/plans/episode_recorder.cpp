@@ -31,6 +31,9 @@ void EpisodeRecorder::bodies(double t) {
   for (const ObjectState& o : world_.objects()) {
     recorded_objects_.push_back(o.name);
     b.objects.push_back({o.name, o.type, std::string(shape_name(o.shape)), rounded_all(o.size)});
+    if (o.piece)
+      b.objects.back().piece = rounded_all(std::array{
+          o.piece->whole.x(), o.piece->whole.y(), o.piece->whole.z(), o.piece->lo, o.piece->hi});
   }
   events::write(log_, t, b);
 }
@@ -46,7 +49,8 @@ void EpisodeRecorder::sample(double t) {
   if (!same) bodies(t);
   const RobotState& r = world_.robot_state();
   events::Sample s{rounded_all(std::array<double, 3>{r.base.x, r.base.y, r.base.yaw}),
-                   rounded_all(r.joints), {}};
+                   rounded_all(r.joints),
+                   {}};
   for (const ObjectState& o : objects) s.poses.push_back(rounded_all(to_array(o.pose)));
   events::write(log_, t, s);
 }

@@ -90,6 +90,9 @@ void hold_food(RobotInterface& robot, Context& ctx, const ResolvedAction& a, Arm
   robot.open_gripper(holder, mode == HoldMode::Press ? 0.0 : opening);
   run_segment(robot, ctx, a, Phase::PreHold);
   run_segment(robot, ctx, a, Phase::Hold);
+  // A round food rolls from under fingers that only rest on it: they bear down.
+  if (mode == HoldMode::Press && robot.belief().object(a.object).piece)
+    robot.bear_down(holder, a.object);
   if (mode == HoldMode::Grasp) {
     ctx.picked_from[a.object] = robot.belief().object_pose(a.object);
     const std::string got = robot.close_gripper(holder, a.effort);

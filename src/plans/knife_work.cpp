@@ -27,7 +27,7 @@ Edge measure_edge(const World& w, const std::string& knife, const std::string& f
   s.normal = map_T_edge.linear().col(1);  // across the blade
   for (const ObjectState& o : w.objects()) {
     if (o.name != food && !o.name.starts_with(food + "-slice-")) continue;
-    const Pose food_T_map = o.pose.inverse();
+    const Pose food_T_map = cut_pose(o, s.normal).inverse();
     const Vec3 a = food_T_map * map_T_edge * Vec3(-edge.length / 2, 0, 0);
     const Vec3 b = food_T_map * map_T_edge * Vec3(edge.length / 2, 0, 0);
     const Vec3 mid = (a + b) / 2;
@@ -69,14 +69,20 @@ StrokeResult end_stroke_in(World& w, Arm arm, const std::string& knife, const st
                  s.uncovered, w.has_object(knife) && w.object(knife).held_by == arm,
                  false,       ""};
   // A piece that has turned (a slice rolled over) is not cut across its length: no slice.
-  const bool across = !s.piece.empty() && cuts_across(w.object_pose(s.piece), s.normal);
+  const bool across =
+      !s.piece.empty() && cuts_across(cut_pose(w.object(s.piece), s.normal), s.normal);
   r.through = r.knife_in_hand && across && s.uncovered < 1e-3 && s.edge_over_bottom <= cut_through;
   if (!r.through) return r;
   // The slice is the part away from the hand that holds the food.
   const Vec3 hold = w.link_pose(w.model().config().arm(holder).tool_frame).translation();
   const Vec3 away = s.normal.dot(s.point - hold) >= 0 ? s.normal : Vec3(-s.normal);
   r.slice = next_slice_name(w, food);
-  w.split_object(s.piece, s.point, away, r.slice);
+  try {
+    w.split_object(s.piece, s.point, away, r.slice);
+  } catch (const InputError&) {  // through a piece's very edge (a part under 1 mm): no slice
+    r.through = false;
+    r.slice.clear();
+  }
   return r;
 }
 

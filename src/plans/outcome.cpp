@@ -174,6 +174,7 @@ nlohmann::json Outcome::to_json() const {
   j["slices_planned"] = cut ? nlohmann::json(cut->slice_count) : nlohmann::json();
   j["technique"] = cut ? nlohmann::json(cut_technique_name(cut->technique)) : nlohmann::json();
   j["stroke"] = cut ? nlohmann::json(cut_stroke_name(cut->stroke)) : nlohmann::json();
+  j["hold"] = cut ? nlohmann::json(hold_mode_name(cut->hold)) : nlohmann::json();
   // What the food was cut on: a board, or the counter where it lay when there is none.
   j["cut_on"] = nlohmann::json();
   for (const std::vector<ObjectState>* world : {&world_end, &world_start})

@@ -48,6 +48,8 @@ SimulatedRobot::~SimulatedRobot() {
 
 namespace {
 
+constexpr double kBearDownReach = 0.003;  // m: fingers this near an object's top rest on it
+
 double rounded(double v) {
   const double r = std::round(v * 1e6) / 1e6;
   return r == 0 ? 0.0 : r;
@@ -398,6 +400,21 @@ std::string SimulatedRobot::close_gripper(Arm arm, double effort) {
   throw Failure(FailureKind::GripperClosedCompletely,
                 fmt::format("the {} gripper (open {:.3f} m) closed on nothing: {}", arm_name(arm),
                             opening, grip.nearest));
+}
+
+void SimulatedRobot::bear_down(Arm arm, const std::string& object) {
+  CollisionOptions touching;
+  touching.margin = kBearDownReach;
+  touching.only_arm = true;
+  const CollisionReport r = world_.check_collisions(CollisionMode::AvoidAll, arm, touching);
+  const bool touches = std::any_of(r.pairs.begin(), r.pairs.end(), [&](const CollisionPair& p) {
+    return p.b == object && p.a.find("finger") != std::string::npos;
+  });
+  if (!touches)
+    throw Failure(FailureKind::ManipulationLowLevelFailure,
+                  fmt::format("the {} hand's fingers do not rest on {}", arm_name(arm), object));
+  world_.attach(object, tool_frame(world_, arm));
+  end_motion("bear-down");
 }
 
 void SimulatedRobot::move_torso(double height) {

@@ -108,7 +108,12 @@ std::vector<Violation> judge_world(const std::vector<ObjectState>& start,
       ObjectState laid = before;
       if (roles.food_laid) laid.pose = *roles.food_laid;
       const std::string on = roles.food_laid_on.value_or(before.supported_by);
-      if (held_end_moved(laid, *after) > rules.food_tolerance || after->supported_by != on)
+      // A round food's piece turns over where it lies once let go (onto its cut face or its
+      // side, as a halved apple does): its centre within its diameter, not rolled away.
+      const bool left = after->piece ? translation_distance(laid.pose, after->pose) >
+                                           std::max(rules.food_tolerance, after->piece->whole.x())
+                                     : held_end_moved(laid, *after) > rules.food_tolerance;
+      if (left || after->supported_by != on)
         violate("food-moved", fmt::format("left where it was held on {}", on));
       continue;
     }

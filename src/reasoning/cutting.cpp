@@ -435,11 +435,18 @@ std::vector<CutChoice> cut_choices(const Designator& d, const WorldView& w, cons
                                                         food.name, food.type, c.tool_why));
       continue;
     }
-    const Pose map_T_work = work_frame(food.pose, food.size, base);
+    const Pose map_T_work = food_work_frame(food, base);
     c.work_size = work_size(food.pose, food.size, map_T_work);
     const std::optional<std::string_view> technique_given = d.find_symbol("technique");
     c.technique = technique_given ? *parse_cut_technique(*technique_given) : cut.technique;
     const int pieces = pieces_of(c.technique);
+    if (c.technique == CutTechnique::Quartering && food.shape == ShapeKind::Ellipsoid) {
+      why.note(FailureKind::DesignatorUnresolvable,
+               fmt::format("quartering {} ({}, round) takes a second cut across the first, which "
+                           "cutpour does not make yet: halving and slicing do",
+                           food.name, food.type));
+      continue;
+    }
     if (pieces > 0 && (d.has("slice-count") || d.has("slice-thickness"))) {
       why.note(FailureKind::DesignatorUnresolvable,
                fmt::format("{} makes {} equal pieces of {}: slice-count and slice-thickness are "
@@ -454,6 +461,11 @@ std::vector<CutChoice> cut_choices(const Designator& d, const WorldView& w, cons
     if (c.technique == CutTechnique::Quartering && !d.has("hold-offset"))
       c.hold_offset = hold_offset(*fm.hold, w.knowledge().type(food.type), c.work_size.y(),
                                   std::max(c.hold_offset, c.work_size.y() / 4 + cut.clearance));
+    // Slicing a round food, the pads bear down on its crest (their inner end over the middle),
+    // where its top is level: off it they would push it toward the knife.
+    if (c.technique == CutTechnique::Slicing && food.piece && !d.has("hold-offset"))
+      c.hold_offset =
+          hold_offset(*fm.hold, w.knowledge().type(food.type), c.work_size.y(), kPadHalfLength);
     const std::optional<double> count = d.find_number("slice-count");
     for (const ObjectState& tool : tools) {
       c.tool = tool;
@@ -607,7 +619,8 @@ ResolvedAction cut_action(const CutChoice& c, const WorldView& w, const Pose& ba
          in_role(grasp_trajectory(map_T_tool_grasp, tool_moves.pregrasp, tool_moves.lift, c.arm),
                  SegmentRole::Tool, c.tool.name))
       a.segments.push_back(s);
-  const Pose map_T_hold = hold_pose(c.map_T_work, c.work_size, hold, c.hold_offset, c.holder);
+  const Pose map_T_hold =
+      hold_pose(c.food, c.map_T_work, c.work_size, hold, c.hold_offset, c.holder);
   const Pose above_hold = with_z_offset(map_T_hold, kApproachHeight);
   a.segments.push_back({"pre-hold", c.holder, {above_hold}, Phase::PreHold, c.food.name});
   a.segments.push_back({"hold", c.holder, {map_T_hold}, Phase::Hold, c.food.name});
@@ -658,10 +671,15 @@ void explain_cut(const CutChoice& c, const Designator& d, const WorldView& w, Re
   e["grasp"] = held ? "the knife is already held: its current pose in the hand is used"
                     : fmt::format("{}{}: {} knowledge", c.grasp, c.turned ? " (hand turned)" : "",
                                   c.tool.type);
-  e["hold"] = hold.press ? fmt::format("press: {} ({} across) is wider than the gripper opens ({})",
-                                       c.food.type, fmt_m(c.work_size.x()), fmt_m(max_opening(w)))
-                         : fmt::format("grasp across {} ({}) {} below its top", c.food.type,
-                                       fmt_m(c.work_size.x()), fmt_m(hold.depth));
+  e["hold"] = !hold.press ? fmt::format("grasp across {} ({}) {} below its top", c.food.type,
+                                        fmt_m(c.work_size.x()), fmt_m(hold.depth))
+              : c.food.piece
+                  ? fmt::format(
+                        "press: {} is round; closed fingers bear down on its top{} so that it "
+                        "cannot roll",
+                        c.food.type, c.technique == CutTechnique::Slicing ? " over its crest" : "")
+                  : fmt::format("press: {} ({} across) is wider than the gripper opens ({})",
+                                c.food.type, fmt_m(c.work_size.x()), fmt_m(max_opening(w)));
   e["hold_position"] =
       d.has("hold-offset")
           ? fmt::format(
@@ -699,8 +717,9 @@ void explain_cut(const CutChoice& c, const Designator& d, const WorldView& w, Re
                 fmt_m(cut.clearance), c.plan.dropped_near_holder);
   e["technique"] = d.has("technique")
                        ? fmt::format("{}: the designator's", cut_technique_name(c.technique))
-                       : fmt::format("{}: {} knowledge (cut technique)",
-                                     cut_technique_name(c.technique), c.food.type);
+                       : fmt::format("{}: {} knowledge (cut technique), for a {} food",
+                                     cut_technique_name(c.technique), c.food.type,
+                                     c.food.piece ? "round" : "long");
   if (const int pieces = pieces_of(c.technique); pieces > 0) {
     e["slice_thickness"] = fmt::format("{}: {} equal pieces of the {} length",
                                        fmt_m(c.plan.thickness), pieces, fmt_m(c.work_size.y()));
@@ -733,7 +752,7 @@ void explain_cut(const CutChoice& c, const Designator& d, const WorldView& w, Re
   e["tip"] = fmt::format("knife tip {} the robot{}", c.tip_away ? "away from" : "toward",
                          natural ? ": the hand's arm then comes from its own side" : "");
   e["frame"] = "sides from the food's pose relative to the robot (work frame), so any yaw works";
-  const Pose usual = work_frame(c.food.pose, c.food.size, a.map_T_base);
+  const Pose usual = food_work_frame(c.food, a.map_T_base);
   if (usual.linear().col(1).dot(c.map_T_work.linear().col(1)) < 0)
     e["frame"] += fmt::format(
         "; the food points at the robot and its other end lies at the edge of {}: the slices "

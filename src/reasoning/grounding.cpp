@@ -140,9 +140,19 @@ double hold_offset(const HoldSpec& hold, const ObjectType& type, double length,
                     std::max(0.0, length / 2 - kPadHalfLength));
 }
 
-Pose hold_pose(const Pose& map_T_work, const Vec3& work_size, const HoldSpec& hold, double offset,
-               Arm arm) {
-  const double s = side_sign(arm), top = work_size.z() / 2;
+Pose food_work_frame(const ObjectState& food, const Pose& map_T_base) {
+  return work_frame(food.pose, food.size, map_T_base, food.piece && !food.piece->turns_freely());
+}
+
+Pose hold_pose(const ObjectState& food, const Pose& map_T_work, const Vec3& work_size,
+               const HoldSpec& hold, double offset, Arm arm) {
+  const double s = side_sign(arm);
+  double top = work_size.z() / 2;
+  if (food.piece) {  // the top under the pads, along the food's own x
+    const Vec3 at = food.pose.inverse() * map_T_work * Vec3(0, s * offset, 0);
+    const double x = food.piece->turns_freely() ? at.head<2>().norm() : at.x();
+    top = food.piece->top_over(x - kPadHalfLength, x + kPadHalfLength);
+  }
   // From above, the fingers across the food. Pressing puts the pads on the top (the hand is
   // kinematic: deeper would shove the food); grasping goes hold.depth below it.
   const Vec3 at(0, s * offset, hold.press ? top + kPadReach : top - hold.depth);

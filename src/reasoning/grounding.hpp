@@ -88,9 +88,15 @@ std::vector<ObjectState> ground(const Designator& object, const WorldView& w);
 /// (the designator's hold-offset) or the knowledge's offset scaled to the food's length.
 double hold_offset(const HoldSpec& hold, const ObjectType& type, double length,
                    std::optional<double> given = std::nullopt);
-/// The holding hand's tool pose at `offset` toward the hand's own end of the food.
-Pose hold_pose(const Pose& map_T_work, const Vec3& work_size, const HoldSpec& hold, double offset,
-               Arm arm);
+/// The food's work frame (trajectories.hpp): a round food's (an ellipsoid's) long axis is its
+/// own x, the axis its pieces are cut across, whatever its size; a whole one of round footprint
+/// is cut across whichever of its axes the robot sees best.
+Pose food_work_frame(const ObjectState& food, const Pose& map_T_base);
+/// The holding hand's tool pose at `offset` toward the hand's own end of `food` (seen in
+/// `map_T_work`, its box there `work_size`): pressing, the pads rest on the food's top where
+/// they lie (a round food's is lower off its middle).
+Pose hold_pose(const ObjectState& food, const Pose& map_T_work, const Vec3& work_size,
+               const HoldSpec& hold, double offset, Arm arm);
 inline constexpr double kNearDistance = 0.3;  // m: near, when a location gives no distance
 /// How far `point` lies from the footprint of `name` (an object or kitchen body), m; 0 inside.
 double footprint_distance(const WorldView& w, const std::string& name, const Vec3& point);

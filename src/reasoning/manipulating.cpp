@@ -274,7 +274,7 @@ void resolve_holding(const Designator& d, const WorldView& w, const Pose& base, 
                fmt::format("{} has no hold knowledge", o.type));
       continue;
     }
-    const Pose fw = work_frame(o.pose, o.size, base);
+    const Pose fw = food_work_frame(o, base);
     const Vec3 size = work_size(o.pose, o.size, fw);
     for (Arm arm : arms_to_try(d, "arm", {Arm::Left, Arm::Right})) {
       if (held_object(w, arm)) {
@@ -282,7 +282,7 @@ void resolve_holding(const Designator& d, const WorldView& w, const Pose& base, 
         continue;
       }
       const Pose map_T_hold = hold_pose(
-          fw, size, *m.hold,
+          o, fw, size, *m.hold,
           hold_offset(*m.hold, w.knowledge().type(o.type), size.y(), d.find_number("hold-offset")),
           arm);
       ResolvedAction a;

@@ -119,7 +119,11 @@ GltfScene gltf_scene_from_frames(const std::vector<double>& times,
   std::vector<std::vector<std::optional<Pose>>> poses;
   std::vector<std::vector<Vec3>> sizes;
   auto place = [&](const Drawable& d, bool particle, std::size_t frame) {
-    auto [it, fresh] = index.try_emplace(d.name, scene.nodes.size());
+    // A piece of an ellipsoid that is cut keeps its name but is another shape: a node of its own.
+    auto [it, fresh] = index.try_emplace(
+        d.shape == Shape::Ellipsoid ? fmt::format("{}@{}:{}", d.name, d.piece.lo, d.piece.hi)
+                                    : d.name,
+        scene.nodes.size());
     if (fresh) {
       scene.nodes.push_back({d, {}, {}, particle});
       poses.emplace_back(n);
@@ -229,7 +233,7 @@ class GlbBuilder {
   }
 
  private:
-  using GeometryKey = std::tuple<int, double, double, double, double, bool>;
+  using GeometryKey = std::pair<ShapeKey, bool>;  // the shape, and whether a particle
 
   /// The accessors of the node's shape: position, normal, index.
   std::array<int, 3> geometry_of(const GltfNode& node, const GeometryKey& key) {
@@ -277,12 +281,7 @@ class GlbBuilder {
   /// The mesh of the node's shape and colour.
   int mesh_of(const GltfNode& node) {
     const Drawable& d = node.drawable;
-    const GeometryKey key{static_cast<int>(d.shape),
-                          d.size.x(),
-                          d.size.y(),
-                          d.size.z(),
-                          d.shape == Shape::Container ? d.wall : 0.0,
-                          node.particle};
+    const GeometryKey key{shape_key(d), node.particle};
     const std::array<int, 3> g = geometry_of(node, key);
     const int material = material_of(d.colour);
     auto [it, fresh] = meshes_.try_emplace({key, material}, static_cast<int>(model_.meshes.size()));

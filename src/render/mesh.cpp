@@ -103,9 +103,53 @@ void add_sphere(Mesh& m, float r, int segments, int rings) {
   }
 }
 
+// A piece of an ellipsoid: its surface between rings (normals from the whole's surface) and
+// its flat cut faces.
+void add_ellipsoid_piece(Mesh& m, const EllipsoidPiece& piece, int segments) {
+  const std::vector<std::vector<Vec3>> rings =
+      piece.rings(std::max(4, segments / 2 * 2), segments);
+  const Vec3 axes = piece.whole / 2, shift(piece.middle(), 0, 0);
+  const auto normal = [&](const Vec3& p) {  // p in the piece's frame
+    return V3((p + shift).cwiseQuotient(axes.cwiseProduct(axes)).normalized().cast<float>());
+  };
+  std::vector<std::vector<std::uint32_t>> at;
+  for (const auto& ring : rings) {
+    std::vector<std::uint32_t>& ids = at.emplace_back();
+    for (const Vec3& p : ring) ids.push_back(add_vertex(m, p.cast<float>(), normal(p)));
+  }
+  const auto id = [&](std::size_t k, int i) {  // a pole is one point
+    return at[k].size() == 1 ? at[k][0] : at[k][static_cast<std::size_t>(i % segments)];
+  };
+  for (std::size_t k = 0; k + 1 < rings.size(); ++k)
+    for (int i = 0; i < segments; ++i) {
+      // x grows with k and i turns counter-clockwise about +x: (a, b, c) faces outward.
+      const std::uint32_t a = id(k, i), b = id(k, i + 1), c = id(k + 1, i + 1), d = id(k + 1, i);
+      if (a != b) add_triangle(m, a, b, c);
+      if (c != d) add_triangle(m, a, c, d);
+    }
+  for (const bool high : {false, true}) {
+    const std::vector<Vec3>& rim = high ? rings.back() : rings.front();
+    if (rim.size() == 1) continue;  // the whole's pole: no cut face
+    const V3 n(high ? 1.0f : -1.0f, 0, 0);
+    const std::uint32_t centre = add_vertex(m, V3(static_cast<float>(rim[0].x()), 0, 0), n);
+    const std::uint32_t first = add_vertex(m, rim[0].cast<float>(), n);
+    for (int i = 1; i < segments; ++i)
+      add_vertex(m, rim[static_cast<std::size_t>(i)].cast<float>(), n);
+    for (int i = 0; i < segments; ++i) {
+      const std::uint32_t a = first + static_cast<std::uint32_t>(i),
+                          b = first + static_cast<std::uint32_t>((i + 1) % segments);
+      if (high)
+        add_triangle(m, centre, a, b);
+      else
+        add_triangle(m, centre, b, a);
+    }
+  }
+}
+
 }  // namespace
 
-Mesh make_mesh(Shape shape, const Vec3& size, double wall, int segments) {
+Mesh make_mesh(Shape shape, const Vec3& size, double wall, int segments,
+               const EllipsoidPiece& piece) {
   segments = std::max(segments, 3);
   const V3 s = size.cast<float>();
   Mesh m;
@@ -133,12 +177,28 @@ Mesh make_mesh(Shape shape, const Vec3& size, double wall, int segments) {
       }
       break;
     }
+    case Shape::Ellipsoid:
+      add_ellipsoid_piece(m, piece, segments);
+      break;
   }
   return m;
 }
 
+ShapeKey shape_key(const Drawable& d) {
+  const bool round = d.shape == Shape::Ellipsoid;
+  return {static_cast<double>(d.shape),
+          d.size.x(),
+          d.size.y(),
+          d.size.z(),
+          d.shape == Shape::Container ? d.wall : 0.0,
+          round ? d.piece.whole.x() : 0.0,
+          round ? d.piece.whole.y() : 0.0,
+          round ? d.piece.whole.z() : 0.0,
+          round ? d.piece.lo : 0.0};
+}
+
 Mesh make_mesh(const Drawable& d, int segments) {
-  return make_mesh(d.shape, d.size, d.wall, segments);
+  return make_mesh(d.shape, d.size, d.wall, segments, d.piece);
 }
 
 Mesh particle_mesh(double radius) {

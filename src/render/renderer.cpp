@@ -209,7 +209,7 @@ struct GpuMesh {
 };
 
 // (shape, size x, y, z, wall): what a mesh depends on.
-using MeshKey = std::tuple<int, double, double, double, double>;
+using MeshKey = ShapeKey;
 
 // What differs between the shadow pass and the colour pass.
 struct Pass {
@@ -298,8 +298,7 @@ Renderer::Impl::Impl() {
 }
 
 const GpuMesh& Renderer::Impl::mesh(const Drawable& d) {
-  const MeshKey key{static_cast<int>(d.shape), d.size.x(), d.size.y(), d.size.z(),
-                    d.shape == Shape::Container ? d.wall : 0.0};
+  const MeshKey key = shape_key(d);
   if (auto it = meshes.find(key); it != meshes.end()) return it->second;
   if (meshes.size() > 4096) {  // a caller that changes sizes every frame: start afresh
     for (auto& [k, g] : meshes) {

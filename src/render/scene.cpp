@@ -25,6 +25,7 @@ Vec3 half_extents(const Drawable& d) {
       return Vec3::Constant(d.size.maxCoeff() / 2);
     case Shape::Box:
     case Shape::Container:
+    case Shape::Ellipsoid:
       break;
   }
   return d.size / 2;
@@ -71,6 +72,13 @@ void validate(const DrawList& list) {
       throw InputError(
           fmt::format("drawable '{}': wall {} does not fit a container of ({}, {}, {})", d.name,
                       d.wall, d.size.x(), d.size.y(), d.size.z()));
+    if (d.shape == Shape::Ellipsoid &&
+        !(d.piece.whole.allFinite() && (d.piece.whole.array() > 0).all() &&
+          std::isfinite(d.piece.lo) && std::isfinite(d.piece.hi) && d.piece.lo < d.piece.hi))
+      throw InputError(fmt::format(
+          "drawable '{}': an ellipsoid piece [{}, {}] of ({}, {}, {}) "
+          "has no volume",
+          d.name, d.piece.lo, d.piece.hi, d.piece.whole.x(), d.piece.whole.y(), d.piece.whole.z()));
   }
   for (const ParticleSet& p : list.particles) {
     if (!std::isfinite(p.radius) || p.radius <= 0)

@@ -68,6 +68,15 @@ E read_record(const Reader& in, std::size_t i, const json& r) {
   }
 }
 
+/// `v` checked to hold `n` finite numbers.
+const std::vector<double>& finite(const Reader& in, std::size_t i, const std::vector<double>& v,
+                                  std::size_t n, const std::string& what) {
+  if (v.size() != n) in.fail(i, fmt::format("{} is not an array of {} numbers", what, n));
+  for (double x : v)
+    if (!std::isfinite(x)) in.fail(i, fmt::format("{} is not a finite number: {}", what, x));
+  return v;
+}
+
 /// The objects of a bodies record (their poses come with the samples).
 std::vector<ReplayObject> read_bodies(const Reader& in, std::size_t i, const json& r,
                                       std::vector<std::string>& joints) {
@@ -79,7 +88,7 @@ std::vector<ReplayObject> read_bodies(const Reader& in, std::size_t i, const jso
   std::set<std::string> seen;
   for (std::size_t k = 0; k < b.objects.size(); ++k) {
     const events::BodyObject& o = b.objects[k];
-    if (r["objects"][k].size() != 4)
+    if (r["objects"][k].size() != (o.piece ? 5u : 4u))
       in.fail(i, fmt::format("an object has unknown keys: {}", in.shorten(r["objects"][k])));
     ReplayObject obj;
     obj.name = o.name;
@@ -95,18 +104,18 @@ std::vector<ReplayObject> read_bodies(const Reader& in, std::size_t i, const jso
     obj.size = Vec3(o.size[0], o.size[1], o.size[2]);
     if (!obj.size.allFinite() || !(obj.size.array() > 0).all())
       in.fail(i, fmt::format("object '{}' has a size that is not positive", obj.name));
+    if (o.piece) {
+      const std::vector<double>& p = finite(in, i, *o.piece, 5, obj.name + " piece");
+      obj.piece = EllipsoidPiece{{p[0], p[1], p[2]}, p[3], p[4]};
+      if (!(obj.piece->whole.array() > 0).all() || !(p[3] < p[4]))
+        in.fail(i, fmt::format("object '{}' has a piece with no volume", obj.name));
+    }
+    if ((obj.shape == ShapeKind::Ellipsoid) != obj.piece.has_value())
+      in.fail(i,
+              fmt::format("object '{}': an ellipsoid and only an ellipsoid has a piece", obj.name));
     objects.push_back(obj);
   }
   return objects;
-}
-
-/// `v` checked to hold `n` finite numbers.
-const std::vector<double>& finite(const Reader& in, std::size_t i, const std::vector<double>& v,
-                                  std::size_t n, const std::string& what) {
-  if (v.size() != n) in.fail(i, fmt::format("{} is not an array of {} numbers", what, n));
-  for (double x : v)
-    if (!std::isfinite(x)) in.fail(i, fmt::format("{} is not a finite number: {}", what, x));
-  return v;
 }
 
 ReplayFrame read_sample(const Reader& in, std::size_t i, const json& r, double t,

@@ -29,6 +29,8 @@ Shape shape_of(ShapeKind k) {
       return Shape::Cylinder;
     case ShapeKind::Container:
       return Shape::Container;
+    case ShapeKind::Ellipsoid:
+      return Shape::Ellipsoid;
     case ShapeKind::Box:
     case ShapeKind::Slotted:  // drawn whole: what stands in its slots shows above its top
       break;
@@ -48,7 +50,7 @@ ReplayFrame frame_of(const World& world) {
   f.base = world.robot_state().base;
   f.q = world.robot_state().joints;
   for (const ObjectState& o : world.objects())
-    f.objects.push_back({o.name, o.type, o.shape, o.size, o.pose});
+    f.objects.push_back({o.name, o.type, o.shape, o.size, o.pose, o.piece});
   return f;
 }
 
@@ -111,6 +113,7 @@ DrawList draw_frame(const WorldModel& models, const ReplayFrame& frame) {
                object_colour(models.knowledge(), o.type)};
     if (o.shape == ShapeKind::Container && models.knowledge().has(o.type))
       d.wall = models.knowledge().type(o.type).wall_thickness;
+    if (o.piece) d.piece = *o.piece;
     list.drawables.push_back(d);
   }
   return list;

@@ -68,11 +68,11 @@ bool is_elongated(const Vec3& size) {
   return size.x() > 1.3 * size.y();
 }
 
-Pose work_frame(const Pose& map_T_object, const Vec3& size, const Pose& map_T_base) {
+Pose work_frame(const Pose& map_T_object, const Vec3& size, const Pose& map_T_base, bool along_x) {
   const Vec3 centre = map_T_object.translation();
   const Vec3 up = Vec3::UnitZ();
   const Vec3 base_left = horizontal(map_T_base.linear().col(1));
-  if (is_elongated(size)) {
+  if (along_x || is_elongated(size)) {
     Vec3 y = horizontal(map_T_object.linear().col(0));
     if (y.norm() < 1e-9) y = base_left;  // long axis vertical: fall back to the robot's left
     if (y.dot(base_left) < 0) y = -y;

@@ -41,8 +41,10 @@ bool descends_from(const RobotModel& m, int link, int ancestor) {
 }  // namespace
 
 std::vector<std::unique_ptr<btCollisionShape>> World::Impl::object_shapes(
-    ShapeKind kind, const Vec3& size, double wall, const std::vector<Slot>& slots) const {
-  const double margin = physics.shape_margin;
+    const ObjectEntry& e, const ObjectType& type) const {
+  const double margin = physics.shape_margin, wall = type.wall_thickness;
+  const ShapeKind kind = e.shape;
+  const Vec3& size = e.size;
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   switch (kind) {
     case ShapeKind::Box:
@@ -59,8 +61,9 @@ std::vector<std::unique_ptr<btCollisionShape>> World::Impl::object_shapes(
     case ShapeKind::Slotted: {
       auto compound = std::make_unique<btCompoundShape>();
       shapes.push_back(nullptr);
-      for (const BoxPart& part : kind == ShapeKind::Container ? container_parts(size, wall)
-                                                              : slotted_parts(size, slots, wall)) {
+      for (const BoxPart& part : kind == ShapeKind::Container
+                                     ? container_parts(size, wall)
+                                     : slotted_parts(size, type.slots, wall)) {
         shapes.push_back(box_shape(part.extent));
         btTransform t;
         t.setIdentity();
@@ -69,6 +72,14 @@ std::vector<std::unique_ptr<btCollisionShape>> World::Impl::object_shapes(
       }
       compound->setMargin(margin);
       shapes[0] = std::move(compound);
+      break;
+    }
+    case ShapeKind::Ellipsoid: {
+      auto hull = std::make_unique<btConvexHullShape>();
+      for (const Vec3& p : e.piece->hull(margin)) hull->addPoint(to_bt(p), false);
+      hull->recalcLocalAabb();
+      hull->setMargin(margin);
+      shapes.push_back(std::move(hull));
       break;
     }
   }
@@ -292,6 +303,7 @@ ObjectState World::Impl::state_of(const ObjectEntry& e) const {
   s.pose = from_bt(b.getWorldTransform());
   s.size = e.size;
   s.shape = e.shape;
+  s.piece = e.piece;
   s.mass = e.mass;
   if (e.attachment) {
     s.attached_to = e.attachment->link;
@@ -345,7 +357,7 @@ World::World(WorldModelPtr model) : impl_(std::make_unique<Impl>(std::move(model
 World::World(WorldModelPtr model, const WorldState& state) : World(std::move(model)) {
   set_robot_state(state.robot);
   for (const ObjectState& o : state.objects) {
-    add_object({o.name, o.type, o.pose, o.size, false});
+    add_object({o.name, o.type, o.pose, o.size, o.piece, false});
     ObjectEntry& e = impl_->entry(o.name);
     if (!o.attached_to.empty()) {
       attach(o.name, o.attached_to);  // at o.pose exactly; how it is held comes from the state
@@ -377,7 +389,7 @@ World World::from_scene(WorldModelPtr model, const Scene& scene) {
   for (size_t i = 0; i < state.objects.size(); ++i) {
     const ObjectState& o = state.objects[i];
     try {
-      w.add_object({o.name, o.type, o.pose, o.size});
+      w.add_object({o.name, o.type, o.pose, o.size, o.piece});
       if (!o.attached_to.empty()) w.attach(o.name, o.attached_to);
     } catch (const InputError& e) {
       throw InputError(fmt::format("{}: {}", scene.objects[i].where, e.what()));
@@ -420,6 +432,14 @@ void World::add_object(const ObjectSpec& spec) {
     throw InputError(fmt::format("size of '{}' must be in (0, 5] m", spec.name));
   e.shape = t.shape;
   e.mass = t.mass_at(e.size);
+  if (e.shape == ShapeKind::Ellipsoid) {
+    e.piece = spec.piece ? *spec.piece : EllipsoidPiece::of_whole(e.size);
+    e.size = e.piece->box();
+    e.mass = t.mass_at(*e.piece);
+  } else if (spec.piece) {
+    throw InputError(
+        fmt::format("'{}' is not an ellipsoid and cannot be a piece of one", spec.name));
+  }
   if (e.shape == ShapeKind::Container &&
       (2 * t.wall_thickness >= std::min(e.size.x(), e.size.y()) || t.wall_thickness >= e.size.z()))
     throw InputError(fmt::format("container '{}' is too small for its walls", spec.name));
@@ -427,9 +447,11 @@ void World::add_object(const ObjectSpec& spec) {
     if (const std::string problem = slots_problem(e.size, t.slots, t.wall_thickness);
         !problem.empty())
       throw InputError(fmt::format("'{}': {}", spec.name, problem));
-  e.body =
-      m.make_body(BodyKind::Object, e.name,
-                  m.object_shapes(e.shape, e.size, t.wall_thickness, t.slots), e.mass, spec.pose);
+  e.body = m.make_body(BodyKind::Object, e.name, m.object_shapes(e, t), e.mass, spec.pose);
+  if (t.rolling_friction) {
+    e.body->body->setRollingFriction(*t.rolling_friction);
+    e.body->body->setSpinningFriction(*t.rolling_friction);
+  }
   auto check = [&](const Body& other) {
     if (auto d = m.contact_distance(*e.body, other, 0.0); d && *d < -m.physics.overlap_tolerance)
       throw InputError(fmt::format("'{}' overlaps '{}' by {:.4f} m", e.name, other.name, -*d));
@@ -473,11 +495,11 @@ void World::split_object(const std::string& name, const Vec3& point, const Vec3&
                          const std::string& piece) {
   Impl& m = *impl_;
   const ObjectEntry& e = m.entry(name);
-  if (e.shape != ShapeKind::Box)
-    throw InputError(fmt::format("'{}' is not a box and cannot be split", name));
+  if (e.shape != ShapeKind::Box && e.shape != ShapeKind::Ellipsoid)
+    throw InputError(fmt::format("'{}' is not a box or an ellipsoid and cannot be split", name));
   if (has_object(piece)) throw InputError(fmt::format("duplicate object name '{}'", piece));
   const btRigidBody& body = *e.body->body;
-  const Pose pose = from_bt(body.getWorldTransform());
+  const Pose pose = cut_pose(m.state_of(e), normal);
   const Vec3 axis = pose.linear().col(0), centre = pose.translation();
   const double along = normal.normalized().dot(axis);
   if (!cuts_across(pose, normal))
@@ -496,6 +518,9 @@ void World::split_object(const std::string& name, const Vec3& point, const Vec3&
              angular = from_bt(body.getAngularVelocity());
   const std::string type = e.type;
   const Vec3 size = e.size;
+  // An ellipsoid's parts are its pieces either side of the cut (in its whole's frame).
+  std::optional<std::pair<EllipsoidPiece, EllipsoidPiece>> pieces;
+  if (e.piece) pieces = e.piece->split_at(e.piece->middle() + cut);
   // A held object stays held by the part that keeps its name (the part in the hand).
   const std::optional<std::string> held_at =
       e.attachment ? std::optional(e.attachment->link) : std::nullopt;
@@ -509,16 +534,20 @@ void World::split_object(const std::string& name, const Vec3& point, const Vec3&
     }
   remove_object(name);
   m.contacts_off.insert(off.begin(), off.end());
-  auto part = [&](const std::string& part_name, double length, double offset) {
-    ObjectSpec spec{part_name, type, pose, Vec3(length, size.y(), size.z()), false};
+  auto part = [&](const std::string& part_name, double length, double offset, bool beyond) {
+    ObjectSpec spec{part_name, type, pose, Vec3(length, size.y(), size.z()), {}, false};
+    if (pieces) {
+      spec.piece = (sign > 0) == beyond ? pieces->second : pieces->first;
+      spec.size = spec.piece->box();
+    }
     spec.pose.translation() = centre + sign * offset * axis;
     add_object(spec);
     btRigidBody& b = *m.objects.back().body->body;
     b.setLinearVelocity(to_bt(Vec3(linear + angular.cross(sign * offset * axis))));
     b.setAngularVelocity(to_bt(angular));
   };
-  part(name, rest_length, -piece_length / 2);
-  part(piece, piece_length, rest_length / 2);
+  part(name, rest_length, -piece_length / 2, false);
+  part(piece, piece_length, rest_length / 2, true);
   if (held_at) attach(name, *held_at);
 }
 

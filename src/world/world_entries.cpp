@@ -28,6 +28,10 @@ nlohmann::json world_entry(const ObjectState& o) {
                       {"supported_by", o.supported_by},
                       {"held_by", o.held_by ? std::string(arm_name(*o.held_by)) : ""}};
   if (o.shape == ShapeKind::Container) j["liquid_ml"] = std::round(o.liquid_ml * 10) / 10;
+  if (o.piece)
+    j["piece"] = {{"whole", numbers({o.piece->whole.x(), o.piece->whole.y(), o.piece->whole.z()})},
+                  {"from", rounded(o.piece->lo)},
+                  {"to", rounded(o.piece->hi)}};
   return j;
 }
 

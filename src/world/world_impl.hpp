@@ -47,6 +47,7 @@ struct ObjectEntry {
   std::string name, type;
   Vec3 size = Vec3::Zero();
   ShapeKind shape = ShapeKind::Box;
+  std::optional<EllipsoidPiece> piece;  ///< shape ellipsoid
   double mass = 0.2;
   std::unique_ptr<Body> body;
   std::optional<Attachment> attachment;
@@ -105,8 +106,8 @@ struct World::Impl {
                                   double mass, const Pose& pose) const;
   std::unique_ptr<btCollisionShape> box_shape(const Vec3& size) const;
   /// The collision shapes of an object; shapes[0] is the root.
-  std::vector<std::unique_ptr<btCollisionShape>> object_shapes(
-      ShapeKind kind, const Vec3& size, double wall, const std::vector<Slot>& slots = {}) const;
+  std::vector<std::unique_ptr<btCollisionShape>> object_shapes(const ObjectEntry& e,
+                                                               const ObjectType& type) const;
   /// Moves robot bodies and attached objects to `state` (teleport: no velocity imparted).
   void update_robot();
   /// Brings the broadphase's boxes of the robot's bodies up to date (before a step or a ray).

@@ -65,7 +65,8 @@ double World::visible_fraction(const std::string& object, const PerceptionOption
     for (int j = 0; j < n; ++j)
       for (int k = 0; k < n; ++k) {
         const Vec3 local = (Vec3(i, j, k).array() + 0.5) / n - 0.5;
-        const Vec3 p = map_T_obj * Vec3(local.cwiseProduct(e.size));
+        const Vec3 p =
+            map_T_obj * (e.piece ? e.piece->inside(local) : Vec3(local.cwiseProduct(e.size)));
         const Vec3 c = cam_T_map * p;
         if (c.z() <= 0 || c.z() > options.max_range || std::abs(c.x()) > tan_x * c.z() ||
             std::abs(c.y()) > tan_y * c.z())

@@ -24,7 +24,7 @@ bool same_object(const ObjectState& a, const ObjectState& b) {
   return a.name == b.name && a.type == b.type && same(a.pose, b.pose) && a.size == b.size &&
          a.shape == b.shape && a.linear_velocity == b.linear_velocity &&
          a.angular_velocity == b.angular_velocity && a.attached_to == b.attached_to &&
-         same(a.link_T_object, b.link_T_object) && a.held_by == b.held_by;
+         same(a.link_T_object, b.link_T_object) && a.held_by == b.held_by && a.piece == b.piece;
 }
 
 /// Half the height of the object's box as it stands in map.
@@ -125,8 +125,16 @@ bool WorldState::operator==(const WorldState& other) const {
 void fill_supports(const WorldModel& model, std::vector<ObjectState>& objects) {
   const double tolerance = model.physics().support_tolerance;
   std::vector<AABB> boxes;
-  for (const ObjectState& o : objects)
+  for (const ObjectState& o : objects) {
     boxes.push_back(AABB::from_center_size(Vec3::Zero(), o.size).transformed(o.pose));
+    if (o.piece) {  // a round piece turned over: what bounds its surface, not its box
+      boxes.back() = {Vec3::Constant(INFINITY), Vec3::Constant(-INFINITY)};
+      for (const Vec3& p : o.piece->hull()) {
+        boxes.back().min = boxes.back().min.cwiseMin(o.pose * p);
+        boxes.back().max = boxes.back().max.cwiseMax(o.pose * p);
+      }
+    }
+  }
   for (size_t i = 0; i < objects.size(); ++i) {
     ObjectState& o = objects[i];
     o.supported_by.clear();
@@ -233,6 +241,7 @@ WorldState state_from_scene(const WorldModel& model, const Scene& scene) {
       if (const std::string problem = shape_size_problem(obj.shape, obj.size); !problem.empty())
         throw InputError(fmt::format("size of '{}' ({}): {}", o.name, o.type, problem));
       obj.mass = type.mass_at(obj.size);
+      if (obj.shape == ShapeKind::Ellipsoid) obj.piece = EllipsoidPiece::of_whole(obj.size);
       obj.pose = o.orientation ? make_pose(Vec3(o.x, o.y, 0), *o.orientation)
                                : planar_pose(o.x, o.y, o.yaw);
       const double half = half_height(obj.pose.linear(), obj.size);
@@ -284,6 +293,9 @@ Scene to_scene(const WorldState& state, const WorldModel& model) {
     so.z = o.pose.translation().z();
     so.orientation = Quat(o.pose.linear());
     so.size = o.size;
+    if (o.piece && *o.piece != EllipsoidPiece::of_whole(o.piece->whole))
+      throw InputError(
+          fmt::format("'{}' is a piece of a cut {}, which a scene cannot hold", o.name, o.type));
     if (o.held_by) so.held_by = std::string(arm_name(*o.held_by));
     scene.objects.push_back(so);
   }

@@ -22,7 +22,7 @@ std::string error_of(const std::string& text) {
 }
 
 TEST(Knowledge, TheShapeNames) {
-  EXPECT_EQ(kShapeNames.list(), "box, cylinder, container or slotted");
+  EXPECT_EQ(kShapeNames.list(), "box, cylinder, container, slotted or ellipsoid");
 }
 
 TEST(Knowledge, ThesisObjectsHaveTheirSizesAndShapes) {

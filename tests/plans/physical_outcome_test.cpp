@@ -207,6 +207,84 @@ TEST(PhysicalCut, TheCucumberIsHalvedAndQuarteredIntoEqualPiecesAtRestOnTheBoard
   }
 }
 
+// The round foods, and a peach that a test's own knowledge adds by data alone: halved by their
+// knowledge (two pieces within 10 % of equal mass, on the board), sliced on request (slices
+// within 1 mm), held by closed fingers bearing down on them (the result's `hold`); quartering
+// one is refused by name. Each piece lies on the board, turned over where it fell or not.
+TEST(PhysicalCut, RoundFoodsAreHalvedAndSlicedIntoTheirRealPiecesOnTheBoard) {
+  const Knowledge k = test::objects().extended(
+      "types:\n"
+      "  peach:\n"
+      "    is-a: food\n"
+      "    shape: ellipsoid\n"
+      "    rolling-friction: 0.005\n"
+      "    size: [0.065, 0.065, 0.060]\n"
+      "    mass: 0.150\n"
+      "    manipulation:\n"
+      "      hold: {offset: 0.022, mode: press}\n"
+      "      cut: {tools: [knife, big-knife], technique: halving, thickness: 0.008, above: 0.03,"
+      " stop: 0.0005, clearance: 0.018}\n",
+      "peach.yaml");
+  for (const std::string food : {"apple", "tomato", "onion", "peach"})
+    for (const std::string technique : {"", "slicing"}) {
+      SCOPED_TRACE(food + " " + technique);
+      World w = test::scene_from_text(with_food(food), test::model_with(k));
+      w.settle();
+      const double mass = w.object(food + "-1").mass;
+      const Outcome o =
+          run(w, fmt::format("(an action (type cutting) (object (an object (type {}))){})", food,
+                             technique.empty() ? "" : " (technique " + technique + ")"));
+      ASSERT_TRUE(o.success) << o.failure << ": " << o.detail;
+      EXPECT_EQ(o.to_json()["technique"], technique.empty() ? "halving" : technique);
+      EXPECT_EQ(o.to_json()["hold"], "press");
+      EXPECT_EQ(o.action->explanations.at("technique"),
+                technique.empty()
+                    ? fmt::format("halving: {} knowledge (cut technique), for a round food", food)
+                    : "slicing: the designator's");
+      EXPECT_NE(o.action->explanations.at("hold").find("is round; closed fingers bear down"),
+                std::string::npos)
+          << o.action->explanations.at("hold");
+      const CutOutcome& cut = *o.checks.cut_outcome;
+      EXPECT_EQ(cut.slices_made, cut.slices_planned);
+      EXPECT_LT(cut.slice_thickness_max_error, 0.001);
+      EXPECT_LT(cut.mass_conserved, 1e-6);
+      if (technique.empty()) {
+        EXPECT_EQ(cut.slices_planned, 1);
+        EXPECT_LT(cut.piece_mass_spread, 0.10);
+      } else {
+        EXPECT_GE(cut.slices_planned, 3);
+      }
+      double pieces = 0;
+      for (const ObjectState& p : o.world_end)
+        if (p.name.starts_with(food + "-1")) {
+          EXPECT_EQ(p.supported_by, "board-1") << p.name;
+          ASSERT_TRUE(p.piece.has_value());
+          pieces += p.mass;
+        }
+      EXPECT_NEAR(pieces, mass, 1e-9);
+      // Broken on purpose: the held piece rolled away along the board is no longer where it was
+      // held.
+      std::vector<ObjectState> end = o.world_end;
+      for (ObjectState& p : end)
+        if (p.name == food + "-1") p.pose.translation() += Vec3(0.09, 0, 0);
+      ObjectRoles roles;
+      roles.food = food + "-1";
+      roles.returned = {"big-knife-1"};
+      EXPECT_TRUE(judge_world(o.world_start, o.world_end, roles).empty());
+      const auto violations = judge_world(o.world_start, end, roles);
+      EXPECT_TRUE(std::any_of(violations.begin(), violations.end(),
+                              [&](const Violation& v) { return v.rule == "food-moved"; }));
+    }
+  World w = test::scene_from_text(with_food("apple"));
+  w.settle();
+  const Outcome quartered =
+      run(w, "(an action (type cutting) (object (an object (type apple))) (technique quartering))");
+  EXPECT_EQ(quartered.failure, "designator-unresolvable");
+  EXPECT_NE(quartered.detail.find("quartering apple-1 (apple, round) takes a second cut"),
+            std::string::npos)
+      << quartered.detail;
+}
+
 TEST(PhysicalCut, ASliceTakenAwayOrStillSlidingFailsTheVerdict) {
   World w = test::load_scene("cut-bread-sink");
   w.settle();

@@ -280,7 +280,8 @@ TEST(Reasoning, TheTechniqueIsTheDesignatorsOrTheKnowledgesAndSaysWhy) {
   const std::string cucumber = "(an action (type cutting) (object (an object (type cucumber)))";
   const ResolvedAction sliced = resolve_in(w, cucumber + ")").front();
   EXPECT_EQ(sliced.cut().technique, CutTechnique::Slicing);
-  EXPECT_EQ(sliced.explanations.at("technique"), "slicing: cucumber knowledge (cut technique)");
+  EXPECT_EQ(sliced.explanations.at("technique"),
+            "slicing: cucumber knowledge (cut technique), for a long food");
   const ResolvedAction halved = resolve_in(w, cucumber + " (technique halving))").front();
   EXPECT_EQ(halved.cut().technique, CutTechnique::Halving);
   EXPECT_EQ(halved.cut().slice_count, 1);

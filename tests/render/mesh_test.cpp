@@ -53,6 +53,29 @@ TEST(Mesh, BoxCylinderSphereAreClosedOutwardAndSized) {
   expect_outward(particle, "particle");
 }
 
+// A round food's pieces are drawn as themselves: closed (their volume is the geometry's, within
+// what 24 sides and 12 rings leave out), facing out, their cut faces flat, inside their box.
+TEST(Mesh, AnEllipsoidsPiecesAreClosedOutwardAndTheirRealVolume) {
+  const EllipsoidPiece whole = EllipsoidPiece::of_whole({0.076, 0.076, 0.070});
+  const auto [half, other] = whole.split_at(0.0);
+  const auto [rest, cap] = other.split_at(0.028);
+  for (const EllipsoidPiece& p : {whole, half, rest, cap}) {
+    const Mesh m = make_mesh(Shape::Ellipsoid, p.box(), 0, 24, p);
+    expect_outward(m, "ellipsoid piece");
+    double volume = 0;  // the divergence theorem over the closed mesh
+    for (std::size_t t = 0; t < m.indices.size(); t += 3)
+      volume += m.positions[m.indices[t]].cast<double>().dot(
+                    m.positions[m.indices[t + 1]].cast<double>().cross(
+                        m.positions[m.indices[t + 2]].cast<double>())) /
+                6;
+    EXPECT_NEAR(volume, p.volume(), 0.05 * p.volume()) << p.lo << " .. " << p.hi;
+    // Its points lie half a step off the axes round the rings and along x: within 2 % of its box.
+    const Vec3 reach = box_of(m).max().cast<double>().cwiseQuotient(p.box() / 2);
+    EXPECT_LE(reach.maxCoeff(), 1 + 1e-6) << p.lo;
+    EXPECT_GE(reach.minCoeff(), 0.98) << p.lo;
+  }
+}
+
 TEST(Mesh, ContainerIsOpenAtTheTopWithWallsOfItsThickness) {
   const Vec3 size(0.08, 0.1, 0.12);
   const double t = 0.005;

@@ -1,5 +1,8 @@
 #include "cutpour/world/world.hpp"
 
+#include <algorithm>
+#include <numbers>
+
 #include <gtest/gtest.h>
 
 #include "cutpour/errors.hpp"
@@ -108,6 +111,64 @@ TEST(World, TheCucumberCarrotBaguetteGlassAndBowlLoadAtTheirKnowledgeSizeAndSett
   }
   EXPECT_GT(w.object("glass-1").liquid_ml, 0);  // a source, filled by default
   EXPECT_EQ(w.object("bowl-1").liquid_ml, 0);   // poured into only
+}
+
+// Round foods are ellipsoids (a convex hull of the whole's rings): they stand on the counter at
+// their knowledge size, do not roll, weigh their knowledge's mass, and split into pieces whose
+// masses are the geometry's share of the whole's.
+TEST(World, TheRoundFoodsStandStillAndSplitIntoPiecesOfTheirGeometricMass) {
+  World w = test::scene_from_text(
+      "objects:\n"
+      "  - {name: apple-1, type: apple, position: [1.45, 0.0]}\n"
+      "  - {name: tomato-1, type: tomato, position: [1.45, 0.3], yaw: 0.4}\n"
+      "  - {name: onion-1, type: onion, position: [1.45, 0.6], yaw: -1.0}\n");
+  EXPECT_LT(w.settle(), 2.0);
+  const std::map<std::string, std::pair<Vec3, double>> known{
+      {"apple-1", {{0.076, 0.076, 0.070}, 0.182}},
+      {"tomato-1", {{0.066, 0.066, 0.054}, 0.123}},
+      {"onion-1", {{0.064, 0.064, 0.058}, 0.110}}};
+  const std::vector<ObjectState> before = w.objects();
+  w.step(2.0);
+  for (const ObjectState& s : w.objects()) {
+    SCOPED_TRACE(s.name);
+    EXPECT_EQ(s.shape, ShapeKind::Ellipsoid);
+    ASSERT_TRUE(s.piece.has_value());
+    EXPECT_TRUE(s.piece->turns_freely());
+    EXPECT_TRUE(s.size.isApprox(known.at(s.name).first, 1e-9)) << s.size.transpose();
+    EXPECT_NEAR(s.mass, known.at(s.name).second, 1e-12);
+    EXPECT_EQ(s.supported_by, "sink-counter");
+    EXPECT_NEAR(bottom_of(s), 0.85, 0.002);
+    const ObjectState& then = *std::find_if(before.begin(), before.end(),
+                                            [&](const ObjectState& b) { return b.name == s.name; });
+    EXPECT_LT((s.pose.translation() - then.pose.translation()).norm(), 1e-4);  // no roll
+    EXPECT_LT(s.angular_velocity.norm(), 0.01);
+  }
+  // Halved across its y (its footprint is round: it turns to the cut), then a cap off one half.
+  const Pose apple = w.object_pose("apple-1");
+  w.split_object("apple-1", apple.translation(), apple.linear().col(1), "apple-1-slice-1");
+  const ObjectState half = w.object("apple-1"), other = w.object("apple-1-slice-1");
+  EXPECT_NEAR(half.mass, 0.091, 1e-9);
+  EXPECT_NEAR(other.mass, 0.091, 1e-9);
+  EXPECT_NEAR(half.size.x(), 0.038, 1e-9);
+  EXPECT_NEAR(std::abs(half.pose.linear().col(0).dot(apple.linear().col(1))), 1, 1e-9);
+  EXPECT_GT(other.pose.translation().dot(apple.linear().col(1)),
+            half.pose.translation().dot(apple.linear().col(1)));  // the part the normal points to
+  ASSERT_NEAR(other.piece->lo, 0, 1e-12);  // [0, a] along the normal, the whole's x
+  const Vec3 axis = other.pose.linear().col(0);
+  w.split_object("apple-1-slice-1", apple.translation() + 0.028 * axis, axis, "apple-1-slice-2");
+  const ObjectState cap = w.object("apple-1-slice-2");
+  const double cap_volume =
+      std::numbers::pi * 0.038 * 0.035 * 0.01 * 0.01 * (3 * 0.038 - 0.01) / (3 * 0.038 * 0.038);
+  EXPECT_NEAR(cap.mass, 0.182 * cap_volume / (4.0 / 3 * std::numbers::pi * 0.038 * 0.038 * 0.035),
+              1e-9);
+  EXPECT_NEAR(w.object("apple-1-slice-1").mass + cap.mass, 0.091, 1e-9);
+  // A scene holds whole objects: a piece is refused by name.
+  try {
+    to_scene(w.state(), w.model());
+    ADD_FAILURE() << "a piece written as a scene";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("piece of a cut apple"), std::string::npos) << e.what();
+  }
 }
 
 TEST(World, SettlingIsDeterministicBitForBit) {

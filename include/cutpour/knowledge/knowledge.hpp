@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "cutpour/enum_names.hpp"
+#include "cutpour/geometry/ellipsoid.hpp"
 #include "cutpour/geometry/pose.hpp"
 #include "cutpour/knowledge/manipulation.hpp"
 
@@ -22,14 +23,16 @@ enum class ShapeKind {
   Box,        ///< a solid box of the size
   Cylinder,   ///< a solid cylinder along z, radius max(size x, size y) / 2
   Container,  ///< open at the top: a bottom and four walls of `wall_thickness` inside the size
-  Slotted     ///< a box with `slots` cut into its top (a knife block): shapes.hpp
+  Slotted,    ///< a box with `slots` cut into its top (a knife block): shapes.hpp
+  Ellipsoid   ///< a solid ellipsoid of diameters `size` (a round food), or a piece of one
 };
 
-inline constexpr auto kShapeNames = enum_names<ShapeKind::Slotted>({
+inline constexpr auto kShapeNames = enum_names<ShapeKind::Ellipsoid>({
     {ShapeKind::Box, "box"},
     {ShapeKind::Cylinder, "cylinder"},
     {ShapeKind::Container, "container"},
     {ShapeKind::Slotted, "slotted"},
+    {ShapeKind::Ellipsoid, "ellipsoid"},
 });
 static_assert(kShapeNames.complete());
 inline std::string_view shape_name(ShapeKind value) {
@@ -47,9 +50,13 @@ struct ObjectType {
   std::string parent;        ///< "" for a root type
   std::optional<Vec3> size;  ///< metres, x y z; types without a size are abstract
   ShapeKind shape = ShapeKind::Box;
-  double wall_thickness = 0.005;          ///< metres: containers' walls, slotted bodies' end walls
-  std::vector<Slot> slots;                ///< slotted bodies only, in order along x
-  double mass = 0.2;                      ///< kg
+  double wall_thickness = 0.005;  ///< metres: containers' walls, slotted bodies' end walls
+  std::vector<Slot> slots;        ///< slotted bodies only, in order along x
+  double mass = 0.2;              ///< kg
+  /// m: how far ahead of its contact a rolling body's weight bears (Bullet's rolling and
+  /// spinning friction); the kitchen's physics when not given. A soft, wet food's flattened
+  /// contact keeps it from rolling as a hard ball would.
+  std::optional<double> rolling_friction;
   std::optional<Eigen::Vector4d> colour;  ///< rgba in [0, 1]
   /// Grasps, holding, cutting and pouring knowledge (inherited field by field from the parent).
   Manipulation manipulation;
@@ -58,6 +65,10 @@ struct ObjectType {
   /// density), so that a resized object or a slice weighs its share.
   double mass_at(const Vec3& object_size) const {
     return size ? mass * object_size.prod() / size->prod() : mass;
+  }
+  /// The mass of a piece of an ellipsoid of this type: its share of the whole's by volume.
+  double mass_at(const EllipsoidPiece& piece) const {
+    return mass_at(piece.whole) * piece.volume() / EllipsoidPiece::of_whole(piece.whole).volume();
   }
 };
 

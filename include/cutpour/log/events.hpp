@@ -259,8 +259,11 @@ struct Contact {
 struct BodyObject {
   std::string name{}, type{}, shape{};
   std::vector<double> size{};
+  /// Ellipsoids: the whole's diameters and the piece's span along x [wx, wy, wz, from, to].
+  std::optional<std::vector<double>> piece{};
   static void fields(auto& e, auto&& f) {
-    f("name", e.name), f("type", e.type), f("shape", e.shape), f("size", e.size);
+    f("name", e.name), f("type", e.type), f("shape", e.shape), f("size", e.size),
+        f("piece", e.piece);
   }
 };
 /// The joints (in the order of every sample's `q`) and objects (of every sample's `poses`), at
@@ -346,6 +349,8 @@ json value_json(const T& v) {
   }
 }
 
+template <class T>
+std::string get(const json& v, std::optional<T>& out);  // below; found by fields of objects
 /// `v` read into `out`; what is wrong with it ("is not a finite number: \"x\""), "" if nothing.
 template <class T>
 std::string get(const json& v, T& out) {

@@ -75,6 +75,11 @@ class RobotInterface {
   /// Closes the gripper with `effort` until it holds something; returns the object's name.
   /// @throws Failure gripper-closed-completely when nothing is between the fingers.
   virtual std::string close_gripper(Arm arm, double effort) = 0;
+  /// The closed fingers, resting on `object`'s top, bear down on it: it is held by their
+  /// friction (attached to the hand, as a grasp holds) until the gripper opens. A round food
+  /// pressed so does not roll when a slice off it shifts its weight.
+  /// @throws Failure manipulation-low-level-failure when the fingers do not touch it.
+  virtual void bear_down(Arm arm, const std::string& object) = 0;
   /// @throws Failure torso-goal-not-reached outside the torso's range.
   virtual void move_torso(double height) = 0;
   /// Points the head's camera at a map point.

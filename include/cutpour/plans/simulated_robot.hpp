@@ -99,6 +99,7 @@ class SimulatedRobot : public RobotInterface {
   void park_arms(std::optional<Arm> only = std::nullopt) override;
   void open_gripper(Arm arm, double opening) override;
   std::string close_gripper(Arm arm, double effort) override;
+  void bear_down(Arm arm, const std::string& object) override;
   void move_torso(double height) override;
   void look_at(const Vec3& point) override;
   void move_base(const Pose& map_T_base) override;

@@ -1,5 +1,6 @@
 #pragma once
 /// Triangle meshes of the primitive shapes, shared by the renderer and the glTF exporter.
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -17,9 +18,15 @@ struct Mesh {
   std::vector<std::uint32_t> indices;  ///< three per triangle
 };
 
-/// The mesh of `shape` with `size` (see Shape; `wall` for containers). `segments` is the
-/// number of sides of a cylinder and of a sphere's circles of latitude (at least 3).
-Mesh make_mesh(Shape shape, const Vec3& size, double wall = 0.005, int segments = 24);
+/// The mesh of `shape` with `size` (see Shape; `wall` for containers, `piece` for ellipsoids).
+/// `segments` is the number of sides of a cylinder and of a sphere's or an ellipsoid's circles
+/// of latitude (at least 3).
+Mesh make_mesh(Shape shape, const Vec3& size, double wall = 0.005, int segments = 24,
+               const EllipsoidPiece& piece = {});
+/// What makes two drawables' meshes the same: the shape, the size, the wall (containers) and
+/// the piece (ellipsoids).
+using ShapeKey = std::array<double, 9>;
+ShapeKey shape_key(const Drawable& d);
 /// make_mesh for a drawable.
 Mesh make_mesh(const Drawable& d, int segments = 24);
 /// The low-polygon sphere of a particle in a .glb (8 segments, 6 rings: 80 triangles).

@@ -6,6 +6,7 @@
 
 #include <Eigen/Geometry>
 
+#include "cutpour/geometry/ellipsoid.hpp"
 #include "cutpour/geometry/pose.hpp"
 
 namespace cutpour {
@@ -20,6 +21,7 @@ enum class Shape {
   Cylinder,   ///< along z, radius max(size.x, size.y) / 2, height size.z
   Sphere,     ///< radius max(size) / 2
   Container,  ///< an open-top box: a bottom and four walls of thickness `wall` inside `size`
+  Ellipsoid,  ///< `piece` of an ellipsoid (a whole one, a half, a slice); `size` is its box
 };
 
 /// One shape to draw. The shape's frame is at its centre (the centre of its size box).
@@ -29,7 +31,8 @@ struct Drawable {
   Pose map_T_shape = Pose::Identity();
   Vec3 size = Vec3::Ones();
   Rgba colour;
-  double wall = 0.005;  ///< wall thickness of a Container
+  double wall = 0.005;        ///< wall thickness of a Container
+  EllipsoidPiece piece = {};  ///< of an Ellipsoid
 };
 
 /// Many spheres of one radius and colour, e.g. liquid particles. The renderer draws each as a
@@ -55,7 +58,8 @@ Eigen::AlignedBox3d bounds(const ParticleSet& p);
 Eigen::AlignedBox3d bounds(const DrawList& list);
 
 /// Throws InputError naming the drawable or particle set when a pose, size, radius or colour
-/// is not finite, a size is negative or a container's wall does not fit its size.
+/// is not finite, a size is negative, a container's wall does not fit its size or an
+/// ellipsoid's piece has no volume.
 void validate(const DrawList& list);
 
 }  // namespace cutpour

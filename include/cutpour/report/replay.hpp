@@ -18,8 +18,9 @@ namespace cutpour {
 struct ReplayObject {
   std::string name, type;
   ShapeKind shape = ShapeKind::Box;
-  Vec3 size = Vec3::Zero();      ///< metres, object frame
-  Pose pose = Pose::Identity();  ///< map_T_object (the centre of its size box)
+  Vec3 size = Vec3::Zero();             ///< metres, object frame
+  Pose pose = Pose::Identity();         ///< map_T_object (the centre of its size box)
+  std::optional<EllipsoidPiece> piece;  ///< ellipsoids
 };
 
 /// The world at one sample of the log.

@@ -66,8 +66,9 @@ struct TrajectorySegment {
 bool is_elongated(const Vec3& size);
 
 /// map_T_work of an object at map_T_object with intrinsic `size`, seen from a robot base at
-/// map_T_base.
-Pose work_frame(const Pose& map_T_object, const Vec3& size, const Pose& map_T_base);
+/// map_T_base. `along_x`: its x is its long axis (the work frame's y) whatever its size.
+Pose work_frame(const Pose& map_T_object, const Vec3& size, const Pose& map_T_base,
+                bool along_x = false);
 
 /// The object's extents along the work frame's axes (x, y, z).
 Vec3 work_size(const Pose& map_T_object, const Vec3& size, const Pose& map_T_work);

@@ -34,6 +34,9 @@ struct ObjectSpec {
   std::string name, type;
   Pose pose = Pose::Identity();
   std::optional<Vec3> size;  ///< overrides the type's size
+  /// Shape ellipsoid: which piece of which whole it is (its size is then the piece's box); the
+  /// whole ellipsoid of `size` when not given.
+  std::optional<EllipsoidPiece> piece = std::nullopt;
   /// Refuse the object where it overlaps a body (off for a state copied from a world: where it
   /// is, it is, a knife in the fingers included).
   bool check_overlaps = true;
@@ -45,6 +48,8 @@ struct ObjectState {
   Pose pose = Pose::Identity();  ///< map_T_object
   Vec3 size = Vec3::Zero();      ///< metres, in the object frame
   ShapeKind shape = ShapeKind::Box;
+  std::optional<EllipsoidPiece> piece =
+      std::nullopt;  ///< shape ellipsoid: the piece of the whole it is
   /// kg: the type's mass scaled by volume (its density), so a slice weighs its share. Derived
   /// from type and size, not state.
   double mass = 0;
@@ -96,13 +101,28 @@ struct WorldState {
 /// object with no surface below or in the air (overlaps are checked when a World is built).
 WorldState state_from_scene(const WorldModel& model, const Scene& scene);
 /// A scene that state_from_scene() turns back into `state` (poses with full orientations,
-/// joints, attachments; velocities and time are not part of a scene).
+/// joints, attachments; velocities and time are not part of a scene). @throws InputError for a
+/// piece of a cut ellipsoid (a scene holds whole objects).
 Scene to_scene(const WorldState& state, const WorldModel& model);
 
 /// Whether a plane with `normal` crosses an object posed `map_T_object` across its length (its
 /// x axis) rather than running along it: only such a plane can split it (World::split_object).
 inline bool cuts_across(const Pose& map_T_object, const Vec3& normal) {
   return std::abs(normal.normalized().dot(map_T_object.linear().col(0))) >= 0.1;
+}
+
+/// The pose a cut with `normal` sees `o` in: its own, but a whole round food of round
+/// footprint (EllipsoidPiece::turns_freely) turned about its z so that its x follows the normal:
+/// it is cut across whatever way it lies (World::split_object).
+inline Pose cut_pose(const ObjectState& o, const Vec3& normal) {
+  Pose pose = o.pose;
+  if (o.piece && o.piece->turns_freely()) {
+    const Vec3 local = pose.linear().transpose() * normal;
+    pose.linear() =
+        pose.linear() *
+        Eigen::AngleAxisd(std::atan2(local.y(), local.x()), Vec3::UnitZ()).toRotationMatrix();
+  }
+  return pose;
 }
 
 /// The height of the top of an object's box (upright boxes: what rests on it rests there).
@@ -291,12 +311,12 @@ class World {
   void add_object(const ObjectSpec& spec);
   /// @throws InputError if unknown.
   void remove_object(const std::string& name);
-  /// Cuts a box object in two across its x axis where the plane through `point` with normal
-  /// `normal` (map) crosses that axis: the part the normal points to becomes a new object
-  /// `piece` (same type, its own size and mass, the velocity of that part of the body), the
-  /// rest keeps the name. Both keep the object's contacts switched off by
+  /// Cuts a box or an ellipsoid (a piece of one) in two across its x axis where the plane through
+  /// `point` with normal `normal` (map) crosses that axis: the part the normal points to becomes a
+  /// new object `piece` (same type, its own size and mass, the velocity of that part of the body),
+  /// the rest keeps the name. Both keep the object's contacts switched off by
   /// set_contacts_enabled(); a held object stays held by the part that keeps the name.
-  /// @throws InputError for an unknown or non-box object, a
+  /// @throws InputError for an unknown object or one of another shape, a
   /// duplicate `piece` name, a plane parallel to the x axis or one that leaves a part thinner
   /// than 1 mm.
   void split_object(const std::string& name, const Vec3& point, const Vec3& normal,

@@ -1,0 +1,49 @@
+#pragma once
+/// Pieces of an ellipsoid cut square to its x axis: a whole round food, its halves, its slices
+/// and its end caps (docs/world.md, "Round foods"). A piece's frame is the centre of its
+/// bounding box, x along the whole's x axis.
+#include <cmath>
+#include <vector>
+
+#include "cutpour/geometry/pose.hpp"
+
+namespace cutpour {
+
+struct EllipsoidPiece {
+  Vec3 whole = Vec3::Zero();  ///< the whole ellipsoid's diameters (m)
+  double lo = 0, hi = 0;      ///< the piece's span along x, from the whole's centre (m)
+
+  /// The whole ellipsoid of `diameters`.
+  static EllipsoidPiece of_whole(const Vec3& diameters);
+  /// The size of its bounding box.
+  Vec3 box() const;
+  /// Its volume (m^3): pi b c [(hi - lo) - (hi^3 - lo^3) / (3 a^2)] for semi-axes a, b, c.
+  double volume() const;
+  /// A whole of round footprint (x and y diameters equal): any horizontal axis can be its x.
+  bool turns_freely() const {
+    return std::abs(whole.x() - whole.y()) < 1e-9 && lo == -whole.x() / 2 && hi == whole.x() / 2;
+  }
+  /// Where along x the piece's frame is, from the whole's centre.
+  double middle() const { return (lo + hi) / 2; }
+  /// The semi-axes (y, z) of its cross-section at whole-frame x (0 beyond the ends).
+  Eigen::Vector2d radii_at(double x) const;
+  /// The height of its top over x in [x0, x1] of its own frame, from its centre: where pads
+  /// lying across it there first touch.
+  double top_over(double x0, double x1) const;
+  /// Cross-sections of `segments` points each, in its own frame, from lo to hi: its rims and
+  /// those of the whole's `count` rings (evenly spaced in angle) that lie within it; a pole is
+  /// one point. Their convex hull is the piece.
+  std::vector<std::vector<Vec3>> rings(int count, int segments) const;
+  /// The points of its collision hull (16 of the whole's rings, 20 points round each), moved in
+  /// by `inset` (off the curved surface along its normal, off a cut face): a hull that a
+  /// physics engine grows by `inset` all round is the piece.
+  std::vector<Vec3> hull(double inset = 0) const;
+  /// A point inside the piece for `u` in [-0.5, 0.5]^3 (its box's unit cube): at u's place
+  /// along x, the square of y and z shrunk into the cross-section there.
+  Vec3 inside(const Vec3& u) const;
+  /// The two pieces of a cut at whole-frame x (the part below it first).
+  std::pair<EllipsoidPiece, EllipsoidPiece> split_at(double x) const;
+  bool operator==(const EllipsoidPiece&) const = default;
+};
+
+}  // namespace cutpour
