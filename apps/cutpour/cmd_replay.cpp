@@ -9,6 +9,7 @@
 #include "command.hpp"
 #include "cutpour/errors.hpp"
 #include "cutpour/report/pictures.hpp"
+#include "world_options.hpp"
 
 namespace cutpour::cli {
 namespace {
@@ -63,8 +64,7 @@ const bool registered = register_command([](CLI::App& app, CLI::App*& sub) -> Ru
       ->capture_default_str();
   sub->add_option("--size", o->size, "key frames' size WIDTHxHEIGHT")->capture_default_str();
   sub->add_option("--kitchen", o->kitchen, "kitchen file (YAML)")->capture_default_str();
-  sub->add_option("--knowledge", o->knowledge,
-                  "extra knowledge file adding object types (repeatable)");
+  add_knowledge_option(sub, o->knowledge);
   return [o](const Globals& g) { return run_replay(g, *o); };
 });
 

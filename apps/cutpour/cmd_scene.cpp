@@ -10,6 +10,7 @@
 #include "cutpour/robot/robot_model.hpp"
 #include "cutpour/world/world.hpp"
 #include "cutpour/world/world_entries.hpp"
+#include "world_options.hpp"
 
 namespace cutpour::cli {
 namespace {
@@ -55,10 +56,7 @@ const bool registered = register_command([](CLI::App& app, CLI::App*& sub) -> Ru
   auto o = std::make_shared<SceneOptions>();
   sub->add_option("FILE", o->scene_path, "scene file (YAML)")->required();
   sub->add_option("--kitchen", o->kitchen_path, "kitchen file (YAML)")->capture_default_str();
-  sub->add_option("--knowledge", o->knowledge_paths,
-                  "extra knowledge file(s) adding object types (repeatable)")
-      ->expected(1)
-      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  add_knowledge_option(sub, o->knowledge_paths);
   sub->add_option("--settle-time", o->settle_time, "longest simulated settling time (s)")
       ->capture_default_str();
   sub->add_flag("--json", o->json, "print JSON");

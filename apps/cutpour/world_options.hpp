@@ -13,12 +13,19 @@
 
 namespace cutpour::cli {
 
-/// Adds --knowledge (repeatable) and --kitchen to `sub`.
-inline void add_model_options(CLI::App* sub, ModelFiles& model) {
-  sub->add_option("--knowledge", model.extra_knowledge,
+/// Adds --knowledge FILE to `sub`, repeatable, one file each: the word after the file is never
+/// taken as a second one (a designator after it stays the positional).
+inline void add_knowledge_option(CLI::App* sub, std::vector<std::string>& files) {
+  sub->add_option("--knowledge", files,
                   "extra knowledge file adding object types (repeatable, one per --knowledge)")
       ->expected(1)
+      ->allow_extra_args(false)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+}
+
+/// Adds --knowledge (repeatable) and --kitchen to `sub`.
+inline void add_model_options(CLI::App* sub, ModelFiles& model) {
+  add_knowledge_option(sub, model.extra_knowledge);
   sub->add_option("--kitchen", model.kitchen, "kitchen file (YAML)")->capture_default_str();
 }
 

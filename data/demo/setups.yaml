@@ -1,4 +1,5 @@
-# The demo's 24 setups, extending the twelve configurations of the thesis' chapter 6
+# The demo's 27 setups: the twelve configurations of the thesis' chapter 6 extended (the
+# first 24), then an apple halved, a cucumber sliced and a glass poured into a bowl
 # (docs/results.md). Scenes are relative to the data directory. Cutting names the knife's
 # arm; pouring leaves the arm to the reasoning.
 setups:
@@ -98,3 +99,15 @@ setups:
     location: sink
     scene: scenes/pour-sink.yaml
     designator: (an action (type pouring) (object (an object (type cup) (name cup-2))) (source (an object (type bottle))) (side right))
+  - name: halve-apple-sink
+    location: sink
+    scene: scenes/cut-apple-sink.yaml
+    designator: (an action (type cutting) (object (an object (type apple))))
+  - name: slice-cucumber-island
+    location: island
+    scene: scenes/cut-cucumber-island.yaml
+    designator: (an action (type cutting) (object (an object (type cucumber))))
+  - name: pour-glass-bowl-sink
+    location: sink
+    scene: scenes/pour-glass-bowl-sink.yaml
+    designator: (an action (type pouring) (object (an object (type bowl))) (source (an object (type glass))))

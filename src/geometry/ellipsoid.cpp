@@ -65,13 +65,17 @@ std::vector<std::vector<Vec3>> EllipsoidPiece::rings(int count, int segments) co
   return out;
 }
 
+Vec3 EllipsoidPiece::normal_at(const Vec3& p) const {
+  const Vec3 axes = whole / 2;  // the gradient of the whole's (x/a)^2 + (y/b)^2 + (z/c)^2
+  return (p + Vec3(middle(), 0, 0)).cwiseQuotient(axes.cwiseProduct(axes)).normalized();
+}
+
 std::vector<Vec3> EllipsoidPiece::hull(double inset) const {
-  const Vec3 axes = whole / 2, shift(middle(), 0, 0);
   const auto all = rings(16, 20);
   std::vector<Vec3> out;
   for (std::size_t k = 0; k < all.size(); ++k)
     for (const Vec3& p : all[k]) {
-      Vec3 in = p - inset * (p + shift).cwiseQuotient(axes.cwiseProduct(axes)).normalized();
+      Vec3 in = p - inset * normal_at(p);
       if (all[k].size() > 1 && k == 0) in.x() += inset;               // on the cut face at lo
       if (all[k].size() > 1 && k + 1 == all.size()) in.x() -= inset;  // at hi
       out.push_back(in);

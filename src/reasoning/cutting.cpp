@@ -407,6 +407,21 @@ std::optional<KnifeLaying> knife_laying(const Designator& d, const WorldView& w)
   return std::nullopt;
 }
 
+/// The cutting board `food` lies across with its ends beyond it, when no board is as long as it
+/// is (a baguette on a 0.4 m board): what is cut off over its ends would fall off the board.
+std::optional<ObjectState> board_too_short_under(const WorldView& w, const ObjectState& food) {
+  if (food.supported_by.empty() || !w.has_object(food.supported_by)) return std::nullopt;
+  const ObjectState& board = w.object(food.supported_by);
+  if (!w.knowledge().has("cutting-board") || !w.knowledge().is_a(board.type, "cutting-board") ||
+      food.size.head<2>().maxCoeff() <= board.size.head<2>().maxCoeff())
+    return std::nullopt;
+  for (int i = 0; i < 4; ++i) {
+    const Vec3 corner(i & 1 ? 0.5 : -0.5, i & 2 ? 0.5 : -0.5, 0);
+    if (footprint_margin(board, food.pose * corner.cwiseProduct(food.size)) < 0) return board;
+  }
+  return std::nullopt;
+}
+
 std::vector<CutChoice> cut_choices(const Designator& d, const WorldView& w, const Pose& base,
                                    std::optional<Failure>& failure) {
   Why why;
@@ -423,6 +438,15 @@ std::vector<CutChoice> cut_choices(const Designator& d, const WorldView& w, cons
           FailureKind::DesignatorUnresolvable,
           fmt::format("{} ({}) cannot be cut: the knowledge has no cut and hold entries for it",
                       food.name, food.type));
+      continue;
+    }
+    if (const std::optional<ObjectState> board = board_too_short_under(w, food)) {
+      why.note(FailureKind::DesignatorUnresolvable,
+               fmt::format("{} ({} long) lies across {} ({} long), its ends over the {}: what is "
+                           "cut off beyond the board would fall off it (laid on the counter, it "
+                           "is cut where it lies)",
+                           food.name, fmt_m(food.size.head<2>().maxCoeff()), board->name,
+                           fmt_m(board->size.head<2>().maxCoeff()), board->supported_by));
       continue;
     }
     const CutSpec& cut = *fm.cut;

@@ -134,10 +134,13 @@ std::vector<ObjectState> ground(const Designator& object, const WorldView& w) {
 double hold_offset(const HoldSpec& hold, const ObjectType& type, double length,
                    std::optional<double> given) {
   // The knowledge's offset is made for the type's own length: scaled to this food's. Given or
-  // not, it is kept so that the pads lie on the food.
+  // not, it is kept so that the pads lie on the food; on a round one, whose top falls away
+  // toward its rim, half of them may reach past it (they bear down with their inner half, and a
+  // small tomato is still held as far from its middle's cut as the knife needs).
   const double nominal = type.size ? std::max(type.size->x(), type.size->y()) : length;
+  const double on_food = type.shape == ShapeKind::Ellipsoid ? kPadHalfLength / 2 : kPadHalfLength;
   return std::clamp(given.value_or(hold.offset * length / nominal), 0.0,
-                    std::max(0.0, length / 2 - kPadHalfLength));
+                    std::max(0.0, length / 2 - on_food));
 }
 
 Pose food_work_frame(const ObjectState& food, const Pose& map_T_base) {

@@ -85,7 +85,8 @@ bool hand_free_for(const WorldView& w, Arm arm, const std::string& object);
 /// The objects `object` describes; none is object-nowhere-to-be-found.
 std::vector<ObjectState> ground(const Designator& object, const WorldView& w);
 /// Where along the food's long axis the holding hand goes (|y| in the work frame): `given`
-/// (the designator's hold-offset) or the knowledge's offset scaled to the food's length.
+/// (the designator's hold-offset) or the knowledge's offset scaled to the food's length, the
+/// pads on the food (half of them, on a round one).
 double hold_offset(const HoldSpec& hold, const ObjectType& type, double length,
                    std::optional<double> given = std::nullopt);
 /// The food's work frame (trajectories.hpp): a round food's (an ellipsoid's) long axis is its

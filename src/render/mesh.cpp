@@ -106,16 +106,12 @@ void add_sphere(Mesh& m, float r, int segments, int rings) {
 // A piece of an ellipsoid: its surface between rings (normals from the whole's surface) and
 // its flat cut faces.
 void add_ellipsoid_piece(Mesh& m, const EllipsoidPiece& piece, int segments) {
-  const std::vector<std::vector<Vec3>> rings =
-      piece.rings(std::max(4, segments / 2 * 2), segments);
-  const Vec3 axes = piece.whole / 2, shift(piece.middle(), 0, 0);
-  const auto normal = [&](const Vec3& p) {  // p in the piece's frame
-    return V3((p + shift).cwiseQuotient(axes.cwiseProduct(axes)).normalized().cast<float>());
-  };
+  const std::vector<std::vector<Vec3>> rings = piece.rings(std::max(4, segments / 2 * 2), segments);
   std::vector<std::vector<std::uint32_t>> at;
   for (const auto& ring : rings) {
     std::vector<std::uint32_t>& ids = at.emplace_back();
-    for (const Vec3& p : ring) ids.push_back(add_vertex(m, p.cast<float>(), normal(p)));
+    for (const Vec3& p : ring)
+      ids.push_back(add_vertex(m, p.cast<float>(), piece.normal_at(p).cast<float>()));
   }
   const auto id = [&](std::size_t k, int i) {  // a pole is one point
     return at[k].size() == 1 ? at[k][0] : at[k][static_cast<std::size_t>(i % segments)];

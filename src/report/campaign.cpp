@@ -113,27 +113,34 @@ struct Work {
 /// A food a cut trial cuts: its type and knowledge size (data/knowledge/objects.yaml; the test
 /// Campaign.EveryTypeAndTechniqueIsDrawnAtItsKnowledgeSize holds them equal), whether the scene
 /// gives it the big knife or the small one, the techniques a designator may name for it (the
-/// knowledge's own is drawn as `inferred`), and whether it fits on the board (a baguette does not:
-/// it lies on the counter).
+/// knowledge's own is drawn as `inferred`), whether it fits on the board (a baguette does not:
+/// it lies on the counter), and whether it is round (its two equal diameters scale as one).
 struct FoodKind {
   const char* type;
   std::array<double, 3> size;
   bool big_knife;
   std::vector<std::string> techniques;
-  bool fits_board = true;
+  bool fits_board = true, round = false;
 };
 const FoodKind kBread{"bread", {0.262, 0.097, 0.065}, true, {}},
     kBaguette{"baguette", {0.600, 0.060, 0.055}, true, {}, false},
     kWeisswurst{"weisswurst", {0.110, 0.044, 0.032}, false, {}},
     kCucumber{"cucumber", {0.210, 0.044, 0.044}, false, {"slicing", "halving", "quartering"}},
-    kCarrot{"carrot", {0.180, 0.028, 0.028}, false, {"slicing", "halving"}};
+    kCarrot{"carrot", {0.180, 0.028, 0.028}, false, {"slicing", "halving"}},
+    kApple{"apple", {0.076, 0.076, 0.070}, false, {"slicing", "halving"}, true, true},
+    kTomato{"tomato", {0.066, 0.066, 0.054}, false, {"slicing", "halving"}, true, true},
+    kOnion{"onion", {0.064, 0.064, 0.058}, false, {"slicing", "halving"}, true, true};
 
 /// The food of a cut-bread trial (a quarter baguettes) or a cut-weisswurst one (a weisswurst,
-/// a cucumber or a carrot: 0.4, 0.3, 0.3), from the trial's variant stream.
+/// a cucumber, a carrot, an apple, a tomato or an onion: 0.25, then 0.15 each), from the trial's
+/// variant stream.
 const FoodKind& draw_food(Draw& variant, bool bread) {
   if (bread) return variant.chance(0.25) ? kBaguette : kBread;
+  static const std::array<const FoodKind*, 5> kOthers{&kCucumber, &kCarrot, &kApple, &kTomato,
+                                                      &kOnion};
   const double u = variant.uniform();
-  return u < 0.4 ? kWeisswurst : u < 0.7 ? kCucumber : kCarrot;
+  if (u < 0.25) return kWeisswurst;
+  return *kOthers[std::min<std::size_t>(4, static_cast<std::size_t>((u - 0.25) / 0.15))];
 }
 
 /// Where along the counter the food's centre lies: as in the shipped scenes, 4 cm (the big
@@ -227,6 +234,7 @@ void draw_cut(Draw& d, Draw& variant, const FoodKind& food, const Arrangement& a
   const std::array<double, 3>& base_size = food.size;
   std::array<double, 3> size{};
   for (int k = 0; k < 3; ++k) size[k] = base_size[k] * d.uniform(0.8, 1.2);
+  if (food.round) size[1] = size[0];  // a round food's diameters across stay equal
   const double food_z = p.top + (arr.board ? 0.025 : 0.0) + size[2] / 2 + 0.002;
   // Offsets from the board as in the shipped scenes, mirrored by the side the work lies on.
   const double a = p.away, knife_yaw = a > 0 ? 0.0 : kPi;

@@ -34,7 +34,8 @@ double half_height(const Mat3& map_R_object, const Vec3& size) {
 
 /// The top of what a two-number position puts `o` on: the highest of the kitchen's surfaces
 /// below its centre and the objects placed before whose footprint holds all of its own (a food
-/// on a board; a loaf over a cup is not on the cup but in it, an overlap).
+/// on a board) or, for what is not a container, its centre (a baguette longer than the board lies
+/// on it, its ends over the counter; a loaf over a cup is not on the cup but in it, an overlap).
 std::optional<double> top_below(const WorldModel& model, const std::vector<ObjectState>& placed,
                                 const ObjectState& o) {
   const Vec3 centre = o.pose.translation();
@@ -49,7 +50,9 @@ std::optional<double> top_below(const WorldModel& model, const std::vector<Objec
     for (int k = 0; k < 8 && all; ++k)
       all = holds(
           Vec3(k & 1 ? 0.5 : -0.5, k & 2 ? 0.5 : -0.5, k & 4 ? 0.5 : -0.5).cwiseProduct(o.size));
-    if (all)
+    const bool centre_on =
+        !under.held_by && under.shape != ShapeKind::Container && holds(Vec3::Zero());
+    if (all || centre_on)
       top = std::max(top.value_or(-INFINITY),
                      under.pose.translation().z() + half_height(under.pose.linear(), under.size));
   }

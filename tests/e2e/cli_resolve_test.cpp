@@ -121,6 +121,15 @@ TEST(CliResolve, TypeAddedAsKnowledgeIsCutWithoutCodeChanges) {
   EXPECT_GE(a["slice_count"].get<int>(), 1);
   // Without the knowledge file the type is unknown: bad input.
   EXPECT_EQ(resolve_cli(scene, cut).exit_code, 2);
+  // --knowledge takes one file each time: the designator after it, and options after that,
+  // are read as such (the designator was taken for a second file before).
+  for (const char* command : {"resolve", "perform --dry-run"}) {
+    const CliResult r =
+        run_cli(std::string(command) + " --scene " + shell_quote(scene) + " --knowledge " +
+                shell_quote(knowledge) + " " + shell_quote(cut) + " --json");
+    EXPECT_NE(r.exit_code, 2) << command << ": " << r.err;  // read, then resolved or tried
+    EXPECT_NE(r.out.find("zucchini-1"), std::string::npos) << command << ": " << r.out;
+  }
 }
 
 }  // namespace

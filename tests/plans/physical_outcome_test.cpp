@@ -408,6 +408,57 @@ TEST(PhysicalPour, TheGlassPoursIntoTheBowlAndTheCupIntoTheGlass) {
   }
 }
 
+// A short glass (a test's own type: 224 ml to its brim) takes less than the full cup holds: the
+// pour stops when it is full (the plans' full_fraction of its cavity), from every side, nothing
+// spilled, the rest left in the source. Asked for more than it holds (300 ml of a fuller cup),
+// the pour runs over and the verdict sees the spill.
+TEST(PhysicalPour, ASmallTargetIsFilledToItsBrimAndTheRestStaysInTheSource) {
+  const Knowledge k = test::objects().extended(
+      "types:\n"
+      "  short-glass:\n"
+      "    is-a: container\n"
+      "    size: [0.075, 0.075, 0.050]\n"
+      "    wall-thickness: 0.003\n"
+      "    mass: 0.15\n"
+      "    manipulation:\n"
+      "      pour:\n"
+      "        lip: {front: [-0.0175, 0, 0.05], back: [0.0175, 0, 0.05], left: [0, 0.0175, 0.05],"
+      " right: [0, -0.0175, 0.05]}\n",
+      "short-glass.yaml");
+  const std::string scene =
+      "robot:\n  base: {x: 0.73, y: 0.60, yaw: 0.0}\n  torso: 0.3\nobjects:\n"
+      "  - {name: cup-1, type: cup, position: [1.40, 0.40]}\n"
+      "  - {name: short-glass-1, type: short-glass, position: [1.40, 0.60], fill: 0}\n";
+  const std::string pour =
+      "(an action (type pouring) (object (an object (type short-glass))) (source (an object "
+      "(type cup)))";
+  for (const std::string side : {"front", "left"}) {
+    SCOPED_TRACE(side);
+    World w = test::scene_from_text(scene, test::model_with(k));
+    w.settle();
+    const double brim = inner_volume_ml(w.model(), w.object("short-glass-1"));
+    const double full = PlanParams{}.full_fraction * brim;
+    const Outcome o = run(w, pour + " (side " + side + "))");
+    ASSERT_TRUE(o.success) << o.failure << ": " << o.detail;
+    const PourOutcome& p = *o.checks.pour_outcome;
+    ASSERT_LT(brim, p.liquid_ml);  // the target cannot take it all
+    EXPECT_NEAR(p.poured_ml, full, 0.05 * full);
+    EXPECT_LE(p.poured_ml, brim);
+    EXPECT_LE(p.spilled_ml, 1.0);
+    EXPECT_NEAR(p.remaining_ml, p.liquid_ml - p.poured_ml - p.spilled_ml, 1e-6);
+    expect_liquid_conserved(w);
+  }
+  std::string fuller = scene;  // 371 ml in the cup, 300 of them asked for
+  fuller.replace(fuller.find("position: [1.40, 0.40]}"), 23, "position: [1.40, 0.40], fill: 0.9}");
+  World w = test::scene_from_text(fuller, test::model_with(k));
+  w.settle();
+  const Outcome over = run(w, pour + " (side front) (amount 300))");
+  EXPECT_FALSE(over.success);
+  EXPECT_EQ(over.failure, "outcome-not-met");
+  EXPECT_GT(over.checks.pour_outcome->spilled_ml, 5.0);
+  EXPECT_NE(over.detail.find("spilled"), std::string::npos) << over.detail;
+}
+
 TEST(PhysicalPour, ALipMisplacedOffTheTargetSpillsAndFails) {
   // A target whose knowledge puts the lip 12 cm from its centre, 8 cm outside its rim.
   const Knowledge k = test::objects().extended(

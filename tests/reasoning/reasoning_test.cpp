@@ -337,6 +337,23 @@ TEST(Reasoning, NamedFailuresWhenTheWorldHasNoSolution) {
     EXPECT_NE(std::string(f.what()).find("bowl-1 (bowl) cannot be poured from"), std::string::npos)
         << f.what();
   }
+  // A baguette laid on a board shorter than itself (two numbers put it on the board, its ends
+  // over the counter) is not cut there: its end pieces would fall off the board.
+  const SceneState across = test::scene_state_from_text(
+      "objects:\n  - {name: board-1, type: cutting-board, position: [1.50, 0.60], yaw: 1.5707963}\n"
+      "  - {name: baguette-1, type: baguette, position: [1.50, 0.62], yaw: 1.5707963}\n"
+      "  - {name: big-knife-1, type: big-knife, position: [1.39, 0.30], yaw: 0.0}\n");
+  EXPECT_EQ(across.view().object("baguette-1").supported_by, "board-1");
+  try {
+    resolve_in(across, "(an action (type cutting) (object (an object (type baguette))))");
+    ADD_FAILURE() << "the baguette was cut across the board";
+  } catch (const Failure& f) {
+    EXPECT_EQ(f.kind(), FailureKind::DesignatorUnresolvable);
+    EXPECT_NE(std::string(f.what()).find("baguette-1 (0.6 m long) lies across board-1 (0.4 m "
+                                         "long), its ends over the sink-counter"),
+              std::string::npos)
+        << f.what();
+  }
   EXPECT_THROW(resolve_in(w, "(an action (type cutting) (object (an object (type unicorn))))"),
                InputError);
   EXPECT_THROW(resolve_in(w,

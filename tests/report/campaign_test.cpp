@@ -86,7 +86,7 @@ TEST(Campaign, EveryTypeAndTechniqueIsDrawnAtItsKnowledgeSize) {
   const WorldModelPtr model = WorldModel::load(default_model_files());
   std::set<std::string> cut, pour;
   std::vector<nlohmann::json> records;
-  for (int i = 0; i < 400; ++i) {
+  for (int i = 0; i < 1000; ++i) {
     const CampaignTrial t = draw_trial(1, i, test::kitchen());
     const nlohmann::json& f = t.factors;
     if (t.kind.starts_with("cut")) {
@@ -111,13 +111,16 @@ TEST(Campaign, EveryTypeAndTechniqueIsDrawnAtItsKnowledgeSize) {
     records.push_back(
         {{"kind", t.kind}, {"location", t.location}, {"factors", f}, {"success", true}});
   }
-  EXPECT_EQ(cut, (std::set<std::string>{"bread inferred", "baguette inferred", "weisswurst inferred",
-                                         "cucumber inferred", "cucumber slicing", "cucumber halving",
-                                         "cucumber quartering", "carrot inferred", "carrot slicing",
-                                         "carrot halving"}));
-  for (const char* p : {"cup into cup", "cup into glass", "cup into bowl", "glass into cup",
-                        "glass into glass", "glass into bowl", "bottle into cup",
-                        "bottle into glass", "bottle into bowl"})
+  EXPECT_EQ(cut,
+            (std::set<std::string>{
+                "bread inferred", "baguette inferred", "weisswurst inferred", "cucumber inferred",
+                "cucumber slicing", "cucumber halving", "cucumber quartering", "carrot inferred",
+                "carrot slicing", "carrot halving", "apple inferred", "apple slicing",
+                "apple halving", "tomato inferred", "tomato slicing", "tomato halving",
+                "onion inferred", "onion slicing", "onion halving"}));
+  for (const char* p :
+       {"cup into cup", "cup into glass", "cup into bowl", "glass into cup", "glass into glass",
+        "glass into bowl", "bottle into cup", "bottle into glass", "bottle into bowl"})
     EXPECT_TRUE(pour.contains(p)) << p;
   const nlohmann::json by = campaign_summary(records, 1.0).at("by").at("objects");
   EXPECT_TRUE(by.contains("cucumber quartering"));

@@ -87,14 +87,17 @@ TEST(DemoWorld, EverySuccessLeavesTheWorldAsTheRulesSay) {
       } else if (food) {
         // The remainder's centre moves as slices come off: it and every slice rest where the
         // food lay, on what it lay on, each centre within 1 cm of the food's box at the start.
+        // A round food's half falls over on its curved side (cut face up or down), rolling by
+        // up to a quarter turn: within its radius of the box.
         ASSERT_EQ(pieces.size(), slices + 1) << name;
+        const double margin = b.contains("piece") ? b["size"][0].get<double>() / 2 : 0.01;
         for (const nlohmann::json* piece : pieces) {
           const std::string what = name + ": " + (*piece)["name"].get<std::string>();
           EXPECT_EQ((*piece)["held_by"], "") << what;
           EXPECT_EQ((*piece)["supported_by"], b["supported_by"]) << what;
           const auto c = in_frame((*piece)["position"], b["position"], b["orientation"]);
           for (int i = 0; i < 3; ++i)
-            EXPECT_LE(std::abs(c[i]), b["size"][i].get<double>() / 2 + 0.01) << what << " " << i;
+            EXPECT_LE(std::abs(c[i]), b["size"][i].get<double>() / 2 + margin) << what << " " << i;
         }
       } else {
         EXPECT_LE(distance(b["position"], e["position"]), 0.01) << name << ": " << object;
@@ -102,7 +105,7 @@ TEST(DemoWorld, EverySuccessLeavesTheWorldAsTheRulesSay) {
       }
     }
   }
-  EXPECT_EQ(successes, 24);  // docs/results.md: all 24 demo setups, by these rules
+  EXPECT_EQ(successes, 27);  // docs/results.md: all 27 demo setups, by these rules
 }
 
 }  // namespace

@@ -34,6 +34,8 @@ struct EllipsoidPiece {
   /// those of the whole's `count` rings (evenly spaced in angle) that lie within it; a pole is
   /// one point. Their convex hull is the piece.
   std::vector<std::vector<Vec3>> rings(int count, int segments) const;
+  /// The whole's outward unit normal at `p`, a point of the surface in the piece's own frame.
+  Vec3 normal_at(const Vec3& p) const;
   /// The points of its collision hull (16 of the whole's rings, 20 points round each), moved in
   /// by `inset` (off the curved surface along its normal, off a cut face): a hull that a
   /// physics engine grows by `inset` all round is the piece.
