@@ -171,6 +171,13 @@ std::vector<JointPositions> SimulatedRobot::joint_path(Arm arm,
     }
   }
   world_.set_joints(start);
+  // A start nearer than the margin to something, yet apart (a knife held 0.5 mm over the board
+  // after a motion stopped there), would be no start at all: the route keeps half the distance it
+  // starts with instead of the margin, and still touches nothing.
+  CollisionOptions route = options;
+  if (const std::optional<CollisionPair> near = arm_collision(world_, arm, mode, options);
+      near && near->distance > 0)
+    route.margin = std::min(route.margin, near->distance / 2);
   ArmPlannerOptions o;
   o.step = 0.05;
   o.budget.max_iterations = 3000;
@@ -183,7 +190,7 @@ std::vector<JointPositions> SimulatedRobot::joint_path(Arm arm,
         world_.set_joints(q);
         for (const std::string& name : carried)
           if (tilt_of(name) > max_tilt + 1e-6) return false;
-        return !arm_collision(world_, arm, mode, options);
+        return !arm_collision(world_, arm, mode, route);
       },
       o);
   std::vector<Eigen::VectorXd> arm_goals;
@@ -194,7 +201,7 @@ std::vector<JointPositions> SimulatedRobot::joint_path(Arm arm,
     std::string blocked;
     for (const auto& [where, q] : {std::pair{"start", start}, std::pair{"goal", goals.front()}}) {
       world_.set_joints(q);
-      if (const std::optional<CollisionPair> hit = arm_collision(world_, arm, mode, options))
+      if (const std::optional<CollisionPair> hit = arm_collision(world_, arm, mode, route))
         blocked += fmt::format("; at the {} {} touches {} ({:.1f} mm)", where, hit->a, hit->b,
                                hit->distance * 1000);
       for (const std::string& name : carried)

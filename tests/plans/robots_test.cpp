@@ -122,6 +122,45 @@ TEST(Robots, TheBaseGoesRoundACornerItsRouteWouldGraze) {
   EXPECT_LT(translation_distance(robot.base(), goal), 1e-9);
 }
 
+// Fault seeds 2 and 4 of the demo: a motion tried again stopped with the held knife 0.5 mm over
+// the board, nearer than the 2 mm collision margin yet apart, and no route could start from
+// there. Here the empty gripper is brought 0.5 to 1.5 mm over the counter: a free move away
+// plans from it.
+TEST(Robots, AFreeMoveStartsNearerThanTheMarginYetApart) {
+  World w = test::scene_from_text(
+      "robot:\n  base: {x: 0.73, y: 0.60, yaw: 0.0}\n  torso: 0.3\nobjects: []\n");
+  EpisodeLog log;
+  SimulatedRobot robot(w, log);
+  Mat3 down;  // the tool's approach (x) pointing down
+  down.col(0) = -Vec3::UnitZ(), down.col(1) = Vec3::UnitY(), down.col(2) = Vec3::UnitX();
+  const auto at = [&](double z) {
+    Pose p = Pose::Identity();
+    p.linear() = down, p.translation() = Vec3(1.40, 0.45, z);
+    return p;
+  };
+  const auto gap_to_counter = [&] {
+    CollisionOptions far;
+    far.margin = 0.05;
+    far.only_arm = true;
+    for (const CollisionPair& c :
+         w.check_collisions(CollisionMode::AvoidAll, Arm::Right, far).pairs)
+      if (c.b == "sink-counter") return c.distance;
+    return 0.05;
+  };
+  ArmMoveRequest anyhow{.label = "down", .collision = CollisionMode::AllowAll, .straight = false};
+  double z = 0.95, gap = 1;
+  for (int k = 0; k < 8 && !(gap > 0.0005 && gap < 0.0015); ++k) {
+    robot.move_arm(Arm::Right, {at(z)}, anyhow);
+    gap = gap_to_counter();
+    z -= gap - 0.001;
+  }
+  ASSERT_GT(gap, 0.0005);
+  ASSERT_LT(gap, 0.0015);
+  ArmMoveRequest away{.label = "away", .collision = CollisionMode::AvoidAll, .straight = false};
+  EXPECT_NO_THROW(robot.move_arm(Arm::Right, {at(1.05)}, away));
+  EXPECT_GT(gap_to_counter(), 0.05 - 1e-9);
+}
+
 TEST(Robots, AnEmptySourceTiltedBackGoesRoundAJointLimit) {
   // Campaign trial 372 (seed 1): the cup poured empty into cup-2 from its back side, the left
   // arm's first step back from 97 degrees would jump 0.62 rad across a joint limit.
