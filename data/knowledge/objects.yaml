@@ -263,6 +263,61 @@ types:
           right: [0, -0.04, 0.045]
           front: [-0.04, 0, 0.045]
           back: [0.04, 0, 0.045]
+  # Containers with handles (docs/world.md, "Handles"): each handle is a box against the wall
+  # (out from it, along it, up) that the fingers close on, and a grasp of its name.
+  # A ceramic mug (11 oz: 8.2 cm across, 9.5 cm tall, walls 5 mm, 330 g), its handle on its -y
+  # side (a right-handed setting seen from the robot): 3.5 cm out, 1.2 cm thick, 6.5 cm tall.
+  mug:
+    is-a: container
+    size: [0.082, 0.082, 0.095]
+    mass: 0.33
+    colour: [0.85, 0.30, 0.25, 1.0]
+    handles:
+      - {side: -y, size: [0.035, 0.012, 0.065], z: 0.005}
+    manipulation:
+      pour:
+        lip:
+          left: [0, 0.02, 0.055]
+          right: [0, -0.02, 0.055]
+          front: [-0.02, 0, 0.055]
+          back: [0.02, 0, 0.055]
+  # A 1 l glass pitcher (10.5 cm across, 19.5 cm tall, walls 3 mm, 450 g): wider than the
+  # gripper opens, so it is taken by its handle only (4.5 cm out, 1.5 cm thick, 12 cm tall).
+  pitcher:
+    is-a: container
+    size: [0.105, 0.105, 0.195]
+    wall-thickness: 0.003
+    mass: 0.45
+    colour: [0.75, 0.88, 0.92, 0.6]
+    handles:
+      - {side: -y, size: [0.045, 0.015, 0.12], z: 0.02}
+    manipulation:
+      pour:
+        lip:
+          left: [0, 0.03, 0.105]
+          right: [0, -0.03, 0.105]
+          front: [-0.03, 0, 0.105]
+          back: [0.03, 0, 0.105]
+  # A 20 cm steel pot (11 cm tall, about 4 l, walls 3 mm, 1.1 kg) with two flat side handles
+  # near the rim (4.5 cm out, 7 cm wide, 1.5 cm thick: the fingers close across their
+  # thickness, one above and one below). Poured into.
+  pot:
+    is-a: container
+    size: [0.20, 0.20, 0.11]
+    wall-thickness: 0.003
+    mass: 1.1
+    colour: [0.62, 0.63, 0.66, 1.0]
+    handles:
+      - {name: left-handle, side: +y, size: [0.045, 0.07, 0.015], z: 0.045}
+      - {name: right-handle, side: -y, size: [0.045, 0.07, 0.015], z: 0.045}
+    manipulation:
+      pour:
+        from: false
+        lip:
+          left: [0, 0.06, 0.065]
+          right: [0, -0.06, 0.065]
+          front: [-0.06, 0, 0.065]
+          back: [0.06, 0, 0.065]
   # The bottle is modelled without its neck: an open container of the bottle's bounding box.
   bottle:
     is-a: container

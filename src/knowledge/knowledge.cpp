@@ -23,6 +23,37 @@ ShapeKind read_shape(const YamlInput& in, const YAML::Node& node) {
   in.fail(node, fmt::format("unknown shape '{}' ({})", s, kShapeNames.list()));
 }
 
+constexpr double kLeastHandle = 0.003, kMostHandle = 0.3;  // m, each side of a handle's box
+
+Vec3 read_handle_side(const YamlInput& in, const YAML::Node& node) {
+  const std::string s = in.string(node, "handle side");
+  if (s == "+x") return Vec3::UnitX();
+  if (s == "-x") return -Vec3::UnitX();
+  if (s == "+y") return Vec3::UnitY();
+  if (s == "-y") return -Vec3::UnitY();
+  in.fail(node, fmt::format("handle side '{}' must be +x, -x, +y or -y", s));
+}
+
+std::vector<Handle> read_handles(const YamlInput& in, const YAML::Node& node,
+                                 const std::string& type) {
+  in.require_sequence(node, "handles");
+  std::vector<Handle> handles;
+  for (const YAML::Node& h : node) {
+    in.require_map(h, "handle", {"name", "side", "size", "z"});
+    Handle handle;
+    if (h["name"]) handle.name = in.string(h["name"], "handle name");
+    handle.side = read_handle_side(in, in.required(h, "side", "handle"));
+    handle.size = in.vec3(in.required(h, "size", "handle"), "handle size [out, along, up]",
+                          kLeastHandle, kMostHandle);
+    if (h["z"]) handle.z = in.number(h["z"], "handle z", -kMaxSize, kMaxSize);
+    for (const Handle& before : handles)
+      if (before.name == handle.name)
+        in.fail(h, fmt::format("type '{}' has two handles named '{}'", type, handle.name));
+    handles.push_back(handle);
+  }
+  return handles;
+}
+
 /// Reads one type entry; fields it omits are inherited from `parent` when given.
 ObjectType read_type(const YamlInput& in, const std::string& name, const YAML::Node& node,
                      const ObjectType* parent) {
@@ -57,6 +88,17 @@ ObjectType read_type(const YamlInput& in, const std::string& name, const YAML::N
       t.slots.push_back({v[0], v[1]});
     }
   }
+  if (node["handles"]) t.handles = read_handles(in, node["handles"], name);
+  if (!t.handles.empty() && t.shape != ShapeKind::Container)
+    in.fail(node["handles"] ? node["handles"] : node,
+            fmt::format("type '{}': handles go with shape container", name));
+  if (t.size)
+    for (const Handle& h : t.handles)
+      if (std::abs(h.z) + h.size.z() / 2 > t.size->z() / 2 + 1e-9)
+        in.fail(node["handles"] ? node["handles"] : node,
+                fmt::format("handle '{}' of type '{}' ({} m tall at z {}) reaches past the body's "
+                            "{} m height",
+                            h.name, name, h.size.z(), h.z, t.size->z()));
   if ((t.shape == ShapeKind::Slotted) != !t.slots.empty())
     in.fail(node, fmt::format("type '{}': slots go with shape slotted, and it needs them", name));
   if (t.shape == ShapeKind::Slotted && t.size)
@@ -107,8 +149,8 @@ Knowledge Knowledge::extended_with(const YamlInput& in) const {
                                     k.types_.at(name).defined_at));
     const YAML::Node body = kv.second.IsNull() ? YAML::Node(YAML::NodeType::Map) : kv.second;
     in.require_map(body, fmt::format("type '{}'", name),
-                   {"is-a", "size", "shape", "wall-thickness", "slots", "mass", "rolling-friction",
-                    "colour", "manipulation"});
+                   {"is-a", "size", "shape", "wall-thickness", "slots", "handles", "mass",
+                    "rolling-friction", "colour", "manipulation"});
     pending.emplace(name, Entry{kv.first, body});
     bodies.emplace_back(name, body);
   }

@@ -1,6 +1,7 @@
 // The shapes' sizes and the boxes of compound shapes (include/cutpour/knowledge/shapes.hpp).
 #include "cutpour/knowledge/shapes.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -35,6 +36,34 @@ std::vector<BoxPart> container_parts(const Vec3& size, double wall) {
           {{h.x() - wall / 2, 0, 0}, {wall, size.y(), size.z()}},
           {{0, -h.y() + wall / 2, 0}, {size.x() - 2 * wall, wall, size.z()}},
           {{0, h.y() - wall / 2, 0}, {size.x() - 2 * wall, wall, size.z()}}};
+}
+
+std::vector<BoxPart> handle_parts(const Vec3& size, const std::vector<Handle>& handles) {
+  std::vector<BoxPart> parts;
+  for (const Handle& h : handles) {
+    const Vec3 along = Vec3::UnitZ().cross(h.side);  // horizontal, along the wall
+    const double from_centre = h.side.cwiseAbs().dot(size) / 2 + h.size.x() / 2;
+    parts.push_back(
+        {h.side * from_centre + Vec3(0, 0, h.z),
+         h.side.cwiseAbs() * h.size.x() + along.cwiseAbs() * h.size.y() + Vec3(0, 0, h.size.z())});
+  }
+  return parts;
+}
+
+std::vector<BoxPart> grip_parts(const Vec3& size, const std::vector<Handle>& handles) {
+  std::vector<BoxPart> parts = {{Vec3::Zero(), size}};
+  for (const BoxPart& h : handle_parts(size, handles)) parts.push_back(h);
+  return parts;
+}
+
+double outside_of(const BoxPart& part, const Vec3& p) {
+  return ((p - part.centre).cwiseAbs() - part.extent / 2).maxCoeff();
+}
+
+const BoxPart& part_at(const std::vector<BoxPart>& parts, const Vec3& p) {
+  return *std::min_element(parts.begin(), parts.end(), [&](const BoxPart& a, const BoxPart& b) {
+    return outside_of(a, p) < outside_of(b, p);
+  });
 }
 
 std::vector<BoxPart> slotted_parts(const Vec3& size, const std::vector<Slot>& slots,

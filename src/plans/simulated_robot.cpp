@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "cutpour/errors.hpp"
+#include "cutpour/knowledge/shapes.hpp"
 #include "cutpour/planning/arm_planner.hpp"
 #include "cutpour/planning/base_planner.hpp"
 #include "cutpour/plans/simulated_robot.hpp"
@@ -354,17 +355,18 @@ Grip grip_of(const World& world, Arm arm) {
   double nearest_distance = INFINITY;
   for (const ObjectState& o : world.objects()) {
     if (!o.attached_to.empty()) continue;
-    // How far the object's box is from the lines between the finger pads, from the tool frame
-    // to the fingertips (0: it crosses one), and its width across the fingers, which must fit
-    // the current opening.
-    double outside = INFINITY;
-    for (double reach : {0.0, kPadReach / 2, kPadReach})
-      for (int i = -4; i <= 4; ++i) {
-        const Vec3 local = o.pose.inverse() * (tool.translation() + reach * tool.linear().col(0) +
-                                               across * (opening / 2 * i / 4));
-        outside = std::min(outside, (local.cwiseAbs() - o.size / 2).maxCoeff());
-      }
-    const double width = (o.pose.linear().transpose() * across).cwiseAbs().dot(o.size);
+    // How far the object's box (or a handle's) is from the lines between the finger pads, from
+    // the tool frame to the fingertips (0: it crosses one), and its width across the fingers,
+    // which must fit the current opening.
+    double outside = INFINITY, width = INFINITY;
+    for (const BoxPart& part : grip_parts(o.size, world.knowledge().type(o.type).handles))
+      for (double reach : {0.0, kPadReach / 2, kPadReach})
+        for (int i = -4; i <= 4; ++i) {
+          const Vec3 local = o.pose.inverse() * (tool.translation() + reach * tool.linear().col(0) +
+                                                 across * (opening / 2 * i / 4));
+          if (const double d = outside_of(part, local); d < outside)
+            outside = d, width = (o.pose.linear().transpose() * across).cwiseAbs().dot(part.extent);
+        }
     if (outside < nearest_distance) {
       nearest_distance = outside;
       grip.nearest = fmt::format("{} is {:.3f} m away, {:.3f} m across", o.name,

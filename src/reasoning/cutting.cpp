@@ -180,7 +180,7 @@ std::vector<Pose> edge_places(const WorldView& w, const ObjectState& knife,
   double innermost = -INFINITY;
   for (const GraspSpec& g : m.grasps)
     if (cuts_in(*m.edge, g))
-      for (const Vec3& c : pad_corners(g.pose(), width_across_fingers(at_origin, g.pose())))
+      for (const Vec3& c : pad_corners(g.pose(), width_across_fingers(w, at_origin, g.pose())))
         innermost = std::max(innermost, c.x());
   const double inward = -innermost - 0.005;
   const Pose base = base_pose(w);

@@ -3,10 +3,42 @@
 #include <algorithm>
 #include <cmath>
 
+#include "cutpour/knowledge/shapes.hpp"
+
 namespace cutpour::grounding {
 
-double width_across_fingers(const ObjectState& o, const Pose& map_T_tool) {
-  return (o.pose.linear().transpose() * map_T_tool.linear().col(1)).cwiseAbs().dot(o.size);
+double width_across_fingers(const WorldView& w, const ObjectState& o, const Pose& map_T_tool) {
+  const std::vector<BoxPart> parts = grip_parts(o.size, w.knowledge().type(o.type).handles);
+  const BoxPart& part = part_at(parts, o.pose.inverse() * map_T_tool.translation());
+  return (o.pose.linear().transpose() * map_T_tool.linear().col(1)).cwiseAbs().dot(part.extent);
+}
+
+constexpr double kHandlePitch = 20 * kPi / 180;
+
+std::vector<ObjectGrasp> grasps_of(const WorldView& w, const ObjectState& o, const Pose& base) {
+  const ObjectType& type = w.knowledge().type(o.type);
+  std::vector<ObjectGrasp> out;
+  const std::vector<BoxPart> parts = handle_parts(o.size, type.handles);
+  for (size_t i = 0; i < parts.size(); ++i) {
+    const Vec3 toward_wall = -type.handles[i].side, along = Vec3::UnitZ().cross(toward_wall);
+    const bool fingers_level = along.cwiseAbs().dot(parts[i].extent) <= parts[i].extent.z();
+    Mat3 object_R_tool;
+    object_R_tool.col(0) = toward_wall;
+    object_R_tool.col(1) = fingers_level ? along : Vec3::UnitZ();
+    object_R_tool.col(2) = toward_wall.cross(object_R_tool.col(1));
+    Pose object_T_tool = Pose::Identity();
+    // Level fingers: the hand pitched down as for a container's grasps (the forearm rises clear
+    // of the counter); the pads still close across the handle.
+    object_T_tool.linear() =
+        fingers_level ? Mat3(object_R_tool *
+                             Eigen::AngleAxisd(kHandlePitch, Vec3::UnitY()).toRotationMatrix())
+                      : object_R_tool;
+    object_T_tool.translation() = parts[i].centre;
+    out.push_back({type.handles[i].name, o.pose * object_T_tool, true});
+  }
+  for (const GraspSpec& g : type.manipulation.grasps)
+    out.push_back({g.name, grasp_frame(o, type.manipulation, base) * g.pose()});
+  return out;
 }
 
 Pose base_pose(const WorldView& w) {
@@ -18,10 +50,13 @@ const Manipulation& manipulation_of(const WorldView& w, const std::string& type)
   return w.knowledge().type(type).manipulation;
 }
 
-Pose grasp_pose(const GraspSpec& g, bool turned) {
-  Pose p = g.pose();
-  if (turned) p.linear() = p.linear() * Eigen::AngleAxisd(kPi, Vec3::UnitX()).toRotationMatrix();
+Pose turned_over(Pose p) {
+  p.linear() = p.linear() * Eigen::AngleAxisd(kPi, Vec3::UnitX()).toRotationMatrix();
   return p;
+}
+
+Pose grasp_pose(const GraspSpec& g, bool turned) {
+  return turned ? turned_over(g.pose()) : g.pose();
 }
 
 Pose grasp_frame(const ObjectState& o, const Manipulation& m, const Pose& base) {
@@ -71,7 +106,7 @@ std::vector<Vec3> hand_corners(const WorldView& w, Arm arm, const Pose& map_T_to
 
 bool grasp_is_physical(const WorldView& w, const ObjectState& o, const Pose& map_T_tool,
                        const std::string& grasp, Why& why) {
-  const double width = width_across_fingers(o, map_T_tool);
+  const double width = width_across_fingers(w, o, map_T_tool);
   if (width > max_opening(w)) {
     why.note(
         FailureKind::DesignatorUnresolvable,

@@ -53,6 +53,8 @@ inline Pose with_z_offset(Pose p, double dz) {
 
 Pose base_pose(const WorldView& w);
 const Manipulation& manipulation_of(const WorldView& w, const std::string& type);
+/// A tool-frame pose rolled half a turn about its x (the hand turned over).
+Pose turned_over(Pose p);
 /// The tool-frame pose of a grasp in its grasp frame, perhaps rolled half a turn about x.
 Pose grasp_pose(const GraspSpec& g, bool turned);
 /// map_T_grasp_frame of an object: its own frame or its work frame (knowledge decides).
@@ -62,8 +64,20 @@ std::optional<Pose> held_pose(const WorldView& w, Arm arm, const std::string& ob
 /// The narrower of the two grippers' widest openings.
 double max_opening(const WorldView& w);
 /// How wide `o` is across the fingers of a gripper at map_T_tool (the fingers close along the
-/// tool frame's y).
-double width_across_fingers(const ObjectState& o, const Pose& map_T_tool);
+/// tool frame's y): the part of it they close on (its box, or the handle the tool frame is at).
+double width_across_fingers(const WorldView& w, const ObjectState& o, const Pose& map_T_tool);
+
+/// One way to take an object: the tool frame's pose in the map.
+struct ObjectGrasp {
+  std::string name;
+  Pose map_T_tool;
+  bool of_handle = false;
+};
+/// The object's grasps: one per handle of its type first (a mug is taken by its handle), named
+/// as the handle, then its knowledge's (in its grasp frame). A handle's grasp: the tool frame at
+/// the handle's centre, the hand coming toward the wall, the fingers closing across the
+/// handle's thinner side (level fingers pitched down as the container grasps are).
+std::vector<ObjectGrasp> grasps_of(const WorldView& w, const ObjectState& o, const Pose& base);
 
 /// The corners of the two finger pads' boxes of a gripper at map_T_tool closed on something
 /// `width` across: along the fingers from their tips back, across from its faces outward, and

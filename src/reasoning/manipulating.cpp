@@ -18,10 +18,10 @@ void resolve_picking_up(const Designator& d, const WorldView& w, const Pose& bas
                  fmt::format("the {} hand is not free for {}", arm_name(arm), o.name));
         continue;
       }
-      for (const GraspSpec& g : m.grasps) {
+      const std::vector<ObjectGrasp> grasps = grasps_of(w, o, base);
+      for (const ObjectGrasp& g : grasps) {
         if (auto want = d.find_symbol("grasp"); want && *want != g.name) continue;
-        if (!grasp_is_physical(w, o, grasp_frame(o, m, base) * grasp_pose(g, false), g.name, why))
-          continue;
+        if (!grasp_is_physical(w, o, g.map_T_tool, g.name, why)) continue;
         for (bool turned : {false, true}) {
           ResolvedAction a;
           a.type = ActionType::PickingUp;
@@ -30,26 +30,27 @@ void resolve_picking_up(const Designator& d, const WorldView& w, const Pose& bas
           a.grasp = g.name;
           a.grasp_turned = turned;
           // Open 1 cm wider than the object is across the fingers, at least as the knowledge says.
-          const double across = width_across_fingers(o, grasp_frame(o, m, base) * g.pose());
+          const double across = width_across_fingers(w, o, g.map_T_tool);
           a.gripper_opening = std::min(std::max(m.opening, across + 0.01), max_opening(w));
           a.effort = m.effort;
           a.map_T_base = base;
           const TakeUpDistances moves =
               take_up_distances(w.objects(), o, o.pose, {m.pregrasp, m.lift});
-          a.segments = grasp_trajectory(grasp_frame(o, m, base) * grasp_pose(g, turned),
+          a.segments = grasp_trajectory(turned ? turned_over(g.map_T_tool) : g.map_T_tool,
                                         moves.pregrasp, moves.lift, arm);
           for (TrajectorySegment& s : a.segments) s.object = o.name;
           a.explanations["arm"] =
               d.has("arm") ? "given"
                            : fmt::format("{}: the hand on the object's side first", arm_name(arm));
-          a.explanations["grasp"] = d.has("grasp")
-                                        ? "given"
-                                        : fmt::format("{}{}: {} knowledge", g.name,
-                                                      turned ? " (hand turned)" : "", o.type);
+          a.explanations["grasp"] =
+              d.has("grasp") ? "given"
+                             : fmt::format("{}{}: {}", g.name, turned ? " (hand turned)" : "",
+                                           g.of_handle ? fmt::format("the handle of {}", o.name)
+                                                       : fmt::format("{} knowledge", o.type));
           out.push_back(std::move(a));
         }
       }
-      if (m.grasps.empty())
+      if (grasps.empty())
         why.note(FailureKind::DesignatorUnresolvable,
                  fmt::format("{} has no grasps in the knowledge", o.type));
     }

@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "cutpour/fluid/fluid.hpp"
+#include "cutpour/knowledge/shapes.hpp"
 #include "cutpour/reasoning/choices.hpp"
 #include "grounding.hpp"
 
@@ -13,12 +14,22 @@ using namespace grounding;
 
 namespace {
 
-/// Tilting is a wrist roll when the hand points along the tilt axis: from the front for a pour
-/// to the side, from the arm's own side for a pour forward or back.
-std::string grasp_for(const Designator& d, PourSide side, Arm arm) {
-  if (auto g = d.find_symbol("grasp")) return std::string(*g);
+/// The grasps tried for a pour: the designator's, else those whose tilt is a wrist roll, the
+/// hand pointing along the tilt axis (map, horizontal): the source's handles that face so (a
+/// mug is taken by its handle), then from the front for a pour to the side, from the arm's own
+/// side for a pour forward or back.
+std::vector<std::string> grasps_for(const Designator& d, const std::vector<ObjectGrasp>& grasps,
+                                    PourSide side, const Vec3& tilt_axis, Arm arm) {
+  if (auto g = d.find_symbol("grasp")) return {std::string(*g)};
+  std::vector<std::string> names;
+  for (const ObjectGrasp& g : grasps) {
+    const Vec3 approach = g.map_T_tool.linear().col(0);
+    if (g.of_handle && std::abs(approach.dot(tilt_axis)) >= std::cos(kPi / 4) * approach.norm())
+      names.push_back(g.name);
+  }
   const bool lateral = side == PourSide::Left || side == PourSide::Right;
-  return lateral ? "front" : std::string(arm_name(arm));
+  names.push_back(lateral ? "front" : std::string(arm_name(arm)));
+  return names;
 }
 
 }  // namespace
@@ -41,7 +52,8 @@ std::vector<PourChoice> pour_choices(const Designator& d, const WorldView& w, co
     for (const ObjectState& o : named ? ground(*named, w) : w.objects()) {
       if (o.name == target.name) continue;
       const Manipulation& m = manipulation_of(w, o.type);
-      if (m.pour && m.pour->from && !m.grasps.empty())
+      if (m.pour && m.pour->from &&
+          !(m.grasps.empty() && w.knowledge().type(o.type).handles.empty()))
         sources.push_back(o);
       else if (named)
         not_sources.push_back(fmt::format("{} ({})", o.name, o.type));
@@ -59,7 +71,6 @@ std::vector<PourChoice> pour_choices(const Designator& d, const WorldView& w, co
       continue;
     }
     for (const ObjectState& source : sources) {
-      const Manipulation& sm = manipulation_of(w, source.type);
       std::vector<Arm> preferred;
       if (source.held_by) {
         preferred = {*source.held_by};
@@ -91,23 +102,37 @@ std::vector<PourChoice> pour_choices(const Designator& d, const WorldView& w, co
             continue;
           }
           c.gripper_T_source = held_pose(w, arm, source.name);
-          c.grasp = c.gripper_T_source ? "held" : grasp_for(d, c.side, arm);
-          const GraspSpec* grasp = sm.grasp(c.grasp);
-          if (!c.gripper_T_source && !grasp) {
-            why.note(FailureKind::DesignatorUnresolvable,
-                     fmt::format("{} has no grasp '{}'", source.type, c.grasp));
+          if (c.gripper_T_source) {
+            c.grasp = "held";
+            c.map_T_grasp = w.link_pose(w.model().config().arm(arm).tool_frame);
+            out.push_back(c);
             continue;
           }
-          c.map_T_grasp = c.gripper_T_source ? w.link_pose(w.model().config().arm(arm).tool_frame)
-                                             : grasp_frame(source, sm, base) * grasp->pose();
-          if (!c.gripper_T_source && !grasp_is_physical(w, source, c.map_T_grasp, c.grasp, why))
-            continue;
-          out.push_back(c);
+          const std::vector<ObjectGrasp> grasps = grasps_of(w, source, base);
+          const Vec3 tilt_axis = work_frame(target.pose, target.size, base).linear() *
+                                 Vec3::UnitZ().cross(side_direction(c.side));
+          for (const std::string& name : grasps_for(d, grasps, c.side, tilt_axis, arm)) {
+            const auto grasp = std::find_if(grasps.begin(), grasps.end(),
+                                            [&](const ObjectGrasp& g) { return g.name == name; });
+            if (grasp == grasps.end()) {
+              why.note(FailureKind::DesignatorUnresolvable,
+                       fmt::format("{} has no grasp '{}'", source.type, name));
+              continue;
+            }
+            if (!grasp_is_physical(w, source, grasp->map_T_tool, name, why)) continue;
+            c.grasp = name;
+            c.grasp_of_handle = grasp->of_handle;
+            c.map_T_grasp = grasp->map_T_tool;
+            out.push_back(c);
+          }
         }
       }
     }
   }
   if (out.empty()) failure = why.failure;
+  // A source with a handle is taken by it wherever the pour can be a wrist roll from it.
+  std::stable_partition(out.begin(), out.end(),
+                        [](const PourChoice& c) { return c.grasp_of_handle; });
   return out;
 }
 
@@ -164,9 +189,13 @@ double lip_rise(const PourGeometry& g, PourSide side, const PourChoice& c, const
     bool source_may_pass;  // the source over it: the target (lip_clearance keeps its rim clear)
   };
   std::vector<Obstacle> obstacles;
-  for (const ObjectState& o : w.objects())
-    if (o.name != c.source.name && !o.held_by)
-      obstacles.push_back({o.pose.inverse(), o.size / 2, o.name == c.target.name});
+  for (const ObjectState& o : w.objects()) {
+    if (o.name == c.source.name || o.held_by) continue;
+    const std::vector<BoxPart> parts = grip_parts(o.size, w.knowledge().type(o.type).handles);
+    for (size_t i = 0; i < parts.size(); ++i)  // the body, then its handles
+      obstacles.push_back({(o.pose * Eigen::Translation3d(parts[i].centre)).inverse(),
+                           parts[i].extent / 2, i == 0 && o.name == c.target.name});
+  }
   if (const std::optional<Surface> below = w.surface_below(c.target.pose.translation())) {
     Pose top = Pose::Identity();
     top.translation() = Vec3((below->x_min + below->x_max) / 2, (below->y_min + below->y_max) / 2,
@@ -175,35 +204,38 @@ double lip_rise(const PourGeometry& g, PourSide side, const PourChoice& c, const
         {top.inverse(),
          Vec3((below->x_max - below->x_min) / 2, (below->y_max - below->y_min) / 2, 0.5), false});
   }
-  // Points on the source: on its edges 2 mm apart (where it crosses the edge of what is below
-  // it, its lowest point there is on an edge), and 9 by 9 on each face (a face over a corner).
+  // Points on the source and its handles (source frame): on their edges 2 mm apart (where one
+  // crosses the edge of what is below it, its lowest point there is on an edge), and 9 by 9 on
+  // each face (a face over a corner).
   std::vector<Vec3> source_points;
-  const Vec3 half_source = g.source_size / 2;
-  for (int axis = 0; axis < 3; ++axis) {
-    const int a = (axis + 1) % 3, b = (axis + 2) % 3;
-    const int along = static_cast<int>(std::ceil(g.source_size[axis] / 0.002));
-    for (double sa : {-1.0, 1.0})
-      for (double sb : {-1.0, 1.0})
-        for (int i = 0; i <= along; ++i) {
-          Vec3 u;
-          u[axis] = (double(i) / along - 0.5) * g.source_size[axis];
-          u[a] = sa * half_source[a];
-          u[b] = sb * half_source[b];
-          source_points.push_back(u);
-        }
-    constexpr int kGrid = 8;
-    for (double face : {-1.0, 1.0})
-      for (int i = 0; i <= kGrid; ++i)
-        for (int j = 0; j <= kGrid; ++j) {
-          Vec3 u;
-          u[axis] = face * half_source[axis];
-          u[a] = (double(i) / kGrid - 0.5) * g.source_size[a];
-          u[b] = (double(j) / kGrid - 0.5) * g.source_size[b];
-          source_points.push_back(u);
-        }
+  for (const BoxPart& part : grip_parts(g.source_size, w.knowledge().type(c.source.type).handles)) {
+    const Vec3 half_part = part.extent / 2;
+    for (int axis = 0; axis < 3; ++axis) {
+      const int a = (axis + 1) % 3, b = (axis + 2) % 3;
+      const int along = static_cast<int>(std::ceil(part.extent[axis] / 0.002));
+      for (double sa : {-1.0, 1.0})
+        for (double sb : {-1.0, 1.0})
+          for (int i = 0; i <= along; ++i) {
+            Vec3 u;
+            u[axis] = (double(i) / along - 0.5) * part.extent[axis];
+            u[a] = sa * half_part[a];
+            u[b] = sb * half_part[b];
+            source_points.push_back(part.centre + u);
+          }
+      constexpr int kGrid = 8;
+      for (double face : {-1.0, 1.0})
+        for (int i = 0; i <= kGrid; ++i)
+          for (int j = 0; j <= kGrid; ++j) {
+            Vec3 u;
+            u[axis] = face * half_part[axis];
+            u[a] = (double(i) / kGrid - 0.5) * part.extent[a];
+            u[b] = (double(j) / kGrid - 0.5) * part.extent[b];
+            source_points.push_back(part.centre + u);
+          }
+    }
   }
   const PourPivot p = pour_pivot(g, side);
-  const double width = width_across_fingers(c.source, c.map_T_grasp);
+  const double width = width_across_fingers(w, c.source, c.map_T_grasp);
   double rise = 0;
   auto clear = [&](const Vec3& point, bool of_source) {
     for (const Obstacle& o : obstacles) {
@@ -328,9 +360,10 @@ void explain_pour(const PourChoice& c, const Designator& d, const WorldView& w, 
                   ? "given"
                   : fmt::format("{}: sides tried in the order {}, the arm's own side first",
                                 pour_side_name(c.side), fmt::join(c.sides_tried, ", "));
-  e["grasp"] = held ? "the source is already held"
-               : d.has("grasp")
-                   ? "given"
+  e["grasp"] = held             ? "the source is already held"
+               : d.has("grasp") ? "given"
+               : c.grasp_of_handle
+                   ? fmt::format("{}: {} is taken by its handle", c.grasp, c.source.name)
                    : fmt::format("{}: {} the tilt is a roll of the wrist", c.grasp,
                                  lateral ? "from the front, so that tilting to the side"
                                          : "from the arm's side, so that tilting forward or back");

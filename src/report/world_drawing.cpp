@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "cutpour/errors.hpp"
+#include "cutpour/knowledge/shapes.hpp"
 #include "cutpour/world/world.hpp"
 
 namespace cutpour {
@@ -115,6 +116,12 @@ DrawList draw_frame(const WorldModel& models, const ReplayFrame& frame) {
       d.wall = models.knowledge().type(o.type).wall_thickness;
     if (o.piece) d.piece = *o.piece;
     list.drawables.push_back(d);
+    if (!models.knowledge().has(o.type)) continue;
+    const std::vector<Handle>& handles = models.knowledge().type(o.type).handles;
+    const std::vector<BoxPart> parts = handle_parts(o.size, handles);
+    for (std::size_t i = 0; i < parts.size(); ++i)
+      list.drawables.push_back({fmt::format("{}/{}", o.name, handles[i].name), Shape::Box,
+                                o.pose * at(parts[i].centre), parts[i].extent, d.colour});
   }
   return list;
 }

@@ -61,9 +61,11 @@ std::vector<std::unique_ptr<btCollisionShape>> World::Impl::object_shapes(
     case ShapeKind::Slotted: {
       auto compound = std::make_unique<btCompoundShape>();
       shapes.push_back(nullptr);
-      for (const BoxPart& part : kind == ShapeKind::Container
-                                     ? container_parts(size, wall)
-                                     : slotted_parts(size, type.slots, wall)) {
+      std::vector<BoxPart> parts = kind == ShapeKind::Container
+                                       ? container_parts(size, wall)
+                                       : slotted_parts(size, type.slots, wall);
+      for (const BoxPart& handle : handle_parts(size, type.handles)) parts.push_back(handle);
+      for (const BoxPart& part : parts) {
         shapes.push_back(box_shape(part.extent));
         btTransform t;
         t.setIdentity();

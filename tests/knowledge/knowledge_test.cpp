@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "cutpour/errors.hpp"
+#include "cutpour/knowledge/shapes.hpp"
 
 namespace cutpour {
 namespace {
@@ -160,6 +161,48 @@ TEST(Knowledge, BadFilesNameFileLineAndValue) {
   m = error_of("types:\n  a: {shape: container, size: [0.01, 0.1, 0.1], wall-thickness: 0.01}\n");
   EXPECT_TRUE(has(m, "wall-thickness")) << m;
   EXPECT_THROW(Knowledge::from_yaml_file("/nonexistent/k.yaml"), InputError);
+}
+
+// The mug and the pitcher have one handle, the pot two (named); each handle is a box against
+// its wall, and bad handles name their file, line and value.
+TEST(Knowledge, HandlesStandOutOfTheirWallsAndBadOnesAreNamed) {
+  const ObjectType& mug = objects().type("mug");
+  ASSERT_EQ(mug.handles.size(), 1u);
+  EXPECT_EQ(mug.handles[0].name, "handle");
+  const std::vector<BoxPart> parts = handle_parts(*mug.size, mug.handles);
+  ASSERT_EQ(parts.size(), 1u);
+  // On the -y side: from the wall at y = -0.041 out to -0.076; 1.2 cm along x, 6.5 cm tall.
+  EXPECT_TRUE(parts[0].centre.isApprox(Vec3(0, -0.041 - 0.0175, 0.005), 1e-9))
+      << parts[0].centre.transpose();
+  EXPECT_TRUE(parts[0].extent.isApprox(Vec3(0.012, 0.035, 0.065), 1e-9))
+      << parts[0].extent.transpose();
+  EXPECT_EQ(objects().type("pitcher").handles.size(), 1u);
+  const ObjectType& pot = objects().type("pot");
+  ASSERT_EQ(pot.handles.size(), 2u);
+  EXPECT_EQ(pot.handles[0].name, "left-handle");
+  EXPECT_EQ(pot.handles[1].name, "right-handle");
+  EXPECT_FALSE(pot.manipulation.pour->from);  // two hands pour it: not yet
+
+  auto has = [](const std::string& msg, const std::string& part) {
+    return msg.find(part) != std::string::npos;
+  };
+  const std::string container = "types:\n  a:\n    shape: container\n    size: [0.1, 0.1, 0.1]\n";
+  std::string m = error_of(container + "    handles: [{side: up, size: [0.03, 0.01, 0.05]}]\n");
+  EXPECT_TRUE(has(m, "k.yaml:5:") && has(m, "handle side 'up'")) << m;
+  m = error_of(container + "    handles: [{side: +x, size: [0.03, 0.001, 0.05]}]\n");
+  EXPECT_TRUE(has(m, "k.yaml:5:") && has(m, "0.001")) << m;
+  m = error_of(container + "    handles: [{side: +x, size: [0.03, 0.01, 0.08], z: 0.02}]\n");
+  EXPECT_TRUE(has(m, "reaches past the body's 0.1 m height")) << m;
+  m = error_of(container +
+               "    handles: [{side: +x, size: [0.03, 0.01, 0.05]}, {side: -x, "
+               "size: [0.03, 0.01, 0.05]}]\n");
+  EXPECT_TRUE(has(m, "two handles named 'handle'")) << m;
+  m = error_of(
+      "types:\n  a:\n    size: [0.1, 0.1, 0.1]\n    handles: [{side: +x, size: [0.03, "
+      "0.01, 0.05]}]\n");
+  EXPECT_TRUE(has(m, "handles go with shape container")) << m;
+  m = error_of(container + "    handles: [{side: +x}]\n");
+  EXPECT_TRUE(has(m, "k.yaml:5:") && has(m, "size")) << m;
 }
 
 }  // namespace

@@ -1,6 +1,8 @@
 #include "cutpour/reasoning/reasoning.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <numbers>
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -180,6 +182,48 @@ TEST(Reasoning, PouringPicksASourceSideAndAngle) {
     EXPECT_EQ(g.pour().side, PourSide::Back);
     EXPECT_EQ(g.arm, Arm::Right);
     EXPECT_DOUBLE_EQ(g.pour().tilt_angle_deg, 80);
+  }
+}
+
+// A handle is a grasp of its name: the hand comes toward the wall pitched down, its fingers
+// across the handle (1.2 cm for the mug's); the pitcher's body is wider than the gripper
+// opens, so it is poured only by its handle, and only from sides that tilt it as a wrist roll.
+TEST(Reasoning, ContainersWithHandlesAreTakenByThemAndThePitcherOnlySo) {
+  SceneState w = test::scene_state_from_text(
+      "robot:\n  base: {x: 0.73, y: 0.60, yaw: 0.0}\n  torso: 0.3\nobjects:\n"
+      "  - {name: mug-1, type: mug, position: [1.40, 0.38]}\n"
+      "  - {name: pitcher-1, type: pitcher, position: [1.40, 0.80], yaw: 0.5}\n"
+      "  - {name: bowl-1, type: bowl, position: [1.45, 0.60]}\n");
+  const auto mugs = resolve_in(w, "(an action (type picking-up) (object (an object (type mug))))");
+  ASSERT_FALSE(mugs.empty());
+  EXPECT_EQ(mugs.front().grasp, "handle");
+  EXPECT_EQ(mugs.front().explanations.at("grasp"), "handle: the handle of mug-1");
+  EXPECT_NEAR(mugs.front().gripper_opening, 0.09, 1e-9);    // the knowledge's 10 cm, as it opens
+  const Pose tool = mugs.front().segments[1].poses.back();  // the grasp itself
+  const Pose mug = w.view().object_pose("mug-1");
+  EXPECT_TRUE((mug.inverse() * tool.translation()).isApprox(Vec3(0, -0.0585, 0.005), 1e-6));
+  EXPECT_NEAR(tool.linear().col(0).z(), -std::sin(20 * std::numbers::pi / 180),
+              1e-9);                                         // pitched down
+  EXPECT_NEAR(std::abs(tool.linear().col(1).x()), 1, 1e-9);  // the fingers across x
+  const auto pours = resolve_in(
+      w,
+      "(an action (type pouring) (object (an object (type bowl))) (source (an object (type "
+      "pitcher))))");
+  ASSERT_FALSE(pours.empty());
+  for (const ResolvedAction& a : pours) {
+    EXPECT_EQ(a.grasp, "handle");
+    EXPECT_EQ(a.explanations.at("grasp"), "handle: pitcher-1 is taken by its handle");
+  }
+  try {
+    resolve_in(w,
+               "(an action (type pouring) (object (an object (type bowl))) (source (an object "
+               "(type pitcher))) (grasp front))");
+    ADD_FAILURE() << "the pitcher's body is taken";
+  } catch (const Failure& f) {
+    EXPECT_NE(std::string(f.what()).find("pitcher-1 is 0.105 m across the fingers of the front "
+                                         "grasp, but the gripper opens only 0.09 m"),
+              std::string::npos)
+        << f.what();
   }
 }
 

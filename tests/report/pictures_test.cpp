@@ -4,6 +4,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <set>
 
 #include <gtest/gtest.h>
@@ -245,6 +246,28 @@ TEST(WorldDrawing, DrawsTheKitchenTheRobotAndTheObjects) {
   EXPECT_THROW(draw_frame(models(), wrong), InputError);
   EXPECT_EQ(camera_names(kitchen()).front(), "default");
   EXPECT_THROW(picture_camera("nope", models(), f, work_view(models(), f), 64, 48), InputError);
+}
+
+// A handle is drawn as a box of the container's colour where the world has it.
+TEST(WorldDrawing, AHandleIsDrawnAgainstItsContainersWall) {
+  ReplayFrame f;
+  f.q = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(pr2().dof()));
+  ReplayObject mug;
+  mug.name = "mug-1", mug.type = "mug", mug.shape = ShapeKind::Container;
+  mug.size = Vec3(0.082, 0.082, 0.095);
+  mug.pose = planar_pose(1.4, 0.4, std::numbers::pi / 2);
+  f.objects.push_back(mug);
+  const DrawList list = draw_frame(models(), f);
+  const auto handle = std::find_if(list.drawables.begin(), list.drawables.end(),
+                                   [](const Drawable& d) { return d.name == "mug-1/handle"; });
+  ASSERT_NE(handle, list.drawables.end());
+  // The mug's -y side turned a quarter: at +x of the map, 5.85 cm from the mug's centre.
+  EXPECT_TRUE(handle->map_T_shape.translation().isApprox(Vec3(1.4585, 0.4, 0.005), 1e-6))
+      << handle->map_T_shape.translation().transpose();
+  EXPECT_TRUE(handle->size.isApprox(Vec3(0.012, 0.035, 0.065), 1e-9));
+  const Rgba& body = list.drawables[list.drawables.size() - 2].colour;
+  EXPECT_EQ(handle->colour.r, body.r);
+  EXPECT_EQ(handle->colour.g, body.g);
 }
 
 TEST(WorldDrawing, BreadCounterAndBackgroundWhereTheyMustBe) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <numbers>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "cutpour/errors.hpp"
@@ -87,6 +88,18 @@ TEST(World, AllSixSetupsLoadSettleAndRestOnTheirSurface) {
   }
 }
 
+/// Every object of `w` has its size in `sizes` and stands still and upright on the sink counter.
+void expect_upright_on_the_counter_at(const World& w, const std::map<std::string, Vec3>& sizes) {
+  for (const ObjectState& s : w.objects()) {
+    SCOPED_TRACE(s.name);
+    EXPECT_TRUE(s.size.isApprox(sizes.at(s.name), 1e-9)) << s.size.transpose();
+    EXPECT_EQ(s.supported_by, "sink-counter");
+    EXPECT_NEAR(bottom_of(s), 0.85, 0.003);
+    EXPECT_GT(s.pose.linear()(2, 2), 0.999);
+    EXPECT_LT(s.linear_velocity.norm(), 0.01);
+  }
+}
+
 TEST(World, TheCucumberCarrotBaguetteGlassAndBowlLoadAtTheirKnowledgeSizeAndSettle) {
   World w = test::scene_from_text(
       "objects:\n"
@@ -101,16 +114,42 @@ TEST(World, TheCucumberCarrotBaguetteGlassAndBowlLoadAtTheirKnowledgeSizeAndSett
                                           {"glass-1", {0.075, 0.075, 0.115}},
                                           {"bowl-1", {0.150, 0.150, 0.065}},
                                           {"baguette-1", {0.600, 0.060, 0.055}}};
-  for (const ObjectState& s : w.objects()) {
-    SCOPED_TRACE(s.name);
-    EXPECT_TRUE(s.size.isApprox(sizes.at(s.name), 1e-9)) << s.size.transpose();
-    EXPECT_EQ(s.supported_by, "sink-counter");
-    EXPECT_NEAR(bottom_of(s), 0.85, 0.003);
-    EXPECT_GT(s.pose.linear()(2, 2), 0.999);
-    EXPECT_LT(s.linear_velocity.norm(), 0.01);
-  }
+  expect_upright_on_the_counter_at(w, sizes);
   EXPECT_GT(w.object("glass-1").liquid_ml, 0);  // a source, filled by default
   EXPECT_EQ(w.object("bowl-1").liquid_ml, 0);   // poured into only
+}
+
+// The mug, the pitcher and the pot stand upright at their knowledge size; their handles are
+// part of their bodies (what is set where a handle is overlaps it).
+TEST(World, TheMugPitcherAndPotLoadWithTheirHandlesAndSettle) {
+  const std::string objects =
+      "objects:\n"
+      "  - {name: mug-1, type: mug, position: [1.45, 0.0]}\n"
+      "  - {name: pitcher-1, type: pitcher, position: [1.45, 0.35], yaw: 1.2}\n"
+      "  - {name: pot-1, type: pot, position: [1.50, 0.80]}\n";
+  World w = test::scene_from_text(objects);
+  EXPECT_LT(w.settle(), 2.0);
+  const std::map<std::string, Vec3> sizes{{"mug-1", {0.082, 0.082, 0.095}},
+                                          {"pitcher-1", {0.105, 0.105, 0.195}},
+                                          {"pot-1", {0.20, 0.20, 0.11}}};
+  expect_upright_on_the_counter_at(w, sizes);
+  EXPECT_GT(w.object("mug-1").liquid_ml, 0);  // sources are filled by default
+  EXPECT_GT(w.object("pitcher-1").liquid_ml, 0);
+  EXPECT_EQ(w.object("pot-1").liquid_ml, 0);  // poured into only
+  // The mug's handle reaches from y = -0.041 to -0.076: a box at y -0.06 overlaps it, one at
+  // -0.09 does not.
+  auto with_box_at = [&](double y) {
+    try {
+      test::scene_from_text(objects + fmt::format("  - {{name: box-1, type: thing, size: [0.02, "
+                                                  "0.02, 0.06], position: [1.45, {}]}}\n",
+                                                  y));
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(with_box_at(-0.06).find("overlaps"), std::string::npos) << with_box_at(-0.06);
+  EXPECT_EQ(with_box_at(-0.09), "no error");
 }
 
 // Round foods are ellipsoids (a convex hull of the whole's rings): they stand on the counter at

@@ -45,6 +45,19 @@ struct Slot {
   double width = 0, depth = 0;
 };
 
+/// A container's handle: a solid box standing out of the wall on `side` (+x, -x, +y or -y of
+/// the object frame), `size` = how far it stands out, how wide it is along the wall and how
+/// tall, its centre `z` above the body's. A loop handle's bar is what the fingers close on; the
+/// box is that bar and the bridges to the wall as one (docs/formats.md). Each handle is also a
+/// grasp of its name: the fingers close across its thinner side, the hand coming toward the
+/// wall.
+struct Handle {
+  std::string name = "handle";
+  Vec3 side = Vec3::UnitY();  ///< the object-frame axis it stands out along (a unit +-x or +-y)
+  Vec3 size = Vec3::Zero();   ///< out from the wall, along the wall, up (m)
+  double z = 0;               ///< its centre above the body's centre (m)
+};
+
 struct ObjectType {
   std::string name;
   std::string parent;        ///< "" for a root type
@@ -52,6 +65,7 @@ struct ObjectType {
   ShapeKind shape = ShapeKind::Box;
   double wall_thickness = 0.005;  ///< metres: containers' walls, slotted bodies' end walls
   std::vector<Slot> slots;        ///< slotted bodies only, in order along x
+  std::vector<Handle> handles;    ///< containers only
   double mass = 0.2;              ///< kg
   /// m: how far ahead of its contact a rolling body's weight bears (Bullet's rolling and
   /// spinning friction); the kitchen's physics when not given. A soft, wet food's flattened

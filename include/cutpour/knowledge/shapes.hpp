@@ -21,6 +21,18 @@ struct BoxPart {
 /// A container's bottom, then its walls at -x, +x (full depth) and -y, +y (between the x walls).
 std::vector<BoxPart> container_parts(const Vec3& size, double wall);
 
+/// The handles' boxes on a container of `size` (each against its wall, knowledge.hpp Handle).
+std::vector<BoxPart> handle_parts(const Vec3& size, const std::vector<Handle>& handles);
+
+/// What fingers may close on: the body's box of `size`, then the handles' boxes.
+std::vector<BoxPart> grip_parts(const Vec3& size, const std::vector<Handle>& handles);
+
+/// The part `p` (in the body's frame) lies deepest in, or is nearest to: the one its distance
+/// to (largest coordinate beyond the half extent) is least.
+const BoxPart& part_at(const std::vector<BoxPart>& parts, const Vec3& p);
+/// How far `p` is outside `part` (negative inside): the largest coordinate beyond its half extent.
+double outside_of(const BoxPart& part, const Vec3& p);
+
 /// A slotted body: its slots side by side across x with walls of one thickness between and
 /// outside them, each slot running along y between end walls of `end_wall`, above a floor left
 /// under it (size z less its depth).
