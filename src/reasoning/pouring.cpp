@@ -14,22 +14,30 @@ using namespace grounding;
 
 namespace {
 
-/// The grasps tried for a pour: the designator's, else those whose tilt is a wrist roll, the
-/// hand pointing along the tilt axis (map, horizontal): the source's handles that face so (a
-/// mug is taken by its handle), then from the front for a pour to the side, from the arm's own
-/// side for a pour forward or back.
-std::vector<std::string> grasps_for(const Designator& d, const std::vector<ObjectGrasp>& grasps,
+/// A grasp of a pour's source and how good it is (less is better): the source's handle where
+/// the tilt is then a wrist roll, the hand pointing along the tilt axis (a mug is taken by its
+/// handle) 0; the body grasp whose tilt is a wrist roll (from the front for a pour to the side,
+/// from the arm's own side for a pour forward or back) 1; a handle whose tilt is not a roll 2.
+struct RankedGrasp {
+  std::string name;
+  int rank = 0;
+};
+
+/// The grasps tried for a pour, best first: the designator's, else as RankedGrasp says.
+std::vector<RankedGrasp> grasps_for(const Designator& d, const std::vector<ObjectGrasp>& grasps,
                                     PourSide side, const Vec3& tilt_axis, Arm arm) {
-  if (auto g = d.find_symbol("grasp")) return {std::string(*g)};
-  std::vector<std::string> names;
-  for (const ObjectGrasp& g : grasps) {
-    const Vec3 approach = g.map_T_tool.linear().col(0);
-    if (g.of_handle && std::abs(approach.dot(tilt_axis)) >= std::cos(kPi / 4) * approach.norm())
-      names.push_back(g.name);
-  }
+  if (auto g = d.find_symbol("grasp")) return {{std::string(*g), 0}};
   const bool lateral = side == PourSide::Left || side == PourSide::Right;
-  names.push_back(lateral ? "front" : std::string(arm_name(arm)));
-  return names;
+  std::vector<RankedGrasp> ranked{{lateral ? "front" : std::string(arm_name(arm)), 1}};
+  for (const ObjectGrasp& g : grasps) {
+    if (!g.of_handle) continue;
+    const Vec3 approach = g.map_T_tool.linear().col(0);
+    const bool rolls = std::abs(approach.dot(tilt_axis)) >= std::cos(kPi / 4) * approach.norm();
+    ranked.push_back({g.name, rolls ? 0 : 2});
+  }
+  std::stable_sort(ranked.begin(), ranked.end(),
+                   [](const RankedGrasp& a, const RankedGrasp& b) { return a.rank < b.rank; });
+  return ranked;
 }
 
 }  // namespace
@@ -111,7 +119,7 @@ std::vector<PourChoice> pour_choices(const Designator& d, const WorldView& w, co
           const std::vector<ObjectGrasp> grasps = grasps_of(w, source, base);
           const Vec3 tilt_axis = work_frame(target.pose, target.size, base).linear() *
                                  Vec3::UnitZ().cross(side_direction(c.side));
-          for (const std::string& name : grasps_for(d, grasps, c.side, tilt_axis, arm)) {
+          for (const auto& [name, rank] : grasps_for(d, grasps, c.side, tilt_axis, arm)) {
             const auto grasp = std::find_if(grasps.begin(), grasps.end(),
                                             [&](const ObjectGrasp& g) { return g.name == name; });
             if (grasp == grasps.end()) {
@@ -122,6 +130,7 @@ std::vector<PourChoice> pour_choices(const Designator& d, const WorldView& w, co
             if (!grasp_is_physical(w, source, grasp->map_T_tool, name, why)) continue;
             c.grasp = name;
             c.grasp_of_handle = grasp->of_handle;
+            c.grasp_rank = rank;
             c.map_T_grasp = grasp->map_T_tool;
             out.push_back(c);
           }
@@ -131,8 +140,9 @@ std::vector<PourChoice> pour_choices(const Designator& d, const WorldView& w, co
   }
   if (out.empty()) failure = why.failure;
   // A source with a handle is taken by it wherever the pour can be a wrist roll from it.
-  std::stable_partition(out.begin(), out.end(),
-                        [](const PourChoice& c) { return c.grasp_of_handle; });
+  std::stable_sort(out.begin(), out.end(), [](const PourChoice& a, const PourChoice& b) {
+    return a.grasp_rank < b.grasp_rank;
+  });
   return out;
 }
 
@@ -339,6 +349,24 @@ ResolvedAction pour_action(const PourChoice& c, const Designator& d, const World
   return a;
 }
 
+namespace {
+
+/// The name of a handle of the source that points down at the most tilt (more than 30 degrees
+/// below level, on the edge the liquid leaves over), "" when none does.
+std::string handle_under_the_stream(const PourChoice& c, const ResolvedAction& a,
+                                    const WorldView& w) {
+  const Pose gripper_T_source =
+      c.gripper_T_source ? *c.gripper_T_source : c.map_T_grasp.inverse() * c.source.pose;
+  const Mat3 tilted =
+      (a.pour().pivot.tilted(a.pour().tilt_angle_deg * kPi / 180) * gripper_T_source).linear();
+  for (const Handle& h : w.knowledge().type(c.source.type).handles) {
+    if ((tilted * h.side).z() < -0.5) return h.name;
+  }
+  return "";
+}
+
+}  // namespace
+
 void explain_pour(const PourChoice& c, const Designator& d, const WorldView& w, ResolvedAction& a) {
   const bool held = c.gripper_T_source.has_value();
   const std::string own(arm_name(c.arm));
@@ -400,6 +428,13 @@ void resolve_pouring(const Designator& d, const WorldView& w, const Pose& base, 
   std::optional<Failure> failure;
   for (const PourChoice& c : pour_choices(d, w, base, failure)) {
     ResolvedAction a = pour_action(c, d, w, base);
+    if (const std::string handle = handle_under_the_stream(c, a, w); !handle.empty()) {
+      why.note(FailureKind::DesignatorUnresolvable,
+               fmt::format("poured from its {} side by the {} grasp, {}'s {} would hang under "
+                           "the stream",
+                           pour_side_name(c.side), c.grasp, c.source.name, handle));
+      continue;
+    }
     explain_pour(c, d, w, a);
     out.push_back(std::move(a));
   }

@@ -299,9 +299,27 @@ void draw_pour(Draw& d, Draw& variant, bool from_bottle, const std::optional<Pla
   const double ys[] = {wy - 0.25, wy, wy + 0.2};
   const auto jitter = [&] { return d.uniform(-0.03, 0.03); };
   const double scale = d.uniform(0.9, 1.1);
-  const std::string source_type = from_bottle ? "bottle" : variant.chance(0.25) ? "glass" : "cup";
+  const double s = variant.uniform();
+  const std::string source_type = from_bottle ? "bottle"
+                                  : s < 0.6   ? "cup"
+                                  : s < 0.8   ? "glass"
+                                  : s < 0.9   ? "mug"
+                                              : "pitcher";
+  // The pitcher's pouring edge is its whole 10 cm side (no spout is modelled): it pours into
+  // the bowl only.
   const double u = variant.uniform();
-  const std::string target_type = u < 0.6 ? "cup" : u < 0.8 ? "glass" : "bowl";
+  const std::string target_type = source_type == "pitcher" ? "bowl"
+                                  : u < 0.5                ? "cup"
+                                  : u < 0.7                ? "glass"
+                                  : u < 0.85               ? "bowl"
+                                                           : "mug";
+  // A mug stands at any yaw (it has a body grasp too); a pitcher, taken by its handle only,
+  // with the handle on the robot's half, from its right (the knowledge's -y side) round to its
+  // left; it holds 280 ml (a cup's worth), not the litre and more it could.
+  const double source_yaw = source_type == "mug"       ? variant.uniform(-kPi, kPi)
+                            : source_type == "pitcher" ? yaw + variant.uniform(-kPi, 0.0)
+                                                       : yaw;
+  const std::string source_fill = source_type == "pitcher" ? ", fill: 0.15" : "";
   const std::string source = source_type + "-1", target = target_type + "-2";
   const std::string other = from_bottle ? "cup-1" : "bottle-1";
   const bool third = d.chance(0.7);
@@ -309,8 +327,8 @@ void draw_pour(Draw& d, Draw& variant, bool from_bottle, const std::optional<Pla
   const auto sized = [&](const std::string& type) { return type == "cup" ? size_of(cup) : ""; };
   const double source_x = elsewhere ? elsewhere->pour_x : lane;
   const double source_y = elsewhere ? elsewhere->work_y - 0.25 : ys[0];
-  objects +=
-      entry(source, source_type, source_x + jitter(), source_y + jitter(), yaw, sized(source_type));
+  objects += entry(source, source_type, source_x + jitter(), source_y + jitter(), source_yaw,
+                   sized(source_type) + source_fill);
   f["source_on"] = elsewhere ? "the other counter" : "the same counter";
   objects += entry(target, target_type, lane + jitter(), ys[1] + jitter(), d.uniform(-kPi, kPi),
                    sized(target_type) + ", fill: 0");

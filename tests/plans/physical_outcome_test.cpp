@@ -410,24 +410,22 @@ TEST(PhysicalPour, TheGlassPoursIntoTheBowlAndTheCupIntoTheGlass) {
 
 // Containers with handles are taken by them: the mug into the glass, the pitcher (too wide for
 // the gripper across its body) into the bowl and into the pot; the designators name no grasp.
-// Into the pot, no one base reaches both the pitcher's handle and the high pour over the pot's
-// rim: the recovery takes the pitcher up first (by its handle: it has no other grasp that fits)
-// and pours it held.
+// Into the pot the tilt is not a wrist roll from the handle (the roll's side is out of reach).
 TEST(PhysicalPour, TheMugAndThePitcherPourTakenByTheirHandles) {
   const std::string robot =
       "robot:\n  base: {x: 0.73, y: 0.60, yaw: 0.0}\n  torso: 0.3\nobjects:\n";
   const struct {
-    std::string objects, target, grasp;
+    std::string objects, target;
   } pours[] = {
       {"  - {name: mug-1, type: mug, position: [1.40, 0.38], fill: 0.5}\n"
        "  - {name: glass-1, type: glass, position: [1.42, 0.62], fill: 0}\n",
-       "glass", "handle"},
+       "glass"},
       {"  - {name: pitcher-1, type: pitcher, position: [1.40, 0.36], fill: 0.15}\n"
        "  - {name: bowl-1, type: bowl, position: [1.42, 0.66]}\n",
-       "bowl", "handle"},
+       "bowl"},
       {"  - {name: pitcher-1, type: pitcher, position: [1.40, 0.34], fill: 0.15}\n"
        "  - {name: pot-1, type: pot, position: [1.45, 0.68]}\n",
-       "pot", "held"},
+       "pot"},
   };
   for (const auto& pour : pours) {
     SCOPED_TRACE(pour.objects);
@@ -437,7 +435,7 @@ TEST(PhysicalPour, TheMugAndThePitcherPourTakenByTheirHandles) {
         w, fmt::format("(an action (type pouring) (object (an object (type {}))))", pour.target));
     ASSERT_TRUE(o.success) << o.failure << ": " << o.detail;
     ASSERT_TRUE(o.action);
-    EXPECT_EQ(o.action->grasp, pour.grasp);
+    EXPECT_EQ(o.action->grasp, "handle");
     const PourOutcome& p = *o.checks.pour_outcome;
     EXPECT_GT(p.liquid_ml, 200);
     EXPECT_GE(p.poured_ml, 0.95 * (p.liquid_ml - p.remaining_ml));

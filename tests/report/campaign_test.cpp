@@ -103,6 +103,9 @@ TEST(Campaign, EveryTypeAndTechniqueIsDrawnAtItsKnowledgeSize) {
             << i << " " << k;  // the scale is rounded to 1e-3
       EXPECT_NE(t.designator.find("(type " + food + ")"), std::string::npos);
     } else {
+      if (f["source_type"] == "pitcher") {
+        EXPECT_EQ(f["target_type"], "bowl");
+      }
       pour.insert(f["source_type"].get<std::string>() + " into " +
                   f["target_type"].get<std::string>());
       EXPECT_NE(t.designator.find("(name " + f["target_type"].get<std::string>() + "-2)"),
@@ -118,9 +121,10 @@ TEST(Campaign, EveryTypeAndTechniqueIsDrawnAtItsKnowledgeSize) {
                 "carrot slicing", "carrot halving", "apple inferred", "apple slicing",
                 "apple halving", "tomato inferred", "tomato slicing", "tomato halving",
                 "onion inferred", "onion slicing", "onion halving"}));
-  for (const char* p :
-       {"cup into cup", "cup into glass", "cup into bowl", "glass into cup", "glass into glass",
-        "glass into bowl", "bottle into cup", "bottle into glass", "bottle into bowl"})
+  for (const char* p : {"cup into cup", "cup into glass", "cup into bowl", "cup into mug",
+                        "glass into cup", "glass into glass", "glass into bowl", "glass into mug",
+                        "mug into cup", "mug into bowl", "pitcher into bowl", "bottle into cup",
+                        "bottle into glass", "bottle into bowl", "bottle into mug"})
     EXPECT_TRUE(pour.contains(p)) << p;
   const nlohmann::json by = campaign_summary(records, 1.0).at("by").at("objects");
   EXPECT_TRUE(by.contains("cucumber quartering"));

@@ -49,6 +49,7 @@ struct PourChoice {
   PourSide side = PourSide::Front;
   std::string grasp;                     ///< the source's grasp, "held" when already in the hand
   bool grasp_of_handle = false;          ///< the grasp takes one of the source's handles
+  int grasp_rank = 0;                    ///< 0 best: pouring.cpp's RankedGrasp
   std::optional<Pose> gripper_T_source;  ///< how the source is held, when it is
   Pose map_T_grasp = Pose::Identity();   ///< where the hand takes the source (or is now)
   std::vector<std::string> sides_tried;  ///< the order sides were tried in
