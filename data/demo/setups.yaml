@@ -111,3 +111,7 @@ setups:
     location: sink
     scene: scenes/pour-glass-bowl-sink.yaml
     designator: (an action (type pouring) (object (an object (type bowl))) (source (an object (type glass))))
+  - name: pour-pitcher-bowl-sink
+    location: sink
+    scene: scenes/pour-pitcher-bowl-sink.yaml
+    designator: (an action (type pouring) (object (an object (type bowl))) (source (an object (type pitcher))))

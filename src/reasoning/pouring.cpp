@@ -40,6 +40,51 @@ std::vector<RankedGrasp> grasps_for(const Designator& d, const std::vector<Objec
   return ranked;
 }
 
+/// A held source may hang tilted in the hand (a parked cup leans 25 deg) and stand beside the
+/// robot: its frame is taken upright (turned by the rotation that takes its axis to the
+/// vertical) and as if it stood at the target, so that its faces are chosen as for a source in
+/// front. The rotation (identity for a source not held), and the pose so seen.
+Mat3 uprighting_of(const ObjectState& source) {
+  return source.held_by ? Mat3(Quat::FromTwoVectors(source.pose.linear().col(2), Vec3::UnitZ()))
+                        : Mat3::Identity();
+}
+Pose source_as_seen(const ObjectState& source, const ObjectState& target) {
+  Pose seen = source.pose;
+  if (source.held_by) {
+    seen.linear() = uprighting_of(source) * source.pose.linear();
+    seen.translation() = target.pose.translation();
+  }
+  return seen;
+}
+
+/// The quarter turns about the vertical (0 to 3) by which the source is turned in the hand's way
+/// to the target, against its work frame, so that none of its handles points toward the
+/// target, over the edge the liquid leaves by: none if it can, then a quarter either way, then
+/// a half turn. A source without handles is not turned.
+int source_turn(const WorldView& w, const ObjectState& source, const ObjectState& target,
+                const Pose& base, PourSide side) {
+  const std::vector<Handle>& handles = w.knowledge().type(source.type).handles;
+  const Pose seen = source_as_seen(source, target);
+  const Mat3 work_R_source =
+      work_frame(seen, source.size, base).linear().transpose() * seen.linear();
+  const Vec3 toward_target = -side_direction(side);
+  for (int turn : {0, 1, 3, 2}) {
+    const Mat3 turned = Eigen::AngleAxisd(-turn * kPi / 2, Vec3::UnitZ()).toRotationMatrix();
+    if (std::none_of(handles.begin(), handles.end(), [&](const Handle& h) {
+          return (turned * work_R_source * h.side).dot(toward_target) > 0.5;
+        }))
+      return turn;
+  }
+  return 0;
+}
+
+/// The source's work frame turned by `turn` quarter turns: the frame the pour lines up with the
+/// target's.
+Mat3 turned_work_frame(const Pose& source, const Vec3& size, const Pose& base, int turn) {
+  return work_frame(source, size, base).linear() *
+         Eigen::AngleAxisd(turn * kPi / 2, Vec3::UnitZ()).toRotationMatrix();
+}
+
 }  // namespace
 
 std::vector<PourChoice> pour_choices(const Designator& d, const WorldView& w, const Pose& base,
@@ -110,6 +155,7 @@ std::vector<PourChoice> pour_choices(const Designator& d, const WorldView& w, co
             continue;
           }
           c.gripper_T_source = held_pose(w, arm, source.name);
+          c.source_turn = source_turn(w, source, target, base, c.side);
           if (c.gripper_T_source) {
             c.grasp = "held";
             c.map_T_grasp = w.link_pose(w.model().config().arm(arm).tool_frame);
@@ -117,7 +163,9 @@ std::vector<PourChoice> pour_choices(const Designator& d, const WorldView& w, co
             continue;
           }
           const std::vector<ObjectGrasp> grasps = grasps_of(w, source, base);
-          const Vec3 tilt_axis = work_frame(target.pose, target.size, base).linear() *
+          // The tilt axis as the source stands now (the pour lines its turned work frame up
+          // with the target's).
+          const Vec3 tilt_axis = turned_work_frame(source.pose, source.size, base, c.source_turn) *
                                  Vec3::UnitZ().cross(side_direction(c.side));
           for (const auto& [name, rank] : grasps_for(d, grasps, c.side, tilt_axis, arm)) {
             const auto grasp = std::find_if(grasps.begin(), grasps.end(),
@@ -302,19 +350,10 @@ ResolvedAction pour_action(const PourChoice& c, const Designator& d, const World
   g.clearance = lip_clearance(g.lip_offset, c.side, target_extent);
   g.lip_offset.z() = g.clearance.lip_z(pre_tilt);
   g.gripper_T_source = held ? *c.gripper_T_source : c.map_T_grasp.inverse() * c.source.pose;
-  // The hand holds the source as its grasp does relative to the source's work frame. A held
-  // source may hang tilted in the hand (a parked cup leans 25 deg) and stand beside the robot:
-  // its frame is taken upright (turned by the rotation that takes its axis to the vertical)
-  // and as if it stood at the target, so that its faces are chosen as for a source in front.
-  const Mat3 uprighting =
-      held ? Mat3(Quat::FromTwoVectors(c.source.pose.linear().col(2), Vec3::UnitZ()))
-           : Mat3::Identity();
-  Pose source_seen = c.source.pose;
-  if (held) {
-    source_seen.linear() = uprighting * c.source.pose.linear();
-    source_seen.translation() = c.target.pose.translation();
-  }
-  const Mat3 map_R_work = work_frame(source_seen, c.source.size, base).linear();
+  // The hand holds the source as its grasp does relative to the source's (turned) work frame.
+  const Mat3 uprighting = uprighting_of(c.source);
+  const Mat3 map_R_work =
+      turned_work_frame(source_as_seen(c.source, c.target), c.source.size, base, c.source_turn);
   g.work_R_gripper = map_R_work.transpose() * uprighting * c.map_T_grasp.linear();
   g.source_size = c.source.size;
   g.tilt_angle = details.tilt_angle_deg * kPi / 180;

@@ -227,6 +227,28 @@ TEST(Reasoning, ContainersWithHandlesAreTakenByThemAndThePitcherOnlySo) {
   }
 }
 
+// A mug whose handle points at the target is turned on its way so that the handle does not
+// hang under the stream; a tilt that would still hang it there is refused by name.
+TEST(Reasoning, AMugIsTurnedSoThatItsHandleStaysOutOfTheStream) {
+  SceneState w = test::scene_state_from_text(
+      "robot:\n  base: {x: 0.73, y: 0.60, yaw: 0.0}\n  torso: 0.3\nobjects:\n"
+      "  - {name: mug-1, type: mug, position: [1.40, 0.38], yaw: 3.14159}\n"  // handle at +y
+      "  - {name: bowl-1, type: bowl, position: [1.45, 0.62]}\n");
+  const auto pours =
+      resolve_in(w, "(an action (type pouring) (object (an object (type bowl))) (side right))");
+  ASSERT_FALSE(pours.empty());
+  const Pose mug = w.view().object_pose("mug-1");
+  for (const ResolvedAction& a : pours) {
+    SCOPED_TRACE(a.grasp);
+    // Where the hand holds the mug at the most tilt, its handle (+y of the map now) points
+    // no lower than 30 degrees below level.
+    const Pose grasp = a.segments[1].poses.back();
+    const Pose tilted = a.pour().pivot.tilted(a.pour().tilt_angle_deg * std::numbers::pi / 180);
+    const Vec3 handle = (tilted * grasp.inverse() * mug).linear() * -Vec3::UnitY();
+    EXPECT_GE(handle.z(), -0.5) << handle.transpose();
+  }
+}
+
 TEST(Reasoning, AFullerSourceComesInLessTiltedThanItsLiquidWouldFlow) {
   // The cup's knowledge pre-tilt is 30 degrees; filled to 80 % an ideal liquid leaves it at
   // atan(2 (1 - 0.8) 0.083 / 0.071) = 25.1 degrees, so it comes in 5 degrees below that.

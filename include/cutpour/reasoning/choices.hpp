@@ -47,9 +47,10 @@ struct PourChoice {
   ObjectState target, source;
   Arm arm = Arm::Right;
   PourSide side = PourSide::Front;
-  std::string grasp;                     ///< the source's grasp, "held" when already in the hand
-  bool grasp_of_handle = false;          ///< the grasp takes one of the source's handles
-  int grasp_rank = 0;                    ///< 0 best: pouring.cpp's RankedGrasp
+  std::string grasp;             ///< the source's grasp, "held" when already in the hand
+  bool grasp_of_handle = false;  ///< the grasp takes one of the source's handles
+  int grasp_rank = 0;            ///< 0 best: pouring.cpp's RankedGrasp
+  int source_turn = 0;  ///< quarter turns of the source on its way (its handles off the stream)
   std::optional<Pose> gripper_T_source;  ///< how the source is held, when it is
   Pose map_T_grasp = Pose::Identity();   ///< where the hand takes the source (or is now)
   std::vector<std::string> sides_tried;  ///< the order sides were tried in
