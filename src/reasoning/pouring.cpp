@@ -167,7 +167,8 @@ std::vector<PourChoice> pour_choices(const Designator& d, const WorldView& w, co
           // with the target's).
           const Vec3 tilt_axis = turned_work_frame(source.pose, source.size, base, c.source_turn) *
                                  Vec3::UnitZ().cross(side_direction(c.side));
-          for (const auto& [name, rank] : grasps_for(d, grasps, c.side, tilt_axis, arm)) {
+          for (const RankedGrasp& ranked : grasps_for(d, grasps, c.side, tilt_axis, arm)) {
+            const std::string& name = ranked.name;
             const auto grasp = std::find_if(grasps.begin(), grasps.end(),
                                             [&](const ObjectGrasp& g) { return g.name == name; });
             if (grasp == grasps.end()) {
@@ -178,7 +179,7 @@ std::vector<PourChoice> pour_choices(const Designator& d, const WorldView& w, co
             if (!grasp_is_physical(w, source, grasp->map_T_tool, name, why)) continue;
             c.grasp = name;
             c.grasp_of_handle = grasp->of_handle;
-            c.grasp_rank = rank;
+            c.grasp_rank = ranked.rank;
             c.map_T_grasp = grasp->map_T_tool;
             out.push_back(c);
           }
