@@ -187,16 +187,26 @@ void put_the_food_where_it_is_cut(const Designator& d, RobotInterface& robot, Co
   const ObjectState food = foods.front();
   const std::optional<std::string> board =
       w.knowledge().has("cutting-board") ? board_for(w, food) : std::nullopt;
-  if (const std::optional<ObjectState> small = board ? std::nullopt : board_too_small(w, food))
+  const std::optional<ObjectState> small = board ? std::nullopt : board_too_small(w, food);
+  if (small)
     events::write(ctx.log, robot.time(),
                   events::Prepared{fmt::format("no board holds it: {} ({} by {} m) is larger than "
                                                "{} ({} by {} m)",
                                                food.name, food.size.x(), food.size.y(), small->name,
                                                small->size.x(), small->size.y()),
                                    food.name});
-  std::optional<Pose> nearer;
+  std::optional<Pose> nearer, off_board;
   if (!board) {
     nearer = nearer_place(w, food.name, kFoodWithinReach, kFoodBroughtTo);
+    if (!nearer) off_board = off_board_place(w, food.name, kFoodBroughtTo);
+    if (off_board) nearer = off_board;
+    const std::string support = support_of(w, food.name);
+    if (!nearer && small && w.has_object(support) &&
+        w.knowledge().is_a(w.object(support).type, "cutting-board"))
+      events::write(
+          ctx.log, robot.time(),
+          events::Prepared{fmt::format("no place on the counter beside {} is free for it", support),
+                           food.name});
     if (!nearer) return;  // on a board already, or near enough the edge
   }
   try {
@@ -214,8 +224,10 @@ void put_the_food_where_it_is_cut(const Designator& d, RobotInterface& robot, Co
     return;
   }
   const auto [step, done] =
-      board ? std::pair{"put the food on the board", "food put on the board"}
-            : std::pair{"bring the food nearer the edge", "food brought nearer the edge"};
+      board       ? std::pair{"put the food on the board", "food put on the board"}
+      : off_board ? std::pair{"take the food off the board too short for it",
+                              "food laid on the counter beside the board"}
+                  : std::pair{"bring the food nearer the edge", "food brought nearer the edge"};
   events::write(ctx.log, robot.time(), events::Prepared{step, food.name});
   if (!take_up(robot, ctx, food.name, "").success) {
     put_everything_back(robot, ctx);

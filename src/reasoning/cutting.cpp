@@ -214,6 +214,47 @@ std::vector<Pose> edge_places(const WorldView& w, const ObjectState& knife,
   return places;
 }
 
+/// The cutting board `food` lies across with its ends beyond it, when no board is as long as it
+/// is (a baguette on a 0.4 m board): what is cut off over its ends would fall off the board.
+std::optional<ObjectState> board_too_short_under(const WorldView& w, const ObjectState& food) {
+  if (food.supported_by.empty() || !w.has_object(food.supported_by)) return std::nullopt;
+  const ObjectState& board = w.object(food.supported_by);
+  if (!w.knowledge().has("cutting-board") || !w.knowledge().is_a(board.type, "cutting-board") ||
+      food.size.head<2>().maxCoeff() <= board.size.head<2>().maxCoeff())
+    return std::nullopt;
+  for (int i = 0; i < 4; ++i) {
+    const Vec3 corner(i & 1 ? 0.5 : -0.5, i & 2 ? 0.5 : -0.5, 0);
+    if (footprint_margin(board, food.pose * corner.cwiseProduct(food.size)) < 0) return board;
+  }
+  return std::nullopt;
+}
+
+/// A place on counter `s` for `o` lying along the nearest edge, its centre `near_in` in from it
+/// and at height `z` (turned the lesser way): the first, from the foot of its centre outward in 5
+/// cm steps up to `most_along` either way, that lies all on the counter and clear of the other
+/// objects (a board among them).
+std::optional<Pose> place_along_edge(const WorldView& w, const ObjectState& o, const Surface& s,
+                                     const NearestEdge& nearest, double near_in, double z,
+                                     double most_along) {
+  const CounterEdge& edge = nearest.edge;
+  double yaw = std::atan2(edge.along.y(), edge.along.x());
+  if (std::abs(wrap_angle(yaw - yaw_of(o.pose))) > kPi / 2) yaw = wrap_angle(yaw + kPi);
+  for (int k = 0; ((k + 1) / 2) / 20.0 <= most_along + 1e-9; ++k) {
+    const double along = (k % 2 == 1 ? 1 : -1) * (((k + 1) / 2) / 20.0);
+    Vec3 at = nearest.foot + along * edge.along + near_in * edge.in;
+    at.z() = z;
+    const Pose pose = make_pose(at, Quat(Eigen::AngleAxisd(yaw, Vec3::UnitZ())));
+    bool on_it = true;
+    for (int c = 0; c < 4 && on_it; ++c) {
+      const Vec3 corner = pose * Vec3(c & 1 ? o.size.x() / 2 : -o.size.x() / 2,
+                                      c & 2 ? o.size.y() / 2 : -o.size.y() / 2, 0);
+      on_it = s.covers(corner.x(), corner.y());
+    }
+    if (on_it && clear_of_others(w, o.name, o.size, pose)) return pose;
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 std::optional<Pose> nearer_place(const WorldView& w, const std::string& food, double far_in,
@@ -224,23 +265,20 @@ std::optional<Pose> nearer_place(const WorldView& w, const std::string& food, do
   if (!s || o.supported_by != s->name) return std::nullopt;  // on a board, or not on a counter
   const std::optional<NearestEdge> nearest = nearest_open_edge(w, *s, centre);
   if (!nearest || nearest->depth <= far_in) return std::nullopt;
-  const Vec3 foot = nearest->foot;
-  // Its length along the edge, turned the lesser way.
-  const CounterEdge& edge = nearest->edge;
-  double yaw = std::atan2(edge.along.y(), edge.along.x());
-  if (std::abs(wrap_angle(yaw - yaw_of(o.pose))) > kPi / 2) yaw = wrap_angle(yaw + kPi);
-  for (const double along : {0.0, 0.05, -0.05, 0.1, -0.1, 0.15, -0.15, 0.2, -0.2}) {
-    const Pose pose = make_pose(foot + along * edge.along + near_in * edge.in,
-                                Quat(Eigen::AngleAxisd(yaw, Vec3::UnitZ())));
-    bool on_it = true;
-    for (int k = 0; k < 4 && on_it; ++k) {
-      const Vec3 corner = pose * Vec3(k & 1 ? o.size.x() / 2 : -o.size.x() / 2,
-                                      k & 2 ? o.size.y() / 2 : -o.size.y() / 2, 0);
-      on_it = s->covers(corner.x(), corner.y());
-    }
-    if (on_it && clear_of_others(w, food, o.size, pose)) return pose;
-  }
-  return std::nullopt;
+  return place_along_edge(w, o, *s, *nearest, near_in, nearest->foot.z(), 0.2);
+}
+
+std::optional<Pose> off_board_place(const WorldView& w, const std::string& food, double near_in) {
+  const ObjectState& o = w.object(food);
+  const std::optional<ObjectState> board = board_too_short_under(w, o);
+  if (!board) return std::nullopt;
+  const std::optional<Surface> s = w.model().surface_below(o.pose.translation());
+  if (!s || board->supported_by != s->name) return std::nullopt;  // the board not on a counter
+  const std::optional<NearestEdge> nearest = nearest_open_edge(w, *s, o.pose.translation());
+  if (!nearest) return std::nullopt;
+  // Beside the board, as far along the edge as the food is long.
+  return place_along_edge(w, o, *s, *nearest, near_in, s->top + o.size.z() / 2,
+                          o.size.head<2>().maxCoeff());
 }
 
 namespace {
@@ -407,21 +445,6 @@ std::optional<KnifeLaying> knife_laying(const Designator& d, const WorldView& w)
   return std::nullopt;
 }
 
-/// The cutting board `food` lies across with its ends beyond it, when no board is as long as it
-/// is (a baguette on a 0.4 m board): what is cut off over its ends would fall off the board.
-std::optional<ObjectState> board_too_short_under(const WorldView& w, const ObjectState& food) {
-  if (food.supported_by.empty() || !w.has_object(food.supported_by)) return std::nullopt;
-  const ObjectState& board = w.object(food.supported_by);
-  if (!w.knowledge().has("cutting-board") || !w.knowledge().is_a(board.type, "cutting-board") ||
-      food.size.head<2>().maxCoeff() <= board.size.head<2>().maxCoeff())
-    return std::nullopt;
-  for (int i = 0; i < 4; ++i) {
-    const Vec3 corner(i & 1 ? 0.5 : -0.5, i & 2 ? 0.5 : -0.5, 0);
-    if (footprint_margin(board, food.pose * corner.cwiseProduct(food.size)) < 0) return board;
-  }
-  return std::nullopt;
-}
-
 std::vector<CutChoice> cut_choices(const Designator& d, const WorldView& w, const Pose& base,
                                    std::optional<Failure>& failure) {
   Why why;
@@ -443,8 +466,8 @@ std::vector<CutChoice> cut_choices(const Designator& d, const WorldView& w, cons
     if (const std::optional<ObjectState> board = board_too_short_under(w, food)) {
       why.note(FailureKind::DesignatorUnresolvable,
                fmt::format("{} ({} long) lies across {} ({} long), its ends over the {}: what is "
-                           "cut off beyond the board would fall off it (laid on the counter, it "
-                           "is cut where it lies)",
+                           "cut off beyond the board would fall off it (laid on the counter "
+                           "beside the board, it is cut there)",
                            food.name, fmt_m(food.size.head<2>().maxCoeff()), board->name,
                            fmt_m(board->size.head<2>().maxCoeff()), board->supported_by));
       continue;

@@ -122,6 +122,11 @@ std::optional<Pose> nearer_place(const World& world, const std::string& food, do
   return nearer_place(WorldView(world.model(), state), food, far_in, near_in);
 }
 
+std::optional<Pose> off_board_place(const World& world, const std::string& food, double near_in) {
+  const WorldState state = world.state();
+  return off_board_place(WorldView(world.model(), state), food, near_in);
+}
+
 std::vector<FoodPush> food_pushes(const World& world, const std::string& food, double enough_deg,
                                   double far_in, double near_in,
                                   const std::optional<Vec3>& edge_in) {

@@ -259,6 +259,30 @@ TEST(AnyKitchen, ALoafLyingAcrossABoardNarrowerThanItIsLongIsPutOnItAgainTurnedA
     }
 }
 
+TEST(AnyKitchen, ABaguetteAcrossABoardShorterThanItIsLaidBesideItAndCutThere) {
+  // 0.6 m long on the 0.4 m board at the island: its ends over the counter, what is cut off
+  // there would fall off the board. It is taken off and laid on the counter beside the board,
+  // along the island's edge, and cut there; nothing of it is left on the board.
+  World w = test::scene_from_text(
+      "robot:\n  base: {x: -0.30, y: 0.90, yaw: 3.1415927}\n  torso: 0.3\nobjects:\n"
+      "  - {name: board-1, type: cutting-board, position: [-0.87, 1.00], yaw: 0}\n"
+      "  - {name: baguette-1, type: baguette, position: [-0.87, 1.00], yaw: 1.5707963}\n"
+      "  - {name: big-knife-1, type: big-knife, position: [-0.80, 0.62], yaw: 3.1415927}\n");
+  w.settle();
+  ASSERT_EQ(w.object("baguette-1").supported_by, "board-1");
+  const Episode e =
+      run(w, "(an action (type cutting) (object (an object (type baguette))) (slice-count 4))");
+  ASSERT_TRUE(e.outcome.success) << e.outcome.failure << " " << e.outcome.detail;
+  const std::vector<std::string> steps = prepared_steps(e);
+  ASSERT_GE(steps.size(), 3u);
+  EXPECT_EQ(steps[1], "take the food off the board too short for it");
+  EXPECT_EQ(steps[2], "food laid on the counter beside the board");
+  const Pose laid = prepared_pose(e, "food laid on the counter beside the board");
+  EXPECT_GT(laid.translation().y() - 0.30, 1.14);  // its near end beyond the board's far side
+  EXPECT_EQ(e.outcome.to_json()["cut_on"], "kitchen-island");
+  expect_slices_on(w, e, "baguette-1", "kitchen-island");
+}
+
 TEST(AnyKitchen, ALoafTooWideToTakeUpIsCutWhereItLiesBesideTheBoard) {
   World w = test::scene_from_text(
       sink({"{name: bread-1, type: bread, position: [1.42, 1.00], yaw: 1.2}",

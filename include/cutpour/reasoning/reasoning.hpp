@@ -78,6 +78,15 @@ std::optional<Pose> nearer_place(const WorldView& world, const std::string& food
 std::optional<Pose> nearer_place(const World& world, const std::string& food, double far_in,
                                  double near_in);
 
+/// Where `food` lying across a cutting board shorter than it is (a baguette on a 0.4 m board:
+/// what is cut off beyond the board would fall off it) is laid on the counter under the board to
+/// be cut there: beside the board, along the counter's nearest edge, its centre `near_in` in
+/// from it, clear of the other objects. Nothing when it lies on no such board or no place is
+/// free.
+std::optional<Pose> off_board_place(const WorldView& world, const std::string& food,
+                                    double near_in);
+std::optional<Pose> off_board_place(const World& world, const std::string& food, double near_in);
+
 /// One push of food that no hand can take up (a loaf wider than the gripper opens) on what it
 /// lies on, toward lying along and near the nearest edge the robot can stand at: the closed
 /// fingers, pointing down, go down beside it and push it, sideways at one end to turn it, toward
