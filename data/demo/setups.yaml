@@ -111,7 +111,7 @@ setups:
     location: sink
     scene: scenes/pour-glass-bowl-sink.yaml
     designator: (an action (type pouring) (object (an object (type bowl))) (source (an object (type glass))))
-  - name: pour-pitcher-bowl-sink
+  - name: pour-pitcher-mug-sink
     location: sink
-    scene: scenes/pour-pitcher-bowl-sink.yaml
-    designator: (an action (type pouring) (object (an object (type bowl))) (source (an object (type pitcher))))
+    scene: scenes/pour-pitcher-mug-sink.yaml
+    designator: (an action (type pouring) (object (an object (type mug))) (source (an object (type pitcher))) (amount 150))

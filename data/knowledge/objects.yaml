@@ -291,6 +291,7 @@ types:
     colour: [0.75, 0.88, 0.92, 0.6]
     handles:
       - {side: -y, size: [0.045, 0.015, 0.12], z: 0.02}
+    spout: {side: +y, width: 0.03, depth: 0.02}
     manipulation:
       pour:
         lip:

@@ -122,6 +122,14 @@ double ideal_onset_angle(double length, double height, double fraction) {
   return std::atan(height / (2 * fraction * length));
 }
 
+double ideal_onset_of(const Container& c, double ml, double length) {
+  c.validate();
+  const Vec3 inner = c.inner_size();
+  const double height = inner.z() - c.spout.depth;
+  const double fill = std::clamp(ml * 1e-6 / (inner.x() * inner.y() * height), 1e-3, 1.0);
+  return ideal_onset_angle(length, height, fill);
+}
+
 double particle_onset_angle(double length, double height, double fraction, double spacing,
                             double radius) {
   const double ideal = ideal_onset_angle(length, height, fraction);

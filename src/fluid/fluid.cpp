@@ -127,16 +127,18 @@ void Container::validate() const {
   require(2 * wall < std::min(size.x(), size.y()) && wall < size.z(),
           fmt::format("container wall {} leaves no cavity in ({}, {}, {})", wall, size.x(),
                       size.y(), size.z()));
+  const std::string problem = spout_problem(size, wall, spout);
+  require(problem.empty(), problem);
 }
 
 Collider Collider::box(const Vec3& size, const Pose& start, const Pose& end) {
   require(finite(size) && (size.array() > 0).all(), "collider box size is not positive");
-  return Collider{Kind::Box, size, 0, start, end};
+  return Collider{Kind::Box, size, 0, start, end, {}};
 }
 
 Collider Collider::container(const Container& c, const Pose& start, const Pose& end) {
   c.validate();
-  return Collider{Kind::Container, c.size, c.wall, start, end};
+  return Collider{Kind::Container, c.size, c.wall, start, end, c.spout};
 }
 
 void FluidParams::validate() const {
@@ -168,9 +170,10 @@ void FluidParams::validate() const {
 // A collider during one substep, in its own frame.
 struct Fluid::Prepared {
   Pose inv_start, inv_end, end;  // collider_T_map at the substep's start and end; map_T_collider
-  std::array<Box, 5> solids;     // the solid parts (walls standing on the bottom)
-  std::array<Box, 5> grown;      // the same grown by the particle radius, overlapping
-  std::array<Box, 5> near;       // the same grown by the kernel radius: wall density within
+  std::array<Box, 7> solids;     // the solid parts (container_walls: walls on the bottom)
+  std::array<Box, 7> grown;      // the same grown by the particle radius, overlapping
+  std::array<Box, 7> near;       // the same grown by the kernel radius: wall density within
+  std::array<int, 7> across{};   // walls: the axis each is thin along (0 x, 1 y)
   int count = 0;
   Box bound;  // the outer box grown by the particle radius
   Box reach;  // the outer box grown by the kernel radius
@@ -310,7 +313,7 @@ double Fluid::column_layers(const std::vector<Collider>& colliders) const {
   double most = 0;
   for (const Collider& c : colliders) {
     if (c.kind != Collider::Kind::Container) continue;
-    const Container shape{c.size, c.wall};
+    const Container shape = c.shape();
     const Pose collider_T_map = c.start.inverse();
     double lo = kInf, hi = -kInf;
     for (const Vec3& x : x_) {
@@ -328,7 +331,7 @@ void Fluid::step(double dt, const std::vector<Collider>& colliders) {
   for (const Collider& c : colliders) {
     require(finite(c.start) && finite(c.end), "fluid: collider pose is not finite");
     require(finite(c.size) && (c.size.array() > 0).all(), "fluid: collider size is not positive");
-    if (c.kind == Collider::Kind::Container) Container{c.size, c.wall}.validate();
+    if (c.kind == Collider::Kind::Container) c.shape().validate();
   }
   double vmax = 0;
   for (const Vec3& v : v_) vmax = std::max(vmax, v.norm());
@@ -360,17 +363,15 @@ void Fluid::step(double dt, const std::vector<Collider>& colliders) {
       p.near[0] = p.reach;
       continue;
     }
-    const double w = c.wall, wall_half = (c.size.z() - w) / 2, wall_z = w / 2;
-    p.count = 5;
-    p.solids = {part(Vec3(0, 0, -h.z() + w / 2), Vec3(h.x(), h.y(), w / 2)),
-                part(Vec3(-h.x() + w / 2, 0, wall_z), Vec3(w / 2, h.y(), wall_half)),
-                part(Vec3(h.x() - w / 2, 0, wall_z), Vec3(w / 2, h.y(), wall_half)),
-                part(Vec3(0, -h.y() + w / 2, wall_z), Vec3(h.x() - w, w / 2, wall_half)),
-                part(Vec3(0, h.y() - w / 2, wall_z), Vec3(h.x() - w, w / 2, wall_half))};
-    for (int b = 0; b < 5; ++b) {
+    const std::vector<AABB> walls = container_walls(c.size, c.wall, c.spout);
+    p.count = static_cast<int>(walls.size());
+    for (int b = 0; b < p.count; ++b) {
+      p.solids[b] = Box{walls[b].min, walls[b].max};
       p.grown[b] = grown(p.solids[b], radius_);
       p.near[b] = grown(p.solids[b], h_);
+      p.across[b] = walls[b].size().x() < walls[b].size().y() ? 0 : 1;
     }
+    const double w = c.wall;
     const Vec3 in = h - Vec3(w, w, 0);
     const Box cavity{Vec3(-in.x(), -in.y(), -h.z() + w), Vec3(in.x(), in.y(), kInf)};
     p.free_cavity = grown(cavity, -radius_);
@@ -403,7 +404,7 @@ void Fluid::roll_off_rim(const Prepared& c, int wall, double dt, Vec3& b) const 
   // gravity pressing a particle onto the top would move it sideways by g_n u / R, u its offset
   // from the wall's middle. On the flat top it would stay (5 of 225 particles did, counted
   // spilled); this moves it as the round top would, towards the nearer side.
-  const int across = wall <= 2 ? 0 : 1;  // walls 1 and 2 are thick along x, 3 and 4 along y
+  const int across = c.across[wall];
   const Box& s = c.solids[wall];
   const double reach = (s.hi[across] - s.lo[across]) / 2 + radius_;
   const double u = std::clamp(b[across] - (s.hi[across] + s.lo[across]) / 2, -reach, reach);
@@ -467,7 +468,7 @@ bool Fluid::slide_out(const Prepared& c, Vec3& a, Vec3& b, int& on_wall_top) con
     }
     if (first.axis < 0) break;
     moved = true;
-    const bool wall = c.count == 5 && first.solid >= 1;
+    const bool wall = c.count > 1 && first.solid >= 1;  // a container's, not its bottom
     on_wall_top = wall && first.axis == 2 && first.sign > 0 ? first.solid : -1;
     if (pass == 4) {  // still entering after four slides: stay at the last contact
       b = a;

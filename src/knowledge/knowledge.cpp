@@ -25,13 +25,14 @@ ShapeKind read_shape(const YamlInput& in, const YAML::Node& node) {
 
 constexpr double kLeastHandle = 0.003, kMostHandle = 0.3;  // m, each side of a handle's box
 
-Vec3 read_handle_side(const YamlInput& in, const YAML::Node& node) {
-  const std::string s = in.string(node, "handle side");
+/// A unit +-x or +-y axis of the object frame ("handle side", "spout side").
+Vec3 read_side(const YamlInput& in, const YAML::Node& node, const std::string& what) {
+  const std::string s = in.string(node, what);
   if (s == "+x") return Vec3::UnitX();
   if (s == "-x") return -Vec3::UnitX();
   if (s == "+y") return Vec3::UnitY();
   if (s == "-y") return -Vec3::UnitY();
-  in.fail(node, fmt::format("handle side '{}' must be +x, -x, +y or -y", s));
+  in.fail(node, fmt::format("{} '{}' must be +x, -x, +y or -y", what, s));
 }
 
 std::vector<Handle> read_handles(const YamlInput& in, const YAML::Node& node,
@@ -42,7 +43,7 @@ std::vector<Handle> read_handles(const YamlInput& in, const YAML::Node& node,
     in.require_map(h, "handle", {"name", "side", "size", "z"});
     Handle handle;
     if (h["name"]) handle.name = in.string(h["name"], "handle name");
-    handle.side = read_handle_side(in, in.required(h, "side", "handle"));
+    handle.side = read_side(in, in.required(h, "side", "handle"), "handle side");
     handle.size = in.vec3(in.required(h, "size", "handle"), "handle size [out, along, up]",
                           kLeastHandle, kMostHandle);
     if (h["z"]) handle.z = in.number(h["z"], "handle z", -kMaxSize, kMaxSize);
@@ -52,6 +53,15 @@ std::vector<Handle> read_handles(const YamlInput& in, const YAML::Node& node,
     handles.push_back(handle);
   }
   return handles;
+}
+
+Spout read_spout(const YamlInput& in, const YAML::Node& node) {
+  in.require_map(node, "spout", {"side", "width", "depth"});
+  Spout spout;
+  spout.side = read_side(in, in.required(node, "side", "spout"), "spout side");
+  spout.width = in.number(in.required(node, "width", "spout"), "spout width", 0.005, kMaxSize);
+  spout.depth = in.number(in.required(node, "depth", "spout"), "spout depth", 0.002, kMaxSize);
+  return spout;
 }
 
 /// Reads one type entry; fields it omits are inherited from `parent` when given.
@@ -89,6 +99,15 @@ ObjectType read_type(const YamlInput& in, const std::string& name, const YAML::N
     }
   }
   if (node["handles"]) t.handles = read_handles(in, node["handles"], name);
+  if (node["spout"]) t.spout = read_spout(in, node["spout"]);
+  if (t.spout.present() && t.shape != ShapeKind::Container)
+    in.fail(node["spout"] ? node["spout"] : node,
+            fmt::format("type '{}': a spout goes with shape container", name));
+  for (const Handle& h : t.handles)
+    if (t.spout.present() && h.side == t.spout.side)
+      in.fail(node["spout"] ? node["spout"] : node,
+              fmt::format("type '{}': its spout and its handle '{}' are on the same side", name,
+                          h.name));
   if (!t.handles.empty() && t.shape != ShapeKind::Container)
     in.fail(node["handles"] ? node["handles"] : node,
             fmt::format("type '{}': handles go with shape container", name));
@@ -110,6 +129,8 @@ ObjectType read_type(const YamlInput& in, const std::string& name, const YAML::N
     if (2 * t.wall_thickness >= std::min(s.x(), s.y()) || t.wall_thickness >= s.z())
       in.fail(node, fmt::format("wall-thickness {} of container '{}' does not fit its size",
                                 t.wall_thickness, name));
+    if (const std::string problem = spout_problem(s, t.wall_thickness, t.spout); !problem.empty())
+      in.fail(node["spout"] ? node["spout"] : node, fmt::format("type '{}': {}", name, problem));
   }
   return t;
 }
@@ -149,7 +170,7 @@ Knowledge Knowledge::extended_with(const YamlInput& in) const {
                                     k.types_.at(name).defined_at));
     const YAML::Node body = kv.second.IsNull() ? YAML::Node(YAML::NodeType::Map) : kv.second;
     in.require_map(body, fmt::format("type '{}'", name),
-                   {"is-a", "size", "shape", "wall-thickness", "slots", "handles", "mass",
+                   {"is-a", "size", "shape", "wall-thickness", "slots", "handles", "spout", "mass",
                     "rolling-friction", "colour", "manipulation"});
     pending.emplace(name, Entry{kv.first, body});
     bodies.emplace_back(name, body);

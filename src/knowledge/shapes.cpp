@@ -29,13 +29,19 @@ std::string shape_size_problem(ShapeKind shape, const Vec3& size) {
       size.x(), size.y(), size.z());
 }
 
-std::vector<BoxPart> container_parts(const Vec3& size, double wall) {
-  const Vec3 h = size / 2;
-  return {{{0, 0, -h.z() + wall / 2}, {size.x(), size.y(), wall}},
-          {{-h.x() + wall / 2, 0, 0}, {wall, size.y(), size.z()}},
-          {{h.x() - wall / 2, 0, 0}, {wall, size.y(), size.z()}},
-          {{0, -h.y() + wall / 2, 0}, {size.x() - 2 * wall, wall, size.z()}},
-          {{0, h.y() - wall / 2, 0}, {size.x() - 2 * wall, wall, size.z()}}};
+std::vector<BoxPart> container_parts(const Vec3& size, double wall, const Spout& spout) {
+  // The walls reach down to the body's bottom (through the bottom slab): what it stands on
+  // bears on them too.
+  std::vector<BoxPart> parts;
+  for (AABB box : container_walls(size, wall, spout)) {
+    if (!parts.empty() && box.min.z() <= -size.z() / 2 + wall + 1e-12) box.min.z() = -size.z() / 2;
+    parts.push_back({box.center(), box.size()});
+  }
+  return parts;
+}
+
+double width_along(const BoxPart& part, const Mat3& map_R_body, const Vec3& across) {
+  return (map_R_body.transpose() * across).cwiseAbs().dot(part.extent);
 }
 
 std::vector<BoxPart> handle_parts(const Vec3& size, const std::vector<Handle>& handles) {

@@ -33,12 +33,12 @@ fluid::PourGoal pour_goal(const World& w, const ResolvedAction& a, double full_f
 /// fluid::ideal_onset_angle).
 double ideal_onset(const World& w, const ResolvedAction& a, double source_ml) {
   const ObjectState source = w.object(a.tool);
-  const fluid::Container cavity{source.size, w.knowledge().type(source.type).wall_thickness};
+  const ObjectType& type = w.knowledge().type(source.type);
+  const fluid::Container cavity{source.size, type.wall_thickness, type.spout};
   const Vec3 inner = cavity.inner_size();
   const Vec3 toward = a.pour().pivot.axis.cross(Vec3::UnitZ());
   const Vec3 along = (source.pose.linear().transpose() * toward).cwiseAbs();
-  const double fill = std::clamp(source_ml / cavity.inner_volume_ml(), 1e-3, 1.0);
-  return fluid::ideal_onset_angle(along.x() * inner.x() + along.y() * inner.y(), inner.z(), fill);
+  return fluid::ideal_onset_of(cavity, source_ml, along.x() * inner.x() + along.y() * inner.y());
 }
 
 /// An angle (rad) in degrees to a tenth, for the log; none stays none.

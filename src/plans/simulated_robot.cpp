@@ -365,7 +365,7 @@ Grip grip_of(const World& world, Arm arm) {
           const Vec3 local = o.pose.inverse() * (tool.translation() + reach * tool.linear().col(0) +
                                                  across * (opening / 2 * i / 4));
           if (const double d = outside_of(part, local); d < outside)
-            outside = d, width = (o.pose.linear().transpose() * across).cwiseAbs().dot(part.extent);
+            outside = d, width = width_along(part, o.pose.linear(), across);
         }
     if (outside < nearest_distance) {
       nearest_distance = outside;

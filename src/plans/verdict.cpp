@@ -270,7 +270,8 @@ std::optional<double> OnsetMeter::onset() const {
 
 std::vector<bool> OnsetMeter::in_source() const {
   const ObjectState s = world_.object(source_);
-  const fluid::Container cavity{s.size, world_.knowledge().type(s.type).wall_thickness};
+  const ObjectType& type = world_.knowledge().type(s.type);
+  const fluid::Container cavity{s.size, type.wall_thickness, type.spout};
   const Pose source_T_map = s.pose.inverse();
   std::vector<bool> in;
   for (const Vec3& x : world_.liquid().positions)

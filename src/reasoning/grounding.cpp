@@ -10,7 +10,7 @@ namespace cutpour::grounding {
 double width_across_fingers(const WorldView& w, const ObjectState& o, const Pose& map_T_tool) {
   const std::vector<BoxPart> parts = grip_parts(o.size, w.knowledge().type(o.type).handles);
   const BoxPart& part = part_at(parts, o.pose.inverse() * map_T_tool.translation());
-  return (o.pose.linear().transpose() * map_T_tool.linear().col(1)).cwiseAbs().dot(part.extent);
+  return width_along(part, o.pose.linear(), map_T_tool.linear().col(1));
 }
 
 constexpr double kHandlePitch = 20 * kPi / 180;

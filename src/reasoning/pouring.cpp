@@ -58,18 +58,24 @@ Pose source_as_seen(const ObjectState& source, const ObjectState& target) {
 }
 
 /// The quarter turns about the vertical (0 to 3) by which the source is turned in the hand's way
-/// to the target, against its work frame, so that none of its handles points toward the
-/// target, over the edge the liquid leaves by: none if it can, then a quarter either way, then
-/// a half turn. A source without handles is not turned.
+/// to the target, against its work frame: so that its spout points toward the target (the
+/// liquid leaves by it); else so that none of its handles does, over the edge the liquid leaves
+/// by: none if it can, then a quarter either way, then a half turn. A source without handles or
+/// spout is not turned.
 int source_turn(const WorldView& w, const ObjectState& source, const ObjectState& target,
                 const Pose& base, PourSide side) {
-  const std::vector<Handle>& handles = w.knowledge().type(source.type).handles;
+  const ObjectType& type = w.knowledge().type(source.type);
+  const std::vector<Handle>& handles = type.handles;
   const Pose seen = source_as_seen(source, target);
   const Mat3 work_R_source =
       work_frame(seen, source.size, base).linear().transpose() * seen.linear();
   const Vec3 toward_target = -side_direction(side);
   for (int turn : {0, 1, 3, 2}) {
     const Mat3 turned = Eigen::AngleAxisd(-turn * kPi / 2, Vec3::UnitZ()).toRotationMatrix();
+    if (type.spout.present()) {
+      if ((turned * work_R_source * type.spout.side).dot(toward_target) > 0.5) return turn;
+      continue;
+    }
     if (std::none_of(handles.begin(), handles.end(), [&](const Handle& h) {
           return (turned * work_R_source * h.side).dot(toward_target) > 0.5;
         }))
@@ -205,10 +211,10 @@ constexpr double kWallClearance = 0.0024;         // m from the source's wall to
 /// tilted along the longer side of its cavity (the earlier); none while it is empty.
 std::optional<double> ideal_onset_of(const WorldView& w, const ObjectState& source) {
   if (source.liquid_ml <= 0) return std::nullopt;
-  const fluid::Container cavity{source.size, w.knowledge().type(source.type).wall_thickness};
+  const ObjectType& type = w.knowledge().type(source.type);
+  const fluid::Container cavity{source.size, type.wall_thickness, type.spout};
   const Vec3 inner = cavity.inner_size();
-  return fluid::ideal_onset_angle(std::max(inner.x(), inner.y()), inner.z(),
-                                  std::min(1.0, source.liquid_ml / cavity.inner_volume_ml()));
+  return fluid::ideal_onset_of(cavity, source.liquid_ml, std::max(inner.x(), inner.y()));
 }
 
 /// The source's tilt as it comes over the target (radians): the knowledge's pre-tilt, but
@@ -234,6 +240,36 @@ LipClearance lip_clearance(const Vec3& lip, PourSide side, const Vec3& target_ex
   c.from_wall = kWallClearance;
   c.least_z = lip.z();
   return c;
+}
+
+/// Points on a box's surface: on its edges 2 mm apart (where the box crosses the edge of what is
+/// below it, its lowest point there is on an edge), and 9 by 9 on each face (a face over a
+/// corner).
+void add_surface_points(const BoxPart& part, std::vector<Vec3>& points) {
+  const Vec3 half = part.extent / 2;
+  for (int axis = 0; axis < 3; ++axis) {
+    const int a = (axis + 1) % 3, b = (axis + 2) % 3;
+    const int along = static_cast<int>(std::ceil(part.extent[axis] / 0.002));
+    for (double sa : {-1.0, 1.0})
+      for (double sb : {-1.0, 1.0})
+        for (int i = 0; i <= along; ++i) {
+          Vec3 u;
+          u[axis] = (double(i) / along - 0.5) * part.extent[axis];
+          u[a] = sa * half[a];
+          u[b] = sb * half[b];
+          points.push_back(part.centre + u);
+        }
+    constexpr int kGrid = 8;
+    for (double face : {-1.0, 1.0})
+      for (int i = 0; i <= kGrid; ++i)
+        for (int j = 0; j <= kGrid; ++j) {
+          Vec3 u;
+          u[axis] = face * half[axis];
+          u[a] = (double(i) / kGrid - 0.5) * part.extent[a];
+          u[b] = (double(j) / kGrid - 0.5) * part.extent[b];
+          points.push_back(part.centre + u);
+        }
+  }
 }
 
 /// How far the lip must rise so that, at every tilt from the pre-tilt to the most, the hand
@@ -263,36 +299,9 @@ double lip_rise(const PourGeometry& g, PourSide side, const PourChoice& c, const
         {top.inverse(),
          Vec3((below->x_max - below->x_min) / 2, (below->y_max - below->y_min) / 2, 0.5), false});
   }
-  // Points on the source and its handles (source frame): on their edges 2 mm apart (where one
-  // crosses the edge of what is below it, its lowest point there is on an edge), and 9 by 9 on
-  // each face (a face over a corner).
-  std::vector<Vec3> source_points;
-  for (const BoxPart& part : grip_parts(g.source_size, w.knowledge().type(c.source.type).handles)) {
-    const Vec3 half_part = part.extent / 2;
-    for (int axis = 0; axis < 3; ++axis) {
-      const int a = (axis + 1) % 3, b = (axis + 2) % 3;
-      const int along = static_cast<int>(std::ceil(part.extent[axis] / 0.002));
-      for (double sa : {-1.0, 1.0})
-        for (double sb : {-1.0, 1.0})
-          for (int i = 0; i <= along; ++i) {
-            Vec3 u;
-            u[axis] = (double(i) / along - 0.5) * part.extent[axis];
-            u[a] = sa * half_part[a];
-            u[b] = sb * half_part[b];
-            source_points.push_back(part.centre + u);
-          }
-      constexpr int kGrid = 8;
-      for (double face : {-1.0, 1.0})
-        for (int i = 0; i <= kGrid; ++i)
-          for (int j = 0; j <= kGrid; ++j) {
-            Vec3 u;
-            u[axis] = face * half_part[axis];
-            u[a] = (double(i) / kGrid - 0.5) * part.extent[a];
-            u[b] = (double(j) / kGrid - 0.5) * part.extent[b];
-            source_points.push_back(part.centre + u);
-          }
-    }
-  }
+  std::vector<Vec3> source_points;  // on the source and its handles, in its frame
+  for (const BoxPart& part : grip_parts(g.source_size, w.knowledge().type(c.source.type).handles))
+    add_surface_points(part, source_points);
   const PourPivot p = pour_pivot(g, side);
   const double width = width_across_fingers(w, c.source, c.map_T_grasp);
   double rise = 0;
@@ -357,6 +366,7 @@ ResolvedAction pour_action(const PourChoice& c, const Designator& d, const World
       turned_work_frame(source_as_seen(c.source, c.target), c.source.size, base, c.source_turn);
   g.work_R_gripper = map_R_work.transpose() * uprighting * c.map_T_grasp.linear();
   g.source_size = c.source.size;
+  g.lip_drop = w.knowledge().type(c.source.type).spout.depth;
   g.tilt_angle = details.tilt_angle_deg * kPi / 180;
   g.pre_tilt = std::min(pre_tilt, g.tilt_angle);
   details.pre_tilt_deg = g.pre_tilt * 180 / kPi;

@@ -39,7 +39,8 @@ bool same_size(const Drawable& a, const Drawable& b) {
 bool scalable_to(const Drawable& a, const Drawable& b) {
   if (a.shape != b.shape) return false;
   if (a.shape == Shape::Box || a.shape == Shape::Cylinder) return (b.size.array() > 0).all();
-  return same_size(a, b) && (a.shape != Shape::Container || std::abs(a.wall - b.wall) <= 1e-9);
+  return same_size(a, b) &&
+         (a.shape != Shape::Container || (std::abs(a.wall - b.wall) <= 1e-9 && a.spout == b.spout));
 }
 
 bool equal(const Pose& a, const Pose& b) {

@@ -145,7 +145,7 @@ void add_ellipsoid_piece(Mesh& m, const EllipsoidPiece& piece, int segments) {
 }  // namespace
 
 Mesh make_mesh(Shape shape, const Vec3& size, double wall, int segments,
-               const EllipsoidPiece& piece) {
+               const EllipsoidPiece& piece, const Spout& spout) {
   segments = std::max(segments, 3);
   const V3 s = size.cast<float>();
   Mesh m;
@@ -159,20 +159,10 @@ Mesh make_mesh(Shape shape, const Vec3& size, double wall, int segments,
     case Shape::Sphere:
       add_sphere(m, s.maxCoeff() / 2, segments, std::max(2, segments / 2));
       break;
-    case Shape::Container: {
-      // A bottom slab and four walls standing on it that do not overlap: the long walls (+-y)
-      // span the whole x, the short ones (+-x) fit between them.
-      const float t = static_cast<float>(wall);
-      const V3 h = s / 2;
-      const float wall_z = (t + s.z()) / 2 - h.z();  // centre height of the walls
-      const float wall_h = (s.z() - t) / 2;
-      add_box(m, V3(0, 0, t / 2 - h.z()), V3(h.x(), h.y(), t / 2));
-      for (float sign : {-1.0f, 1.0f}) {
-        add_box(m, V3(0, sign * (h.y() - t / 2), wall_z), V3(h.x(), t / 2, wall_h));
-        add_box(m, V3(sign * (h.x() - t / 2), 0, wall_z), V3(t / 2, h.y() - t, wall_h));
-      }
+    case Shape::Container:  // the physics' boxes, which do not overlap
+      for (const AABB& part : container_walls(size, wall, spout))
+        add_box(m, part.center().cast<float>(), part.half_extents().cast<float>());
       break;
-    }
     case Shape::Ellipsoid:
       add_ellipsoid_piece(m, piece, segments);
       break;
@@ -190,11 +180,15 @@ ShapeKey shape_key(const Drawable& d) {
           round ? d.piece.whole.x() : 0.0,
           round ? d.piece.whole.y() : 0.0,
           round ? d.piece.whole.z() : 0.0,
-          round ? d.piece.lo : 0.0};
+          round ? d.piece.lo : 0.0,
+          d.spout.side.x(),
+          d.spout.side.y(),
+          d.spout.width,
+          d.spout.depth};
 }
 
 Mesh make_mesh(const Drawable& d, int segments) {
-  return make_mesh(d.shape, d.size, d.wall, segments, d.piece);
+  return make_mesh(d.shape, d.size, d.wall, segments, d.piece, d.spout);
 }
 
 Mesh particle_mesh(double radius) {

@@ -305,8 +305,8 @@ void draw_pour(Draw& d, Draw& variant, bool from_bottle, const std::optional<Pla
                                   : s < 0.8   ? "glass"
                                   : s < 0.9   ? "mug"
                                               : "pitcher";
-  // The pitcher's pouring edge is its whole 10 cm side (no spout is modelled): it pours into
-  // the bowl only.
+  // The pitcher pours into the bowl only: with the campaign's 280 ml in it, its content leaves
+  // it at 85 degrees in one surge, which spills 3.5 % beside a cup even by its spout.
   const double u = variant.uniform();
   const std::string target_type = source_type == "pitcher" ? "bowl"
                                   : u < 0.5                ? "cup"

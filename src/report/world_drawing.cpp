@@ -112,8 +112,10 @@ DrawList draw_frame(const WorldModel& models, const ReplayFrame& frame) {
   for (const ReplayObject& o : frame.objects) {
     Drawable d{o.name, shape_of(o.shape), o.pose, o.size,
                object_colour(models.knowledge(), o.type)};
-    if (o.shape == ShapeKind::Container && models.knowledge().has(o.type))
+    if (o.shape == ShapeKind::Container && models.knowledge().has(o.type)) {
       d.wall = models.knowledge().type(o.type).wall_thickness;
+      d.spout = models.knowledge().type(o.type).spout;
+    }
     if (o.piece) d.piece = *o.piece;
     list.drawables.push_back(d);
     if (!models.knowledge().has(o.type)) continue;

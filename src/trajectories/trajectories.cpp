@@ -208,10 +208,10 @@ Vec3 side_direction(PourSide side) {
 }
 
 Vec3 source_lip(const Pose& map_T_gripper, const Pose& gripper_T_source, const Vec3& source_size,
-                const Vec3& toward) {
+                const Vec3& toward, double drop) {
   const Pose map_T_source = map_T_gripper * gripper_T_source;
   const double rim = std::min(source_size.x(), source_size.y()) / 2;
-  return map_T_source.translation() + map_T_source.linear().col(2) * (source_size.z() / 2) +
+  return map_T_source.translation() + map_T_source.linear().col(2) * (source_size.z() / 2 - drop) +
          horizontal(toward).normalized() * rim;
 }
 
@@ -223,7 +223,8 @@ PourPivot pour_pivot(const PourGeometry& g, PourSide side) {
   // Approach: the upright source's lip at the lip target.
   p.approach.linear() = work_R * g.work_R_gripper;
   p.approach.translation() = Vec3::Zero();
-  const Vec3 lip_at_origin = source_lip(p.approach, g.gripper_T_source, g.source_size, toward);
+  const Vec3 lip_at_origin =
+      source_lip(p.approach, g.gripper_T_source, g.source_size, toward, g.lip_drop);
   p.approach.translation() = p.lip - lip_at_origin;
   // Tilt about the horizontal axis through the lip that turns the source's top toward `toward`.
   p.axis = Vec3::UnitZ().cross(toward).normalized();

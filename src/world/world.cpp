@@ -62,7 +62,7 @@ std::vector<std::unique_ptr<btCollisionShape>> World::Impl::object_shapes(
       auto compound = std::make_unique<btCompoundShape>();
       shapes.push_back(nullptr);
       std::vector<BoxPart> parts = kind == ShapeKind::Container
-                                       ? container_parts(size, wall)
+                                       ? container_parts(size, wall, type.spout)
                                        : slotted_parts(size, type.slots, wall);
       for (const BoxPart& handle : handle_parts(size, type.handles)) parts.push_back(handle);
       for (const BoxPart& part : parts) {
@@ -445,6 +445,10 @@ void World::add_object(const ObjectSpec& spec) {
   if (e.shape == ShapeKind::Container &&
       (2 * t.wall_thickness >= std::min(e.size.x(), e.size.y()) || t.wall_thickness >= e.size.z()))
     throw InputError(fmt::format("container '{}' is too small for its walls", spec.name));
+  if (e.shape == ShapeKind::Container)
+    if (const std::string problem = spout_problem(e.size, t.wall_thickness, t.spout);
+        !problem.empty())
+      throw InputError(fmt::format("'{}': {}", spec.name, problem));
   if (e.shape == ShapeKind::Slotted)
     if (const std::string problem = slots_problem(e.size, t.slots, t.wall_thickness);
         !problem.empty())

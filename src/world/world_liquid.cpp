@@ -32,7 +32,7 @@ constexpr double kFillSettle = 1.0;      // s a new filling settles in its conta
 constexpr double kIslandGap = 0.04;
 
 fluid::Container container_of(const Knowledge& k, const std::string& type, const Vec3& size) {
-  return {size, k.type(type).wall_thickness};
+  return {size, k.type(type).wall_thickness, k.type(type).spout};
 }
 
 AABB box_around(const Vec3& size, const Pose& pose) {

@@ -275,6 +275,47 @@ TEST(Fluid, SlowTiltStartsPouringNearTheIdealOnset) {
   EXPECT_LT(onset, floor + 3 * kDeg) << onset / kDeg << " vs " << floor / kDeg;
 }
 
+// A spout (a notch 3 cm wide and 2 cm deep in the wall the cup tilts over) lets the liquid out
+// earlier, and by the notch alone: the first particles leave within its width. Measured: the
+// tenth particle out at 36.5 degrees against 51.8 without the spout; the ideal liquid's onset
+// at the notch is 20.7 (the notch is under five particle spacings wide: they queue).
+TEST(Fluid, ASpoutLetsTheLiquidOutByItsNotchFirst) {
+  Container spouted;
+  spouted.spout = {Vec3::UnitX(), 0.03, 0.02};
+  EXPECT_EQ(container_walls(spouted.size, spouted.wall, spouted.spout).size(), 7u);
+  const auto first_out = [](const Container& cup, std::vector<double>* leaving_y) {
+    Fluid f = fill(cup, cup_pose(cup), 1000, 0.6);
+    const double rate = 10 * kDeg, dt = 1.0 / 60;
+    std::vector<bool> out(f.size(), false);
+    int count = 0;
+    for (double tilt = 0; tilt < 90 * kDeg;) {
+      const double next = tilt + rate * dt;
+      f.step(dt,
+             {Collider::container(cup, tilted_about_lip(cup, tilt), tilted_about_lip(cup, next))});
+      tilt = next;
+      const Pose inverse = tilted_about_lip(cup, tilt).inverse();
+      for (size_t i = 0; i < f.size(); ++i) {
+        const Vec3 q = inverse * f.positions()[i];
+        if (out[i] || in_cavity(cup, Pose::Identity(), q, 0)) continue;
+        out[i] = true;
+        if (leaving_y) leaving_y->push_back(q.y());
+        if (++count == 10) return tilt;
+      }
+    }
+    return -1.0;
+  };
+  std::vector<double> ys;
+  const double with_spout = first_out(spouted, &ys), without = first_out(Container{}, nullptr);
+  const double ml = 0.6 * spouted.inner_volume_ml();
+  const double ideal = ideal_onset_of(spouted, ml, spouted.inner_size().x());
+  EXPECT_NEAR(ideal / kDeg, 20.7, 0.1);  // atan(2 (1 - f') H' / L), H' the depth to the notch
+  ASSERT_GT(with_spout, 0);
+  ASSERT_GT(without, 0);
+  EXPECT_GT(with_spout, ideal);
+  EXPECT_LT(with_spout, without - 10 * kDeg) << with_spout / kDeg << " vs " << without / kDeg;
+  for (const double y : ys) EXPECT_LT(std::abs(y), 0.015) << y;
+}
+
 bench::PourScenario pour(int particles) {
   bench::PourScenario s;
   s.particles = particles;

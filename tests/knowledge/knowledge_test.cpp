@@ -1,5 +1,7 @@
 #include "cutpour/knowledge/knowledge.hpp"
 
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
 #include "cutpour/errors.hpp"
@@ -203,6 +205,47 @@ TEST(Knowledge, HandlesStandOutOfTheirWallsAndBadOnesAreNamed) {
   EXPECT_TRUE(has(m, "handles go with shape container")) << m;
   m = error_of(container + "    handles: [{side: +x}]\n");
   EXPECT_TRUE(has(m, "k.yaml:5:") && has(m, "size")) << m;
+}
+
+TEST(Knowledge, ASpoutIsANotchInOneWallAndBadOnesAreNamed) {
+  const ObjectType& pitcher = objects().type("pitcher");
+  ASSERT_TRUE(pitcher.spout.present());
+  EXPECT_EQ(pitcher.spout.side, Vec3::UnitY());  // opposite the handle
+  // The +y wall below the notch and its two pieces either side: 5 + 2 boxes, and a point in the
+  // notch is in none of them, one under it in the wall.
+  const std::vector<BoxPart> parts =
+      container_parts(*pitcher.size, pitcher.wall_thickness, pitcher.spout);
+  ASSERT_EQ(parts.size(), 7u);
+  const Vec3 wall_top(0, pitcher.size->y() / 2 - pitcher.wall_thickness / 2,
+                      pitcher.size->z() / 2 - 0.001);
+  const auto in_any = [&](const Vec3& p) {
+    return std::any_of(parts.begin(), parts.end(),
+                       [&](const BoxPart& b) { return outside_of(b, p) < 0; });
+  };
+  EXPECT_FALSE(in_any(wall_top));
+  EXPECT_TRUE(in_any(wall_top - Vec3(0, 0, pitcher.spout.depth + 0.002)));
+  EXPECT_TRUE(in_any(wall_top + Vec3(pitcher.spout.width / 2 + 0.002, 0, 0)));
+  EXPECT_FALSE(objects().type("mug").spout.present());
+
+  auto has = [](const std::string& msg, const std::string& part) {
+    return msg.find(part) != std::string::npos;
+  };
+  const std::string container = "types:\n  a:\n    shape: container\n    size: [0.1, 0.1, 0.1]\n";
+  std::string m = error_of(container + "    spout: {side: up, width: 0.03, depth: 0.02}\n");
+  EXPECT_TRUE(has(m, "k.yaml:5:") && has(m, "spout side 'up'")) << m;
+  m = error_of(container + "    spout: {side: +x, width: 0.2, depth: 0.02}\n");
+  EXPECT_TRUE(has(m, "k.yaml:5:") && has(m, "0.2 m wide")) << m;
+  m = error_of(container + "    spout: {side: +x, width: 0.03, depth: 0.099}\n");
+  EXPECT_TRUE(has(m, "0.099 m deep")) << m;
+  m = error_of(container + "    spout: {side: +x, width: 0.03}\n");
+  EXPECT_TRUE(has(m, "k.yaml:5:") && has(m, "depth")) << m;
+  m = error_of(container +
+               "    handles: [{side: +x, size: [0.03, 0.01, 0.05]}]\n"
+               "    spout: {side: +x, width: 0.03, depth: 0.02}\n");
+  EXPECT_TRUE(has(m, "same side")) << m;
+  m = error_of(
+      "types:\n  a:\n    size: [0.1, 0.1, 0.1]\n    spout: {side: +x, width: 0.03, depth: 0.02}\n");
+  EXPECT_TRUE(has(m, "a spout goes with shape container")) << m;
 }
 
 }  // namespace

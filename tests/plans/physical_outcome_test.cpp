@@ -444,6 +444,31 @@ TEST(PhysicalPour, TheMugAndThePitcherPourTakenByTheirHandles) {
   }
 }
 
+// The pitcher pours by its spout (turned toward the target) into a cup and into a mug: 200 ml
+// of its 660, what left it in the target, at most 2 % spilled. Without the spout the same pours
+// spilled 3.4 and 3.7 % (docs/results.md).
+TEST(PhysicalPour, ThePitcherPoursByItsSpoutIntoACupAndAMug) {
+  for (const std::string target : {"cup", "mug"}) {
+    SCOPED_TRACE(target);
+    World w = test::scene_from_text(
+        fmt::format("robot:\n  base: {{x: 0.73, y: 0.60, yaw: 0.0}}\n  torso: 0.3\nobjects:\n"
+                    "  - {{name: pitcher-1, type: pitcher, position: [1.40, 0.36], fill: 0.35}}\n"
+                    "  - {{name: {0}-1, type: {0}, position: [1.42, 0.66], fill: 0}}\n",
+                    target));
+    w.settle();
+    const Outcome o =
+        run(w, fmt::format("(an action (type pouring) (object (an object (type {}))) (source (an "
+                           "object (type pitcher))) (amount 200))",
+                           target));
+    ASSERT_TRUE(o.success) << o.failure << ": " << o.detail;
+    const PourOutcome& p = *o.checks.pour_outcome;
+    EXPECT_NEAR(p.poured_ml, 200, 10);
+    EXPECT_GE(p.poured_ml, 0.95 * (p.liquid_ml - p.remaining_ml));
+    EXPECT_LE(p.spilled_ml, 0.02 * p.liquid_ml);
+    expect_liquid_conserved(w);
+  }
+}
+
 // A short glass (a test's own type: 224 ml to its brim) takes less than the full cup holds: the
 // pour stops when it is full (the plans' full_fraction of its cavity), from every side, nothing
 // spilled, the rest left in the source. Asked for more than it holds (300 ml of a fuller cup),

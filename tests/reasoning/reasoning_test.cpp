@@ -249,6 +249,37 @@ TEST(Reasoning, AMugIsTurnedSoThatItsHandleStaysOutOfTheStream) {
   }
 }
 
+// The pitcher's spout (+y, opposite its handle) is turned toward the target wherever the
+// pitcher stands, and the lip it pours over is the notch's bottom, 2 cm under the rim: at the
+// most tilt the spout points down, its notch the lowest point of the rim, over the target.
+TEST(Reasoning, APitcherIsTurnedSoThatItPoursByItsSpout) {
+  for (const double yaw : {0.0, 1.5707963, -2.3}) {
+    SCOPED_TRACE(yaw);
+    SceneState w = test::scene_state_from_text(fmt::format(
+        "robot:\n  base: {{x: 0.73, y: 0.60, yaw: 0.0}}\n  torso: 0.3\nobjects:\n"
+        "  - {{name: pitcher-1, type: pitcher, position: [1.40, 0.36], yaw: {}, fill: 0.35}}\n"
+        "  - {{name: cup-1, type: cup, position: [1.42, 0.66]}}\n",
+        yaw));
+    const auto pours = resolve_in(w, "(an action (type pouring) (object (an object (type cup))))");
+    ASSERT_FALSE(pours.empty());
+    const Pose pitcher = w.view().object_pose("pitcher-1");
+    const ObjectType& type = w.view().knowledge().type("pitcher");
+    ASSERT_TRUE(type.spout.present());
+    for (const ResolvedAction& a : pours) {
+      SCOPED_TRACE(a.grasp);
+      const Pose grasp = a.segments[1].poses.back();
+      const Pose tilted = a.pour().pivot.tilted(a.pour().tilt_angle_deg * std::numbers::pi / 180) *
+                          grasp.inverse() * pitcher;
+      EXPECT_LT((tilted.linear() * type.spout.side).z(), -0.9);
+      // The notch is where the pivot's lip is, at the approach (the pitcher upright).
+      const Pose upright = a.pour().pivot.approach * grasp.inverse() * pitcher;
+      const Vec3 notch = upright * spout_lip(*type.size, type.spout);
+      EXPECT_LT((notch - a.pour().pivot.lip).norm(), 0.006)
+          << notch.transpose() << " vs " << a.pour().pivot.lip.transpose();
+    }
+  }
+}
+
 TEST(Reasoning, AFullerSourceComesInLessTiltedThanItsLiquidWouldFlow) {
   // The cup's knowledge pre-tilt is 30 degrees; filled to 80 % an ideal liquid leaves it at
   // atan(2 (1 - 0.8) 0.083 / 0.071) = 25.1 degrees, so it comes in 5 degrees below that.

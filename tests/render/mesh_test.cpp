@@ -101,5 +101,25 @@ TEST(Mesh, ContainerIsOpenAtTheTopWithWallsOfItsThickness) {
   EXPECT_TRUE(inner_bottom);
 }
 
+TEST(Mesh, AContainersSpoutIsANotchInItsWall) {
+  const Vec3 size(0.1, 0.1, 0.2);
+  const Mesh m = make_mesh(Shape::Container, size, 0.003, 24, {}, {Vec3::UnitY(), 0.03, 0.02});
+  EXPECT_EQ(m.indices.size(), 7u * 36);  // the notched wall in three boxes
+  // The +y wall's top faces: at the rim only either side of the notch, and 2 cm lower (the
+  // wall under the notch, its whole length: the pieces beside the notch stand on it).
+  bool notch_floor = false;
+  for (std::size_t i = 0; i < m.indices.size(); i += 3) {
+    const V3 a = m.positions[m.indices[i]], b = m.positions[m.indices[i + 1]],
+             c = m.positions[m.indices[i + 2]];
+    const V3 centroid = (a + b + c) / 3;
+    if (centroid.y() < 0.047f || (b - a).cross(c - a).normalized().z() < 0.99f) continue;
+    if (std::abs(centroid.z() - 0.1f) < 1e-6f)
+      EXPECT_GT(std::abs(centroid.x()), 0.015f) << "rim over the notch at " << centroid.transpose();
+    else if (std::abs(centroid.z() - 0.08f) < 1e-6f)
+      notch_floor = true;
+  }
+  EXPECT_TRUE(notch_floor);
+}
+
 }  // namespace
 }  // namespace cutpour

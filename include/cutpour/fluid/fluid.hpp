@@ -9,21 +9,25 @@
 #include <utility>
 #include <vector>
 
+#include "cutpour/geometry/container.hpp"
 #include "cutpour/geometry/pose.hpp"
 
 namespace cutpour::fluid {
 
 /// An open-top box: a bottom and four walls of thickness `wall` inside the outer `size`, its
-/// frame at the outer box's centre, z up (the world's Container shape). The rim is z = size/2.
+/// frame at the outer box's centre, z up (the world's Container shape). The rim is z = size/2,
+/// but at a spout.
 struct Container {
   Vec3 size = Vec3(0.080, 0.081, 0.088);  ///< outer size, metres
   double wall = 0.005;                    ///< metres
+  Spout spout = {};                       ///< none by default
 
   /// The cavity's size: size - (2 wall, 2 wall, wall).
   Vec3 inner_size() const { return size - Vec3(2 * wall, 2 * wall, wall); }
   /// The cavity's volume in ml.
   double inner_volume_ml() const { return inner_size().prod() * 1e6; }
-  /// @throws InputError unless size and wall are finite and positive and leave a cavity.
+  /// @throws InputError unless size and wall are finite and positive and leave a cavity, and a
+  /// spout fits its wall.
   void validate() const;
 };
 
@@ -36,6 +40,9 @@ struct Collider {
   double wall = 0;           ///< containers only, metres
   Pose start = Pose::Identity();
   Pose end = Pose::Identity();
+  Spout spout = {};  ///< containers only
+
+  Container shape() const { return {size, wall, spout}; }
 
   /// A solid box (a counter top, the floor, a knife).
   static Collider box(const Vec3& size, const Pose& start, const Pose& end);
@@ -226,6 +233,11 @@ inline FluidCount count(const Fluid& fluid, const std::vector<PlacedContainer>& 
 /// direction, `height`: its inner depth (metres). tan = 2 (1 - f) H / L while the surface still
 /// covers the bottom (f >= 1/2), H / (2 f L) otherwise. @throws InputError for bad values.
 double ideal_onset_angle(double length, double height, double fraction);
+
+/// The tilt (radians) at which an ideal liquid of `ml` starts to leave `c` over its lip: the
+/// bottom of its spout's notch if it has one (poured toward it), else its rim. `length`: the
+/// cavity's inner extent in the tilt direction (metres). @throws InputError for bad values.
+double ideal_onset_of(const Container& c, double ml, double length);
 
 /// The tilt (radians) at which a particle liquid first crosses the rim of the same cavity when
 /// its surface is the ideal liquid's: the centre of the top particle at the lower wall sits a

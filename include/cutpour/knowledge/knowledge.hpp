@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "cutpour/enum_names.hpp"
+#include "cutpour/geometry/container.hpp"
 #include "cutpour/geometry/ellipsoid.hpp"
 #include "cutpour/geometry/pose.hpp"
 #include "cutpour/knowledge/manipulation.hpp"
@@ -66,6 +67,7 @@ struct ObjectType {
   double wall_thickness = 0.005;  ///< metres: containers' walls, slotted bodies' end walls
   std::vector<Slot> slots;        ///< slotted bodies only, in order along x
   std::vector<Handle> handles;    ///< containers only
+  Spout spout;                    ///< containers only: the notch a pour leaves by, if any
   double mass = 0.2;              ///< kg
   /// m: how far ahead of its contact a rolling body's weight bears (Bullet's rolling and
   /// spinning friction); the kitchen's physics when not given. A soft, wet food's flattened

@@ -18,8 +18,13 @@ struct BoxPart {
   Vec3 centre, extent;
 };
 
-/// A container's bottom, then its walls at -x, +x (full depth) and -y, +y (between the x walls).
-std::vector<BoxPart> container_parts(const Vec3& size, double wall);
+/// A container's bottom, then its walls at -x, +x (full depth) and -y, +y (between the x walls),
+/// each the body's full height, then the pieces beside a spout (container_walls).
+std::vector<BoxPart> container_parts(const Vec3& size, double wall, const Spout& spout = {});
+
+/// How wide `part` of a body turned by `map_R_body` is along the map direction `across` (a unit
+/// vector): what fingers closing along it close on.
+double width_along(const BoxPart& part, const Mat3& map_R_body, const Vec3& across);
 
 /// The handles' boxes on a container of `size` (each against its wall, knowledge.hpp Handle).
 std::vector<BoxPart> handle_parts(const Vec3& size, const std::vector<Handle>& handles);

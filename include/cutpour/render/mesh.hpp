@@ -18,14 +18,14 @@ struct Mesh {
   std::vector<std::uint32_t> indices;  ///< three per triangle
 };
 
-/// The mesh of `shape` with `size` (see Shape; `wall` for containers, `piece` for ellipsoids).
-/// `segments` is the number of sides of a cylinder and of a sphere's or an ellipsoid's circles
-/// of latitude (at least 3).
+/// The mesh of `shape` with `size` (see Shape; `wall` and `spout` for containers, `piece` for
+/// ellipsoids). `segments` is the number of sides of a cylinder and of a sphere's or an
+/// ellipsoid's circles of latitude (at least 3).
 Mesh make_mesh(Shape shape, const Vec3& size, double wall = 0.005, int segments = 24,
-               const EllipsoidPiece& piece = {});
-/// What makes two drawables' meshes the same: the shape, the size, the wall (containers) and
-/// the piece (ellipsoids).
-using ShapeKey = std::array<double, 9>;
+               const EllipsoidPiece& piece = {}, const Spout& spout = {});
+/// What makes two drawables' meshes the same: the shape, the size, the wall and the spout
+/// (containers) and the piece (ellipsoids).
+using ShapeKey = std::array<double, 13>;
 ShapeKey shape_key(const Drawable& d);
 /// make_mesh for a drawable.
 Mesh make_mesh(const Drawable& d, int segments = 24);

@@ -6,6 +6,7 @@
 
 #include <Eigen/Geometry>
 
+#include "cutpour/geometry/container.hpp"
 #include "cutpour/geometry/ellipsoid.hpp"
 #include "cutpour/geometry/pose.hpp"
 
@@ -32,6 +33,7 @@ struct Drawable {
   Vec3 size = Vec3::Ones();
   Rgba colour;
   double wall = 0.005;        ///< wall thickness of a Container
+  Spout spout = {};           ///< a Container's, if any
   EllipsoidPiece piece = {};  ///< of an Ellipsoid
 };
 

@@ -187,6 +187,7 @@ struct PourGeometry {
   Mat3 work_R_gripper = Mat3::Identity();  ///< gripper orientation in the target's work frame
                                            ///< at approach (the grasp's, relative to the robot)
   Vec3 source_size;       ///< the source's intrinsic size (its lip is on the rim of its top)
+  double lip_drop = 0;    ///< how far below the rim the lip is (m): a spout's depth
   double tilt_angle = 0;  ///< radians
   double pre_tilt = 0;    ///< radians: the source's tilt as it comes over the target
   int tilt_steps = 10;    ///< waypoints of the tilt segment
@@ -218,9 +219,10 @@ PourPivot pour_pivot(const PourGeometry& g, PourSide side);
 std::vector<TrajectorySegment> pouring_trajectory(const PourGeometry& g, PourSide side, Arm arm);
 
 /// The lip of a held upright source in map when the gripper is at map_T_gripper: the point of
-/// the source's top rim furthest along `toward` (a horizontal unit vector in map).
+/// the source's top rim furthest along `toward` (a horizontal unit vector in map), `drop` below
+/// it (a spout's notch).
 Vec3 source_lip(const Pose& map_T_gripper, const Pose& gripper_T_source, const Vec3& source_size,
-                const Vec3& toward);
+                const Vec3& toward, double drop = 0);
 
 /// Putting back what a grasp at map_T_grasp took up: "pre-place" (`lift_height` straight above),
 /// "place", "retreat" (back along the approach by `pregrasp_distance`, as the grasp came in).

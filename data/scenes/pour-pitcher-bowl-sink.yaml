@@ -1,9 +1,0 @@
-# metres and radians, map frame (docs/formats.md). The thesis' sink setup (FACTS.md section 3)
-# with a 1 l pitcher, 280 ml in it (0.15 of its cavity), poured into an empty bowl: the pitcher is wider than the
-# gripper opens and is taken by its handle (on its -y side, toward the robot's right).
-robot:
-  base: {x: 0.73, y: 0.60, yaw: 0.0}
-  torso: 0.3
-objects:
-  - {name: pitcher-1, type: pitcher, position: [1.40, 0.36], fill: 0.15}
-  - {name: bowl-1, type: bowl, position: [1.42, 0.66], fill: 0}
