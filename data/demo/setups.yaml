@@ -1,5 +1,6 @@
-# The demo's 27 setups: the twelve configurations of the thesis' chapter 6 extended (the
-# first 24), then an apple halved, a cucumber sliced and a glass poured into a bowl
+# The demo's 29 setups: the twelve configurations of the thesis' chapter 6 extended (the
+# first 24), then the new foods and containers: an apple halved, a cucumber sliced, a glass
+# poured into a bowl, the pot poured into a bowl with both hands and the pitcher into a mug
 # (docs/results.md). Scenes are relative to the data directory. Cutting names the knife's
 # arm; pouring leaves the arm to the reasoning.
 setups:
@@ -111,6 +112,10 @@ setups:
     location: sink
     scene: scenes/pour-glass-bowl-sink.yaml
     designator: (an action (type pouring) (object (an object (type bowl))) (source (an object (type glass))))
+  - name: pour-pot-bowl-sink
+    location: sink
+    scene: scenes/pour-pot-bowl-sink.yaml
+    designator: (an action (type pouring) (object (an object (type bowl))) (source (an object (type pot))) (amount 200))
   - name: pour-pitcher-mug-sink
     location: sink
     scene: scenes/pour-pitcher-mug-sink.yaml

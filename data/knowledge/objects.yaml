@@ -301,7 +301,9 @@ types:
           back: [0.03, 0, 0.105]
   # A 20 cm steel pot (11 cm tall, about 4 l, walls 3 mm, 1.1 kg) with two flat side handles
   # near the rim (4.5 cm out, 7 cm wide, 1.5 cm thick: the fingers close across their
-  # thickness, one above and one below). Poured into.
+  # thickness, one above and one below). Poured into, and from with both hands (by default 0.6
+  # l, 15 % of it). Its pouring lip, a 4 cm notch in the wall between the handles, keeps the
+  # stream narrower than a bowl: over the whole 19 cm rim a 15 cm bowl caught 77 % of it.
   pot:
     is-a: container
     size: [0.20, 0.20, 0.11]
@@ -311,9 +313,15 @@ types:
     handles:
       - {name: left-handle, side: +y, size: [0.045, 0.07, 0.015], z: 0.045}
       - {name: right-handle, side: -y, size: [0.045, 0.07, 0.015], z: 0.045}
+    spout: {side: +x, width: 0.04, depth: 0.04}
     manipulation:
+      # Taken by both handles, one in each hand, and tilted by both arms together. Each hand
+      # comes in from its side only as far as clears the handle's 4.5 cm.
+      pregrasp: 0.07
       pour:
-        from: false
+        from: true
+        hands: 2
+        fill: 0.15
         lip:
           left: [0, 0.06, 0.065]
           right: [0, -0.06, 0.065]

@@ -217,6 +217,12 @@ void check_contradictions(const Designator& d, const Where& where) {
          fmt::format("arm and holding-arm are both {}: the tool and the object need different arms",
                      holding->as_symbol()));
   }
+  if (arm && arm->is_symbol() && arm->as_symbol() == "both" && d.type() != "pouring") {
+    const Property* p = d.find_property("arm");
+    fail(where.child(p->key, p->pos),
+         fmt::format("{} takes one arm, got both (both arms pour from a two-handled source)",
+                     d.type()));
+  }
   const auto source = d.find("source");
   const auto target = d.find("object");
   if (d.type() == "pouring" && source && target && *source == *target) {
@@ -270,9 +276,8 @@ Designator check_description(const Designator& d, const Where& where,
     if (p.key == "type") continue;
     const Where here = where.child(p.key, p.value.pos());
     if (std::find(keys.begin(), keys.end(), p.key) == keys.end()) {
-      fail(where.child(p.key, p.pos),
-           fmt::format("{} designators take {}, not '{}'", kind_name(d.kind()), join(keys, ", "),
-                       p.key));
+      fail(where.child(p.key, p.pos), fmt::format("{} designators take {}, not '{}'",
+                                                  kind_name(d.kind()), join(keys, ", "), p.key));
     }
     p.value = check_value(spec_of(p.key), p.value, here);
     if (d.kind() == Kind::Object && p.key == "pose" && p.value.as_list().size() != 3) {

@@ -108,6 +108,14 @@ ObjectType read_type(const YamlInput& in, const std::string& name, const YAML::N
       in.fail(node["spout"] ? node["spout"] : node,
               fmt::format("type '{}': its spout and its handle '{}' are on the same side", name,
                           h.name));
+  if (const std::optional<PourSpec>& pour = t.manipulation.pour; pour && pour->hands == 2) {
+    const bool opposite = t.handles.size() == 2 && t.handles[0].side.dot(t.handles[1].side) < -0.5;
+    if (!opposite)
+      in.fail(node["manipulation"] ? node["manipulation"] : node,
+              fmt::format("type '{}' is poured with 2 hands but has not two handles on opposite "
+                          "sides (it has {})",
+                          name, t.handles.size()));
+  }
   if (!t.handles.empty() && t.shape != ShapeKind::Container)
     in.fail(node["handles"] ? node["handles"] : node,
             fmt::format("type '{}': handles go with shape container", name));

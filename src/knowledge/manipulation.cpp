@@ -173,7 +173,7 @@ Manipulation read_manipulation(const YamlInput& in, const YAML::Node& node,
   }
   if (const YAML::Node p = node["pour"]) {
     in.require_map(p, "pour",
-                   {"from", "into", "lip", "tilt-angle", "duration", "fill", "pre-tilt"});
+                   {"from", "into", "lip", "tilt-angle", "duration", "fill", "pre-tilt", "hands"});
     PourSpec pour = m.pour.value_or(PourSpec{});
     if (p["from"]) pour.from = in.boolean(p["from"], "pour from");
     if (p["into"]) pour.into = in.boolean(p["into"], "pour into");
@@ -181,6 +181,12 @@ Manipulation read_manipulation(const YamlInput& in, const YAML::Node& node,
     if (p["fill"]) pour.fill = in.number(p["fill"], "pour fill", 0.0, 1.0);
     if (p["tilt-angle"]) pour.tilt_angle_deg = in.number(p["tilt-angle"], "tilt-angle", 1.0, 180.0);
     if (p["duration"]) pour.duration = in.number(p["duration"], "pour duration", 0.0, 60.0);
+    if (p["hands"]) {
+      const double hands = in.number(p["hands"], "pour hands", 1, 2);
+      if (hands != 1 && hands != 2)
+        in.fail(p["hands"], fmt::format("pour hands must be 1 or 2, got {}", hands));
+      pour.hands = static_cast<int>(hands);
+    }
     if (const YAML::Node lip = p["lip"]) {
       in.require_map(lip, "pour lip", {"left", "right", "front", "back"});
       for (const auto& kv : lip)

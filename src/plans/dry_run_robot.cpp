@@ -90,7 +90,8 @@ std::string DryRunRobot::close_gripper(Arm arm, double effort) {
   if (grip.object.empty())
     throw Failure(FailureKind::GripperClosedCompletely,
                   fmt::format("the {} gripper closed on nothing: {}", arm_name(arm), grip.nearest));
-  world_.attach(grip.object, world_.model().config().arm(arm).tool_frame);
+  if (world_.object(grip.object).attached_to.empty())  // else the other hand holds it too
+    world_.attach(grip.object, world_.model().config().arm(arm).tool_frame);
   return grip.object;
 }
 

@@ -55,33 +55,47 @@ void pick_up(RobotInterface& robot, Context& ctx, const ResolvedAction& a,
   robot.open_gripper(arm, a.gripper_opening);
   run_segment(robot, ctx, a, Phase::PreGrasp, role);
   run_segment(robot, ctx, a, Phase::Grasp, role);
-  const std::string got = robot.close_gripper(arm, a.effort);
+  close_on(robot, arm, object, a.effort, "took");
+  run_segment(robot, ctx, a, Phase::Lift, role);
+}
+
+void close_on(RobotInterface& robot, Arm arm, const std::string& object, double effort,
+              std::string_view what) {
+  const std::string got = robot.close_gripper(arm, effort);
   if (got != object)
     throw Failure(FailureKind::ManipulationLowLevelFailure,
-                  fmt::format("the {} hand took {} instead of {}", arm_name(arm), got, object));
-  run_segment(robot, ctx, a, Phase::Lift, role);
+                  fmt::format("the {} hand {} {} instead of {}", arm_name(arm), what, got, object));
+}
+
+std::optional<PutBackPoses> put_back_poses(const World& w, const Context& ctx,
+                                           const std::string& object, Arm arm,
+                                           const Manipulation& m) {
+  const auto from = ctx.picked_from.find(object);
+  if (from == ctx.picked_from.end()) return std::nullopt;
+  const Pose gripper_T_object = w.link_pose(tool_frame(w, arm)).inverse() * w.object_pose(object);
+  const Pose back_in_place = from->second * gripper_T_object.inverse();
+  PutBackPoses p{back_in_place, back_in_place, back_in_place, 0};
+  p.place.translation().z() +=
+      ctx.options.plan.place_drop;  // let it drop the last millimetres onto the surface
+  const TakeUpDistances moves =
+      take_up_distances(w.objects(), w.object(object), from->second, {m.pregrasp, m.lift});
+  p.above.translation().z() += moves.lift;
+  p.retreat_distance = moves.pregrasp;  // as resolved
+  p.retreat.translation() -= back_in_place.linear().col(0) * p.retreat_distance;
+  return p;
 }
 
 /// Holding it as it is held now.
 bool put_back(RobotInterface& robot, Context& ctx, const std::string& object, Arm arm,
               const Manipulation& m) {
-  const auto from = ctx.picked_from.find(object);
-  if (from == ctx.picked_from.end()) return false;
   const World& w = robot.belief();
-  const Pose gripper_T_object = w.link_pose(tool_frame(w, arm)).inverse() * w.object_pose(object);
-  const Pose back_in_place = from->second * gripper_T_object.inverse();
-  Pose place = back_in_place, above = back_in_place, retreat = back_in_place;
-  place.translation().z() +=
-      ctx.options.plan.place_drop;  // let it drop the last millimetres onto the surface
-  const TakeUpDistances moves =
-      take_up_distances(w.objects(), w.object(object), from->second, {m.pregrasp, m.lift});
-  above.translation().z() += moves.lift;
-  retreat.translation() -= back_in_place.linear().col(0) * moves.pregrasp;  // as resolved
-  run_segment(robot, ctx, {"pre-place " + object, arm, {above}, Phase::PrePlace, object},
-              {place, retreat});
-  run_segment(robot, ctx, {"place " + object, arm, {place}, Phase::Place, object});
+  const std::optional<PutBackPoses> p = put_back_poses(w, ctx, object, arm, m);
+  if (!p) return false;
+  run_segment(robot, ctx, {"pre-place " + object, arm, {p->above}, Phase::PrePlace, object},
+              {p->place, p->retreat});
+  run_segment(robot, ctx, {"place " + object, arm, {p->place}, Phase::Place, object});
   robot.open_gripper(arm, std::min(m.opening, w.model().max_gripper_opening(arm)));
-  run_segment(robot, ctx, {"retreat from " + object, arm, {retreat}, Phase::Retreat, object});
+  run_segment(robot, ctx, {"retreat from " + object, arm, {p->retreat}, Phase::Retreat, object});
   return true;
 }
 
@@ -95,11 +109,7 @@ void hold_food(RobotInterface& robot, Context& ctx, const ResolvedAction& a, Arm
     robot.bear_down(holder, a.object);
   if (mode == HoldMode::Grasp) {
     ctx.picked_from[a.object] = robot.belief().object_pose(a.object);
-    const std::string got = robot.close_gripper(holder, a.effort);
-    if (got != a.object)
-      throw Failure(
-          FailureKind::ManipulationLowLevelFailure,
-          fmt::format("the {} hand held {} instead of {}", arm_name(holder), got, a.object));
+    close_on(robot, holder, a.object, a.effort, "held");
   }
 }
 

@@ -9,8 +9,9 @@
 
 namespace cutpour::steps {
 
-const TrajectorySegment& segment(const ResolvedAction& a, Phase phase, SegmentRole role) {
-  const TrajectorySegment* s = a.segment(phase, role);
+const TrajectorySegment& segment(const ResolvedAction& a, Phase phase, SegmentRole role,
+                                 std::optional<Arm> arm) {
+  const TrajectorySegment* s = a.segment(phase, role, arm);
   CUTPOUR_ASSERT(s != nullptr);
   return *s;
 }
@@ -183,13 +184,13 @@ void run_segment(RobotInterface& robot, Context& ctx, const TrajectorySegment& s
 }
 
 void run_segment(RobotInterface& robot, Context& ctx, const ResolvedAction& a, Phase phase,
-                 SegmentRole role) {
-  const TrajectorySegment& s = segment(a, phase, role);
+                 SegmentRole role, std::optional<Arm> arm) {
+  const TrajectorySegment& s = segment(a, phase, role, arm);
   std::vector<Pose> then;
   if (!request_for(robot.belief(), s).straight) {
     const std::vector<Move> moves = planned_moves(robot.belief(), a);
     for (size_t i = 0; i < moves.size(); ++i)
-      if (moves[i].phase == phase && moves[i].role == role) {
+      if (moves[i].phase == phase && moves[i].role == role && moves[i].arm == s.arm) {
         then = straight_legs_after(moves, i);
         break;
       }

@@ -164,9 +164,11 @@ nlohmann::json Outcome::to_json() const {
   j["action"] = action ? nlohmann::json(action_type_name(action->type)) : nlohmann::json();
   j["object"] = action ? nlohmann::json(action->object) : nlohmann::json();
   j["tool"] = action && !action->tool.empty() ? nlohmann::json(action->tool) : nlohmann::json();
-  j["arm"] = action && action->arm ? nlohmann::json(arm_name(*action->arm)) : nlohmann::json();
   const PourDetails* pour = action ? std::get_if<PourDetails>(&action->details) : nullptr;
   const CutDetails* cut = action ? std::get_if<CutDetails>(&action->details) : nullptr;
+  j["arm"] = pour && pour->second_arm ? nlohmann::json("both")
+             : action && action->arm  ? nlohmann::json(arm_name(*action->arm))
+                                      : nlohmann::json();
   j["side"] = pour ? nlohmann::json(pour_side_name(pour->side)) : nlohmann::json();
   j["success"] = success;
   j["failure"] = failure.empty() ? nlohmann::json() : nlohmann::json(failure);

@@ -6,10 +6,103 @@
 #include <cmath>
 
 #include "cutpour/fluid/fluid.hpp"
+#include "cutpour/robot/arm_motion.hpp"
 #include "steps.hpp"
 
 namespace cutpour::steps {
 namespace {
+
+constexpr double kChainStep = 0.01;      // m the acting hand moves at most per step with both
+constexpr double kChainTurn = 2 * kDeg;  // rad it turns at most per step
+
+/// Poses from `from` through each of `to`, in steps of at most kChainStep and kChainTurn.
+std::vector<Pose> in_small_steps(Pose from, const std::vector<Pose>& to) {
+  std::vector<Pose> out;
+  for (const Pose& p : to) {
+    const int n =
+        std::max(1, static_cast<int>(std::ceil(std::max(translation_distance(from, p) / kChainStep,
+                                                        rotation_distance(from, p) / kChainTurn))));
+    for (int i = 1; i <= n; ++i) out.push_back(interpolate(from, p, double(i) / n));
+    from = p;
+  }
+  return out;
+}
+
+/// Moves the hands holding the source so that the acting hand goes through `poses`: it alone,
+/// or, when both hold the source, the acting hand in small steps from where it is and the other
+/// at its fixed place to it at each step (PourDetails::tool_T_second). The two keep the
+/// source's one pose, where a straight line of each hand's own would part them as it turns.
+void move_source(RobotInterface& robot, Context& ctx, const ResolvedAction& a,
+                 const std::vector<Pose>& poses, ArmMoveRequest request) {
+  const Arm arm = *a.arm;
+  if (!a.pour().second_arm) {
+    with_retries(robot, ctx, request.label, [&] { robot.move_arm(arm, poses, request); });
+    return;
+  }
+  request.straight = true;
+  request.may_touch.push_back(a.tool);  // held by the other hand too
+  with_retries(robot, ctx, request.label, [&] {
+    const World& w = robot.belief();
+    const std::vector<Pose> acting = in_small_steps(w.link_pose(tool_frame(w, arm)), poses);
+    std::vector<Pose> other;
+    for (const Pose& p : acting) other.push_back(p * a.pour().tool_T_second);
+    robot.move_arms(arm == Arm::Left ? acting : other, arm == Arm::Left ? other : acting, request);
+  });
+}
+
+/// A pour's motion of the source through a segment: the atomic action `type` with one hand,
+/// both hands together as one (move_source) when both hold it.
+void source_motion(RobotInterface& robot, Context& ctx, const ResolvedAction& a, ActionType type,
+                   const TrajectorySegment& s, bool free_first = false) {
+  if (!a.pour().second_arm) {
+    atomic_motion(robot, ctx, type, s, free_first);
+    return;
+  }
+  move_source(robot, ctx, a, s.poses, request_for(robot.belief(), s));
+}
+
+/// Takes the source up with both hands, one on each handle: each hand to its pre-grasp on its
+/// own, both onto the handles together, each closes, and they lift it together.
+void pick_up_with_both(RobotInterface& robot, Context& ctx, const ResolvedAction& a) {
+  const Arm hands[] = {*a.arm, *a.pour().second_arm};
+  ctx.picked_from[a.tool] = robot.belief().object_pose(a.tool);
+  for (Arm hand : hands) {
+    robot.open_gripper(hand, a.gripper_opening);
+    run_segment(robot, ctx, a, Phase::PreGrasp, SegmentRole::Source, hand);
+  }
+  const TrajectorySegment& left = segment(a, Phase::Grasp, SegmentRole::Source, Arm::Left);
+  const TrajectorySegment& right = segment(a, Phase::Grasp, SegmentRole::Source, Arm::Right);
+  const ArmMoveRequest onto = request_for(robot.belief(), left);
+  with_retries(robot, ctx, onto.label, [&] { robot.move_arms(left.poses, right.poses, onto); });
+  for (Arm hand : hands) close_on(robot, hand, a.tool, a.effort, "took");
+  const TrajectorySegment& lift = segment(a, Phase::Lift, SegmentRole::Source, hands[0]);
+  move_source(robot, ctx, a, lift.poses, request_for(robot.belief(), lift));
+}
+
+/// Puts the source held in both hands back where they took it up: together down onto its
+/// place, the other hand lets go first (the source hangs from the acting one), then the acting
+/// one, and both back out along their approaches.
+void put_back_with_both(RobotInterface& robot, Context& ctx, const ResolvedAction& a) {
+  const Arm arm = *a.arm, second = *a.pour().second_arm;
+  const World& w = robot.belief();
+  const Manipulation m = manipulation_of(w, a.tool);
+  const std::optional<PutBackPoses> p = put_back_poses(w, ctx, a.tool, arm, m);
+  CUTPOUR_ASSERT(p.has_value());  // pick_up_with_both noted where it was taken from
+  for (const TrajectorySegment& s :
+       {TrajectorySegment{"pre-place " + a.tool, arm, {p->above}, Phase::PrePlace, a.tool},
+        TrajectorySegment{"place " + a.tool, arm, {p->place}, Phase::Place, a.tool}})
+    move_source(robot, ctx, a, s.poses, request_for(robot.belief(), s));
+  for (Arm hand : {second, arm})
+    robot.open_gripper(hand, std::min(m.opening, w.model().max_gripper_opening(hand)));
+  Pose other = p->place * a.pour().tool_T_second;
+  other.translation() -= other.linear().col(0) * p->retreat_distance;
+  const TrajectorySegment out{"retreat from " + a.tool, arm, {p->retreat}, Phase::Retreat, a.tool};
+  const ArmMoveRequest r = request_for(robot.belief(), out);
+  const std::vector<Pose> acting{p->retreat}, others{other};
+  with_retries(robot, ctx, r.label, [&] {
+    robot.move_arms(arm == Arm::Left ? acting : others, arm == Arm::Left ? others : acting, r);
+  });
+}
 
 /// The liquid the robot senses in the source (its weight at the wrist) and the target (its fill
 /// as the camera sees it) before it pours, ml.
@@ -58,7 +151,6 @@ struct Tilting {
 Tilting tilt_under_flow_control(RobotInterface& robot, Context& ctx, const ResolvedAction& a,
                                 OnsetMeter& onset) {
   const World& w = robot.belief();
-  const Arm arm = *a.arm;
   const PourDetails& pd = a.pour();
   const PlanParams& plan = ctx.options.plan;
   const Sensed before{robot.sensed_liquid_ml(a.tool), robot.sensed_liquid_ml(a.object)};
@@ -91,8 +183,7 @@ Tilting tilt_under_flow_control(RobotInterface& robot, Context& ctx, const Resol
     // jump across: nothing is left to spill.
     request.free_if_jump = next < tilt && source_ml <= params.empty_ml;
     try {
-      with_retries(robot, ctx, request.label,
-                   [&] { robot.move_arm(arm, {pd.pivot.tilted(next)}, request); });
+      move_source(robot, ctx, a, {pd.pivot.tilted(next)}, request);
       tilt = next;
       failed_steps = 0;
     } catch (const Failure& f) {
@@ -152,11 +243,15 @@ Checks pour(RobotInterface& robot, Context& ctx, const ResolvedAction& a) {
   // The target first, while the hands are free: a source held up in front of the camera hides
   // what is behind it.
   detect_with_retries(robot, ctx, {std::nullopt, a.object}, w.object_pose(a.object).translation());
+  const bool both = a.pour().second_arm.has_value();
   if (!a.tool_held) {
     detect_with_retries(robot, ctx, {std::nullopt, a.tool}, w.object_pose(a.tool).translation());
-    pick_up(robot, ctx, a, a.tool, SegmentRole::Source, arm);
+    if (both)
+      pick_up_with_both(robot, ctx, a);
+    else
+      pick_up(robot, ctx, a, a.tool, SegmentRole::Source, arm);
   }
-  atomic_motion(robot, ctx, ActionType::Approaching, segment(a, Phase::Approach), true);
+  source_motion(robot, ctx, a, ActionType::Approaching, segment(a, Phase::Approach), true);
   OnsetMeter onset(robot.truth(), a.tool);  // measured in the world, for the checks only
   const Tilting t = tilt_under_flow_control(robot, ctx, a, onset);
   // Back the way it tilted, about the lip in small steps: in one straight line from the most
@@ -167,14 +262,17 @@ Checks pour(RobotInterface& robot, Context& ctx, const ResolvedAction& a) {
        angle -= plan.tilt_back_step_deg * kDeg)
     back.push_back(a.pour().pivot.tilted(angle));
   back.push_back(a.pour().pivot.tilted(t.pre_tilt));
-  atomic_motion(robot, ctx, ActionType::TiltingBack,
+  source_motion(robot, ctx, a, ActionType::TiltingBack,
                 {"tilt-back", arm, back, Phase::TiltBack, a.object});
   robot.wait(plan.drip_time);
   onset.update(std::nullopt);  // what ran back into the source did not leave it
   const std::optional<double> onset_angle = onset.onset();
   events::write(ctx.log, robot.time(), events::PourOnset{degrees(onset_angle)});
-  atomic_motion(robot, ctx, ActionType::Retracting, segment(a, Phase::Retract));
-  put_source_back(robot, ctx, a.tool, arm);
+  source_motion(robot, ctx, a, ActionType::Retracting, segment(a, Phase::Retract));
+  if (both)
+    put_back_with_both(robot, ctx, a);
+  else
+    put_source_back(robot, ctx, a.tool, arm);
   robot.park_arms();
   Checks checks;
   checks.pour = Checks::Pour{std::round(t.most / kDeg * 1e3) / 1e3,

@@ -282,11 +282,15 @@ void set_down_by_the_target(RobotInterface& robot, Context& ctx, const std::stri
 /// reaches the food (its handle toward the robot, say: the hand would start its approach inside
 /// the robot's body), or the target (on another counter). Then the robot takes it up first, from
 /// a place of its own, cuts or pours with it in hand, and lays it back where it lay from that
-/// same place, the pick-up reversed. False (nothing done) when it is already in a hand.
+/// same place, the pick-up reversed. False (nothing done) when it is already in a hand, or
+/// when it is a source both hands pour from (one hand does not carry a pot).
 Recovery act_with_the_tool_fetched(const Designator& d, RobotInterface& robot, Context& ctx,
                                    Outcome& out, RecoveryAction does) {
   const std::vector<ResolvedAction> alternatives = resolve(d, robot.belief());
   if (alternatives.empty() || alternatives.front().tool_held) return Recovery::NotTried;
+  if (const PourDetails* pour = std::get_if<PourDetails>(&alternatives.front().details);
+      pour && pour->second_arm)
+    return Recovery::NotTried;
   const std::string knife = alternatives.front().tool;
   events::write(ctx.log, robot.time(),
                 events::Recovery{.recovery = std::string(rule_name(does)), .object = knife});

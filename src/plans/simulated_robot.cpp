@@ -353,8 +353,13 @@ Grip grip_of(const World& world, Arm arm) {
   Grip grip;
   grip.nearest = "nothing near";
   double nearest_distance = INFINITY;
-  for (const ObjectState& o : world.objects()) {
-    if (!o.attached_to.empty()) continue;
+  // What the other hand holds can be taken by this one too (a pot by both handles), but what
+  // lies free comes first.
+  std::vector<ObjectState> objects = world.objects();
+  std::stable_partition(objects.begin(), objects.end(),
+                        [](const ObjectState& o) { return o.attached_to.empty(); });
+  for (const ObjectState& o : objects) {
+    if (!o.attached_to.empty() && o.attached_to != tool_frame(world, other_arm(arm))) continue;
     // How far the object's box (or a handle's) is from the lines between the finger pads, from
     // the tool frame to the fingertips (0: it crosses one), and its width across the fingers,
     // which must fit the current opening.
@@ -387,8 +392,10 @@ std::string SimulatedRobot::close_gripper(Arm arm, double effort) {
   if (!grip.object.empty()) {
     world_.set_joint(gripper_joint(world_, arm), grip.width);
     advance((opening - grip.width) / kGripperSpeed);
-    world_.attach(grip.object, tool_frame(world_, arm));
-    if (fault(Fault::GraspSlip, "close-gripper", arm_name(arm), grip.object))
+    // What both hands hold (a pot by its two handles) hangs from the hand that took it first.
+    const bool first_hand = world_.object(grip.object).attached_to.empty();
+    if (first_hand) world_.attach(grip.object, tool_frame(world_, arm));
+    if (first_hand && fault(Fault::GraspSlip, "close-gripper", arm_name(arm), grip.object))
       slipping_[arm] = grip.object;
     events::write(
         log_, time(),

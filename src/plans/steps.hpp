@@ -47,9 +47,10 @@ inline void log_failure(EpisodeLog& log, double t, const Failure& f,
 }
 
 // ---- What the robot believes (motions.cpp) ---------------------------------------------------
-/// The alternative's segment of `phase` and `role` (it has one).
+/// The alternative's segment of `phase` and `role` (of `arm`, when given; it has one).
 const TrajectorySegment& segment(const ResolvedAction& a, Phase phase,
-                                 SegmentRole role = SegmentRole::Own);
+                                 SegmentRole role = SegmentRole::Own,
+                                 std::optional<Arm> arm = std::nullopt);
 const std::string& tool_frame(const World& w, Arm arm);
 bool held_in(const World& w, const std::string& object, Arm arm);
 bool holds_something(const World& w, Arm arm);
@@ -80,9 +81,10 @@ std::vector<Pose> straight_legs_after(const std::vector<Move>& moves, size_t i);
 /// rest, the free move ending where the segment's legs and `then` can be followed.
 void run_segment(RobotInterface& robot, Context& ctx, const TrajectorySegment& s,
                  const std::vector<Pose>& then = {});
-/// The alternative's segment of `phase` and `role`, looked ahead at as the plan's moves make it.
+/// The alternative's segment of `phase` and `role` (of `arm`, when given), looked ahead at as the
+/// plan's moves make it.
 void run_segment(RobotInterface& robot, Context& ctx, const ResolvedAction& a, Phase phase,
-                 SegmentRole role = SegmentRole::Own);
+                 SegmentRole role = SegmentRole::Own, std::optional<Arm> arm = std::nullopt);
 
 /// An atomic action of the language (thesis 5.6), called typed: each arm's poses, in order,
 /// and the collision mode. The poses are those the language carries (position and unit
@@ -123,6 +125,19 @@ bool in_view(RobotInterface& robot, const std::string& object);
 /// Takes `object` up with the pre-grasp, grasp and lift segments of `role`.
 void pick_up(RobotInterface& robot, Context& ctx, const ResolvedAction& a,
              const std::string& object, SegmentRole role, Arm arm);
+/// Closes the `arm` gripper on `object`. @throws Failure manipulation-low-level-failure when it
+/// closes on something else (`what`: "took", "held").
+void close_on(RobotInterface& robot, Arm arm, const std::string& object, double effort,
+              std::string_view what);
+/// Where the hand holding `object` (as it holds it now) goes to put it back where the robot took
+/// it up: above, on the surface (a little over it, to drop the last millimetres) and back out.
+struct PutBackPoses {
+  Pose above, place, retreat;
+  double retreat_distance = 0;  ///< m back along the hand's approach
+};
+std::optional<PutBackPoses> put_back_poses(const World& w, const Context& ctx,
+                                           const std::string& object, Arm arm,
+                                           const Manipulation& m);
 /// Puts a held object back where the robot took it up; false when it never took it up.
 bool put_back(RobotInterface& robot, Context& ctx, const std::string& object, Arm arm,
               const Manipulation& m);

@@ -91,6 +91,95 @@ Mat3 turned_work_frame(const Pose& source, const Vec3& size, const Pose& base, i
          Eigen::AngleAxisd(turn * kPi / 2, Vec3::UnitZ()).toRotationMatrix();
 }
 
+/// Whether the target's knowledge says where a source's lip goes poured from `side`; else the
+/// reason is noted.
+bool has_lip_for(const ObjectState& target, const std::string& side, const WorldView& w, Why& why) {
+  if (manipulation_of(w, target.type).pour->lip.count(side)) return true;
+  why.note(FailureKind::DesignatorUnresolvable,
+           fmt::format("{} knowledge has no lip offset for pouring from the {} side", target.type,
+                       side));
+  return false;
+}
+
+/// Both hands on the source rank after every grasp of one (RankedGrasp): a source one hand can
+/// pour from is taken first, leaving the other hand free.
+constexpr int kTwoHandedRank = 3;
+
+/// The ways to pour from `source` with both hands, each taking one of its two handles
+/// (PourSpec::hands 2): the right arm leads, the left hand holds the other handle. The handles
+/// must be to the robot's left and right as it stands (each hand on its own side) and stay
+/// there: the source is not turned, and it pours forward or back over the edge between them.
+void add_two_handed_choices(const Designator& d, const WorldView& w, const Pose& base,
+                            const ObjectState& target, const ObjectState& source, size_t targets,
+                            Why& why, std::vector<PourChoice>& out) {
+  if (const auto given = d.find_symbol("arm"); given && *given != "both") {
+    why.note(FailureKind::DesignatorUnresolvable,
+             fmt::format("{} ({}) is poured with both hands, one on each handle: (arm both)",
+                         source.name, source.type));
+    return;
+  }
+  if (source.held_by) {
+    why.note(FailureKind::DesignatorUnresolvable,
+             fmt::format("{} is taken up with both hands, not poured from the {} hand holding it",
+                         source.name, arm_name(*source.held_by)));
+    return;
+  }
+  for (Arm arm : {Arm::Left, Arm::Right})
+    if (!hand_free_for(w, arm, source.name)) {
+      why.note(FailureKind::NoFreeHand,
+               fmt::format("the {} hand holds something, and {} is poured with both hands",
+                           arm_name(arm), source.name));
+      return;
+    }
+  // Each arm's handle: the one on its side of the robot.
+  std::vector<ObjectGrasp> handles;
+  for (const ObjectGrasp& g : grasps_of(w, source, base))
+    if (g.of_handle) handles.push_back(g);
+  CUTPOUR_ASSERT(handles.size() == 2);  // the knowledge checks it
+  const auto leftward = [&](const ObjectGrasp& g) {
+    return (base.inverse() * g.map_T_tool.translation()).y();
+  };
+  if (leftward(handles[0]) < leftward(handles[1])) std::swap(handles[0], handles[1]);
+  const double apart = leftward(handles[0]) - leftward(handles[1]);
+  const double span =
+      (handles[0].map_T_tool.translation() - handles[1].map_T_tool.translation()).head<2>().norm();
+  if (apart < span * std::cos(kPi / 4)) {
+    why.note(FailureKind::DesignatorUnresolvable,
+             fmt::format("{}'s handles are not to the robot's left and right as it stands, one "
+                         "for each hand",
+                         source.name));
+    return;
+  }
+  std::vector<std::string> sides = {"front", "back"};
+  if (auto given = d.find_symbol("side")) sides = {std::string(*given)};
+  for (const std::string& side_name : sides) {
+    PourChoice c;
+    c.target = target, c.source = source, c.targets = targets, c.sides_tried = sides;
+    c.side = parse_pour_side(side_name);
+    if (!has_lip_for(target, side_name, w, why)) continue;
+    if (source_turn(w, source, target, base, c.side) != 0) {
+      why.note(FailureKind::DesignatorUnresolvable,
+               fmt::format("poured from the {} side, {} would face away from {}: held by "
+                           "both handles, it cannot be turned",
+                           side_name,
+                           w.knowledge().type(source.type).spout.present()
+                               ? fmt::format("{}'s spout", source.name)
+                               : fmt::format("a handle of {}", source.name),
+                           target.name));
+      continue;
+    }
+    if (!grasp_is_physical(w, source, handles[1].map_T_tool, handles[1].name, why) ||
+        !grasp_is_physical(w, source, handles[0].map_T_tool, handles[0].name, why))
+      continue;
+    c.arm = Arm::Right, c.second_arm = Arm::Left;
+    c.grasp = handles[1].name, c.map_T_grasp = handles[1].map_T_tool;
+    c.second_grasp = handles[0].name, c.map_T_second_grasp = handles[0].map_T_tool;
+    c.grasp_of_handle = true;
+    c.grasp_rank = kTwoHandedRank;
+    out.push_back(c);
+  }
+}
+
 }  // namespace
 
 std::vector<PourChoice> pour_choices(const Designator& d, const WorldView& w, const Pose& base,
@@ -130,6 +219,17 @@ std::vector<PourChoice> pour_choices(const Designator& d, const WorldView& w, co
       continue;
     }
     for (const ObjectState& source : sources) {
+      if (manipulation_of(w, source.type).pour->hands == 2) {
+        add_two_handed_choices(d, w, base, target, source, targets.size(), why, out);
+        continue;
+      }
+      if (d.find_symbol("arm") == "both") {
+        why.note(FailureKind::DesignatorUnresolvable,
+                 fmt::format("{} ({}) is poured with one hand: both arms pour from a source with "
+                             "two handles",
+                             source.name, source.type));
+        continue;
+      }
       std::vector<Arm> preferred;
       if (source.held_by) {
         preferred = {*source.held_by};
@@ -154,12 +254,7 @@ std::vector<PourChoice> pour_choices(const Designator& d, const WorldView& w, co
           c.targets = targets.size();
           c.sides_tried = sides;
           c.side = parse_pour_side(side_name);
-          if (!target_m.pour->lip.count(side_name)) {
-            why.note(FailureKind::DesignatorUnresolvable,
-                     fmt::format("{} knowledge has no lip offset for pouring from the {} side",
-                                 target.type, side_name));
-            continue;
-          }
+          if (!has_lip_for(target, side_name, w, why)) continue;
           c.gripper_T_source = held_pose(w, arm, source.name);
           c.source_turn = source_turn(w, source, target, base, c.side);
           if (c.gripper_T_source) {
@@ -304,6 +399,8 @@ double lip_rise(const PourGeometry& g, PourSide side, const PourChoice& c, const
     add_surface_points(part, source_points);
   const PourPivot p = pour_pivot(g, side);
   const double width = width_across_fingers(w, c.source, c.map_T_grasp);
+  const double second_width =
+      c.second_arm ? width_across_fingers(w, c.source, c.map_T_second_grasp) : 0;
   double rise = 0;
   auto clear = [&](const Vec3& point, bool of_source) {
     for (const Obstacle& o : obstacles) {
@@ -318,10 +415,35 @@ double lip_rise(const PourGeometry& g, PourSide side, const PourChoice& c, const
   for (int i = 0; i <= kChecks; ++i) {
     const Pose gripper = p.tilted(g.pre_tilt + (g.tilt_angle - g.pre_tilt) * i / kChecks);
     for (const Vec3& corner : hand_corners(w, c.arm, gripper, width)) clear(corner, false);
+    if (c.second_arm)
+      for (const Vec3& corner :
+           hand_corners(w, *c.second_arm, gripper * c.map_T_grasp.inverse() * c.map_T_second_grasp,
+                        second_width))
+        clear(corner, false);
     const Pose source = gripper * g.gripper_T_source;
     for (const Vec3& point : source_points) clear(source * point, true);
   }
   return rise;
+}
+
+/// The other hand's segments of a pour with both hands: its own way to its handle and back from
+/// it, and in between the acting hand's poses carried over to it (it keeps its place to them).
+void add_second_hand_segments(ResolvedAction& a, const PourChoice& c, const Manipulation& sm) {
+  const Arm second = *c.second_arm;
+  std::vector<TrajectorySegment> added =
+      in_role(grasp_trajectory(c.map_T_second_grasp, sm.pregrasp, sm.lift, second),
+              SegmentRole::Source, c.source.name);
+  for (TrajectorySegment s : a.segments) {
+    if (s.role != SegmentRole::Own) continue;
+    s.arm = second;
+    for (Pose& p : s.poses) p = p * a.pour().tool_T_second;
+    added.push_back(s);
+  }
+  for (const TrajectorySegment& s :
+       in_role(put_back_trajectory(c.map_T_second_grasp, sm.pregrasp, sm.lift, second),
+               SegmentRole::Source, c.source.name))
+    added.push_back(s);
+  a.segments.insert(a.segments.end(), added.begin(), added.end());
 }
 
 }  // namespace
@@ -344,6 +466,10 @@ ResolvedAction pour_action(const PourChoice& c, const Designator& d, const World
   details.side = c.side;
   details.tilt_angle_deg = d.find_number("tilt-angle").value_or(sm.pour->tilt_angle_deg);
   details.duration = d.find_number("duration").value_or(sm.pour->duration);
+  if (c.second_arm) {
+    details.second_arm = c.second_arm;
+    details.tool_T_second = c.map_T_grasp.inverse() * c.map_T_second_grasp;
+  }
   a.details = details;
   if (!held)
     for (const TrajectorySegment& s :
@@ -396,6 +522,7 @@ ResolvedAction pour_action(const PourChoice& c, const Designator& d, const World
          in_role(put_back_trajectory(c.map_T_grasp, sm.pregrasp, sm.lift, c.arm),
                  SegmentRole::Source, c.source.name))
       a.segments.push_back(s);
+  if (c.second_arm) add_second_hand_segments(a, c, sm);
   return a;
 }
 
@@ -431,13 +558,22 @@ void explain_pour(const PourChoice& c, const Designator& d, const WorldView& w, 
                     : fmt::format("{} ({}): {}", c.source.name, c.source.type,
                                   held ? "already in the hand"
                                        : "the nearest object knowledge says can be poured from");
-  e["arm"] = d.has("arm") ? "given"
-             : held       ? fmt::format("the {} hand already holds {}", own, c.source.name)
-                          : fmt::format("{}: the hand on the source's side first", own);
+  e["arm"] = c.second_arm ? fmt::format(
+                                "both{}: {} knowledge says it is poured with both hands; the {} "
+                                "hand takes {}, the {} hand {}, each on its own side, and they "
+                                "lift, carry and tilt it together",
+                                d.has("arm") ? " (given)" : "", c.source.type, own, c.grasp,
+                                arm_name(*c.second_arm), c.second_grasp)
+             : d.has("arm") ? "given"
+             : held         ? fmt::format("the {} hand already holds {}", own, c.source.name)
+                            : fmt::format("{}: the hand on the source's side first", own);
   e["side"] = d.has("side")
                   ? "given"
-                  : fmt::format("{}: sides tried in the order {}, the arm's own side first",
-                                pour_side_name(c.side), fmt::join(c.sides_tried, ", "));
+                  : fmt::format("{}: sides tried in the order {}, {}", pour_side_name(c.side),
+                                fmt::join(c.sides_tried, ", "),
+                                c.second_arm ? "the edge between the hands (held in both, the "
+                                               "source is not turned)"
+                                             : "the arm's own side first");
   e["grasp"] = held             ? "the source is already held"
                : d.has("grasp") ? "given"
                : c.grasp_of_handle

@@ -151,9 +151,10 @@ std::vector<ResolvedAction> resolve(const Designator& action, const WorldView& w
   return out;
 }
 
-const TrajectorySegment* ResolvedAction::segment(Phase phase, SegmentRole role) const {
+const TrajectorySegment* ResolvedAction::segment(Phase phase, SegmentRole role,
+                                                 std::optional<Arm> of_arm) const {
   for (const TrajectorySegment& s : segments)
-    if (s.phase == phase && s.role == role) return &s;
+    if (s.phase == phase && s.role == role && (!of_arm || s.arm == *of_arm)) return &s;
   return nullptr;
 }
 
@@ -187,6 +188,7 @@ nlohmann::json ResolvedAction::to_json(bool with_poses) const {
           j["side"] = pour_side_name(d.side);
           j["tilt_angle"] = d.tilt_angle_deg;
           j["duration"] = d.duration;
+          if (d.second_arm) j["second_arm"] = arm_name(*d.second_arm);
         } else if constexpr (std::is_same_v<D, HoldDetails>) {
           j["hold"] = hold_mode_name(d.hold);
         } else if constexpr (std::is_same_v<D, LookDetails>) {

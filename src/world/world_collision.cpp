@@ -65,12 +65,17 @@ CollisionReport World::check_collisions(CollisionMode mode, Arm arm,
     if (mode == CollisionMode::AllowAttached && held_by_arm(held)) continue;
     const bool mine = !options.only_arm || held_by_arm(held);
     if (mine) test_free_bodies(objects[h]);
-    // The holding hand touches its object by design; every other link counts.
+    // The holding hand touches its object by design; every other link counts, but for the other
+    // hand on an object it may touch (a pot held by both handles).
     const int holder = m.model.link_index(held.attachment->link);
     const int holder_arm = m.arm_of_link[holder];
+    const bool hands_may_touch = std::find(options.may_touch.begin(), options.may_touch.end(),
+                                           held.body->name) != options.may_touch.end();
     for (size_t l = 0; l < links.size(); ++l) {
       const int link = m.link_bodies[l]->link;
       const bool own_hand = holder_arm >= 0 && m.hand_link[holder_arm][link];
+      const bool a_hand = m.hand_link[0][link] || m.hand_link[1][link];
+      if (hands_may_touch && a_hand) continue;
       if (!own_hand && link != holder && !options.held_may_touch_robot && (mine || in_arm(link)))
         test(objects[h], links[l]);
     }

@@ -102,7 +102,7 @@ TEST(Schema, ErrorsPointAtTheOffendingValue) {
        "designator:1:61: cutting takes no property 'colour' (it takes object, tool, arm, "
        "holding-arm, grasp, technique, slice-thickness, slice-count, hold-offset)"},
       {"(an action (type cutting) (object (an object (type bread)))\n (arm 3))",
-       "designator:2:7: arm must be one of left, right, got the number 3"},
+       "designator:2:7: arm must be one of left, right, both, got the number 3"},
       {"(an action (type cutting) (object (an object (type bread))) (slice-thickness left))",
        "designator:1:78: slice-thickness must be a number, got the symbol left"},
       {"(an action (type cutting) (object (an object (type bread))) (slice-thickness 5))",
@@ -124,6 +124,9 @@ TEST(Schema, ErrorsPointAtTheOffendingValue) {
       {"(an action (type cutting) (object (an object (type bread))) (arm left) (holding-arm left))",
        "designator:1:72: arm and holding-arm are both left: the tool and the object need "
        "different arms"},
+      {"(an action (type cutting) (object (an object (type bread))) (arm both))",
+       "designator:1:61: cutting takes one arm, got both (both arms pour from a two-handled "
+       "source)"},
       {"(an action (type cutting) (arm left))", "designator:1:1: cutting needs (object ...)"},
       {"(an action (type cutting) (object bread))",
        "designator:1:35: object must be an object designator, got the symbol bread"},
@@ -169,7 +172,7 @@ TEST(Schema, ErrorsPointAtTheOffendingValue) {
        "reachable-for, visible-for, not 'in-front-of'"},
       {R"({"an": "action", "type": "cutting", "object": {"an": "object", "type": "bread"},)"
        R"( "arm": 3})",
-       "designator: $.arm: arm must be one of left, right, got the number 3"},
+       "designator: $.arm: arm must be one of left, right, both, got the number 3"},
       {R"({"an": "action", "type": "pouring", "object": {"an": "object", "type": 3}})",
        "designator: $.object.type: type must be a symbol"},
       {R"({"an": "action", "type": "approaching", "left-poses": [[1, 2, 3], [1, 2]]})",

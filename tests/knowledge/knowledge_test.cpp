@@ -183,7 +183,17 @@ TEST(Knowledge, HandlesStandOutOfTheirWallsAndBadOnesAreNamed) {
   ASSERT_EQ(pot.handles.size(), 2u);
   EXPECT_EQ(pot.handles[0].name, "left-handle");
   EXPECT_EQ(pot.handles[1].name, "right-handle");
-  EXPECT_FALSE(pot.manipulation.pour->from);  // two hands pour it: not yet
+  EXPECT_TRUE(pot.manipulation.pour->from);
+  EXPECT_EQ(pot.manipulation.pour->hands, 2);  // one hand on each handle
+  const std::string two_hands =
+      "types:\n  a:\n    shape: container\n    size: [0.2, 0.2, 0.1]\n"
+      "    manipulation: {pour: {from: true, hands: 2}}\n";
+  EXPECT_EQ(error_of(two_hands + "    handles: [{side: +y, size: [0.04, 0.06, 0.015]}]\n"),
+            "k.yaml:5: type 'a' is poured with 2 hands but has not two handles on opposite sides "
+            "(it has 1)");
+  EXPECT_EQ(error_of("types:\n  a:\n    shape: container\n    size: [0.2, 0.2, 0.1]\n"
+                     "    manipulation: {pour: {from: true, hands: 1.5}}\n"),
+            "k.yaml:5: pour hands must be 1 or 2, got 1.5");
 
   auto has = [](const std::string& msg, const std::string& part) {
     return msg.find(part) != std::string::npos;

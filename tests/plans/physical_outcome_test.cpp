@@ -2,6 +2,7 @@
 // the end (slices that exist, liquid where it is), and the verdict turning to failure when the
 // world is broken on purpose.
 #include <cmath>
+#include <set>
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -317,6 +318,13 @@ void expect_liquid_conserved(const World& w) {
   EXPECT_EQ(counted, static_cast<long>(l.positions.size()));
 }
 
+/// The targets for a pour: at least 95 % of what left the source in the target, at most
+/// 2 % of the liquid spilled.
+void expect_the_pour_targets_met(const PourOutcome& p) {
+  EXPECT_GE(p.poured_ml, 0.95 * (p.liquid_ml - p.remaining_ml));
+  EXPECT_LE(p.spilled_ml, 0.02 * p.liquid_ml);
+}
+
 constexpr const char* kCupPour =
     "(an action (type pouring) (object (an object (name cup-2))) (source (an object (name "
     "cup-1))) (side front)";
@@ -328,8 +336,7 @@ TEST(PhysicalPour, EmptiesTheCupIntoTheOtherAndConservesTheLiquid) {
   ASSERT_TRUE(o.success) << o.detail;
   const PourOutcome& p = *o.checks.pour_outcome;
   EXPECT_NEAR(p.liquid_ml, 247.5, 1.0);
-  EXPECT_GE(p.poured_ml, 0.95 * (p.liquid_ml - p.remaining_ml));
-  EXPECT_LE(p.spilled_ml, 0.02 * p.liquid_ml);
+  expect_the_pour_targets_met(p);
   EXPECT_NEAR(p.poured_ml + p.spilled_ml + p.remaining_ml, p.liquid_ml, 1e-6);
   expect_liquid_conserved(w);
   // Broken on purpose: the full cup knocked over. The same measure now sees the spill.
@@ -402,8 +409,7 @@ TEST(PhysicalPour, TheGlassPoursIntoTheBowlAndTheCupIntoTheGlass) {
     ASSERT_TRUE(o.success) << o.failure << ": " << o.detail;
     const PourOutcome& p = *o.checks.pour_outcome;
     EXPECT_GT(p.liquid_ml, 200);
-    EXPECT_GE(p.poured_ml, 0.95 * (p.liquid_ml - p.remaining_ml));
-    EXPECT_LE(p.spilled_ml, 0.02 * p.liquid_ml);
+    expect_the_pour_targets_met(p);
     expect_liquid_conserved(w);
   }
 }
@@ -438,8 +444,7 @@ TEST(PhysicalPour, TheMugAndThePitcherPourTakenByTheirHandles) {
     EXPECT_EQ(o.action->grasp, "handle");
     const PourOutcome& p = *o.checks.pour_outcome;
     EXPECT_GT(p.liquid_ml, 200);
-    EXPECT_GE(p.poured_ml, 0.95 * (p.liquid_ml - p.remaining_ml));
-    EXPECT_LE(p.spilled_ml, 0.02 * p.liquid_ml);
+    expect_the_pour_targets_met(p);
     expect_liquid_conserved(w);
   }
 }
@@ -463,10 +468,40 @@ TEST(PhysicalPour, ThePitcherPoursByItsSpoutIntoACupAndAMug) {
     ASSERT_TRUE(o.success) << o.failure << ": " << o.detail;
     const PourOutcome& p = *o.checks.pour_outcome;
     EXPECT_NEAR(p.poured_ml, 200, 10);
-    EXPECT_GE(p.poured_ml, 0.95 * (p.liquid_ml - p.remaining_ml));
-    EXPECT_LE(p.spilled_ml, 0.02 * p.liquid_ml);
+    expect_the_pour_targets_met(p);
     expect_liquid_conserved(w);
   }
+}
+
+// The pot, by both handles: each hand goes to its own handle, both close on it, and the arms
+// lift, carry, tilt and set it down together, the base still. 300 of its 600 ml reach the bowl
+// through its pouring lip, nothing spilled; the pot is back where it stood.
+TEST(PhysicalPour, ThePotIsPouredWithBothHandsIntoABowl) {
+  World w = test::scene_from_text(
+      "robot:\n  base: {x: 0.73, y: 0.60, yaw: 0.0}\n  torso: 0.3\nobjects:\n"
+      "  - {name: pot-1, type: pot, position: [1.40, 0.80]}\n"
+      "  - {name: bowl-1, type: bowl, position: [1.60, 0.45], fill: 0}\n");
+  w.settle();
+  const Pose before = w.object_pose("pot-1");
+  EpisodeLog log;
+  SimulatedRobot robot(w, log);
+  const Outcome o = perform(
+      parse_sexpr("(an action (type pouring) (object (an object (type bowl))) (amount 300))"),
+      robot, log);
+  ASSERT_TRUE(o.success) << o.failure << ": " << o.detail;
+  const PourOutcome& p = *o.checks.pour_outcome;
+  EXPECT_NEAR(p.poured_ml, 300, 15);
+  expect_the_pour_targets_met(p);
+  expect_liquid_conserved(w);
+  std::set<std::string> closed;
+  for (const nlohmann::json& e : log.of_kind("motion"))
+    if (e.value("motion", "") == "close-gripper" && e.value("object", "") == "pot-1")
+      closed.insert(e.value("arm", ""));
+  EXPECT_EQ(closed, (std::set<std::string>{"left", "right"}));
+  const Pose after = w.object_pose("pot-1");
+  EXPECT_LT(translation_distance(before, after), 0.01);
+  EXPECT_LT(rotation_distance(before, after), 0.05);
+  EXPECT_TRUE(w.object("pot-1").attached_to.empty());
 }
 
 // A short glass (a test's own type: 224 ml to its brim) takes less than the full cup holds: the

@@ -280,6 +280,78 @@ TEST(Reasoning, APitcherIsTurnedSoThatItPoursByItsSpout) {
   }
 }
 
+/// The message of the failure resolving `text` raises ("" for none).
+std::string failure_message(const SceneState& w, const std::string& text) {
+  try {
+    resolve_in(w, text);
+  } catch (const Failure& f) {
+    return f.what();
+  }
+  return "";
+}
+
+// A pot is poured with both hands, one on each handle (its knowledge's pour.hands 2): the right
+// hand leads, the left keeps its place to it at every pose of the pour (a closed chain), each
+// hand has its own way to its handle and back. One arm, a pot turned with its handles front and
+// back, or both arms on a cup are refused by name; with a cup at hand the cup is taken first.
+TEST(Reasoning, APotIsPouredWithBothHandsOneOnEachHandle) {
+  const std::string robot = "robot:\n  base: {x: 0.73, y: 0.60, yaw: 0.0}\n  torso: 0.3\n";
+  const std::string pot = "  - {name: pot-1, type: pot, position: [1.40, 0.80]}\n";
+  const std::string bowl = "  - {name: bowl-1, type: bowl, position: [1.60, 0.45], fill: 0}\n";
+  const SceneState w = test::scene_state_from_text(robot + "objects:\n" + pot + bowl);
+  const char* into_bowl = "(an action (type pouring) (object (an object (type bowl))))";
+  for (const std::string& text :
+       {std::string(into_bowl),
+        std::string("(an action (type pouring) (object (an object (type bowl))) (arm both))")}) {
+    SCOPED_TRACE(text);
+    const ResolvedAction a = resolve_in(w, text).front();
+    ASSERT_EQ(a.arm, Arm::Right);
+    ASSERT_EQ(a.pour().second_arm, Arm::Left);
+    EXPECT_EQ(a.grasp, "right-handle");
+    EXPECT_EQ(a.pour().side, PourSide::Front);
+    EXPECT_EQ(a.explanations.at("arm").rfind("both", 0), 0u) << a.explanations.at("arm");
+    const Pose& tool_T_second = a.pour().tool_T_second;
+    // The hands are the handles' width apart, facing each other.
+    EXPECT_NEAR(tool_T_second.translation().norm(), 0.245, 1e-9);
+    EXPECT_NEAR(tool_T_second.linear().col(0).dot(Vec3::UnitX()), -1, 1e-9);
+    for (Phase phase : {Phase::Approach, Phase::Tilt, Phase::TiltBack, Phase::Retract}) {
+      const TrajectorySegment* right = a.segment(phase, SegmentRole::Own, Arm::Right);
+      const TrajectorySegment* left = a.segment(phase, SegmentRole::Own, Arm::Left);
+      ASSERT_TRUE(right && left) << phase_name(phase);
+      ASSERT_EQ(right->poses.size(), left->poses.size());
+      for (size_t k = 0; k < right->poses.size(); ++k)
+        EXPECT_TRUE((right->poses[k] * tool_T_second).isApprox(left->poses[k], 1e-12));
+    }
+    for (Phase phase : {Phase::PreGrasp, Phase::Grasp, Phase::Lift})
+      for (Arm arm : {Arm::Left, Arm::Right})
+        EXPECT_NE(a.segment(phase, SegmentRole::Source, arm), nullptr) << phase_name(phase);
+    const TrajectorySegment& left_grasp = *a.segment(Phase::Grasp, SegmentRole::Source, Arm::Left);
+    EXPECT_GT(left_grasp.poses.back().translation().y(), 0.80);  // on the pot's left
+  }
+  EXPECT_NE(failure_message(w,
+                            "(an action (type pouring) (object (an object (type bowl))) (arm "
+                            "left))")
+                .find("pot-1 (pot) is poured with both hands, one on each handle: (arm both)"),
+            std::string::npos);
+  const SceneState turned = test::scene_state_from_text(
+      robot + "objects:\n  - {name: pot-1, type: pot, position: [1.40, 0.80], yaw: 1.5707963}\n" +
+      bowl);
+  EXPECT_NE(failure_message(turned, into_bowl)
+                .find("pot-1's handles are not to the robot's left and right as it stands"),
+            std::string::npos)
+      << failure_message(turned, into_bowl);
+  const SceneState with_cup = test::scene_state_from_text(
+      robot + "objects:\n" + pot + bowl + "  - {name: cup-1, type: cup, position: [1.40, 0.30]}\n");
+  const ResolvedAction by_cup = resolve_in(with_cup, into_bowl).front();
+  EXPECT_EQ(by_cup.tool, "cup-1");
+  EXPECT_FALSE(by_cup.pour().second_arm);
+  EXPECT_NE(failure_message(with_cup,
+                            "(an action (type pouring) (object (an object (type bowl))) (source "
+                            "(an object (type cup))) (arm both))")
+                .find("cup-1 (cup) is poured with one hand"),
+            std::string::npos);
+}
+
 TEST(Reasoning, AFullerSourceComesInLessTiltedThanItsLiquidWouldFlow) {
   // The cup's knowledge pre-tilt is 30 degrees; filled to 80 % an ideal liquid leaves it at
   // atan(2 (1 - 0.8) 0.083 / 0.071) = 25.1 degrees, so it comes in 5 degrees below that.

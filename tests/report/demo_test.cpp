@@ -31,7 +31,8 @@ std::string error_of(const std::string& text) {
 
 TEST(DemoSetups, ShippedFileHoldsTheThesisSetupsAndTheNewTypes) {
   const std::vector<DemoSetup> setups = load_demo_setups(data_dir() + "/demo/setups.yaml");
-  ASSERT_EQ(setups.size(), 28u);  // the thesis' extended to 24, then apple, cucumber, bowl, pitcher
+  ASSERT_EQ(setups.size(),
+            29u);  // the thesis' extended to 24, then apple, cucumber, bowl, pot, pitcher
   int cutting = 0, island = 0;
   for (const DemoSetup& s : setups) {
     cutting += s.designator.type() == "cutting";

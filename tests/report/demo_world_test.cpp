@@ -105,7 +105,7 @@ TEST(DemoWorld, EverySuccessLeavesTheWorldAsTheRulesSay) {
       }
     }
   }
-  EXPECT_EQ(successes, 28);  // docs/results.md: all 28 demo setups, by these rules
+  EXPECT_EQ(successes, 29);  // docs/results.md: all 29 demo setups, by these rules
 }
 
 }  // namespace

@@ -135,7 +135,7 @@ TEST(World, TheMugPitcherAndPotLoadWithTheirHandlesAndSettle) {
   expect_upright_on_the_counter_at(w, sizes);
   EXPECT_GT(w.object("mug-1").liquid_ml, 0);  // sources are filled by default
   EXPECT_GT(w.object("pitcher-1").liquid_ml, 0);
-  EXPECT_EQ(w.object("pot-1").liquid_ml, 0);  // poured into only
+  EXPECT_NEAR(w.object("pot-1").liquid_ml, 0.15 * 0.194 * 0.194 * 0.107 * 1e6, 30);
   // The mug's handle reaches from y = -0.041 to -0.076: a box at y -0.06 overlaps it, one at
   // -0.09 does not.
   auto with_box_at = [&](double y) {

@@ -90,6 +90,9 @@ struct PourSpec {
   /// A source's tilt (deg) as it comes over the target: its lip can then go low over the rim,
   /// the wall below the lip leaning away from the target. Below the liquid's onset.
   double pre_tilt_deg = 30.0;
+  /// The hands a source is poured with: 2 takes it by its two opposite handles, one in each
+  /// hand, and the arms tilt it together (a pot).
+  int hands = 1;
 };
 
 struct Manipulation {

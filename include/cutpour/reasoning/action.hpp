@@ -64,6 +64,10 @@ struct PourDetails {
   /// The source's tilt as it comes over the target (deg): the knowledge's, or lower when its
   /// liquid would flow at that tilt.
   double pre_tilt_deg = 0;
+  /// Poured with both hands: the other arm, and its tool frame in the acting arm's, fixed while
+  /// both hold the source (a closed chain: the other hand's pose is the acting hand's times it).
+  std::optional<Arm> second_arm;
+  Pose tool_T_second = Pose::Identity();
 };
 struct HoldDetails {
   HoldMode hold = HoldMode::Press;
@@ -110,9 +114,10 @@ struct ResolvedAction {
   const LookDetails& look() const;
   const NavigateDetails& navigate() const;
   const AtomicDetails& atomic() const;
-  /// The segment with `label`; nullptr if none.
-  /// The segment of `phase` and `role`; nullptr if it has none.
-  const TrajectorySegment* segment(Phase phase, SegmentRole role = SegmentRole::Own) const;
+  /// The segment of `phase` and `role` (of `of_arm`, when given: a pour with both hands has one
+  /// for each arm); nullptr if it has none.
+  const TrajectorySegment* segment(Phase phase, SegmentRole role = SegmentRole::Own,
+                                   std::optional<Arm> of_arm = std::nullopt) const;
   /// {"type", "object", ..., "segments": [{"label", "arm", "poses": [[x y z qx qy qz qw]]}]}
   nlohmann::json to_json(bool with_poses = true) const;
 };

@@ -55,6 +55,12 @@ struct PourChoice {
   Pose map_T_grasp = Pose::Identity();   ///< where the hand takes the source (or is now)
   std::vector<std::string> sides_tried;  ///< the order sides were tried in
   size_t targets = 1;
+  /// A source poured with both hands (PourSpec::hands 2): the other arm, the handle its hand
+  /// takes and where. `arm` leads: its hand's poses are the pour's, the other's keep their place
+  /// to them.
+  std::optional<Arm> second_arm;
+  std::string second_grasp;
+  Pose map_T_second_grasp = Pose::Identity();
 };
 
 std::vector<PourChoice> pour_choices(const Designator& pouring, const WorldView& w,
