@@ -5,6 +5,7 @@
 
 #include "cutpour/errors.hpp"
 #include "pour_bench.hpp"
+#include "run_context.hpp"
 
 int main(int argc, char** argv) {
   std::vector<int> counts;
@@ -17,7 +18,9 @@ int main(int argc, char** argv) {
       counts.push_back(n);
     }
     if (counts.empty()) counts = {300, 1000};
-    std::printf("%s\n", cutpour::bench::pour_benchmark(counts).dump(2).c_str());
+    nlohmann::json result = cutpour::bench::pour_benchmark(counts);
+    result["run"] = cutpour::bench::run_context();
+    std::printf("%s\n", result.dump(2).c_str());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "cutpour_pour_bench: %s\n", e.what());
     return 2;

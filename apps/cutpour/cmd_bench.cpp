@@ -13,12 +13,15 @@
 #include "placement_bench.hpp"
 #include "render_bench.hpp"
 #include "resolve_bench.hpp"
+#include "run_context.hpp"
 
 namespace cutpour::cli {
 namespace {
 
-/// A benchmark's result as --json prints it (the numbers speed targets are checked from).
-int print_json(const nlohmann::json& result) {
+/// A benchmark's result as --json prints it (the numbers speed targets are checked from), with
+/// where, how and when it ran (`run`).
+int print_json(nlohmann::json result) {
+  result["run"] = bench::run_context();
   std::cout << result.dump(2) << "\n";
   return 0;
 }

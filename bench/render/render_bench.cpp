@@ -19,6 +19,8 @@
 
 #include <fmt/format.h>
 
+#include "run_context.hpp"
+
 #include "cutpour/errors.hpp"
 #include "cutpour/render/gltf.hpp"
 #include "cutpour/render/renderer.hpp"
@@ -319,10 +321,11 @@ int main(int argc, char** argv) try {
       "{:.2f}, "
       "\"min_ms\": {:.2f}, \"cpu_mean_ms\": {:.2f}, \"cpu_median_ms\": {:.2f}, \"primitives\": {}, "
       "\"robot_primitives\": {}, \"particles\": {}, \"samples\": {}, \"shadows\": {}, "
-      "\"threads\": \"{}\"}}\n",
+      "\"threads\": \"{}\", \"run\": {}}}\n",
       width, height, frames, sum / frames, median(ms), *std::min_element(ms.begin(), ms.end()),
       cpu_sum / frames, median(cpu), primitives, first.robot_primitives,
-      first.list.particles[0].centres.size(), samples, shadows, std::getenv("LP_NUM_THREADS"));
+      first.list.particles[0].centres.size(), samples, shadows, std::getenv("LP_NUM_THREADS"),
+      cutpour::bench::run_context().dump());
   return 0;
 } catch (const InputError& e) {
   fmt::print(stderr, "cutpour_render_bench: {}\n", e.what());

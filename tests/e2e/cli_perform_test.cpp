@@ -180,6 +180,18 @@ TEST(CliBenchResolve, PrintsJson) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["samples"], 20);
+  // Where, how and when it ran, as every benchmark prints it (bench/run_context.hpp).
+  const nlohmann::json& run = j["run"];
+  EXPECT_GE(run["machine"]["cpus"].get<int>(), 1);
+  EXPECT_FALSE(run["machine"]["cpu"].get<std::string>().empty());
+  EXPECT_EQ(run["machine"]["kernel"].get<std::string>().rfind("Linux ", 0), 0u);
+  EXPECT_FALSE(run["build"]["type"].get<std::string>().empty());
+  EXPECT_NE(run["build"]["type"], "unknown");
+  const std::string date = run["date"];
+  ASSERT_EQ(date.size(), 20u) << date;  // 2026-12-25T10:53:47Z
+  EXPECT_EQ(date.substr(0, 2), "20");
+  EXPECT_EQ(date[10], 'T');
+  EXPECT_EQ(date.back(), 'Z');
   EXPECT_GE(j["alternatives"].get<int>(), 2);
   EXPECT_GT(j["median_us"].get<double>(), 0.0);
   EXPECT_LE(j["median_us"].get<double>(), j["p95_us"].get<double>());
