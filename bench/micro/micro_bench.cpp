@@ -1,6 +1,8 @@
-// Micro benchmarks on Google Benchmark: the closed-form IK, forward kinematics and resolving the
-// bread cutting at the sink (what `cutpour bench ik` and `cutpour bench resolve` time per call,
-// with Google Benchmark's repetitions, statistics and --benchmark_format=json).
+// Micro benchmarks on Google Benchmark, one per hot path: the closed-form IK, forward
+// kinematics, resolving the bread cutting at the sink (what `cutpour bench ik` and `cutpour
+// bench resolve` time per call), one step of the liquid resting in a cup and one collision query
+// of the robot in the kitchen, with Google Benchmark's repetitions, statistics and
+// --benchmark_format=json.
 //
 //   build/cutpour_micro_bench [--benchmark_filter=Resolve] [--benchmark_repetitions=5]
 #include <cmath>
@@ -10,6 +12,7 @@
 #include <benchmark/benchmark.h>
 
 #include "cutpour/designators/parse.hpp"
+#include "cutpour/fluid/fluid.hpp"
 #include "cutpour/reasoning/reasoning.hpp"
 #include "cutpour/robot/arm_ik.hpp"
 #include "cutpour/world/world_files.hpp"
@@ -74,6 +77,35 @@ void ResolveBreadCutting(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(resolve(action, view));
 }
 BENCHMARK(ResolveBreadCutting)->Unit(benchmark::kMicrosecond);
+
+/// One 1/60 s step of `state.range(0)` particles filling 60 % of a cup on a counter (at rest:
+/// what every cup costs while a pour goes on elsewhere, issue 36).
+void FluidStepInACup(benchmark::State& state) {
+  const fluid::Container cup;
+  Pose counter = Pose::Identity(), at = Pose::Identity();
+  counter.translation() = Vec3(0, 0, 0.425);
+  at.translation() = Vec3(0, 0, 0.85 + cup.size.z() / 2);
+  const std::vector<fluid::Collider> colliders{fluid::Collider::box(Vec3(0.6, 0.6, 0.85), counter),
+                                               fluid::Collider::container(cup, at)};
+  fluid::Fluid liquid =
+      fluid::fill(cup, at, static_cast<int>(state.range(0)), 0.6, {}, 0.5, {colliders[0]});
+  for (auto _ : state) liquid.step(1.0 / 60, colliders);
+  state.counters["particles"] = static_cast<double>(liquid.size());
+}
+BENCHMARK(FluidStepInACup)->Arg(720)->Arg(2000)->Unit(benchmark::kMicrosecond);
+
+/// One collision query of the robot (the right arm and everything) in the kitchen at the sink,
+/// the bread, knife and board around it: what every motion step and IK candidate asks.
+void CollisionQuery(benchmark::State& state) {
+  WorldFiles files;
+  files.scene = data_dir() + "/scenes/cut-bread-sink.yaml";
+  World world = load_world(files);
+  size_t pairs = 0;
+  for (auto _ : state)
+    pairs += world.check_collisions(CollisionMode::AvoidAll, Arm::Right).pairs.size();
+  benchmark::DoNotOptimize(pairs);
+}
+BENCHMARK(CollisionQuery)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace cutpour
