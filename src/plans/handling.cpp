@@ -67,6 +67,11 @@ void close_on(RobotInterface& robot, Arm arm, const std::string& object, double 
                   fmt::format("the {} hand {} {} instead of {}", arm_name(arm), what, got, object));
 }
 
+Pose backed_out(Pose p, double distance) {
+  p.translation() -= p.linear().col(0) * distance;
+  return p;
+}
+
 std::optional<PutBackPoses> put_back_poses(const World& w, const Context& ctx,
                                            const std::string& object, Arm arm,
                                            const Manipulation& m) {
@@ -81,7 +86,7 @@ std::optional<PutBackPoses> put_back_poses(const World& w, const Context& ctx,
       take_up_distances(w.objects(), w.object(object), from->second, {m.pregrasp, m.lift});
   p.above.translation().z() += moves.lift;
   p.retreat_distance = moves.pregrasp;  // as resolved
-  p.retreat.translation() -= back_in_place.linear().col(0) * p.retreat_distance;
+  p.retreat = backed_out(back_in_place, p.retreat_distance);
   return p;
 }
 

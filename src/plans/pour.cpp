@@ -28,6 +28,12 @@ std::vector<Pose> in_small_steps(Pose from, const std::vector<Pose>& to) {
   return out;
 }
 
+/// Both hands through their poses together (move_arms): `arm`'s and the other's.
+void move_hands(RobotInterface& robot, Arm arm, const std::vector<Pose>& acting,
+                const std::vector<Pose>& other, const ArmMoveRequest& request) {
+  robot.move_arms(arm == Arm::Left ? acting : other, arm == Arm::Left ? other : acting, request);
+}
+
 /// Moves the hands holding the source so that the acting hand goes through `poses`: it alone,
 /// or, when both hold the source, the acting hand in small steps from where it is and the other
 /// at its fixed place to it at each step (PourDetails::tool_T_second). The two keep the
@@ -41,12 +47,13 @@ void move_source(RobotInterface& robot, Context& ctx, const ResolvedAction& a,
   }
   request.straight = true;
   request.may_touch.push_back(a.tool);  // held by the other hand too
+  // From where the hand is at each try: a retry starts where the last one stopped.
   with_retries(robot, ctx, request.label, [&] {
     const World& w = robot.belief();
     const std::vector<Pose> acting = in_small_steps(w.link_pose(tool_frame(w, arm)), poses);
     std::vector<Pose> other;
     for (const Pose& p : acting) other.push_back(p * a.pour().tool_T_second);
-    robot.move_arms(arm == Arm::Left ? acting : other, arm == Arm::Left ? other : acting, request);
+    move_hands(robot, arm, acting, other, request);
   });
 }
 
@@ -70,10 +77,11 @@ void pick_up_with_both(RobotInterface& robot, Context& ctx, const ResolvedAction
     robot.open_gripper(hand, a.gripper_opening);
     run_segment(robot, ctx, a, Phase::PreGrasp, SegmentRole::Source, hand);
   }
-  const TrajectorySegment& left = segment(a, Phase::Grasp, SegmentRole::Source, Arm::Left);
-  const TrajectorySegment& right = segment(a, Phase::Grasp, SegmentRole::Source, Arm::Right);
-  const ArmMoveRequest onto = request_for(robot.belief(), left);
-  with_retries(robot, ctx, onto.label, [&] { robot.move_arms(left.poses, right.poses, onto); });
+  const TrajectorySegment& onto = segment(a, Phase::Grasp, SegmentRole::Source, hands[0]);
+  const TrajectorySegment& other = segment(a, Phase::Grasp, SegmentRole::Source, hands[1]);
+  const ArmMoveRequest r = request_for(robot.belief(), onto);
+  with_retries(robot, ctx, r.label,
+               [&] { move_hands(robot, hands[0], onto.poses, other.poses, r); });
   for (Arm hand : hands) close_on(robot, hand, a.tool, a.effort, "took");
   const TrajectorySegment& lift = segment(a, Phase::Lift, SegmentRole::Source, hands[0]);
   move_source(robot, ctx, a, lift.poses, request_for(robot.belief(), lift));
@@ -94,14 +102,10 @@ void put_back_with_both(RobotInterface& robot, Context& ctx, const ResolvedActio
     move_source(robot, ctx, a, s.poses, request_for(robot.belief(), s));
   for (Arm hand : {second, arm})
     robot.open_gripper(hand, std::min(m.opening, w.model().max_gripper_opening(hand)));
-  Pose other = p->place * a.pour().tool_T_second;
-  other.translation() -= other.linear().col(0) * p->retreat_distance;
   const TrajectorySegment out{"retreat from " + a.tool, arm, {p->retreat}, Phase::Retreat, a.tool};
+  const std::vector<Pose> other{backed_out(p->place * a.pour().tool_T_second, p->retreat_distance)};
   const ArmMoveRequest r = request_for(robot.belief(), out);
-  const std::vector<Pose> acting{p->retreat}, others{other};
-  with_retries(robot, ctx, r.label, [&] {
-    robot.move_arms(arm == Arm::Left ? acting : others, arm == Arm::Left ? others : acting, r);
-  });
+  with_retries(robot, ctx, r.label, [&] { move_hands(robot, arm, out.poses, other, r); });
 }
 
 /// The liquid the robot senses in the source (its weight at the wrist) and the target (its fill

@@ -129,6 +129,8 @@ void pick_up(RobotInterface& robot, Context& ctx, const ResolvedAction& a,
 /// closes on something else (`what`: "took", "held").
 void close_on(RobotInterface& robot, Arm arm, const std::string& object, double effort,
               std::string_view what);
+/// A tool pose backed out `distance` along its approach (its x).
+Pose backed_out(Pose p, double distance);
 /// Where the hand holding `object` (as it holds it now) goes to put it back where the robot took
 /// it up: above, on the surface (a little over it, to drop the last millimetres) and back out.
 struct PutBackPoses {
