@@ -31,9 +31,12 @@ void EpisodeRecorder::bodies(double t) {
   for (const ObjectState& o : world_.objects()) {
     recorded_objects_.push_back(o.name);
     b.objects.push_back({o.name, o.type, std::string(shape_name(o.shape)), rounded_all(o.size)});
-    if (o.piece)
-      b.objects.back().piece = rounded_all(std::array{
-          o.piece->whole.x(), o.piece->whole.y(), o.piece->whole.z(), o.piece->lo, o.piece->hi});
+    if (o.piece) {  // the whole's size, the span in x and, for a wedge, the span in z
+      std::vector<double>& p = b.objects.back().piece.emplace(rounded_all(std::array{
+          o.piece->whole.x(), o.piece->whole.y(), o.piece->whole.z(), o.piece->lo, o.piece->hi}));
+      if (o.piece->cut_in_z())
+        for (const double z : rounded_all(o.piece->z_bounds())) p.push_back(z);
+    }
   }
   events::write(log_, t, b);
 }

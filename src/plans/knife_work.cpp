@@ -28,19 +28,20 @@ Edge measure_edge(const World& w, const std::string& knife, const std::string& f
   for (const ObjectState& o : w.objects()) {
     if (o.name != food && !o.name.starts_with(food + "-slice-")) continue;
     const Pose food_T_map = cut_pose(o, s.normal).inverse();
+    const Vec3 size = cut_size(o, s.normal);
     const Vec3 a = food_T_map * map_T_edge * Vec3(-edge.length / 2, 0, 0);
     const Vec3 b = food_T_map * map_T_edge * Vec3(edge.length / 2, 0, 0);
     const Vec3 mid = (a + b) / 2;
-    if (std::abs(mid.x()) >= o.size.x() / 2) continue;  // the blade is not in this piece
+    if (std::abs(mid.x()) >= size.x() / 2) continue;  // the blade is not in this piece
     // The edge's part within the piece's width (|y| <= width / 2), and its highest point.
-    const double half = o.size.y() / 2, dy = b.y() - a.y();
+    const double half = size.y() / 2, dy = b.y() - a.y();
     const double lo = std::min(a.y(), b.y()), hi = std::max(a.y(), b.y());
     s.uncovered = std::max(0.0, lo + half) + std::max(0.0, half - hi);
     auto z_at = [&](double y) {
       return std::abs(dy) < 1e-9 ? a.z() : a.z() + (y - a.y()) / dy * (b.z() - a.z());
     };
     const double y0 = std::clamp(-half, lo, hi), y1 = std::clamp(half, lo, hi);
-    s.edge_over_bottom = std::max(z_at(y0), z_at(y1)) + o.size.z() / 2;
+    s.edge_over_bottom = std::max(z_at(y0), z_at(y1)) + size.z() / 2;
     s.piece = o.name;
     return s;
   }

@@ -121,10 +121,11 @@ GltfScene gltf_scene_from_frames(const std::vector<double>& times,
   std::vector<std::vector<Vec3>> sizes;
   auto place = [&](const Drawable& d, bool particle, std::size_t frame) {
     // A piece of an ellipsoid that is cut keeps its name but is another shape: a node of its own.
-    auto [it, fresh] = index.try_emplace(
-        d.shape == Shape::Ellipsoid ? fmt::format("{}@{}:{}", d.name, d.piece.lo, d.piece.hi)
-                                    : d.name,
-        scene.nodes.size());
+    auto [it, fresh] = index.try_emplace(d.shape == Shape::Ellipsoid
+                                             ? fmt::format("{}@{}:{}@{}:{}", d.name, d.piece.lo,
+                                                           d.piece.hi, d.piece.zlo, d.piece.zhi)
+                                             : d.name,
+                                         scene.nodes.size());
     if (fresh) {
       scene.nodes.push_back({d, {}, {}, particle});
       poses.emplace_back(n);

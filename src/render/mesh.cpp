@@ -181,6 +181,8 @@ ShapeKey shape_key(const Drawable& d) {
           round ? d.piece.whole.y() : 0.0,
           round ? d.piece.whole.z() : 0.0,
           round ? d.piece.lo : 0.0,
+          round ? d.piece.z_bounds().x() : 0.0,
+          round ? d.piece.z_bounds().y() : 0.0,
           d.spout.side.x(),
           d.spout.side.y(),
           d.spout.width,

@@ -74,7 +74,8 @@ void validate(const DrawList& list) {
                       d.wall, d.size.x(), d.size.y(), d.size.z()));
     if (d.shape == Shape::Ellipsoid &&
         !(d.piece.whole.allFinite() && (d.piece.whole.array() > 0).all() &&
-          std::isfinite(d.piece.lo) && std::isfinite(d.piece.hi) && d.piece.lo < d.piece.hi))
+          std::isfinite(d.piece.lo) && std::isfinite(d.piece.hi) && d.piece.lo < d.piece.hi &&
+          d.piece.zlo < d.piece.zhi))
       throw InputError(fmt::format(
           "drawable '{}': an ellipsoid piece [{}, {}] of ({}, {}, {}) "
           "has no volume",

@@ -104,10 +104,16 @@ std::vector<ReplayObject> read_bodies(const Reader& in, std::size_t i, const jso
     obj.size = Vec3(o.size[0], o.size[1], o.size[2]);
     if (!obj.size.allFinite() || !(obj.size.array() > 0).all())
       in.fail(i, fmt::format("object '{}' has a size that is not positive", obj.name));
-    if (o.piece) {
-      const std::vector<double>& p = finite(in, i, *o.piece, 5, obj.name + " piece");
+    if (o.piece) {  // a wedge has its span in z as well
+      const std::vector<double>& p =
+          finite(in, i, *o.piece, o.piece->size() == 7 ? 7 : 5, obj.name + " piece");
       obj.piece = EllipsoidPiece{{p[0], p[1], p[2]}, p[3], p[4]};
-      if (!(obj.piece->whole.array() > 0).all() || !(p[3] < p[4]))
+      if (p.size() == 7) {
+        obj.piece->zlo = p[5];
+        obj.piece->zhi = p[6];
+      }
+      if (!(obj.piece->whole.array() > 0).all() || !(p[3] < p[4]) ||
+          !(obj.piece->zlo < obj.piece->zhi))
         in.fail(i, fmt::format("object '{}' has a piece with no volume", obj.name));
     }
     if ((obj.shape == ShapeKind::Ellipsoid) != obj.piece.has_value())

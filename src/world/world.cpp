@@ -505,15 +505,18 @@ void World::split_object(const std::string& name, const Vec3& point, const Vec3&
     throw InputError(fmt::format("'{}' is not a box or an ellipsoid and cannot be split", name));
   if (has_object(piece)) throw InputError(fmt::format("duplicate object name '{}'", piece));
   const btRigidBody& body = *e.body->body;
-  const Pose pose = cut_pose(m.state_of(e), normal);
+  const ObjectState before = m.state_of(e);
+  const Pose pose = cut_pose(before, normal);
   const Vec3 axis = pose.linear().col(0), centre = pose.translation();
   const double along = normal.normalized().dot(axis);
   if (!cuts_across(pose, normal))
     throw InputError(fmt::format("the cut through '{}' does not cross its long axis", name));
+  const bool square_to_z = cuts_square_to_z(before, normal);
+  const Vec3 size = cut_size(before, normal);
   // The plane meets the x axis at x = cut (object frame); the piece is the part beyond it.
-  const double half = e.size.x() / 2, cut = normal.normalized().dot(point - centre) / along;
+  const double half = size.x() / 2, cut = normal.normalized().dot(point - centre) / along;
   const double piece_length = along > 0 ? half - cut : half + cut;
-  const double rest_length = e.size.x() - piece_length;
+  const double rest_length = size.x() - piece_length;
   if (piece_length < 1e-3 || rest_length < 1e-3)
     throw InputError(
         fmt::format("the cut through '{}' at {:.4f} m from its centre leaves a part "
@@ -523,10 +526,14 @@ void World::split_object(const std::string& name, const Vec3& point, const Vec3&
   const Vec3 linear = from_bt(body.getLinearVelocity()),
              angular = from_bt(body.getAngularVelocity());
   const std::string type = e.type;
-  const Vec3 size = e.size;
-  // An ellipsoid's parts are its pieces either side of the cut (in its whole's frame).
+  // An ellipsoid's parts are its pieces either side of the cut (in its whole's frame); cut
+  // square to z, they keep its own axes.
   std::optional<std::pair<EllipsoidPiece, EllipsoidPiece>> pieces;
-  if (e.piece) pieces = e.piece->split_at(e.piece->middle() + cut);
+  if (e.piece)
+    pieces = square_to_z ? e.piece->split_at_z(e.piece->centre().z() + cut)
+                         : e.piece->split_at(e.piece->middle() + cut);
+  Pose parts_pose = pose;
+  if (square_to_z) parts_pose.linear() = before.pose.linear();
   // A held object stays held by the part that keeps its name (the part in the hand).
   const std::optional<std::string> held_at =
       e.attachment ? std::optional(e.attachment->link) : std::nullopt;
@@ -541,7 +548,7 @@ void World::split_object(const std::string& name, const Vec3& point, const Vec3&
   remove_object(name);
   m.contacts_off.insert(off.begin(), off.end());
   auto part = [&](const std::string& part_name, double length, double offset, bool beyond) {
-    ObjectSpec spec{part_name, type, pose, Vec3(length, size.y(), size.z()), {}, false};
+    ObjectSpec spec{part_name, type, parts_pose, Vec3(length, size.y(), size.z()), {}, false};
     if (pieces) {
       spec.piece = (sign > 0) == beyond ? pieces->second : pieces->first;
       spec.size = spec.piece->box();

@@ -32,6 +32,10 @@ nlohmann::json world_entry(const ObjectState& o) {
     j["piece"] = {{"whole", numbers({o.piece->whole.x(), o.piece->whole.y(), o.piece->whole.z()})},
                   {"from", rounded(o.piece->lo)},
                   {"to", rounded(o.piece->hi)}};
+  if (o.piece && o.piece->cut_in_z()) {  // a wedge: its span in z as well
+    j["piece"]["z_from"] = rounded(o.piece->z_bounds().x());
+    j["piece"]["z_to"] = rounded(o.piece->z_bounds().y());
+  }
   return j;
 }
 

@@ -210,6 +210,50 @@ TEST(World, TheRoundFoodsStandStillAndSplitIntoPiecesOfTheirGeometricMass) {
   }
 }
 
+// Halved, an apple's halves roll onto their backs, cut face up; a knife through one of them
+// square to the board splits it square to its own z: two wedges of a quarter of the apple each
+// (their masses the geometry's), either side of the cut, at rest on the counter.
+TEST(World, AHalfLyingCutFaceUpSplitsIntoTwoQuarterWedges) {
+  World w =
+      test::scene_from_text("objects:\n  - {name: apple-1, type: apple, position: [1.45, 0.0]}\n");
+  w.settle();
+  const Pose apple = w.object_pose("apple-1");
+  w.split_object("apple-1", apple.translation(), apple.linear().col(1), "apple-1-slice-1");
+  // The half beyond the cut laid on its back: its x up, its cut face at the top.
+  Pose back = apple;
+  back.linear() = Eigen::AngleAxisd(-std::numbers::pi / 2, Vec3::UnitX()).toRotationMatrix() *
+                  w.object_pose("apple-1-slice-1").linear();
+  back.translation() = apple.translation() + Vec3(0, 0.12, 0);
+  w.set_object_pose("apple-1-slice-1", back);
+  w.settle();
+  const ObjectState half = w.object("apple-1-slice-1");
+  ASSERT_GT(std::abs(half.pose.linear().col(0).z()), 0.99);
+  const Vec3 across = half.pose.linear().col(2);  // horizontal, square to its cut face's width
+  EXPECT_TRUE(cuts_square_to_z(half, across));
+  EXPECT_FALSE(cuts_square_to_z(w.object("apple-1"), w.object_pose("apple-1").linear().col(0)));
+  w.split_object("apple-1-slice-1", half.pose.translation(), across, "apple-1-slice-2");
+  const ObjectState a = w.object("apple-1-slice-1"), b = w.object("apple-1-slice-2");
+  for (const ObjectState* q : {&a, &b}) {
+    SCOPED_TRACE(q->name);
+    EXPECT_NEAR(q->mass, 0.182 / 4, 1e-9);
+    EXPECT_TRUE(q->piece->cut_in_z());
+    EXPECT_TRUE(q->pose.linear().isApprox(half.pose.linear(), 1e-12));
+    EXPECT_NEAR(q->size.z(), 0.035, 1e-9);  // half the apple's height, now across
+  }
+  EXPECT_GT(b.pose.translation().dot(across), a.pose.translation().dot(across));
+  EXPECT_NEAR((b.pose.translation() - a.pose.translation()).dot(across), 0.035, 1e-9);
+  // Cut square to its z again at its far side: refused, a part would be thinner than 1 mm.
+  EXPECT_THROW(w.split_object("apple-1-slice-2", b.pose.translation() + 0.0172 * across, across,
+                              "apple-1-slice-3"),
+               InputError);
+  w.step(1.0);
+  for (const std::string name : {"apple-1-slice-1", "apple-1-slice-2"}) {
+    const ObjectState q = w.object(name);
+    EXPECT_EQ(q.supported_by, "sink-counter") << name;
+    EXPECT_LT(q.linear_velocity.norm(), 0.01) << name;
+  }
+}
+
 TEST(World, SettlingIsDeterministicBitForBit) {
   World a = load_scene("pour-sink");
   World b = load_scene("pour-sink");

@@ -25,7 +25,7 @@ Mesh make_mesh(Shape shape, const Vec3& size, double wall = 0.005, int segments 
                const EllipsoidPiece& piece = {}, const Spout& spout = {});
 /// What makes two drawables' meshes the same: the shape, the size, the wall and the spout
 /// (containers) and the piece (ellipsoids).
-using ShapeKey = std::array<double, 13>;
+using ShapeKey = std::array<double, 15>;
 ShapeKey shape_key(const Drawable& d);
 /// make_mesh for a drawable.
 Mesh make_mesh(const Drawable& d, int segments = 24);

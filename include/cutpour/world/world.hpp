@@ -111,18 +111,45 @@ inline bool cuts_across(const Pose& map_T_object, const Vec3& normal) {
   return std::abs(normal.normalized().dot(map_T_object.linear().col(0))) >= 0.1;
 }
 
-/// The pose a cut with `normal` sees `o` in: its own, but a whole round food of round
-/// footprint (EllipsoidPiece::turns_freely) turned about its z so that its x follows the normal:
-/// it is cut across whatever way it lies (World::split_object).
+/// Whether a cut with `normal` splits a piece of a round food square to its own z rather than
+/// to its x: a half lying on its side, cut face up, cut again across (EllipsoidPiece, a wedge).
+inline bool cuts_square_to_z(const ObjectState& o, const Vec3& normal) {
+  if (!o.piece || o.piece->turns_freely()) return false;
+  const Vec3 n = normal.normalized();
+  return std::abs(n.dot(o.pose.linear().col(2))) > std::abs(n.dot(o.pose.linear().col(0)));
+}
+
+/// Whether `o` is a piece of a round food lying on its back, its x upright (a half rolled onto
+/// its curved side, cut face up): cut again across its z, into wedges (cuts_square_to_z).
+inline bool lies_on_its_back(const ObjectState& o) {
+  return o.piece && !o.piece->turns_freely() && std::abs(o.pose.linear().col(0).z()) >= 0.9;
+}
+
+/// The pose a cut with `normal` sees `o` in, x across the cut: its own, but a whole round food
+/// of round footprint (EllipsoidPiece::turns_freely) turned about its z so that its x follows
+/// the normal (it is cut across whatever way it lies), and a piece cut square to its z
+/// (cuts_square_to_z) turned so that that z is x (World::split_object). The object's size in
+/// that pose is cut_size().
 inline Pose cut_pose(const ObjectState& o, const Vec3& normal) {
   Pose pose = o.pose;
-  if (o.piece && o.piece->turns_freely()) {
+  if (cuts_square_to_z(o, normal)) {  // its z as x, and of its x, the way up as z
+    const Eigen::Matrix3d& r = o.pose.linear();
+    const double up = r.col(0).z() >= 0 ? 1 : -1;
+    pose.linear().col(0) = r.col(2);
+    pose.linear().col(1) = -up * r.col(1);
+    pose.linear().col(2) = up * r.col(0);
+  } else if (o.piece && o.piece->turns_freely()) {
     const Vec3 local = pose.linear().transpose() * normal;
     pose.linear() =
         pose.linear() *
         Eigen::AngleAxisd(std::atan2(local.y(), local.x()), Vec3::UnitZ()).toRotationMatrix();
   }
   return pose;
+}
+
+/// The size of `o`'s box in its cut_pose(): its own, x and z swapped for a cut square to z.
+inline Vec3 cut_size(const ObjectState& o, const Vec3& normal) {
+  return cuts_square_to_z(o, normal) ? Vec3(o.size.z(), o.size.y(), o.size.x()) : o.size;
 }
 
 /// The height of the top of an object's box (upright boxes: what rests on it rests there).
