@@ -1,6 +1,6 @@
-# The demo's 29 setups: the twelve configurations of the thesis' chapter 6 extended (the
-# first 24), then the new foods and containers: an apple halved, a cucumber sliced, a glass
-# poured into a bowl, the pot poured into a bowl with both hands and the pitcher into a mug
+# The demo's 30 setups: the twelve configurations of the thesis' chapter 6 extended (the
+# first 24), then the new foods and containers: an apple halved, a tomato quartered, a cucumber
+# sliced, a glass poured into a bowl, the pot poured into a bowl with both hands and the pitcher into a mug
 # (docs/results.md). Scenes are relative to the data directory. Cutting names the knife's
 # arm; pouring leaves the arm to the reasoning.
 setups:
@@ -104,6 +104,10 @@ setups:
     location: sink
     scene: scenes/cut-apple-sink.yaml
     designator: (an action (type cutting) (object (an object (type apple))))
+  - name: quarter-tomato-sink
+    location: sink
+    scene: scenes/cut-tomato-sink.yaml
+    designator: (an action (type cutting) (object (an object (type tomato))) (technique quartering))
   - name: slice-cucumber-island
     location: island
     scene: scenes/cut-cucumber-island.yaml

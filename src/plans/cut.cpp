@@ -1,8 +1,14 @@
 // The cut (docs/plans.md, "Cutting"): the knife taken up (or in hand), the food held, a stroke
 // per slice down through the food and back up, the food let go and the knife put back. The robot
-// finds what each stroke did; the slices are counted in the world at the end (measure_cut).
+// finds what each stroke did; the slices are counted in the world at the end (measure_cut). A
+// round food is quartered by halving it and then each half where it has come to rest.
 #include <algorithm>
 #include <cmath>
+
+#include <fmt/format.h>
+
+#include "cutpour/designators/schema.hpp"
+#include "cutpour/designators/sexpr.hpp"
 
 #include "cutpour/robot/arm_motion.hpp"
 #include "steps.hpp"
@@ -56,9 +62,10 @@ std::vector<Pose> legs_after_first_approach(const World& w, const ResolvedAction
   return straight_legs_after(moves, static_cast<size_t>(first_stroke - moves.begin()));
 }
 
-/// Stroke k: over the cut, down through the food, back up. Returns whether it went through.
-bool stroke(RobotInterface& robot, Context& ctx, const ResolvedAction& a, const Strokes& s,
-            size_t k, const std::vector<Pose>& first_legs) {
+/// Stroke k: over the cut, down through `food` (the whole whose pieces the blade may be in),
+/// back up. Returns whether it went through.
+bool stroke(RobotInterface& robot, Context& ctx, const ResolvedAction& a, const std::string& food,
+            const Strokes& s, size_t k, const std::vector<Pose>& first_legs) {
   TrajectorySegment over = s.up, through = s.down;
   over.poses = {s.up.poses[k]};
   through.poses = stroke_down(s.up.poses[k], s.down.poses[k], a.cut().saw);
@@ -79,7 +86,7 @@ bool stroke(RobotInterface& robot, Context& ctx, const ResolvedAction& a, const 
                                    .after = f.what()});
     atomic_motion(robot, ctx, ActionType::Approaching, to_over, true);
   }
-  robot.begin_stroke(a.tool, a.object);
+  robot.begin_stroke(a.tool, food);
   try {
     atomic_motion(robot, ctx, ActionType::Slicing, through);
   } catch (const Failure& f) {
@@ -98,33 +105,35 @@ bool stroke(RobotInterface& robot, Context& ctx, const ResolvedAction& a, const 
     atomic_motion(robot, ctx, ActionType::Slicing, through);
   }
   const StrokeResult r =
-      robot.end_stroke(*a.arm, a.tool, a.object, a.cut().holding_arm, ctx.options.plan.cut_through);
+      robot.end_stroke(*a.arm, a.tool, food, a.cut().holding_arm, ctx.options.plan.cut_through);
   events::write(
       ctx.log, robot.time(),
       events::Slice{static_cast<int>(k + 1), r.knife_in_hand, r.piece,
                     std::round(r.edge_over_bottom * 1e5) / 1e5, std::round(r.uncovered * 1e5) / 1e5,
                     r.through ? std::optional(r.slice) : std::nullopt});
   atomic_motion(robot, ctx, ActionType::Retracting, over);
-  robot.end_strokes(a.tool, a.object);
+  robot.end_strokes(a.tool, food);
   return r.through;
 }
 
-}  // namespace
-
-Checks cut(RobotInterface& robot, Context& ctx, const ResolvedAction& a) {
+/// The cuts of `a` through `food`'s pieces: the knife taken up unless it is in the hand, the
+/// food held, every stroke, the food let go; the knife stays in the hand. Adds the strokes
+/// planned and those that went through to `done`.
+void cut_once(RobotInterface& robot, Context& ctx, const ResolvedAction& a, const std::string& food,
+              Checks::Cut& done) {
   const World& w = robot.belief();
   const CutDetails& cd = a.cut();
-  const Arm arm = *a.arm, holder = cd.holding_arm;
+  const Arm holder = cd.holding_arm;
   Strokes s{segment(a, Phase::SliceUp), segment(a, Phase::SliceDown)};
   if (!a.tool_held) take_up_knife(robot, ctx, a, s);
   detect_with_retries(robot, ctx, {std::nullopt, a.object}, w.object_pose(a.object).translation());
-  hold_food(robot, ctx, a, holder, cd.hold, cd.hold_opening);
-  Checks checks;
-  checks.cut = Checks::Cut{static_cast<int>(s.up.poses.size()), 0};
+  const bool held = cd.hold != HoldMode::None;
+  if (held) hold_food(robot, ctx, a, holder, cd.hold, cd.hold_opening);
+  done.slices_planned += static_cast<int>(s.up.poses.size());
   const std::vector<Pose> first_legs = legs_after_first_approach(w, a, s);
   try {
     for (size_t k = 0; k < s.up.poses.size(); ++k)
-      if (stroke(robot, ctx, a, s, k, first_legs)) ++checks.cut->strokes_through;
+      if (stroke(robot, ctx, a, food, s, k, first_legs)) ++done.strokes_through;
   } catch (const Failure&) {
     // What comes next (a recovery, another alternative) starts with the food let go: a hand
     // holding it would drag it along.
@@ -132,14 +141,72 @@ Checks cut(RobotInterface& robot, Context& ctx, const ResolvedAction& a) {
       robot.open_gripper(holder, std::max(cd.hold_opening, 0.05));
     throw;
   }
+  if (!held) return;
   // Let go of the food first, so that the knife can go back across the table.
   robot.open_gripper(holder, std::max(cd.hold_opening, 0.05));
   run_segment(robot, ctx, a, Phase::Release);
   robot.park_arms(holder);
+}
+
+/// Halving `half` where it lies, with the knife in the hand that cut the whole and the same
+/// hand holding: resolved from the world as it is now, the first alternative reachable from
+/// where the robot stands, or else from a place chosen for it (the knife in the hand).
+ResolvedAction halving_of(RobotInterface& robot, Context& ctx, const ResolvedAction& whole,
+                          const std::string& half) {
+  const Designator d = validate(parse_sexpr(fmt::format(
+      "(an action (type cutting) (object (an object (name {}))) (technique halving) (arm {}) "
+      "(holding-arm {}))",
+      half, arm_name(*whole.arm), arm_name(whole.cut().holding_arm))));
+  const auto reachable_here = [&]() -> std::optional<ResolvedAction> {
+    Projection projection(robot.belief());
+    for (const ResolvedAction& a : resolve(d, robot.belief()))
+      if (a.tool == whole.tool && projection.reachable(a, robot.torso())) return a;
+    return std::nullopt;
+  };
+  if (std::optional<ResolvedAction> a = reachable_here()) return *a;
+  if (ctx.options.choose_base) {
+    go_to_placement(d, robot, ctx.log, ctx.options);
+    if (std::optional<ResolvedAction> a = reachable_here()) return *a;
+  }
+  throw Failure(FailureKind::ObjectUnreachable,
+                fmt::format("{}, a half of {}, cannot be halved again from where the robot stands",
+                            half, whole.object));
+}
+
+}  // namespace
+
+Checks cut(RobotInterface& robot, Context& ctx, const ResolvedAction& a) {
+  const World& w = robot.belief();
+  const Arm arm = *a.arm;
+  Checks checks;
+  checks.cut = Checks::Cut{0, 0};
+  const auto pieces = [&] {  // the food and the slices cut from it
+    std::vector<std::string> out;
+    for (const ObjectState& o : w.objects())
+      if (o.name == a.object || o.name.starts_with(a.object + "-slice-")) out.push_back(o.name);
+    return out;
+  };
+  const std::vector<std::string> before = pieces();
+  cut_once(robot, ctx, a, a.object, *checks.cut);
+  if (a.cut().halves_again && checks.cut->strokes_through > 0) {
+    // Quartering a round food: each half where it came to rest (cut face up), the free one
+    // (the new piece) first; the wedges are named as slices of the whole.
+    std::vector<std::string> halves;
+    for (const std::string& p : pieces())
+      if (std::find(before.begin(), before.end(), p) == before.end()) halves.push_back(p);
+    halves.push_back(a.object);
+    for (const std::string& half : halves) {
+      robot.park_arms(arm);
+      events::write(ctx.log, robot.time(),
+                    events::Prepared{"halving a half where it lies, cut face up", half});
+      const ResolvedAction again = halving_of(robot, ctx, a, half);
+      cut_once(robot, ctx, again, a.object, *checks.cut);
+    }
+  }
   robot.park_arms(arm);  // up and away from the food first when the direct way touches it
   put_back(robot, ctx, a.tool, arm, manipulation_of(w, a.tool));
   robot.park_arms();
-  checks.ok = checks.cut->strokes_through == checks.cut->slices_planned;
+  checks.ok = checks.cut->strokes_through == a.cut().cuts_in_all();
   return checks;
 }
 

@@ -32,7 +32,14 @@ Edge measure_edge(const World& w, const std::string& knife, const std::string& f
     const Vec3 a = food_T_map * map_T_edge * Vec3(-edge.length / 2, 0, 0);
     const Vec3 b = food_T_map * map_T_edge * Vec3(edge.length / 2, 0, 0);
     const Vec3 mid = (a + b) / 2;
-    if (std::abs(mid.x()) >= size.x() / 2) continue;  // the blade is not in this piece
+    // Where the blade's plane crosses the piece's axis: its middle, above a piece that lies
+    // tilted (a half on its back), is off to one side of the piece's x.
+    const Pose view = cut_pose(o, s.normal);
+    const double across =
+        cuts_square_to_z(o, s.normal)
+            ? s.normal.dot(s.point - view.translation()) / s.normal.dot(view.linear().col(0))
+            : mid.x();
+    if (std::abs(across) >= size.x() / 2) continue;  // the blade is not in this piece
     // The edge's part within the piece's width (|y| <= width / 2), and its highest point.
     const double half = size.y() / 2, dy = b.y() - a.y();
     const double lo = std::min(a.y(), b.y()), hi = std::max(a.y(), b.y());

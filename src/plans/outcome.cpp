@@ -83,9 +83,9 @@ void judge(RobotInterface& robot, Outcome& out, const Context& ctx) {
   std::string shortfall;
   if (out.action && out.action->type == ActionType::Cutting) {
     const CutDetails& cd = out.action->cut();
-    out.checks.cut_outcome =
-        measure_cut(out.world_start, out.world_end, out.action->object,
-                    ctx.slices_before_last + cd.slice_count, cd.slice_thickness, ctx.food_laid_on);
+    out.checks.cut_outcome = measure_cut(out.world_start, out.world_end, out.action->object,
+                                         ctx.slices_before_last + cd.cuts_in_all(),
+                                         cd.slice_thickness, ctx.food_laid_on);
     // Halves within 10 % of equal mass, quarters within 15 %.
     if (cd.technique != CutTechnique::Slicing)
       out.checks.cut_outcome->equal_within = cd.technique == CutTechnique::Halving ? 0.10 : 0.15;
@@ -173,7 +173,7 @@ nlohmann::json Outcome::to_json() const {
   j["success"] = success;
   j["failure"] = failure.empty() ? nlohmann::json() : nlohmann::json(failure);
   j["detail"] = detail.empty() ? nlohmann::json() : nlohmann::json(detail);
-  j["slices_planned"] = cut ? nlohmann::json(cut->slice_count) : nlohmann::json();
+  j["slices_planned"] = cut ? nlohmann::json(cut->cuts_in_all()) : nlohmann::json();
   j["technique"] = cut ? nlohmann::json(cut_technique_name(cut->technique)) : nlohmann::json();
   j["stroke"] = cut ? nlohmann::json(cut_stroke_name(cut->stroke)) : nlohmann::json();
   j["hold"] = cut ? nlohmann::json(hold_mode_name(cut->hold)) : nlohmann::json();

@@ -109,10 +109,14 @@ std::vector<Violation> judge_world(const std::vector<ObjectState>& start,
       if (roles.food_laid) laid.pose = *roles.food_laid;
       const std::string on = roles.food_laid_on.value_or(before.supported_by);
       // A round food's piece turns over where it lies once let go (onto its cut face or its
-      // side, as a halved apple does): its centre within its diameter, not rolled away.
-      const bool left = after->piece ? translation_distance(laid.pose, after->pose) >
-                                           std::max(rules.food_tolerance, after->piece->whole.x())
-                                     : held_end_moved(laid, *after) > rules.food_tolerance;
+      // side, as a halved apple does): its centre within its diameter, not rolled away; a
+      // wedge, a half cut again where it lay, within its diameter and half its height.
+      const auto within = [&](const EllipsoidPiece& p) {
+        return std::max(rules.food_tolerance, p.whole.x() + (p.cut_in_z() ? p.whole.z() / 2 : 0));
+      };
+      const bool left = after->piece
+                            ? translation_distance(laid.pose, after->pose) > within(*after->piece)
+                            : held_end_moved(laid, *after) > rules.food_tolerance;
       if (left || after->supported_by != on)
         violate("food-moved", fmt::format("left where it was held on {}", on));
       continue;
@@ -144,7 +148,7 @@ CutOutcome measure_cut(const std::vector<ObjectState>& start, const std::vector<
   const ObjectState* whole = find(start, food);
   if (!whole) return c;
   double mass = 0, lightest = INFINITY, heaviest = 0;
-  int pieces = 0;
+  int pieces = 0, thick = 0;
   for (const ObjectState& o : end) {
     const bool slice = o.name.starts_with(food + "-slice-") && !find(start, o.name);
     if (o.name == food || slice) {
@@ -153,13 +157,17 @@ CutOutcome measure_cut(const std::vector<ObjectState>& start, const std::vector<
     }
     if (!slice) continue;
     ++c.slices_made;
-    c.slice_thickness_mean += o.size.x();
-    c.slice_thickness_max_error =
-        std::max(c.slice_thickness_max_error, std::abs(o.size.x() - thickness));
+    // A wedge of a quartered round food has no thickness: its mass is what is judged.
+    if (!o.piece || !o.piece->cut_in_z()) {
+      ++thick;
+      c.slice_thickness_mean += o.size.x();
+      c.slice_thickness_max_error =
+          std::max(c.slice_thickness_max_error, std::abs(o.size.x() - thickness));
+    }
     if (o.supported_by != laid_on.value_or(whole->supported_by) || !at_rest(o))
       c.not_on_support.push_back(o.name);
   }
-  if (c.slices_made > 0) c.slice_thickness_mean /= c.slices_made;
+  if (thick > 0) c.slice_thickness_mean /= thick;
   if (pieces > 1) c.piece_mass_spread = (heaviest - lightest) / (mass / pieces);
   c.mass_conserved = whole->mass > 0 ? std::abs(mass - whole->mass) / whole->mass : 0;
   return c;

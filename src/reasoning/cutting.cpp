@@ -483,14 +483,16 @@ std::vector<CutChoice> cut_choices(const Designator& d, const WorldView& w, cons
       continue;
     }
     const Pose map_T_work = food_work_frame(food, base);
-    c.work_size = work_size(food.pose, food.size, map_T_work);
+    c.work_size = food_work_size(food, map_T_work);
     const std::optional<std::string_view> technique_given = d.find_symbol("technique");
     c.technique = technique_given ? *parse_cut_technique(*technique_given) : cut.technique;
-    const int pieces = pieces_of(c.technique);
-    if (c.technique == CutTechnique::Quartering && food.shape == ShapeKind::Ellipsoid) {
+    // A round food is quartered by halving it, then each half where it comes to rest.
+    c.halves_again = c.technique == CutTechnique::Quartering && food.piece.has_value();
+    const int pieces = c.halves_again ? 2 : pieces_of(c.technique);
+    if (c.halves_again && *food.piece != EllipsoidPiece::of_whole(food.piece->whole)) {
       why.note(FailureKind::DesignatorUnresolvable,
-               fmt::format("quartering {} ({}, round) takes a second cut across the first, which "
-                           "cutpour does not make yet: halving and slicing do",
+               fmt::format("{} is a piece of a cut {}: quartering takes a whole one (halving "
+                           "cuts a piece)",
                            food.name, food.type));
       continue;
     }
@@ -505,7 +507,7 @@ std::vector<CutChoice> cut_choices(const Designator& d, const WorldView& w, cons
                                 d.find_number("hold-offset"));
     // Quartering cuts each half in its middle: the hand holds the far half beyond its cut, as
     // near its end as keeps the pads on the food.
-    if (c.technique == CutTechnique::Quartering && !d.has("hold-offset"))
+    if (c.technique == CutTechnique::Quartering && !c.halves_again && !d.has("hold-offset"))
       c.hold_offset = hold_offset(*fm.hold, w.knowledge().type(food.type), c.work_size.y(),
                                   std::max(c.hold_offset, c.work_size.y() / 4 + cut.clearance));
     // Slicing a round food, the pads bear down on its crest (their inner end over the middle),
@@ -646,7 +648,10 @@ ResolvedAction cut_action(const CutChoice& c, const WorldView& w, const Pose& ba
   CutDetails details;
   details.technique = c.technique;
   details.holding_arm = c.holder;
-  details.hold = hold.press ? HoldMode::Press : HoldMode::Grasp;
+  // A half lying on its back rests on its dome and does not roll; its cut face is too narrow
+  // (a tomato's 5.4 cm) for fingertips clear of the blade beside the cut: it is cut unheld.
+  const bool unheld = lies_on_its_back(c.food);
+  details.hold = unheld ? HoldMode::None : hold.press ? HoldMode::Press : HoldMode::Grasp;
   details.hold_opening = hold.press ? 0.0 : std::min(fm.opening, max_opening(w));
   details.slice_thickness = c.plan.thickness;
   details.slice_count = static_cast<int>(c.plan.planes_y.size());
@@ -654,6 +659,7 @@ ResolvedAction cut_action(const CutChoice& c, const WorldView& w, const Pose& ba
   details.tip_away = c.tip_away;
   details.saw = saw_stroke(cut, *tm.edge, c);
   details.stroke = details.saw.amplitude > 0 ? CutStroke::Sawing : CutStroke::Press;
+  details.halves_again = c.halves_again;
   a.details = details;
   // knife_T_tool: from the grasp knowledge, or from how the knife is held now.
   const Pose knife_T_tool =
@@ -669,8 +675,10 @@ ResolvedAction cut_action(const CutChoice& c, const WorldView& w, const Pose& ba
   const Pose map_T_hold =
       hold_pose(c.food, c.map_T_work, c.work_size, hold, c.hold_offset, c.holder);
   const Pose above_hold = with_z_offset(map_T_hold, kApproachHeight);
-  a.segments.push_back({"pre-hold", c.holder, {above_hold}, Phase::PreHold, c.food.name});
-  a.segments.push_back({"hold", c.holder, {map_T_hold}, Phase::Hold, c.food.name});
+  if (!unheld) {
+    a.segments.push_back({"pre-hold", c.holder, {above_hold}, Phase::PreHold, c.food.name});
+    a.segments.push_back({"hold", c.holder, {map_T_hold}, Phase::Hold, c.food.name});
+  }
   SliceGeometry g;
   g.map_T_work = c.map_T_work;
   g.work_size = c.work_size;
@@ -685,7 +693,8 @@ ResolvedAction cut_action(const CutChoice& c, const WorldView& w, const Pose& ba
   }
   // Letting go of the food, then putting the knife back where it lay (the order the plan
   // follows: the free arms can then cross).
-  a.segments.push_back({"release", c.holder, {above_hold}, Phase::Release, c.food.name});
+  if (!unheld)
+    a.segments.push_back({"release", c.holder, {above_hold}, Phase::Release, c.food.name});
   // Back along the approach, as put_back retreats: the lower finger is under the handle.
   if (!a.tool_held)
     for (const TrajectorySegment& s :
@@ -718,8 +727,14 @@ void explain_cut(const CutChoice& c, const Designator& d, const WorldView& w, Re
   e["grasp"] = held ? "the knife is already held: its current pose in the hand is used"
                     : fmt::format("{}{}: {} knowledge", c.grasp, c.turned ? " (hand turned)" : "",
                                   c.tool.type);
-  e["hold"] = !hold.press ? fmt::format("grasp across {} ({}) {} below its top", c.food.type,
-                                        fmt_m(c.work_size.x()), fmt_m(hold.depth))
+  e["hold"] = a.cut().hold == HoldMode::None
+                  ? fmt::format(
+                        "none: {} is a half lying on its back, cut face up: it rests on "
+                        "its dome and does not roll, and its face has no room for "
+                        "fingertips clear of the blade",
+                        c.food.name)
+              : !hold.press ? fmt::format("grasp across {} ({}) {} below its top", c.food.type,
+                                          fmt_m(c.work_size.x()), fmt_m(hold.depth))
               : c.food.piece
                   ? fmt::format(
                         "press: {} is round; closed fingers bear down on its top{} so that it "
@@ -767,7 +782,15 @@ void explain_cut(const CutChoice& c, const Designator& d, const WorldView& w, Re
                        : fmt::format("{}: {} knowledge (cut technique), for a {} food",
                                      cut_technique_name(c.technique), c.food.type,
                                      c.food.piece ? "round" : "long");
-  if (const int pieces = pieces_of(c.technique); pieces > 0) {
+  if (c.halves_again) {
+    e["slice_thickness"] =
+        fmt::format("{}: two halves of the {} width, then each half in two wedges",
+                    fmt_m(c.plan.thickness), fmt_m(c.work_size.y()));
+    e["slice_count"] = fmt::format(
+        "3 cuts: through the middle, then each half (the free one first) where it comes to rest, "
+        "cut face up, through its middle the same way, none within {} of the holding gripper",
+        fmt_m(cut.clearance));
+  } else if (const int pieces = pieces_of(c.technique); pieces > 0) {
     e["slice_thickness"] = fmt::format("{}: {} equal pieces of the {} length",
                                        fmt_m(c.plan.thickness), pieces, fmt_m(c.work_size.y()));
     e["slice_count"] = fmt::format(

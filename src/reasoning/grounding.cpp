@@ -179,7 +179,25 @@ double hold_offset(const HoldSpec& hold, const ObjectType& type, double length,
 }
 
 Pose food_work_frame(const ObjectState& food, const Pose& map_T_base) {
+  if (lies_on_its_back(food)) {  // cut across its z, which lies about level
+    const Vec3 across = food.pose.linear().col(2);
+    return work_frame(cut_pose(food, across), cut_size(food, across), map_T_base, true);
+  }
+  if (food.piece && food.piece->turns_freely()) {
+    // Any horizontal axis can be its x (World::cut_pose): the one facing the robot, so that its
+    // halves fall to the robot's left and right, where they are cut again when quartered.
+    const Vec3 away = food.pose.translation() - map_T_base.translation();
+    Pose facing = food.pose;
+    facing.linear() =
+        Eigen::AngleAxisd(std::atan2(away.y(), away.x()), Vec3::UnitZ()).toRotationMatrix();
+    return work_frame(facing, food.size, map_T_base);
+  }
   return work_frame(food.pose, food.size, map_T_base, food.piece && !food.piece->turns_freely());
+}
+
+Vec3 food_work_size(const ObjectState& food, const Pose& map_T_work) {
+  if (food.piece && food.piece->turns_freely()) return food.size;
+  return work_size(food.pose, food.size, map_T_work);
 }
 
 Pose hold_pose(const ObjectState& food, const Pose& map_T_work, const Vec3& work_size,

@@ -105,8 +105,11 @@ double hold_offset(const HoldSpec& hold, const ObjectType& type, double length,
                    std::optional<double> given = std::nullopt);
 /// The food's work frame (trajectories.hpp): a round food's (an ellipsoid's) long axis is its
 /// own x, the axis its pieces are cut across, whatever its size; a whole one of round footprint
-/// is cut across whichever of its axes the robot sees best.
+/// is cut square to the robot's line of sight to it; a half lying on its back, across its z.
 Pose food_work_frame(const ObjectState& food, const Pose& map_T_base);
+/// The food's extents along its work frame's axes: a whole round food's are its own size,
+/// whatever way the frame turns in its round footprint.
+Vec3 food_work_size(const ObjectState& food, const Pose& map_T_work);
 /// The holding hand's tool pose at `offset` toward the hand's own end of `food` (seen in
 /// `map_T_work`, its box there `work_size`): pressing, the pads rest on the food's top where
 /// they lie (a round food's is lower off its middle).

@@ -276,7 +276,7 @@ void resolve_holding(const Designator& d, const WorldView& w, const Pose& base, 
       continue;
     }
     const Pose fw = food_work_frame(o, base);
-    const Vec3 size = work_size(o.pose, o.size, fw);
+    const Vec3 size = food_work_size(o, fw);
     for (Arm arm : arms_to_try(d, "arm", {Arm::Left, Arm::Right})) {
       if (held_object(w, arm)) {
         why.note(FailureKind::NoFreeHand, fmt::format("the {} hand is not free", arm_name(arm)));

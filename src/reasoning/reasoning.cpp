@@ -78,7 +78,7 @@ bool is_atomic(ActionType type) {
 }
 
 std::string_view hold_mode_name(HoldMode mode) {
-  return mode == HoldMode::Press ? "press" : "grasp";
+  return mode == HoldMode::Press ? "press" : mode == HoldMode::Grasp ? "grasp" : "none";
 }
 
 const CutDetails& ResolvedAction::cut() const {

@@ -127,9 +127,10 @@ const FoodKind kBread{"bread", {0.262, 0.097, 0.065}, true, {}},
     kWeisswurst{"weisswurst", {0.110, 0.044, 0.032}, false, {}},
     kCucumber{"cucumber", {0.210, 0.044, 0.044}, false, {"slicing", "halving", "quartering"}},
     kCarrot{"carrot", {0.180, 0.028, 0.028}, false, {"slicing", "halving"}},
-    kApple{"apple", {0.076, 0.076, 0.070}, false, {"slicing", "halving"}, true, true},
-    kTomato{"tomato", {0.066, 0.066, 0.054}, false, {"slicing", "halving"}, true, true},
-    kOnion{"onion", {0.064, 0.064, 0.058}, false, {"slicing", "halving"}, true, true};
+    kApple{"apple", {0.076, 0.076, 0.070}, false, {"slicing", "halving", "quartering"}, true, true},
+    kTomato{"tomato", {0.066, 0.066, 0.054}, false, {"slicing", "halving", "quartering"}, true,
+            true},
+    kOnion{"onion", {0.064, 0.064, 0.058}, false, {"slicing", "halving", "quartering"}, true, true};
 
 /// The food of a cut-bread trial (a quarter baguettes) or a cut-weisswurst one (a weisswurst,
 /// a cucumber, a carrot, an apple, a tomato or an onion: 0.25, then 0.15 each), from the trial's

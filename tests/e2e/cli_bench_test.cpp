@@ -52,9 +52,9 @@ TEST(CliBench, PlacePrintsTimesOfEveryDemoSetup) {
   const auto r = run_cli("bench place --repeat 1 --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
-  EXPECT_EQ(j["placements"], 29);
+  EXPECT_EQ(j["placements"], 30);
   EXPECT_EQ(j["failed"], 0);  // every demo setup has somewhere to stand
-  EXPECT_EQ(j["setups"].size(), 29u);
+  EXPECT_EQ(j["setups"].size(), 30u);
   EXPECT_GE(j["setups"][0]["probed"].get<int>(), 1);
   EXPECT_GT(j["median_ms"].get<double>(), 0);  // the 50 ms target: docs/results.md
   EXPECT_EQ(run_cli("bench place --repeat 0").exit_code, 2);

@@ -208,12 +208,9 @@ TEST(PhysicalCut, TheCucumberIsHalvedAndQuarteredIntoEqualPiecesAtRestOnTheBoard
   }
 }
 
-// The round foods, and a peach that a test's own knowledge adds by data alone: halved by their
-// knowledge (two pieces within 10 % of equal mass, on the board), sliced on request (slices
-// within 1 mm), held by closed fingers bearing down on them (the result's `hold`); quartering
-// one is refused by name. Each piece lies on the board, turned over where it fell or not.
-TEST(PhysicalCut, RoundFoodsAreHalvedAndSlicedIntoTheirRealPiecesOnTheBoard) {
-  const Knowledge k = test::objects().extended(
+/// The knowledge with a peach added by data alone (a round food no code names).
+Knowledge with_a_peach() {
+  return test::objects().extended(
       "types:\n"
       "  peach:\n"
       "    is-a: food\n"
@@ -226,6 +223,14 @@ TEST(PhysicalCut, RoundFoodsAreHalvedAndSlicedIntoTheirRealPiecesOnTheBoard) {
       "      cut: {tools: [knife, big-knife], technique: halving, thickness: 0.008, above: 0.03,"
       " stop: 0.0005, clearance: 0.018}\n",
       "peach.yaml");
+}
+
+// The round foods, and a peach that a test's own knowledge adds by data alone: halved by their
+// knowledge (two pieces within 10 % of equal mass, on the board), sliced on request (slices
+// within 1 mm), held by closed fingers bearing down on them (the result's `hold`). Each piece
+// lies on the board, turned over where it fell or not.
+TEST(PhysicalCut, RoundFoodsAreHalvedAndSlicedIntoTheirRealPiecesOnTheBoard) {
+  const Knowledge k = with_a_peach();
   for (const std::string food : {"apple", "tomato", "onion", "peach"})
     for (const std::string technique : {"", "slicing"}) {
       SCOPED_TRACE(food + " " + technique);
@@ -276,14 +281,74 @@ TEST(PhysicalCut, RoundFoodsAreHalvedAndSlicedIntoTheirRealPiecesOnTheBoard) {
       EXPECT_TRUE(std::any_of(violations.begin(), violations.end(),
                               [&](const Violation& v) { return v.rule == "food-moved"; }));
     }
+}
+
+// Quartering a round food: halved, then each half where it came to rest on its back, cut face
+// up, cut through its middle the same way (unheld: it rests on its dome). Four wedges, each a
+// quarter of the whole's mass within 15 % (the geometry's masses), at rest on the board; a wedge
+// taken away or off the board fails the verdict.
+TEST(PhysicalCut, RoundFoodsAreQuarteredIntoFourWedgesOnTheBoard) {
+  const Knowledge k = with_a_peach();
+  for (const std::string food : {"apple", "tomato", "onion", "peach"}) {
+    SCOPED_TRACE(food);
+    World w = test::scene_from_text(with_food(food), test::model_with(k));
+    w.settle();
+    const double mass = w.object(food + "-1").mass;
+    EpisodeLog log;
+    SimulatedRobot robot(w, log);
+    const Outcome o = perform(
+        parse_sexpr(fmt::format(
+            "(an action (type cutting) (object (an object (type {}))) (technique quartering))",
+            food)),
+        robot, log);
+    ASSERT_TRUE(o.success) << o.failure << ": " << o.detail;
+    EXPECT_EQ(o.to_json()["technique"], "quartering");
+    EXPECT_EQ(o.to_json()["slices_planned"], 3);
+    EXPECT_NE(o.action->explanations.at("slice_count").find("each half"), std::string::npos);
+    const CutOutcome& cut = *o.checks.cut_outcome;
+    EXPECT_EQ(cut.slices_made, 3);
+    EXPECT_LT(cut.piece_mass_spread, 0.15);
+    EXPECT_LT(cut.mass_conserved, 1e-6);
+    int wedges = 0, halvings = 0;
+    for (const ObjectState& p : o.world_end)
+      if (p.name.starts_with(food + "-1")) {
+        ++wedges;
+        ASSERT_TRUE(p.piece.has_value()) << p.name;
+        EXPECT_TRUE(p.piece->cut_in_z()) << p.name;
+        EXPECT_EQ(p.supported_by, "board-1") << p.name;
+        EXPECT_NEAR(p.mass, mass / 4, 0.15 * mass / 4) << p.name;
+      }
+    EXPECT_EQ(wedges, 4);
+    for (const nlohmann::json& e : log.of_kind("event"))
+      halvings += e.value("step", "") == "halving a half where it lies, cut face up";
+    EXPECT_EQ(halvings, 2);
+    // Broken on purpose: a wedge gone, or fallen to the counter, is no quartering.
+    std::vector<ObjectState> end = o.world_end;
+    std::erase_if(end, [&](const ObjectState& p) { return p.name == food + "-1-slice-3"; });
+    EXPECT_NE(measure_cut(o.world_start, end, food + "-1", 3, cut.thickness_planned,
+                          std::string("board-1"))
+                  .shortfall()
+                  .find("2 of 3 slices made"),
+              std::string::npos);
+    end = o.world_end;
+    for (ObjectState& p : end)
+      if (p.name == food + "-1-slice-2") p.supported_by = "sink-counter";
+    EXPECT_NE(measure_cut(o.world_start, end, food + "-1", 3, cut.thickness_planned,
+                          std::string("board-1"))
+                  .shortfall()
+                  .find("not at rest where the food lay"),
+              std::string::npos);
+  }
+  // A half is not quartered again.
   World w = test::scene_from_text(with_food("apple"));
   w.settle();
-  const Outcome quartered =
-      run(w, "(an action (type cutting) (object (an object (type apple))) (technique quartering))");
-  EXPECT_EQ(quartered.failure, "designator-unresolvable");
-  EXPECT_NE(quartered.detail.find("quartering apple-1 (apple, round) takes a second cut"),
+  ASSERT_TRUE(run(w, "(an action (type cutting) (object (an object (type apple))))").success);
+  const Outcome again = run(
+      w, "(an action (type cutting) (object (an object (name apple-1))) (technique quartering))");
+  EXPECT_EQ(again.failure, "designator-unresolvable");
+  EXPECT_NE(again.detail.find("apple-1 is a piece of a cut apple: quartering takes a whole one"),
             std::string::npos)
-      << quartered.detail;
+      << again.detail;
 }
 
 TEST(PhysicalCut, ASliceTakenAwayOrStillSlidingFailsTheVerdict) {

@@ -116,11 +116,12 @@ TEST(Campaign, EveryTypeAndTechniqueIsDrawnAtItsKnowledgeSize) {
   }
   EXPECT_EQ(cut,
             (std::set<std::string>{
-                "bread inferred", "baguette inferred", "weisswurst inferred", "cucumber inferred",
-                "cucumber slicing", "cucumber halving", "cucumber quartering", "carrot inferred",
-                "carrot slicing", "carrot halving", "apple inferred", "apple slicing",
-                "apple halving", "tomato inferred", "tomato slicing", "tomato halving",
-                "onion inferred", "onion slicing", "onion halving"}));
+                "bread inferred",   "baguette inferred", "weisswurst inferred", "cucumber inferred",
+                "cucumber slicing", "cucumber halving",  "cucumber quartering", "carrot inferred",
+                "carrot slicing",   "carrot halving",    "apple inferred",      "apple slicing",
+                "apple halving",    "apple quartering",  "tomato inferred",     "tomato slicing",
+                "tomato halving",   "tomato quartering", "onion inferred",      "onion slicing",
+                "onion halving",    "onion quartering"}));
   for (const char* p : {"cup into cup", "cup into glass", "cup into bowl", "cup into mug",
                         "glass into cup", "glass into glass", "glass into bowl", "glass into mug",
                         "mug into cup", "mug into bowl", "pitcher into bowl", "bottle into cup",

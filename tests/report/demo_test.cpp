@@ -32,13 +32,13 @@ std::string error_of(const std::string& text) {
 TEST(DemoSetups, ShippedFileHoldsTheThesisSetupsAndTheNewTypes) {
   const std::vector<DemoSetup> setups = load_demo_setups(data_dir() + "/demo/setups.yaml");
   ASSERT_EQ(setups.size(),
-            29u);  // the thesis' extended to 24, then apple, cucumber, bowl, pot, pitcher
+            30u);  // the thesis' extended to 24, then apple, tomato, cucumber, bowl, pot, pitcher
   int cutting = 0, island = 0;
   for (const DemoSetup& s : setups) {
     cutting += s.designator.type() == "cutting";
     island += s.location == "island";
   }
-  EXPECT_EQ(cutting, 10);
+  EXPECT_EQ(cutting, 11);
   EXPECT_EQ(island, 13);
   EXPECT_EQ(setups.front().name, "cut-bread-island-right");
   EXPECT_EQ(setups.front().designator.symbol("arm"), "right");

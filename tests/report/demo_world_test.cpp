@@ -88,10 +88,15 @@ TEST(DemoWorld, EverySuccessLeavesTheWorldAsTheRulesSay) {
         // The remainder's centre moves as slices come off: it and every slice rest where the
         // food lay, on what it lay on, each centre within 1 cm of the food's box at the start.
         // A round food's half falls over on its curved side (cut face up or down), rolling by
-        // up to a quarter turn: within its radius of the box.
+        // up to a quarter turn: within its radius of the box; a wedge, a half cut again where
+        // it lay, within half its height more.
         ASSERT_EQ(pieces.size(), slices + 1) << name;
-        const double margin = b.contains("piece") ? b["size"][0].get<double>() / 2 : 0.01;
         for (const nlohmann::json* piece : pieces) {
+          const bool wedge = (*piece).contains("piece") && (*piece)["piece"].contains("z_from");
+          const double margin = !b.contains("piece") ? 0.01
+                                : wedge
+                                    ? (b["size"][0].get<double>() + b["size"][2].get<double>()) / 2
+                                    : b["size"][0].get<double>() / 2;
           const std::string what = name + ": " + (*piece)["name"].get<std::string>();
           EXPECT_EQ((*piece)["held_by"], "") << what;
           EXPECT_EQ((*piece)["supported_by"], b["supported_by"]) << what;
@@ -105,7 +110,7 @@ TEST(DemoWorld, EverySuccessLeavesTheWorldAsTheRulesSay) {
       }
     }
   }
-  EXPECT_EQ(successes, 29);  // docs/results.md: all 29 demo setups, by these rules
+  EXPECT_EQ(successes, 30);  // docs/results.md: all 30 demo setups, by these rules
 }
 
 }  // namespace

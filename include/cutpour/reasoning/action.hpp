@@ -39,7 +39,9 @@ ActionType parse_action_type(std::string_view name);
 bool is_atomic(ActionType type);
 
 /// How a hand holds food still: pressing on it with closed fingers, or grasping across it.
-enum class HoldMode { Press, Grasp };
+/// How the other hand holds the food: pressing down on it, grasping it, or not at all (a half
+/// lying on its back, cut again).
+enum class HoldMode { Press, Grasp, None };
 std::string_view hold_mode_name(HoldMode mode);
 
 struct CutDetails {
@@ -53,6 +55,11 @@ struct CutDetails {
   bool tip_away = true;        ///< knife tip pointing away from the robot
   CutStroke stroke = CutStroke::Press;
   SawStroke saw;  ///< how each stroke goes down (amplitude 0 for a press)
+  /// Quartering a round food: this cut halves it, then each half, lying cut face up where it
+  /// came to rest, is halved again (2 more cuts).
+  bool halves_again = false;
+  /// Every cut the action makes, those of the halves included.
+  int cuts_in_all() const { return slice_count + (halves_again ? 2 : 0); }
 };
 struct PourDetails {
   PourSide side = PourSide::Front;

@@ -27,6 +27,7 @@ struct CutChoice {
   Vec3 work_size = Vec3::Zero();
   double hold_offset = 0;  ///< the holding hand's distance from the centre (m)
   CutTechnique technique = CutTechnique::Slicing;
+  bool halves_again = false;  ///< quartering a round food: halved, then each half (CutDetails)
   CutPlan plan;
   std::string tool_why;  ///< how the knife was found
   size_t foods = 1;      ///< how many objects matched the designator's object

@@ -119,10 +119,11 @@ inline bool cuts_square_to_z(const ObjectState& o, const Vec3& normal) {
   return std::abs(n.dot(o.pose.linear().col(2))) > std::abs(n.dot(o.pose.linear().col(0)));
 }
 
-/// Whether `o` is a piece of a round food lying on its back, its x upright (a half rolled onto
-/// its curved side, cut face up): cut again across its z, into wedges (cuts_square_to_z).
+/// Whether `o` is a piece of a round food lying on its back, its x within 45 degrees of upright
+/// (a half rolled onto its curved side, cut face up, resting on a facet of its hull): cut again
+/// across its z, into wedges (cuts_square_to_z).
 inline bool lies_on_its_back(const ObjectState& o) {
-  return o.piece && !o.piece->turns_freely() && std::abs(o.pose.linear().col(0).z()) >= 0.9;
+  return o.piece && !o.piece->turns_freely() && std::abs(o.pose.linear().col(0).z()) >= 0.7;
 }
 
 /// The pose a cut with `normal` sees `o` in, x across the cut: its own, but a whole round food
