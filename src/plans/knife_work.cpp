@@ -49,6 +49,19 @@ Edge measure_edge(const World& w, const std::string& knife, const std::string& f
     };
     const double y0 = std::clamp(-half, lo, hi), y1 = std::clamp(half, lo, hi);
     s.edge_over_bottom = std::max(z_at(y0), z_at(y1)) + size.z() / 2;
+    if (cuts_square_to_z(o, s.normal)) {
+      // A half on its back lies tilted on its dome: the edge over its lowest point, upright,
+      // or over the top of the board it rests on (into which it sinks by the contact's depth).
+      double lowest = INFINITY;
+      for (const Vec3& p : o.piece->hull()) lowest = std::min(lowest, (o.pose * p).z());
+      if (w.has_object(o.supported_by))
+        lowest = std::max(lowest, top_of(w.object(o.supported_by)));
+      const auto up_at = [&](double y) {
+        const double t = std::abs(dy) < 1e-9 ? 0 : (y - a.y()) / dy;
+        return (view * (a + t * (b - a))).z();
+      };
+      s.edge_over_bottom = std::max(up_at(y0), up_at(y1)) - lowest;
+    }
     s.piece = o.name;
     return s;
   }

@@ -515,6 +515,8 @@ std::vector<CutChoice> cut_choices(const Designator& d, const WorldView& w, cons
     if (c.technique == CutTechnique::Slicing && food.piece && !d.has("hold-offset"))
       c.hold_offset =
           hold_offset(*fm.hold, w.knowledge().type(food.type), c.work_size.y(), kPadHalfLength);
+    // A half lying on its back is cut unheld (cut_action): no hand beside any cut.
+    if (lies_on_its_back(food)) c.hold_offset = c.work_size.y();
     const std::optional<double> count = d.find_number("slice-count");
     for (const ObjectState& tool : tools) {
       c.tool = tool;
@@ -743,7 +745,8 @@ void explain_cut(const CutChoice& c, const Designator& d, const WorldView& w, Re
                   : fmt::format("press: {} ({} across) is wider than the gripper opens ({})",
                                 c.food.type, fmt_m(c.work_size.x()), fmt_m(max_opening(w)));
   e["hold_position"] =
-      d.has("hold-offset")
+      a.cut().hold == HoldMode::None ? "none: it is not held"
+      : d.has("hold-offset")
           ? fmt::format(
                 "{} from the centre toward the {} end: the designator gives {}, the pads "
                 "kept on the food",
